@@ -1,0 +1,46 @@
+# skylit: a C++ scene module for flight and VR simulation.
+# Modules depend one way, sim <- scene <- render <- app; each links its third-party
+# libraries privately so that a back-edge or a leaked dependency fails to build.
+cmake_minimum_required(VERSION 3.25)
+project(skylit VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SKYLIT_WERROR "Treat warnings as errors (CI turns this on)" OFF)
+set(SKYLIT_SANITIZE "" CACHE STRING "Sanitizers: empty, address,undefined or thread")
+option(SKYLIT_BUILD_TESTS "Build the unit tests" ON)
+option(SKYLIT_BUILD_BENCH "Build the Google Benchmark kernels" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake" "/usr/share/cmake/geographiclib")
+include(SkylitWarnings)
+
+find_package(Threads REQUIRED)
+find_package(glm CONFIG REQUIRED)
+find_package(GeographicLib REQUIRED)
+find_package(OpenMesh CONFIG REQUIRED)
+find_package(glfw3 CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(tomlplusplus CONFIG REQUIRED)
+find_package(PNG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+
+add_subdirectory(sim)
+add_subdirectory(scene)
+add_subdirectory(render)
+add_subdirectory(app)
+
+if(SKYLIT_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest CONFIG REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(SKYLIT_BUILD_BENCH)
+  find_package(benchmark CONFIG REQUIRED)
+  add_subdirectory(bench)
+endif()

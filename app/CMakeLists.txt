@@ -1,0 +1,13 @@
+# app: the skylit command line, output writers and (later) the GLFW window.
+file(GLOB_RECURSE APP_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+list(FILTER APP_LIB_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
+add_library(skylit_app STATIC ${APP_LIB_SOURCES})
+add_library(skylit::app ALIAS skylit_app)
+target_include_directories(skylit_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(skylit_app PUBLIC skylit::render skylit::scene skylit::sim
+  PRIVATE PNG::PNG CLI11::CLI11 nlohmann_json::nlohmann_json)
+skylit_target_defaults(skylit_app)
+
+add_executable(skylit ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
+target_link_libraries(skylit PRIVATE skylit_app CLI11::CLI11)
+skylit_target_defaults(skylit)

@@ -1,0 +1,8 @@
+# Google Benchmark kernels. Whole-frame benches are `skylit bench ...` in app/.
+file(GLOB _bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(src ${_bench_srcs})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE skylit::app benchmark::benchmark)
+  skylit_target_defaults(${name})
+endforeach()

@@ -1,0 +1,23 @@
+# One test binary per module, each globbing tests/<module>/*.cpp, so tests sit beside the
+# behaviour they pin and new files need no edit here. Data for tests lives in tests/data;
+# the shared third-party recordings are read from ../shared via SKYLIT_SHARED_DIR.
+include(GoogleTest)
+set(SKYLIT_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder beside the checkout")
+foreach(mod sim scene render app)
+  file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${mod}/*.cpp)
+  if(_srcs)
+    add_executable(test_${mod} ${_srcs})
+    target_link_libraries(test_${mod} PRIVATE skylit::${mod} GTest::gtest GTest::gtest_main GTest::gmock)
+    target_compile_definitions(test_${mod} PRIVATE
+      SKYLIT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+      SKYLIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      SKYLIT_SHARED_DIR="${SKYLIT_SHARED_DIR}")
+    target_include_directories(test_${mod} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/${mod} ${CMAKE_CURRENT_SOURCE_DIR}/common)
+    skylit_target_defaults(test_${mod})
+    gtest_discover_tests(test_${mod} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
+endforeach()
+if(TARGET test_sim)
+  target_include_directories(test_sim PRIVATE ${GeographicLib_INCLUDE_DIRS})
+  target_link_libraries(test_sim PRIVATE ${GeographicLib_LIBRARIES})
+endif()
