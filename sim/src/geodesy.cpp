@@ -1,0 +1,147 @@
+// WGS84 geodesy and attitude. GeographicLib's Geocentric does geodetic <-> ECEF; the
+// local frames are built here from exact degree-argument sines (GeographicLib's sincosd,
+// so that 90 and 180 degrees give exact 0 and 1) and attitude uses closed forms of the
+// z-y-x rotation, with the gimbal lock at pitch +-90 handled explicitly.
+#include "sim/geodesy.h"
+
+#include <GeographicLib/Geocentric.hpp>
+#include <GeographicLib/Math.hpp>
+#include <cmath>
+
+#include "sim/error.h"
+
+namespace skylit::sim {
+namespace {
+
+using GeographicLib::Math;
+
+struct LocalAxes {
+    glm::dvec3 east, north, up;  // ECEF components of the local unit vectors
+};
+
+LocalAxes localAxes(double latDeg, double lonDeg) {
+    double sphi = 0, cphi = 0, slam = 0, clam = 0;
+    Math::sincosd(latDeg, sphi, cphi);
+    Math::sincosd(lonDeg, slam, clam);
+    return {{-slam, clam, 0.0}, {-sphi * clam, -sphi * slam, cphi}, {cphi * clam, cphi * slam, sphi}};
+}
+
+double wrapHeading(double deg) {
+    double h = std::fmod(deg, 360.0);
+    if (h < 0) h += 360.0;
+    if (h >= 360.0) h -= 360.0;  // -1e-20 + 360 rounds to 360
+    return h;
+}
+double wrapRoll(double deg) {
+    double r = std::fmod(deg, 360.0);
+    if (r > 180.0) r -= 360.0;
+    if (r <= -180.0) r += 360.0;
+    return r;
+}
+
+constexpr double kRadToDeg = 57.295779513082320876798154814105;
+
+// Euler angles from the elements of nedFromBody (r[row][col], 0-based).
+HeadingPitchRoll anglesFromMatrix(const glm::dmat3& m) {
+    auto r = [&m](int row, int col) { return m[col][row]; };  // glm is column-major
+    const double sinPitch = -r(2, 0);
+    const double cosPitch = std::hypot(r(0, 0), r(1, 0));
+    HeadingPitchRoll out;
+    out.pitchDeg = std::atan2(sinPitch, cosPitch) * kRadToDeg;
+    if (cosPitch < 1e-9) {
+        // Gimbal lock: only heading - roll (pitch up) or heading + roll (pitch down) is
+        // defined, and the same formula gives it in both cases. Roll is set to 0.
+        out.headingDeg = wrapHeading(std::atan2(-r(0, 1), r(1, 1)) * kRadToDeg);
+        out.rollDeg = 0.0;
+        out.pitchDeg = sinPitch > 0 ? 90.0 : -90.0;
+    } else {
+        out.headingDeg = wrapHeading(std::atan2(r(1, 0), r(0, 0)) * kRadToDeg);
+        out.rollDeg = wrapRoll(std::atan2(r(2, 1), r(2, 2)) * kRadToDeg);
+    }
+    return out;
+}
+
+}  // namespace
+
+glm::dvec3 ecefFromGeodetic(const Geodetic& p) {
+    glm::dvec3 out;
+    GeographicLib::Geocentric::WGS84().Forward(p.latDeg, p.lonDeg, p.heightM, out.x, out.y, out.z);
+    return out;
+}
+
+Geodetic geodeticFromEcef(const glm::dvec3& ecefM) {
+    Geodetic g;
+    GeographicLib::Geocentric::WGS84().Reverse(ecefM.x, ecefM.y, ecefM.z, g.latDeg, g.lonDeg, g.heightM);
+    return g;
+}
+
+glm::dmat3 ecefFromEnu(double latDeg, double lonDeg) {
+    const LocalAxes a = localAxes(latDeg, lonDeg);
+    return glm::dmat3(a.east, a.north, a.up);
+}
+glm::dmat3 enuFromEcef(double latDeg, double lonDeg) { return glm::transpose(ecefFromEnu(latDeg, lonDeg)); }
+glm::dmat3 ecefFromNed(double latDeg, double lonDeg) {
+    const LocalAxes a = localAxes(latDeg, lonDeg);
+    return glm::dmat3(a.north, a.east, -a.up);
+}
+glm::dmat3 nedFromEcef(double latDeg, double lonDeg) { return glm::transpose(ecefFromNed(latDeg, lonDeg)); }
+glm::dmat3 enuFromNed() {
+    return glm::dmat3(glm::dvec3(0, 1, 0), glm::dvec3(1, 0, 0), glm::dvec3(0, 0, -1));
+}
+
+glm::dvec3 enuFromGeodetic(const Geodetic& origin, const Geodetic& p) {
+    return enuFromEcef(origin.latDeg, origin.lonDeg) * (ecefFromGeodetic(p) - ecefFromGeodetic(origin));
+}
+Geodetic geodeticFromEnu(const Geodetic& origin, const glm::dvec3& enuM) {
+    return geodeticFromEcef(ecefFromGeodetic(origin) + ecefFromEnu(origin.latDeg, origin.lonDeg) * enuM);
+}
+
+glm::dmat3 nedToFromNedFrom(const Geodetic& to, const Geodetic& from) {
+    return nedFromEcef(to.latDeg, to.lonDeg) * ecefFromNed(from.latDeg, from.lonDeg);
+}
+
+glm::dquat nedFromBodyQuat(const HeadingPitchRoll& hpr) {
+    double sh = 0, ch = 0, sp = 0, cp = 0, sr = 0, cr = 0;
+    Math::sincosd(0.5 * hpr.headingDeg, sh, ch);
+    Math::sincosd(0.5 * hpr.pitchDeg, sp, cp);
+    Math::sincosd(0.5 * hpr.rollDeg, sr, cr);
+    // q = qz(heading) * qy(pitch) * qx(roll), expanded.
+    return glm::dquat(ch * cp * cr + sh * sp * sr, ch * cp * sr - sh * sp * cr,
+                      ch * sp * cr + sh * cp * sr, sh * cp * cr - ch * sp * sr);
+}
+
+glm::dmat3 nedFromBody(const HeadingPitchRoll& hpr) {
+    double sh = 0, ch = 0, sp = 0, cp = 0, sr = 0, cr = 0;
+    Math::sincosd(hpr.headingDeg, sh, ch);
+    Math::sincosd(hpr.pitchDeg, sp, cp);
+    Math::sincosd(hpr.rollDeg, sr, cr);
+    // Columns are the body axes in NED: Rz(h) * Ry(p) * Rx(r).
+    return glm::dmat3(glm::dvec3(ch * cp, sh * cp, -sp),
+                      glm::dvec3(ch * sp * sr - sh * cr, sh * sp * sr + ch * cr, cp * sr),
+                      glm::dvec3(ch * sp * cr + sh * sr, sh * sp * cr - ch * sr, cp * cr));
+}
+
+HeadingPitchRoll headingPitchRollFromNedFromBody(const glm::dquat& nedFromBodyQ) {
+    const double n = glm::length(nedFromBodyQ);
+    SKYLIT_CHECK(n > 0.0 && std::isfinite(n));
+    return anglesFromMatrix(glm::mat3_cast(nedFromBodyQ / n));
+}
+HeadingPitchRoll headingPitchRollFromNedFromBody(const glm::dmat3& nedFromBodyM) {
+    return anglesFromMatrix(nedFromBodyM);
+}
+
+glm::dquat ecefFromBodyQuat(const Geodetic& at, const HeadingPitchRoll& hpr) {
+    return glm::normalize(glm::quat_cast(ecefFromNed(at.latDeg, at.lonDeg)) * nedFromBodyQuat(hpr));
+}
+glm::dquat enuFromBodyQuat(const Geodetic& sceneOrigin, const Geodetic& at, const HeadingPitchRoll& hpr) {
+    const glm::dmat3 enuFromNedAt =
+        enuFromEcef(sceneOrigin.latDeg, sceneOrigin.lonDeg) * ecefFromNed(at.latDeg, at.lonDeg);
+    return glm::normalize(glm::quat_cast(enuFromNedAt) * nedFromBodyQuat(hpr));
+}
+HeadingPitchRoll headingPitchRollFromEcefFromBody(const Geodetic& at, const glm::dquat& ecefFromBodyQ) {
+    const double n = glm::length(ecefFromBodyQ);
+    SKYLIT_CHECK(n > 0.0 && std::isfinite(n));
+    return anglesFromMatrix(nedFromEcef(at.latDeg, at.lonDeg) * glm::mat3_cast(ecefFromBodyQ / n));
+}
+
+}  // namespace skylit::sim
