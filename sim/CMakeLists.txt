@@ -12,3 +12,11 @@ target_include_directories(skylit_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${GeographicLib_INCLUDE_DIRS})
 target_link_libraries(skylit_sim PUBLIC glm::glm PRIVATE ${GeographicLib_LIBRARIES})
 skylit_target_defaults(skylit_sim)
+
+# Trajectory loaders: libzip for zipped ACMI, pugixml for GPX (both private to sim).
+# libzip through pkg-config: Debian's libzip CMake config also imports the zipcmp/zipmerge
+# tools, which live in another package, and fails without them.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+find_package(pugixml CONFIG REQUIRED)
+target_link_libraries(skylit_sim PRIVATE PkgConfig::LIBZIP pugixml::pugixml)
