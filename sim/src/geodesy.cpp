@@ -41,23 +41,30 @@ double wrapRoll(double deg) {
 
 constexpr double kRadToDeg = 57.295779513082320876798154814105;
 
-// Euler angles from the elements of nedFromBody (r[row][col], 0-based).
-HeadingPitchRoll anglesFromMatrix(const glm::dmat3& m) {
-    auto r = [&m](int row, int col) { return m[col][row]; };  // glm is column-major
-    const double sinPitch = -r(2, 0);
-    const double cosPitch = std::hypot(r(0, 0), r(1, 0));
+// Euler angles of a unit quaternion q = qz(heading) qy(pitch) qx(roll). Expanding the
+// product in half angles gives, with s = (heading + roll)/2 and d = (heading - roll)/2:
+//   w + y = cos d (cos p/2 + sin p/2),  z - x = sin d (cos p/2 + sin p/2),
+//   w - y = cos s (cos p/2 - sin p/2),  z + x = sin s (cos p/2 - sin p/2).
+// Each of s and d is then a well-conditioned atan2 except at the one lock where its factor
+// vanishes, and pitch follows from the two factors without an asin. So the angles stay
+// accurate right up to the lock, and q and -q give the same angles (both s and d move by pi).
+HeadingPitchRoll anglesFromQuat(const glm::dquat& q) {
+    const double plus = std::hypot(q.w + q.y, q.z - q.x);   // cos p/2 + sin p/2, >= 0
+    const double minus = std::hypot(q.w - q.y, q.z + q.x);  // cos p/2 - sin p/2, >= 0
     HeadingPitchRoll out;
-    out.pitchDeg = std::atan2(sinPitch, cosPitch) * kRadToDeg;
-    if (cosPitch < 1e-9) {
-        // Gimbal lock: only heading - roll (pitch up) or heading + roll (pitch down) is
-        // defined, and the same formula gives it in both cases. Roll is set to 0.
-        out.headingDeg = wrapHeading(std::atan2(-r(0, 1), r(1, 1)) * kRadToDeg);
-        out.rollDeg = 0.0;
-        out.pitchDeg = sinPitch > 0 ? 90.0 : -90.0;
-    } else {
-        out.headingDeg = wrapHeading(std::atan2(r(1, 0), r(0, 0)) * kRadToDeg);
-        out.rollDeg = wrapRoll(std::atan2(r(2, 1), r(2, 2)) * kRadToDeg);
+    out.pitchDeg = 2.0 * std::atan2(plus - minus, plus + minus) * kRadToDeg;
+    double d = std::atan2(q.z - q.x, q.w + q.y);
+    double s = std::atan2(q.z + q.x, q.w - q.y);
+    // Within 1e-9 rad of a lock one of the two is noise: set roll to 0 (s = d) there.
+    if (minus < 1e-9) {
+        s = d;
+        out.pitchDeg = 90.0;
+    } else if (plus < 1e-9) {
+        d = s;
+        out.pitchDeg = -90.0;
     }
+    out.headingDeg = wrapHeading((s + d) * kRadToDeg);
+    out.rollDeg = wrapRoll((s - d) * kRadToDeg);
     return out;
 }
 
@@ -124,10 +131,10 @@ glm::dmat3 nedFromBody(const HeadingPitchRoll& hpr) {
 HeadingPitchRoll headingPitchRollFromNedFromBody(const glm::dquat& nedFromBodyQ) {
     const double n = glm::length(nedFromBodyQ);
     SKYLIT_CHECK(n > 0.0 && std::isfinite(n));
-    return anglesFromMatrix(glm::mat3_cast(nedFromBodyQ / n));
+    return anglesFromQuat(nedFromBodyQ / n);
 }
 HeadingPitchRoll headingPitchRollFromNedFromBody(const glm::dmat3& nedFromBodyM) {
-    return anglesFromMatrix(nedFromBodyM);
+    return anglesFromQuat(glm::normalize(glm::quat_cast(nedFromBodyM)));
 }
 
 glm::dquat ecefFromBodyQuat(const Geodetic& at, const HeadingPitchRoll& hpr) {
@@ -141,7 +148,7 @@ glm::dquat enuFromBodyQuat(const Geodetic& sceneOrigin, const Geodetic& at, cons
 HeadingPitchRoll headingPitchRollFromEcefFromBody(const Geodetic& at, const glm::dquat& ecefFromBodyQ) {
     const double n = glm::length(ecefFromBodyQ);
     SKYLIT_CHECK(n > 0.0 && std::isfinite(n));
-    return anglesFromMatrix(nedFromEcef(at.latDeg, at.lonDeg) * glm::mat3_cast(ecefFromBodyQ / n));
+    return anglesFromQuat(glm::normalize(glm::quat_cast(nedFromEcef(at.latDeg, at.lonDeg)) * (ecefFromBodyQ / n)));
 }
 
 }  // namespace skylit::sim

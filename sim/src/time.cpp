@@ -84,14 +84,23 @@ constexpr std::size_t kFirstLeapRow = 15;  // 1972-07: rows from here are whole 
 
 std::int64_t mjdFromCivil(int y, int m, int d) { return daysFromCivil(y, m, d) + kUnixEpochMjd; }
 
-// Index of the row in force on UTC day `mjd`, or -1 before 1960.
+// The MJD on which each row takes effect, computed once (every conversion looks rows up).
+const std::array<std::int64_t, kOffsets.size()>& rowStartMjds() {
+    static const auto starts = [] {
+        std::array<std::int64_t, kOffsets.size()> s{};
+        for (std::size_t i = 0; i < kOffsets.size(); ++i) s[i] = mjdFromCivil(kOffsets[i].year, kOffsets[i].month, 1);
+        return s;
+    }();
+    return starts;
+}
+
+// Index of the row in force on UTC day `mjd`, or -1 before 1960. Searched from the end:
+// most instants a simulation sees are after the last leap second.
 int rowAt(std::int64_t mjd) {
-    int found = -1;
-    for (std::size_t i = 0; i < kOffsets.size(); ++i) {
-        if (mjdFromCivil(kOffsets[i].year, kOffsets[i].month, 1) > mjd) break;
-        found = static_cast<int>(i);
-    }
-    return found;
+    const auto& starts = rowStartMjds();
+    for (int i = static_cast<int>(starts.size()) - 1; i >= 0; --i)
+        if (starts[static_cast<std::size_t>(i)] <= mjd) return i;
+    return -1;
 }
 
 // TAI - UTC at UTC day `mjd` plus `fractionOfDay`, in seconds (eraDat's formula).
@@ -205,7 +214,7 @@ bool isLeapSecondDay(int year, int month, int day) {
     if (month < 1 || month > 12 || day != daysInMonth(year, month)) return false;
     const std::int64_t next = mjdFromCivil(year, month, day) + 1;
     for (std::size_t i = kFirstLeapRow; i < kOffsets.size(); ++i)
-        if (mjdFromCivil(kOffsets[i].year, kOffsets[i].month, 1) == next) return true;
+        if (rowStartMjds()[i] == next) return true;
     return false;
 }
 
