@@ -28,10 +28,14 @@ public:
 private:
     static std::string format(const std::string& file, long line, long column,
                               const std::string& message) {
-        std::string where = file;
-        if (line > 0) where += ":" + std::to_string(line);
-        if (line > 0 && column > 0) where += ":" + std::to_string(column);
-        return where.empty() ? message : where + ": " + message;
+        // Built with append: GCC 12's -Wrestrict misfires on chains of operator+ here.
+        std::string out;
+        out.append(file);
+        if (line > 0) out.append(":").append(std::to_string(line));
+        if (line > 0 && column > 0) out.append(":").append(std::to_string(column));
+        if (!out.empty()) out.append(": ");
+        out.append(message);
+        return out;
     }
     std::string file_;
     long line_ = 0;

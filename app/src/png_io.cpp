@@ -1,0 +1,43 @@
+// PNG encode and decode with libpng's simplified API.
+#include "app/png_io.h"
+
+#include <png.h>
+
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include "sim/error.h"
+
+namespace skylit::app {
+
+void writePng(const std::filesystem::path& path, int w, int h, const std::uint32_t* rgba) {
+    png_image image;
+    std::memset(&image, 0, sizeof image);
+    image.version = PNG_IMAGE_VERSION;
+    image.width = static_cast<png_uint_32>(w);
+    image.height = static_cast<png_uint_32>(h);
+    image.format = PNG_FORMAT_RGBA;
+    if (!png_image_write_to_file(&image, path.c_str(), 0, rgba, 0, nullptr)) {
+        throw std::runtime_error("cannot write PNG " + path.string() + ": " + image.message);
+    }
+}
+
+std::vector<std::uint32_t> readPng(const std::filesystem::path& path, int& w, int& h) {
+    png_image image;
+    std::memset(&image, 0, sizeof image);
+    image.version = PNG_IMAGE_VERSION;
+    if (!png_image_begin_read_from_file(&image, path.c_str())) {
+        throw InputError(path.string(), 0, 0, std::string("expected a PNG file: ") + image.message);
+    }
+    image.format = PNG_FORMAT_RGBA;
+    std::vector<std::uint32_t> pixels(static_cast<std::size_t>(image.width) * image.height);
+    if (!png_image_finish_read(&image, nullptr, pixels.data(), 0, nullptr)) {
+        throw InputError(path.string(), 0, 0, std::string("corrupt PNG: ") + image.message);
+    }
+    w = static_cast<int>(image.width);
+    h = static_cast<int>(image.height);
+    return pixels;
+}
+
+}  // namespace skylit::app

@@ -1,0 +1,73 @@
+// The CPU renderer: one geometry path for every shading mode, in stages that hand plain
+// data to each other (as llvmpipe):
+//   1. objects:  per object, frustum cull of its bounding sphere, shading setup (the
+//                light-texture frame texFromObject per light, once per object per frame);
+//   2. vertices: transform to clip space, per-vertex attributes of the object's mode;
+//   3. binning:  per block of triangles, clipping (near plane, guard band), back-face cull,
+//                snap to fixed point, and binning into 64x64 tiles in submission order;
+//   4. tiles:    worker threads take tiles; each clears its tile, then sets up and
+//                rasterizes its triangles in submission order and shades the pixels.
+// A pixel is written by one tile only, always in submission order, so the image is
+// identical bit for bit whatever the thread count.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+
+#include "render/light_texture.h"
+#include "render/types.h"
+
+namespace skylit::render {
+
+struct RenderOptions {
+    int threads = 0;  // 0: all hardware threads
+    Interp interp = Interp::Perspective;
+    bool cullBackFaces = true;
+    bool depthTest = true;
+    LightTextureDesc texture;  // layout, format and size of the bank's light textures
+    // Where lighttex-split takes the view direction V. PerObject is the paper's (one V per
+    // object, exact only at its centre, so the highlight drifts on objects of large angular
+    // size); PerVertex keeps the one texture frame per object but turns each vertex normal
+    // by the small rotation taking that vertex's half vector onto the object's, so the
+    // lookup reads (n.H_vertex)^s: the limit of splitting the object into parts, each with
+    // its own frame (DESIGN.md), without seams. The faithful lighttex is always PerObject.
+    enum class View : std::uint8_t { PerObject, PerVertex };
+    View lightTexSplitView = View::PerVertex;
+    // Debug planes (cost a branch per pixel when on): object ids, fragment counts, and the
+    // phong reference's specular term.
+    bool writeObjectId = false;
+    bool writeCoverageCount = false;
+    bool writeSpecular = false;
+};
+
+// Per-frame counters, stage times in milliseconds of wall clock.
+struct FrameStats {
+    double objectsMs = 0, verticesMs = 0, binningMs = 0, tilesMs = 0, totalMs = 0;
+    std::uint64_t objectsDrawn = 0, objectsCulled = 0;
+    std::uint64_t trianglesIn = 0, trianglesBinned = 0, trianglesClipped = 0;
+    std::uint64_t trianglesBackfacing = 0, pixelsShaded = 0;
+};
+
+class Renderer {
+public:
+    explicit Renderer(const RenderOptions& options = {});
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    // Renders `frame` into `target` (resized as needed to width x height). Throws
+    // std::invalid_argument if the size is outside [1, kMaxTargetPx], a mesh is null or
+    // has inconsistent arrays, or more than kMaxLights lights are given.
+    const FrameStats& render(const FrameDesc& frame, int width, int height, RenderTarget& target);
+
+    const RenderOptions& options() const;
+    int threadCount() const;
+    LightTextureBank& textures();
+    const FrameStats& lastStats() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace skylit::render

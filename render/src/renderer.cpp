@@ -1,0 +1,664 @@
+// The renderer's frame: object setup, vertex transform, clipping and binning, and the
+// tile stage that rasterizes and shades. The per-pixel loops live in raster.h, templated
+// on the shading mode and interpolation so that each combination compiles to straight code.
+#include "render/renderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "pipeline.h"
+#include "raster.h"
+#include "render/bisector.h"
+#include "render/shading.h"
+#include "thread_pool.h"
+
+namespace skylit::render {
+
+std::string_view toString(ShadingMode m) {
+    switch (m) {
+        case ShadingMode::Flat: return "flat";
+        case ShadingMode::Gouraud: return "gouraud";
+        case ShadingMode::Phong: return "phong";
+        case ShadingMode::LightTex: return "lighttex";
+        case ShadingMode::LightTexSplit: return "lighttex-split";
+    }
+    return "?";
+}
+
+bool parseShadingMode(std::string_view s, ShadingMode& out) {
+    for (ShadingMode m : kAllModes) {
+        if (s == toString(m)) {
+            out = m;
+            return true;
+        }
+    }
+    return false;
+}
+
+void RenderTarget::resize(int w, int h) {
+    width = w;
+    height = h;
+    const auto n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+    colour.resize(n);
+    depth.resize(n);
+}
+
+using namespace detail;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// Triangles per binning block. Blocks are contiguous ranges of the frame's global triangle
+// numbering, so small objects share a block and large ones span several.
+constexpr std::uint64_t kTrianglesPerBlock = 8192;
+constexpr std::uint32_t kVerticesPerBlock = 8192;
+
+struct Sphere {
+    glm::vec3 centre;
+    float radius;
+};
+
+Sphere boundingSphere(const scene::TriangleMesh& m) {
+    if (m.positions.empty()) return {glm::vec3(0.0f), 0.0f};
+    glm::vec3 lo = m.positions[0], hi = lo;
+    for (const auto& p : m.positions) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    const glm::vec3 c = 0.5f * (lo + hi);
+    float r2 = 0.0f;
+    for (const auto& p : m.positions) r2 = std::max(r2, glm::dot(p - c, p - c));
+    return {c, std::sqrt(r2)};
+}
+
+// A clip-space vertex with attributes, for the clipping path only.
+struct ClipVertex {
+    glm::vec4 clip;
+    float attr[kMaxAttrs];
+};
+
+struct Block {
+    std::vector<std::vector<BinnedTri>> bins;  // per tile
+    std::vector<PostVertex> clipped;           // vertices made by clipping
+    std::uint64_t binned = 0, clippedTris = 0, backfacing = 0;
+};
+
+}  // namespace
+
+struct Renderer::Impl {
+    RenderOptions options;
+    std::unique_ptr<ThreadPool> pool;
+    LightTextureBank bank;
+    FrameStats stats;
+    std::unordered_map<const scene::TriangleMesh*, Sphere> bounds;
+
+    std::vector<ObjectFrame> objects;
+    std::vector<PostVertex> vertices;
+    std::vector<Block> blocks;
+    std::vector<std::uint64_t> pixelsPerTile;
+
+    // Frame constants.
+    int width = 0, height = 0, tilesX = 0, tilesY = 0;
+    float nearM = 0.1f;
+    float gxLo = 0, gxHi = 0, gyLo = 0, gyHi = 0;  // guard band in NDC
+    std::uint32_t clearColour = 0;
+
+    explicit Impl(const RenderOptions& o) : options(o), bank(o.texture) {
+        int n = o.threads;
+        if (n <= 0) n = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+        pool = std::make_unique<ThreadPool>(n);
+    }
+
+    void setupObjects(const FrameDesc& frame);
+    void transformVertices(int objectIndex, std::uint32_t begin, std::uint32_t end);
+    void binBlock(std::size_t blockIndex, std::uint64_t begin, std::uint64_t end);
+    void binTriangle(Block& block, std::uint32_t objectIndex, const std::uint32_t idx[3],
+                     std::uint32_t flatColour);
+    void clipAndBin(Block& block, std::uint32_t objectIndex, const std::uint32_t idx[3],
+                    std::uint32_t flatColour);
+    void binSnapped(Block& block, std::uint32_t objectIndex, const std::uint32_t ref[3],
+                    const PostVertex* pv[3], std::uint32_t flatColour);
+    void rasterTile(int tile, RenderTarget& target);
+    void finishVertex(PostVertex& v) const;
+};
+
+Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(options)) {}
+Renderer::~Renderer() = default;
+const RenderOptions& Renderer::options() const { return impl_->options; }
+int Renderer::threadCount() const { return impl_->pool->size(); }
+LightTextureBank& Renderer::textures() { return impl_->bank; }
+const FrameStats& Renderer::lastStats() const { return impl_->stats; }
+
+void Renderer::Impl::setupObjects(const FrameDesc& frame) {
+    const Camera& cam = frame.camera;
+    const float f = 1.0f / std::tan(0.5f * cam.verticalFovRad);
+    const float aspect = static_cast<float>(width) / static_cast<float>(height);
+    // clip = P * view, with x_clip = f/aspect x, y_clip = f y, z_clip = near, w = -z.
+    glm::mat4 clipFromView(0.0f);
+    clipFromView[0][0] = f / aspect;
+    clipFromView[1][1] = f;
+    clipFromView[3][2] = nearM;
+    clipFromView[2][3] = -1.0f;
+    const glm::mat4 clipFromRender = clipFromView * glm::mat4(cam.viewFromRender);
+    // Frustum side planes in view space through the origin, for sphere culling.
+    const float tx = aspect / f, ty = 1.0f / f;  // tan of the half angles
+    const glm::vec3 planeN[4] = {
+        glm::normalize(glm::vec3(1.0f, 0.0f, tx)), glm::normalize(glm::vec3(-1.0f, 0.0f, tx)),
+        glm::normalize(glm::vec3(0.0f, 1.0f, ty)), glm::normalize(glm::vec3(0.0f, -1.0f, ty))};
+
+    objects.clear();
+    objects.reserve(frame.items.size());
+    std::uint32_t vertexCursor = 0;
+    std::uint64_t triCursor = 0;
+    const int lightCount = static_cast<int>(frame.lights.size());
+    for (std::size_t i = 0; i < frame.items.size(); ++i) {
+        const DrawItem& item = frame.items[i];
+        if (!item.mesh) throw std::invalid_argument("draw item " + std::to_string(i) + " has no mesh");
+        const scene::TriangleMesh& mesh = *item.mesh;
+        if (mesh.normals.size() != mesh.positions.size() || mesh.indices.size() % 3 != 0) {
+            throw std::invalid_argument("mesh '" + mesh.name + "' has inconsistent arrays");
+        }
+        ObjectFrame o{};
+        o.mesh = &mesh;
+        o.renderFromObject = item.renderFromObject;
+        o.clipFromObject = clipFromRender * item.renderFromObject;
+        o.normalRenderFromObject = normalMatrix(item.renderFromObject);
+
+        auto it = bounds.find(&mesh);
+        if (it == bounds.end()) it = bounds.emplace(&mesh, boundingSphere(mesh)).first;
+        const Sphere& bs = it->second;
+        const glm::vec3 centreRender = glm::vec3(item.renderFromObject * glm::vec4(bs.centre, 1.0f));
+        const glm::mat3 lin(item.renderFromObject);
+        const float scale = std::max({glm::length(lin[0]), glm::length(lin[1]), glm::length(lin[2])});
+        const float radius = bs.radius * scale;
+        const glm::vec3 cView = cam.viewFromRender * centreRender;
+        bool culled = mesh.indices.empty() || -cView.z + radius < nearM;
+        for (const auto& n : planeN) culled = culled || glm::dot(n, cView) > radius;
+        o.culled = culled;
+
+        ObjectShading& sh = o.shading;
+        const scene::Material& m = item.material;
+        sh.mode = item.mode;
+        sh.lightCount = lightCount;
+        sh.colour = m.colour;
+        sh.ambientTerm = m.ambient * frame.ambient;
+        sh.kd = m.diffuse;
+        sh.ks = m.specular;
+        sh.shininess = m.shininess;
+        sh.highlightThreshold = m.highlightThreshold;
+        sh.id = item.id;
+        sh.texture = nullptr;
+        // V from the object's centre toward the eye (the eye is the render origin).
+        const float cLen = glm::length(centreRender);
+        const glm::vec3 towardEye = cLen > 0.0f ? -centreRender / cLen : glm::vec3(0, 0, 1);
+        for (int l = 0; l < lightCount; ++l) {
+            const DirectionalLight& light = frame.lights[l];
+            sh.lightColour[l] = light.colour * light.intensity;
+            sh.towardLight[l] = light.towardLight;
+            const HalfVector hv = halfVector(light.towardLight, towardEye);
+            sh.specWeight[l] = m.specular * hv.weight;
+            // Frame in double: once per object, and it keeps the 1e-6 bound for any H.
+            const glm::mat3 frameH(frameFromDirection(glm::dvec3(hv.h)));
+            o.texFromRender[l] = frameH;
+            o.texFromObject[l] = frameH * o.normalRenderFromObject;
+            sh.halfVector[l] = hv.h;
+        }
+        switch (item.mode) {
+            case ShadingMode::Flat: sh.attrCount = 0; break;
+            case ShadingMode::Gouraud: sh.attrCount = 3; break;
+            case ShadingMode::Phong: sh.attrCount = 6; break;
+            case ShadingMode::LightTex: sh.attrCount = 2 * lightCount; break;
+            case ShadingMode::LightTexSplit: sh.attrCount = 3 + 2 * lightCount; break;
+        }
+        if (item.mode == ShadingMode::LightTex || item.mode == ShadingMode::LightTexSplit) {
+            sh.texture = &bank.get(m.shininess);
+        }
+        o.perVertexView = item.mode == ShadingMode::LightTexSplit &&
+                          options.lightTexSplitView == RenderOptions::View::PerVertex;
+        o.firstVertex = vertexCursor;
+        o.firstTriangle = triCursor;
+        if (!culled) {
+            vertexCursor += static_cast<std::uint32_t>(mesh.positions.size());
+            triCursor += mesh.triangleCount();
+        }
+        objects.push_back(o);
+    }
+    vertices.resize(vertexCursor);
+}
+
+void Renderer::Impl::finishVertex(PostVertex& v) const {
+    const glm::vec4& c = v.clip;
+    std::uint8_t oc = 0;
+    if (c.x < -c.w) oc |= kOutLeft;
+    if (c.x > c.w) oc |= kOutRight;
+    if (c.y < -c.w) oc |= kOutBottom;
+    if (c.y > c.w) oc |= kOutTop;
+    if (c.w < nearM) oc |= kOutNear;
+    if (!(oc & kOutNear)) {
+        if (c.x < gxLo * c.w || c.x > gxHi * c.w || c.y < gyLo * c.w || c.y > gyHi * c.w) {
+            oc |= kOutGuard;
+        }
+    }
+    // NaN positions (non-finite input) go to the clip path, which drops them.
+    if (!(c.w == c.w) || !(c.x == c.x) || !(c.y == c.y)) oc |= kOutNear;
+    v.outcode = oc;
+    if (!(oc & (kOutNear | kOutGuard))) {
+        v.invW = 1.0f / c.w;
+        const float sx = (c.x * v.invW + 1.0f) * 0.5f * static_cast<float>(width);
+        const float sy = (1.0f - c.y * v.invW) * 0.5f * static_cast<float>(height);
+        v.X = static_cast<std::int32_t>(std::lrint(sx * static_cast<float>(kSubpixelOne)));
+        v.Y = static_cast<std::int32_t>(std::lrint(sy * static_cast<float>(kSubpixelOne)));
+    } else {
+        v.invW = 0.0f;
+        v.X = v.Y = 0;
+    }
+}
+
+// x turned by the rotation that takes unit `from` onto unit `to` about from x to
+// (Rodrigues). Accurate to float rounding for angles up to ~170 degrees; beyond that (an
+// eye almost inside the object, where one frame cannot serve it) x is returned unturned.
+static glm::vec3 rotateOnto(const glm::vec3& x, const glm::vec3& from, const glm::vec3& to) {
+    const float c = glm::dot(from, to);
+    if (c < -0.985f) return x;
+    const glm::vec3 k = glm::cross(from, to);
+    return x * c + glm::cross(k, x) + k * (glm::dot(k, x) / (1.0f + c));
+}
+
+// Per-vertex attributes of each mode (see pipeline.h for the layout).
+void Renderer::Impl::transformVertices(int objectIndex, std::uint32_t begin, std::uint32_t end) {
+    const ObjectFrame& o = objects[objectIndex];
+    const ObjectShading& sh = o.shading;
+    const scene::TriangleMesh& mesh = *o.mesh;
+    const LightTexture* tex = sh.texture;
+    float texScale = 0.0f, texOffset = 0.0f;
+    if (tex) {
+        const float m = static_cast<float>(tex->desc().size);
+        switch (tex->desc().layout) {
+            case TextureLayout::Full: texScale = 0.5f * m; texOffset = 0.5f * m; break;
+            case TextureLayout::Quadrant: texScale = 0.5f * m; texOffset = 0.0f; break;
+            case TextureLayout::Radial:
+                texScale = std::sqrt(static_cast<float>(tex->side()));
+                texOffset = 0.0f;
+                break;
+        }
+    }
+    DirectionalLight lights[kMaxLights];
+    for (int l = 0; l < sh.lightCount; ++l) {
+        lights[l].towardLight = sh.towardLight[l];
+        lights[l].colour = sh.lightColour[l];
+        lights[l].intensity = 1.0f;
+    }
+    scene::Material mat;
+    mat.colour = sh.colour;
+    mat.ambient = sh.ambientTerm;
+    mat.diffuse = sh.kd;
+    mat.specular = sh.ks;
+    mat.shininess = sh.shininess;
+    for (std::uint32_t i = begin; i < end; ++i) {
+        PostVertex& v = vertices[o.firstVertex + i];
+        const glm::vec4 p(mesh.positions[i], 1.0f);
+        v.clip = o.clipFromObject * p;
+        finishVertex(v);
+        const glm::vec3& nObj = mesh.normals[i];
+        switch (sh.mode) {
+            case ShadingMode::Flat: break;
+            case ShadingMode::Gouraud: {
+                const glm::vec3 pr(o.renderFromObject * p);
+                const glm::vec3 n = glm::normalize(o.normalRenderFromObject * nObj);
+                const glm::vec3 c = blinnPhong(n, glm::normalize(-pr), lights, sh.lightCount, mat, 1.0f);
+                v.attr[0] = c.r; v.attr[1] = c.g; v.attr[2] = c.b;
+                break;
+            }
+            case ShadingMode::Phong: {
+                const glm::vec3 pr(o.renderFromObject * p);
+                const glm::vec3 n = glm::normalize(o.normalRenderFromObject * nObj);
+                v.attr[0] = n.x; v.attr[1] = n.y; v.attr[2] = n.z;
+                v.attr[3] = pr.x; v.attr[4] = pr.y; v.attr[5] = pr.z;
+                break;
+            }
+            case ShadingMode::LightTex:
+            case ShadingMode::LightTexSplit: {
+                int a = 0;
+                glm::vec3 n(0.0f), towardEye(0.0f);
+                if (sh.mode == ShadingMode::LightTexSplit) {
+                    n = glm::normalize(o.normalRenderFromObject * nObj);
+                    if (o.perVertexView) {
+                        const glm::vec3 pr(o.renderFromObject * p);
+                        const float len = glm::length(pr);
+                        towardEye = len > 0.0f ? -pr / len : glm::vec3(0.0f, 0.0f, 1.0f);
+                    }
+                    glm::vec3 d(sh.ambientTerm);
+                    for (int l = 0; l < sh.lightCount; ++l) {
+                        d += sh.kd * std::max(glm::dot(n, sh.towardLight[l]), 0.0f) * sh.lightColour[l];
+                    }
+                    d *= sh.colour;
+                    v.attr[0] = d.r; v.attr[1] = d.g; v.attr[2] = d.b;
+                    a = 3;
+                }
+                for (int l = 0; l < sh.lightCount; ++l) {
+                    glm::vec3 t;
+                    if (o.perVertexView) {
+                        t = o.texFromRender[l] * rotateOnto(n, halfVector(sh.towardLight[l], towardEye).h,
+                                                            sh.halfVector[l]);
+                    } else {
+                        t = o.texFromObject[l] * nObj;
+                    }
+                    const float len = glm::length(t);
+                    t = len > 0.0f ? t / len : glm::vec3(0.0f, 0.0f, 1.0f);
+                    if (t.z < 0.0f) {
+                        // Back side: clamp to the rim, where the texture is dark, so that
+                        // interpolation toward a front vertex never crosses bright texels.
+                        const float r = std::sqrt(t.x * t.x + t.y * t.y);
+                        if (r > 0.0f) { t.x /= r; t.y /= r; } else { t.x = 1.0f; t.y = 0.0f; }
+                    }
+                    v.attr[a + 2 * l] = t.x * texScale + texOffset;
+                    v.attr[a + 2 * l + 1] = t.y * texScale + texOffset;
+                }
+                break;
+            }
+        }
+    }
+}
+
+void Renderer::Impl::binSnapped(Block& block, std::uint32_t objectIndex, const std::uint32_t ref[3],
+                                const PostVertex* pv[3], std::uint32_t flatColour) {
+    const std::int64_t X0 = pv[0]->X, Y0 = pv[0]->Y, X1 = pv[1]->X, Y1 = pv[1]->Y;
+    const std::int64_t X2 = pv[2]->X, Y2 = pv[2]->Y;
+    const std::int64_t area = (X1 - X0) * (Y2 - Y0) - (X2 - X0) * (Y1 - Y0);
+    if (area == 0) return;
+    // Counter-clockwise in NDC (y up) is front; the y flip to screen rows makes a front
+    // face's area negative in this formula.
+    if (area > 0 && options.cullBackFaces) {
+        ++block.backfacing;
+        return;
+    }
+    // Pixels whose centre (i + 1/2) lies in [min, max] of the snapped vertices.
+    const std::int64_t half = kSubpixelOne / 2;
+    auto ceilDiv = [](std::int64_t a, std::int64_t b) { return a >= 0 ? (a + b - 1) / b : -((-a) / b); };
+    auto floorDiv = [](std::int64_t a, std::int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); };
+    const std::int64_t minX = std::max<std::int64_t>(0, ceilDiv(std::min({X0, X1, X2}) - half, kSubpixelOne));
+    const std::int64_t maxX = std::min<std::int64_t>(width - 1, floorDiv(std::max({X0, X1, X2}) - half, kSubpixelOne));
+    const std::int64_t minY = std::max<std::int64_t>(0, ceilDiv(std::min({Y0, Y1, Y2}) - half, kSubpixelOne));
+    const std::int64_t maxY = std::min<std::int64_t>(height - 1, floorDiv(std::max({Y0, Y1, Y2}) - half, kSubpixelOne));
+    if (minX > maxX || minY > maxY) return;
+    const BinnedTri bt{{ref[0], ref[1], ref[2]}, objectIndex, flatColour};
+    const int tx0 = static_cast<int>(minX) / kTileSizePx, tx1 = static_cast<int>(maxX) / kTileSizePx;
+    const int ty0 = static_cast<int>(minY) / kTileSizePx, ty1 = static_cast<int>(maxY) / kTileSizePx;
+    for (int ty = ty0; ty <= ty1; ++ty)
+        for (int tx = tx0; tx <= tx1; ++tx) block.bins[ty * tilesX + tx].push_back(bt);
+    ++block.binned;
+}
+
+void Renderer::Impl::binTriangle(Block& block, std::uint32_t objectIndex, const std::uint32_t idx[3],
+                                 std::uint32_t flatColour) {
+    const PostVertex* pv[3] = {&vertices[idx[0]], &vertices[idx[1]], &vertices[idx[2]]};
+    const std::uint8_t all = pv[0]->outcode & pv[1]->outcode & pv[2]->outcode;
+    if (all & (kOutLeft | kOutRight | kOutBottom | kOutTop | kOutNear)) return;
+    const std::uint8_t any = pv[0]->outcode | pv[1]->outcode | pv[2]->outcode;
+    if (any & (kOutNear | kOutGuard)) {
+        clipAndBin(block, objectIndex, idx, flatColour);
+        return;
+    }
+    binSnapped(block, objectIndex, idx, pv, flatColour);
+}
+
+// Sutherland-Hodgman in homogeneous clip space against the near plane and the guard band.
+// An intersection is always computed from the inside vertex toward the outside one, so a
+// shared edge clipped by two triangles yields the same point: the mesh stays watertight.
+void Renderer::Impl::clipAndBin(Block& block, std::uint32_t objectIndex, const std::uint32_t idx[3],
+                                std::uint32_t flatColour) {
+    const int nAttr = objects[objectIndex].shading.attrCount;
+    constexpr int kMaxPoly = 3 + 5;
+    ClipVertex bufA[kMaxPoly + 1], bufB[kMaxPoly + 1];
+    int n = 3;
+    for (int k = 0; k < 3; ++k) {
+        const PostVertex& v = vertices[idx[k]];
+        bufA[k].clip = v.clip;
+        std::copy(v.attr, v.attr + nAttr, bufA[k].attr);
+        for (int a = 0; a < 4; ++a) {
+            if (!std::isfinite(v.clip[a])) return;  // non-finite input never reaches pixels
+        }
+    }
+    // Plane distances: inside when >= 0.
+    auto dist = [this](int plane, const glm::vec4& c) {
+        switch (plane) {
+            case 0: return c.w - nearM;
+            case 1: return c.x - gxLo * c.w;
+            case 2: return gxHi * c.w - c.x;
+            case 3: return c.y - gyLo * c.w;
+            default: return gyHi * c.w - c.y;
+        }
+    };
+    ClipVertex* in = bufA;
+    ClipVertex* out = bufB;
+    for (int plane = 0; plane < 5; ++plane) {
+        int m = 0;
+        for (int k = 0; k < n; ++k) {
+            const ClipVertex& a = in[k];
+            const ClipVertex& b = in[(k + 1) % n];
+            const float da = dist(plane, a.clip), db = dist(plane, b.clip);
+            if (da >= 0.0f) out[m++] = a;
+            if ((da >= 0.0f) != (db >= 0.0f)) {
+                const ClipVertex& inside = da >= 0.0f ? a : b;
+                const ClipVertex& outside = da >= 0.0f ? b : a;
+                const float di = da >= 0.0f ? da : db, dout = da >= 0.0f ? db : da;
+                const float t = di / (di - dout);
+                ClipVertex& r = out[m++];
+                r.clip = inside.clip + t * (outside.clip - inside.clip);
+                for (int q = 0; q < nAttr; ++q) {
+                    r.attr[q] = inside.attr[q] + t * (outside.attr[q] - inside.attr[q]);
+                }
+            }
+            if (m > kMaxPoly) return;  // cannot happen for a triangle and 5 planes
+        }
+        std::swap(in, out);
+        n = m;
+        if (n < 3) return;
+    }
+    ++block.clippedTris;
+    const std::uint32_t base = static_cast<std::uint32_t>(block.clipped.size());
+    for (int k = 0; k < n; ++k) {
+        PostVertex v{};
+        v.clip = in[k].clip;
+        std::copy(in[k].attr, in[k].attr + nAttr, v.attr);
+        finishVertex(v);
+        // On the guard band or near plane by construction; rounding may set the bit.
+        v.outcode &= static_cast<std::uint8_t>(~(kOutGuard | kOutNear));
+        if (!(v.invW > 0.0f)) {
+            v.invW = 1.0f / std::max(v.clip.w, nearM);
+            const float sx = (v.clip.x * v.invW + 1.0f) * 0.5f * static_cast<float>(width);
+            const float sy = (1.0f - v.clip.y * v.invW) * 0.5f * static_cast<float>(height);
+            v.X = static_cast<std::int32_t>(std::lrint(std::clamp(sx, -1.0f * kGuardBandPx, 1.0f * kGuardBandPx) * kSubpixelOne));
+            v.Y = static_cast<std::int32_t>(std::lrint(std::clamp(sy, -1.0f * kGuardBandPx, 1.0f * kGuardBandPx) * kSubpixelOne));
+        }
+        block.clipped.push_back(v);
+    }
+    for (int k = 1; k + 1 < n; ++k) {
+        const std::uint32_t ref[3] = {(base + 0) | kClippedBit, (base + k) | kClippedBit,
+                                      (base + k + 1) | kClippedBit};
+        const PostVertex* pv[3] = {&block.clipped[base], &block.clipped[base + k], &block.clipped[base + k + 1]};
+        binSnapped(block, objectIndex, ref, pv, flatColour);
+    }
+}
+
+void Renderer::Impl::binBlock(std::size_t blockIndex, std::uint64_t begin, std::uint64_t end) {
+    Block& block = blocks[blockIndex];
+    for (auto& b : block.bins) b.clear();
+    block.clipped.clear();
+    block.binned = block.clippedTris = block.backfacing = 0;
+    // Find the first object whose triangles overlap [begin, end).
+    auto it = std::upper_bound(objects.begin(), objects.end(), begin,
+                               [](std::uint64_t t, const ObjectFrame& o) { return t < o.firstTriangle; });
+    std::size_t oi = static_cast<std::size_t>(it - objects.begin()) - 1;
+    for (std::uint64_t t = begin; t < end;) {
+        while (objects[oi].culled || t >= objects[oi].firstTriangle + objects[oi].mesh->triangleCount()) ++oi;
+        const ObjectFrame& o = objects[oi];
+        const std::uint64_t objEnd = std::min(end, o.firstTriangle + o.mesh->triangleCount());
+        const auto& ind = o.mesh->indices;
+        for (; t < objEnd; ++t) {
+            const std::size_t local = static_cast<std::size_t>(t - o.firstTriangle);
+            const std::uint32_t idx[3] = {o.firstVertex + ind[3 * local], o.firstVertex + ind[3 * local + 1],
+                                          o.firstVertex + ind[3 * local + 2]};
+            std::uint32_t flat = 0;
+            if (o.shading.mode == ShadingMode::Flat) {
+                const auto& P = o.mesh->positions;
+                const glm::vec3 a(o.renderFromObject * glm::vec4(P[ind[3 * local]], 1.0f));
+                const glm::vec3 b(o.renderFromObject * glm::vec4(P[ind[3 * local + 1]], 1.0f));
+                const glm::vec3 c(o.renderFromObject * glm::vec4(P[ind[3 * local + 2]], 1.0f));
+                const glm::vec3 cr = glm::cross(b - a, c - a);
+                const float len = glm::length(cr);
+                const glm::vec3 n = len > 0.0f ? cr / len : glm::vec3(0.0f, 0.0f, 1.0f);
+                const glm::vec3 centroid = (a + b + c) / 3.0f;
+                DirectionalLight lights[kMaxLights];
+                for (int l = 0; l < o.shading.lightCount; ++l) {
+                    lights[l] = {o.shading.towardLight[l], o.shading.lightColour[l], 1.0f};
+                }
+                scene::Material mat;
+                mat.colour = o.shading.colour;
+                mat.ambient = o.shading.ambientTerm;
+                mat.diffuse = o.shading.kd;
+                mat.specular = o.shading.ks;
+                mat.shininess = o.shading.shininess;
+                flat = packRgba8(blinnPhong(n, glm::normalize(-centroid), lights, o.shading.lightCount, mat, 1.0f));
+            }
+            binTriangle(block, static_cast<std::uint32_t>(oi), idx, flat);
+        }
+    }
+}
+
+void Renderer::Impl::rasterTile(int tile, RenderTarget& target) {
+    const int tx = tile % tilesX, ty = tile / tilesX;
+    TileRect rect;
+    rect.x0 = tx * kTileSizePx;
+    rect.y0 = ty * kTileSizePx;
+    rect.x1 = std::min(width, rect.x0 + kTileSizePx);
+    rect.y1 = std::min(height, rect.y0 + kTileSizePx);
+    RasterTarget rt;
+    rt.width = width;
+    rt.colour = target.colour.data();
+    rt.depth = target.depth.data();
+    rt.objectId = options.writeObjectId ? target.objectId.data() : nullptr;
+    rt.coverage = options.writeCoverageCount ? target.coverageCount.data() : nullptr;
+    rt.specular = options.writeSpecular ? target.specular.data() : nullptr;
+    rt.nearM = nearM;
+    rt.depthTest = options.depthTest;
+    for (int y = rect.y0; y < rect.y1; ++y) {
+        const std::size_t row = static_cast<std::size_t>(y) * width;
+        std::fill(rt.colour + row + rect.x0, rt.colour + row + rect.x1, clearColour);
+        std::fill(rt.depth + row + rect.x0, rt.depth + row + rect.x1, 0.0f);
+        if (rt.objectId) std::fill(rt.objectId + row + rect.x0, rt.objectId + row + rect.x1, RenderTarget::kNoObject);
+        if (rt.coverage) std::fill(rt.coverage + row + rect.x0, rt.coverage + row + rect.x1, std::uint8_t{0});
+        if (rt.specular) std::fill(rt.specular + row + rect.x0, rt.specular + row + rect.x1, 0.0f);
+    }
+    std::uint64_t pixels = 0;
+    for (const Block& block : blocks) {
+        for (const BinnedTri& bt : block.bins[tile]) {
+            const PostVertex* pv[3];
+            for (int k = 0; k < 3; ++k) {
+                pv[k] = (bt.v[k] & kClippedBit) ? &block.clipped[bt.v[k] & ~kClippedBit] : &vertices[bt.v[k]];
+            }
+            pixels += rasterTriangle(pv, objects[bt.object].shading, bt.flatColour, options.interp, rect, rt);
+        }
+    }
+    pixelsPerTile[tile] = pixels;
+}
+
+const FrameStats& Renderer::render(const FrameDesc& frame, int width, int height, RenderTarget& target) {
+    Impl& s = *impl_;
+    if (width < 1 || height < 1 || width > kMaxTargetPx || height > kMaxTargetPx) {
+        throw std::invalid_argument("render target " + std::to_string(width) + "x" + std::to_string(height) +
+                                    " is outside 1.." + std::to_string(kMaxTargetPx) + " per side");
+    }
+    if (frame.lights.size() > static_cast<std::size_t>(kMaxLights)) {
+        throw std::invalid_argument("at most " + std::to_string(kMaxLights) + " lights per frame");
+    }
+    const auto t0 = Clock::now();
+    s.stats = FrameStats{};
+    s.width = width;
+    s.height = height;
+    s.tilesX = (width + kTileSizePx - 1) / kTileSizePx;
+    s.tilesY = (height + kTileSizePx - 1) / kTileSizePx;
+    s.nearM = std::max(frame.camera.nearM, 1e-6f);
+    s.gxHi = 2.0f * kGuardBandPx / static_cast<float>(width) - 1.0f;
+    s.gxLo = -2.0f * kGuardBandPx / static_cast<float>(width) - 1.0f;
+    s.gyLo = 1.0f - 2.0f * kGuardBandPx / static_cast<float>(height);
+    s.gyHi = 1.0f + 2.0f * kGuardBandPx / static_cast<float>(height);
+    s.clearColour = packRgba8(frame.clearColour);
+    target.resize(width, height);
+    const std::size_t npx = static_cast<std::size_t>(width) * height;
+    if (s.options.writeObjectId) target.objectId.resize(npx);
+    if (s.options.writeCoverageCount) target.coverageCount.resize(npx);
+    if (s.options.writeSpecular) target.specular.resize(npx);
+
+    s.setupObjects(frame);
+    s.stats.objectsMs = msSince(t0);
+
+    // Vertices: fixed-size jobs over each drawn object's vertex range.
+    const auto t1 = Clock::now();
+    struct VertexJob {
+        int object;
+        std::uint32_t begin, end;
+    };
+    std::vector<VertexJob> vjobs;
+    std::uint64_t totalTris = 0;
+    for (std::size_t i = 0; i < s.objects.size(); ++i) {
+        const ObjectFrame& o = s.objects[i];
+        if (o.culled) {
+            ++s.stats.objectsCulled;
+            continue;
+        }
+        ++s.stats.objectsDrawn;
+        totalTris += o.mesh->triangleCount();
+        const auto nv = static_cast<std::uint32_t>(o.mesh->positions.size());
+        for (std::uint32_t b = 0; b < nv; b += kVerticesPerBlock) {
+            vjobs.push_back({static_cast<int>(i), b, std::min(nv, b + kVerticesPerBlock)});
+        }
+    }
+    s.pool->parallelFor(static_cast<int>(vjobs.size()), [&](int j, int) {
+        s.transformVertices(vjobs[j].object, vjobs[j].begin, vjobs[j].end);
+    });
+    s.stats.verticesMs = msSince(t1);
+    s.stats.trianglesIn = totalTris;
+
+    // Binning: fixed-size blocks of the global triangle numbering.
+    const auto t2 = Clock::now();
+    const std::size_t nBlocks = static_cast<std::size_t>((totalTris + kTrianglesPerBlock - 1) / kTrianglesPerBlock);
+    const std::size_t nTiles = static_cast<std::size_t>(s.tilesX) * s.tilesY;
+    if (s.blocks.size() < nBlocks) s.blocks.resize(nBlocks);
+    for (std::size_t b = 0; b < nBlocks; ++b) {
+        if (s.blocks[b].bins.size() != nTiles) s.blocks[b].bins.assign(nTiles, {});
+    }
+    s.blocks.resize(nBlocks);
+    s.pool->parallelFor(static_cast<int>(nBlocks), [&](int b, int) {
+        const std::uint64_t begin = static_cast<std::uint64_t>(b) * kTrianglesPerBlock;
+        s.binBlock(static_cast<std::size_t>(b), begin, std::min(totalTris, begin + kTrianglesPerBlock));
+    });
+    for (const Block& b : s.blocks) {
+        s.stats.trianglesBinned += b.binned;
+        s.stats.trianglesClipped += b.clippedTris;
+        s.stats.trianglesBackfacing += b.backfacing;
+    }
+    s.stats.binningMs = msSince(t2);
+
+    // Tiles: each worker clears, rasterizes and shades whole tiles.
+    const auto t3 = Clock::now();
+    s.pixelsPerTile.assign(nTiles, 0);
+    s.pool->parallelFor(static_cast<int>(nTiles), [&](int tile, int) { s.rasterTile(tile, target); });
+    for (auto p : s.pixelsPerTile) s.stats.pixelsShaded += p;
+    s.stats.tilesMs = msSince(t3);
+    s.stats.totalMs = msSince(t0);
+    return s.stats;
+}
+
+}  // namespace skylit::render
