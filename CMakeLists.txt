@@ -34,6 +34,7 @@ add_subdirectory(sim)
 add_subdirectory(scene)
 add_subdirectory(render)
 add_subdirectory(app)
+add_subdirectory(models)
 
 if(SKYLIT_BUILD_TESTS)
   enable_testing()
