@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "sim/error.h"
+#include "trajectory/slope.h"
 
 namespace skylit::sim {
 
@@ -42,23 +43,21 @@ TrajectoryInterpolator::TrajectoryInterpolator(const TrajectoryObject& object, G
         // Sign continuity: each quaternion on the same hemisphere as the one before it.
         if (i > 0 && !nd.breakBefore && glm::dot(nodes_[i - 1].q, nd.q) < 0.0) nd.q = -nd.q;
     }
-    // Velocities by the derivative of the parabola through three neighbours (second
-    // order on uneven steps), one-sided at segment ends.
-    for (std::size_t i = 0; i < n; ++i) {
-        bool hasPrev = i > 0 && !nodes_[i].breakBefore;
-        bool hasNext = i + 1 < n && !nodes_[i + 1].breakBefore;
-        Node& nd = nodes_[i];
-        if (hasPrev && hasNext) {
-            double h0 = nd.t.secondsSince(nodes_[i - 1].t), h1 = nodes_[i + 1].t.secondsSince(nd.t);
-            nd.v = (nodes_[i + 1].p - nd.p) * (h0 / (h1 * (h0 + h1))) +
-                   (nd.p - nodes_[i - 1].p) * (h1 / (h0 * (h0 + h1)));
-        } else if (hasNext) {
-            nd.v = (nodes_[i + 1].p - nd.p) / nodes_[i + 1].t.secondsSince(nd.t);
-        } else if (hasPrev) {
-            nd.v = (nd.p - nodes_[i - 1].p) / nd.t.secondsSince(nodes_[i - 1].t);
-        } else {
-            nd.v = glm::dvec3(0.0);
+    // Velocities: three-point parabola slopes within each segment (O(h²), also at the
+    // segment ends); a gap is never differenced across.
+    std::size_t first = 0;
+    std::vector<glm::dvec3> p;
+    std::vector<double> t;
+    for (std::size_t i = 1; i <= n; ++i) {
+        if (i < n && !nodes_[i].breakBefore) continue;
+        p.clear();
+        t.clear();
+        for (std::size_t j = first; j < i; ++j) {
+            p.push_back(nodes_[j].p);
+            t.push_back(nodes_[j].t.secondsSince(nodes_[first].t));
         }
+        for (std::size_t j = first; j < i; ++j) nodes_[j].v = traj::parabolaSlope(p, t, j - first);
+        first = i;
     }
 }
 

@@ -1,6 +1,7 @@
 // Interpolating a recorded trajectory at any instant. Position: cubic Hermite in ECEF
-// (C1: position and velocity continuous), with each sample's velocity from non-uniform
-// central differences of its neighbours in the same segment (one-sided at segment ends).
+// (C1: position and velocity continuous), with each sample's velocity the slope of the
+// parabola through it and its neighbours in the same segment (one-sided at segment ends,
+// still second order).
 // Attitude: the ecefFromBody quaternions of the samples, made sign-continuous (q and -q
 // are one rotation; the shorter arc is always taken), then slerped. Working in ECEF means
 // the antimeridian, the poles and heading wrap need no special case: no angle is ever

@@ -1,5 +1,5 @@
-// Attitude from the track alone. Per segment: velocities by non-uniform central
-// differences of the ECEF positions (one-sided at the ends), turned into the NED frame at
+// Attitude from the track alone. Per segment: velocities by three-point parabola slopes
+// of the ECEF positions (trajectory/slope.h), turned into the NED frame at
 // each sample and smoothed by a centred moving average; heading = atan2(vE, vN) (the
 // ground track), pitch = atan2(-vD, ground speed) (the flight-path angle), and roll from
 // the coordinated-turn relation tan φ = V·ω/g with V the speed and ω the rate of the
@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "sim/geodesy.h"
+#include "trajectory/slope.h"
 
 namespace skylit::sim::traj {
 namespace {
@@ -32,18 +33,6 @@ std::vector<T> movingAverage(const std::vector<T>& v, int half) {
     return out;
 }
 
-// d/dt at i of a series over times t, by the derivative of the parabola through the
-// neighbours (second order on uneven steps); one-sided at the ends; 0 for one sample.
-template <class T>
-T derivative(const std::vector<T>& v, const std::vector<double>& t, std::size_t i) {
-    std::size_t n = v.size();
-    if (n < 2) return T{};
-    if (i == 0) return (v[1] - v[0]) / (t[1] - t[0]);
-    if (i == n - 1) return (v[n - 1] - v[n - 2]) / (t[n - 1] - t[n - 2]);
-    double h0 = t[i] - t[i - 1], h1 = t[i + 1] - t[i];
-    return (v[i + 1] - v[i]) * (h0 / (h1 * (h0 + h1))) + (v[i] - v[i - 1]) * (h1 / (h0 * (h0 + h1)));
-}
-
 void deriveSegment(TrajectorySample* s, std::size_t n, bool onlyMissing, const DeriveOptions& o) {
     std::vector<double> t(n);
     std::vector<glm::dvec3> p(n), vNed(n);
@@ -52,7 +41,7 @@ void deriveSegment(TrajectorySample* s, std::size_t n, bool onlyMissing, const D
         p[i] = ecefFromGeodetic({s[i].latDeg, s[i].lonDeg, s[i].heightM});
     }
     for (std::size_t i = 0; i < n; ++i)
-        vNed[i] = nedFromEcef(s[i].latDeg, s[i].lonDeg) * derivative(p, t, i);
+        vNed[i] = nedFromEcef(s[i].latDeg, s[i].lonDeg) * parabolaSlope(p, t, i);
     vNed = movingAverage(vNed, o.smoothHalfWindow);
 
     // Heading and pitch, holding through slow or vertical stretches.
@@ -79,7 +68,7 @@ void deriveSegment(TrajectorySample* s, std::size_t n, bool onlyMissing, const D
     for (std::size_t i = 0; i < n && std::isnan(heading[i]); ++i) heading[i] = fill;
 
     std::vector<double> rate(n);
-    for (std::size_t i = 0; i < n; ++i) rate[i] = derivative(heading, t, i) / kDeg;
+    for (std::size_t i = 0; i < n; ++i) rate[i] = parabolaSlope(heading, t, i) / kDeg;
     rate = movingAverage(rate, o.smoothHalfWindow);
     double lastRoll = 0.0;
     for (std::size_t i = 0; i < n; ++i) {

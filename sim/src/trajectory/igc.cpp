@@ -186,7 +186,11 @@ void loadIgc(std::string_view text, LoadContext& ctx) {
         f.lastSecOfDay = secOfDay;
         Instant dayStart;
         if (f.year) {
-            auto d0 = utcInstant(*f.year, *f.month, *f.day, 0, 0, 0.0);
+            // The calendar day after the rollovers, so that a leap second at the end of
+            // the header's day does not shift every later fix by one second.
+            int y = 0, mo = 0, d = 0;
+            civilFromDays(daysFromCivil(*f.year, *f.month, *f.day) + f.dayOffset, y, mo, d);
+            auto d0 = utcInstant(y, mo, d, 0, 0, 0.0);
             if (!d0) ctx.fail(ln, 0, "flight date out of the supported range");
             dayStart = *d0;
         } else {
@@ -195,12 +199,10 @@ void loadIgc(std::string_view text, LoadContext& ctx) {
                 ctx.warn(ln, "no HFDTE before the first fix; times are relative, counted from 2000-01-01");
                 ctx.out().timeIsRelative = true;
             }
-            dayStart = relativeTimeOrigin();
+            dayStart = relativeTimeOrigin().plusSeconds(f.dayOffset * 86400.0);
         }
         TrajectorySample s;
-        // Whole days in SI seconds: leap seconds inside a flight's days are ignored (at
-        // most one second, at 23:59:60 UTC).
-        s.t = dayStart.plusSeconds(f.dayOffset * 86400.0 + secOfDay);
+        s.t = dayStart.plusSeconds(secOfDay);
         s.latDeg = lat;
         s.lonDeg = normaliseLonDeg(lon);
         bool gnssMissing = *gAlt == 0 || *gAlt > 20000;
