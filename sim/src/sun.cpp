@@ -71,8 +71,7 @@ glm::dvec3 celestialAu(SunTier tier, Instant t) {
 
 // The angle about the pole from the celestial frame of `tier` to ITRS: the ERA for CIRS,
 // Greenwich mean sidereal time (IAU 2006, eraGmst06 with UT1 = UTC) for the equinox frame.
-double rotationAngleRad(SunTier tier, Instant t) {
-    const double era = earthRotationAngleRad(t);
+double rotationAngleRad(SunTier tier, Instant t, double era) {
     if (tier == SunTier::Precise) return era;
     const double c = t.julianCenturiesTt();
     const double arcsec =
@@ -115,6 +114,25 @@ SunDirection nanDirection() {
     return d;
 }
 
+// UT1 - TAI in nanoseconds under the UT1 = UTC convention, from the split dates.
+std::int64_t ut1MinusTaiNs(Instant t) {
+    const SplitDate ut1 = t.jdUt1(), tai = t.jdTai();
+    return std::llround(((ut1.day - tai.day) + (ut1.fraction - tai.fraction)) * 86400e9);
+}
+
+// The ERA (eraEra00) from UT1 nanoseconds since 2000-01-01T00:00:00 UT1 (JD 2451544.5): the
+// same formula as earthRotationAngleRad, with the whole days split off in integers.
+double eraFromUt1Ns(std::int64_t ut1Ns) {
+    constexpr std::int64_t kNsPerDay = 86'400'000'000'000;
+    std::int64_t days = ut1Ns / kNsPerDay;
+    std::int64_t rem = ut1Ns - days * kNsPerDay;
+    if (rem < 0) rem += kNsPerDay, --days;
+    const double fraction = static_cast<double>(rem) / static_cast<double>(kNsPerDay);
+    const double du = (static_cast<double>(days) - 0.5) + fraction;
+    const double turns = 0.5 + fraction + 0.7790572732640 + 0.00273781191135448 * du;
+    return kTwoPi * (turns - std::floor(turns));
+}
+
 }  // namespace
 
 const char* sunTierName(SunTier tier) { return tier == SunTier::Precise ? "precise" : "almanac"; }
@@ -142,7 +160,7 @@ glm::dvec3 sunCirsAu(Instant t) { return chebyshevCirsAu(t); }
 SunDirection sunDirection(const Geodetic& observer, Instant t, SunTier tier, const Atmosphere& air) {
     const glm::dvec3 celestial = celestialAu(tier, t);
     if (!std::isfinite(celestial.x) || !(std::fabs(observer.latDeg) <= 90.0)) return nanDirection();
-    const glm::dvec3 sunItrsM = itrsFromCelestial(celestial, rotationAngleRad(tier, t)) * kAuM;
+    const glm::dvec3 sunItrsM = itrsFromCelestial(celestial, rotationAngleRad(tier, t, earthRotationAngleRad(t))) * kAuM;
     const glm::dmat3 ecefFromEnuM = ecefFromEnu(observer.latDeg, observer.lonDeg);
     return finish(sunItrsM, ecefFromGeodetic(observer), ecefFromEnuM[0], ecefFromEnuM[1], ecefFromEnuM[2], air);
 }
@@ -160,6 +178,12 @@ void SunTracker::refresh(Instant t) {
     celestialRateAuPerS_ = (celestialAu(tier_, t.plusSeconds(kHalfStepS)) - celestialAu(tier_, t.plusSeconds(-kHalfStepS))) /
                            (2.0 * kHalfStepS);
     valid_ = std::isfinite(celestialAu_.x) && std::isfinite(celestialRateAuPerS_.x);
+    // UT1 - TAI steps only at a leap second; keep it when none falls inside the window.
+    const std::int64_t off = ut1MinusTaiNs(t);
+    const Instant lo = Instant::fromTaiNanoseconds(t.taiNanoseconds() - refreshNs_);
+    const Instant hi = Instant::fromTaiNanoseconds(t.taiNanoseconds() + refreshNs_);
+    ut1OffsetKnown_ = ut1MinusTaiNs(lo) == off && ut1MinusTaiNs(hi) == off;
+    ut1MinusTaiNs_ = off;
 }
 
 SunDirection SunTracker::direction(const Geodetic& observer, Instant t, const Atmosphere& air) {
@@ -170,7 +194,9 @@ SunDirection SunTracker::direction(const Geodetic& observer, Instant t, const At
     }
     if (!(std::fabs(observer.latDeg) <= 90.0)) return nanDirection();
     const glm::dvec3 celestial = celestialAu_ + celestialRateAuPerS_ * (static_cast<double>(t.nanosecondsSince(cachedAt_)) * 1e-9);
-    const glm::dvec3 sunItrsM = itrsFromCelestial(celestial, rotationAngleRad(tier_, t)) * kAuM;
+    const double era = ut1OffsetKnown_ ? eraFromUt1Ns(t.taiNanoseconds() + ut1MinusTaiNs_) : earthRotationAngleRad(t);
+    const double angle = rotationAngleRad(tier_, t, era);
+    const glm::dvec3 sunItrsM = itrsFromCelestial(celestial, angle) * kAuM;
 
     // The observer's WGS84 position and axes in closed form, sharing one set of sines.
     const double lat = observer.latDeg * kDegToRad, lon = observer.lonDeg * kDegToRad;

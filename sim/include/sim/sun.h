@@ -5,14 +5,17 @@
 //
 // Tiers (measured by `skylit bench sun` against tests/data/sun/sun_vectors.csv; figures in
 // bench/RESULTS.md, section "Sun"):
-// - SunTier::Precise: at most 1 arcsecond (tested: max 0.02") from the full IAU 2006/2000A
+// - SunTier::Precise: at most 1 arcsecond (measured max 0.008", rms 0.002"; the tests hold
+//   every vector to 1") from the full IAU 2006/2000A
 //   topocentric direction computed by ERFA, 1950-2100, heights -500 m .. 100 km. The sun's
 //   geocentric apparent place in CIRS comes from a Chebyshev table (sim/src/sun_table.cpp,
 //   fitted to ERFA by tests/data/sun/make_sun_data.py); Earth rotation (ERA, IAU 2000),
 //   WGS84 parallax (up to 8.8") and diurnal aberration (up to 0.32") are computed here.
 // - SunTier::Almanac: the Astronomical Almanac's low-precision formulas (mean elements,
-//   two-term equation of centre, GMST). No table. About 30" typical, under 60" over 1950-2100
-//   (see RESULTS.md for the measured max): below a pixel at 60 degrees over 1920 px (113").
+//   two-term equation of centre, GMST). No table. Measured rms 16", max 48" (tested: 60") over
+//   1950-2100: below a pixel at 60 degrees over 1920 px (113"). It is NOT cheaper than Precise
+//   (the table lookup costs ~30 ns; the series costs as much), so it is kept only as a
+//   table-free cross-check and for uses that must not carry the 390 KB table.
 //
 // Conventions and error sources beyond the tier's own: UT1 = UTC (sim/time.h), which can
 // move the sun by up to 13.5" in hour angle; no polar motion (up to 0.5" on the sky,
@@ -88,6 +91,8 @@ private:
     Instant cachedAt_;
     glm::dvec3 celestialAu_{0.0};     // CIRS (Precise) or true equator of date (Almanac)
     glm::dvec3 celestialRateAuPerS_{0.0};
+    bool ut1OffsetKnown_ = false;  // no leap second within the window: UT1 - TAI is fixed
+    std::int64_t ut1MinusTaiNs_ = 0;
 };
 
 }  // namespace skylit::sim
