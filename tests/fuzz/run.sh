@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Builds the trajectory fuzz targets with clang (libFuzzer + ASan + UBSan) and runs each
+# for a short fixed time, seeded with the real recordings. CI calls it as is (30 s per
+# target); a longer run is FUZZ_SECONDS=3600 tests/fuzz/run.sh, or one target by name:
+# tests/fuzz/run.sh igc. Crashes are written to build-fuzz/artifacts/ and fail the script.
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+root="$(cd "$here/../.." && pwd)"
+shared="${SKYLIT_SHARED_DIR:-$root/../shared}/data/trajectories"
+mit="$root/tests/data/trajectories"
+build="${FUZZ_BUILD_DIR:-$root/build-fuzz}"
+seconds="${FUZZ_SECONDS:-30}"
+jobs="${FUZZ_JOBS:-2}"
+targets=("$@")
+[ ${#targets[@]} -eq 0 ] && targets=(acmi acmi_zip igc gpx csv detect)
+
+cmake -S "$here" -B "$build" -DSKYLIT_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_COMPILER="${CXX_FUZZ:-clang++}" >/dev/null
+cmake --build "$build" -j"$jobs" --target $(printf 'fuzz_%s ' "${targets[@]}")
+
+# Seeds: the real files; big ones are cut to their first lines (libFuzzer mutates small
+# inputs faster), and a small zip is made from the F-14 recording.
+seeds="$build/seeds"
+rm -rf "$seeds"
+mkdir -p "$seeds"/{acmi,acmi_zip,igc,gpx,csv,detect}
+head -c 60000 "$mit/acmi/simple-acmi.txt.acmi" > "$seeds/acmi/f14-head.acmi"
+cp "$mit"/igc/* "$seeds/igc/"
+[ -d "$shared/gpx" ] && head -c 20000 "$shared/gpx/garmin_g1000_gpsbabel.gpx" > "$seeds/gpx/g1000.gpx"
+python3 - "$seeds/acmi/f14-head.acmi" "$seeds/acmi_zip/f14-head.zip.acmi" <<'PY'
+import sys, zipfile
+with zipfile.ZipFile(sys.argv[2], "w", zipfile.ZIP_DEFLATED) as z:
+    z.write(sys.argv[1], "f14-head.txt.acmi")
+PY
+# CSV seeds carry the map selector byte (0 project, 1 JSBSim, 2 G1000, 3 OpenSky).
+{ printf '\x00'; printf 't_utc,lat_deg,lon_deg,h_m,heading_deg,pitch_deg,roll_deg\n2020-01-01T00:00:00Z,1,2,3,4,5,6\n2020-01-01T00:00:01Z,1.1,2,3,4,5,6\n'; } > "$seeds/csv/project.csv"
+[ -d "$shared/jsbsim-csv" ] && { printf '\x01'; head -c 20000 "$shared/jsbsim-csv/BallOut.csv"; } > "$seeds/csv/jsbsim.csv"
+[ -d "$shared/g1000-csv" ] && { printf '\x02'; head -c 20000 "$shared/g1000-csv/garmin_g1000.csv"; } > "$seeds/csv/g1000.csv"
+{ printf '\x03'; cat "$mit/synthetic/opensky_states_synthetic.csv"; } > "$seeds/csv/opensky.csv"
+cp "$seeds"/acmi/* "$seeds"/acmi_zip/* "$seeds"/igc/0026.igc "$seeds/detect/"
+
+mkdir -p "$build/artifacts" "$build/corpus"
+status=0
+for t in "${targets[@]}"; do
+  corpus="$build/corpus/$t"
+  mkdir -p "$corpus"
+  echo "== fuzz_$t for ${seconds}s"
+  if ! "$build/fuzz_$t" "$corpus" "$seeds/$t" -max_total_time="$seconds" -max_len=65536 \
+      -rss_limit_mb=2048 -timeout=10 -artifact_prefix="$build/artifacts/$t-" -print_final_stats=1 \
+      2> "$build/fuzz_$t.log"; then
+    echo "fuzz_$t FAILED; see $build/fuzz_$t.log"
+    tail -40 "$build/fuzz_$t.log"
+    status=1
+  else
+    grep -E "stat::number_of_executed_units|cov:" "$build/fuzz_$t.log" | tail -2
+  fi
+done
+exit $status
