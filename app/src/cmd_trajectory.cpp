@@ -124,12 +124,9 @@ std::vector<Instant> readTimes(const std::string& path) {
         ++n;
         while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
         if (line.empty() || line[0] == '#') continue;
-        try {
-            times.push_back(Instant::parseIso8601(line));
-        } catch (const InputError& e) {
-            throw InputError(path, n, e.column(), "expected an ISO 8601 instant (e.g. 2020-12-26T21:04:15.365Z): " +
-                                                      std::string(e.what()));
-        }
+        auto t = parseTrajectoryInstant(line);
+        if (!t) throw InputError(path, n, 1, "expected an ISO 8601 UTC instant (e.g. 2020-12-26T21:04:15.365Z), found '" + line + "'");
+        times.push_back(*t);
     }
     return times;
 }
@@ -167,13 +164,16 @@ void runSample(const SampleOptions& o) {
     GapPolicy gp = o.gaps == "hold" ? GapPolicy::Hold : GapPolicy::Hide;
     if (o.gaps != "hold" && o.gaps != "hide") throw InputError("--gaps " + o.gaps + ": expected hide or hold");
     TrajectoryInterpolator interp(*obj, gp);
-    std::printf("t_utc,lat_deg,lon_deg,h_m,heading_deg,pitch_deg,roll_deg,qw,qx,qy,qz,ecef_x,ecef_y,ecef_z\n");
+    const char* header = "t_utc,lat_deg,lon_deg,h_m,heading_deg,pitch_deg,roll_deg,qw,qx,qy,qz,ecef_x,ecef_y,ecef_z\n";
     if (!o.timesFile.empty()) {
-        for (const Instant& t : readTimes(o.timesFile)) printRow(t, interp.at(t));
+        std::vector<Instant> times = readTimes(o.timesFile);  // all checked before any output
+        std::fputs(header, stdout);
+        for (const Instant& t : times) printRow(t, interp.at(t));
         return;
     }
     if (!(o.rateHz > 0) || !std::isfinite(o.rateHz) || o.rateHz > 1e6)
         throw InputError("--rate " + std::to_string(o.rateHz) + ": expected a rate in Hz in (0, 1e6]");
+    std::fputs(header, stdout);
     double span = interp.end().secondsSince(interp.start());
     auto count = static_cast<long long>(std::floor(span * o.rateHz + 1e-9)) + 1;
     for (long long k = 0; k < count; ++k) {

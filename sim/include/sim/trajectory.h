@@ -132,6 +132,11 @@ struct TrajectoryLoadOptions {
     std::size_t maxWarningsPerKind = 20;
 };
 
+// ISO 8601 UTC as the loaders read it: Instant::parseIso8601, plus the plain
+// 'YYYY-MM-DDTHH:MM:SS[.fff]Z' form for years 1800-1949 (missions dated 1944). nullopt
+// when it does not parse.
+std::optional<Instant> parseTrajectoryInstant(std::string_view text);
+
 // Detects the format from the content (and, only to break ties, the file name). Throws
 // InputError naming what was seen when nothing matches.
 TrajectoryFormat detectTrajectoryFormat(std::string_view bytes, const std::string& file);

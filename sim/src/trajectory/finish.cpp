@@ -83,6 +83,8 @@ long Trajectory::dropped() const {
     return n;
 }
 
+std::optional<Instant> parseTrajectoryInstant(std::string_view text) { return traj::parseIsoInstant(text); }
+
 namespace {
 
 std::string firstLine(std::string_view s) {
