@@ -6,6 +6,7 @@
 #include "app/bench_shading.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -47,6 +48,7 @@ struct Row {
     double msMedian = 0, msP95 = 0, fps = 0, coverage = 0;
     ImageError err, errHighlight, errAnalytic;
     bool hasAnalytic = false;
+    std::array<double, 4> stages{};  // median ms: objects, vertices, binning, tiles
 };
 
 double percentile(std::vector<double> v, double p) {
@@ -216,23 +218,34 @@ int runShadingBench(const ShadingBenchOptions& opt) {
                 }
                 // Frames are built before the clock starts: the timed span is the render
                 // call, from the clear to the last pixel written with all workers joined.
-                std::vector<double> ms;
+                std::vector<double> ms, stageObjects, stageVertices, stageBinning, stageTiles;
                 render::RenderTarget frameTarget;
                 for (int f = 0; f < opt.warmup + opt.frames; ++f) {
                     const render::FrameDesc fd = makeBenchFrame(bs, *sc.mesh, f + 1, mode);
                     const auto t0 = Clock::now();
-                    timed.render(fd, w, h, frameTarget);
+                    const render::FrameStats& st = timed.render(fd, w, h, frameTarget);
                     const double dt = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-                    if (f >= opt.warmup) ms.push_back(dt);
+                    if (f >= opt.warmup) {
+                        ms.push_back(dt);
+                        stageObjects.push_back(st.objectsMs);
+                        stageVertices.push_back(st.verticesMs);
+                        stageBinning.push_back(st.binningMs);
+                        stageTiles.push_back(st.tilesMs);
+                    }
                 }
+                r.stages = {percentile(stageObjects, 0.5), percentile(stageVertices, 0.5),
+                            percentile(stageBinning, 0.5), percentile(stageTiles, 0.5)};
                 r.msMedian = percentile(ms, 0.5);
                 r.msP95 = percentile(ms, 0.95);
                 r.fps = r.msMedian > 0 ? 1000.0 / r.msMedian : 0;
                 rows.push_back(r);
                 ++done;
-                std::fprintf(stderr, "[%3zu/%zu] %-14s %4dx%-4d %-15s %9.3f ms  %6s dB  max %3d\n", done, total,
-                             sc.label.c_str(), w, h, r.mode.c_str(), r.msMedian, fmt(r.err.psnrDb, 1).c_str(),
-                             r.err.maxAbs);
+                std::fprintf(stderr,
+                             "[%3zu/%zu] %-14s %4dx%-4d %-15s %9.3f ms  %6s dB  max %3d   (objects %.3f, vertices %.3f, "
+                             "binning %.3f, tiles %.3f ms)\n",
+                             done, total, sc.label.c_str(), w, h, r.mode.c_str(), r.msMedian,
+                             fmt(r.err.psnrDb, 1).c_str(), r.err.maxAbs, r.stages[0], r.stages[1], r.stages[2],
+                             r.stages[3]);
             }
         }
     }

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string_view>
 
 #include "pipeline.h"
 
@@ -28,6 +29,9 @@ struct RasterTarget {
     float nearM;
     bool depthTest;
 };
+
+// The kernel build in use: "avx2" or "baseline" (SKYLIT_RASTER=baseline forces the latter).
+std::string_view rasterKernelName();
 
 // Rasterizes one triangle (any orientation; zero area draws nothing) inside `rect`.
 // Returns the number of pixels that passed the depth test and were shaded.

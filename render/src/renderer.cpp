@@ -654,7 +654,12 @@ const FrameStats& Renderer::render(const FrameDesc& frame, int width, int height
     // Tiles: each worker clears, rasterizes and shades whole tiles.
     const auto t3 = Clock::now();
     s.pixelsPerTile.assign(nTiles, 0);
-    s.pool->parallelFor(static_cast<int>(nTiles), [&](int tile, int) { s.rasterTile(tile, target); });
+    // Workers take whole rows of tiles: handing out single tiles interleaves the threads
+    // along each pixel row, which measured 2x slower than one thread on this 2-core VM
+    // (a 1280x720 clear: 0.84 ms on 2 threads against 0.13 ms on 1), while rows scale.
+    s.pool->parallelFor(s.tilesY, [&](int ty, int) {
+        for (int tx = 0; tx < s.tilesX; ++tx) s.rasterTile(ty * s.tilesX + tx, target);
+    });
     for (auto p : s.pixelsPerTile) s.stats.pixelsShaded += p;
     s.stats.tilesMs = msSince(t3);
     s.stats.totalMs = msSince(t0);

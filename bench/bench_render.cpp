@@ -1,0 +1,75 @@
+// Google Benchmark kernels of the renderer: the frame clear alone, whole frames of the
+// BENCH_SCENES.md sphere per mode and thread count, the per-object bisector frame, and the
+// light-texture lookup per layout. Whole-frame speed against error is `skylit bench shading`.
+#include <benchmark/benchmark.h>
+
+#include <glm/geometric.hpp>
+
+#include "app/bench_scene.h"
+#include "render/bisector.h"
+#include "render/light_texture.h"
+#include "render/renderer.h"
+#include "scene/mesh.h"
+
+using namespace skylit;
+
+static void BM_ClearOnly(benchmark::State& state) {
+    render::RenderOptions o;
+    o.threads = static_cast<int>(state.range(0));
+    render::Renderer r(o);
+    render::FrameDesc f;
+    render::RenderTarget t;
+    for (auto _ : state) {
+        r.render(f, 1280, 720, t);
+        benchmark::DoNotOptimize(t.colour.data());
+    }
+}
+BENCHMARK(BM_ClearOnly)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+static void BM_Sphere1600(benchmark::State& state) {
+    const auto mode = static_cast<render::ShadingMode>(state.range(0));
+    render::RenderOptions o;
+    o.threads = static_cast<int>(state.range(1));
+    o.interp = render::Interp::Affine;
+    render::Renderer r(o);
+    const scene::TriangleMesh mesh = scene::makeUvSphere(21, 40);
+    const app::BenchScene bs = app::makeBenchScene(1, 1, 1280, 720);
+    const render::FrameDesc f = app::makeBenchFrame(bs, mesh, 0, mode);
+    render::RenderTarget t;
+    for (auto _ : state) {
+        r.render(f, 1280, 720, t);
+        benchmark::DoNotOptimize(t.colour.data());
+    }
+    state.SetLabel(std::string(render::toString(mode)));
+}
+BENCHMARK(BM_Sphere1600)
+    ->ArgsProduct({{0, 1, 2, 3, 4}, {1, 2}})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
+
+static void BM_BisectorFrame(benchmark::State& state) {
+    glm::vec3 h = glm::normalize(glm::vec3(0.3f, -0.2f, 0.9f));
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(render::frameFromDirection(glm::dvec3(h)));
+        h.x += 1e-7f;
+    }
+}
+BENCHMARK(BM_BisectorFrame);
+
+static void BM_TextureSample(benchmark::State& state) {
+    render::LightTextureDesc d;
+    d.layout = static_cast<render::TextureLayout>(state.range(0));
+    d.format = static_cast<render::TextureFormat>(state.range(1));
+    const render::LightTexture tex(32.0f, d);
+    float x = -0.7f, y = 0.2f, acc = 0.0f;
+    for (auto _ : state) {
+        acc += tex.sampleSpecular(x, y);
+        x += 1e-4f;
+        if (x > 0.7f) x = -0.7f;
+    }
+    benchmark::DoNotOptimize(acc);
+    state.SetLabel(std::string(render::toString(d.layout)) + "/" + std::string(render::toString(d.format)));
+}
+BENCHMARK(BM_TextureSample)->ArgsProduct({{0, 1, 2}, {0, 1}});
+
+BENCHMARK_MAIN();
