@@ -204,7 +204,12 @@ int runShadingBench(const ShadingBenchOptions& opt) {
                 r.textureSize = opt.texture.size;
                 debug.render(makeBenchFrame(bs, *sc.mesh, 0, mode), w, h, img);
                 if (img.objectId != ref.objectId) {
-                    throw std::logic_error("coverage of " + r.mode + " differs from phong on " + sc.label);
+                    std::size_t diff = 0, first = 0;
+                    for (std::size_t i = img.objectId.size(); i-- > 0;)
+                        if (img.objectId[i] != ref.objectId[i]) { ++diff; first = i; }
+                    throw std::logic_error("coverage of " + r.mode + " differs from phong on " + sc.label + " at " +
+                                           std::to_string(diff) + " pixels, first (" + std::to_string(first % w) +
+                                           ", " + std::to_string(first / w) + ") ids " + std::to_string(img.objectId[first]) + " vs " + std::to_string(ref.objectId[first]));
                 }
                 r.coverage = static_cast<double>(coveredCount) / (static_cast<double>(w) * h);
                 r.err = compareImages(ref.colour, img.colour, covered);

@@ -50,6 +50,11 @@ struct ObjectShading {
     glm::vec3 towardLight[kMaxLights];  // render frame (phong, gouraud, flat)
     glm::vec3 halfVector[kMaxLights];   // per-object H, render frame (light-texture modes)
     const LightTexture* texture;        // the lobe's shared texture (light-texture modes)
+    // Faithful lighttex with one light and the radial layout: the paper's colour rules
+    // applied once to every texel of the shared texture for this object's material and
+    // light, so a pixel is one lookup (same arithmetic as the per-pixel rules, so the
+    // same image). Null where the general path is used.
+    const std::uint32_t* palette;
     std::uint32_t id;
 };
 
@@ -77,5 +82,27 @@ struct BinnedTri {
 };
 static_assert(sizeof(BinnedTri) == 20, "BinnedTri layout");
 inline constexpr std::uint32_t kClippedBit = 0x80000000u;
+
+}  // namespace skylit::render::detail
+
+#include "render/shading.h"
+
+namespace skylit::render::detail {
+
+// The faithful mode's colour rules for light `l` given the texture's diffuse (n.H) and
+// specular ((n.H)^s) values, for one light; the same float operations, in the same order,
+// as the 8-lane ShadeLightTex in raster_kernels.inl, so a palette built from it reproduces
+// that image exactly.
+inline std::uint32_t shadeLightTexFaithful(const ObjectShading& sh, float diffuse, float specular, int l) {
+    const glm::vec3 c = sh.colour;
+    const glm::vec3 lc = sh.lightColour[l];
+    const float t = diffuse * sh.kd + specular * sh.specWeight[l];
+    const float body = std::max(t - sh.ambientTerm, 0.0f);
+    const bool highlight = t >= sh.highlightThreshold;
+    const float r = c.r * sh.ambientTerm + (highlight ? lc.r : body * (c.r * lc.r));
+    const float g = c.g * sh.ambientTerm + (highlight ? lc.g : body * (c.g * lc.g));
+    const float b = c.b * sh.ambientTerm + (highlight ? lc.b : body * (c.b * lc.b));
+    return packRgba8({r, g, b});
+}
 
 }  // namespace skylit::render::detail

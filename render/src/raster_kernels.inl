@@ -14,6 +14,8 @@
 #include <cmath>
 #include <cstring>
 
+#include <immintrin.h>
+
 #include "render/shading.h"
 
 namespace skylit::render::detail::SKYLIT_RASTER_NS {
@@ -24,17 +26,80 @@ constexpr int kLanes = 8;
 typedef float vf __attribute__((vector_size(kLanes * 4)));
 typedef std::int32_t vi __attribute__((vector_size(kLanes * 4)));
 typedef std::uint32_t vu __attribute__((vector_size(kLanes * 4)));
+const vi kLaneIndexConst = {0, 1, 2, 3, 4, 5, 6, 7};
 
 inline vf splat(float x) { return vf{} + x; }
 inline vf vmax(vf a, vf b) { return a > b ? a : b; }
 inline vf vmin(vf a, vf b) { return a < b ? a : b; }
 inline vf vsqrt(vf a) {
-    vf r = a;
-    for (int i = 0; i < kLanes; ++i) r[i] = std::sqrt(a[i]);
-    return r;
+#if defined(__AVX2__)
+    __m256 r;
+    std::memcpy(&r, &a, sizeof r);
+    r = _mm256_sqrt_ps(r);
+    std::memcpy(&a, &r, sizeof r);
+#else
+    __m128 lo, hi;
+    std::memcpy(&lo, &a, 16);
+    std::memcpy(&hi, reinterpret_cast<const char*>(&a) + 16, 16);
+    lo = _mm_sqrt_ps(lo);
+    hi = _mm_sqrt_ps(hi);
+    std::memcpy(&a, &lo, 16);
+    std::memcpy(reinterpret_cast<char*>(&a) + 16, &hi, 16);
+#endif
+    return a;  // IEEE sqrt, correctly rounded in both builds
 }
 const vf kLaneOffsets = {0.5f, 1.5f, 2.5f, 3.5f, 4.5f, 5.5f, 6.5f, 7.5f};
-const vi kLaneIndex = {0, 1, 2, 3, 4, 5, 6, 7};
+
+// One bit per lane of a comparison mask (lane i -> bit i).
+inline unsigned laneBits(vi m) {
+#if defined(__AVX2__)
+    return static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(reinterpret_cast<__m256i>(m))));
+#else
+    __m128 lo, hi;
+    std::memcpy(&lo, &m, 16);
+    std::memcpy(&hi, reinterpret_cast<const char*>(&m) + 16, 16);
+    return static_cast<unsigned>(_mm_movemask_ps(lo)) | (static_cast<unsigned>(_mm_movemask_ps(hi)) << 4);
+#endif
+}
+
+template <class V, class T>
+inline V loadFull(const T* p) {
+    V v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+template <class V, class T>
+inline void storeFull(T* p, V v) {
+    std::memcpy(p, &v, sizeof v);
+}
+
+// Loads and stores of the first n < 8 lanes; lanes past n are never touched in memory
+// (they may belong to a neighbouring tile that another thread is writing).
+template <class V, class T>
+inline V loadPartial(const T* p, int n) {
+    V v{};
+#if defined(__AVX2__)
+    const vi mask = kLaneIndexConst < n;
+    __m256 r = _mm256_maskload_ps(reinterpret_cast<const float*>(p), reinterpret_cast<__m256i>(mask));
+    std::memcpy(&v, &r, sizeof v);
+#else
+    for (int i = 0; i < n; ++i) v[i] = p[i];
+#endif
+    return v;
+}
+template <class V, class T>
+inline void storePartial(T* p, V v, vi keep, int n) {
+#if defined(__AVX2__)
+    const vi mask = keep & (kLaneIndexConst < n);
+    __m256 r;
+    std::memcpy(&r, &v, sizeof r);
+    _mm256_maskstore_ps(reinterpret_cast<float*>(p), reinterpret_cast<__m256i>(mask), r);
+#else
+    for (int i = 0; i < n; ++i)
+        if (keep[i]) p[i] = v[i];
+#endif
+}
+
 
 // Linear [0,1] RGB to RGBA8 exactly as packRgba8 does, per lane.
 inline vu packRgba8v(vf r, vf g, vf b) {
@@ -82,10 +147,11 @@ inline vf powLobeV(vf x, float s) {
 struct ShadePhong {
     const ObjectShading* sh;
     vu operator()(const vf* a, vf* specOut) const {
-        const vf nl = vsqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-        const vf nx = a[0] / nl, ny = a[1] / nl, nz = a[2] / nl;
-        const vf pl = vsqrt(a[3] * a[3] + a[4] * a[4] + a[5] * a[5]);
-        const vf vx = -a[3] / pl, vy = -a[4] / pl, vz = -a[5] / pl;
+        // Normalised as glm::normalize does, v * (1 / sqrt(v.v)).
+        const vf nInv = 1.0f / vsqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+        const vf nx = a[0] * nInv, ny = a[1] * nInv, nz = a[2] * nInv;
+        const vf pInv = -1.0f / vsqrt(a[3] * a[3] + a[4] * a[4] + a[5] * a[5]);
+        const vf vx = a[3] * pInv, vy = a[4] * pInv, vz = a[5] * pInv;
         vf dr = splat(sh->ambientTerm), dg = dr, db = dr;
         vf sr = splat(0.0f), sg = sr, sb = sr;
         for (int l = 0; l < sh->lightCount; ++l) {
@@ -136,7 +202,12 @@ inline vf texFetch(const void* table, vi k) {
     vf r = vf{};
     if constexpr (F == TextureFormat::F32) {
         const float* t = static_cast<const float*>(table);
+#if defined(__AVX2__)
+        const __m256 g = _mm256_i32gather_ps(t, reinterpret_cast<__m256i>(k), 4);
+        std::memcpy(&r, &g, sizeof r);
+#else
         for (int i = 0; i < kLanes; ++i) r[i] = t[k[i]];
+#endif
     } else {
         const std::uint8_t* t = static_cast<const std::uint8_t*>(table);
         for (int i = 0; i < kLanes; ++i) r[i] = static_cast<float>(t[k[i]]);
@@ -168,6 +239,24 @@ struct ShadeLightTex {
             b += hl ? splat(lc.b) : body * (c.b * lc.b);
         }
         return packRgba8v(r, g, b);
+    }
+};
+
+// The faithful mode through its palette (one light, radial layout): one lookup per pixel.
+struct ShadeLightTexPalette {
+    const std::uint32_t* palette;
+    int side;
+    vu operator()(const vf* a, vf*) const {
+        const vi k = texIndex<TextureLayout::Radial>(a[0], a[1], 0, side);
+        vu r;
+#if defined(__AVX2__)
+        const __m256i g = _mm256_i32gather_epi32(reinterpret_cast<const int*>(palette), reinterpret_cast<__m256i>(k), 4);
+        std::memcpy(&r, &g, sizeof r);
+#else
+        r = vu{};
+        for (int i = 0; i < kLanes; ++i) r[i] = palette[k[i]];
+#endif
+        return r;
     }
 };
 
@@ -258,32 +347,36 @@ std::uint64_t rasterWith(const PostVertex* const vin[3], const ObjectShading& sh
     }
 
     // Per edge, the span bound it imposes: A > 0 gives a first pixel, A < 0 a last one,
-    // A == 0 all or nothing. Bounds are tracked from row to row.
-    auto edgeAt = [&](int k, std::int64_t x, std::int64_t py) { return A[k] * (x * one + half) + B[k] * py + C[k]; };
-    std::int64_t bound[3] = {minX, minX, maxX};
-    for (int k = 0; k < 3; ++k) bound[k] = A[k] > 0 ? minX : maxX;
+    // A == 0 all or nothing. Each bound and its edge value are carried from row to row
+    // with exact integer steps (B per row, A per pixel), so a row costs a few additions.
+    std::int64_t bound[3], eb[3];
+    const std::int64_t stepX[3] = {A[0] * one, A[1] * one, A[2] * one};
+    const std::int64_t stepY[3] = {B[0] * one, B[1] * one, B[2] * one};
+    for (int k = 0; k < 3; ++k) {
+        bound[k] = A[k] > 0 ? minX : maxX;
+        eb[k] = A[k] * (bound[k] * one + half) + B[k] * (std::int64_t{minY} * one + half) + C[k] - stepY[k];
+    }
 
     std::uint64_t shaded = 0;
     const bool debugPlanes = rt.objectId || rt.coverage || rt.specular;
     vf attrs[kAttrs > 0 ? kAttrs : 1];
     vf specLanes = splat(0.0f);
     for (int y = minY; y <= maxY; ++y) {
-        const std::int64_t py = std::int64_t{y} * one + half;
         std::int64_t xs = minX, xe = maxX;
         bool empty = false;
         for (int k = 0; k < 3; ++k) {
             std::int64_t& b = bound[k];
-            if (A[k] > 0) {  // E grows with x: the first x with E >= 0
-                if (b > maxX + 1) b = maxX + 1;
-                while (b <= maxX && edgeAt(k, b, py) < 0) ++b;
-                while (b > minX && edgeAt(k, b - 1, py) >= 0) --b;
+            std::int64_t& e = eb[k];
+            e += stepY[k];
+            if (A[k] > 0) {  // E grows with x: the first x with E >= 0, or maxX + 1
+                while (b <= maxX && e < 0) { ++b; e += stepX[k]; }
+                while (b > minX && e - stepX[k] >= 0) { --b; e -= stepX[k]; }
                 xs = std::max(xs, b);
-            } else if (A[k] < 0) {  // E falls with x: the last x with E >= 0
-                if (b < minX - 1) b = minX - 1;
-                while (b >= minX && edgeAt(k, b, py) < 0) --b;
-                while (b < maxX && edgeAt(k, b + 1, py) >= 0) ++b;
+            } else if (A[k] < 0) {  // E falls with x: the last x with E >= 0, or minX - 1
+                while (b >= minX && e < 0) { --b; e -= stepX[k]; }
+                while (b < maxX && e + stepX[k] >= 0) { ++b; e += stepX[k]; }
                 xe = std::min(xe, b);
-            } else if (edgeAt(k, minX, py) < 0) {
+            } else if (e < 0) {
                 empty = true;
             }
         }
@@ -300,18 +393,11 @@ std::uint64_t rasterWith(const PostVertex* const vin[3], const ObjectShading& sh
             const vf invW = wRow + pw.dx * xc;
             const vf z = invW * rt.nearM;
             const std::size_t idx = row + static_cast<std::size_t>(x);
-            vf old;
-            if (n == kLanes) {
-                std::memcpy(&old, rt.depth + idx, sizeof old);
-            } else {
-                old = splat(0.0f);
-                for (int i = 0; i < n; ++i) old[i] = rt.depth[idx + i];
-            }
+            const vf old = n == kLanes ? loadFull<vf>(rt.depth + idx) : loadPartial<vf>(rt.depth + idx, n);
             vi pass = rt.depthTest ? (z > old) : (vi{} - 1);
-            if (n < kLanes) pass &= kLaneIndex < n;
-            vi anyPass = pass;
-            for (int i = 1; i < kLanes; ++i) anyPass[0] |= pass[i];
-            if (!anyPass[0]) continue;
+            if (n < kLanes) pass &= kLaneIndexConst < n;
+            const unsigned bits = laneBits(pass);
+            if (!bits) continue;
             if constexpr (kPersp) {
                 const vf w = 1.0f / invW;
                 for (int q = 0; q < kAttrs; ++q) attrs[q] = (aRow[q] + pa[q].dx * xc) * w;
@@ -319,21 +405,15 @@ std::uint64_t rasterWith(const PostVertex* const vin[3], const ObjectShading& sh
                 for (int q = 0; q < kAttrs; ++q) attrs[q] = aRow[q] + pa[q].dx * xc;
             }
             const vu colour = shade(attrs, rt.specular ? &specLanes : nullptr);
-            if (n == kLanes && rt.depthTest) {
-                vu oldColour;
-                std::memcpy(&oldColour, rt.colour + idx, sizeof oldColour);
-                const vf newDepth = pass ? z : old;
-                const vu newColour = pass ? colour : oldColour;
-                std::memcpy(rt.depth + idx, &newDepth, sizeof newDepth);
-                std::memcpy(rt.colour + idx, &newColour, sizeof newColour);
+            if (n == kLanes) {
+                const vu oldColour = loadFull<vu>(rt.colour + idx);
+                storeFull(rt.depth + idx, pass ? z : old);
+                storeFull(rt.colour + idx, pass ? colour : oldColour);
             } else {
-                for (int i = 0; i < n; ++i) {
-                    if (!pass[i]) continue;
-                    rt.depth[idx + i] = z[i];
-                    rt.colour[idx + i] = colour[i];
-                }
+                storePartial(rt.depth + idx, z, pass, n);
+                storePartial(rt.colour + idx, colour, pass, n);
             }
-            for (int i = 0; i < kLanes; ++i) shaded += pass[i] != 0;
+            shaded += static_cast<unsigned>(__builtin_popcount(bits));
             if (debugPlanes) {
                 for (int i = 0; i < n; ++i) {
                     if (!pass[i]) continue;
@@ -357,6 +437,9 @@ std::uint64_t rasterTextured(const PostVertex* const v[3], const ObjectShading& 
     const int m = tex.desc().size, side = tex.side();
     const bool one = sh.lightCount <= 1;
     if (sh.mode == ShadingMode::LightTex) {
+        if constexpr (L == TextureLayout::Radial) {
+            if (sh.palette) return rasterWith<kPersp, 2>(v, sh, rect, rt, ShadeLightTexPalette{sh.palette, side});
+        }
         const ShadeLightTex<L, F> s{&sh, diff, spec, m, side};
         return one ? rasterWith<kPersp, 2>(v, sh, rect, rt, s) : rasterWith<kPersp, kMaxAttrs>(v, sh, rect, rt, s);
     }

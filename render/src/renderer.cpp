@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -114,6 +115,27 @@ struct Renderer::Impl {
     float gxLo = 0, gxHi = 0, gyLo = 0, gyHi = 0;  // guard band in NDC
     std::uint32_t clearColour = 0;
 
+    // Palettes of the faithful mode, keyed by everything they depend on. Bounded: cleared
+    // when it grows past kMaxPalettes (a scene whose light colour changes every frame
+    // would otherwise grow it without end).
+    struct PaletteKey {
+        const LightTexture* texture;
+        float values[10];
+        bool operator==(const PaletteKey& o) const {
+            return texture == o.texture && std::memcmp(values, o.values, sizeof values) == 0;
+        }
+    };
+    struct PaletteHash {
+        std::size_t operator()(const PaletteKey& k) const {
+            std::size_t h = std::hash<const void*>()(k.texture);
+            for (float v : k.values) h = h * 1099511628211ull ^ std::hash<float>()(v);
+            return h;
+        }
+    };
+    static constexpr std::size_t kMaxPalettes = 4096;
+    std::unordered_map<PaletteKey, std::vector<std::uint32_t>, PaletteHash> palettes;
+    const std::uint32_t* paletteFor(const ObjectShading& sh);
+
     explicit Impl(const RenderOptions& o) : options(o), bank(o.texture) {
         int n = o.threads;
         if (n <= 0) n = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -139,6 +161,24 @@ const RenderOptions& Renderer::options() const { return impl_->options; }
 int Renderer::threadCount() const { return impl_->pool->size(); }
 LightTextureBank& Renderer::textures() { return impl_->bank; }
 const FrameStats& Renderer::lastStats() const { return impl_->stats; }
+
+const std::uint32_t* Renderer::Impl::paletteFor(const ObjectShading& sh) {
+    const glm::vec3 c = sh.colour, lc = sh.lightColour[0];
+    const PaletteKey key{sh.texture,
+                         {c.r, c.g, c.b, sh.ambientTerm, sh.kd, sh.specWeight[0], sh.highlightThreshold, lc.r, lc.g, lc.b}};
+    auto it = palettes.find(key);
+    if (it != palettes.end()) return it->second.data();
+    if (palettes.size() >= kMaxPalettes) palettes.clear();
+    const LightTexture& tex = *sh.texture;
+    std::vector<std::uint32_t> pal(static_cast<std::size_t>(tex.entries()) + 1);
+    const bool f32 = tex.desc().format == TextureFormat::F32;
+    for (std::size_t k = 0; k < pal.size(); ++k) {
+        const float d = f32 ? tex.diffuseF32()[k] : static_cast<float>(tex.diffuseU8()[k]) * (1.0f / 255.0f);
+        const float sp = f32 ? tex.specularF32()[k] : static_cast<float>(tex.specularU8()[k]) * (1.0f / 255.0f);
+        pal[k] = shadeLightTexFaithful(sh, d, sp, 0);
+    }
+    return palettes.emplace(key, std::move(pal)).first->second.data();
+}
 
 void Renderer::Impl::setupObjects(const FrameDesc& frame) {
     const Camera& cam = frame.camera;
@@ -223,6 +263,11 @@ void Renderer::Impl::setupObjects(const FrameDesc& frame) {
         }
         if (item.mode == ShadingMode::LightTex || item.mode == ShadingMode::LightTexSplit) {
             sh.texture = &bank.get(m.shininess);
+        }
+        sh.palette = nullptr;
+        if (item.mode == ShadingMode::LightTex && lightCount == 1 &&
+            sh.texture->desc().layout == TextureLayout::Radial) {
+            sh.palette = paletteFor(sh);
         }
         o.perVertexView = item.mode == ShadingMode::LightTexSplit &&
                           options.lightTexSplitView == RenderOptions::View::PerVertex;
