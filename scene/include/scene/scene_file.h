@@ -1,0 +1,195 @@
+// Scene files: what a TOML scene file (config/README.md documents the schema) says, as a
+// plain SceneConfig struct, and the loader that reads one. The loader checks everything
+// it reads: bad TOML, an unknown key (with a did-you-mean suggestion), a wrong type, an
+// out-of-range value and a missing required key are each an InputError naming
+// file:line:col (toml++'s source regions) and the form that was expected. Command-line
+// overrides ("section.key=value", as `--set` takes them) are applied to the parsed
+// document before it is checked, so an override is held to the same rules and an error
+// in one names the override itself. No file is read here other than the scene file:
+// model and trajectory paths are resolved against the scene file's folder and kept as
+// paths; World (world.h) loads them.
+//
+// Units are in the key names (heightM, speedMps); angles in degrees; positions are
+// geodetic WGS84 (heights above the ellipsoid); colours are linear RGB in [0, 1].
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "scene/material.h"
+#include "sim/geodesy.h"
+#include "sim/time.h"
+
+namespace skylit::scene {
+
+// The renderer takes at most 4 directional lights (render/limits.h kMaxLights); with the
+// sun that leaves 3 extra ones. Kept here as a number because scene must not include
+// render headers; render's tests hold the two equal.
+inline constexpr int kMaxExtraLights = 3;
+// Largest output side in pixels (render/limits.h kMaxTargetPx).
+inline constexpr int kMaxOutputPx = 8192;
+
+struct TimeConfig {
+    sim::Instant startUtc = sim::Instant::fromUtc(2024, 6, 21, 12, 0, 0.0);
+    double rate = 1.0;     // simulated seconds per wall (or virtual) second, [0, 1e4]
+    double stepHz = 120.0; // fixed simulation step (DESIGN.md "Simulation loop"), [1, 10000]
+};
+
+struct LightConfig {
+    glm::dvec3 towardLightEnu{0.0, 0.0, 1.0};  // unit vector toward the light, scene ENU
+    glm::dvec3 colour{1.0, 1.0, 1.0};
+    double intensity = 1.0;  // [0, 100]
+};
+
+struct SunConfig {
+    bool enabled = true;
+    glm::dvec3 colour{1.0, 0.96, 0.9};
+    double intensity = 1.0;  // [0, 100]
+};
+
+// The ground: the plane tangent to the ellipsoid at the scene origin, at heightM above
+// the ellipsoid, drawn as a square of side 2 * halfSizeM centred on the origin.
+struct GroundConfig {
+    bool enabled = true;
+    glm::dvec3 colour{0.30, 0.36, 0.24};
+    double heightM = 0.0;          // [-500, 9000]
+    double halfSizeM = 100000.0;   // [1, 1e6]
+};
+
+// Sky (clear) colour and ambient level by the sun's geometric elevation: `day` at or above
+// dayElevationDeg, `twilight` at 0, `night` at or below nightElevationDeg, linear between.
+// Below the horizon the sun gives no light (night is ambient only).
+struct SkyConfig {
+    glm::dvec3 day{0.45, 0.62, 0.85};
+    glm::dvec3 twilight{0.55, 0.40, 0.35};
+    glm::dvec3 night{0.02, 0.02, 0.05};
+    double dayElevationDeg = 6.0;     // (0, 90]
+    double nightElevationDeg = -6.0;  // [-90, 0)
+    double ambientDay = 1.0;          // scales each material's ka; [0, 10]
+    double ambientNight = 0.3;        // [0, 10]
+};
+
+enum class MotionKind : std::uint8_t { Static, Circle, Line, FigureEight, Trajectory };
+std::string_view toString(MotionKind k);  // "static", "circle", "line", "figure-eight", "trajectory"
+
+// How an object moves. Which fields apply depends on `kind`:
+// - Static: `position` and `attitude` (heading/pitch/roll in the local NED frame at
+//   `position`).
+// - Circle, FigureEight, Line (scripted paths at constant speed and altitude, laid out in
+//   the ENU frame at `centre`, then placed on the ellipsoid at altitudeM):
+//   circle: radius radiusM about centre, counter-clockwise seen from above unless
+//   clockwise; figure-eight: two circles of radius radiusM touching at the centre, east
+//   and west of it; line: along headingDeg through the centre, lengthM long, restarting
+//   from its start after each pass. phaseDeg shifts where on the path the object is at
+//   the scene's start (in degrees of the whole path). Turns are flown coordinated: the
+//   roll is atan(v^2 / (g r)).
+// - Trajectory: object `objectId` of the recording `file` ("*": every object in it),
+//   interpolated by sim::TrajectoryInterpolator; alignToSceneStart plays the recording's
+//   first instant at the scene's start, else it plays at its own UTC time.
+struct MotionConfig {
+    MotionKind kind = MotionKind::Static;
+    sim::Geodetic position;            // static
+    sim::HeadingPitchRoll attitude;    // static
+    double centreLatDeg = 0.0, centreLonDeg = 0.0;  // scripted
+    double altitudeM = 1000.0;         // scripted, above the ellipsoid, [-500, 100000]
+    double radiusM = 2000.0;           // circle, figure-eight, (0, 1e6]
+    double lengthM = 10000.0;          // line, (0, 1e7]
+    double headingDeg = 0.0;           // line
+    double speedMps = 100.0;           // scripted, [0, 3000]
+    double phaseDeg = 0.0;             // scripted
+    bool clockwise = false;            // circle
+    std::filesystem::path file;        // trajectory, resolved against the scene file's folder
+    std::string objectId;              // trajectory
+    bool alignToSceneStart = true;     // trajectory
+    bool holdInGaps = false;           // trajectory: GapPolicy::Hold instead of Hide
+};
+
+// One [[objects]] entry. `count` copies are made; copy k (0-based) is the pattern moved by
+// offsetEnuM + k * offsetStepEnuM (east, north, up in the ENU frame at its centre or
+// position) and, on scripted paths, advanced by k * phaseStepDeg (default 360 / count on
+// closed paths). For a trajectory with object "*" every recorded object becomes one
+// object named name#<recorded id>; offsets and count do not apply to trajectories.
+struct ObjectConfig {
+    std::string name;              // unique; copies are name#k when count > 1
+    std::filesystem::path model;   // resolved against the scene file's folder
+    double scale = 1.0;            // model units to metres, (0, 1e6]
+    Material material;
+    MotionConfig motion;
+    int count = 1;                 // [1, 100000]
+    glm::dvec3 offsetEnuM{0.0};
+    glm::dvec3 offsetStepEnuM{0.0};
+    double phaseStepDeg = 0.0;     // set to 360 / count by the loader when not given
+};
+
+enum class CameraMode : std::uint8_t { Chase, Tower, Cockpit, Orbit };
+std::string_view toString(CameraMode m);  // "chase", "tower", "cockpit", "orbit"
+
+struct CameraConfig {
+    CameraMode mode = CameraMode::Chase;
+    std::string target;            // object name (a copy: name#k); empty: the first object
+    double verticalFovDeg = 40.0;  // (1, 170)
+    double nearM = 0.5;            // (0, 1000]: reversed-Z keeps depth precise far beyond
+    // chase: behind the target along its heading, above it along local up
+    double chaseDistanceM = 60.0;     // [0, 1e5]
+    double chaseHeightM = 15.0;       // [-1e5, 1e5]
+    double chaseTimeConstantS = 0.5;  // [0, 60]; 0: rigid
+    // tower: a fixed geodetic point looking at the target
+    sim::Geodetic tower{0.0, 0.0, 30.0};
+    // cockpit: the eye at this point of the body frame (x forward, y right, z down), metres
+    glm::dvec3 cockpitOffsetBodyM{18.0, 0.0, -1.5};
+    // orbit: around the target in its local ENU frame
+    double orbitAzimuthDeg = 225.0;   // from north, clockwise, of the eye seen from the target
+    double orbitElevationDeg = 15.0;  // [-90, 90]
+    double orbitDistanceM = 80.0;     // (0, 1e7]
+    double orbitRateDegPerS = 0.0;    // azimuth change per simulated second
+};
+
+struct OutputConfig {
+    int width = 1280;      // [1, kMaxOutputPx]
+    int height = 720;      // [1, kMaxOutputPx]
+    int frames = 600;      // [1, 10^7]
+    double frameRateHz = 60.0;  // virtual clock rate of the headless run, (0, 1000]
+};
+
+struct SceneConfig {
+    std::string source;          // the file name (or "<embedded>") used in messages
+    sim::Geodetic origin;        // the scene ENU frame's origin
+    TimeConfig time;
+    SunConfig sun;
+    std::vector<LightConfig> lights;  // at most kMaxExtraLights
+    GroundConfig ground;
+    SkyConfig sky;
+    std::vector<ObjectConfig> objects;  // at least one
+    CameraConfig camera;
+    OutputConfig output;
+    double frameBudgetMs = 1000.0 / 60.0;  // (0, 10000]
+};
+
+// Reads and checks a scene file, after applying `overrides` (each "a.b.c=value"; the
+// value is a TOML value, or a bare word taken as a string: camera.mode=orbit; an array of
+// tables is indexed by number: objects.0.count=5). Relative model and trajectory paths are
+// resolved against the file's folder. Throws InputError (file:line:col and the expected
+// form) for anything it cannot accept; an error in an override names "--set <override>".
+SceneConfig loadSceneFile(const std::filesystem::path& path,
+                          const std::vector<std::string>& overrides = {});
+
+// The same from text in memory: `name` is used in messages, `baseDir` resolves relative
+// paths.
+SceneConfig parseSceneText(std::string_view text, const std::string& name,
+                           const std::filesystem::path& baseDir,
+                           const std::vector<std::string>& overrides = {});
+
+// The built-in scene the main job runs when no file is given: the same as
+// config/default.toml (a test holds them equal), with models/ paths relative to the
+// repository root (pass the root, or the install's data folder, as baseDir).
+const char* embeddedDefaultScene();
+
+// Levenshtein distance (insertions, deletions, substitutions, each 1), for suggestions.
+std::size_t editDistance(std::string_view a, std::string_view b);
+
+}  // namespace skylit::scene

@@ -1,0 +1,681 @@
+// The scene-file loader: toml++ parses, then a checker walks the document table by table.
+// Each table is read through a TableReader that records every key it was asked for, so
+// that whatever is left over is an unknown key, reported with the nearest known key by
+// edit distance. Every value is checked for type and range where it is read, and every
+// error carries the toml++ source region of the offending node. Overrides are parsed as
+// TOML documents of their own ("a.b.c = value", named "--set a.b.c=value") and merged
+// into the file's tree before the check, so their nodes carry their own source and an
+// error in one names it.
+#include "scene/scene_file.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+#include "sim/error.h"
+
+namespace skylit::scene {
+
+std::string_view toString(MotionKind k) {
+    switch (k) {
+        case MotionKind::Static: return "static";
+        case MotionKind::Circle: return "circle";
+        case MotionKind::Line: return "line";
+        case MotionKind::FigureEight: return "figure-eight";
+        case MotionKind::Trajectory: return "trajectory";
+    }
+    return "?";
+}
+
+std::string_view toString(CameraMode m) {
+    switch (m) {
+        case CameraMode::Chase: return "chase";
+        case CameraMode::Tower: return "tower";
+        case CameraMode::Cockpit: return "cockpit";
+        case CameraMode::Orbit: return "orbit";
+    }
+    return "?";
+}
+
+std::size_t editDistance(std::string_view a, std::string_view b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diag = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0u : 1u)});
+            diag = up;
+        }
+    }
+    return row[b.size()];
+}
+
+namespace {
+
+constexpr std::string_view kOverridePrefix = "--set ";
+
+// The nearest candidate, if it is close enough to be a likely typo: within a third of the
+// word's length (at least 2 edits), so "radius" suggests "radius_m" but "zzz" suggests nothing.
+std::string suggestion(std::string_view word, const std::vector<std::string>& candidates) {
+    std::string best;
+    std::size_t bestD = std::numeric_limits<std::size_t>::max();
+    for (const auto& c : candidates) {
+        const std::size_t d = editDistance(word, c);
+        if (d < bestD) bestD = d, best = c;
+    }
+    const std::size_t limit = std::max<std::size_t>(2, std::max(word.size(), best.size()) / 3);
+    return bestD <= limit ? best : std::string();
+}
+
+std::string joinQuoted(const std::vector<std::string>& names) {
+    std::string out;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        if (i) out += i + 1 == names.size() ? " or " : ", ";
+        out += "\"" + names[i] + "\"";
+    }
+    return out;
+}
+
+std::string formatNumber(double v) {
+    std::ostringstream s;
+    s.precision(10);
+    s << v;
+    return s.str();
+}
+
+// Where a node came from. An override's nodes are named "--set a.b=v": their line and
+// column are those of the one-line document the override was parsed as, which would only
+// confuse, so they are dropped.
+[[noreturn]] void failAt(const toml::source_region& where, const std::string& fallbackFile,
+                         const std::string& message) {
+    std::string file = where.path ? *where.path : fallbackFile;
+    long line = static_cast<long>(where.begin.line), col = static_cast<long>(where.begin.column);
+    if (file.rfind(kOverridePrefix, 0) == 0) line = col = 0;
+    if (file.empty()) file = fallbackFile;
+    throw InputError(file, line, col, message);
+}
+
+std::string typeName(const toml::node& n) {
+    switch (n.type()) {
+        case toml::node_type::table: return "a table";
+        case toml::node_type::array: return "an array";
+        case toml::node_type::string: return "a string";
+        case toml::node_type::integer: return "an integer";
+        case toml::node_type::floating_point: return "a float";
+        case toml::node_type::boolean: return "a boolean";
+        case toml::node_type::date: return "a date";
+        case toml::node_type::time: return "a time";
+        case toml::node_type::date_time: return "a date-time";
+        default: return "nothing";
+    }
+}
+
+// A closed or half-open interval for a number, with its unit for messages.
+struct Range {
+    double lo = -std::numeric_limits<double>::infinity();
+    double hi = std::numeric_limits<double>::infinity();
+    bool loOpen = false, hiOpen = false;
+    const char* unit = "";
+    bool contains(double v) const {
+        return (loOpen ? v > lo : v >= lo) && (hiOpen ? v < hi : v <= hi);
+    }
+    std::string describe() const {
+        std::string s = loOpen ? "(" : "[";
+        s += std::isinf(lo) ? "-inf" : formatNumber(lo);
+        s += ", ";
+        s += std::isinf(hi) ? "inf" : formatNumber(hi);
+        s += hiOpen ? ")" : "]";
+        if (*unit) s += std::string(" ") + unit;
+        return s;
+    }
+};
+Range closed(double lo, double hi, const char* unit = "") { return {lo, hi, false, false, unit}; }
+Range openLo(double lo, double hi, const char* unit = "") { return {lo, hi, true, false, unit}; }
+
+// Reads one table. Every key asked for (found or not) becomes a known key; finish()
+// reports the first key present but never asked for, with a suggestion among the known.
+class TableReader {
+public:
+    TableReader(const toml::table& table, std::string path, const std::string& file)
+        : t_(table), path_(std::move(path)), file_(file) {}
+    TableReader(const TableReader&) = delete;
+    TableReader& operator=(const TableReader&) = delete;
+
+    const std::string& path() const { return path_; }
+    const std::string& file() const { return file_; }
+    std::string keyPath(std::string_view key) const {
+        return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+    }
+
+    const toml::node* find(std::string_view key) {
+        known_.insert(std::string(key));
+        return t_.get(key);
+    }
+
+    [[noreturn]] void fail(const toml::node& n, const std::string& message) const {
+        failAt(n.source(), file_, message);
+    }
+    [[noreturn]] void failHere(const std::string& message) const { failAt(t_.source(), file_, message); }
+    [[noreturn]] void wrongType(const toml::node& n, std::string_view key, const std::string& expected) const {
+        fail(n, keyPath(key) + ": expected " + expected + ", got " + typeName(n));
+    }
+
+    const toml::node& required(std::string_view key, const std::string& form) {
+        const toml::node* n = find(key);
+        if (!n) {
+            failHere(std::string(path_.empty() ? "the file" : "[" + path_ + "]") + " has no key '" +
+                     std::string(key) + "'; expected " + form);
+        }
+        return *n;
+    }
+
+    double numberOf(const toml::node& n, std::string_view key, const Range& r) const {
+        double v = 0.0;
+        if (auto* i = n.as_integer()) v = static_cast<double>(i->get());
+        else if (auto* f = n.as_floating_point()) v = f->get();
+        else wrongType(n, key, std::string("a number in ") + r.describe());
+        if (!std::isfinite(v)) fail(n, keyPath(key) + ": expected a finite number in " + r.describe());
+        if (!r.contains(v)) {
+            fail(n, keyPath(key) + ": " + formatNumber(v) + " is out of range; expected a number in " +
+                        r.describe());
+        }
+        return v;
+    }
+    double number(std::string_view key, double def, const Range& r) {
+        const toml::node* n = find(key);
+        return n ? numberOf(*n, key, r) : def;
+    }
+    bool has(std::string_view key) { return find(key) != nullptr; }
+
+    int integer(std::string_view key, int def, int lo, int hi) {
+        const toml::node* n = find(key);
+        if (!n) return def;
+        const std::string form = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+        auto* i = n->as_integer();
+        if (!i) wrongType(*n, key, form);
+        const std::int64_t v = i->get();
+        if (v < lo || v > hi) fail(*n, keyPath(key) + ": " + std::to_string(v) + " is out of range; expected " + form);
+        return static_cast<int>(v);
+    }
+
+    bool boolean(std::string_view key, bool def) {
+        const toml::node* n = find(key);
+        if (!n) return def;
+        auto* b = n->as_boolean();
+        if (!b) wrongType(*n, key, "true or false");
+        return b->get();
+    }
+
+    std::string stringOf(const toml::node& n, std::string_view key, const std::string& form) const {
+        auto* s = n.as_string();
+        if (!s) wrongType(n, key, form);
+        return s->get();
+    }
+    std::string string(std::string_view key, const std::string& def, const std::string& form = "a string") {
+        const toml::node* n = find(key);
+        return n ? stringOf(*n, key, form) : def;
+    }
+
+    // One of `names` (an enum's spellings); returns its index.
+    std::size_t choiceOf(const toml::node& n, std::string_view key, const std::vector<std::string>& names) const {
+        const std::string form = "one of " + joinQuoted(names);
+        const std::string v = stringOf(n, key, form);
+        for (std::size_t i = 0; i < names.size(); ++i)
+            if (names[i] == v) return i;
+        std::string msg = keyPath(key) + ": unknown value \"" + v + "\"; expected " + form;
+        if (auto s = suggestion(v, names); !s.empty()) msg += " (did you mean \"" + s + "\"?)";
+        fail(n, msg);
+    }
+    std::size_t choice(std::string_view key, std::size_t def, const std::vector<std::string>& names) {
+        const toml::node* n = find(key);
+        return n ? choiceOf(*n, key, names) : def;
+    }
+
+    // [a, b, c], each number in r.
+    glm::dvec3 vec3(std::string_view key, const glm::dvec3& def, const Range& r) {
+        const toml::node* n = find(key);
+        if (!n) return def;
+        const std::string form = "an array of 3 numbers, each in " + r.describe();
+        auto* a = n->as_array();
+        if (!a) wrongType(*n, key, form);
+        if (a->size() != 3) fail(*n, keyPath(key) + ": expected " + form + ", got " + std::to_string(a->size()) + " elements");
+        glm::dvec3 v;
+        for (int i = 0; i < 3; ++i) v[i] = numberOf(*a->get(static_cast<std::size_t>(i)), std::string(key) + "[" + std::to_string(i) + "]", r);
+        return v;
+    }
+    glm::dvec3 colour(std::string_view key, const glm::dvec3& def) {
+        return vec3(key, def, closed(0.0, 1.0));
+    }
+
+    const toml::table* table(std::string_view key) {
+        const toml::node* n = find(key);
+        if (!n) return nullptr;
+        auto* t = n->as_table();
+        if (!t) wrongType(*n, key, "a table ([" + keyPath(key) + "])");
+        return t;
+    }
+
+    void finish() const {
+        std::vector<std::string> known(known_.begin(), known_.end());
+        for (auto&& [k, v] : t_) {
+            if (known_.count(std::string(k.str()))) continue;
+            std::string msg = "unknown key '" + keyPath(k.str()) + "'";
+            if (auto s = suggestion(k.str(), known); !s.empty()) msg += "; did you mean '" + s + "'?";
+            else msg += "; expected one of " + joinQuoted(known);
+            // A key made by an override has no source of its own; its value has.
+            failAt(k.source().begin.line ? k.source() : v.source(), file_, msg);
+        }
+    }
+
+private:
+    const toml::table& t_;
+    std::string path_;
+    const std::string& file_;
+    std::set<std::string> known_;
+};
+
+// Degrees of latitude and longitude, and heights, as every section takes them.
+const Range kLat = closed(-90.0, 90.0, "degrees");
+const Range kLon = closed(-360.0, 360.0, "degrees");
+const Range kAngle = closed(-3600.0, 3600.0, "degrees");
+const Range kHeight = closed(-500.0, 100000.0, "metres above the WGS84 ellipsoid");
+
+sim::Instant readInstant(TableReader& r, std::string_view key, sim::Instant def) {
+    const toml::node* n = r.find(key);
+    if (!n) return def;
+    const std::string form = "a UTC date-time (1950-2100), e.g. 2024-06-21T12:00:00Z";
+    try {
+        if (auto* dt = n->as_date_time()) {
+            const toml::date_time& v = dt->get();
+            const double sec = v.time.second + v.time.nanosecond * 1e-9;
+            sim::Instant t = sim::Instant::fromUtc(v.date.year, v.date.month, v.date.day, v.time.hour,
+                                                   v.time.minute, sec);
+            if (v.offset) t = t.plusSeconds(-60.0 * v.offset->minutes);
+            return t;
+        }
+        if (auto* s = n->as_string()) return sim::Instant::parseIso8601(s->get());
+    } catch (const InputError& e) {
+        r.fail(*n, r.keyPath(key) + ": " + e.what() + "; expected " + form);
+    }
+    r.wrongType(*n, key, form);
+}
+
+Material readMaterial(TableReader& r) {
+    Material m;
+    const glm::dvec3 c = r.colour("colour", glm::dvec3(m.colour));
+    m.colour = glm::vec3(c);
+    m.ambient = static_cast<float>(r.number("ambient", m.ambient, closed(0.0, 1.0)));
+    m.diffuse = static_cast<float>(r.number("diffuse", m.diffuse, closed(0.0, 1.0)));
+    m.specular = static_cast<float>(r.number("specular", m.specular, closed(0.0, 1.0)));
+    m.shininess = static_cast<float>(r.number("shininess", m.shininess, openLo(0.0, 10000.0)));
+    m.highlightThreshold = static_cast<float>(r.number("highlight_threshold", m.highlightThreshold, closed(0.0, 1.0)));
+    r.finish();
+    return m;
+}
+
+std::filesystem::path resolve(const std::filesystem::path& baseDir, const std::string& p) {
+    std::filesystem::path path(p);
+    if (path.is_relative()) path = baseDir / path;
+    return path.lexically_normal();
+}
+
+MotionConfig readMotion(TableReader& r, const std::filesystem::path& baseDir) {
+    MotionConfig m;
+    static const std::vector<std::string> kinds = {"static", "circle", "line", "figure-eight", "trajectory"};
+    m.kind = static_cast<MotionKind>(r.choiceOf(r.required("type", "type = one of " + joinQuoted(kinds)), "type", kinds));
+    switch (m.kind) {
+        case MotionKind::Static:
+            m.position.latDeg = r.numberOf(r.required("lat_deg", "lat_deg = <degrees>"), "lat_deg", kLat);
+            m.position.lonDeg = r.numberOf(r.required("lon_deg", "lon_deg = <degrees>"), "lon_deg", kLon);
+            m.position.heightM = r.number("height_m", 1000.0, kHeight);
+            m.attitude.headingDeg = r.number("heading_deg", 0.0, kAngle);
+            m.attitude.pitchDeg = r.number("pitch_deg", 0.0, closed(-90.0, 90.0, "degrees"));
+            m.attitude.rollDeg = r.number("roll_deg", 0.0, kAngle);
+            break;
+        case MotionKind::Circle:
+        case MotionKind::Line:
+        case MotionKind::FigureEight:
+            m.centreLatDeg = r.numberOf(r.required("centre_lat_deg", "centre_lat_deg = <degrees>"), "centre_lat_deg", kLat);
+            m.centreLonDeg = r.numberOf(r.required("centre_lon_deg", "centre_lon_deg = <degrees>"), "centre_lon_deg", kLon);
+            m.altitudeM = r.number("altitude_m", m.altitudeM, kHeight);
+            m.speedMps = r.number("speed_mps", m.speedMps, closed(0.0, 3000.0, "m/s"));
+            m.phaseDeg = r.number("phase_deg", 0.0, kAngle);
+            if (m.kind == MotionKind::Line) {
+                m.lengthM = r.number("length_m", m.lengthM, openLo(0.0, 1e7, "metres"));
+                m.headingDeg = r.number("heading_deg", 0.0, kAngle);
+            } else {
+                m.radiusM = r.number("radius_m", m.radiusM, openLo(0.0, 1e6, "metres"));
+                if (m.kind == MotionKind::Circle) m.clockwise = r.boolean("clockwise", false);
+            }
+            break;
+        case MotionKind::Trajectory: {
+            m.file = resolve(baseDir, r.stringOf(r.required("file", "file = \"path/to/recording\""), "file",
+                                                 "a path to a recording (ACMI, IGC, GPX, CSV)"));
+            m.objectId = r.stringOf(r.required("object", "object = \"<id in the file>\" or \"*\""), "object",
+                                    "the recording's object id, or \"*\" for all");
+            if (m.objectId.empty()) r.fail(*r.find("object"), r.keyPath("object") + ": expected an object id or \"*\", got an empty string");
+            m.alignToSceneStart = r.boolean("align_to_scene_start", true);
+            m.holdInGaps = r.boolean("hold_in_gaps", false);
+            break;
+        }
+    }
+    r.finish();
+    return m;
+}
+
+void readCamera(TableReader& r, CameraConfig& c) {
+    static const std::vector<std::string> modes = {"chase", "tower", "cockpit", "orbit"};
+    c.mode = static_cast<CameraMode>(r.choice("mode", static_cast<std::size_t>(c.mode), modes));
+    c.target = r.string("target", c.target, "an object name");
+    c.verticalFovDeg = r.number("fov_deg", c.verticalFovDeg, Range{1.0, 170.0, true, true, "degrees"});
+    c.nearM = r.number("near_m", c.nearM, openLo(0.0, 1000.0, "metres"));
+    if (const toml::table* t = r.table("chase")) {
+        TableReader s(*t, r.keyPath("chase"), r.file());
+        c.chaseDistanceM = s.number("distance_m", c.chaseDistanceM, closed(0.0, 1e5, "metres"));
+        c.chaseHeightM = s.number("height_m", c.chaseHeightM, closed(-1e5, 1e5, "metres"));
+        c.chaseTimeConstantS = s.number("time_constant_s", c.chaseTimeConstantS, closed(0.0, 60.0, "seconds"));
+        s.finish();
+    }
+    if (const toml::table* t = r.table("tower")) {
+        TableReader s(*t, r.keyPath("tower"), r.file());
+        c.tower.latDeg = s.numberOf(s.required("lat_deg", "lat_deg = <degrees>"), "lat_deg", kLat);
+        c.tower.lonDeg = s.numberOf(s.required("lon_deg", "lon_deg = <degrees>"), "lon_deg", kLon);
+        c.tower.heightM = s.number("height_m", c.tower.heightM, kHeight);
+        s.finish();
+    } else if (c.mode == CameraMode::Tower) {
+        r.failHere("camera.mode = \"tower\" needs a [camera.tower] table with lat_deg and lon_deg");
+    }
+    if (const toml::table* t = r.table("cockpit")) {
+        TableReader s(*t, r.keyPath("cockpit"), r.file());
+        c.cockpitOffsetBodyM = s.vec3("offset_body_m", c.cockpitOffsetBodyM, closed(-1000.0, 1000.0, "metres"));
+        s.finish();
+    }
+    if (const toml::table* t = r.table("orbit")) {
+        TableReader s(*t, r.keyPath("orbit"), r.file());
+        c.orbitAzimuthDeg = s.number("azimuth_deg", c.orbitAzimuthDeg, kAngle);
+        c.orbitElevationDeg = s.number("elevation_deg", c.orbitElevationDeg, closed(-90.0, 90.0, "degrees"));
+        c.orbitDistanceM = s.number("distance_m", c.orbitDistanceM, openLo(0.0, 1e7, "metres"));
+        c.orbitRateDegPerS = s.number("rate_deg_per_s", c.orbitRateDegPerS, closed(-3600.0, 3600.0, "degrees per second"));
+        s.finish();
+    }
+    r.finish();
+}
+
+// Moves `src` into `dst`, table into table, so that the moved nodes keep their source.
+void mergeTable(toml::table& dst, toml::table& src);
+
+void assignInto(toml::table& dst, const toml::key& k, toml::node& v) {
+    v.visit([&](auto& n) { dst.insert_or_assign(k, std::move(n)); });
+}
+
+void mergeNode(toml::table& parent, const toml::key& k, toml::node& v, const std::string& name) {
+    toml::node* existing = parent.get(k.str());
+    if (existing && existing->is_table() && v.is_table()) {
+        mergeTable(*existing->as_table(), *v.as_table());
+        return;
+    }
+    if (existing && existing->is_array() && v.is_table()) {
+        // objects.2.count: a numbered key indexes an array of tables.
+        toml::array& arr = *existing->as_array();
+        for (auto&& [ik, iv] : *v.as_table()) {
+            const std::string& idx = std::string(ik.str());
+            std::size_t pos = 0;
+            bool digits = !idx.empty() && std::all_of(idx.begin(), idx.end(), [](char c) { return c >= '0' && c <= '9'; });
+            if (digits) pos = std::stoul(idx);
+            if (!digits || pos >= arr.size()) {
+                throw InputError(name, 0, 0, "'" + std::string(k.str()) + "' is an array of " + std::to_string(arr.size()) +
+                                                 "; expected an index in [0, " + std::to_string(arr.size()) +
+                                                 "), got '" + idx + "'");
+            }
+            toml::node* elem = arr.get(pos);
+            if (elem->is_table() && iv.is_table()) {
+                mergeTable(*elem->as_table(), *iv.as_table());
+            } else {
+                iv.visit([&](auto& n) { arr.replace(arr.cbegin() + static_cast<std::ptrdiff_t>(pos), std::move(n)); });
+            }
+        }
+        return;
+    }
+    assignInto(parent, k, v);
+}
+
+void mergeTable(toml::table& dst, toml::table& src) {
+    const std::string name = src.source().path ? *src.source().path : std::string("--set");
+    for (auto&& [k, v] : src) mergeNode(dst, k, v, name);
+}
+
+void applyOverride(toml::table& root, const std::string& text) {
+    const std::string name = std::string(kOverridePrefix) + text;
+    const std::size_t eq = text.find('=');
+    if (eq == std::string::npos || eq == 0) {
+        throw InputError(name, 0, 0, "expected section.key=value");
+    }
+    const std::string key = text.substr(0, eq), value = text.substr(eq + 1);
+    toml::table parsed;
+    try {
+        parsed = toml::parse(key + " = " + value, name);
+    } catch (const toml::parse_error& first) {
+        // A bare word is taken as a string (camera.mode=orbit), unless it looks like an
+        // attempt at a TOML value: then the TOML error is the helpful one.
+        const bool bare = !value.empty() && value.find_first_of("\"'[]{}\\\n") == std::string::npos;
+        try {
+            if (!bare) throw first;
+            parsed = toml::parse(key + " = \"" + value + "\"", name);
+        } catch (const toml::parse_error&) {
+            throw InputError(name, 0, 0, std::string(first.description()) + "; expected section.key=<TOML value>");
+        }
+    }
+    mergeTable(root, parsed);
+}
+
+SceneConfig check(const toml::table& root, const std::string& file, const std::filesystem::path& baseDir) {
+    SceneConfig cfg;
+    cfg.source = file;
+    TableReader top(root, "", file);
+
+    if (const toml::table* t = top.table("origin")) {
+        TableReader r(*t, "origin", file);
+        cfg.origin.latDeg = r.numberOf(r.required("lat_deg", "lat_deg = <degrees>"), "lat_deg", kLat);
+        cfg.origin.lonDeg = r.numberOf(r.required("lon_deg", "lon_deg = <degrees>"), "lon_deg", kLon);
+        cfg.origin.heightM = r.number("height_m", 0.0, kHeight);
+        r.finish();
+    } else {
+        top.failHere("the file has no [origin] table; expected [origin] with lat_deg, lon_deg (and height_m)");
+    }
+    if (const toml::table* t = top.table("time")) {
+        TableReader r(*t, "time", file);
+        cfg.time.startUtc = readInstant(r, "start_utc", cfg.time.startUtc);
+        cfg.time.rate = r.number("rate", cfg.time.rate, closed(0.0, 1e4, "simulated seconds per second"));
+        cfg.time.stepHz = r.number("step_hz", cfg.time.stepHz, closed(1.0, 10000.0, "Hz"));
+        r.finish();
+    }
+    if (const toml::table* t = top.table("sun")) {
+        TableReader r(*t, "sun", file);
+        cfg.sun.enabled = r.boolean("enabled", cfg.sun.enabled);
+        cfg.sun.colour = r.colour("colour", cfg.sun.colour);
+        cfg.sun.intensity = r.number("intensity", cfg.sun.intensity, closed(0.0, 100.0));
+        r.finish();
+    }
+    if (const toml::node* n = top.find("lights")) {
+        auto* arr = n->as_array();
+        if (!arr || !arr->is_array_of_tables()) top.wrongType(*n, "lights", "an array of tables ([[lights]])");
+        if (arr->size() > static_cast<std::size_t>(kMaxExtraLights)) {
+            top.fail(*n, "lights: " + std::to_string(arr->size()) + " lights; expected at most " +
+                             std::to_string(kMaxExtraLights) + " (the renderer takes 4 with the sun)");
+        }
+        for (std::size_t i = 0; i < arr->size(); ++i) {
+            TableReader r(*arr->get(i)->as_table(), "lights[" + std::to_string(i) + "]", file);
+            LightConfig l;
+            const glm::dvec3 d = r.vec3("toward_enu", l.towardLightEnu, closed(-1e6, 1e6));
+            if (glm::length(d) < 1e-9) r.fail(*r.find("toward_enu"), r.keyPath("toward_enu") + ": expected a non-zero direction");
+            l.towardLightEnu = glm::normalize(d);
+            l.colour = r.colour("colour", l.colour);
+            l.intensity = r.number("intensity", l.intensity, closed(0.0, 100.0));
+            r.finish();
+            cfg.lights.push_back(l);
+        }
+    }
+    if (const toml::table* t = top.table("ground")) {
+        TableReader r(*t, "ground", file);
+        cfg.ground.enabled = r.boolean("enabled", cfg.ground.enabled);
+        cfg.ground.colour = r.colour("colour", cfg.ground.colour);
+        cfg.ground.heightM = r.number("height_m", cfg.ground.heightM, closed(-500.0, 9000.0, "metres"));
+        cfg.ground.halfSizeM = r.number("half_size_m", cfg.ground.halfSizeM, closed(1.0, 1e6, "metres"));
+        r.finish();
+    }
+    if (const toml::table* t = top.table("sky")) {
+        TableReader r(*t, "sky", file);
+        cfg.sky.day = r.colour("day", cfg.sky.day);
+        cfg.sky.twilight = r.colour("twilight", cfg.sky.twilight);
+        cfg.sky.night = r.colour("night", cfg.sky.night);
+        cfg.sky.dayElevationDeg = r.number("day_elevation_deg", cfg.sky.dayElevationDeg, openLo(0.0, 90.0, "degrees"));
+        cfg.sky.nightElevationDeg = r.number("night_elevation_deg", cfg.sky.nightElevationDeg, Range{-90.0, 0.0, false, true, "degrees"});
+        cfg.sky.ambientDay = r.number("ambient_day", cfg.sky.ambientDay, closed(0.0, 10.0));
+        cfg.sky.ambientNight = r.number("ambient_night", cfg.sky.ambientNight, closed(0.0, 10.0));
+        r.finish();
+    }
+    std::map<std::string, Material> materials;
+    if (const toml::table* t = top.table("materials")) {
+        TableReader r(*t, "materials", file);
+        for (auto&& [k, v] : *t) {
+            const std::string name(k.str());
+            r.find(name);  // every name is a key of its own
+            auto* mt = v.as_table();
+            if (!mt) r.wrongType(v, name, "a table ([materials." + name + "])");
+            TableReader mr(*mt, "materials." + name, file);
+            materials[name] = readMaterial(mr);
+        }
+        r.finish();
+    }
+    if (const toml::table* t = top.table("output")) {
+        TableReader r(*t, "output", file);
+        cfg.output.width = r.integer("width", cfg.output.width, 1, kMaxOutputPx);
+        cfg.output.height = r.integer("height", cfg.output.height, 1, kMaxOutputPx);
+        cfg.output.frames = r.integer("frames", cfg.output.frames, 1, 10000000);
+        cfg.output.frameRateHz = r.number("frame_rate_hz", cfg.output.frameRateHz, openLo(0.0, 1000.0, "Hz"));
+        r.finish();
+    }
+    if (const toml::table* t = top.table("budget")) {
+        TableReader r(*t, "budget", file);
+        cfg.frameBudgetMs = r.number("frame_ms", cfg.frameBudgetMs, openLo(0.0, 10000.0, "milliseconds"));
+        r.finish();
+    }
+
+    const toml::node& objs = top.required("objects", "one or more [[objects]] tables");
+    auto* arr = objs.as_array();
+    if (!arr || !arr->is_array_of_tables() || arr->empty()) top.wrongType(objs, "objects", "one or more [[objects]] tables");
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < arr->size(); ++i) {
+        const toml::table& ot = *arr->get(i)->as_table();
+        TableReader r(ot, "objects[" + std::to_string(i) + "]", file);
+        ObjectConfig o;
+        o.name = r.string("name", "object" + std::to_string(i), "a name (unique)");
+        if (o.name.empty() || o.name.find('#') != std::string::npos) {
+            r.fail(*r.find("name"), r.keyPath("name") + ": expected a non-empty name without '#' (copies are named name#k)");
+        }
+        if (!names.insert(o.name).second) r.fail(*r.find("name"), r.keyPath("name") + ": \"" + o.name + "\" is already used; expected a unique name");
+        o.model = resolve(baseDir, r.stringOf(r.required("model", "model = \"path/to/mesh.obj\""), "model",
+                                              "a mesh path (.obj, .off, .ply, .stl)"));
+        o.scale = r.number("scale", 1.0, openLo(0.0, 1e6));
+        if (const toml::node* mn = r.find("material")) {
+            if (auto* ms = mn->as_string()) {
+                auto it = materials.find(ms->get());
+                if (it == materials.end()) {
+                    std::vector<std::string> known;
+                    for (auto& [k, v] : materials) known.push_back(k);
+                    std::string msg = r.keyPath("material") + ": no material \"" + ms->get() + "\" in [materials]";
+                    if (auto s = suggestion(ms->get(), known); !s.empty()) msg += " (did you mean \"" + s + "\"?)";
+                    else msg += "; expected one of " + (known.empty() ? std::string("(none defined)") : joinQuoted(known));
+                    r.fail(*mn, msg);
+                }
+                o.material = it->second;
+            } else if (auto* mt = mn->as_table()) {
+                TableReader mr(*mt, r.keyPath("material"), file);
+                o.material = readMaterial(mr);
+            } else {
+                r.wrongType(*mn, "material", "a material name or an inline table");
+            }
+        }
+        o.count = r.integer("count", 1, 1, 100000);
+        o.offsetEnuM = r.vec3("offset_enu_m", glm::dvec3(0.0), closed(-1e6, 1e6, "metres"));
+        o.offsetStepEnuM = r.vec3("offset_step_enu_m", glm::dvec3(0.0), closed(-1e6, 1e6, "metres"));
+        const toml::table* mt = r.table("motion");
+        if (!mt) r.failHere("[" + r.path() + "] has no [objects.motion] table; expected motion = { type = \"static\" | \"circle\" | \"line\" | \"figure-eight\" | \"trajectory\", ... }");
+        TableReader mr(*mt, r.keyPath("motion"), file);
+        o.motion = readMotion(mr, baseDir);
+        if (o.motion.kind == MotionKind::Trajectory && o.count != 1) {
+            r.fail(*r.find("count"), r.keyPath("count") + ": expected 1 for a trajectory (use object = \"*\" for every recorded object)");
+        }
+        const bool closedPath = o.motion.kind == MotionKind::Circle || o.motion.kind == MotionKind::FigureEight;
+        o.phaseStepDeg = r.number("phase_step_deg", closedPath ? 360.0 / o.count : 0.0, kAngle);
+        r.finish();
+        cfg.objects.push_back(std::move(o));
+    }
+    if (const toml::table* t = top.table("camera")) {
+        TableReader r(*t, "camera", file);
+        readCamera(r, cfg.camera);
+    }
+    top.finish();
+
+    // The target must name an object (or a copy of one).
+    if (!cfg.camera.target.empty()) {
+        bool found = false;
+        std::vector<std::string> candidates;
+        for (const auto& o : cfg.objects) {
+            candidates.push_back(o.name);
+            if (cfg.camera.target == o.name) found = true;
+            const auto hash = cfg.camera.target.find('#');
+            if (hash != std::string::npos && cfg.camera.target.substr(0, hash) == o.name &&
+                o.motion.kind == MotionKind::Trajectory && o.motion.objectId == "*") {
+                found = true;  // a recorded id: World checks it when it reads the file
+            } else if (hash != std::string::npos && cfg.camera.target.substr(0, hash) == o.name) {
+                const std::string k = cfg.camera.target.substr(hash + 1);
+                found = !k.empty() && std::all_of(k.begin(), k.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
+                        k.size() < 7 && std::stoi(k) < o.count;
+            }
+        }
+        if (!found) {
+            const toml::node* n = root.at_path("camera.target").node();
+            std::string msg = "camera.target: no object \"" + cfg.camera.target + "\"";
+            if (auto s = suggestion(cfg.camera.target, candidates); !s.empty()) msg += " (did you mean \"" + s + "\"?)";
+            else msg += "; expected an object's name, or name#k for its copy k";
+            failAt(n ? n->source() : root.source(), file, msg);
+        }
+    }
+    if (cfg.sky.nightElevationDeg >= cfg.sky.dayElevationDeg) {
+        top.failHere("sky: night_elevation_deg must be below day_elevation_deg");
+    }
+    return cfg;
+}
+
+}  // namespace
+
+SceneConfig parseSceneText(std::string_view text, const std::string& name, const std::filesystem::path& baseDir,
+                           const std::vector<std::string>& overrides) {
+    toml::table root;
+    try {
+        root = toml::parse(text, name);
+    } catch (const toml::parse_error& e) {
+        failAt(e.source(), name, std::string(e.description()) + " (the file is not valid TOML)");
+    }
+    for (const auto& o : overrides) applyOverride(root, o);
+    return check(root, name, baseDir);
+}
+
+SceneConfig loadSceneFile(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path.string(), 0, 0, "cannot open the scene file; expected a readable TOML file");
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return parseSceneText(ss.str(), path.string(), path.parent_path(), overrides);
+}
+
+}  // namespace skylit::scene
