@@ -289,6 +289,17 @@ int runShadingBench(const ShadingBenchOptions& opt) {
            << fmt(r.err.meanAbs, 2) << " | " << fmt(r.errHighlight.psnrDb, 1) << " | "
            << (r.hasAnalytic ? fmt(r.errAnalytic.psnrDb, 1) : "") << " |\n";
     }
+    md << "\n## Reading the figures\n\n"
+          "- `phong` is the reference (per-pixel normal, per-pixel V), so its own error is zero.\n"
+          "- `lighttex` is the paper, faithful: diffuse comes from n.H, not n.L, and with the bench light "
+          "35 degrees from the view that shifts the whole diffuse gradient; the highlight is the paper's hard "
+          "threshold (light colour above it); V is one per object. Its low PSNR is the method's, not a bug: "
+          "the paper showed images but never measured this.\n"
+          "- `lighttex-split` is the paper corrected: exact diffuse per vertex, the specular lobe from the "
+          "shared texture, the normal turned per vertex onto the object's bisector frame (docs/rendering.md).\n"
+          "- `gouraud` loses the highlight between vertices; `flat` is one colour per face.\n"
+          "- The analytic column compares with the exact sphere, so it includes the tessellation's own error, "
+          "which `phong` has too.\n";
     auto find = [&](const std::string& scene, int w, const std::string& mode) -> const Row* {
         for (const Row& r : rows)
             if (r.scene == scene && r.width == w && r.mode == mode) return &r;
