@@ -34,7 +34,11 @@ INSTANTIATE_TEST_SUITE_P(BenchScenes, UvSphereCounts,
                                            SphereCase{21, 40, 1600},
                                            SphereCase{64, 127, 16002},
                                            SphereCase{201, 400, 160000},
-                                           SphereCase{633, 1266, 1600224}));
+                                           SphereCase{633, 1266, 1600224}),
+                         // Stable names: ctest discovers tests by name at build time.
+                         [](const ::testing::TestParamInfo<SphereCase>& p) {
+                             return "tris" + std::to_string(p.param.triangles);
+                         });
 
 TEST(UvSphere, EveryTriangleFacesOutward) {
     for (const auto& [s, l] : {std::pair{3, 4}, std::pair{6, 16}, std::pair{21, 40}}) {
