@@ -1,0 +1,361 @@
+// World: loads what a SceneConfig names and evaluates every object's motion per instant.
+// Each motion kind is one small class with a single at(t) returning the object's pose;
+// the paths are closed-form functions of the distance flown, so no state is carried
+// between frames and a snapshot at t is the same whatever came before.
+#include "scene/world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+
+#include "scene/mesh_io.h"
+#include "sim/error.h"
+#include "sim/trajectory.h"
+#include "sim/trajectory_interp.h"
+
+namespace skylit::scene {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegToRad = kPi / 180.0;
+
+double lerp(double a, double b, double u) { return a + (b - a) * u; }
+
+// The pose of a body at ecefM whose attitude is `hpr` in its own NED frame.
+BodyPose poseFromOwnNed(const SceneFrame& frame, const glm::dvec3& ecefM, const sim::Geodetic& at,
+                        const sim::HeadingPitchRoll& hpr) {
+    BodyPose p;
+    p.ecefM = ecefM;
+    p.geodetic = at;
+    const glm::dquat ecefFromBody = sim::ecefFromBodyQuat(at, hpr);
+    p.enuFromBody = glm::normalize(glm::quat_cast(frame.enuFromEcef) * ecefFromBody);
+    return p;
+}
+}  // namespace
+
+glm::dvec3 skyColourAt(const SkyConfig& sky, double e) {
+    if (e >= sky.dayElevationDeg) return sky.day;
+    if (e >= 0.0) return glm::mix(sky.twilight, sky.day, e / sky.dayElevationDeg);
+    if (e > sky.nightElevationDeg) return glm::mix(sky.twilight, sky.night, e / sky.nightElevationDeg);
+    return sky.night;
+}
+
+double ambientAt(const SkyConfig& sky, double e) {
+    if (e >= 0.0) return sky.ambientDay;
+    if (e > sky.nightElevationDeg) return lerp(sky.ambientDay, sky.ambientNight, e / sky.nightElevationDeg);
+    return sky.ambientNight;
+}
+
+double sunLightFraction(double e) { return std::clamp(e / 2.0, 0.0, 1.0); }
+
+TriangleMesh makeGroundGrid(double halfSizeM, int cells) {
+    SKYLIT_CHECK(cells >= 1 && halfSizeM > 0.0);
+    TriangleMesh m;
+    m.name = "ground";
+    const int n = cells + 1;
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const double x = -halfSizeM + 2.0 * halfSizeM * i / cells;
+            const double y = -halfSizeM + 2.0 * halfSizeM * j / cells;
+            m.positions.emplace_back(static_cast<float>(x), static_cast<float>(y), 0.0f);
+            m.normals.emplace_back(0.0f, 0.0f, 1.0f);
+        }
+    for (int j = 0; j < cells; ++j)
+        for (int i = 0; i < cells; ++i) {
+            const auto v = static_cast<std::uint32_t>(j * n + i);
+            const auto up = static_cast<std::uint32_t>(n);
+            m.indices.insert(m.indices.end(), {v, v + 1, v + 1 + up, v, v + 1 + up, v + up});
+        }
+    return m;
+}
+
+struct World::Motion {
+    virtual ~Motion() = default;
+    // nullopt: no state at t (a trajectory outside its span or in a gap).
+    virtual std::optional<BodyPose> at(sim::Instant t, double sceneSeconds) const = 0;
+};
+
+namespace {
+
+class StaticMotion final : public World::Motion {
+public:
+    StaticMotion(const SceneFrame& frame, const MotionConfig& m, const glm::dvec3& offsetEnuM) {
+        const glm::dvec3 ecef = sim::ecefFromGeodetic(m.position) +
+                                sim::ecefFromEnu(m.position.latDeg, m.position.lonDeg) * offsetEnuM;
+        pose_ = poseFromOwnNed(frame, ecef, sim::geodeticFromEcef(ecef), m.attitude);
+    }
+    std::optional<BodyPose> at(sim::Instant, double) const override { return pose_; }
+
+private:
+    BodyPose pose_;
+};
+
+// A point on a path in the ENU frame at its centre: position (east, north), unit tangent
+// and signed curvature (1/m, positive turning left, i.e. counter-clockwise from above).
+struct PathPoint {
+    double e, n, te, tn, curvature;
+};
+
+class ScriptedMotion final : public World::Motion {
+public:
+    ScriptedMotion(const SceneFrame& frame, const MotionConfig& m, const glm::dvec3& offsetEnuM, double phaseDeg)
+        : frame_(frame), m_(m), offset_(offsetEnuM) {
+        const sim::Geodetic centre{m.centreLatDeg, m.centreLonDeg, 0.0};
+        centreGround_ = sim::ecefFromGeodetic(centre);
+        ecefFromCentreEnu_ = sim::ecefFromEnu(m.centreLatDeg, m.centreLonDeg);
+        switch (m.kind) {
+            case MotionKind::Circle: length_ = 2.0 * kPi * m.radiusM; break;
+            case MotionKind::FigureEight: length_ = 4.0 * kPi * m.radiusM; break;
+            default: length_ = m.lengthM; break;
+        }
+        startS_ = (m.phaseDeg + phaseDeg) / 360.0 * length_;
+    }
+
+    PathPoint pathAt(double s) const {
+        const double r = m_.radiusM;
+        switch (m_.kind) {
+            case MotionKind::Circle: {
+                if (!m_.clockwise) {
+                    const double a = s / r;
+                    return {r * std::cos(a), r * std::sin(a), -std::sin(a), std::cos(a), 1.0 / r};
+                }
+                const double a = -s / r;
+                return {r * std::cos(a), r * std::sin(a), std::sin(a), -std::cos(a), -1.0 / r};
+            }
+            case MotionKind::FigureEight: {
+                // East circle counter-clockwise from the centre (its west point, heading
+                // south), then the west circle clockwise from the centre (its east point,
+                // also heading south): the tangent is continuous where they meet.
+                const double half = 2.0 * kPi * r;
+                if (s < half) {
+                    const double a = kPi + s / r;
+                    return {r + r * std::cos(a), r * std::sin(a), -std::sin(a), std::cos(a), 1.0 / r};
+                }
+                const double a = -(s - half) / r;
+                return {-r + r * std::cos(a), r * std::sin(a), std::sin(a), -std::cos(a), -1.0 / r};
+            }
+            default: {
+                const double h = m_.headingDeg * kDegToRad;
+                const double d = s - 0.5 * m_.lengthM;
+                return {d * std::sin(h), d * std::cos(h), std::sin(h), std::cos(h), 0.0};
+            }
+        }
+    }
+
+    std::optional<BodyPose> at(sim::Instant, double sceneSeconds) const override {
+        double s = std::fmod(startS_ + m_.speedMps * sceneSeconds, length_);
+        if (s < 0.0) s += length_;
+        const PathPoint p = pathAt(s);
+        // Lay the point out on the centre's tangent plane, then put it back at the path's
+        // altitude above the ellipsoid along its own normal: a plane 5 km out is 2 m high.
+        const double heightM = m_.altitudeM + offset_.z;
+        const glm::dvec3 onPlane =
+            centreGround_ + ecefFromCentreEnu_ * glm::dvec3(p.e + offset_.x, p.n + offset_.y, 0.0);
+        sim::Geodetic g = sim::geodeticFromEcef(onPlane);
+        g.heightM = heightM;
+        const glm::dvec3 ecef = sim::ecefFromGeodetic(g);
+        // Heading in the object's own NED frame, from the path's tangent.
+        const glm::dvec3 tangentNed =
+            sim::nedFromEcef(g.latDeg, g.lonDeg) * (ecefFromCentreEnu_ * glm::dvec3(p.te, p.tn, 0.0));
+        sim::HeadingPitchRoll hpr;
+        hpr.headingDeg = std::atan2(tangentNed.y, tangentNed.x) / kDegToRad;
+        hpr.pitchDeg = 0.0;
+        // Coordinated turn: bank so that lift balances gravity and the centripetal force;
+        // a left turn (positive curvature) is a left wing down, negative roll.
+        hpr.rollDeg = -std::atan(m_.speedMps * m_.speedMps * p.curvature / kStandardGravity) / kDegToRad;
+        return poseFromOwnNed(frame_, ecef, g, hpr);
+    }
+
+private:
+    SceneFrame frame_;
+    MotionConfig m_;
+    glm::dvec3 offset_;
+    glm::dvec3 centreGround_{0.0};
+    glm::dmat3 ecefFromCentreEnu_{1.0};
+    double length_ = 1.0;
+    double startS_ = 0.0;
+};
+
+class TrajectoryMotion final : public World::Motion {
+public:
+    TrajectoryMotion(const SceneFrame& frame, const sim::TrajectoryObject& object, sim::GapPolicy gaps,
+                     std::int64_t recordingMinusSceneNs)
+        : frame_(frame), interp_(object, gaps), shiftNs_(recordingMinusSceneNs) {}
+
+    std::optional<BodyPose> at(sim::Instant t, double) const override {
+        const auto s = interp_.at(t.plusNanoseconds(shiftNs_));
+        if (!s) return std::nullopt;
+        BodyPose p;
+        p.ecefM = s->ecefM;
+        p.geodetic = s->position;
+        if (s->hasAttitude) {
+            p.enuFromBody = glm::normalize(glm::quat_cast(frame_.enuFromEcef) * s->ecefFromBody);
+        } else {
+            // No attitude at all (a single fixed sample): level, heading along the track.
+            const glm::dvec3 vNed = sim::nedFromEcef(s->position.latDeg, s->position.lonDeg) * s->ecefVelocityMps;
+            sim::HeadingPitchRoll hpr;
+            if (std::hypot(vNed.x, vNed.y) > 1e-3) hpr.headingDeg = std::atan2(vNed.y, vNed.x) / kDegToRad;
+            p = poseFromOwnNed(frame_, s->ecefM, s->position, hpr);
+        }
+        return p;
+    }
+
+private:
+    SceneFrame frame_;
+    sim::TrajectoryInterpolator interp_;
+    std::int64_t shiftNs_;
+};
+
+}  // namespace
+
+World::World(const SceneConfig& config)
+    : config_(config), frame_(config.origin), meshes_(std::make_shared<MeshLibrary>()) {
+    std::map<std::string, const TriangleMesh*> meshByPath;
+    std::map<std::string, std::shared_ptr<sim::Trajectory>> recordings;
+    auto meshFor = [&](const ObjectConfig& o) {
+        const std::string key = o.model.string();
+        auto it = meshByPath.find(key);
+        if (it != meshByPath.end()) return it->second;
+        TriangleMesh mesh;
+        try {
+            mesh = loadMesh(o.model);
+        } catch (const InputError& e) {
+            throw InputError(config_.source, 0, 0, "object \"" + o.name + "\": model: " + e.what());
+        }
+        meshes_->meshes.push_back(std::make_unique<TriangleMesh>(std::move(mesh)));
+        return meshByPath[key] = meshes_->meshes.back().get();
+    };
+    auto add = [&](const std::string& name, const ObjectConfig& o, std::unique_ptr<Motion> motion) {
+        ObjectState s;
+        s.id = static_cast<std::uint32_t>(names_.size());
+        s.mesh = meshFor(o);
+        s.material = o.material;
+        s.scale = o.scale;
+        names_.push_back(name);
+        base_.push_back(s);
+        motions_.push_back(std::move(motion));
+    };
+
+    for (const ObjectConfig& o : config_.objects) {
+        const MotionConfig& m = o.motion;
+        if (m.kind == MotionKind::Trajectory) {
+            auto& rec = recordings[m.file.string()];
+            if (!rec) {
+                try {
+                    rec = std::make_shared<sim::Trajectory>(sim::loadTrajectory(m.file.string()));
+                } catch (const InputError& e) {
+                    throw InputError(config_.source, 0, 0, "object \"" + o.name + "\": trajectory: " + e.what());
+                }
+            }
+            // One time shift for the whole recording keeps its objects in step.
+            sim::Instant first = rec->objects.front().samples.front().t;
+            for (const auto& ro : rec->objects) first = std::min(first, ro.samples.front().t);
+            const std::int64_t shift = m.alignToSceneStart ? first.nanosecondsSince(config_.time.startUtc) : 0;
+            const auto gaps = m.holdInGaps ? sim::GapPolicy::Hold : sim::GapPolicy::Hide;
+            bool found = false;
+            for (const auto& ro : rec->objects) {
+                if (m.objectId != "*" && ro.id != m.objectId) continue;
+                found = true;
+                add(m.objectId == "*" ? o.name + "#" + ro.id : o.name, o,
+                    std::make_unique<TrajectoryMotion>(frame_, ro, gaps, shift));
+            }
+            if (!found) {
+                std::string ids;
+                for (std::size_t i = 0; i < rec->objects.size() && i < 20; ++i) ids += (i ? ", " : "") + rec->objects[i].id;
+                throw InputError(config_.source, 0, 0, "object \"" + o.name + "\": the recording " + m.file.string() +
+                                                           " has no object \"" + m.objectId + "\"; expected one of " + ids);
+            }
+            continue;
+        }
+        for (int k = 0; k < o.count; ++k) {
+            const glm::dvec3 offset = o.offsetEnuM + static_cast<double>(k) * o.offsetStepEnuM;
+            std::unique_ptr<Motion> motion;
+            if (m.kind == MotionKind::Static) motion = std::make_unique<StaticMotion>(frame_, m, offset);
+            else motion = std::make_unique<ScriptedMotion>(frame_, m, offset, k * o.phaseStepDeg);
+            add(o.count > 1 ? o.name + "#" + std::to_string(k) : o.name, o, std::move(motion));
+        }
+    }
+
+    // The camera target: a name, or name#k / name#id; a bare name of copies means copy 0.
+    const std::string& target = config_.camera.target;
+    bool found = target.empty();
+    for (std::size_t i = 0; i < names_.size() && !found; ++i) {
+        if (names_[i] == target || names_[i] == target + "#0") {
+            cameraTarget_ = static_cast<std::uint32_t>(i);
+            found = true;
+        }
+    }
+    if (!found) {
+        throw InputError(config_.source, 0, 0, "camera.target: no object \"" + target +
+                                                   "\" (a recorded id must be one of the recording's)");
+    }
+    camera_ = CameraRig(config_.camera);
+
+    if (config_.ground.enabled) {
+        meshes_->meshes.push_back(std::make_unique<TriangleMesh>(makeGroundGrid(config_.ground.halfSizeM, 32)));
+        ground_.id = static_cast<std::uint32_t>(names_.size());
+        ground_.mesh = meshes_->meshes.back().get();
+        ground_.material.colour = glm::vec3(config_.ground.colour);
+        ground_.material.ambient = 0.3f;
+        ground_.material.diffuse = 0.7f;
+        ground_.material.specular = 0.0f;
+        ground_.material.shininess = 1.0f;
+        const sim::Geodetic at{config_.origin.latDeg, config_.origin.lonDeg, config_.ground.heightM};
+        ground_.pose.ecefM = sim::ecefFromGeodetic(at);
+        ground_.pose.geodetic = at;
+        // The mesh is in ENU axes; the body frame here is the scene ENU frame itself.
+        ground_.pose.enuFromBody = glm::dquat(1.0, 0.0, 0.0, 0.0);
+    }
+}
+
+World::~World() = default;
+
+sim::Instant World::instantOfFrame(std::int64_t frame) const {
+    return config_.time.startUtc.plusSeconds(static_cast<double>(frame) / config_.output.frameRateHz * config_.time.rate);
+}
+
+Snapshot World::snapshot(sim::Instant t) {
+    Snapshot s;
+    s.t = t;
+    s.sceneSeconds = t.secondsSince(config_.time.startUtc);
+    s.frame = frame_;
+    s.meshes = meshes_;
+    s.objects.reserve(base_.size());
+    for (std::size_t i = 0; i < base_.size(); ++i) {
+        ObjectState o = base_[i];
+        if (auto p = motions_[i]->at(t, s.sceneSeconds)) o.pose = *p;
+        else o.visible = false;
+        s.objects.push_back(o);
+    }
+
+    // While the target is hidden (a recorded gap) the camera stays on its last pose; before
+    // it was ever seen, on the scene origin, level and facing north.
+    const ObjectState& target = s.objects[cameraTarget_];
+    if (target.visible) {
+        lastTargetPose_ = target.pose;
+    } else if (!lastTargetPose_) {
+        BodyPose origin;
+        origin.ecefM = frame_.originEcefM;
+        origin.geodetic = frame_.origin;
+        origin.enuFromBody = glm::quat_cast(frame_.enuFromLocalEnu(frame_.origin.latDeg, frame_.origin.lonDeg) *
+                                            sim::enuFromNed());
+        lastTargetPose_ = origin;
+    }
+    s.camera = camera_.update(frame_, s.sceneSeconds, *lastTargetPose_);
+
+    s.sun = sun_.direction(config_.origin, t);
+    const double elevation = s.sun.elevationDeg;
+    s.skyColour = skyColourAt(config_.sky, elevation);
+    s.ambient = ambientAt(config_.sky, elevation);
+    const double fraction = config_.sun.enabled ? sunLightFraction(elevation) : 0.0;
+    if (fraction > 0.0) {
+        s.lights.push_back({s.sun.enu, config_.sun.colour, config_.sun.intensity * fraction});
+    }
+    for (const LightConfig& l : config_.lights) s.lights.push_back({l.towardLightEnu, l.colour, l.intensity});
+    s.groundVisible = config_.ground.enabled;
+    s.ground = ground_;
+    return s;
+}
+
+}  // namespace skylit::scene

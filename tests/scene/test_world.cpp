@@ -1,0 +1,205 @@
+// World and Snapshot: meshes loaded once and shared, scripted paths flown at their
+// altitude, radius and speed with coordinated roll, attitudes in each object's own NED
+// frame (the 2.7 degree case at 300 km), trajectories matching the interpolator, the sky
+// and the sun by elevation, and located errors for what cannot be loaded.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "scene/scene_file.h"
+#include "scene/world.h"
+#include "sim/error.h"
+#include "sim/geodesy.h"
+#include "sim/trajectory.h"
+#include "sim/trajectory_interp.h"
+
+namespace {
+
+using namespace skylit::scene;
+using skylit::InputError;
+using skylit::sim::Geodetic;
+using skylit::sim::Instant;
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+const std::filesystem::path kRoot(SKYLIT_SOURCE_DIR);
+
+SceneConfig sceneWith(const std::string& objects, const std::vector<std::string>& overrides = {}) {
+    const std::string text = "[origin]\nlat_deg = 47.0\nlon_deg = 8.0\n[time]\nstart_utc = 2024-06-21T10:00:00Z\n" +
+                             objects;
+    return parseSceneText(text, "test.toml", kRoot, overrides);
+}
+
+double angleDeg(const glm::dvec3& a, const glm::dvec3& b) {
+    return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)) / kDeg;
+}
+
+TEST(World, DefaultSceneSharesOneMeshAcrossItsAircraft) {
+    World w(loadSceneFile(kRoot / "config/default.toml"));
+    EXPECT_EQ(w.names().size(), 111u);
+    EXPECT_EQ(w.meshCount(), 2u);  // the airliner, once, and the ground grid
+    const Snapshot s = w.snapshot(w.instantOfFrame(30));
+    ASSERT_EQ(s.objects.size(), 111u);
+    EXPECT_EQ(s.objects[0].mesh, s.objects[110].mesh);
+    EXPECT_EQ(w.names()[1], "ring#0");
+    EXPECT_EQ(w.names()[w.cameraTarget()], "lead");
+    EXPECT_NEAR(s.sceneSeconds, 0.5, 1e-9);
+    EXPECT_TRUE(s.groundVisible);
+    // 10:00 UTC in June over Switzerland: the sun is high, so it lights the scene.
+    EXPECT_GT(s.sun.elevationDeg, 40.0);
+    ASSERT_EQ(s.lights.size(), 1u);
+    EXPECT_NEAR(glm::length(s.lights[0].towardLightEnu - s.sun.enu), 0.0, 1e-15);
+}
+
+TEST(World, CircleIsFlownAtItsAltitudeRadiusAndSpeedWithCoordinatedRoll) {
+    World w(sceneWith(R"([[objects]]
+model = "models/sphere-1600.obj"
+motion = { type = "circle", centre_lat_deg = 47.0, centre_lon_deg = 8.0, altitude_m = 1500.0, radius_m = 3000.0, speed_mps = 120.0 }
+)"));
+    const Instant t0 = w.config().time.startUtc;
+    const SceneFrame frame(w.config().origin);
+    const Snapshot a = w.snapshot(t0);
+    // Phase 0: east of the centre, flying north (counter-clockwise), left wing down.
+    const glm::dvec3 enu = frame.enuPointFromEcef(a.objects[0].pose.ecefM);
+    EXPECT_NEAR(std::hypot(enu.x, enu.y), 3000.0, 1.0);  // m: the plane's drop is put back as height
+    EXPECT_NEAR(enu.y, 0.0, 1e-6);
+    EXPECT_NEAR(a.objects[0].pose.geodetic.heightM, 1500.0, 1e-6);
+    const glm::dquat nedFromBody = glm::quat_cast(skylit::sim::nedFromEcef(a.objects[0].pose.geodetic.latDeg,
+                                                                           a.objects[0].pose.geodetic.lonDeg) *
+                                                  frame.ecefFromEnu) *
+                                   a.objects[0].pose.enuFromBody;
+    const auto hpr = skylit::sim::headingPitchRollFromNedFromBody(nedFromBody);
+    const double headingDeg = hpr.headingDeg > 180.0 ? hpr.headingDeg - 360.0 : hpr.headingDeg;
+    EXPECT_NEAR(headingDeg, 0.0, 0.05);  // degrees; the frames at centre and aircraft differ by 0.027
+    EXPECT_NEAR(hpr.pitchDeg, 0.0, 1e-9);
+    EXPECT_NEAR(hpr.rollDeg, -std::atan(120.0 * 120.0 / (9.80665 * 3000.0)) / kDeg, 1e-9);
+    // Speed over 10 ms, from the ECEF positions.
+    const Snapshot b = w.snapshot(t0.plusSeconds(0.01));
+    const double v = glm::length(b.objects[0].pose.ecefM - a.objects[0].pose.ecefM) / 0.01;
+    EXPECT_NEAR(v, 120.0, 0.05);  // m/s: altitude scaling (1 + h/R) is 2.4e-4
+    // Each snapshot depends on t alone.
+    const Snapshot again = w.snapshot(t0);
+    EXPECT_EQ(again.objects[0].pose.ecefM, a.objects[0].pose.ecefM);
+}
+
+TEST(World, FigureEightHeadingIsContinuousWhereTheCirclesMeet) {
+    World w(sceneWith(R"([[objects]]
+model = "models/sphere-1600.obj"
+motion = { type = "figure-eight", centre_lat_deg = 47.0, centre_lon_deg = 8.0, altitude_m = 900.0, radius_m = 1000.0, speed_mps = 100.0 }
+)"));
+    const SceneFrame frame(w.config().origin);
+    const double lap = 2.0 * 3.14159265358979323846 * 1000.0 / 100.0;  // s per circle
+    const Instant t0 = w.config().time.startUtc;
+    auto forward = [&](double s) {
+        return glm::mat3_cast(w.snapshot(t0.plusSeconds(s)).objects[0].pose.enuFromBody)[0];
+    };
+    // Through the crossing (s = one lap) the nose turns 2 * 0.01 s * 0.1 rad/s at most.
+    EXPECT_LT(angleDeg(forward(lap - 0.01), forward(lap + 0.01)), 0.12);
+    // Both lobes head south at the centre.
+    EXPECT_NEAR(angleDeg(forward(0.0), {0, -1, 0}), 0.0, 0.05);
+    EXPECT_NEAR(angleDeg(forward(lap), {0, -1, 0}), 0.0, 0.05);
+    const glm::dvec3 mid = frame.enuPointFromEcef(w.snapshot(t0.plusSeconds(0.5 * lap)).objects[0].pose.ecefM);
+    EXPECT_NEAR(mid.x, 2000.0, 1.0);  // m: the far side of the east circle
+}
+
+TEST(World, AttitudeUsesTheObjectsOwnNedFrame300kmOut) {
+    // Level, heading north, 300 km east of the origin: its body z must be the local down
+    // there, which is 2.7 degrees from the origin's down.
+    const Geodetic far = skylit::sim::geodeticFromEnu({47.0, 8.0, 0.0}, {300000.0, 0.0, 0.0});
+    const std::string obj = "[[objects]]\nmodel = \"models/sphere-1600.obj\"\nmotion = { type = \"static\", lat_deg = " +
+                            std::to_string(far.latDeg) + ", lon_deg = " + std::to_string(far.lonDeg) +
+                            ", height_m = 1000.0 }\n";
+    World w(sceneWith(obj));
+    const Snapshot s = w.snapshot(w.config().time.startUtc);
+    const glm::dmat3 enuFromBody = glm::mat3_cast(s.objects[0].pose.enuFromBody);
+    const Geodetic& at = s.objects[0].pose.geodetic;
+    const glm::dvec3 localDown = s.frame.enuFromLocalEnu(at.latDeg, at.lonDeg) * glm::dvec3(0, 0, -1);
+    EXPECT_LT(angleDeg(enuFromBody[2], localDown), 1e-9);  // degrees
+    const double offOrigin = angleDeg(enuFromBody[2], {0, 0, -1});
+    EXPECT_NEAR(offOrigin, 2.7, 0.05);  // what a shared origin frame would get wrong
+    // Its nose points at its own north: horizontal there.
+    EXPECT_NEAR(glm::dot(enuFromBody[0], -localDown), 0.0, 1e-12);
+}
+
+TEST(World, TrajectoryObjectsMatchTheInterpolator) {
+    World w(loadSceneFile(kRoot / "config/replay-acmi.toml"));
+    EXPECT_EQ(w.names().size(), 14u);
+    EXPECT_EQ(w.names()[w.cameraTarget()], "acmi#d01");
+    const Instant t = Instant::parseIso8601("1990-05-01T06:01:00.25Z");
+    const Snapshot s = w.snapshot(t);
+    const auto rec = skylit::sim::loadTrajectory((kRoot / "tests/data/trajectories/acmi/simple-acmi.txt.acmi").string());
+    for (const auto& o : rec.objects) {
+        if (o.id != "d01") continue;
+        const auto state = skylit::sim::TrajectoryInterpolator(o).at(t);
+        ASSERT_TRUE(state);
+        const ObjectState& d01 = s.objects[w.cameraTarget()];
+        ASSERT_TRUE(d01.visible);
+        EXPECT_LT(glm::length(d01.pose.ecefM - state->ecefM), 1e-9);  // m
+        const glm::dquat expected = glm::quat_cast(s.frame.enuFromEcef) * state->ecefFromBody;
+        EXPECT_GT(std::fabs(glm::dot(expected, d01.pose.enuFromBody)), 1.0 - 1e-12);
+    }
+    // Before the recording starts (not aligned to the scene start) nothing is visible.
+    const Snapshot before = w.snapshot(t.plusSeconds(-3600.0));
+    for (const auto& o : before.objects) EXPECT_FALSE(o.visible);
+}
+
+TEST(World, NightIsAmbientOnly) {
+    // Midnight in June over Switzerland: the sun is about 19 degrees down.
+    World w(sceneWith("[[objects]]\nmodel = \"models/sphere-1600.obj\"\nmotion = { type = \"static\", lat_deg = 47.0, "
+                      "lon_deg = 8.0 }\n",
+                      {"time.start_utc=2024-06-21T23:30:00Z"}));
+    const Snapshot s = w.snapshot(w.config().time.startUtc);
+    EXPECT_LT(s.sun.elevationDeg, -6.0);
+    EXPECT_TRUE(s.lights.empty());
+    EXPECT_DOUBLE_EQ(s.ambient, w.config().sky.ambientNight);
+    EXPECT_EQ(s.skyColour, w.config().sky.night);
+}
+
+TEST(World, SkyAndSunFollowElevationContinuously) {
+    const SkyConfig sky;
+    EXPECT_EQ(skyColourAt(sky, 30.0), sky.day);
+    EXPECT_EQ(skyColourAt(sky, 0.0), sky.twilight);
+    EXPECT_EQ(skyColourAt(sky, -10.0), sky.night);
+    const glm::dvec3 a = skyColourAt(sky, sky.dayElevationDeg - 1e-9), b = skyColourAt(sky, sky.dayElevationDeg);
+    EXPECT_LT(glm::length(a - b), 1e-9);
+    EXPECT_NEAR(ambientAt(sky, -3.0), 0.5 * (sky.ambientDay + sky.ambientNight), 1e-12);
+    EXPECT_EQ(sunLightFraction(-0.1), 0.0);
+    EXPECT_EQ(sunLightFraction(1.0), 0.5);
+    EXPECT_EQ(sunLightFraction(45.0), 1.0);
+}
+
+TEST(World, MissingModelNamesTheObject) {
+    try {
+        World w(sceneWith("[[objects]]\nname = \"jet\"\nmodel = \"models/nope.obj\"\nmotion = { type = \"static\", "
+                          "lat_deg = 47.0, lon_deg = 8.0 }\n"));
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        const std::string msg = e.what();
+        EXPECT_NE(msg.find("test.toml: object \"jet\": model:"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("nope.obj"), std::string::npos) << msg;
+    }
+}
+
+TEST(World, UnknownRecordedObjectListsTheIds) {
+    try {
+        World w(sceneWith("[[objects]]\nmodel = \"models/sphere-1600.obj\"\nmotion = { type = \"trajectory\", file = "
+                          "\"tests/data/trajectories/acmi/simple-acmi.txt.acmi\", object = \"zz9\" }\n"));
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        const std::string msg = e.what();
+        EXPECT_NE(msg.find("has no object \"zz9\"; expected one of 40000001"), std::string::npos) << msg;
+    }
+}
+
+TEST(World, GroundGridIsFlatAndFacesUp) {
+    const TriangleMesh g = makeGroundGrid(1000.0, 4);
+    EXPECT_EQ(g.vertexCount(), 25u);
+    EXPECT_EQ(g.triangleCount(), 32u);
+    for (std::size_t t = 0; t < g.triangleCount(); ++t) {
+        const glm::vec3 a = g.positions[g.indices[3 * t]], b = g.positions[g.indices[3 * t + 1]],
+                        c = g.positions[g.indices[3 * t + 2]];
+        EXPECT_GT(glm::cross(b - a, c - a).z, 0.0f);  // counter-clockwise from +z
+    }
+}
+
+}  // namespace
