@@ -16,7 +16,7 @@
 
 namespace skylit::render::detail {
 
-// Attributes per vertex: gouraud rgb (3); phong normal + position (6); lighttex per light
+// Attributes per vertex: flat and gouraud rgb (3); phong normal + position (6); lighttex per light
 // (x, y) in texture units (2 each); lighttex-split rgb diffuse + (x, y) per light.
 inline constexpr int kMaxAttrs = 3 + 2 * kMaxLights;
 
@@ -27,15 +27,18 @@ enum : std::uint8_t {
     kOutGuard = 32,  // beyond the guard band in x or y (only meaningful when not kOutNear)
 };
 
+// A vertex after projection: positions only. Attributes live in a separate arena (a
+// stride of the object's attribute count) and are computed only for vertices that a
+// binned triangle uses: on scenes of many small objects most triangles are back-facing or
+// cover no pixel centre, and their vertices never need shading.
 struct PostVertex {
     glm::vec4 clip;        // clip space: x, y, z = near (reversed-Z), w = -z_view
     std::int32_t X, Y;     // screen position, 24.8 fixed point, valid if !(outcode & near|guard)
     float invW;            // 1 / w
     std::uint8_t outcode;  // kOut* bits
     std::uint8_t pad[3];
-    float attr[kMaxAttrs];
 };
-static_assert(sizeof(PostVertex) == 16 + 8 + 4 + 4 + 4 * kMaxAttrs, "PostVertex layout");
+static_assert(sizeof(PostVertex) == 32, "PostVertex layout");
 
 // The per-object constants that shading reads.
 struct ObjectShading {
@@ -68,6 +71,7 @@ struct ObjectFrame {
     glm::mat3 texFromRender[kMaxLights];  // frame(H) alone, for the per-vertex view path
     bool perVertexView;
     std::uint32_t firstVertex;  // in the frame's vertex arena
+    std::uint64_t firstAttr;    // in the frame's attribute arena (attrCount floats a vertex)
     std::uint64_t firstTriangle;  // in the frame's global triangle numbering
     bool culled;
     ObjectShading shading;
@@ -78,9 +82,8 @@ struct ObjectFrame {
 struct BinnedTri {
     std::uint32_t v[3];
     std::uint32_t object;
-    std::uint32_t flatColour;  // packed RGBA8 face colour (flat mode only)
 };
-static_assert(sizeof(BinnedTri) == 20, "BinnedTri layout");
+static_assert(sizeof(BinnedTri) == 16, "BinnedTri layout");
 inline constexpr std::uint32_t kClippedBit = 0x80000000u;
 
 }  // namespace skylit::render::detail

@@ -16,12 +16,12 @@ namespace skylit::render::detail {
 
 #if defined(SKYLIT_HAVE_AVX2_KERNELS)
 namespace avx2 {
-std::uint64_t rasterTriangleKernel(const PostVertex* const v[3], const ObjectShading& sh, std::uint32_t flatColour,
+std::uint64_t rasterTriangleKernel(const PostVertex* const v[3], const float* const a[3], const ObjectShading& sh, std::uint32_t flatColour,
                                    Interp interp, const TileRect& rect, const RasterTarget& rt);
 }
 #endif
 
-using Kernel = std::uint64_t (*)(const PostVertex* const[3], const ObjectShading&, std::uint32_t, Interp,
+using Kernel = std::uint64_t (*)(const PostVertex* const[3], const float* const[3], const ObjectShading&, std::uint32_t, Interp,
                                  const TileRect&, const RasterTarget&);
 
 static Kernel chooseKernel() {
@@ -49,9 +49,9 @@ std::string_view rasterKernelName() {
     return "baseline";
 }
 
-std::uint64_t rasterTriangle(const PostVertex* const v[3], const ObjectShading& sh, std::uint32_t flatColour,
+std::uint64_t rasterTriangle(const PostVertex* const v[3], const float* const a[3], const ObjectShading& sh, std::uint32_t flatColour,
                              Interp interp, const TileRect& rect, const RasterTarget& rt) {
-    return activeKernel()(v, sh, flatColour, interp, rect, rt);
+    return activeKernel()(v, a, sh, flatColour, interp, rect, rt);
 }
 
 }  // namespace skylit::render::detail

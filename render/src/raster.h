@@ -35,7 +35,7 @@ std::string_view rasterKernelName();
 
 // Rasterizes one triangle (any orientation; zero area draws nothing) inside `rect`.
 // Returns the number of pixels that passed the depth test and were shaded.
-std::uint64_t rasterTriangle(const PostVertex* const v[3], const ObjectShading& sh,
+std::uint64_t rasterTriangle(const PostVertex* const v[3], const float* const a[3], const ObjectShading& sh,
                              std::uint32_t flatColour, Interp interp, const TileRect& rect,
                              const RasterTarget& rt);
 

@@ -287,14 +287,16 @@ inline std::int64_t floorDiv(std::int64_t a, std::int64_t b) { return a >= 0 ? a
 // the mode's attribute count (for light-texture modes, with one light; more lights use
 // kAttrs = kMaxAttrs and the functor reads only what it needs).
 template <bool kPersp, int kAttrs, class Shade>
-std::uint64_t rasterWith(const PostVertex* const vin[3], const ObjectShading& sh, const TileRect& rect,
+std::uint64_t rasterWith(const PostVertex* const vin[3], const float* const ain[3], const ObjectShading& sh, const TileRect& rect,
                          const RasterTarget& rt, const Shade& shade) {
     const PostVertex* v[3] = {vin[0], vin[1], vin[2]};
+    const float* at[3] = {ain[0], ain[1], ain[2]};
     std::int64_t area = (std::int64_t{v[1]->X} - v[0]->X) * (std::int64_t{v[2]->Y} - v[0]->Y) -
                         (std::int64_t{v[2]->X} - v[0]->X) * (std::int64_t{v[1]->Y} - v[0]->Y);
     if (area == 0) return 0;
     if (area < 0) {  // make the interior positive (front faces arrive clockwise on screen)
         std::swap(v[1], v[2]);
+        std::swap(at[1], at[2]);
         area = -area;
     }
     const std::int64_t X[3] = {v[0]->X, v[1]->X, v[2]->X};
@@ -340,9 +342,9 @@ std::uint64_t rasterWith(const PostVertex* const vin[3], const ObjectShading& sh
     Plane pa[kAttrs > 0 ? kAttrs : 1];
     for (int q = 0; q < kAttrs; ++q) {
         if constexpr (kPersp) {
-            pa[q] = plane(v[0]->attr[q] * v[0]->invW, v[1]->attr[q] * v[1]->invW, v[2]->attr[q] * v[2]->invW);
+            pa[q] = plane(at[0][q] * v[0]->invW, at[1][q] * v[1]->invW, at[2][q] * v[2]->invW);
         } else {
-            pa[q] = plane(v[0]->attr[q], v[1]->attr[q], v[2]->attr[q]);
+            pa[q] = plane(at[0][q], at[1][q], at[2][q]);
         }
     }
 
@@ -428,7 +430,7 @@ std::uint64_t rasterWith(const PostVertex* const vin[3], const ObjectShading& sh
 }
 
 template <bool kPersp, TextureLayout L, TextureFormat F>
-std::uint64_t rasterTextured(const PostVertex* const v[3], const ObjectShading& sh, const TileRect& rect,
+std::uint64_t rasterTextured(const PostVertex* const v[3], const float* const a[3], const ObjectShading& sh, const TileRect& rect,
                              const RasterTarget& rt) {
     const LightTexture& tex = *sh.texture;
     const bool f32 = F == TextureFormat::F32;
@@ -438,22 +440,22 @@ std::uint64_t rasterTextured(const PostVertex* const v[3], const ObjectShading& 
     const bool one = sh.lightCount <= 1;
     if (sh.mode == ShadingMode::LightTex) {
         if constexpr (L == TextureLayout::Radial) {
-            if (sh.palette) return rasterWith<kPersp, 2>(v, sh, rect, rt, ShadeLightTexPalette{sh.palette, side});
+            if (sh.palette) return rasterWith<kPersp, 2>(v, a, sh, rect, rt, ShadeLightTexPalette{sh.palette, side});
         }
         const ShadeLightTex<L, F> s{&sh, diff, spec, m, side};
-        return one ? rasterWith<kPersp, 2>(v, sh, rect, rt, s) : rasterWith<kPersp, kMaxAttrs>(v, sh, rect, rt, s);
+        return one ? rasterWith<kPersp, 2>(v, a, sh, rect, rt, s) : rasterWith<kPersp, kMaxAttrs>(v, a, sh, rect, rt, s);
     }
     const ShadeLightTexSplit<L, F> s{&sh, spec, m, side};
-    return one ? rasterWith<kPersp, 5>(v, sh, rect, rt, s) : rasterWith<kPersp, kMaxAttrs>(v, sh, rect, rt, s);
+    return one ? rasterWith<kPersp, 5>(v, a, sh, rect, rt, s) : rasterWith<kPersp, kMaxAttrs>(v, a, sh, rect, rt, s);
 }
 
 template <bool kPersp>
-std::uint64_t rasterMode(const PostVertex* const v[3], const ObjectShading& sh, std::uint32_t flatColour,
+std::uint64_t rasterMode(const PostVertex* const v[3], const float* const a[3], const ObjectShading& sh, std::uint32_t flatColour,
                          const TileRect& rect, const RasterTarget& rt) {
     switch (sh.mode) {
-        case ShadingMode::Flat: return rasterWith<kPersp, 0>(v, sh, rect, rt, ShadeFlat{flatColour});
-        case ShadingMode::Gouraud: return rasterWith<kPersp, 3>(v, sh, rect, rt, ShadeGouraud{});
-        case ShadingMode::Phong: return rasterWith<true, 6>(v, sh, rect, rt, ShadePhong{&sh});
+        case ShadingMode::Flat: return rasterWith<kPersp, 0>(v, a, sh, rect, rt, ShadeFlat{flatColour});
+        case ShadingMode::Gouraud: return rasterWith<kPersp, 3>(v, a, sh, rect, rt, ShadeGouraud{});
+        case ShadingMode::Phong: return rasterWith<true, 6>(v, a, sh, rect, rt, ShadePhong{&sh});
         case ShadingMode::LightTex:
         case ShadingMode::LightTexSplit: break;
     }
@@ -461,24 +463,24 @@ std::uint64_t rasterMode(const PostVertex* const v[3], const ObjectShading& sh, 
     const bool f32 = d.format == TextureFormat::F32;
     switch (d.layout) {
         case TextureLayout::Full:
-            return f32 ? rasterTextured<kPersp, TextureLayout::Full, TextureFormat::F32>(v, sh, rect, rt)
-                       : rasterTextured<kPersp, TextureLayout::Full, TextureFormat::U8>(v, sh, rect, rt);
+            return f32 ? rasterTextured<kPersp, TextureLayout::Full, TextureFormat::F32>(v, a, sh, rect, rt)
+                       : rasterTextured<kPersp, TextureLayout::Full, TextureFormat::U8>(v, a, sh, rect, rt);
         case TextureLayout::Quadrant:
-            return f32 ? rasterTextured<kPersp, TextureLayout::Quadrant, TextureFormat::F32>(v, sh, rect, rt)
-                       : rasterTextured<kPersp, TextureLayout::Quadrant, TextureFormat::U8>(v, sh, rect, rt);
+            return f32 ? rasterTextured<kPersp, TextureLayout::Quadrant, TextureFormat::F32>(v, a, sh, rect, rt)
+                       : rasterTextured<kPersp, TextureLayout::Quadrant, TextureFormat::U8>(v, a, sh, rect, rt);
         case TextureLayout::Radial:
-            return f32 ? rasterTextured<kPersp, TextureLayout::Radial, TextureFormat::F32>(v, sh, rect, rt)
-                       : rasterTextured<kPersp, TextureLayout::Radial, TextureFormat::U8>(v, sh, rect, rt);
+            return f32 ? rasterTextured<kPersp, TextureLayout::Radial, TextureFormat::F32>(v, a, sh, rect, rt)
+                       : rasterTextured<kPersp, TextureLayout::Radial, TextureFormat::U8>(v, a, sh, rect, rt);
     }
     return 0;
 }
 
 }  // namespace
 
-std::uint64_t rasterTriangleKernel(const PostVertex* const v[3], const ObjectShading& sh, std::uint32_t flatColour,
+std::uint64_t rasterTriangleKernel(const PostVertex* const v[3], const float* const a[3], const ObjectShading& sh, std::uint32_t flatColour,
                                    Interp interp, const TileRect& rect, const RasterTarget& rt) {
-    return interp == Interp::Perspective ? rasterMode<true>(v, sh, flatColour, rect, rt)
-                                         : rasterMode<false>(v, sh, flatColour, rect, rt);
+    return interp == Interp::Perspective ? rasterMode<true>(v, a, sh, flatColour, rect, rt)
+                                         : rasterMode<false>(v, a, sh, flatColour, rect, rt);
 }
 
 }  // namespace skylit::render::detail::SKYLIT_RASTER_NS

@@ -2,10 +2,11 @@
 // data to each other (as llvmpipe):
 //   1. objects:  per object, frustum cull of its bounding sphere, shading setup (the
 //                light-texture frame texFromObject per light, once per object per frame);
-//   2. vertices: transform to clip space, per-vertex attributes of the object's mode;
+//   2. vertices: transform to clip space and snap to fixed point;
 //   3. binning:  per block of triangles, clipping (near plane, guard band), back-face cull,
-//                snap to fixed point, and binning into 64x64 tiles in submission order;
-//   4. tiles:    worker threads take tiles; each clears its tile, then sets up and
+//                and binning into 64x64 tiles in submission order; marks used vertices;
+//   4. attributes: the mode's per-vertex attributes, for used vertices only;
+//   5. tiles:    worker threads take rows of tiles; each clears a tile, then sets up and
 //                rasterizes its triangles in submission order and shades the pixels.
 // A pixel is written by one tile only, always in submission order, so the image is
 // identical bit for bit whatever the thread count.
@@ -42,10 +43,10 @@ struct RenderOptions {
 
 // Per-frame counters, stage times in milliseconds of wall clock.
 struct FrameStats {
-    double objectsMs = 0, verticesMs = 0, binningMs = 0, tilesMs = 0, totalMs = 0;
+    double objectsMs = 0, verticesMs = 0, binningMs = 0, attributesMs = 0, tilesMs = 0, totalMs = 0;
     std::uint64_t objectsDrawn = 0, objectsCulled = 0;
     std::uint64_t trianglesIn = 0, trianglesBinned = 0, trianglesClipped = 0;
-    std::uint64_t trianglesBackfacing = 0, pixelsShaded = 0;
+    std::uint64_t trianglesBackfacing = 0, pixelsShaded = 0, verticesShaded = 0;
 };
 
 class Renderer {
