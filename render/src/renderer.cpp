@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <atomic>
 #include <cstring>
 #include <cmath>
@@ -371,7 +372,15 @@ void Renderer::Impl::computeAttributes(const ObjectFrame& o, std::uint32_t i, fl
         }
     }
     const glm::vec4 p(mesh.positions[i], 1.0f);
-    const glm::vec3& nObj = mesh.normals[i];
+    glm::vec3 nObj = mesh.normals[i];
+    // A zero, NaN or infinite normal (scene's loaders repair them; other callers may not) is
+    // taken as facing the viewer, so no NaN reaches the attributes. transpose(linear part)
+    // maps a render-frame direction d to an object normal that the normal matrix maps to d.
+    if (const float n2 = glm::dot(nObj, nObj); !(n2 > 0.0f && n2 <= std::numeric_limits<float>::max())) {
+        const glm::vec3 pr(o.renderFromObject * p);
+        const float len = glm::length(pr);
+        nObj = glm::transpose(glm::mat3(o.renderFromObject)) * (len > 0.0f ? -pr / len : glm::vec3(0.0f, 0.0f, 1.0f));
+    }
     switch (sh.mode) {
         case ShadingMode::Flat:
         case ShadingMode::Gouraud: {
