@@ -203,3 +203,23 @@ TEST(World, GroundGridIsFlatAndFacesUp) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(World, EveryShippedSceneBuildsAndGivesFinitePoses) {
+    for (const char* file : {"default.toml", "formation.toml", "replay-acmi.toml", "stress.toml"}) {
+        World w(loadSceneFile(kRoot / "config" / file));
+        const Snapshot s = w.snapshot(w.instantOfFrame(60));
+        long visible = 0;
+        for (const auto& o : s.objects) {
+            if (!o.visible) continue;
+            ++visible;
+            EXPECT_TRUE(std::isfinite(o.pose.ecefM.x) && std::isfinite(o.pose.enuFromBody.w)) << file;
+        }
+        EXPECT_GT(visible, 0) << file;
+        EXPECT_TRUE(std::isfinite(s.camera.ecefM.x)) << file;
+        EXPECT_NEAR(glm::determinant(s.camera.enuFromView), 1.0, 1e-12) << file;
+    }
+}
+
+}  // namespace
