@@ -61,9 +61,9 @@ void registerBenchCommand(CLI::App& root, int& exitCode) {
     sh->add_option("--size", args->sizes, "Output size WxH, each side 1..8192 (repeatable)");
     sh->add_option("--mode", args->modes, "Shading mode: flat, gouraud, phong, lighttex, lighttex-split (repeatable)")
         ->check(CLI::IsMember({"flat", "gouraud", "phong", "lighttex", "lighttex-split"}));
-    sh->add_option("--frames", args->frames, "Timed frames per row, after warm-up")->check(CLI::Range(1, 100000));
-    sh->add_option("--warmup", args->warmup, "Warm-up frames per row")->check(CLI::Range(0, 100000));
-    sh->add_option("--threads", args->threads, "Render threads (0: all cores)")->check(CLI::Range(0, 256));
+    sh->add_option("--frames", args->frames, "Timed frames per row, after warm-up")->check(CLI::Range(1, 100000))->capture_default_str();
+    sh->add_option("--warmup", args->warmup, "Warm-up frames per row")->check(CLI::Range(0, 100000))->capture_default_str();
+    sh->add_option("--threads", args->threads, "Render threads (0: all cores)")->check(CLI::Range(0, 256))->capture_default_str();
     sh->add_option("--interp", args->interp, "Attribute interpolation for the non-phong modes")
         ->check(CLI::IsMember({"affine", "perspective"}))->capture_default_str();
     sh->add_option("--texture-size", args->textureSize, "Light texture side M (>= 2)")->check(CLI::Range(2, 8192))
@@ -75,6 +75,11 @@ void registerBenchCommand(CLI::App& root, int& exitCode) {
     sh->add_option("--out", args->out, "Output directory")->capture_default_str();
     sh->add_flag("--quick", args->quick, "A subset that finishes within a minute (spheres to 16000, grid 10x10, 10 frames)");
     sh->add_flag("--no-texture-study", args->noTextureStudy, "Skip the layout x format comparison");
+    sh->footer(
+        "\nExamples:\n"
+        "  skylit bench shading --quick                       # the subset, under a minute\n"
+        "  skylit bench shading --sphere 1600 --size 1280x720 --mode lighttex --mode phong\n"
+        "  skylit bench shading --mesh models/teapot-240.obj --interp perspective --threads 1\n");
     sh->callback([args, &exitCode] {
         ShadingBenchOptions o;
         o.spheres = args->spheres;
