@@ -195,14 +195,16 @@ TEST(HardCases, DegenerateAndSliverTriangles) {
     }
 }
 
-// A quad 20 km across at 1 m (vertices ~10^6 px off screen, far beyond the 16384 px guard
-// band), and one whose far corners are behind the eye: every pixel exactly once, depth
-// finite and within [0, 1] (reversed-Z), in every mode.
+// A quad 20 km across through (0, 0, -1) (vertices ~10^6 px off screen, far beyond the
+// 16384 px guard band), tilted so that its top corners lie at z = zTop: in front, on the
+// eye plane (w = 0), and behind the eye. Every view ray still meets it in front, so every
+// pixel is covered exactly once, with finite depth in (0, 1] (reversed-Z), in every mode.
 TEST(HardCases, HugeTrianglesAndTrianglesThroughTheNearPlane) {
-    for (float zFar : {-1.0f, 5.0f}) {
+    for (float zTop : {-1.0f, 0.0f, 0.5f}) {
+        const float zBottom = -2.0f - zTop;
         scene::TriangleMesh q;
         q.name = "quad";
-        q.positions = {{-1e4f, -1e4f, -1.0f}, {1e4f, -1e4f, -1.0f}, {1e4f, 1e4f, zFar}, {-1e4f, 1e4f, zFar}};
+        q.positions = {{-1e4f, -1e4f, zBottom}, {1e4f, -1e4f, zBottom}, {1e4f, 1e4f, zTop}, {-1e4f, 1e4f, zTop}};
         q.normals.assign(4, glm::normalize(glm::vec3(0.1f, 0.2f, 1.0f)));
         q.indices = {0, 1, 2, 0, 2, 3};
         for (ShadingMode mode : render::kAllModes) {
@@ -216,9 +218,9 @@ TEST(HardCases, HugeTrianglesAndTrianglesThroughTheNearPlane) {
             int wrong = 0;
             for (std::size_t i = 0; i < t.depth.size(); ++i) {
                 wrong += t.coverageCount[i] != 1;
-                ASSERT_TRUE(std::isfinite(t.depth[i]) && t.depth[i] > 0.0f && t.depth[i] <= 1.0f);
+                ASSERT_TRUE(std::isfinite(t.depth[i]) && t.depth[i] > 0.0f && t.depth[i] <= 1.0f) << t.depth[i] << " pixel " << i << " " << render::toString(mode) << " zTop " << zTop;
             }
-            EXPECT_EQ(wrong, 0) << render::toString(mode) << " zFar " << zFar;
+            EXPECT_EQ(wrong, 0) << render::toString(mode) << " zTop " << zTop;
             EXPECT_GT(r.lastStats().trianglesClipped, 0u);
         }
     }

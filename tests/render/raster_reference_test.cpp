@@ -347,5 +347,70 @@ TEST(RasterReference, DepthGouraudAndPhongMatchReference) {
     std::printf("depth rel %.3g gouraud %d phong %d\n", worstDepthRel, worstGouraud, worstPhong);
 }
 
+// A floor seen at a grazing angle, bright at the near edge and dark at the far one (vertex
+// colours from normals toward and away from the light, no specular, no clamping). In
+// 0-255 units: perspective-correct Gouraud matches the reference's perspective-correct
+// interpolation within 1, affine matches the reference's affine within 1, and the two
+// differ by at least 40 somewhere (measured ~100): the test fails if either mode were the other.
+TEST(RasterReference, PerspectiveMatchesReferenceAndAffineMeasurablyDiffers) {
+    const render::Camera cam;
+    const int w = 160, h = 120;
+    const glm::vec3 light = glm::normalize(glm::vec3(-1.0f, 1.0f, 2.0f));
+    const glm::vec3 p[4] = {{-3, -0.5f, -0.3f}, {3, -0.5f, -0.3f}, {3, -0.5f, -30}, {-3, -0.5f, -30}};
+    const glm::vec3 n[4] = {light, light, -light, -light};
+    scene::Material mat = benchMaterial();
+    mat.specular = 0.0f;
+    Generated g;
+    for (auto idx : {std::array<int, 3>{0, 1, 2}, std::array<int, 3>{0, 2, 3}}) {
+        RefTriangle tri;
+        std::array<glm::vec3, 3> nrm;
+        for (int k = 0; k < 3; ++k) {
+            const int v = idx[static_cast<std::size_t>(k)];
+            tri.p[k] = p[v];
+            nrm[static_cast<std::size_t>(k)] = n[v];
+            const glm::dvec3 c = blinnPhongRef(glm::dvec3(n[v]), -glm::normalize(glm::dvec3(p[v])), glm::dvec3(light),
+                                               glm::dvec3(1.0), mat, 1.0);
+            tri.attr[k] = {c.r, c.g, c.b, 0, 0, 0};
+        }
+        g.tris.push_back(tri);
+        g.normals.push_back(nrm);
+    }
+    RefOptions persp, affine;
+    affine.perspective = false;
+    const RefImage refP = referenceRasterize(cam, w, h, g.tris, persp);
+    const RefImage refA = referenceRasterize(cam, w, h, g.tris, affine);
+    ASSERT_EQ(refP.clippedTriangles, 0);
+    int worst[2] = {0, 0}, gap = 0, covered = 0;
+    for (render::Interp interp : {render::Interp::Perspective, render::Interp::Affine}) {
+        RenderOptions opt;
+        opt.interp = interp;
+        opt.writeObjectId = true;
+        render::Renderer r(opt);
+        std::vector<scene::TriangleMesh> meshes;
+        render::FrameDesc frame = framePerTriangle(cam, g.tris, g.normals, ShadingMode::Gouraud, meshes);
+        frame.lights[0].towardLight = light;
+        for (auto& item : frame.items) item.material = mat;
+        RenderTarget t;
+        r.render(frame, w, h, t);
+        const RefImage& ref = interp == render::Interp::Perspective ? refP : refA;
+        const int k = interp == render::Interp::Perspective ? 0 : 1;
+        for (std::size_t i = 0; i < ref.owner.size(); ++i) {
+            if (ref.owner[i] < 0) continue;
+            ASSERT_EQ(t.objectId[i], std::uint32_t(ref.owner[i]));
+            covered += k == 0;
+            const std::uint32_t want = packRef({ref.attr[i][0], ref.attr[i][1], ref.attr[i][2]});
+            const std::uint32_t other = packRef({refP.attr[i][0], refP.attr[i][1], refP.attr[i][2]});
+            for (int c = 0; c < 3; ++c) {
+                worst[k] = std::max(worst[k], std::abs(channel(want, c) - channel(t.colour[i], c)));
+                if (k == 1) gap = std::max(gap, std::abs(channel(other, c) - channel(t.colour[i], c)));
+            }
+        }
+    }
+    EXPECT_GT(covered, w * h / 4);
+    EXPECT_LE(worst[0], 1);
+    EXPECT_LE(worst[1], 1);
+    EXPECT_GE(gap, 40) << gap;
+}
+
 }  // namespace
 }  // namespace skylit::test
