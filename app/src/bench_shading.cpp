@@ -372,6 +372,41 @@ int runShadingBench(const ShadingBenchOptions& opt) {
             }
         }
     }
+    // One V per object (the paper) against the per-vertex view of lighttex-split, on the
+    // same scene: what the correction buys in error, and what it costs in time.
+    if (opt.textureStudy && !scenes.empty()) {
+        const SceneSpec* sc = &scenes.front();
+        for (const auto& s2 : scenes) if (s2.label == "sphere-1600") sc = &s2;
+        const auto [w, h] = opt.sizes.back();
+        const BenchScene bs = makeBenchScene(sc->columns, sc->rows, w, h);
+        render::RenderTarget ref, img;
+        debug.render(makeBenchFrame(bs, *sc->mesh, 0, render::ShadingMode::Phong), w, h, ref);
+        std::vector<std::uint8_t> covered(ref.objectId.size()), highlight(ref.objectId.size());
+        for (std::size_t i = 0; i < covered.size(); ++i) {
+            covered[i] = ref.objectId[i] != render::RenderTarget::kNoObject;
+            highlight[i] = covered[i] && ref.specular[i] >= 0.02f;
+        }
+        md << "\n## lighttex-split: V per object against V per vertex (" << sc->label << ", " << w << "x" << h
+           << ")\n\n| view | ms median | PSNR dB | highlight dB | max err |\n|---|---:|---:|---:|---:|\n";
+        for (auto view : {render::RenderOptions::View::PerObject, render::RenderOptions::View::PerVertex}) {
+            render::RenderOptions o2 = ro;
+            o2.lightTexSplitView = view;
+            render::Renderer r2(o2);
+            r2.render(makeBenchFrame(bs, *sc->mesh, 0, render::ShadingMode::LightTexSplit), w, h, img);
+            const ImageError e = compareImages(ref.colour, img.colour, covered);
+            const ImageError eh = compareImages(ref.colour, img.colour, highlight);
+            std::vector<double> ms;
+            for (int f = 0; f < opt.warmup + opt.frames; ++f) {
+                const render::FrameDesc fd = makeBenchFrame(bs, *sc->mesh, f + 1, render::ShadingMode::LightTexSplit);
+                const auto t0 = Clock::now();
+                r2.render(fd, w, h, img);
+                if (f >= opt.warmup) ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+            }
+            md << "| " << (view == render::RenderOptions::View::PerObject ? "per object (paper)" : "per vertex")
+               << " | " << fmt(percentile(ms, 0.5), 3) << " | " << fmt(e.psnrDb, 1) << " | " << fmt(eh.psnrDb, 1)
+               << " | " << e.maxAbs << " |\n";
+        }
+    }
     {
         std::ofstream f(opt.out / "shading.md");
         f << md.str();
