@@ -8,6 +8,11 @@ function(skylit_target_defaults target)
   if(SKYLIT_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
+  if(SKYLIT_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC's -Wmaybe-uninitialized misfires under the sanitizers' instrumentation (seen in
+    # OpenMesh's PropertyT::push_back); the Release build keeps the warning.
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+  endif()
 endfunction()
 
 if(SKYLIT_SANITIZE)
