@@ -23,6 +23,15 @@ glm::dquat slerpShortest(const glm::dquat& a, const glm::dquat& bIn, double u) {
     return a * (std::sin((1.0 - u) * theta) / s) + b * (std::sin(u * theta) / s);
 }
 
+HermitePoint hermite(const glm::dvec3& p0, const glm::dvec3& v0, const glm::dvec3& p1, const glm::dvec3& v1,
+                     double hS, double u) {
+    const double u2 = u * u, u3 = u2 * u;
+    const double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
+    const double d00 = 6 * u2 - 6 * u, d10 = 3 * u2 - 4 * u + 1, d01 = -6 * u2 + 6 * u, d11 = 3 * u2 - 2 * u;
+    return {p0 * h00 + v0 * (hS * h10) + p1 * h01 + v1 * (hS * h11),
+            (p0 * d00 + p1 * d01) / hS + v0 * d10 + v1 * d11};
+}
+
 TrajectoryInterpolator::TrajectoryInterpolator(const TrajectoryObject& object, GapPolicy gaps)
     : samples_(object.samples), gaps_(gaps) {
     SKYLIT_CHECK(!samples_.empty());
@@ -95,13 +104,11 @@ std::optional<TrajectoryState> TrajectoryInterpolator::at(Instant t) const {
     }
     double h = b.t.secondsSince(a.t);
     double u = t.secondsSince(a.t) / h;
-    double u2 = u * u, u3 = u2 * u;
-    double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
     TrajectoryState st;
     st.t = t;
-    st.ecefM = a.p * h00 + a.v * (h * h10) + b.p * h01 + b.v * (h * h11);
-    double d00 = 6 * u2 - 6 * u, d10 = 3 * u2 - 4 * u + 1, d01 = -6 * u2 + 6 * u, d11 = 3 * u2 - 2 * u;
-    st.ecefVelocityMps = (a.p * d00 + b.p * d01) / h + a.v * d10 + b.v * d11;
+    const HermitePoint hp = hermite(a.p, a.v, b.p, b.v, h, u);
+    st.ecefM = hp.position;
+    st.ecefVelocityMps = hp.velocity;
     st.position = geodeticFromEcef(st.ecefM);
     st.altRef = u < 0.5 ? a.altRef : b.altRef;
     st.hasAttitude = a.hasAttitude && b.hasAttitude;

@@ -74,6 +74,16 @@ private:
     GapPolicy gaps_;
 };
 
+// Cubic Hermite between (p0, v0) at time 0 and (p1, v1) at time hS seconds, at u in
+// [0, 1] (t = u·hS): the position and its time derivative. Units: metres and m/s in any
+// fixed frame (ECEF here). Exact for cubics; C1 when consecutive intervals share their end
+// values; error h⁴·max|p⁗|/384 against a smooth path whose velocities are given exactly.
+struct HermitePoint {
+    glm::dvec3 position, velocity;
+};
+HermitePoint hermite(const glm::dvec3& p0, const glm::dvec3& v0, const glm::dvec3& p1, const glm::dvec3& v1,
+                     double hS, double u);
+
 // Shortest-arc spherical interpolation from a to b (a and b unit), u in [0, 1]; falls back
 // to normalised lerp when the angle is below 1e-6 rad, where both agree to 1e-12.
 glm::dquat slerpShortest(const glm::dquat& a, const glm::dquat& b, double u);
