@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     skylit::app::registerBenchCommand(root, exitCode);
     skylit::app::registerSunCommand(root, exitCode);
     skylit::app::registerTrajectoryCommand(root, exitCode);
+    skylit::app::registerRunCommand(root, exitCode);
     try {
         root.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,124 @@
+// The frame-budget governor (DESIGN.md "Frame budget"): per object a tier, a LOD level
+// and a shading mode, chosen so that the frame's predicted cost fits its budget.
+//
+// Tiers, best first (a tier couples a mode with the screen error its LOD may show):
+//   0 lighttex-split, LOD at <= 0.5 px      2 gouraud, LOD at <= 2 px
+//   1 lighttex,       LOD at <= 1 px        3 flat,    LOD at <= 4 px
+// LOD levels come from scene::buildLodChain (built once per mesh, on first sight) and
+// scene::selectLod with its own 20 % distance hysteresis.
+//
+// Cost model: predicted frame ms = fixed + msPerTriangle * sum(triangles of the chosen
+// levels of objects in view) + msPerPixel * sum(modeWeight * estimated pixels). The
+// estimated pixels of an object are a quarter of its bounding circle's area on screen
+// (an aircraft fills about that much of it), clamped to the viewport. The two slopes
+// and the fixed part are calibrated online: after each frame, an exponentially weighted
+// (forgetting factor 0.9 per frame) least-squares line through (triangles, vertex +
+// binning + attribute ms) and one through (weighted pixels, tile ms). The relative weights
+// of the modes (flat 0.55, gouraud 0.65, lighttex 0.85, lighttex-split 1.0 per pixel) are
+// fixed assumptions, not calibrated: one measured tile time per frame cannot separate
+// four modes drawn in the same frame.
+//
+// Policy with hysteresis: nothing changes while the prediction lies between lowWater
+// (70 %) and highWater (90 %) of the budget. Above highWater, objects in view are
+// degraded one tier at a time, smallest on screen first (far and small objects lose
+// first), until the prediction is under highWater; below lowWater, they are restored one
+// tier at a time, largest first, while the prediction stays under lowWater. An object
+// whose tier changed is held for holdFrames frames before it may change again, so tiers
+// do not flicker. Every change is reported as a GovernorEvent (the trace shows them).
+//
+// The governor decides from measured times, so the frames it produces depend on the
+// machine's speed and load: they are not part of the bit-identical guarantee.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "render/renderer.h"
+#include "render/types.h"
+#include "scene/lod.h"
+
+namespace skylit::app {
+
+inline constexpr int kGovernorTiers = 4;
+
+struct GovernorEvent {
+    std::int64_t frame = 0;
+    double wallUs = 0;          // from the run's start, for the trace
+    std::uint32_t objectId = 0;
+    int fromTier = 0, toTier = 0;
+    double projectedPx = 0;     // the object's bounding radius on screen
+    double predictedMs = 0;     // the frame's predicted total after the decision
+    std::string reason;         // "over budget" / "under budget"
+};
+
+struct GovernorOptions {
+    double budgetMs = 16.7;
+    double highWater = 0.9;  // degrade above this share of the budget
+    double lowWater = 0.7;   // restore below this share
+    int holdFrames = 30;     // frames an object keeps a tier after a change
+    int viewportWidth = 1280, viewportHeight = 720;
+};
+
+// One straight line y = a + b x through exponentially weighted samples (forgetting factor
+// per sample); falls back to the ratio through the origin while x has (almost) no spread.
+// a and b are clamped to >= 0: a cost is never negative.
+class OnlineLine {
+public:
+    explicit OnlineLine(double forget, double priorSlope) : forget_(forget), priorSlope_(priorSlope) {}
+    void add(double x, double y);
+    double slope() const;
+    double intercept() const;
+    double predict(double x) const { return intercept() + slope() * x; }
+
+private:
+    double forget_, priorSlope_;
+    double sw_ = 0, sx_ = 0, sy_ = 0, sxx_ = 0, sxy_ = 0;
+};
+
+class Governor {
+public:
+    explicit Governor(const GovernorOptions& options);
+    ~Governor();
+
+    // Chooses a tier for each object of `frame` (the ground is left alone) and rewrites its
+    // mesh and mode. Decisions are appended to `events`.
+    void apply(render::FrameDesc& frame, std::int64_t frameIndex, double wallUs, std::vector<GovernorEvent>& events);
+    // Calibrates the cost model from the stats of the frame just rendered after apply();
+    // nonRenderMs: the frame's sim, scene and governor time, part of the fixed cost.
+    void observe(const render::FrameStats& stats, double nonRenderMs);
+
+    void setBudgetMs(double budgetMs) { options_.budgetMs = budgetMs; }
+    double predictedMs() const { return predictedMs_; }
+    // Objects in each tier in the last apply() (culled objects included, at their tier).
+    const std::vector<std::uint32_t>& objectsPerTier() const { return perTier_; }
+    static std::string tierName(int tier);
+    static render::ShadingMode tierMode(int tier);
+
+private:
+    struct ObjectState {
+        int tier = 0;
+        int lod = 0;
+        int lastDir = 0;  // +1 degraded, -1 restored, 0 never changed
+        std::int64_t changedAt = 0;
+    };
+    struct MeshInfo {
+        scene::LodChain chain;
+        std::vector<double> errors;
+        double radius = 0;  // bounding sphere about the object origin, mesh units
+    };
+    const MeshInfo& meshInfo(const scene::TriangleMesh* mesh);
+
+    GovernorOptions options_;
+    std::unordered_map<const scene::TriangleMesh*, std::unique_ptr<MeshInfo>> meshes_;
+    std::unordered_map<std::uint32_t, ObjectState> objects_;
+    OnlineLine geometry_{0.9, 3e-5};  // ms per triangle
+    OnlineLine pixels_{0.9, 2e-6};    // ms per weighted pixel
+    double otherMs_ = 0.5;            // objects stage, smoothed
+    double lastTriangles_ = 0, lastPixels_ = 0, predictedMs_ = 0;
+    std::vector<std::uint32_t> perTier_;
+};
+
+}  // namespace skylit::app

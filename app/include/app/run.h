@@ -1,0 +1,94 @@
+// The main job as a library call: simulate a scene on a fixed step, render a range of its
+// frames headless on the virtual clock (or paced to the wall clock), optionally under the
+// frame-budget governor, and write the frames and the profile (app/profile.h) to a folder.
+// `skylit run` (cmd_run.cpp) is a thin wrapper; tests call runScene directly.
+//
+// The loop, per output frame f (sim time t_f = f / output.frame_rate_hz * time.rate):
+//   1. sim:   every fixed step k (time.step_hz) with t_k <= t_f is taken in order, each a
+//             World::snapshot(t_k); it advances the only stateful part of the World, the
+//             chase camera's lag, at the fixed rate whatever the frame rate;
+//   2. scene: the frame's Snapshot. World has no interpolation between steps (its scripted
+//             paths and trajectories are closed-form in t), so the World is sampled at the
+//             frame's own instant; when t_f falls on a step (the default 120 Hz / 60 Hz),
+//             that step's Snapshot is the frame's;
+//   3. render: frameFromSnapshot, the governor's tiers (if on), Renderer::render.
+// A sub-range A:B replays steps and frames 0..A-1 through the World without rendering, so
+// the chase camera has the same history and frames A..B are bit-identical to those of a
+// full run. Under the virtual clock with the governor off, frames do not depend on the
+// thread count or the run (tests/app/test_run.cpp). The governor decides from measured
+// times, so with it on the frames depend on the machine's speed; it logs every decision.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/governor.h"
+#include "render/renderer.h"
+
+namespace skylit::app {
+
+struct RunOptions {
+    std::filesystem::path config;  // scene file; empty (or embedded) runs embeddedDefaultScene()
+    bool embedded = false;
+    std::filesystem::path embeddedBaseDir;  // resolves the embedded scene's models/ paths
+    std::vector<std::string> overrides;     // "section.key=value", as --set
+    std::filesystem::path out = "out/run";
+    std::optional<int> frames;              // overrides output.frames
+    std::optional<std::pair<std::int64_t, std::int64_t>> range;  // inclusive A:B
+    int every = 60;      // write every K-th frame's PNG to out/frames (0: none)
+    int threads = 0;     // render workers, 0: all cores
+    bool realtime = false;
+    bool governor = false;
+    // Frames (governor on) also rendered ungoverned to measure the error cost (PSNR);
+    // every psnrEvery-th frame of the range, 0: none.
+    int psnrEvery = 100;
+    bool writeProfile = true;
+    bool keepFrames = false;  // tests: keep every frame's colour in RunResult::frames
+    std::function<void(std::int64_t done, std::int64_t total)> progress;  // may be empty
+};
+
+// Per frame, everything frames.csv holds.
+struct FrameRecord {
+    std::int64_t frame = 0;
+    std::string simTimeIso;
+    double simMs = 0, sceneMs = 0, governorMs = 0;
+    render::FrameStats render;
+    double totalMs = 0;  // sim + scene + governor + render total
+    std::vector<std::uint32_t> objectsPerTier;  // governor tiers (all at tier 0 when off)
+    double wallStartUs = 0;  // from the run's start, for the trace
+};
+
+struct PsnrSample {
+    std::int64_t frame = 0;
+    double psnrDb = 0;
+    double meanAbs = 0;
+    int maxAbs = 0;
+};
+
+struct RunResult {
+    std::string source;       // scene name
+    int width = 0, height = 0;
+    double budgetMs = 0;
+    int threads = 0;
+    double warmupMs = 0;  // the untimed first render (builds the light textures)
+    std::vector<FrameRecord> records;
+    std::vector<GovernorEvent> governorEvents;
+    std::vector<PsnrSample> psnr;
+    std::vector<std::string> tierNames;
+    std::vector<std::vector<std::uint32_t>> frames;  // keepFrames: colour per frame of the range
+    std::vector<std::string> written;                // files written, for the summary
+};
+
+// Runs the scene. Throws InputError for a bad scene, range or an output folder that
+// cannot be written (checked before any work starts); std::runtime_error when a write
+// fails mid-run.
+RunResult runScene(const RunOptions& options);
+
+// Parses "A:B" (inclusive, 0 <= A <= B); throws InputError naming `flag` otherwise.
+std::pair<std::int64_t, std::int64_t> parseFrameRange(const std::string& flag, const std::string& text);
+
+}  // namespace skylit::app

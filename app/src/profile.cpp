@@ -1,0 +1,332 @@
+// The run's profile files (app/profile.h): statistics, machine info, and the writers for
+// frames.csv, summary.json, summary.md, trace.json and frametimes.svg.
+#include "app/profile.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+namespace skylit::app {
+
+namespace {
+
+// Writes `text` to dir/name through a temporary file renamed into place (atomic on POSIX
+// within one folder), so an interrupted or failed write leaves the old file or none.
+std::string writeAtomically(const std::filesystem::path& dir, const std::string& name, const std::string& text) {
+    const auto path = dir / name;
+    const auto tmp = dir / (name + ".tmp");
+    {
+        std::ofstream f(tmp, std::ios::binary);
+        f << text;
+        f.flush();
+        if (!f) {
+            std::error_code ec;
+            std::filesystem::remove(tmp, ec);
+            throw std::runtime_error("cannot write " + path.string() + " (disk full or not writable)");
+        }
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " + ec.message());
+    return path.string();
+}
+
+double percentile(const std::vector<double>& sorted, double p) {
+    if (sorted.empty()) return 0.0;
+    const double rank = std::ceil(p * static_cast<double>(sorted.size()));
+    const auto i = static_cast<std::size_t>(std::clamp(rank, 1.0, static_cast<double>(sorted.size())));
+    return sorted[i - 1];
+}
+
+double lowFps(const std::vector<double>& sorted, double share) {
+    if (sorted.empty()) return 0.0;
+    const auto n = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(share * static_cast<double>(sorted.size()))));
+    const double mean = std::accumulate(sorted.end() - static_cast<std::ptrdiff_t>(n), sorted.end(), 0.0) /
+                        static_cast<double>(n);
+    return mean > 0.0 ? 1000.0 / mean : 0.0;
+}
+
+std::vector<double> frameTimes(const RunResult& r) {
+    std::vector<double> ms;
+    ms.reserve(r.records.size());
+    for (const auto& rec : r.records) ms.push_back(rec.totalMs);
+    return ms;
+}
+
+std::string fmt(const char* f, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, f, v);
+    return buf;
+}
+
+struct PsnrStats {
+    double minDb = 0, meanDb = 0;
+    std::size_t n = 0, identical = 0;
+};
+// Mean over the finite samples (identical frames have infinite PSNR and are counted apart).
+PsnrStats psnrStats(const RunResult& r) {
+    PsnrStats s;
+    s.n = r.psnr.size();
+    double sum = 0;
+    std::size_t finite = 0;
+    s.minDb = std::numeric_limits<double>::infinity();
+    for (const auto& p : r.psnr) {
+        s.minDb = std::min(s.minDb, p.psnrDb);
+        if (std::isfinite(p.psnrDb)) {
+            sum += p.psnrDb;
+            ++finite;
+        } else {
+            ++s.identical;
+        }
+    }
+    s.meanDb = finite ? sum / static_cast<double>(finite) : std::numeric_limits<double>::infinity();
+    return s;
+}
+
+std::string csv(const RunResult& r) {
+    std::ostringstream o;
+    o << "frame,sim_time_utc,sim_ms,scene_ms,governor_ms,render_objects_ms,render_vertices_ms,render_binning_ms,"
+         "render_attributes_ms,render_tiles_ms,render_total_ms,total_ms,triangles_in,triangles_binned,"
+         "pixels_shaded,objects_drawn,objects_culled";
+    for (int t = 0; t < kGovernorTiers; ++t) o << ",tier" << t << "_objects";
+    o << "\n";
+    char buf[512];
+    for (const auto& x : r.records) {
+        const auto& s = x.render;
+        std::snprintf(buf, sizeof buf, "%lld,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%llu,%llu,%llu,%llu,%llu",
+                      static_cast<long long>(x.frame), x.simTimeIso.c_str(), x.simMs, x.sceneMs, x.governorMs,
+                      s.objectsMs, s.verticesMs, s.binningMs, s.attributesMs, s.tilesMs, s.totalMs, x.totalMs,
+                      static_cast<unsigned long long>(s.trianglesIn), static_cast<unsigned long long>(s.trianglesBinned),
+                      static_cast<unsigned long long>(s.pixelsShaded), static_cast<unsigned long long>(s.objectsDrawn),
+                      static_cast<unsigned long long>(s.objectsCulled));
+        o << buf;
+        for (int t = 0; t < kGovernorTiers; ++t) {
+            o << ',' << (static_cast<std::size_t>(t) < x.objectsPerTier.size() ? x.objectsPerTier[std::size_t(t)] : 0u);
+        }
+        o << "\n";
+    }
+    return o.str();
+}
+
+nlohmann::json summaryJson(const RunResult& r) {
+    const FrameTimeSummary s = summarizeFrameTimes(frameTimes(r), r.budgetMs);
+    const MachineInfo m = machineInfo();
+    nlohmann::json j;
+    j["scene"] = r.source;
+    j["width"] = r.width;
+    j["height"] = r.height;
+    j["threads"] = r.threads;
+    j["frames"] = s.frames;
+    j["first_frame"] = r.records.empty() ? 0 : r.records.front().frame;
+    j["last_frame"] = r.records.empty() ? 0 : r.records.back().frame;
+    j["frame_ms"] = {{"p50", s.p50}, {"p95", s.p95}, {"p99", s.p99}, {"p99_9", s.p999}, {"max", s.maxMs},
+                     {"mean", s.meanMs}};
+    j["low_1pct_fps"] = s.low1Fps;
+    j["low_0_1pct_fps"] = s.low01Fps;
+    j["budget_ms"] = s.budgetMs;
+    j["warmup_ms"] = r.warmupMs;
+    j["misses"] = s.misses;
+    j["governor"] = {{"decisions", r.governorEvents.size()}, {"tiers", r.tierNames}};
+    if (!r.psnr.empty()) {
+        const PsnrStats p = psnrStats(r);
+        nlohmann::json samples = nlohmann::json::array();
+        for (const auto& x : r.psnr) {
+            // JSON has no infinity: an identical frame is written as null.
+            samples.push_back({{"frame", x.frame},
+                               {"psnr_db", std::isfinite(x.psnrDb) ? nlohmann::json(x.psnrDb) : nlohmann::json()},
+                               {"mean_abs", x.meanAbs},
+                               {"max_abs", x.maxAbs}});
+        }
+        j["governor"]["error_cost"] = {
+            {"samples", samples},
+            {"min_psnr_db", std::isfinite(p.minDb) ? nlohmann::json(p.minDb) : nlohmann::json()},
+            {"mean_psnr_db", std::isfinite(p.meanDb) ? nlohmann::json(p.meanDb) : nlohmann::json()},
+            {"identical_frames", p.identical}};
+    }
+    j["machine"] = {{"cpu", m.cpuModel}, {"cores", m.cores}, {"compiler", m.compiler}, {"build_type", m.buildType},
+                    {"raster_kernel", m.rasterKernel}};
+    return j;
+}
+
+std::string summaryMd(const RunResult& r) {
+    const FrameTimeSummary s = summarizeFrameTimes(frameTimes(r), r.budgetMs);
+    const MachineInfo m = machineInfo();
+    std::ostringstream o;
+    o << "# skylit run: " << r.source << "\n\n";
+    o << r.width << "x" << r.height << ", " << s.frames << " frames";
+    if (!r.records.empty()) o << " (" << r.records.front().frame << ".." << r.records.back().frame << ")";
+    o << ", " << r.threads << " render threads.\n\n";
+    o << summaryTable(r) << "\n";
+    o << "Frame time is sim + scene + governor + render, wall clock. 1 % low: the fps of the mean of the "
+         "slowest 1 % of frames. Before the first frame an untimed warm-up render built the light textures ("
+      << fmt("%.1f", r.warmupMs) << " ms).\n\n";
+    if (!r.psnr.empty()) {
+        const PsnrStats p = psnrStats(r);
+        o << "## Governor error cost\n\n" << r.governorEvents.size() << " tier changes. " << p.n
+          << " sample frames rendered governed and ungoverned (every tier-0 object, full mesh): PSNR min "
+          << fmt("%.2f", p.minDb) << " dB, mean " << fmt("%.2f", p.meanDb) << " dB (" << p.identical
+          << " identical).\n\n| frame | PSNR dB | mean abs | max abs |\n|---:|---:|---:|---:|\n";
+        for (const auto& x : r.psnr) {
+            o << "| " << x.frame << " | " << fmt("%.2f", x.psnrDb) << " | " << fmt("%.3f", x.meanAbs) << " | "
+              << x.maxAbs << " |\n";
+        }
+        o << "\n";
+    }
+    o << "## Machine\n\n- CPU: " << m.cpuModel << " (" << m.cores << " hardware threads)\n- Compiler: " << m.compiler
+      << "\n- Build: " << m.buildType << "\n- Raster kernel: " << m.rasterKernel << "\n";
+    return o.str();
+}
+
+std::string trace(const RunResult& r) {
+    nlohmann::json events = nlohmann::json::array();
+    events.push_back({{"name", "process_name"}, {"ph", "M"}, {"pid", 1}, {"args", {{"name", "skylit run"}}}});
+    events.push_back({{"name", "thread_name"}, {"ph", "M"}, {"pid", 1}, {"tid", 1}, {"args", {{"name", "frame loop"}}}});
+    for (const auto& x : r.records) {
+        double ts = x.wallStartUs;
+        events.push_back({{"name", "frame " + std::to_string(x.frame)}, {"ph", "X"}, {"pid", 1}, {"tid", 1},
+                          {"ts", ts}, {"dur", x.totalMs * 1000.0}, {"args", {{"sim_time", x.simTimeIso}}}});
+        // The stages ran one after another; their spans are laid end to end from the
+        // frame's start (the render stages from the render's start).
+        const std::pair<const char*, double> stages[] = {
+            {"sim", x.simMs},          {"scene", x.sceneMs},
+            {"governor", x.governorMs}, {"objects", x.render.objectsMs},
+            {"vertices", x.render.verticesMs}, {"binning", x.render.binningMs},
+            {"attributes", x.render.attributesMs}, {"tiles", x.render.tilesMs}};
+        for (const auto& [name, ms] : stages) {
+            events.push_back({{"name", name}, {"ph", "X"}, {"pid", 1}, {"tid", 1}, {"ts", ts}, {"dur", ms * 1000.0}});
+            ts += ms * 1000.0;
+        }
+    }
+    for (const auto& e : r.governorEvents) {
+        events.push_back({{"name", "tier " + std::to_string(e.fromTier) + "->" + std::to_string(e.toTier)},
+                          {"ph", "i"}, {"s", "t"}, {"pid", 1}, {"tid", 1}, {"ts", e.wallUs},
+                          {"args",
+                           {{"frame", e.frame}, {"object", e.objectId}, {"from", e.fromTier}, {"to", e.toTier},
+                            {"projected_px", e.projectedPx}, {"predicted_ms", e.predictedMs}, {"reason", e.reason}}}});
+    }
+    nlohmann::json j;
+    j["traceEvents"] = std::move(events);
+    j["displayTimeUnit"] = "ms";
+    return j.dump();
+}
+
+std::string svg(const RunResult& r) {
+    const std::vector<double> ms = frameTimes(r);
+    const double w = 900, h = 300, left = 50, right = 10, top = 20, bottom = 30;
+    double maxMs = r.budgetMs * 1.25;
+    for (double v : ms) maxMs = std::max(maxMs, v);
+    const double n = static_cast<double>(std::max<std::size_t>(ms.size(), 2) - 1);
+    auto x = [&](double i) { return left + (w - left - right) * i / n; };
+    auto y = [&](double v) { return top + (h - top - bottom) * (1.0 - v / maxMs); };
+    std::ostringstream o;
+    o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w << "\" height=\"" << h << "\" font-family=\"sans-serif\" font-size=\"11\">\n";
+    o << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+    o << "<text x=\"" << left << "\" y=\"14\">" << r.source << ": frame time (ms) per frame</text>\n";
+    for (int k = 0; k <= 4; ++k) {
+        const double v = maxMs * k / 4.0;
+        o << "<line x1=\"" << left << "\" x2=\"" << w - right << "\" y1=\"" << y(v) << "\" y2=\"" << y(v)
+          << "\" stroke=\"#ddd\"/><text x=\"4\" y=\"" << y(v) + 4 << "\">" << fmt("%.1f", v) << "</text>\n";
+    }
+    o << "<polyline fill=\"none\" stroke=\"#1f77b4\" stroke-width=\"1\" points=\"";
+    for (std::size_t i = 0; i < ms.size(); ++i) o << fmt("%.1f", x(static_cast<double>(i))) << ',' << fmt("%.1f", y(ms[i])) << ' ';
+    o << "\"/>\n";
+    o << "<line x1=\"" << left << "\" x2=\"" << w - right << "\" y1=\"" << y(r.budgetMs) << "\" y2=\"" << y(r.budgetMs)
+      << "\" stroke=\"#d62728\" stroke-dasharray=\"6,3\"/><text x=\"" << w - right - 120 << "\" y=\""
+      << y(r.budgetMs) - 4 << "\" fill=\"#d62728\">budget " << fmt("%.1f", r.budgetMs) << " ms</text>\n";
+    if (!r.records.empty()) {
+        o << "<text x=\"" << left << "\" y=\"" << h - 8 << "\">frame " << r.records.front().frame << "</text><text x=\""
+          << w - right - 80 << "\" y=\"" << h - 8 << "\">frame " << r.records.back().frame << "</text>\n";
+    }
+    o << "</svg>\n";
+    return o.str();
+}
+
+}  // namespace
+
+FrameTimeSummary summarizeFrameTimes(const std::vector<double>& frameMs, double budgetMs) {
+    FrameTimeSummary s;
+    s.budgetMs = budgetMs;
+    s.frames = frameMs.size();
+    if (frameMs.empty()) return s;
+    std::vector<double> sorted = frameMs;
+    std::sort(sorted.begin(), sorted.end());
+    s.p50 = percentile(sorted, 0.50);
+    s.p95 = percentile(sorted, 0.95);
+    s.p99 = percentile(sorted, 0.99);
+    s.p999 = percentile(sorted, 0.999);
+    s.maxMs = sorted.back();
+    s.meanMs = std::accumulate(sorted.begin(), sorted.end(), 0.0) / static_cast<double>(sorted.size());
+    s.low1Fps = lowFps(sorted, 0.01);
+    s.low01Fps = lowFps(sorted, 0.001);
+    s.misses = static_cast<std::size_t>(std::count_if(sorted.begin(), sorted.end(), [&](double v) { return v > budgetMs; }));
+    return s;
+}
+
+MachineInfo machineInfo() {
+    MachineInfo m;
+    m.cpuModel = "unknown";
+    std::ifstream cpu("/proc/cpuinfo");
+    for (std::string line; std::getline(cpu, line);) {
+        if (line.rfind("model name", 0) == 0) {
+            const auto colon = line.find(':');
+            if (colon != std::string::npos) m.cpuModel = line.substr(line.find_first_not_of(' ', colon + 1));
+            break;
+        }
+    }
+    m.cores = std::thread::hardware_concurrency();
+#if defined(__VERSION__)
+    m.compiler = __VERSION__;
+#else
+    m.compiler = "unknown";
+#endif
+#if defined(NDEBUG) && defined(__OPTIMIZE__)
+    m.buildType = "Release (NDEBUG, optimized)";
+#elif defined(__OPTIMIZE__)
+    m.buildType = "optimized with asserts (RelWithDebInfo-like)";
+#else
+    m.buildType = "Debug (not optimized)";
+#endif
+    // render's dispatcher rule (render/src/raster.cpp): AVX2 kernels when the CPU has
+    // AVX2, FMA and BMI2 and SKYLIT_RASTER is not "baseline". Render does not export its
+    // choice, so this repeats the rule; it assumes the build includes the AVX2 kernels.
+    const char* force = std::getenv("SKYLIT_RASTER");
+    const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi2");
+    m.rasterKernel = (avx2 && !(force && std::strcmp(force, "baseline") == 0)) ? "avx2" : "baseline (SSE2)";
+    return m;
+}
+
+std::vector<std::string> writeProfile(const RunResult& result, const std::filesystem::path& dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw std::runtime_error("cannot create " + dir.string() + ": " + ec.message());
+    std::vector<std::string> paths;
+    paths.push_back(writeAtomically(dir, "frames.csv", csv(result)));
+    paths.push_back(writeAtomically(dir, "summary.json", summaryJson(result).dump(2) + "\n"));
+    paths.push_back(writeAtomically(dir, "trace.json", trace(result)));
+    paths.push_back(writeAtomically(dir, "frametimes.svg", svg(result)));
+    paths.push_back(writeAtomically(dir, "summary.md", summaryMd(result)));
+    return paths;
+}
+
+std::string summaryTable(const RunResult& r) {
+    const FrameTimeSummary s = summarizeFrameTimes(frameTimes(r), r.budgetMs);
+    std::ostringstream o;
+    o << "| frames | p50 ms | p95 ms | p99 ms | p99.9 ms | max ms | mean ms | 1% low fps | 0.1% low fps | budget ms | misses |\n"
+      << "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n"
+      << "| " << s.frames << " | " << fmt("%.2f", s.p50) << " | " << fmt("%.2f", s.p95) << " | " << fmt("%.2f", s.p99)
+      << " | " << fmt("%.2f", s.p999) << " | " << fmt("%.2f", s.maxMs) << " | " << fmt("%.2f", s.meanMs) << " | "
+      << fmt("%.1f", s.low1Fps) << " | " << fmt("%.1f", s.low01Fps) << " | " << fmt("%.1f", s.budgetMs) << " | "
+      << s.misses << " |\n";
+    return o.str();
+}
+
+}  // namespace skylit::app

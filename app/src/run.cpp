@@ -1,0 +1,197 @@
+// The main job's loop: fixed-step sim, one Snapshot per frame, the governor, the renderer,
+// PNGs and the profile (app/run.h describes the loop and what is deterministic).
+#include "app/run.h"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <thread>
+
+#include "app/governor.h"
+#include "app/image_error.h"
+#include "app/png_io.h"
+#include "app/profile.h"
+#include "render/snapshot.h"
+#include "scene/scene_file.h"
+#include "scene/world.h"
+#include "sim/error.h"
+
+namespace skylit::app {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// Creates `dir` and writes and removes a probe file in it, so that an output folder that
+// cannot be written is reported before the World is built or a frame rendered.
+void checkWritable(const std::filesystem::path& dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw InputError("--out " + dir.string() + ": cannot create the folder: " + ec.message());
+    const auto probe = dir / ".skylit-write-probe";
+    {
+        std::ofstream f(probe);
+        if (!(f << "probe") || !(f.flush())) {
+            throw InputError("--out " + dir.string() + ": the folder cannot be written");
+        }
+    }
+    std::filesystem::remove(probe, ec);
+}
+
+scene::SceneConfig loadConfig(const RunOptions& o) {
+    if (o.embedded || o.config.empty()) {
+        const auto base = o.embeddedBaseDir.empty() ? std::filesystem::current_path() : o.embeddedBaseDir;
+        return scene::parseSceneText(scene::embeddedDefaultScene(), "<embedded>", base, o.overrides);
+    }
+    if (!std::filesystem::exists(o.config)) throw InputError(o.config.string() + ": no such scene file");
+    return scene::loadSceneFile(o.config, o.overrides);
+}
+
+}  // namespace
+
+std::pair<std::int64_t, std::int64_t> parseFrameRange(const std::string& flag, const std::string& text) {
+    const auto colon = text.find(':');
+    try {
+        if (colon == std::string::npos) throw std::invalid_argument("no colon");
+        std::size_t usedA = 0, usedB = 0;
+        const std::string a = text.substr(0, colon), b = text.substr(colon + 1);
+        const long long first = std::stoll(a, &usedA), last = std::stoll(b, &usedB);
+        if (usedA != a.size() || usedB != b.size() || first < 0 || last < first) throw std::invalid_argument("range");
+        return {first, last};
+    } catch (const std::invalid_argument&) {
+    } catch (const std::out_of_range&) {
+    }
+    throw InputError(flag + " '" + text + "': expected A:B, integers with 0 <= A <= B (both frames included)");
+}
+
+RunResult runScene(const RunOptions& o) {
+    scene::SceneConfig cfg = loadConfig(o);
+    if (o.frames) {
+        if (*o.frames < 1) throw InputError("--frames " + std::to_string(*o.frames) + ": expected at least 1");
+        cfg.output.frames = *o.frames;
+    }
+    const std::int64_t first = o.range ? o.range->first : 0;
+    const std::int64_t last = o.range ? o.range->second : cfg.output.frames - 1;
+    if (o.every < 0) throw InputError("--every: expected 0 or more");
+    if (o.writeProfile) checkWritable(o.out / "profile");
+    if (o.every > 0) checkWritable(o.out / "frames");
+
+    RunResult result;
+    result.source = cfg.source;
+    result.width = cfg.output.width;
+    result.height = cfg.output.height;
+    result.budgetMs = cfg.frameBudgetMs;
+    for (int t = 0; t < kGovernorTiers; ++t) result.tierNames.push_back(Governor::tierName(t));
+
+    scene::World world(cfg);
+    render::RenderOptions ro;
+    ro.threads = o.threads;
+    render::Renderer renderer(ro);
+    result.threads = renderer.threadCount();
+    std::unique_ptr<Governor> governor;
+    if (o.governor) {
+        GovernorOptions go;
+        go.budgetMs = cfg.frameBudgetMs;
+        go.viewportWidth = cfg.output.width;
+        go.viewportHeight = cfg.output.height;
+        governor = std::make_unique<Governor>(go);
+    }
+    render::RenderTarget target, reference;
+
+    const double stepHz = cfg.time.stepHz, fps = cfg.output.frameRateHz;
+    const sim::Instant start = cfg.time.startUtc;
+    auto stepInstant = [&](std::int64_t k) {
+        return start.plusSeconds(static_cast<double>(k) / stepHz * cfg.time.rate);
+    };
+    std::int64_t nextStep = 0;
+    const auto runStart = Clock::now();
+    const auto wallUs = [&] { return std::chrono::duration<double, std::micro>(Clock::now() - runStart).count(); };
+    const std::int64_t total = last - first + 1;
+
+    for (std::int64_t f = 0; f <= last; ++f) {
+        const double frameStartUs = wallUs();
+        const auto t0 = Clock::now();
+        // 1. sim: every step at or before the frame's virtual time, compared in exact
+        // integer-valued products (k / stepHz <= f / fps) so the rate does not enter.
+        const sim::Instant tf = world.instantOfFrame(f);
+        std::optional<scene::Snapshot> snap;
+        while (static_cast<double>(nextStep) * fps <= static_cast<double>(f) * stepHz) {
+            const sim::Instant tk = stepInstant(nextStep);
+            scene::Snapshot s = world.snapshot(tk);
+            if (tk.taiNanoseconds() == tf.taiNanoseconds()) snap = std::move(s);
+            ++nextStep;
+        }
+        const double simMs = msSince(t0);
+        // 2. scene: the frame's snapshot (sampled at t_f unless a step fell on it).
+        const auto t1 = Clock::now();
+        if (!snap) snap = world.snapshot(tf);
+        if (f < first) continue;  // replayed for the chase camera's history, not drawn
+        render::FrameDesc desc = render::frameFromSnapshot(*snap);
+        const double sceneMs = msSince(t1);
+
+        FrameRecord rec;
+        rec.frame = f;
+        rec.simTimeIso = snap->t.toIso8601Utc(3);
+        rec.wallStartUs = frameStartUs;
+        rec.simMs = simMs;
+        rec.sceneMs = sceneMs;
+        if (f == first) {
+            // Untimed warm-up: the first render builds the light-texture bank (tens of ms,
+            // once per run); the texture is a pure function of the lobe, so the frame
+            // rendered next is the same as without it.
+            const auto tw = Clock::now();
+            renderer.render(desc, cfg.output.width, cfg.output.height, target);
+            result.warmupMs = msSince(tw);
+        }
+        const bool psnrFrame = governor && o.psnrEvery > 0 && (f - first) % o.psnrEvery == 0;
+        if (psnrFrame) {
+            // Outside the frame's timing: the reference is extra work the profile is not about.
+            renderer.render(desc, cfg.output.width, cfg.output.height, reference);
+        }
+        if (governor) {
+            const auto tg = Clock::now();
+            governor->apply(desc, f, wallUs(), result.governorEvents);
+            rec.governorMs = msSince(tg);
+            rec.objectsPerTier = governor->objectsPerTier();
+        } else {
+            rec.objectsPerTier.assign(kGovernorTiers, 0);
+            for (const auto& item : desc.items) {
+                if (item.id != render::kGroundObjectId) ++rec.objectsPerTier[0];
+            }
+        }
+        rec.render = renderer.render(desc, cfg.output.width, cfg.output.height, target);
+        rec.totalMs = rec.simMs + rec.sceneMs + rec.governorMs + rec.render.totalMs;
+        if (governor) governor->observe(rec.render, rec.simMs + rec.sceneMs + rec.governorMs);
+        if (psnrFrame) {
+            const ImageError e = compareImages(reference.colour, target.colour, {});
+            result.psnr.push_back({f, e.psnrDb, e.meanAbs, e.maxAbs});
+        }
+
+        if (o.every > 0 && f % o.every == 0) {
+            char name[32];
+            std::snprintf(name, sizeof name, "frame_%06lld.png", static_cast<long long>(f));
+            const auto path = o.out / "frames" / name;
+            writePng(path, target.width, target.height, target.colour.data());
+            result.written.push_back(path.string());
+        }
+        if (o.keepFrames) result.frames.push_back(target.colour);
+        result.records.push_back(std::move(rec));
+        if (o.progress) o.progress(f - first + 1, total);
+        if (o.realtime) {
+            // Each frame starts no earlier than its wall-clock time; a late frame is not
+            // skipped, so sim time stays frame / fps and the frames are those of a virtual run.
+            std::this_thread::sleep_until(runStart + std::chrono::duration_cast<Clock::duration>(
+                                                         std::chrono::duration<double>(static_cast<double>(f - first + 1) / fps)));
+        }
+    }
+    if (o.writeProfile) {
+        for (auto& p : writeProfile(result, o.out / "profile")) result.written.push_back(std::move(p));
+    }
+    return result;
+}
+
+}  // namespace skylit::app

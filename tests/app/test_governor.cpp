@@ -1,0 +1,108 @@
+// The frame-budget governor (app/governor.h): the online cost line, far/small objects
+// degraded first, hysteresis (a reversal waits holdFrames), and nothing changed while the
+// frame fits.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "app/governor.h"
+#include "scene/world.h"
+
+namespace skylit::app {
+namespace {
+
+TEST(OnlineLine, RecoversAStraightLineAndFallsBackToTheRatio) {
+    OnlineLine line(0.9, 1.0);
+    EXPECT_EQ(line.slope(), 1.0) << "the prior before any sample";
+    for (int i = 0; i < 50; ++i) {
+        const double x = 100.0 + 10.0 * (i % 7);
+        line.add(x, 2.0 + 3.0 * x);
+    }
+    EXPECT_NEAR(line.slope(), 3.0, 1e-6);
+    EXPECT_NEAR(line.intercept(), 2.0, 1e-3);
+    OnlineLine flat(0.9, 1.0);
+    for (int i = 0; i < 10; ++i) flat.add(50.0, 100.0);
+    EXPECT_DOUBLE_EQ(flat.slope(), 2.0) << "no spread in x: y / x through the origin";
+    EXPECT_EQ(flat.intercept(), 0.0);
+}
+
+// A bumpy square, so that its coarser LOD levels show an error (a flat grid decimates
+// for free and would hide whether tier 0 keeps the full mesh).
+scene::TriangleMesh bumpyMesh() {
+    scene::TriangleMesh m = scene::makeGroundGrid(1.0, 16);
+    for (auto& p : m.positions) p.z = 0.2f * std::sin(3.0f * p.x) * std::cos(3.0f * p.y);
+    return m;
+}
+
+struct TwoObjects {
+    scene::TriangleMesh mesh = bumpyMesh();
+    render::FrameDesc frame() const {
+        render::FrameDesc f;
+        for (std::uint32_t id = 0; id < 2; ++id) {
+            render::DrawItem item;
+            item.mesh = &mesh;
+            // id 0 near, id 1 far, both straight ahead (view looks down -Z).
+            item.renderFromObject[3] = glm::vec4(0.0f, 0.0f, id == 0 ? -10.0f : -2000.0f, 1.0f);
+            item.id = id;
+            f.items.push_back(item);
+        }
+        return f;
+    }
+};
+
+GovernorOptions options(double budgetMs) {
+    GovernorOptions o;
+    o.budgetMs = budgetMs;
+    o.holdFrames = 30;
+    o.viewportWidth = 640;
+    o.viewportHeight = 360;
+    return o;
+}
+
+TEST(Governor, NothingChangesWhileTheFrameFits) {
+    TwoObjects s;
+    Governor g(options(1e6));
+    std::vector<GovernorEvent> events;
+    for (int f = 0; f < 5; ++f) {
+        render::FrameDesc d = s.frame();
+        g.apply(d, f, 0.0, events);
+        EXPECT_EQ(d.items[0].mode, render::ShadingMode::LightTexSplit);
+        EXPECT_EQ(d.items[0].mesh->triangleCount(), s.mesh.triangleCount()) << "the near object keeps its full mesh";
+    }
+    EXPECT_TRUE(events.empty());
+}
+
+TEST(Governor, FarAndSmallObjectsLoseFirstAndReversalsWaitTheHold) {
+    TwoObjects s;
+    Governor g(options(1e-6));  // no frame fits
+    std::vector<GovernorEvent> events;
+    render::FrameDesc d = s.frame();
+    g.apply(d, 0, 0.0, events);
+    ASSERT_FALSE(events.empty());
+    EXPECT_EQ(events.front().objectId, 1u) << "the far object is degraded first";
+    EXPECT_EQ(events.front().toTier, 1);
+    // Under lasting overload both reach the last tier, one step per frame, and stay there.
+    for (int f = 1; f < 10; ++f) {
+        d = s.frame();
+        g.apply(d, f, 0.0, events);
+    }
+    EXPECT_EQ(g.objectsPerTier()[kGovernorTiers - 1], 2u);
+    EXPECT_EQ(d.items[1].mode, render::ShadingMode::Flat);
+    const std::size_t degradeEvents = events.size();
+    EXPECT_EQ(degradeEvents, 2u * (kGovernorTiers - 1));
+    // The budget is lifted: restoring reverses the last change, so it waits 30 frames
+    // from that change (frame 2, the third step) before the first restore.
+    g.setBudgetMs(1e6);
+    int firstRestore = -1;
+    for (int f = 10; f < 40 && firstRestore < 0; ++f) {
+        d = s.frame();
+        g.apply(d, f, 0.0, events);
+        if (events.size() > degradeEvents) firstRestore = f;
+    }
+    EXPECT_EQ(firstRestore, 32);
+    EXPECT_EQ(events[degradeEvents].objectId, 0u) << "the near (large) object is restored first";
+    EXPECT_EQ(events[degradeEvents].reason, "under budget");
+}
+
+}  // namespace
+}  // namespace skylit::app

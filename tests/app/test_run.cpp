@@ -1,0 +1,137 @@
+// The main job's loop (app/run.h): bit-identical frames across runs and thread counts on
+// the virtual clock, a sub-range equal to the same frames of a full run, the profile
+// files, the frame-time statistics, and bad input.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "app/profile.h"
+#include "app/run.h"
+#include "sim/error.h"
+
+namespace skylit::app {
+namespace {
+
+RunOptions smallRun(int threads) {
+    RunOptions o;
+    o.embedded = true;
+    o.embeddedBaseDir = SKYLIT_SOURCE_DIR;
+    o.overrides = {"output.width=160", "output.height=90"};
+    o.frames = 8;
+    o.every = 0;
+    o.threads = threads;
+    o.writeProfile = false;
+    o.keepFrames = true;
+    return o;
+}
+
+std::string slurp(const std::filesystem::path& p) {
+    std::ifstream f(p);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+}
+
+TEST(Run, FramesAreBitIdenticalAcrossRunsAndThreadCounts) {
+    const RunResult a = runScene(smallRun(1));
+    const RunResult b = runScene(smallRun(1));
+    const RunResult c = runScene(smallRun(2));
+    ASSERT_EQ(a.frames.size(), 8u);
+    // The scene moves, so equal frames are not equal by accident (a blank image would be).
+    EXPECT_NE(a.frames.front(), a.frames.back());
+    for (std::size_t i = 0; i < a.frames.size(); ++i) {
+        EXPECT_EQ(a.frames[i], b.frames[i]) << "frame " << i << " differs between two runs";
+        EXPECT_EQ(a.frames[i], c.frames[i]) << "frame " << i << " differs between 1 and 2 threads";
+    }
+    EXPECT_EQ(a.records.front().simTimeIso, "2024-06-21T08:00:00.000Z");
+}
+
+TEST(Run, ARangeGivesTheSameFramesAsTheFullRun) {
+    const RunResult full = runScene(smallRun(2));
+    RunOptions o = smallRun(2);
+    o.range = std::make_pair(std::int64_t{3}, std::int64_t{5});
+    const RunResult part = runScene(o);
+    ASSERT_EQ(part.frames.size(), 3u);
+    ASSERT_EQ(part.records.front().frame, 3);
+    for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(part.frames[i], full.frames[3 + i]) << "frame " << 3 + i;
+}
+
+TEST(Run, WritesTheProfileFilesAndFrames) {
+    const auto dir = std::filesystem::temp_directory_path() / "skylit-test-run-profile";
+    std::filesystem::remove_all(dir);
+    RunOptions o = smallRun(2);
+    o.frames = 4;
+    o.every = 2;
+    o.keepFrames = false;
+    o.writeProfile = true;
+    o.out = dir;
+    const RunResult r = runScene(o);
+    for (const char* name : {"frames.csv", "summary.json", "trace.json", "frametimes.svg", "summary.md"}) {
+        EXPECT_TRUE(std::filesystem::exists(dir / "profile" / name)) << name;
+    }
+    EXPECT_TRUE(std::filesystem::exists(dir / "frames" / "frame_000000.png"));
+    EXPECT_TRUE(std::filesystem::exists(dir / "frames" / "frame_000002.png"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "frames" / "frame_000001.png"));
+    const std::string csv = slurp(dir / "profile" / "frames.csv");
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5) << "a header and one line per frame";
+    EXPECT_NE(slurp(dir / "profile" / "summary.json").find("\"p99_9\""), std::string::npos);
+    EXPECT_NE(slurp(dir / "profile" / "trace.json").find("\"traceEvents\""), std::string::npos);
+    EXPECT_EQ(r.records.size(), 4u);
+    std::filesystem::remove_all(dir);
+}
+
+TEST(Run, TheGovernorRunsAndReportsItsErrorCost) {
+    RunOptions o = smallRun(2);
+    o.governor = true;
+    o.psnrEvery = 4;
+    const RunResult r = runScene(o);
+    ASSERT_EQ(r.psnr.size(), 2u);  // frames 0 and 4
+    for (const auto& rec : r.records) {
+        std::uint32_t n = 0;
+        for (auto k : rec.objectsPerTier) n += k;
+        EXPECT_EQ(n, 111u) << "every object of the default scene has a tier";
+    }
+}
+
+TEST(FrameTimes, PercentilesAndLowsByNearestRank) {
+    std::vector<double> ms;
+    for (int i = 1000; i >= 1; --i) ms.push_back(i);  // order must not matter
+    const FrameTimeSummary s = summarizeFrameTimes(ms, 16.7);
+    EXPECT_EQ(s.frames, 1000u);
+    EXPECT_EQ(s.p50, 500.0);
+    EXPECT_EQ(s.p95, 950.0);
+    EXPECT_EQ(s.p99, 990.0);
+    EXPECT_EQ(s.p999, 999.0);
+    EXPECT_EQ(s.maxMs, 1000.0);
+    EXPECT_DOUBLE_EQ(s.meanMs, 500.5);
+    EXPECT_DOUBLE_EQ(s.low1Fps, 1000.0 / 995.5);  // mean of the slowest 10 frames
+    EXPECT_DOUBLE_EQ(s.low01Fps, 1.0);            // the slowest frame alone
+    EXPECT_EQ(s.misses, 984u);                    // 17..1000 ms
+    const FrameTimeSummary one = summarizeFrameTimes({4.0}, 16.7);
+    EXPECT_EQ(one.p99, 4.0);
+    EXPECT_EQ(one.misses, 0u);
+}
+
+TEST(Run, BadInputIsAnInputError) {
+    EXPECT_THROW(parseFrameRange("--frames", "5:3"), InputError);
+    EXPECT_THROW(parseFrameRange("--frames", "3"), InputError);
+    EXPECT_THROW(parseFrameRange("--frames", "a:4"), InputError);
+    EXPECT_THROW(parseFrameRange("--frames", "-1:4"), InputError);
+    EXPECT_EQ(parseFrameRange("--frames", "3:5"), std::make_pair(std::int64_t{3}, std::int64_t{5}));
+    RunOptions o = smallRun(1);
+    o.writeProfile = true;
+    o.out = "/proc/skylit-cannot-write-here";
+    EXPECT_THROW(runScene(o), InputError);
+    RunOptions missing = smallRun(1);
+    missing.embedded = false;
+    missing.config = "/nonexistent/scene.toml";
+    EXPECT_THROW(runScene(missing), InputError);
+    RunOptions badSet = smallRun(1);
+    badSet.overrides.push_back("output.widht=3");
+    EXPECT_THROW(runScene(badSet), InputError);
+}
+
+}  // namespace
+}  // namespace skylit::app
