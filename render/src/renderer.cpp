@@ -105,7 +105,22 @@ struct Renderer::Impl {
     std::unique_ptr<ThreadPool> pool;
     LightTextureBank bank;
     FrameStats stats;
-    std::unordered_map<const scene::TriangleMesh*, Sphere> bounds;
+    // Bounding spheres per mesh, cached across frames. The key holds the positions' data
+    // pointer and count as well as the mesh's address, so a mesh rebuilt or reallocated
+    // (or a new one at a freed address) is measured again; editing positions in place is
+    // not supported (renderer.h).
+    struct BoundsKey {
+        const scene::TriangleMesh* mesh;
+        const glm::vec3* data;
+        std::size_t count;
+        bool operator==(const BoundsKey&) const = default;
+    };
+    struct BoundsHash {
+        std::size_t operator()(const BoundsKey& k) const {
+            return std::hash<const void*>()(k.mesh) ^ (std::hash<const void*>()(k.data) << 1) ^ (k.count << 2);
+        }
+    };
+    std::unordered_map<BoundsKey, Sphere, BoundsHash> bounds;
 
     std::vector<ObjectFrame> objects;
     std::vector<PostVertex> vertices;
@@ -222,8 +237,12 @@ void Renderer::Impl::setupObjects(const FrameDesc& frame) {
         o.clipFromObject = clipFromRender * item.renderFromObject;
         o.normalRenderFromObject = normalMatrix(item.renderFromObject);
 
-        auto it = bounds.find(&mesh);
-        if (it == bounds.end()) it = bounds.emplace(&mesh, boundingSphere(mesh)).first;
+        const BoundsKey key{&mesh, mesh.positions.data(), mesh.positions.size()};
+        auto it = bounds.find(key);
+        if (it == bounds.end()) {
+            if (bounds.size() > 65536) bounds.clear();  // bounded: meshes come and go
+            it = bounds.emplace(key, boundingSphere(mesh)).first;
+        }
         const Sphere& bs = it->second;
         const glm::vec3 centreRender = glm::vec3(item.renderFromObject * glm::vec4(bs.centre, 1.0f));
         const glm::mat3 lin(item.renderFromObject);

@@ -283,3 +283,26 @@ TEST(HardCases, BadArgumentsThrow) {
 
 }  // namespace
 }  // namespace skylit::test
+
+// Pins the stale-bounds bug: the cull cached bounding spheres by mesh address only, so a
+// mesh whose positions were replaced (moved from behind the eye to in front) stayed culled.
+TEST(HardCases, ReplacedMeshPositionsAreCulledAfresh) {
+    using namespace skylit;
+    scene::TriangleMesh mesh = scene::makeUvSphere(6, 16);
+    for (auto& p : mesh.positions) p.z += 10.0f;  // behind the eye (the camera looks down -Z)
+    render::RenderOptions o;
+    o.threads = 1;
+    render::Renderer r(o);
+    render::FrameDesc f;
+    f.lights.push_back({glm::vec3(0.0f, 0.0f, 1.0f), glm::vec3(1.0f), 1.0f});
+    render::DrawItem item;
+    item.mesh = &mesh;
+    item.mode = render::ShadingMode::Gouraud;
+    f.items.push_back(item);
+    render::RenderTarget t;
+    EXPECT_EQ(r.render(f, 64, 48, t).objectsCulled, 1u);
+    std::vector<glm::vec3> moved = mesh.positions;
+    for (auto& p : moved) p.z -= 20.0f;  // now 10 m in front
+    mesh.positions = std::move(moved);
+    EXPECT_EQ(r.render(f, 64, 48, t).objectsDrawn, 1u);
+}
