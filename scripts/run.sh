@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # The README's first command: installs whatever is missing (Debian packages), builds
-# skylit in Release into build/, and runs the main job. Until `skylit run` exists, the main
-# job is the shading bench in its quick form, which writes out/bench-shading/.
+# skylit in Release into build/, and runs the main job: `skylit run` on config/default.toml
+# (111 aircraft, 1280x720) for 3600 frames (one minute of sim time), well under a minute on 2 cores,
+# writing out/run/profile/ and every 120th frame to out/run/frames/.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$root"
 ./scripts/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
-./build/app/skylit bench shading --quick --out out/bench-shading
+./build/app/skylit run config/default.toml --frames 3600 --every 120 --out out/run

@@ -77,6 +77,12 @@ const Governor::MeshInfo& Governor::meshInfo(const scene::TriangleMesh* mesh) {
     return *meshes_.emplace(mesh, std::move(info)).first->second;
 }
 
+void Governor::prepare(const render::FrameDesc& frame) {
+    for (const auto& item : frame.items) {
+        if (item.id != render::kGroundObjectId && item.mesh != nullptr) meshInfo(item.mesh);
+    }
+}
+
 void Governor::apply(render::FrameDesc& frame, std::int64_t frameIndex, double wallUs,
                      std::vector<GovernorEvent>& events) {
     struct Candidate {

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+#include <unordered_map>
 
 #include <nlohmann/json.hpp>
 
@@ -96,18 +97,18 @@ std::string csv(const RunResult& r) {
     std::ostringstream o;
     o << "frame,sim_time_utc,sim_ms,scene_ms,governor_ms,render_objects_ms,render_vertices_ms,render_binning_ms,"
          "render_attributes_ms,render_tiles_ms,render_total_ms,total_ms,triangles_in,triangles_binned,"
-         "pixels_shaded,objects_drawn,objects_culled";
+         "pixels_shaded,objects_drawn,objects_culled,governor_predicted_ms";
     for (int t = 0; t < kGovernorTiers; ++t) o << ",tier" << t << "_objects";
     o << "\n";
     char buf[512];
     for (const auto& x : r.records) {
         const auto& s = x.render;
-        std::snprintf(buf, sizeof buf, "%lld,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%llu,%llu,%llu,%llu,%llu",
+        std::snprintf(buf, sizeof buf, "%lld,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%llu,%llu,%llu,%llu,%llu,%.4f",
                       static_cast<long long>(x.frame), x.simTimeIso.c_str(), x.simMs, x.sceneMs, x.governorMs,
                       s.objectsMs, s.verticesMs, s.binningMs, s.attributesMs, s.tilesMs, s.totalMs, x.totalMs,
                       static_cast<unsigned long long>(s.trianglesIn), static_cast<unsigned long long>(s.trianglesBinned),
                       static_cast<unsigned long long>(s.pixelsShaded), static_cast<unsigned long long>(s.objectsDrawn),
-                      static_cast<unsigned long long>(s.objectsCulled));
+                      static_cast<unsigned long long>(s.objectsCulled), x.predictedMs);
         o << buf;
         for (int t = 0; t < kGovernorTiers; ++t) {
             o << ',' << (static_cast<std::size_t>(t) < x.objectsPerTier.size() ? x.objectsPerTier[std::size_t(t)] : 0u);
@@ -115,6 +116,20 @@ std::string csv(const RunResult& r) {
         o << "\n";
     }
     return o.str();
+}
+
+// Tier changes that undo the direction of the same object's previous change: the
+// flicker the governor's hysteresis is there to prevent.
+std::size_t reversals(const RunResult& r) {
+    std::unordered_map<std::uint32_t, int> lastDir;
+    std::size_t n = 0;
+    for (const auto& e : r.governorEvents) {
+        const int dir = e.toTier > e.fromTier ? 1 : -1;
+        int& last = lastDir[e.objectId];
+        if (last != 0 && last != dir) ++n;
+        last = dir;
+    }
+    return n;
 }
 
 nlohmann::json summaryJson(const RunResult& r) {
@@ -135,7 +150,7 @@ nlohmann::json summaryJson(const RunResult& r) {
     j["budget_ms"] = s.budgetMs;
     j["warmup_ms"] = r.warmupMs;
     j["misses"] = s.misses;
-    j["governor"] = {{"decisions", r.governorEvents.size()}, {"tiers", r.tierNames}};
+    j["governor"] = {{"decisions", r.governorEvents.size()}, {"reversals", reversals(r)}, {"tiers", r.tierNames}};
     if (!r.psnr.empty()) {
         const PsnrStats p = psnrStats(r);
         nlohmann::json samples = nlohmann::json::array();
@@ -171,7 +186,8 @@ std::string summaryMd(const RunResult& r) {
       << fmt("%.1f", r.warmupMs) << " ms).\n\n";
     if (!r.psnr.empty()) {
         const PsnrStats p = psnrStats(r);
-        o << "## Governor error cost\n\n" << r.governorEvents.size() << " tier changes. " << p.n
+        o << "## Governor error cost\n\n" << r.governorEvents.size() << " tier changes (" << reversals(r)
+          << " reversing an object's previous change). " << p.n
           << " sample frames rendered governed and ungoverned (every tier-0 object, full mesh): PSNR min "
           << fmt("%.2f", p.minDb) << " dB, mean " << fmt("%.2f", p.meanDb) << " dB (" << p.identical
           << " identical).\n\n| frame | PSNR dB | mean abs | max abs |\n|---:|---:|---:|---:|\n";

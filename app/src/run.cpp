@@ -143,8 +143,10 @@ RunResult runScene(const RunOptions& o) {
             // Untimed warm-up: the first render builds the light-texture bank (tens of ms,
             // once per run); the texture is a pure function of the lobe, so the frame
             // rendered next is the same as without it.
+            // The governor's LOD chains are built here too (about 0.2 s for the airliner).
             const auto tw = Clock::now();
             renderer.render(desc, cfg.output.width, cfg.output.height, target);
+            if (governor) governor->prepare(desc);
             result.warmupMs = msSince(tw);
         }
         const bool psnrFrame = governor && o.psnrEvery > 0 && (f - first) % o.psnrEvery == 0;
@@ -157,6 +159,7 @@ RunResult runScene(const RunOptions& o) {
             governor->apply(desc, f, wallUs(), result.governorEvents);
             rec.governorMs = msSince(tg);
             rec.objectsPerTier = governor->objectsPerTier();
+            rec.predictedMs = governor->predictedMs();
         } else {
             rec.objectsPerTier.assign(kGovernorTiers, 0);
             for (const auto& item : desc.items) {

@@ -86,6 +86,9 @@ public:
     // Chooses a tier for each object of `frame` (the ground is left alone) and rewrites its
     // mesh and mode. Decisions are appended to `events`.
     void apply(render::FrameDesc& frame, std::int64_t frameIndex, double wallUs, std::vector<GovernorEvent>& events);
+    // Builds the LOD chains of the frame's meshes now, so that apply() does not (untimed
+    // warm-up; apply() builds any mesh it has not seen).
+    void prepare(const render::FrameDesc& frame);
     // Calibrates the cost model from the stats of the frame just rendered after apply();
     // nonRenderMs: the frame's sim, scene and governor time, part of the fixed cost.
     void observe(const render::FrameStats& stats, double nonRenderMs);

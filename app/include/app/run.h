@@ -56,6 +56,7 @@ struct FrameRecord {
     std::int64_t frame = 0;
     std::string simTimeIso;
     double simMs = 0, sceneMs = 0, governorMs = 0;
+    double predictedMs = 0;  // the governor's prediction of totalMs (0 when off)
     render::FrameStats render;
     double totalMs = 0;  // sim + scene + governor + render total
     std::vector<std::uint32_t> objectsPerTier;  // governor tiers (all at tier 0 when off)
