@@ -111,6 +111,7 @@ RunResult runScene(const RunOptions& o) {
     const auto runStart = Clock::now();
     const auto wallUs = [&] { return std::chrono::duration<double, std::micro>(Clock::now() - runStart).count(); };
     const std::int64_t total = last - first + 1;
+    std::optional<Clock::time_point> pacingStart;
 
     for (std::int64_t f = 0; f <= last; ++f) {
         const double frameStartUs = wallUs();
@@ -140,6 +141,7 @@ RunResult runScene(const RunOptions& o) {
         rec.simMs = simMs;
         rec.sceneMs = sceneMs;
         if (f == first) {
+            pacingStart = Clock::now();  // --realtime paces from here, after any replayed frames
             // Untimed warm-up: the first render builds the light-texture bank (tens of ms,
             // once per run); the texture is a pure function of the lobe, so the frame
             // rendered next is the same as without it.
@@ -187,7 +189,7 @@ RunResult runScene(const RunOptions& o) {
         if (o.realtime) {
             // Each frame starts no earlier than its wall-clock time; a late frame is not
             // skipped, so sim time stays frame / fps and the frames are those of a virtual run.
-            std::this_thread::sleep_until(runStart + std::chrono::duration_cast<Clock::duration>(
+            std::this_thread::sleep_until(*pacingStart + std::chrono::duration_cast<Clock::duration>(
                                                          std::chrono::duration<double>(static_cast<double>(f - first + 1) / fps)));
         }
     }
