@@ -12,6 +12,6 @@ namespace skylit::app {
 void registerBenchCommand(CLI::App& root, int& exitCode);  // cmd_bench.cpp
 void registerSunCommand(CLI::App& root, int& exitCode);    // cmd_sun.cpp
 void registerTrajectoryCommand(CLI::App& root, int& exitCode);  // cmd_trajectory.cpp
-void registerRunCommand(CLI::App& root, int& exitCode);  // cmd_run.cpp
+void registerRunCommand(CLI::App& root, int& exitCode);  // cmd_run.cpp: run and profile
 
 }  // namespace skylit::app

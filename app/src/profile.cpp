@@ -149,6 +149,8 @@ nlohmann::json summaryJson(const RunResult& r) {
     j["low_0_1pct_fps"] = s.low01Fps;
     j["budget_ms"] = s.budgetMs;
     j["warmup_ms"] = r.warmupMs;
+    j["rss_kib"] = {{"after_warmup", r.rssAfterWarmupKiB}, {"end", r.rssEndKiB},
+                    {"growth", r.rssEndKiB - r.rssAfterWarmupKiB}};
     j["misses"] = s.misses;
     j["governor"] = {{"decisions", r.governorEvents.size()}, {"reversals", reversals(r)}, {"tiers", r.tierNames}};
     if (!r.psnr.empty()) {
@@ -183,7 +185,8 @@ std::string summaryMd(const RunResult& r) {
     o << summaryTable(r) << "\n";
     o << "Frame time is sim + scene + governor + render, wall clock. 1 % low: the fps of the mean of the "
          "slowest 1 % of frames. Before the first frame an untimed warm-up render built the light textures ("
-      << fmt("%.1f", r.warmupMs) << " ms).\n\n";
+      << fmt("%.1f", r.warmupMs) << " ms). Resident memory: " << fmt("%.0f", r.rssAfterWarmupKiB)
+      << " KiB after the warm-up, " << fmt("%.0f", r.rssEndKiB) << " KiB at the end.\n\n";
     if (!r.psnr.empty()) {
         const PsnrStats p = psnrStats(r);
         o << "## Governor error cost\n\n" << r.governorEvents.size() << " tier changes (" << reversals(r)
@@ -331,6 +334,10 @@ std::vector<std::string> writeProfile(const RunResult& result, const std::filesy
     paths.push_back(writeAtomically(dir, "frametimes.svg", svg(result)));
     paths.push_back(writeAtomically(dir, "summary.md", summaryMd(result)));
     return paths;
+}
+
+int profileExitCode(const RunResult& result) {
+    return summarizeFrameTimes(frameTimes(result), result.budgetMs).p99 > result.budgetMs ? 3 : 0;
 }
 
 std::string summaryTable(const RunResult& r) {

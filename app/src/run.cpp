@@ -7,6 +7,8 @@
 #include <fstream>
 #include <thread>
 
+#include <unistd.h>
+
 #include "app/governor.h"
 #include "app/image_error.h"
 #include "app/png_io.h"
@@ -21,6 +23,14 @@ namespace skylit::app {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Resident set size in KiB from /proc/self/statm (0 where it cannot be read).
+double residentKiB() {
+    std::ifstream f("/proc/self/statm");
+    long long pages = 0, resident = 0;
+    if (!(f >> pages >> resident)) return 0.0;
+    return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / 1024.0;
+}
 
 double msSince(Clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
@@ -150,6 +160,7 @@ RunResult runScene(const RunOptions& o) {
             renderer.render(desc, cfg.output.width, cfg.output.height, target);
             if (governor) governor->prepare(desc);
             result.warmupMs = msSince(tw);
+            result.rssAfterWarmupKiB = residentKiB();
         }
         const bool psnrFrame = governor && o.psnrEvery > 0 && (f - first) % o.psnrEvery == 0;
         if (psnrFrame) {
@@ -193,6 +204,7 @@ RunResult runScene(const RunOptions& o) {
                                                          std::chrono::duration<double>(static_cast<double>(f - first + 1) / fps)));
         }
     }
+    result.rssEndKiB = residentKiB();
     if (o.writeProfile) {
         for (auto& p : writeProfile(result, o.out / "profile")) result.written.push_back(std::move(p));
     }

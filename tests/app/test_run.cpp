@@ -95,6 +95,16 @@ TEST(Run, TheGovernorRunsAndReportsItsErrorCost) {
     }
 }
 
+TEST(Run, ProfileExitsThreeWhenP99IsOverTheBudget) {
+    RunOptions o = smallRun(1);
+    o.frames = 3;
+    o.keepFrames = false;
+    o.overrides.push_back("budget.frame_ms=0.0001");  // no frame renders in 100 ns
+    EXPECT_EQ(profileExitCode(runScene(o)), 3);
+    o.overrides.back() = "budget.frame_ms=10000";
+    EXPECT_EQ(profileExitCode(runScene(o)), 0);
+}
+
 TEST(FrameTimes, PercentilesAndLowsByNearestRank) {
     std::vector<double> ms;
     for (int i = 1000; i >= 1; --i) ms.push_back(i);  // order must not matter

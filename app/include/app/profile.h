@@ -41,6 +41,9 @@ MachineInfo machineInfo();
 // Writes the five profile files into `dir` (created if needed); returns their paths.
 std::vector<std::string> writeProfile(const RunResult& result, const std::filesystem::path& dir);
 
+// `skylit profile`'s exit code: 3 when the p99 frame time exceeds the budget, else 0.
+int profileExitCode(const RunResult& result);
+
 // The summary table printed at the end of a run.
 std::string summaryTable(const RunResult& result);
 

@@ -76,6 +76,9 @@ struct RunResult {
     double budgetMs = 0;
     int threads = 0;
     double warmupMs = 0;  // the untimed first render (builds the light textures)
+    // Resident set size after the warm-up and after the last frame (before the profile is
+    // written), KiB: memory should stay flat over a long run.
+    double rssAfterWarmupKiB = 0, rssEndKiB = 0;
     std::vector<FrameRecord> records;
     std::vector<GovernorEvent> governorEvents;
     std::vector<PsnrSample> psnr;
