@@ -6,7 +6,9 @@
 // are one rotation; the shorter arc is always taken), then slerped. Working in ECEF means
 // the antimeridian, the poles and heading wrap need no special case: no angle is ever
 // interpolated. Euler angles are only read back at the end, in the NED frame at the
-// interpolated position.
+// interpolated position. TrajectoryInterpOptions adds a C1 tangent-space Hermite attitude,
+// five-point slopes and the de-quantisation of coarsely written sample times; the defaults
+// are the method above, the simple reference.
 //
 // Gaps: a sample with segmentBreakBefore is never bridged. GapPolicy::Hide (the default)
 // hides the object inside the gap (at() returns nullopt), since drawing it anywhere there
@@ -24,6 +26,7 @@
 // finite samples, including a single sample (a state at that instant only).
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -37,6 +40,31 @@
 namespace skylit::sim {
 
 enum class GapPolicy { Hide, Hold };
+
+// How attitude is interpolated between two samples.
+enum class AttitudeInterp {
+    // Shortest-arc slerp: the simple reference. C0; error O(h² · angular acceleration).
+    Slerp,
+    // Cubic Hermite in the tangent space of the rotation at the interval's first sample:
+    // q(u) = q_a · exp(r(u)), r the Hermite from 0 to log(q_a⁻¹ q_b) whose end slopes are
+    // the samples' body rates (each the three-point parabola slope of the log-map to its
+    // neighbours), the far one carried into q_a's tangent space by the inverse right
+    // Jacobian of SO(3), so the rate is continuous across samples (C1). Exact for a
+    // constant body rate; error O(h³ · angular jerk) from the O(h²) rates.
+    TangentHermite,
+};
+
+struct TrajectoryInterpOptions {
+    GapPolicy gaps = GapPolicy::Hide;
+    AttitudeInterp attitude = AttitudeInterp::Slerp;
+    // Estimate each sample's true time from its position when the file writes times
+    // coarsely (e.g. ACMI to 10 ms): see dequantiseSampleTimes. Off by default: it moves
+    // the knots off the recorded instants.
+    bool dequantiseTimes = false;
+    // Samples each slope (velocity, body rate) is fitted through: 3 (the parabola, O(h²))
+    // or 5 (the quartic, O(h⁴), but it weighs the samples' noise more).
+    std::size_t slopePoints = 3;
+};
 
 struct TrajectoryState {
     Instant t;
@@ -53,6 +81,7 @@ struct TrajectoryState {
 class TrajectoryInterpolator {
 public:
     explicit TrajectoryInterpolator(const TrajectoryObject& object, GapPolicy gaps = GapPolicy::Hide);
+    TrajectoryInterpolator(const TrajectoryObject& object, const TrajectoryInterpOptions& options);
 
     std::optional<TrajectoryState> at(Instant t) const;
     Instant start() const { return samples_.front().t; }
@@ -61,9 +90,10 @@ public:
 
 private:
     struct Node {
-        Instant t;
+        Instant t;        // the sample's instant, or its estimate with dequantiseTimes
         glm::dvec3 p, v;
         glm::dquat q;
+        glm::dvec3 w{0.0};  // body angular velocity, rad/s (TangentHermite only)
         bool hasAttitude;
         bool breakBefore;
         AltitudeRef altRef;
@@ -72,7 +102,35 @@ private:
     std::vector<TrajectorySample> samples_;
     std::vector<Node> nodes_;
     GapPolicy gaps_;
+    AttitudeInterp attitude_ = AttitudeInterp::Slerp;
 };
+
+// Estimated true times of samples whose times were written to a quantum (ACMI writes
+// frame times to 10 ms, so at 250 m/s a sample's position is off its labelled time by up to
+// ±1.25 m along the track). The quantum is the coarsest of 0.1 s, 10 ms, 1 ms that divides
+// every step from the first sample; none found, the times are returned unchanged. Each
+// sample with two neighbours on both sides in its segment is moved along the time axis
+// to where the cubic through those four neighbours passes closest to it (the along-track
+// part of its misfit, divided by the speed), within ±0.45 quantum of its label (0.45, not
+// 0.5, keeps the times strictly increasing); twelve damped Jacobi passes let the
+// neighbours settle. Only the sample-to-sample part of the time error is recovered: a
+// smooth warp of the times is invisible in the positions (and harmless).
+// Others keep their label, as does any sample slower than 1 m/s (there the time is not
+// observable from the motion). Uses nothing but the samples given. Accuracy: on a smooth
+// synthetic track at 250 m/s and 9 Hz, the sample-to-sample time error falls from 3.4 ms
+// RMS (10 ms rounding) to the figure tests/sim/test_traj_interp_higher_order.cpp pins.
+// positionsEcefM and times (seconds from any origin) are parallel; breaks (same length,
+// true where a sample starts a new segment) are never crossed.
+std::vector<double> dequantiseSampleTimes(const std::vector<glm::dvec3>& positionsEcefM,
+                                          const std::vector<double>& timesS, const std::vector<bool>& breaks);
+// The quantum that divides every step of `timesNs` (offsets from the first sample): 0.1 s,
+// 10 ms or 1 ms, or 0 when none does.
+std::int64_t sampleTimeQuantumNs(const std::vector<std::int64_t>& timesNs);
+
+// Rotation vector (axis · angle, rad, angle in [0, π]) of a unit quaternion, and back.
+// Accurate to a few ulps; small angles use the series, so log(exp(r)) = r to 1e-16 rad.
+glm::dvec3 rotationVectorFromQuat(const glm::dquat& q);
+glm::dquat quatFromRotationVector(const glm::dvec3& r);
 
 // Cubic Hermite between (p0, v0) at time 0 and (p1, v1) at time hS seconds, at u in
 // [0, 1] (t = u·hS): the position and its time derivative. Units: metres and m/s in any
