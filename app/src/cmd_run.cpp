@@ -79,6 +79,7 @@ RunOptions toRunOptions(const Args& a, const CLI::Option* cfgOpt) {
     o.realtime = a.realtime;
     o.governor = a.governor;
     o.psnrEvery = a.psnrEvery;
+    o.keepRecords = false;  // the profile is streamed; memory stays flat on long runs
     if (isatty(STDERR_FILENO)) {
         o.progress = [](std::int64_t done, std::int64_t total) {
             const int width = 40;
@@ -95,7 +96,7 @@ RunOptions toRunOptions(const Args& a, const CLI::Option* cfgOpt) {
 
 void printSummary(const RunOptions& o, const RunResult& r) {
     std::cout << r.source << ": " << r.width << "x" << r.height << ", " << r.threads << " threads"
-              << (o.governor ? ", governor on (" + std::to_string(r.governorEvents.size()) + " tier changes)" : "")
+              << (o.governor ? ", governor on (" + std::to_string(r.governorDecisions) + " tier changes)" : "")
               << "\n\n"
               << summaryTable(r) << "\nProfile: " << (o.out / "profile").string() << "/summary.md\n";
 }

@@ -58,8 +58,8 @@ double lowFps(const std::vector<double>& sorted, double share) {
 
 std::vector<double> frameTimes(const RunResult& r) {
     std::vector<double> ms;
-    ms.reserve(r.records.size());
-    for (const auto& rec : r.records) ms.push_back(rec.totalMs);
+    ms.reserve(r.frameMs.size());
+    for (float v : r.frameMs) ms.push_back(v);
     return ms;
 }
 
@@ -93,43 +93,32 @@ PsnrStats psnrStats(const RunResult& r) {
     return s;
 }
 
-std::string csv(const RunResult& r) {
+std::string csvHeader() {
     std::ostringstream o;
     o << "frame,sim_time_utc,sim_ms,scene_ms,governor_ms,render_objects_ms,render_vertices_ms,render_binning_ms,"
          "render_attributes_ms,render_tiles_ms,render_total_ms,total_ms,triangles_in,triangles_binned,"
          "pixels_shaded,objects_drawn,objects_culled,governor_predicted_ms";
     for (int t = 0; t < kGovernorTiers; ++t) o << ",tier" << t << "_objects";
     o << "\n";
-    char buf[512];
-    for (const auto& x : r.records) {
-        const auto& s = x.render;
-        std::snprintf(buf, sizeof buf, "%lld,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%llu,%llu,%llu,%llu,%llu,%.4f",
-                      static_cast<long long>(x.frame), x.simTimeIso.c_str(), x.simMs, x.sceneMs, x.governorMs,
-                      s.objectsMs, s.verticesMs, s.binningMs, s.attributesMs, s.tilesMs, s.totalMs, x.totalMs,
-                      static_cast<unsigned long long>(s.trianglesIn), static_cast<unsigned long long>(s.trianglesBinned),
-                      static_cast<unsigned long long>(s.pixelsShaded), static_cast<unsigned long long>(s.objectsDrawn),
-                      static_cast<unsigned long long>(s.objectsCulled), x.predictedMs);
-        o << buf;
-        for (int t = 0; t < kGovernorTiers; ++t) {
-            o << ',' << (static_cast<std::size_t>(t) < x.objectsPerTier.size() ? x.objectsPerTier[std::size_t(t)] : 0u);
-        }
-        o << "\n";
-    }
     return o.str();
 }
 
-// Tier changes that undo the direction of the same object's previous change: the
-// flicker the governor's hysteresis is there to prevent.
-std::size_t reversals(const RunResult& r) {
-    std::unordered_map<std::uint32_t, int> lastDir;
-    std::size_t n = 0;
-    for (const auto& e : r.governorEvents) {
-        const int dir = e.toTier > e.fromTier ? 1 : -1;
-        int& last = lastDir[e.objectId];
-        if (last != 0 && last != dir) ++n;
-        last = dir;
+std::string csvLine(const FrameRecord& x) {
+    std::ostringstream o;
+    char buf[512];
+    const auto& s = x.render;
+    std::snprintf(buf, sizeof buf, "%lld,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%llu,%llu,%llu,%llu,%llu,%.4f",
+                  static_cast<long long>(x.frame), x.simTimeIso.c_str(), x.simMs, x.sceneMs, x.governorMs,
+                  s.objectsMs, s.verticesMs, s.binningMs, s.attributesMs, s.tilesMs, s.totalMs, x.totalMs,
+                  static_cast<unsigned long long>(s.trianglesIn), static_cast<unsigned long long>(s.trianglesBinned),
+                  static_cast<unsigned long long>(s.pixelsShaded), static_cast<unsigned long long>(s.objectsDrawn),
+                  static_cast<unsigned long long>(s.objectsCulled), x.predictedMs);
+    o << buf;
+    for (int t = 0; t < kGovernorTiers; ++t) {
+        o << ',' << (static_cast<std::size_t>(t) < x.objectsPerTier.size() ? x.objectsPerTier[std::size_t(t)] : 0u);
     }
-    return n;
+    o << "\n";
+    return o.str();
 }
 
 nlohmann::json summaryJson(const RunResult& r) {
@@ -141,8 +130,8 @@ nlohmann::json summaryJson(const RunResult& r) {
     j["height"] = r.height;
     j["threads"] = r.threads;
     j["frames"] = s.frames;
-    j["first_frame"] = r.records.empty() ? 0 : r.records.front().frame;
-    j["last_frame"] = r.records.empty() ? 0 : r.records.back().frame;
+    j["first_frame"] = r.firstFrame;
+    j["last_frame"] = r.lastFrame;
     j["frame_ms"] = {{"p50", s.p50}, {"p95", s.p95}, {"p99", s.p99}, {"p99_9", s.p999}, {"max", s.maxMs},
                      {"mean", s.meanMs}};
     j["low_1pct_fps"] = s.low1Fps;
@@ -152,7 +141,7 @@ nlohmann::json summaryJson(const RunResult& r) {
     j["rss_kib"] = {{"after_warmup", r.rssAfterWarmupKiB}, {"end", r.rssEndKiB},
                     {"growth", r.rssEndKiB - r.rssAfterWarmupKiB}};
     j["misses"] = s.misses;
-    j["governor"] = {{"decisions", r.governorEvents.size()}, {"reversals", reversals(r)}, {"tiers", r.tierNames}};
+    j["governor"] = {{"decisions", r.governorDecisions}, {"reversals", r.governorReversals}, {"tiers", r.tierNames}};
     if (!r.psnr.empty()) {
         const PsnrStats p = psnrStats(r);
         nlohmann::json samples = nlohmann::json::array();
@@ -180,7 +169,7 @@ std::string summaryMd(const RunResult& r) {
     std::ostringstream o;
     o << "# skylit run: " << r.source << "\n\n";
     o << r.width << "x" << r.height << ", " << s.frames << " frames";
-    if (!r.records.empty()) o << " (" << r.records.front().frame << ".." << r.records.back().frame << ")";
+    if (!r.frameMs.empty()) o << " (" << r.firstFrame << ".." << r.lastFrame << ")";
     o << ", " << r.threads << " render threads.\n\n";
     o << summaryTable(r) << "\n";
     o << "Frame time is sim + scene + governor + render, wall clock. 1 % low: the fps of the mean of the "
@@ -189,7 +178,7 @@ std::string summaryMd(const RunResult& r) {
       << " KiB after the warm-up, " << fmt("%.0f", r.rssEndKiB) << " KiB at the end.\n\n";
     if (!r.psnr.empty()) {
         const PsnrStats p = psnrStats(r);
-        o << "## Governor error cost\n\n" << r.governorEvents.size() << " tier changes (" << reversals(r)
+        o << "## Governor error cost\n\n" << r.governorDecisions << " tier changes (" << r.governorReversals
           << " reversing an object's previous change). " << p.n
           << " sample frames rendered governed and ungoverned (every tier-0 object, full mesh): PSNR min "
           << fmt("%.2f", p.minDb) << " dB, mean " << fmt("%.2f", p.meanDb) << " dB (" << p.identical
@@ -205,37 +194,35 @@ std::string summaryMd(const RunResult& r) {
     return o.str();
 }
 
-std::string trace(const RunResult& r) {
-    nlohmann::json events = nlohmann::json::array();
-    events.push_back({{"name", "process_name"}, {"ph", "M"}, {"pid", 1}, {"args", {{"name", "skylit run"}}}});
-    events.push_back({{"name", "thread_name"}, {"ph", "M"}, {"pid", 1}, {"tid", 1}, {"args", {{"name", "frame loop"}}}});
-    for (const auto& x : r.records) {
-        double ts = x.wallStartUs;
-        events.push_back({{"name", "frame " + std::to_string(x.frame)}, {"ph", "X"}, {"pid", 1}, {"tid", 1},
-                          {"ts", ts}, {"dur", x.totalMs * 1000.0}, {"args", {{"sim_time", x.simTimeIso}}}});
-        // The stages ran one after another; their spans are laid end to end from the
-        // frame's start (the render stages from the render's start).
-        const std::pair<const char*, double> stages[] = {
-            {"sim", x.simMs},          {"scene", x.sceneMs},
-            {"governor", x.governorMs}, {"objects", x.render.objectsMs},
-            {"vertices", x.render.verticesMs}, {"binning", x.render.binningMs},
-            {"attributes", x.render.attributesMs}, {"tiles", x.render.tilesMs}};
-        for (const auto& [name, ms] : stages) {
-            events.push_back({{"name", name}, {"ph", "X"}, {"pid", 1}, {"tid", 1}, {"ts", ts}, {"dur", ms * 1000.0}});
-            ts += ms * 1000.0;
-        }
+// The trace's events one at a time, so trace.json is streamed during the run.
+std::string traceFrame(const FrameRecord& x) {
+    std::string out;
+    double ts = x.wallStartUs;
+    out += nlohmann::json({{"name", "frame " + std::to_string(x.frame)}, {"ph", "X"}, {"pid", 1}, {"tid", 1},
+                           {"ts", ts}, {"dur", x.totalMs * 1000.0}, {"args", {{"sim_time", x.simTimeIso}}}})
+               .dump();
+    // The stages ran one after another; their spans are laid end to end from the frame's
+    // start (the render stages from the render's start).
+    const std::pair<const char*, double> stages[] = {
+        {"sim", x.simMs},          {"scene", x.sceneMs},
+        {"governor", x.governorMs}, {"objects", x.render.objectsMs},
+        {"vertices", x.render.verticesMs}, {"binning", x.render.binningMs},
+        {"attributes", x.render.attributesMs}, {"tiles", x.render.tilesMs}};
+    for (const auto& [name, ms] : stages) {
+        out += ",\n";
+        out += nlohmann::json({{"name", name}, {"ph", "X"}, {"pid", 1}, {"tid", 1}, {"ts", ts}, {"dur", ms * 1000.0}}).dump();
+        ts += ms * 1000.0;
     }
-    for (const auto& e : r.governorEvents) {
-        events.push_back({{"name", "tier " + std::to_string(e.fromTier) + "->" + std::to_string(e.toTier)},
-                          {"ph", "i"}, {"s", "t"}, {"pid", 1}, {"tid", 1}, {"ts", e.wallUs},
-                          {"args",
-                           {{"frame", e.frame}, {"object", e.objectId}, {"from", e.fromTier}, {"to", e.toTier},
-                            {"projected_px", e.projectedPx}, {"predicted_ms", e.predictedMs}, {"reason", e.reason}}}});
-    }
-    nlohmann::json j;
-    j["traceEvents"] = std::move(events);
-    j["displayTimeUnit"] = "ms";
-    return j.dump();
+    return out;
+}
+
+std::string traceEvent(const GovernorEvent& e) {
+    return nlohmann::json({{"name", "tier " + std::to_string(e.fromTier) + "->" + std::to_string(e.toTier)},
+                           {"ph", "i"}, {"s", "t"}, {"pid", 1}, {"tid", 1}, {"ts", e.wallUs},
+                           {"args",
+                            {{"frame", e.frame}, {"object", e.objectId}, {"from", e.fromTier}, {"to", e.toTier},
+                             {"projected_px", e.projectedPx}, {"predicted_ms", e.predictedMs}, {"reason", e.reason}}}})
+        .dump();
 }
 
 std::string svg(const RunResult& r) {
@@ -261,9 +248,9 @@ std::string svg(const RunResult& r) {
     o << "<line x1=\"" << left << "\" x2=\"" << w - right << "\" y1=\"" << y(r.budgetMs) << "\" y2=\"" << y(r.budgetMs)
       << "\" stroke=\"#d62728\" stroke-dasharray=\"6,3\"/><text x=\"" << w - right - 120 << "\" y=\""
       << y(r.budgetMs) - 4 << "\" fill=\"#d62728\">budget " << fmt("%.1f", r.budgetMs) << " ms</text>\n";
-    if (!r.records.empty()) {
-        o << "<text x=\"" << left << "\" y=\"" << h - 8 << "\">frame " << r.records.front().frame << "</text><text x=\""
-          << w - right - 80 << "\" y=\"" << h - 8 << "\">frame " << r.records.back().frame << "</text>\n";
+    if (!r.frameMs.empty()) {
+        o << "<text x=\"" << left << "\" y=\"" << h - 8 << "\">frame " << r.firstFrame << "</text><text x=\""
+          << w - right - 80 << "\" y=\"" << h - 8 << "\">frame " << r.lastFrame << "</text>\n";
     }
     o << "</svg>\n";
     return o.str();
@@ -323,16 +310,63 @@ MachineInfo machineInfo() {
     return m;
 }
 
-std::vector<std::string> writeProfile(const RunResult& result, const std::filesystem::path& dir) {
+ProfileWriter::ProfileWriter(const std::filesystem::path& dir) : dir_(dir) {
     std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) throw std::runtime_error("cannot create " + dir.string() + ": " + ec.message());
+    std::filesystem::create_directories(dir_, ec);
+    if (ec) throw std::runtime_error("cannot create " + dir_.string() + ": " + ec.message());
+    csv_.open(dir_ / "frames.csv.tmp", std::ios::binary);
+    trace_.open(dir_ / "trace.json.tmp", std::ios::binary);
+    csv_ << csvHeader();
+    trace_ << "{\"displayTimeUnit\":\"ms\",\"traceEvents\":[\n"
+              "{\"name\":\"process_name\",\"ph\":\"M\",\"pid\":1,\"args\":{\"name\":\"skylit run\"}},\n"
+              "{\"name\":\"thread_name\",\"ph\":\"M\",\"pid\":1,\"tid\":1,\"args\":{\"name\":\"frame loop\"}}";
+    check();
+}
+
+ProfileWriter::~ProfileWriter() {
+    if (finished_) return;
+    // An abandoned run leaves no half profile behind.
+    csv_.close();
+    trace_.close();
+    std::error_code ec;
+    std::filesystem::remove(dir_ / "frames.csv.tmp", ec);
+    std::filesystem::remove(dir_ / "trace.json.tmp", ec);
+}
+
+void ProfileWriter::check() {
+    if (!csv_) throw std::runtime_error("cannot write " + (dir_ / "frames.csv").string() + " (disk full or not writable)");
+    if (!trace_) throw std::runtime_error("cannot write " + (dir_ / "trace.json").string() + " (disk full or not writable)");
+}
+
+void ProfileWriter::frame(const FrameRecord& record) {
+    csv_ << csvLine(record);
+    trace_ << ",\n" << traceFrame(record);
+    check();
+}
+
+void ProfileWriter::event(const GovernorEvent& e) {
+    trace_ << ",\n" << traceEvent(e);
+    check();
+}
+
+std::vector<std::string> ProfileWriter::finish(const RunResult& result) {
+    trace_ << "\n]}\n";
+    csv_.flush();
+    trace_.flush();
+    check();
+    csv_.close();
+    trace_.close();
     std::vector<std::string> paths;
-    paths.push_back(writeAtomically(dir, "frames.csv", csv(result)));
-    paths.push_back(writeAtomically(dir, "summary.json", summaryJson(result).dump(2) + "\n"));
-    paths.push_back(writeAtomically(dir, "trace.json", trace(result)));
-    paths.push_back(writeAtomically(dir, "frametimes.svg", svg(result)));
-    paths.push_back(writeAtomically(dir, "summary.md", summaryMd(result)));
+    for (const char* name : {"frames.csv", "trace.json"}) {
+        std::error_code ec;
+        std::filesystem::rename(dir_ / (std::string(name) + ".tmp"), dir_ / name, ec);
+        if (ec) throw std::runtime_error("cannot rename " + (dir_ / name).string() + ".tmp: " + ec.message());
+        paths.push_back((dir_ / name).string());
+    }
+    paths.push_back(writeAtomically(dir_, "summary.json", summaryJson(result).dump(2) + "\n"));
+    paths.push_back(writeAtomically(dir_, "frametimes.svg", svg(result)));
+    paths.push_back(writeAtomically(dir_, "summary.md", summaryMd(result)));
+    finished_ = true;
     return paths;
 }
 

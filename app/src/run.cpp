@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 #include <thread>
+#include <unordered_map>
 
 #include <unistd.h>
 
@@ -97,6 +98,13 @@ RunResult runScene(const RunOptions& o) {
     result.budgetMs = cfg.frameBudgetMs;
     for (int t = 0; t < kGovernorTiers; ++t) result.tierNames.push_back(Governor::tierName(t));
 
+    std::optional<ProfileWriter> profile;
+    if (o.writeProfile) profile.emplace(o.out / "profile");
+    result.firstFrame = first;
+    result.frameMs.reserve(static_cast<std::size_t>(last - first + 1));  // before the RSS baseline
+    std::unordered_map<std::uint32_t, int> lastDirection;  // per object, for reversals
+    std::vector<GovernorEvent> frameEvents;
+
     scene::World world(cfg);
     render::RenderOptions ro;
     ro.threads = o.threads;
@@ -169,7 +177,8 @@ RunResult runScene(const RunOptions& o) {
         }
         if (governor) {
             const auto tg = Clock::now();
-            governor->apply(desc, f, wallUs(), result.governorEvents);
+            frameEvents.clear();
+            governor->apply(desc, f, wallUs(), frameEvents);
             rec.governorMs = msSince(tg);
             rec.objectsPerTier = governor->objectsPerTier();
             rec.predictedMs = governor->predictedMs();
@@ -195,7 +204,20 @@ RunResult runScene(const RunOptions& o) {
             result.written.push_back(path.string());
         }
         if (o.keepFrames) result.frames.push_back(target.colour);
-        result.records.push_back(std::move(rec));
+        for (const GovernorEvent& e : frameEvents) {
+            const int dir = e.toTier > e.fromTier ? 1 : -1;
+            int& lastDir = lastDirection[e.objectId];
+            if (lastDir != 0 && lastDir != dir) ++result.governorReversals;
+            lastDir = dir;
+            ++result.governorDecisions;
+            if (profile) profile->event(e);
+            if (o.keepRecords) result.governorEvents.push_back(e);
+        }
+        frameEvents.clear();
+        result.frameMs.push_back(static_cast<float>(rec.totalMs));
+        result.lastFrame = f;
+        if (profile) profile->frame(rec);
+        if (o.keepRecords) result.records.push_back(std::move(rec));
         if (o.progress) o.progress(f - first + 1, total);
         if (o.realtime) {
             // Each frame starts no earlier than its wall-clock time; a late frame is not
@@ -205,8 +227,8 @@ RunResult runScene(const RunOptions& o) {
         }
     }
     result.rssEndKiB = residentKiB();
-    if (o.writeProfile) {
-        for (auto& p : writeProfile(result, o.out / "profile")) result.written.push_back(std::move(p));
+    if (profile) {
+        for (auto& p : profile->finish(result)) result.written.push_back(std::move(p));
     }
     return result;
 }

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "app/profile.h"
 #include "app/run.h"
 #include "sim/error.h"
@@ -77,7 +79,14 @@ TEST(Run, WritesTheProfileFilesAndFrames) {
     const std::string csv = slurp(dir / "profile" / "frames.csv");
     EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5) << "a header and one line per frame";
     EXPECT_NE(slurp(dir / "profile" / "summary.json").find("\"p99_9\""), std::string::npos);
-    EXPECT_NE(slurp(dir / "profile" / "trace.json").find("\"traceEvents\""), std::string::npos);
+    // trace.json is streamed by hand during the run: it must still be one JSON document,
+    // two metadata events and per frame one frame span and eight stage spans.
+    const auto trace = nlohmann::json::parse(slurp(dir / "profile" / "trace.json"));
+    EXPECT_EQ(trace.at("traceEvents").size(), 2u + 4u * 9u);
+    const auto summary = nlohmann::json::parse(slurp(dir / "profile" / "summary.json"));
+    EXPECT_EQ(summary.at("frames"), 4);
+    EXPECT_LE(summary.at("frame_ms").at("p50").get<double>(), summary.at("frame_ms").at("max").get<double>());
+    EXPECT_FALSE(std::filesystem::exists(dir / "profile" / "trace.json.tmp"));
     EXPECT_EQ(r.records.size(), 4u);
     std::filesystem::remove_all(dir);
 }

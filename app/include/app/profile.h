@@ -3,11 +3,12 @@
 // trace.json (Chrome trace-event format: opens in Perfetto or chrome://tracing), and
 // frametimes.svg (frame times against the budget line). Each file is written to a
 // temporary name in the same folder and renamed into place, so a reader never sees half a
-// profile; a failed write throws std::runtime_error naming the file.
+// file; a failed write throws std::runtime_error naming the file.
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -38,8 +39,28 @@ struct MachineInfo {
 };
 MachineInfo machineInfo();
 
-// Writes the five profile files into `dir` (created if needed); returns their paths.
-std::vector<std::string> writeProfile(const RunResult& result, const std::filesystem::path& dir);
+// Writes the profile into `dir` (created if needed) as the run goes, so that memory does
+// not grow with the frame count: frames.csv and trace.json are streamed to temporary
+// names and renamed into place by finish(), which also writes summary.json, summary.md
+// and frametimes.svg from the RunResult (its frameMs and counters). A writer destroyed
+// before finish() removes its temporary files. Write errors throw std::runtime_error
+// naming the file.
+class ProfileWriter {
+public:
+    explicit ProfileWriter(const std::filesystem::path& dir);
+    ~ProfileWriter();
+    ProfileWriter(const ProfileWriter&) = delete;
+    ProfileWriter& operator=(const ProfileWriter&) = delete;
+    void frame(const FrameRecord& record);
+    void event(const GovernorEvent& event);
+    std::vector<std::string> finish(const RunResult& result);  // the paths written
+
+private:
+    void check();
+    std::filesystem::path dir_;
+    std::ofstream csv_, trace_;
+    bool finished_ = false;
+};
 
 // `skylit profile`'s exit code: 3 when the p99 frame time exceeds the budget, else 0.
 int profileExitCode(const RunResult& result);

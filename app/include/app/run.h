@@ -48,6 +48,9 @@ struct RunOptions {
     int psnrEvery = 100;
     bool writeProfile = true;
     bool keepFrames = false;  // tests: keep every frame's colour in RunResult::frames
+    // Keep each FrameRecord and GovernorEvent in RunResult (memory grows with the frame
+    // count; the CLI turns it off, the profile is streamed either way).
+    bool keepRecords = true;
     std::function<void(std::int64_t done, std::int64_t total)> progress;  // may be empty
 };
 
@@ -79,8 +82,12 @@ struct RunResult {
     // Resident set size after the warm-up and after the last frame (before the profile is
     // written), KiB: memory should stay flat over a long run.
     double rssAfterWarmupKiB = 0, rssEndKiB = 0;
-    std::vector<FrameRecord> records;
-    std::vector<GovernorEvent> governorEvents;
+    std::vector<float> frameMs;  // totalMs per frame of the range, for the statistics
+    std::int64_t firstFrame = 0, lastFrame = -1;
+    std::size_t governorDecisions = 0;
+    std::size_t governorReversals = 0;  // changes undoing the same object's previous one (flicker)
+    std::vector<FrameRecord> records;           // keepRecords
+    std::vector<GovernorEvent> governorEvents;  // keepRecords
     std::vector<PsnrSample> psnr;
     std::vector<std::string> tierNames;
     std::vector<std::vector<std::uint32_t>> frames;  // keepFrames: colour per frame of the range
