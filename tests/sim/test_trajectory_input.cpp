@@ -102,7 +102,8 @@ TEST(TrajectoryInput, AcmiWithoutReferenceTimeIsRelative) {
 }
 
 TEST(TrajectoryInput, ZipThatIsNotAZipFails) {
-    std::string e = errorOf(std::string("PK\x03\x04garbage that is not an archive", 36), "z.zip.acmi");
+    static const char kNotAZip[] = "PK\x03\x04garbage that is not an archive";
+    std::string e = errorOf(std::string(kNotAZip, sizeof kNotAZip - 1), "z.zip.acmi");
     EXPECT_NE(e.find("z.zip.acmi"), std::string::npos) << e;
     EXPECT_NE(e.find("ZIP"), std::string::npos) << e;
 }
