@@ -1,9 +1,13 @@
-// Cubic Hermite position and slerped attitude between the samples of one object; see
-// sim/trajectory_interp.h for the method, the gap policy and the accuracy.
+// Interpolation between the samples of one object: cubic Hermite position and slerped
+// attitude by default; the tangent-space Hermite attitude, five-point slopes and the
+// de-quantisation of sample times as options. See sim/trajectory_interp.h for the methods,
+// the gap policy and the accuracy.
 #include "sim/trajectory_interp.h"
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "sim/error.h"
 #include "trajectory/slope.h"
@@ -160,6 +164,8 @@ TrajectoryInterpolator::TrajectoryInterpolator(const TrajectoryObject& object, G
 
 TrajectoryInterpolator::TrajectoryInterpolator(const TrajectoryObject& object, const TrajectoryInterpOptions& options)
     : samples_(object.samples), gaps_(options.gaps), attitude_(options.attitude) {
+    if (options.slopePoints != 3 && options.slopePoints != 5)
+        throw std::invalid_argument("slopePoints " + std::to_string(options.slopePoints) + ": must be 3 or 5");
     SKYLIT_CHECK(!samples_.empty());
     const std::size_t n = samples_.size();
     nodes_.resize(n);

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
 
 #include "sim/geodesy.h"
 #include "sim/trajectory.h"
@@ -174,6 +175,8 @@ TEST(TrajectoryInterpHigherOrder, FivePointSlopesReduceThePositionError) {
     }
     EXPECT_GT(e3, 0.015);
     EXPECT_LT(e5, 0.1 * e3);
+    EXPECT_THROW((TrajectoryInterpolator(obj, {.slopePoints = 7})), std::invalid_argument);
+    EXPECT_THROW((TrajectoryInterpolator(obj, {.slopePoints = 0})), std::invalid_argument);
 }
 
 TEST(TrajectoryInterpHigherOrder, SampleTimeQuantum) {
