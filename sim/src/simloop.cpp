@@ -51,11 +51,14 @@ ObjectState interpolateObjectState(const ObjectState& a, const ObjectState& b, d
 
 // ---- TrajectoryModel -------------------------------------------------------------------
 
-TrajectoryModel::TrajectoryModel(const Trajectory& trajectory, GapPolicy gaps) {
+TrajectoryModel::TrajectoryModel(const Trajectory& trajectory, GapPolicy gaps)
+    : TrajectoryModel(trajectory, TrajectoryInterpOptions{.gaps = gaps}) {}
+
+TrajectoryModel::TrajectoryModel(const Trajectory& trajectory, const TrajectoryInterpOptions& options) {
     bool any = false;
     for (const TrajectoryObject& o : trajectory.objects) {
         if (o.samples.empty()) throw std::invalid_argument("trajectory object '" + o.id + "' has no samples");
-        objects_.emplace_back(o, gaps);
+        objects_.emplace_back(o, options);
         start_ = any ? std::min(start_, objects_.back().start()) : objects_.back().start();
         end_ = any ? std::max(end_, objects_.back().end()) : objects_.back().end();
         any = true;

@@ -409,6 +409,14 @@ TEST(SimLoop, TrajectoryModelSamplesTheInterpolatorAtStepTimes) {
     EXPECT_EQ(last.mediaNs, 10 * kS);
     EXPECT_TRUE(last.objects[0].visible);
     EXPECT_EQ(last.objects[0].ecefM, ref0.at(ref0.end())->ecefM);
+    // Interpolation options reach the objects: with the tangent Hermite, a step's state has
+    // the bits of that interpolator at the step's time (slerp's differ in the last digits).
+    TrajectoryModel tangentModel(traj, TrajectoryInterpOptions{.attitude = AttitudeInterp::TangentHermite});
+    TrajectoryInterpolator tangent0(traj.objects[0], {.attitude = AttitudeInterp::TangentHermite});
+    VirtualClock c2;
+    SimLoop loop2(tangentModel, c2, {.start = tangentModel.start(), .durationNs = tangentModel.durationNs()});
+    c2.setNs(loop2.stepOffsetNs(301));
+    EXPECT_EQ(loop2.update().objects[0].ecefFromBody, tangent0.at(loop2.stepTime(301))->ecefFromBody);
 }
 
 TEST(SimLoop, BadConfigurationThrows) {

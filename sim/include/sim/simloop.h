@@ -76,6 +76,7 @@ public:
 class TrajectoryModel final : public SimModel {
 public:
     explicit TrajectoryModel(const Trajectory& trajectory, GapPolicy gaps = GapPolicy::Hide);
+    TrajectoryModel(const Trajectory& trajectory, const TrajectoryInterpOptions& options);
     std::size_t objectCount() const override { return objects_.size(); }
     void step(const StepContext& ctx, std::span<const ObjectState> prev, std::span<ObjectState> out) override;
     bool isFunctionOfTime() const override { return true; }
