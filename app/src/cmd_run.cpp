@@ -22,7 +22,7 @@ namespace {
 
 struct Args {
     std::string config = "config/default.toml";
-    bool embedded = false, realtime = false, governor = false;
+    bool embedded = false, realtime = false, governor = false, video = false;
     std::string out = "out/run", frames, range;
     int every = 60, threads = 0, psnrEvery = 100;
     std::vector<std::string> sets;
@@ -37,6 +37,7 @@ CLI::Option* addSharedOptions(CLI::App* sub, Args& a, bool frames) {
     sub->add_option("--frames", a.frames, "N: frames to run (overrides output.frames); A:B: exactly frames A..B");
     sub->add_option("--frames-range", a.range, "A:B: exactly frames A..B (both included), as in a full run");
     if (frames) {
+        sub->add_flag("--video", a.video, "Also write DIR/run.mp4 through ffmpeg when ffmpeg is on PATH (says so when not)");
         sub->add_option("--every", a.every, "Write every K-th frame's PNG to DIR/frames (0: none)")
             ->check(CLI::Range(0, 10000000))->capture_default_str();
     }
@@ -79,6 +80,11 @@ RunOptions toRunOptions(const Args& a, const CLI::Option* cfgOpt) {
     o.realtime = a.realtime;
     o.governor = a.governor;
     o.psnrEvery = a.psnrEvery;
+    o.video = a.video;
+    if (o.video && !findOnPath("ffmpeg")) {
+        // Said before the run, so nobody waits for a video that will not come.
+        std::fprintf(stderr, "skylit: --video: ffmpeg is not on PATH; running without the MP4\n");
+    }
     o.keepRecords = false;  // the profile is streamed; memory stays flat on long runs
     if (isatty(STDERR_FILENO)) {
         o.progress = [](std::int64_t done, std::int64_t total) {
@@ -99,6 +105,7 @@ void printSummary(const RunOptions& o, const RunResult& r) {
               << (o.governor ? ", governor on (" + std::to_string(r.governorDecisions) + " tier changes)" : "")
               << "\n\n"
               << summaryTable(r) << "\nProfile: " << (o.out / "profile").string() << "/summary.md\n";
+    for (const auto& note : r.notes) std::cout << "Note: " << note << "\n";
 }
 
 }  // namespace

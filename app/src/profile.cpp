@@ -138,8 +138,10 @@ nlohmann::json summaryJson(const RunResult& r) {
     j["low_0_1pct_fps"] = s.low01Fps;
     j["budget_ms"] = s.budgetMs;
     j["warmup_ms"] = r.warmupMs;
-    j["rss_kib"] = {{"after_warmup", r.rssAfterWarmupKiB}, {"end", r.rssEndKiB},
-                    {"growth", r.rssEndKiB - r.rssAfterWarmupKiB}};
+    j["rss_kib"] = {{"after_warmup", r.rssAfterWarmupKiB},
+                    {"after_1000_frames", r.rssSettledKiB},
+                    {"end", r.rssEndKiB},
+                    {"growth_after_1000_frames", r.rssSettledKiB > 0 ? r.rssEndKiB - r.rssSettledKiB : 0.0}};
     j["misses"] = s.misses;
     j["governor"] = {{"decisions", r.governorDecisions}, {"reversals", r.governorReversals}, {"tiers", r.tierNames}};
     if (!r.psnr.empty()) {
@@ -175,7 +177,8 @@ std::string summaryMd(const RunResult& r) {
     o << "Frame time is sim + scene + governor + render, wall clock. 1 % low: the fps of the mean of the "
          "slowest 1 % of frames. Before the first frame an untimed warm-up render built the light textures ("
       << fmt("%.1f", r.warmupMs) << " ms). Resident memory: " << fmt("%.0f", r.rssAfterWarmupKiB)
-      << " KiB after the warm-up, " << fmt("%.0f", r.rssEndKiB) << " KiB at the end.\n\n";
+      << " KiB after the warm-up, " << fmt("%.0f", r.rssSettledKiB) << " KiB after 1000 frames, "
+      << fmt("%.0f", r.rssEndKiB) << " KiB at the end.\n\n";
     if (!r.psnr.empty()) {
         const PsnrStats p = psnrStats(r);
         o << "## Governor error cost\n\n" << r.governorDecisions << " tier changes (" << r.governorReversals

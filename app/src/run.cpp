@@ -3,6 +3,8 @@
 #include "app/run.h"
 
 #include <chrono>
+#include <csignal>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <thread>
@@ -24,6 +26,11 @@ namespace skylit::app {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Resident memory is sampled again after this many frames: the renderer's arenas and the
+// allocator's pools grow over the first frames as objects come into view (about 2 MB on
+// the default scene), after which a long run should stay flat.
+constexpr std::int64_t kSettledFrames = 1000;
 
 // Resident set size in KiB from /proc/self/statm (0 where it cannot be read).
 double residentKiB() {
@@ -62,7 +69,69 @@ scene::SceneConfig loadConfig(const RunOptions& o) {
     return scene::loadSceneFile(o.config, o.overrides);
 }
 
+// Raw RGBA frames piped into ffmpeg. pclose's status is checked at the end: an encoder
+// that failed is an error, not a silently missing file.
+class VideoPipe {
+public:
+    VideoPipe(const std::filesystem::path& ffmpeg, const std::filesystem::path& mp4, int w, int h, double fps) {
+        for (const auto& p : {ffmpeg.string(), mp4.string()}) {
+            if (p.find('\'') != std::string::npos) throw InputError("--video: the path " + p + " contains a quote");
+        }
+        char size[64], rate[64];
+        std::snprintf(size, sizeof size, "%dx%d", w, h);
+        std::snprintf(rate, sizeof rate, "%.6g", fps);
+        // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "'" + std::string.
+        std::string cmd(1, '\'');
+        cmd.append(ffmpeg.string());
+        cmd.append("' -loglevel error -y -f rawvideo -pix_fmt rgba -s ");
+        cmd.append(size);
+        cmd.append(" -r ");
+        cmd.append(rate);
+        cmd.append(" -i - -pix_fmt yuv420p '");
+        cmd.append(mp4.string());
+        cmd.push_back('\'');
+        // A dead encoder must be a write error here, not a SIGPIPE that kills the run.
+        std::signal(SIGPIPE, SIG_IGN);
+        pipe_ = popen(cmd.c_str(), "w");
+        if (!pipe_) throw std::runtime_error("--video: cannot start ffmpeg (" + cmd + ")");
+        path_ = mp4;
+    }
+    ~VideoPipe() {
+        if (pipe_) pclose(pipe_);
+    }
+    VideoPipe(const VideoPipe&) = delete;
+    VideoPipe& operator=(const VideoPipe&) = delete;
+    void write(const std::vector<std::uint32_t>& rgba) {
+        if (std::fwrite(rgba.data(), sizeof(std::uint32_t), rgba.size(), pipe_) != rgba.size()) {
+            throw std::runtime_error("--video: writing to ffmpeg failed (" + path_.string() + ")");
+        }
+    }
+    void finish() {
+        const int status = pclose(pipe_);
+        pipe_ = nullptr;
+        if (status != 0) throw std::runtime_error("--video: ffmpeg failed writing " + path_.string());
+    }
+
+private:
+    std::FILE* pipe_ = nullptr;
+    std::filesystem::path path_;
+};
+
 }  // namespace
+
+std::optional<std::filesystem::path> findOnPath(const std::string& name) {
+    const char* path = std::getenv("PATH");
+    if (!path) return std::nullopt;
+    std::string dirs = path;
+    std::size_t start = 0;
+    while (start <= dirs.size()) {
+        const std::size_t end = std::min(dirs.find(':', start), dirs.size());
+        const std::filesystem::path candidate = std::filesystem::path(dirs.substr(start, end - start)) / name;
+        if (end > start && access(candidate.c_str(), X_OK) == 0) return candidate;
+        start = end + 1;
+    }
+    return std::nullopt;
+}
 
 std::pair<std::int64_t, std::int64_t> parseFrameRange(const std::string& flag, const std::string& text) {
     const auto colon = text.find(':');
@@ -104,6 +173,17 @@ RunResult runScene(const RunOptions& o) {
     result.frameMs.reserve(static_cast<std::size_t>(last - first + 1));  // before the RSS baseline
     std::unordered_map<std::uint32_t, int> lastDirection;  // per object, for reversals
     std::vector<GovernorEvent> frameEvents;
+
+    std::unique_ptr<VideoPipe> video;
+    if (o.video) {
+        if (const auto ffmpeg = findOnPath("ffmpeg")) {
+            checkWritable(o.out);
+            video = std::make_unique<VideoPipe>(*ffmpeg, o.out / "run.mp4", cfg.output.width, cfg.output.height,
+                                                cfg.output.frameRateHz);
+        } else {
+            result.notes.push_back("--video: ffmpeg is not on PATH, so no MP4 was written (frames and profile were)");
+        }
+    }
 
     scene::World world(cfg);
     render::RenderOptions ro;
@@ -203,6 +283,7 @@ RunResult runScene(const RunOptions& o) {
             writePng(path, target.width, target.height, target.colour.data());
             result.written.push_back(path.string());
         }
+        if (video) video->write(target.colour);  // outside the frame's timing, as the PNGs
         if (o.keepFrames) result.frames.push_back(target.colour);
         for (const GovernorEvent& e : frameEvents) {
             const int dir = e.toTier > e.fromTier ? 1 : -1;
@@ -215,6 +296,7 @@ RunResult runScene(const RunOptions& o) {
         }
         frameEvents.clear();
         result.frameMs.push_back(static_cast<float>(rec.totalMs));
+        if (f - first + 1 == kSettledFrames) result.rssSettledKiB = residentKiB();
         result.lastFrame = f;
         if (profile) profile->frame(rec);
         if (o.keepRecords) result.records.push_back(std::move(rec));
@@ -227,6 +309,10 @@ RunResult runScene(const RunOptions& o) {
         }
     }
     result.rssEndKiB = residentKiB();
+    if (video) {
+        video->finish();
+        result.written.push_back((o.out / "run.mp4").string());
+    }
     if (profile) {
         for (auto& p : profile->finish(result)) result.written.push_back(std::move(p));
     }

@@ -3,6 +3,8 @@
 // files, the frame-time statistics, and bad input.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -112,6 +114,38 @@ TEST(Run, ProfileExitsThreeWhenP99IsOverTheBudget) {
     EXPECT_EQ(profileExitCode(runScene(o)), 3);
     o.overrides.back() = "budget.frame_ms=10000";
     EXPECT_EQ(profileExitCode(runScene(o)), 0);
+}
+
+// --video through a stand-in ffmpeg that stores its stdin in its last argument, so the
+// pipe (frame count, size, byte order of the RGBA stream) is checked without ffmpeg.
+TEST(Run, VideoPipesRawFramesToFfmpegOrSaysItIsMissing) {
+    const auto dir = std::filesystem::temp_directory_path() / "skylit-test-run-video";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir / "bin");
+    {
+        std::ofstream f(dir / "bin" / "ffmpeg");
+        f << "#!/bin/sh\nfor a; do last=$a; done\n/bin/cat > \"$last\"\n";
+    }
+    std::filesystem::permissions(dir / "bin" / "ffmpeg", std::filesystem::perms::owner_all);
+    const std::string oldPath = std::getenv("PATH") ? std::getenv("PATH") : "";
+    RunOptions o = smallRun(1);
+    o.frames = 3;
+    o.overrides = {"output.width=16", "output.height=9"};
+    o.video = true;
+    o.out = dir / "out";
+    setenv("PATH", (dir / "bin").c_str(), 1);
+    const RunResult r = runScene(o);
+    EXPECT_TRUE(r.notes.empty());
+    EXPECT_EQ(std::filesystem::file_size(dir / "out" / "run.mp4"), 3u * 16u * 9u * 4u);
+    const std::string raw = slurp(dir / "out" / "run.mp4");
+    ASSERT_EQ(raw.size(), 3u * 16u * 9u * 4u);
+    EXPECT_EQ(std::memcmp(raw.data() + 2 * 16 * 9 * 4, r.frames[2].data(), 16 * 9 * 4), 0) << "frame 2's bytes";
+    setenv("PATH", (dir / "empty").c_str(), 1);
+    const RunResult none = runScene(o);
+    setenv("PATH", oldPath.c_str(), 1);
+    ASSERT_EQ(none.notes.size(), 1u);
+    EXPECT_NE(none.notes[0].find("ffmpeg is not on PATH"), std::string::npos);
+    std::filesystem::remove_all(dir);
 }
 
 TEST(FrameTimes, PercentilesAndLowsByNearestRank) {

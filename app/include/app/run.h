@@ -43,6 +43,10 @@ struct RunOptions {
     int threads = 0;     // render workers, 0: all cores
     bool realtime = false;
     bool governor = false;
+    // Also encode the rendered frames to DIR/run.mp4 through ffmpeg (raw RGBA on a pipe,
+    // at output.frame_rate_hz, the .mp4 container's default encoder, yuv420p). Where
+    // ffmpeg is not on PATH the run goes on without it and RunResult::notes says so.
+    bool video = false;
     // Frames (governor on) also rendered ungoverned to measure the error cost (PSNR);
     // every psnrEvery-th frame of the range, 0: none.
     int psnrEvery = 100;
@@ -79,9 +83,10 @@ struct RunResult {
     double budgetMs = 0;
     int threads = 0;
     double warmupMs = 0;  // the untimed first render (builds the light textures)
-    // Resident set size after the warm-up and after the last frame (before the profile is
-    // written), KiB: memory should stay flat over a long run.
-    double rssAfterWarmupKiB = 0, rssEndKiB = 0;
+    // Resident set size after the warm-up, after the first 1000 frames (0 if fewer) and
+    // after the last frame (before the profile is finished), KiB: from the second to the
+    // third, memory should stay flat however long the run.
+    double rssAfterWarmupKiB = 0, rssSettledKiB = 0, rssEndKiB = 0;
     std::vector<float> frameMs;  // totalMs per frame of the range, for the statistics
     std::int64_t firstFrame = 0, lastFrame = -1;
     std::size_t governorDecisions = 0;
@@ -92,12 +97,16 @@ struct RunResult {
     std::vector<std::string> tierNames;
     std::vector<std::vector<std::uint32_t>> frames;  // keepFrames: colour per frame of the range
     std::vector<std::string> written;                // files written, for the summary
+    std::vector<std::string> notes;                  // things a person should be told (no ffmpeg)
 };
 
 // Runs the scene. Throws InputError for a bad scene, range or an output folder that
 // cannot be written (checked before any work starts); std::runtime_error when a write
 // fails mid-run.
 RunResult runScene(const RunOptions& options);
+
+// The first executable `name` in the folders of $PATH, or nothing.
+std::optional<std::filesystem::path> findOnPath(const std::string& name);
 
 // Parses "A:B" (inclusive, 0 <= A <= B); throws InputError naming `flag` otherwise.
 std::pair<std::int64_t, std::int64_t> parseFrameRange(const std::string& flag, const std::string& text);
