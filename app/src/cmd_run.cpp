@@ -30,26 +30,41 @@ struct Args {
 
 // The options `run` and `profile` share; `profile` has no --every (it writes no frames).
 CLI::Option* addSharedOptions(CLI::App* sub, Args& a, bool frames) {
-    auto* cfgOpt = sub->add_option("CONFIG", a.config, "Scene file (config/README.md); when absent, the embedded default")
-                       ->capture_default_str();
-    sub->add_flag("--embedded", a.embedded, "Run the built-in default scene (scene::embeddedDefaultScene)");
+    auto* cfgOpt =
+        sub->add_option("CONFIG", a.config,
+                        "Scene file (config/README.md); when absent, the embedded default")
+            ->capture_default_str();
+    sub->add_flag("--embedded", a.embedded,
+                  "Run the built-in default scene (scene::embeddedDefaultScene)");
     sub->add_option("--out", a.out, "Output folder")->capture_default_str();
-    sub->add_option("--frames", a.frames, "N: frames to run (overrides output.frames); A:B: exactly frames A..B");
-    sub->add_option("--frames-range", a.range, "A:B: exactly frames A..B (both included), as in a full run");
+    sub->add_option("--frames", a.frames,
+                    "N: frames to run (overrides output.frames); A:B: exactly frames A..B");
+    sub->add_option("--frames-range", a.range,
+                    "A:B: exactly frames A..B (both included), as in a full run");
     if (frames) {
-        sub->add_flag("--video", a.video, "Also write DIR/run.mp4 through ffmpeg when ffmpeg is on PATH (says so when not)");
+        sub->add_flag(
+            "--video", a.video,
+            "Also write DIR/run.mp4 through ffmpeg when ffmpeg is on PATH (says so when not)");
         sub->add_option("--every", a.every, "Write every K-th frame's PNG to DIR/frames (0: none)")
-            ->check(CLI::Range(0, 10000000))->capture_default_str();
+            ->check(CLI::Range(0, 10000000))
+            ->capture_default_str();
     }
-    sub->add_option("--threads", a.threads, "Render threads (0: all cores); frames do not depend on it")
-        ->check(CLI::Range(0, 256))->capture_default_str();
-    sub->add_option("--set", a.sets, "Override a scene key: section.key=value (repeatable), e.g. output.width=640");
-    sub->add_flag("--realtime", a.realtime, "Pace frames to the wall clock (default: virtual clock, as fast as possible)");
+    sub->add_option("--threads", a.threads,
+                    "Render threads (0: all cores); frames do not depend on it")
+        ->check(CLI::Range(0, 256))
+        ->capture_default_str();
+    sub->add_option("--set", a.sets,
+                    "Override a scene key: section.key=value (repeatable), e.g. output.width=640");
+    sub->add_flag("--realtime", a.realtime,
+                  "Pace frames to the wall clock (default: virtual clock, as fast as possible)");
     sub->add_flag("--governor", a.governor,
-                  "Hold the frame budget by degrading objects' LOD and shading (frames then depend on measured times)");
-    sub->add_option("--psnr-every", a.psnrEvery,
-                    "With --governor: every K-th frame also rendered ungoverned, PSNR in summary (0: none)")
-        ->check(CLI::Range(0, 10000000))->capture_default_str();
+                  "Hold the frame budget by degrading objects' LOD and shading (frames then depend "
+                  "on measured times)");
+    sub->add_option(
+           "--psnr-every", a.psnrEvery,
+           "With --governor: every K-th frame also rendered ungoverned, PSNR in summary (0: none)")
+        ->check(CLI::Range(0, 10000000))
+        ->capture_default_str();
     return cfgOpt;
 }
 
@@ -70,7 +85,8 @@ RunOptions toRunOptions(const Args& a, const CLI::Option* cfgOpt) {
                 if (used != a.frames.size() || n < 1) throw std::invalid_argument("n");
                 o.frames = n;
             } catch (const std::exception&) {
-                throw InputError("--frames '" + a.frames + "': expected a frame count N >= 1 or a range A:B");
+                throw InputError("--frames '" + a.frames +
+                                 "': expected a frame count N >= 1 or a range A:B");
             }
         }
     }
@@ -89,10 +105,12 @@ RunOptions toRunOptions(const Args& a, const CLI::Option* cfgOpt) {
     if (isatty(STDERR_FILENO)) {
         o.progress = [](std::int64_t done, std::int64_t total) {
             const int width = 40;
-            const int filled = static_cast<int>(static_cast<double>(width) * static_cast<double>(done) /
-                                                static_cast<double>(total));
-            std::fprintf(stderr, "\r[%.*s%*s] %lld/%lld", filled, "########################################",
-                         width - filled, "", static_cast<long long>(done), static_cast<long long>(total));
+            const int filled =
+                static_cast<int>(static_cast<double>(width) * static_cast<double>(done) /
+                                 static_cast<double>(total));
+            std::fprintf(stderr, "\r[%.*s%*s] %lld/%lld", filled,
+                         "########################################", width - filled, "",
+                         static_cast<long long>(done), static_cast<long long>(total));
             if (done == total) std::fputc('\n', stderr);
             std::fflush(stderr);
         };
@@ -102,9 +120,12 @@ RunOptions toRunOptions(const Args& a, const CLI::Option* cfgOpt) {
 
 void printSummary(const RunOptions& o, const RunResult& r) {
     std::cout << r.source << ": " << r.width << "x" << r.height << ", " << r.threads << " threads"
-              << (o.governor ? ", governor on (" + std::to_string(r.governorDecisions) + " tier changes)" : "")
+              << (o.governor
+                      ? ", governor on (" + std::to_string(r.governorDecisions) + " tier changes)"
+                      : "")
               << "\n\n"
-              << summaryTable(r) << "\nProfile: " << (o.out / "profile").string() << "/summary.md\n";
+              << summaryTable(r) << "\nProfile: " << (o.out / "profile").string()
+              << "/summary.md\n";
     for (const auto& note : r.notes) std::cout << "Note: " << note << "\n";
 }
 
@@ -115,19 +136,26 @@ void registerRunCommand(CLI::App& root, int& exitCode) {
     auto* run = root.add_subcommand(
         "run",
         "The main job: simulate and render a scene headless, writing frames and a profile.\n"
-        "Fixed-step sim at time.step_hz (default 120 Hz). World has no interpolation between steps, so each\n"
-        "frame samples the World at its own instant (frame / output.frame_rate_hz on the virtual clock); the\n"
-        "steps drive the chase camera's lag. With the virtual clock (default) and the governor off, frames are\n"
-        "bit-identical across runs and thread counts, and --frames A:B gives the same frames as a full run.\n"
-        "Writes DIR/profile/{frames.csv,summary.json,summary.md,trace.json,frametimes.svg} and every K-th\n"
+        "Fixed-step sim at time.step_hz (default 120 Hz). World has no interpolation between "
+        "steps, so each\n"
+        "frame samples the World at its own instant (frame / output.frame_rate_hz on the virtual "
+        "clock); the\n"
+        "steps drive the chase camera's lag. With the virtual clock (default) and the governor "
+        "off, frames are\n"
+        "bit-identical across runs and thread counts, and --frames A:B gives the same frames as a "
+        "full run.\n"
+        "Writes DIR/profile/{frames.csv,summary.json,summary.md,trace.json,frametimes.svg} and "
+        "every K-th\n"
         "frame as DIR/frames/frame_NNNNNN.png. See docs/run.md.");
     const CLI::Option* cfgOpt = addSharedOptions(run, *args, true);
     run->footer(
         "\nExamples:\n"
-        "  skylit run                                            # config/default.toml, 600 frames\n"
+        "  skylit run                                            # config/default.toml, 600 "
+        "frames\n"
         "  skylit run config/stress.toml --governor --frames 300\n"
         "  skylit run --embedded --set output.width=640 --set output.height=360 --every 0\n"
-        "  parallel skylit run --frames {} --out out/part{#} ::: 0:299 300:599   # one run split in two\n");
+        "  parallel skylit run --frames {} --out out/part{#} ::: 0:299 300:599   # one run split "
+        "in two\n");
     run->callback([args, cfgOpt, &exitCode] {
         const RunOptions o = toRunOptions(*args, cfgOpt);
         printSummary(o, runScene(o));
@@ -137,10 +165,11 @@ void registerRunCommand(CLI::App& root, int& exitCode) {
     // `profile`: the same run without images, for performance checks in CI.
     auto pargs = std::make_shared<Args>();
     pargs->out = "out/profile";
-    auto* prof = root.add_subcommand(
-        "profile",
-        "The run without images, for performance checks in CI: writes DIR/profile/ as `run` does and exits\n"
-        "with code 3 when the p99 frame time exceeds the scene's budget (budget.frame_ms). See docs/run.md.");
+    auto* prof = root.add_subcommand("profile",
+                                     "The run without images, for performance checks in CI: writes "
+                                     "DIR/profile/ as `run` does and exits\n"
+                                     "with code 3 when the p99 frame time exceeds the scene's "
+                                     "budget (budget.frame_ms). See docs/run.md.");
     const CLI::Option* pcfgOpt = addSharedOptions(prof, *pargs, false);
     prof->callback([pargs, pcfgOpt, &exitCode] {
         RunOptions o = toRunOptions(*pargs, pcfgOpt);

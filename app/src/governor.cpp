@@ -5,9 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
-
 #include <glm/geometric.hpp>
+#include <numbers>
 
 #include "render/snapshot.h"
 
@@ -54,18 +53,21 @@ double OnlineLine::intercept() const {
     return std::max(0.0, (sy_ - slope() * sx_) / sw_);
 }
 
-Governor::Governor(const GovernorOptions& options) : options_(options), perTier_(kGovernorTiers, 0) {}
+Governor::Governor(const GovernorOptions& options)
+    : options_(options), perTier_(kGovernorTiers, 0) {}
 Governor::~Governor() = default;
 
 std::string Governor::tierName(int tier) {
     const int t = std::clamp(tier, 0, kGovernorTiers - 1);
     char buf[64];
-    std::snprintf(buf, sizeof buf, "%s, LOD <= %.1f px", std::string(render::toString(kTierModes[t])).c_str(),
-                  kTierThresholdPx[t]);
+    std::snprintf(buf, sizeof buf, "%s, LOD <= %.1f px",
+                  std::string(render::toString(kTierModes[t])).c_str(), kTierThresholdPx[t]);
     return buf;
 }
 
-render::ShadingMode Governor::tierMode(int tier) { return kTierModes[std::clamp(tier, 0, kGovernorTiers - 1)]; }
+render::ShadingMode Governor::tierMode(int tier) {
+    return kTierModes[std::clamp(tier, 0, kGovernorTiers - 1)];
+}
 
 const Governor::MeshInfo& Governor::meshInfo(const scene::TriangleMesh* mesh) {
     auto it = meshes_.find(mesh);
@@ -73,7 +75,8 @@ const Governor::MeshInfo& Governor::meshInfo(const scene::TriangleMesh* mesh) {
     auto info = std::make_unique<MeshInfo>();
     info->chain = scene::buildLodChain(*mesh);
     info->errors = info->chain.errors();
-    for (const glm::vec3& p : mesh->positions) info->radius = std::max(info->radius, double(glm::length(p)));
+    for (const glm::vec3& p : mesh->positions)
+        info->radius = std::max(info->radius, double(glm::length(p)));
     return *meshes_.emplace(mesh, std::move(info)).first->second;
 }
 
@@ -114,15 +117,16 @@ void Governor::apply(render::FrameDesc& frame, std::int64_t frameIndex, double w
         const double r = c.info->radius * scale;
         const glm::dvec3 v = glm::dmat3(frame.camera.viewFromRender) * centre;
         // Sphere against the frustum's planes through the eye and the near plane.
-        const double cy = std::cos(halfY), sy = std::sin(halfY), cx = std::cos(halfX), sx = std::sin(halfX);
+        const double cy = std::cos(halfY), sy = std::sin(halfY), cx = std::cos(halfX),
+                     sx = std::sin(halfX);
         c.inView = -v.z + r >= nearM && v.y * cy + v.z * sy <= r && -v.y * cy + v.z * sy <= r &&
                    v.x * cx + v.z * sx <= r && -v.x * cx + v.z * sx <= r;
         const double d = std::max(glm::length(centre) - r, nearM);
         c.px = r / d * (0.5 * options_.viewportHeight) / tanHalfY;
         c.estPixels = std::min(kCoverage * std::numbers::pi * c.px * c.px, viewportPx);
         for (int t = 0; t < kGovernorTiers; ++t) {
-            c.lod[t] = scene::selectLod(c.info->errors, c.state->lod, d, fovYDeg, options_.viewportHeight,
-                                        kTierThresholdPx[t]);
+            c.lod[t] = scene::selectLod(c.info->errors, c.state->lod, d, fovYDeg,
+                                        options_.viewportHeight, kTierThresholdPx[t]);
         }
         cands.push_back(c);
     }
@@ -163,14 +167,17 @@ void Governor::apply(render::FrameDesc& frame, std::int64_t frameIndex, double w
         c.state->lastDir = to > from ? 1 : -1;
         c.state->changedAt = frameIndex;
         predictedMs_ = predict();
-        events.push_back({frameIndex, wallUs, frame.items[c.item].id, from, to, c.px, predictedMs_, reason});
+        events.push_back(
+            {frameIndex, wallUs, frame.items[c.item].id, from, to, c.px, predictedMs_, reason});
     };
-    const double high = options_.highWater * options_.budgetMs, low = options_.lowWater * options_.budgetMs;
+    const double high = options_.highWater * options_.budgetMs,
+                 low = options_.lowWater * options_.budgetMs;
     if (predictedMs_ > high) {
         for (std::size_t k : order) {
             if (predictedMs_ <= high) break;
             Candidate& c = cands[k];
-            if (c.state->tier < kGovernorTiers - 1 && allowed(c, 1)) change(c, c.state->tier + 1, "over budget");
+            if (c.state->tier < kGovernorTiers - 1 && allowed(c, 1))
+                change(c, c.state->tier + 1, "over budget");
         }
     } else if (predictedMs_ < low) {
         for (auto it = order.rbegin(); it != order.rend(); ++it) {
@@ -178,8 +185,10 @@ void Governor::apply(render::FrameDesc& frame, std::int64_t frameIndex, double w
             if (c.state->tier == 0 || !allowed(c, -1)) continue;
             const int to = c.state->tier - 1;
             const double dTri = triangles(c, to) - triangles(c, c.state->tier);
-            const double dPix = (kTierPixelWeight[to] - kTierPixelWeight[c.state->tier]) * c.estPixels;
-            const double after = otherMs_ + geometry_.predict(sumTri + dTri) + pixels_.predict(sumPix + dPix);
+            const double dPix =
+                (kTierPixelWeight[to] - kTierPixelWeight[c.state->tier]) * c.estPixels;
+            const double after =
+                otherMs_ + geometry_.predict(sumTri + dTri) + pixels_.predict(sumPix + dPix);
             if (after <= low) change(c, to, "under budget");
         }
     }
@@ -200,7 +209,8 @@ void Governor::apply(render::FrameDesc& frame, std::int64_t frameIndex, double w
 void Governor::observe(const render::FrameStats& stats, double nonRenderMs) {
     geometry_.add(lastTriangles_, stats.verticesMs + stats.binningMs + stats.attributesMs);
     pixels_.add(lastPixels_, stats.tilesMs);
-    const double stages = stats.objectsMs + stats.verticesMs + stats.binningMs + stats.attributesMs + stats.tilesMs;
+    const double stages =
+        stats.objectsMs + stats.verticesMs + stats.binningMs + stats.attributesMs + stats.tilesMs;
     const double other = stats.objectsMs + std::max(0.0, stats.totalMs - stages) + nonRenderMs;
     otherMs_ = 0.9 * otherMs_ + 0.1 * other;
 }

@@ -8,13 +8,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
 #include <unordered_map>
-
-#include <nlohmann/json.hpp>
 
 namespace skylit::app {
 
@@ -22,7 +21,8 @@ namespace {
 
 // Writes `text` to dir/name through a temporary file renamed into place (atomic on POSIX
 // within one folder), so an interrupted or failed write leaves the old file or none.
-std::string writeAtomically(const std::filesystem::path& dir, const std::string& name, const std::string& text) {
+std::string writeAtomically(const std::filesystem::path& dir, const std::string& name,
+                            const std::string& text) {
     const auto path = dir / name;
     const auto tmp = dir / (name + ".tmp");
     {
@@ -32,27 +32,33 @@ std::string writeAtomically(const std::filesystem::path& dir, const std::string&
         if (!f) {
             std::error_code ec;
             std::filesystem::remove(tmp, ec);
-            throw std::runtime_error("cannot write " + path.string() + " (disk full or not writable)");
+            throw std::runtime_error("cannot write " + path.string() +
+                                     " (disk full or not writable)");
         }
     }
     std::error_code ec;
     std::filesystem::rename(tmp, path, ec);
-    if (ec) throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " + ec.message());
+    if (ec)
+        throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " +
+                                 ec.message());
     return path.string();
 }
 
 double percentile(const std::vector<double>& sorted, double p) {
     if (sorted.empty()) return 0.0;
     const double rank = std::ceil(p * static_cast<double>(sorted.size()));
-    const auto i = static_cast<std::size_t>(std::clamp(rank, 1.0, static_cast<double>(sorted.size())));
+    const auto i =
+        static_cast<std::size_t>(std::clamp(rank, 1.0, static_cast<double>(sorted.size())));
     return sorted[i - 1];
 }
 
 double lowFps(const std::vector<double>& sorted, double share) {
     if (sorted.empty()) return 0.0;
-    const auto n = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(share * static_cast<double>(sorted.size()))));
-    const double mean = std::accumulate(sorted.end() - static_cast<std::ptrdiff_t>(n), sorted.end(), 0.0) /
-                        static_cast<double>(n);
+    const auto n = std::max<std::size_t>(
+        1, static_cast<std::size_t>(std::ceil(share * static_cast<double>(sorted.size()))));
+    const double mean =
+        std::accumulate(sorted.end() - static_cast<std::ptrdiff_t>(n), sorted.end(), 0.0) /
+        static_cast<double>(n);
     return mean > 0.0 ? 1000.0 / mean : 0.0;
 }
 
@@ -95,8 +101,10 @@ PsnrStats psnrStats(const RunResult& r) {
 
 std::string csvHeader() {
     std::ostringstream o;
-    o << "frame,sim_time_utc,sim_ms,scene_ms,governor_ms,render_objects_ms,render_vertices_ms,render_binning_ms,"
-         "render_attributes_ms,render_tiles_ms,render_total_ms,total_ms,triangles_in,triangles_binned,"
+    o << "frame,sim_time_utc,sim_ms,scene_ms,governor_ms,render_objects_ms,render_vertices_ms,"
+         "render_binning_ms,"
+         "render_attributes_ms,render_tiles_ms,render_total_ms,total_ms,triangles_in,triangles_"
+         "binned,"
          "pixels_shaded,objects_drawn,objects_culled,governor_predicted_ms";
     for (int t = 0; t < kGovernorTiers; ++t) o << ",tier" << t << "_objects";
     o << "\n";
@@ -107,15 +115,22 @@ std::string csvLine(const FrameRecord& x) {
     std::ostringstream o;
     char buf[512];
     const auto& s = x.render;
-    std::snprintf(buf, sizeof buf, "%lld,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%llu,%llu,%llu,%llu,%llu,%.4f",
-                  static_cast<long long>(x.frame), x.simTimeIso.c_str(), x.simMs, x.sceneMs, x.governorMs,
-                  s.objectsMs, s.verticesMs, s.binningMs, s.attributesMs, s.tilesMs, s.totalMs, x.totalMs,
-                  static_cast<unsigned long long>(s.trianglesIn), static_cast<unsigned long long>(s.trianglesBinned),
-                  static_cast<unsigned long long>(s.pixelsShaded), static_cast<unsigned long long>(s.objectsDrawn),
-                  static_cast<unsigned long long>(s.objectsCulled), x.predictedMs);
+    std::snprintf(
+        buf, sizeof buf,
+        "%lld,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%llu,%llu,%llu,%llu,%llu,%.4f",
+        static_cast<long long>(x.frame), x.simTimeIso.c_str(), x.simMs, x.sceneMs, x.governorMs,
+        s.objectsMs, s.verticesMs, s.binningMs, s.attributesMs, s.tilesMs, s.totalMs, x.totalMs,
+        static_cast<unsigned long long>(s.trianglesIn),
+        static_cast<unsigned long long>(s.trianglesBinned),
+        static_cast<unsigned long long>(s.pixelsShaded),
+        static_cast<unsigned long long>(s.objectsDrawn),
+        static_cast<unsigned long long>(s.objectsCulled), x.predictedMs);
     o << buf;
     for (int t = 0; t < kGovernorTiers; ++t) {
-        o << ',' << (static_cast<std::size_t>(t) < x.objectsPerTier.size() ? x.objectsPerTier[std::size_t(t)] : 0u);
+        o << ','
+          << (static_cast<std::size_t>(t) < x.objectsPerTier.size()
+                  ? x.objectsPerTier[std::size_t(t)]
+                  : 0u);
     }
     o << "\n";
     return o.str();
@@ -132,27 +147,31 @@ nlohmann::json summaryJson(const RunResult& r) {
     j["frames"] = s.frames;
     j["first_frame"] = r.firstFrame;
     j["last_frame"] = r.lastFrame;
-    j["frame_ms"] = {{"p50", s.p50}, {"p95", s.p95}, {"p99", s.p99}, {"p99_9", s.p999}, {"max", s.maxMs},
-                     {"mean", s.meanMs}};
+    j["frame_ms"] = {{"p50", s.p50},    {"p95", s.p95},   {"p99", s.p99},
+                     {"p99_9", s.p999}, {"max", s.maxMs}, {"mean", s.meanMs}};
     j["low_1pct_fps"] = s.low1Fps;
     j["low_0_1pct_fps"] = s.low01Fps;
     j["budget_ms"] = s.budgetMs;
     j["warmup_ms"] = r.warmupMs;
-    j["rss_kib"] = {{"after_warmup", r.rssAfterWarmupKiB},
-                    {"after_1000_frames", r.rssSettledKiB},
-                    {"end", r.rssEndKiB},
-                    {"growth_after_1000_frames", r.rssSettledKiB > 0 ? r.rssEndKiB - r.rssSettledKiB : 0.0}};
+    j["rss_kib"] = {
+        {"after_warmup", r.rssAfterWarmupKiB},
+        {"after_1000_frames", r.rssSettledKiB},
+        {"end", r.rssEndKiB},
+        {"growth_after_1000_frames", r.rssSettledKiB > 0 ? r.rssEndKiB - r.rssSettledKiB : 0.0}};
     j["misses"] = s.misses;
-    j["governor"] = {{"decisions", r.governorDecisions}, {"reversals", r.governorReversals}, {"tiers", r.tierNames}};
+    j["governor"] = {{"decisions", r.governorDecisions},
+                     {"reversals", r.governorReversals},
+                     {"tiers", r.tierNames}};
     if (!r.psnr.empty()) {
         const PsnrStats p = psnrStats(r);
         nlohmann::json samples = nlohmann::json::array();
         for (const auto& x : r.psnr) {
             // JSON has no infinity: an identical frame is written as null.
-            samples.push_back({{"frame", x.frame},
-                               {"psnr_db", std::isfinite(x.psnrDb) ? nlohmann::json(x.psnrDb) : nlohmann::json()},
-                               {"mean_abs", x.meanAbs},
-                               {"max_abs", x.maxAbs}});
+            samples.push_back(
+                {{"frame", x.frame},
+                 {"psnr_db", std::isfinite(x.psnrDb) ? nlohmann::json(x.psnrDb) : nlohmann::json()},
+                 {"mean_abs", x.meanAbs},
+                 {"max_abs", x.maxAbs}});
         }
         j["governor"]["error_cost"] = {
             {"samples", samples},
@@ -160,7 +179,10 @@ nlohmann::json summaryJson(const RunResult& r) {
             {"mean_psnr_db", std::isfinite(p.meanDb) ? nlohmann::json(p.meanDb) : nlohmann::json()},
             {"identical_frames", p.identical}};
     }
-    j["machine"] = {{"cpu", m.cpuModel}, {"cores", m.cores}, {"compiler", m.compiler}, {"build_type", m.buildType},
+    j["machine"] = {{"cpu", m.cpuModel},
+                    {"cores", m.cores},
+                    {"compiler", m.compiler},
+                    {"build_type", m.buildType},
                     {"raster_kernel", m.rasterKernel}};
     return j;
 }
@@ -174,26 +196,31 @@ std::string summaryMd(const RunResult& r) {
     if (!r.frameMs.empty()) o << " (" << r.firstFrame << ".." << r.lastFrame << ")";
     o << ", " << r.threads << " render threads.\n\n";
     o << summaryTable(r) << "\n";
-    o << "Frame time is sim + scene + governor + render, wall clock. 1 % low: the fps of the mean of the "
-         "slowest 1 % of frames. Before the first frame an untimed warm-up render built the light textures ("
+    o << "Frame time is sim + scene + governor + render, wall clock. 1 % low: the fps of the mean "
+         "of the "
+         "slowest 1 % of frames. Before the first frame an untimed warm-up render built the light "
+         "textures ("
       << fmt("%.1f", r.warmupMs) << " ms). Resident memory: " << fmt("%.0f", r.rssAfterWarmupKiB)
       << " KiB after the warm-up, " << fmt("%.0f", r.rssSettledKiB) << " KiB after 1000 frames, "
       << fmt("%.0f", r.rssEndKiB) << " KiB at the end.\n\n";
     if (!r.psnr.empty()) {
         const PsnrStats p = psnrStats(r);
-        o << "## Governor error cost\n\n" << r.governorDecisions << " tier changes (" << r.governorReversals
+        o << "## Governor error cost\n\n"
+          << r.governorDecisions << " tier changes (" << r.governorReversals
           << " reversing an object's previous change). " << p.n
-          << " sample frames rendered governed and ungoverned (every tier-0 object, full mesh): PSNR min "
+          << " sample frames rendered governed and ungoverned (every tier-0 object, full mesh): "
+             "PSNR min "
           << fmt("%.2f", p.minDb) << " dB, mean " << fmt("%.2f", p.meanDb) << " dB (" << p.identical
           << " identical).\n\n| frame | PSNR dB | mean abs | max abs |\n|---:|---:|---:|---:|\n";
         for (const auto& x : r.psnr) {
-            o << "| " << x.frame << " | " << fmt("%.2f", x.psnrDb) << " | " << fmt("%.3f", x.meanAbs) << " | "
-              << x.maxAbs << " |\n";
+            o << "| " << x.frame << " | " << fmt("%.2f", x.psnrDb) << " | "
+              << fmt("%.3f", x.meanAbs) << " | " << x.maxAbs << " |\n";
         }
         o << "\n";
     }
-    o << "## Machine\n\n- CPU: " << m.cpuModel << " (" << m.cores << " hardware threads)\n- Compiler: " << m.compiler
-      << "\n- Build: " << m.buildType << "\n- Raster kernel: " << m.rasterKernel << "\n";
+    o << "## Machine\n\n- CPU: " << m.cpuModel << " (" << m.cores
+      << " hardware threads)\n- Compiler: " << m.compiler << "\n- Build: " << m.buildType
+      << "\n- Raster kernel: " << m.rasterKernel << "\n";
     return o.str();
 }
 
@@ -201,30 +228,54 @@ std::string summaryMd(const RunResult& r) {
 std::string traceFrame(const FrameRecord& x) {
     std::string out;
     double ts = x.wallStartUs;
-    out += nlohmann::json({{"name", "frame " + std::to_string(x.frame)}, {"ph", "X"}, {"pid", 1}, {"tid", 1},
-                           {"ts", ts}, {"dur", x.totalMs * 1000.0}, {"args", {{"sim_time", x.simTimeIso}}}})
+    out += nlohmann::json({{"name", "frame " + std::to_string(x.frame)},
+                           {"ph", "X"},
+                           {"pid", 1},
+                           {"tid", 1},
+                           {"ts", ts},
+                           {"dur", x.totalMs * 1000.0},
+                           {"args", {{"sim_time", x.simTimeIso}}}})
                .dump();
     // The stages ran one after another; their spans are laid end to end from the frame's
     // start (the render stages from the render's start).
-    const std::pair<const char*, double> stages[] = {
-        {"sim", x.simMs},          {"scene", x.sceneMs},
-        {"governor", x.governorMs}, {"objects", x.render.objectsMs},
-        {"vertices", x.render.verticesMs}, {"binning", x.render.binningMs},
-        {"attributes", x.render.attributesMs}, {"tiles", x.render.tilesMs}};
+    const std::pair<const char*, double> stages[] = {{"sim", x.simMs},
+                                                     {"scene", x.sceneMs},
+                                                     {"governor", x.governorMs},
+                                                     {"objects", x.render.objectsMs},
+                                                     {"vertices", x.render.verticesMs},
+                                                     {"binning", x.render.binningMs},
+                                                     {"attributes", x.render.attributesMs},
+                                                     {"tiles", x.render.tilesMs}};
     for (const auto& [name, ms] : stages) {
         out += ",\n";
-        out += nlohmann::json({{"name", name}, {"ph", "X"}, {"pid", 1}, {"tid", 1}, {"ts", ts}, {"dur", ms * 1000.0}}).dump();
+        out += nlohmann::json({{"name", name},
+                               {"ph", "X"},
+                               {"pid", 1},
+                               {"tid", 1},
+                               {"ts", ts},
+                               {"dur", ms * 1000.0}})
+                   .dump();
         ts += ms * 1000.0;
     }
     return out;
 }
 
 std::string traceEvent(const GovernorEvent& e) {
-    return nlohmann::json({{"name", "tier " + std::to_string(e.fromTier) + "->" + std::to_string(e.toTier)},
-                           {"ph", "i"}, {"s", "t"}, {"pid", 1}, {"tid", 1}, {"ts", e.wallUs},
-                           {"args",
-                            {{"frame", e.frame}, {"object", e.objectId}, {"from", e.fromTier}, {"to", e.toTier},
-                             {"projected_px", e.projectedPx}, {"predicted_ms", e.predictedMs}, {"reason", e.reason}}}})
+    return nlohmann::json(
+               {{"name", "tier " + std::to_string(e.fromTier) + "->" + std::to_string(e.toTier)},
+                {"ph", "i"},
+                {"s", "t"},
+                {"pid", 1},
+                {"tid", 1},
+                {"ts", e.wallUs},
+                {"args",
+                 {{"frame", e.frame},
+                  {"object", e.objectId},
+                  {"from", e.fromTier},
+                  {"to", e.toTier},
+                  {"projected_px", e.projectedPx},
+                  {"predicted_ms", e.predictedMs},
+                  {"reason", e.reason}}}})
         .dump();
 }
 
@@ -237,23 +288,29 @@ std::string svg(const RunResult& r) {
     auto x = [&](double i) { return left + (w - left - right) * i / n; };
     auto y = [&](double v) { return top + (h - top - bottom) * (1.0 - v / maxMs); };
     std::ostringstream o;
-    o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w << "\" height=\"" << h << "\" font-family=\"sans-serif\" font-size=\"11\">\n";
+    o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w << "\" height=\"" << h
+      << "\" font-family=\"sans-serif\" font-size=\"11\">\n";
     o << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-    o << "<text x=\"" << left << "\" y=\"14\">" << r.source << ": frame time (ms) per frame</text>\n";
+    o << "<text x=\"" << left << "\" y=\"14\">" << r.source
+      << ": frame time (ms) per frame</text>\n";
     for (int k = 0; k <= 4; ++k) {
         const double v = maxMs * k / 4.0;
-        o << "<line x1=\"" << left << "\" x2=\"" << w - right << "\" y1=\"" << y(v) << "\" y2=\"" << y(v)
-          << "\" stroke=\"#ddd\"/><text x=\"4\" y=\"" << y(v) + 4 << "\">" << fmt("%.1f", v) << "</text>\n";
+        o << "<line x1=\"" << left << "\" x2=\"" << w - right << "\" y1=\"" << y(v) << "\" y2=\""
+          << y(v) << "\" stroke=\"#ddd\"/><text x=\"4\" y=\"" << y(v) + 4 << "\">" << fmt("%.1f", v)
+          << "</text>\n";
     }
     o << "<polyline fill=\"none\" stroke=\"#1f77b4\" stroke-width=\"1\" points=\"";
-    for (std::size_t i = 0; i < ms.size(); ++i) o << fmt("%.1f", x(static_cast<double>(i))) << ',' << fmt("%.1f", y(ms[i])) << ' ';
+    for (std::size_t i = 0; i < ms.size(); ++i)
+        o << fmt("%.1f", x(static_cast<double>(i))) << ',' << fmt("%.1f", y(ms[i])) << ' ';
     o << "\"/>\n";
-    o << "<line x1=\"" << left << "\" x2=\"" << w - right << "\" y1=\"" << y(r.budgetMs) << "\" y2=\"" << y(r.budgetMs)
-      << "\" stroke=\"#d62728\" stroke-dasharray=\"6,3\"/><text x=\"" << w - right - 120 << "\" y=\""
-      << y(r.budgetMs) - 4 << "\" fill=\"#d62728\">budget " << fmt("%.1f", r.budgetMs) << " ms</text>\n";
+    o << "<line x1=\"" << left << "\" x2=\"" << w - right << "\" y1=\"" << y(r.budgetMs)
+      << "\" y2=\"" << y(r.budgetMs) << "\" stroke=\"#d62728\" stroke-dasharray=\"6,3\"/><text x=\""
+      << w - right - 120 << "\" y=\"" << y(r.budgetMs) - 4 << "\" fill=\"#d62728\">budget "
+      << fmt("%.1f", r.budgetMs) << " ms</text>\n";
     if (!r.frameMs.empty()) {
-        o << "<text x=\"" << left << "\" y=\"" << h - 8 << "\">frame " << r.firstFrame << "</text><text x=\""
-          << w - right - 80 << "\" y=\"" << h - 8 << "\">frame " << r.lastFrame << "</text>\n";
+        o << "<text x=\"" << left << "\" y=\"" << h - 8 << "\">frame " << r.firstFrame
+          << "</text><text x=\"" << w - right - 80 << "\" y=\"" << h - 8 << "\">frame "
+          << r.lastFrame << "</text>\n";
     }
     o << "</svg>\n";
     return o.str();
@@ -273,10 +330,12 @@ FrameTimeSummary summarizeFrameTimes(const std::vector<double>& frameMs, double 
     s.p99 = percentile(sorted, 0.99);
     s.p999 = percentile(sorted, 0.999);
     s.maxMs = sorted.back();
-    s.meanMs = std::accumulate(sorted.begin(), sorted.end(), 0.0) / static_cast<double>(sorted.size());
+    s.meanMs =
+        std::accumulate(sorted.begin(), sorted.end(), 0.0) / static_cast<double>(sorted.size());
     s.low1Fps = lowFps(sorted, 0.01);
     s.low01Fps = lowFps(sorted, 0.001);
-    s.misses = static_cast<std::size_t>(std::count_if(sorted.begin(), sorted.end(), [&](double v) { return v > budgetMs; }));
+    s.misses = static_cast<std::size_t>(
+        std::count_if(sorted.begin(), sorted.end(), [&](double v) { return v > budgetMs; }));
     return s;
 }
 
@@ -287,7 +346,8 @@ MachineInfo machineInfo() {
     for (std::string line; std::getline(cpu, line);) {
         if (line.rfind("model name", 0) == 0) {
             const auto colon = line.find(':');
-            if (colon != std::string::npos) m.cpuModel = line.substr(line.find_first_not_of(' ', colon + 1));
+            if (colon != std::string::npos)
+                m.cpuModel = line.substr(line.find_first_not_of(' ', colon + 1));
             break;
         }
     }
@@ -308,8 +368,10 @@ MachineInfo machineInfo() {
     // AVX2, FMA and BMI2 and SKYLIT_RASTER is not "baseline". Render does not export its
     // choice, so this repeats the rule; it assumes the build includes the AVX2 kernels.
     const char* force = std::getenv("SKYLIT_RASTER");
-    const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi2");
-    m.rasterKernel = (avx2 && !(force && std::strcmp(force, "baseline") == 0)) ? "avx2" : "baseline (SSE2)";
+    const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
+                      __builtin_cpu_supports("bmi2");
+    m.rasterKernel =
+        (avx2 && !(force && std::strcmp(force, "baseline") == 0)) ? "avx2" : "baseline (SSE2)";
     return m;
 }
 
@@ -321,8 +383,10 @@ ProfileWriter::ProfileWriter(const std::filesystem::path& dir) : dir_(dir) {
     trace_.open(dir_ / "trace.json.tmp", std::ios::binary);
     csv_ << csvHeader();
     trace_ << "{\"displayTimeUnit\":\"ms\",\"traceEvents\":[\n"
-              "{\"name\":\"process_name\",\"ph\":\"M\",\"pid\":1,\"args\":{\"name\":\"skylit run\"}},\n"
-              "{\"name\":\"thread_name\",\"ph\":\"M\",\"pid\":1,\"tid\":1,\"args\":{\"name\":\"frame loop\"}}";
+              "{\"name\":\"process_name\",\"ph\":\"M\",\"pid\":1,\"args\":{\"name\":\"skylit "
+              "run\"}},\n"
+              "{\"name\":\"thread_name\",\"ph\":\"M\",\"pid\":1,\"tid\":1,\"args\":{\"name\":"
+              "\"frame loop\"}}";
     check();
 }
 
@@ -337,8 +401,12 @@ ProfileWriter::~ProfileWriter() {
 }
 
 void ProfileWriter::check() {
-    if (!csv_) throw std::runtime_error("cannot write " + (dir_ / "frames.csv").string() + " (disk full or not writable)");
-    if (!trace_) throw std::runtime_error("cannot write " + (dir_ / "trace.json").string() + " (disk full or not writable)");
+    if (!csv_)
+        throw std::runtime_error("cannot write " + (dir_ / "frames.csv").string() +
+                                 " (disk full or not writable)");
+    if (!trace_)
+        throw std::runtime_error("cannot write " + (dir_ / "trace.json").string() +
+                                 " (disk full or not writable)");
 }
 
 void ProfileWriter::frame(const FrameRecord& record) {
@@ -363,7 +431,9 @@ std::vector<std::string> ProfileWriter::finish(const RunResult& result) {
     for (const char* name : {"frames.csv", "trace.json"}) {
         std::error_code ec;
         std::filesystem::rename(dir_ / (std::string(name) + ".tmp"), dir_ / name, ec);
-        if (ec) throw std::runtime_error("cannot rename " + (dir_ / name).string() + ".tmp: " + ec.message());
+        if (ec)
+            throw std::runtime_error("cannot rename " + (dir_ / name).string() +
+                                     ".tmp: " + ec.message());
         paths.push_back((dir_ / name).string());
     }
     paths.push_back(writeAtomically(dir_, "summary.json", summaryJson(result).dump(2) + "\n"));
@@ -380,12 +450,13 @@ int profileExitCode(const RunResult& result) {
 std::string summaryTable(const RunResult& r) {
     const FrameTimeSummary s = summarizeFrameTimes(frameTimes(r), r.budgetMs);
     std::ostringstream o;
-    o << "| frames | p50 ms | p95 ms | p99 ms | p99.9 ms | max ms | mean ms | 1% low fps | 0.1% low fps | budget ms | misses |\n"
+    o << "| frames | p50 ms | p95 ms | p99 ms | p99.9 ms | max ms | mean ms | 1% low fps | 0.1% "
+         "low fps | budget ms | misses |\n"
       << "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n"
-      << "| " << s.frames << " | " << fmt("%.2f", s.p50) << " | " << fmt("%.2f", s.p95) << " | " << fmt("%.2f", s.p99)
-      << " | " << fmt("%.2f", s.p999) << " | " << fmt("%.2f", s.maxMs) << " | " << fmt("%.2f", s.meanMs) << " | "
-      << fmt("%.1f", s.low1Fps) << " | " << fmt("%.1f", s.low01Fps) << " | " << fmt("%.1f", s.budgetMs) << " | "
-      << s.misses << " |\n";
+      << "| " << s.frames << " | " << fmt("%.2f", s.p50) << " | " << fmt("%.2f", s.p95) << " | "
+      << fmt("%.2f", s.p99) << " | " << fmt("%.2f", s.p999) << " | " << fmt("%.2f", s.maxMs)
+      << " | " << fmt("%.2f", s.meanMs) << " | " << fmt("%.1f", s.low1Fps) << " | "
+      << fmt("%.1f", s.low01Fps) << " | " << fmt("%.1f", s.budgetMs) << " | " << s.misses << " |\n";
     return o.str();
 }
 

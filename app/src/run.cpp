@@ -2,15 +2,15 @@
 // PNGs and the profile (app/run.h describes the loop and what is deterministic).
 #include "app/run.h"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <csignal>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <thread>
 #include <unordered_map>
-
-#include <unistd.h>
 
 #include "app/governor.h"
 #include "app/image_error.h"
@@ -49,7 +49,8 @@ double msSince(Clock::time_point t0) {
 void checkWritable(const std::filesystem::path& dir) {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
-    if (ec) throw InputError("--out " + dir.string() + ": cannot create the folder: " + ec.message());
+    if (ec)
+        throw InputError("--out " + dir.string() + ": cannot create the folder: " + ec.message());
     const auto probe = dir / ".skylit-write-probe";
     {
         std::ofstream f(probe);
@@ -62,20 +63,25 @@ void checkWritable(const std::filesystem::path& dir) {
 
 scene::SceneConfig loadConfig(const RunOptions& o) {
     if (o.embedded || o.config.empty()) {
-        const auto base = o.embeddedBaseDir.empty() ? std::filesystem::current_path() : o.embeddedBaseDir;
-        return scene::parseSceneText(scene::embeddedDefaultScene(), "<embedded>", base, o.overrides);
+        const auto base =
+            o.embeddedBaseDir.empty() ? std::filesystem::current_path() : o.embeddedBaseDir;
+        return scene::parseSceneText(scene::embeddedDefaultScene(), "<embedded>", base,
+                                     o.overrides);
     }
-    if (!std::filesystem::exists(o.config)) throw InputError(o.config.string() + ": no such scene file");
+    if (!std::filesystem::exists(o.config))
+        throw InputError(o.config.string() + ": no such scene file");
     return scene::loadSceneFile(o.config, o.overrides);
 }
 
 // Raw RGBA frames piped into ffmpeg. pclose's status is checked at the end: an encoder
 // that failed is an error, not a silently missing file.
 class VideoPipe {
-public:
-    VideoPipe(const std::filesystem::path& ffmpeg, const std::filesystem::path& mp4, int w, int h, double fps) {
+  public:
+    VideoPipe(const std::filesystem::path& ffmpeg, const std::filesystem::path& mp4, int w, int h,
+              double fps) {
         for (const auto& p : {ffmpeg.string(), mp4.string()}) {
-            if (p.find('\'') != std::string::npos) throw InputError("--video: the path " + p + " contains a quote");
+            if (p.find('\'') != std::string::npos)
+                throw InputError("--video: the path " + p + " contains a quote");
         }
         char size[64], rate[64];
         std::snprintf(size, sizeof size, "%dx%d", w, h);
@@ -109,10 +115,11 @@ public:
     void finish() {
         const int status = pclose(pipe_);
         pipe_ = nullptr;
-        if (status != 0) throw std::runtime_error("--video: ffmpeg failed writing " + path_.string());
+        if (status != 0)
+            throw std::runtime_error("--video: ffmpeg failed writing " + path_.string());
     }
 
-private:
+  private:
     std::FILE* pipe_ = nullptr;
     std::filesystem::path path_;
 };
@@ -126,32 +133,37 @@ std::optional<std::filesystem::path> findOnPath(const std::string& name) {
     std::size_t start = 0;
     while (start <= dirs.size()) {
         const std::size_t end = std::min(dirs.find(':', start), dirs.size());
-        const std::filesystem::path candidate = std::filesystem::path(dirs.substr(start, end - start)) / name;
+        const std::filesystem::path candidate =
+            std::filesystem::path(dirs.substr(start, end - start)) / name;
         if (end > start && access(candidate.c_str(), X_OK) == 0) return candidate;
         start = end + 1;
     }
     return std::nullopt;
 }
 
-std::pair<std::int64_t, std::int64_t> parseFrameRange(const std::string& flag, const std::string& text) {
+std::pair<std::int64_t, std::int64_t> parseFrameRange(const std::string& flag,
+                                                      const std::string& text) {
     const auto colon = text.find(':');
     try {
         if (colon == std::string::npos) throw std::invalid_argument("no colon");
         std::size_t usedA = 0, usedB = 0;
         const std::string a = text.substr(0, colon), b = text.substr(colon + 1);
         const long long first = std::stoll(a, &usedA), last = std::stoll(b, &usedB);
-        if (usedA != a.size() || usedB != b.size() || first < 0 || last < first) throw std::invalid_argument("range");
+        if (usedA != a.size() || usedB != b.size() || first < 0 || last < first)
+            throw std::invalid_argument("range");
         return {first, last};
     } catch (const std::invalid_argument&) {
     } catch (const std::out_of_range&) {
     }
-    throw InputError(flag + " '" + text + "': expected A:B, integers with 0 <= A <= B (both frames included)");
+    throw InputError(flag + " '" + text +
+                     "': expected A:B, integers with 0 <= A <= B (both frames included)");
 }
 
 RunResult runScene(const RunOptions& o) {
     scene::SceneConfig cfg = loadConfig(o);
     if (o.frames) {
-        if (*o.frames < 1) throw InputError("--frames " + std::to_string(*o.frames) + ": expected at least 1");
+        if (*o.frames < 1)
+            throw InputError("--frames " + std::to_string(*o.frames) + ": expected at least 1");
         cfg.output.frames = *o.frames;
     }
     const std::int64_t first = o.range ? o.range->first : 0;
@@ -178,10 +190,11 @@ RunResult runScene(const RunOptions& o) {
     if (o.video) {
         if (const auto ffmpeg = findOnPath("ffmpeg")) {
             checkWritable(o.out);
-            video = std::make_unique<VideoPipe>(*ffmpeg, o.out / "run.mp4", cfg.output.width, cfg.output.height,
-                                                cfg.output.frameRateHz);
+            video = std::make_unique<VideoPipe>(*ffmpeg, o.out / "run.mp4", cfg.output.width,
+                                                cfg.output.height, cfg.output.frameRateHz);
         } else {
-            result.notes.push_back("--video: ffmpeg is not on PATH, so no MP4 was written (frames and profile were)");
+            result.notes.push_back(
+                "--video: ffmpeg is not on PATH, so no MP4 was written (frames and profile were)");
         }
     }
 
@@ -207,7 +220,9 @@ RunResult runScene(const RunOptions& o) {
     };
     std::int64_t nextStep = 0;
     const auto runStart = Clock::now();
-    const auto wallUs = [&] { return std::chrono::duration<double, std::micro>(Clock::now() - runStart).count(); };
+    const auto wallUs = [&] {
+        return std::chrono::duration<double, std::micro>(Clock::now() - runStart).count();
+    };
     const std::int64_t total = last - first + 1;
     std::optional<Clock::time_point> pacingStart;
 
@@ -304,8 +319,10 @@ RunResult runScene(const RunOptions& o) {
         if (o.realtime) {
             // Each frame starts no earlier than its wall-clock time; a late frame is not
             // skipped, so sim time stays frame / fps and the frames are those of a virtual run.
-            std::this_thread::sleep_until(*pacingStart + std::chrono::duration_cast<Clock::duration>(
-                                                         std::chrono::duration<double>(static_cast<double>(f - first + 1) / fps)));
+            std::this_thread::sleep_until(
+                *pacingStart +
+                std::chrono::duration_cast<Clock::duration>(
+                    std::chrono::duration<double>(static_cast<double>(f - first + 1) / fps)));
         }
     }
     result.rssEndKiB = residentKiB();

@@ -46,12 +46,12 @@ inline constexpr int kGovernorTiers = 4;
 
 struct GovernorEvent {
     std::int64_t frame = 0;
-    double wallUs = 0;          // from the run's start, for the trace
+    double wallUs = 0;  // from the run's start, for the trace
     std::uint32_t objectId = 0;
     int fromTier = 0, toTier = 0;
-    double projectedPx = 0;     // the object's bounding radius on screen
-    double predictedMs = 0;     // the frame's predicted total after the decision
-    std::string reason;         // "over budget" / "under budget"
+    double projectedPx = 0;  // the object's bounding radius on screen
+    double predictedMs = 0;  // the frame's predicted total after the decision
+    std::string reason;      // "over budget" / "under budget"
 };
 
 struct GovernorOptions {
@@ -66,26 +66,28 @@ struct GovernorOptions {
 // per sample); falls back to the ratio through the origin while x has (almost) no spread.
 // a and b are clamped to >= 0: a cost is never negative.
 class OnlineLine {
-public:
-    explicit OnlineLine(double forget, double priorSlope) : forget_(forget), priorSlope_(priorSlope) {}
+  public:
+    explicit OnlineLine(double forget, double priorSlope)
+        : forget_(forget), priorSlope_(priorSlope) {}
     void add(double x, double y);
     double slope() const;
     double intercept() const;
     double predict(double x) const { return intercept() + slope() * x; }
 
-private:
+  private:
     double forget_, priorSlope_;
     double sw_ = 0, sx_ = 0, sy_ = 0, sxx_ = 0, sxy_ = 0;
 };
 
 class Governor {
-public:
+  public:
     explicit Governor(const GovernorOptions& options);
     ~Governor();
 
     // Chooses a tier for each object of `frame` (the ground is left alone) and rewrites its
     // mesh and mode. Decisions are appended to `events`.
-    void apply(render::FrameDesc& frame, std::int64_t frameIndex, double wallUs, std::vector<GovernorEvent>& events);
+    void apply(render::FrameDesc& frame, std::int64_t frameIndex, double wallUs,
+               std::vector<GovernorEvent>& events);
     // Builds the LOD chains of the frame's meshes now, so that apply() does not (untimed
     // warm-up; apply() builds any mesh it has not seen).
     void prepare(const render::FrameDesc& frame);
@@ -100,7 +102,7 @@ public:
     static std::string tierName(int tier);
     static render::ShadingMode tierMode(int tier);
 
-private:
+  private:
     struct ObjectState {
         int tier = 0;
         int lod = 0;

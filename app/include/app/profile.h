@@ -46,7 +46,7 @@ MachineInfo machineInfo();
 // before finish() removes its temporary files. Write errors throw std::runtime_error
 // naming the file.
 class ProfileWriter {
-public:
+  public:
     explicit ProfileWriter(const std::filesystem::path& dir);
     ~ProfileWriter();
     ProfileWriter(const ProfileWriter&) = delete;
@@ -55,7 +55,7 @@ public:
     void event(const GovernorEvent& event);
     std::vector<std::string> finish(const RunResult& result);  // the paths written
 
-private:
+  private:
     void check();
     std::filesystem::path dir_;
     std::ofstream csv_, trace_;

@@ -37,10 +37,10 @@ struct RunOptions {
     std::filesystem::path embeddedBaseDir;  // resolves the embedded scene's models/ paths
     std::vector<std::string> overrides;     // "section.key=value", as --set
     std::filesystem::path out = "out/run";
-    std::optional<int> frames;              // overrides output.frames
+    std::optional<int> frames;                                   // overrides output.frames
     std::optional<std::pair<std::int64_t, std::int64_t>> range;  // inclusive A:B
-    int every = 60;      // write every K-th frame's PNG to out/frames (0: none)
-    int threads = 0;     // render workers, 0: all cores
+    int every = 60;   // write every K-th frame's PNG to out/frames (0: none)
+    int threads = 0;  // render workers, 0: all cores
     bool realtime = false;
     bool governor = false;
     // Also encode the rendered frames to DIR/run.mp4 through ffmpeg (raw RGBA on a pipe,
@@ -65,9 +65,9 @@ struct FrameRecord {
     double simMs = 0, sceneMs = 0, governorMs = 0;
     double predictedMs = 0;  // the governor's prediction of totalMs (0 when off)
     render::FrameStats render;
-    double totalMs = 0;  // sim + scene + governor + render total
+    double totalMs = 0;                         // sim + scene + governor + render total
     std::vector<std::uint32_t> objectsPerTier;  // governor tiers (all at tier 0 when off)
-    double wallStartUs = 0;  // from the run's start, for the trace
+    double wallStartUs = 0;                     // from the run's start, for the trace
 };
 
 struct PsnrSample {
@@ -78,7 +78,7 @@ struct PsnrSample {
 };
 
 struct RunResult {
-    std::string source;       // scene name
+    std::string source;  // scene name
     int width = 0, height = 0;
     double budgetMs = 0;
     int threads = 0;
@@ -91,7 +91,7 @@ struct RunResult {
     std::int64_t firstFrame = 0, lastFrame = -1;
     std::size_t governorDecisions = 0;
     std::size_t governorReversals = 0;  // changes undoing the same object's previous one (flicker)
-    std::vector<FrameRecord> records;           // keepRecords
+    std::vector<FrameRecord> records;   // keepRecords
     std::vector<GovernorEvent> governorEvents;  // keepRecords
     std::vector<PsnrSample> psnr;
     std::vector<std::string> tierNames;
@@ -109,6 +109,7 @@ RunResult runScene(const RunOptions& options);
 std::optional<std::filesystem::path> findOnPath(const std::string& name);
 
 // Parses "A:B" (inclusive, 0 <= A <= B); throws InputError naming `flag` otherwise.
-std::pair<std::int64_t, std::int64_t> parseFrameRange(const std::string& flag, const std::string& text);
+std::pair<std::int64_t, std::int64_t> parseFrameRange(const std::string& flag,
+                                                      const std::string& text);
 
 }  // namespace skylit::app
