@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -182,7 +183,9 @@ RunResult runScene(const RunOptions& o) {
     std::optional<ProfileWriter> profile;
     if (o.writeProfile) profile.emplace(o.out / "profile");
     result.firstFrame = first;
-    result.frameMs.reserve(static_cast<std::size_t>(last - first + 1));  // before the RSS baseline
+    // Reserved before the RSS baseline so the vector does not reallocate mid-run; capped so a
+    // huge --frames range does not ask for it all up front.
+    result.frameMs.reserve(static_cast<std::size_t>(std::min<std::int64_t>(last - first + 1, 10000000)));
     std::unordered_map<std::uint32_t, int> lastDirection;  // per object, for reversals
     std::vector<GovernorEvent> frameEvents;
 
