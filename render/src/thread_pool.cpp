@@ -1,6 +1,8 @@
-// Fork-join pool for the renderer's stages. Every worker takes part in every generation
-// (it may find no index left), and parallelFor waits until all have finished, so a worker
-// can never run a stale job or miss a generation.
+// Fork-join pool for the renderer's stages. A worker enters a generation by counting
+// itself in active_ and then checking that the caller has not closed it; the caller
+// closes it after its own share and waits only for workers that entered. Both sides use
+// sequentially consistent operations, so either the worker sees the close and stays out,
+// or the caller sees the worker and waits: a worker never runs a stale job.
 #include "thread_pool.h"
 
 #if defined(__x86_64__) || defined(__i386__)
@@ -57,8 +59,9 @@ void ThreadPool::workerLoop(int threadIndex) {
         }
         seen = generation_.load();
         if (stop_.load()) return;
-        runJob(threadIndex);
-        pending_.fetch_sub(1, std::memory_order_release);
+        active_.fetch_add(1);
+        if (closed_.load() < seen) runJob(threadIndex);
+        active_.fetch_sub(1);
     }
 }
 
@@ -71,14 +74,14 @@ void ThreadPool::parallelFor(int count, const std::function<void(int, int)>& fn)
     job_ = &fn;
     jobCount_ = count;
     next_.store(0, std::memory_order_relaxed);
-    pending_.store(static_cast<int>(workers_.size()), std::memory_order_relaxed);
-    generation_.fetch_add(1);  // publishes the job (sequentially consistent)
+    const std::uint64_t gen = generation_.fetch_add(1) + 1;  // publishes the job
     if (sleepers_.load() > 0) {
         std::lock_guard lock(mutex_);
         wake_.notify_all();
     }
     runJob(0);
-    while (pending_.load(std::memory_order_acquire) != 0) SKYLIT_PAUSE();
+    closed_.store(gen);
+    while (active_.load() != 0) SKYLIT_PAUSE();
 }
 
 }  // namespace skylit::render

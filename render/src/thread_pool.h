@@ -2,8 +2,10 @@
 // an atomic counter to the workers and the calling thread, and returns when all are done.
 // Workers spin briefly between jobs before they sleep, because a frame runs its stages
 // back to back and waking a sleeping thread can cost tens of microseconds on a virtual
-// machine. Which thread runs which index is not deterministic; callers make
-// their results independent of it.
+// machine. The caller never waits for a worker that has not started: once it has taken
+// the last index it closes the generation, and a worker that arrives later stays out, so
+// a worker descheduled by a busy machine costs nothing. Which thread runs which index is
+// not deterministic; callers make their results independent of it.
 #pragma once
 
 #include <atomic>
@@ -37,9 +39,10 @@ private:
     const std::function<void(int, int)>* job_ = nullptr;  // published by generation_
     int jobCount_ = 0;
     std::atomic<int> next_{0};
-    std::atomic<int> pending_{0};  // workers yet to finish the current generation
+    std::atomic<int> active_{0};  // workers inside the current generation's job
     std::atomic<int> sleepers_{0};
     std::atomic<std::uint64_t> generation_{0};
+    std::atomic<std::uint64_t> closed_{0};  // the last generation the caller has closed
     std::atomic<bool> stop_{false};
 };
 
