@@ -487,6 +487,33 @@ bool Renderer::Impl::binSnapped(Block& block, std::uint32_t objectIndex, const s
     const std::int64_t minY = std::max<std::int64_t>(0, ceilDiv(std::min({Y0, Y1, Y2}) - half, kSubpixelOne));
     const std::int64_t maxY = std::min<std::int64_t>(height - 1, floorDiv(std::max({Y0, Y1, Y2}) - half, kSubpixelOne));
     if (minX > maxX || minY > maxY) return false;
+    // Small triangles (a box of at most 4 pixel centres) often cover none of them: test the
+    // centres with the rasterizer's exact edge functions and top-left rule, and drop the
+    // triangle here so that neither its vertices nor a tile ever see it. On the 1000-sphere
+    // bench scene most binned triangles are of this size.
+    if ((maxX - minX + 1) * (maxY - minY + 1) <= 4) {
+        std::int64_t X[3] = {X0, X1, X2}, Y[3] = {Y0, Y1, Y2};
+        if (area < 0) {  // the interior is where the edge functions are positive
+            std::swap(X[1], X[2]);
+            std::swap(Y[1], Y[2]);
+        }
+        bool any = false;
+        for (std::int64_t py = minY; py <= maxY && !any; ++py) {
+            for (std::int64_t px = minX; px <= maxX && !any; ++px) {
+                const std::int64_t cx = px * kSubpixelOne + half, cy = py * kSubpixelOne + half;
+                bool inside = true;
+                for (int k = 0; k < 3 && inside; ++k) {
+                    const int k1 = (k + 1) % 3;
+                    const std::int64_t dx = X[k1] - X[k], dy = Y[k1] - Y[k];
+                    const bool topLeft = dy < 0 || (dy == 0 && dx > 0);
+                    const std::int64_t e = -dy * cx + dx * cy + (dy * X[k] - dx * Y[k]) - (topLeft ? 0 : 1);
+                    inside = e >= 0;
+                }
+                any = inside;
+            }
+        }
+        if (!any) return false;
+    }
     (void)meshTri;
     const BinnedTri bt{{ref[0], ref[1], ref[2]}, objectIndex};
     const int tx0 = static_cast<int>(minX) / kTileSizePx, tx1 = static_cast<int>(maxX) / kTileSizePx;
