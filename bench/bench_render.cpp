@@ -72,4 +72,35 @@ static void BM_TextureSample(benchmark::State& state) {
 }
 BENCHMARK(BM_TextureSample)->ArgsProduct({{0, 1, 2}, {0, 1}});
 
+// What an object costs the renderer when it draws nothing: state.range(0) = 0 puts every
+// object behind the eye (culled by its bounding sphere), 1 puts it 100 km ahead where the
+// 1600-triangle sphere is smaller than a pixel (transformed and binned, never shaded).
+// Per object = (this frame - BM_ClearOnly/2) / 1000, both from the same run.
+static void BM_EmptyObjects(benchmark::State& state) {
+    const bool far = state.range(0) == 1;
+    const int count = 1000;
+    render::RenderOptions o;
+    o.threads = 2;
+    render::Renderer r(o);
+    const scene::TriangleMesh mesh = scene::makeUvSphere(21, 40);
+    render::FrameDesc f;
+    f.lights.push_back({glm::normalize(glm::vec3(-1.0f, 1.0f, 2.0f)), glm::vec3(1.0f), 1.0f});
+    for (int i = 0; i < count; ++i) {
+        render::DrawItem item;
+        item.mesh = &mesh;
+        item.mode = render::ShadingMode::LightTexSplit;
+        const float x = static_cast<float>(i % 40) * 3.0f - 60.0f;
+        item.renderFromObject = glm::mat4(1.0f);
+        item.renderFromObject[3] = far ? glm::vec4(x * 100.0f, 0.0f, -100000.0f, 1.0f) : glm::vec4(x, 0.0f, 50.0f, 1.0f);
+        f.items.push_back(item);
+    }
+    render::RenderTarget t;
+    for (auto _ : state) {
+        r.render(f, 1280, 720, t);
+        benchmark::DoNotOptimize(t.colour.data());
+    }
+    state.SetLabel(far ? "far (sub-pixel, 100 km)" : "culled (behind the eye)");
+}
+BENCHMARK(BM_EmptyObjects)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
 BENCHMARK_MAIN();
