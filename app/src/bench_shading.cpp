@@ -95,6 +95,32 @@ std::vector<std::uint32_t> analyticSphereImage(const BenchScene& bs, const rende
     return img;
 }
 
+// Median ms of `frames` timed renders (frames 1.. after `warmup` untimed ones) of one scene
+// in one mode: the same loop for every study of the bench.
+double medianFrameMs(render::Renderer& r, const BenchScene& bs, const scene::TriangleMesh& mesh,
+                     render::ShadingMode mode, int w, int h, int warmup, int frames) {
+    render::RenderTarget img;
+    std::vector<double> ms;
+    for (int f = 0; f < warmup + frames; ++f) {
+        const render::FrameDesc fd = makeBenchFrame(bs, mesh, f + 1, mode);
+        const auto t0 = Clock::now();
+        r.render(fd, w, h, img);
+        if (f >= warmup) ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    }
+    return percentile(ms, 0.5);
+}
+
+// The pixels the reference covers, and those where its specular term is at least 0.02.
+void referenceMasks(const render::RenderTarget& ref, std::vector<std::uint8_t>& covered,
+                    std::vector<std::uint8_t>& highlight) {
+    covered.assign(ref.objectId.size(), 0);
+    highlight.assign(ref.objectId.size(), 0);
+    for (std::size_t i = 0; i < covered.size(); ++i) {
+        covered[i] = ref.objectId[i] != render::RenderTarget::kNoObject;
+        highlight[i] = covered[i] && ref.specular[i] >= 0.02f;
+    }
+}
+
 std::string fmt(double v, int digits) {
     if (std::isinf(v)) return "inf";
     if (std::isnan(v)) return "";
@@ -179,13 +205,10 @@ int runShadingBench(const ShadingBenchOptions& opt) {
             render::RenderTarget ref, img;
             const render::FrameDesc refFrame = makeBenchFrame(bs, *sc.mesh, 0, render::ShadingMode::Phong);
             debug.render(refFrame, w, h, ref);
-            std::vector<std::uint8_t> covered(ref.objectId.size()), highlight(ref.objectId.size());
+            std::vector<std::uint8_t> covered, highlight;
+            referenceMasks(ref, covered, highlight);
             std::size_t coveredCount = 0;
-            for (std::size_t i = 0; i < covered.size(); ++i) {
-                covered[i] = ref.objectId[i] != render::RenderTarget::kNoObject;
-                highlight[i] = covered[i] && ref.specular[i] >= 0.02f;
-                coveredCount += covered[i];
-            }
+            for (std::uint8_t c : covered) coveredCount += c;
             std::vector<std::uint8_t> analyticMask;
             std::vector<std::uint32_t> analytic;
             if (sc.analyticSphere) analytic = analyticSphereImage(bs, refFrame, w, h, ref.objectId, analyticMask);
@@ -338,8 +361,8 @@ int runShadingBench(const ShadingBenchOptions& opt) {
         const BenchScene bs = makeBenchScene(sc->columns, sc->rows, w, h);
         render::RenderTarget ref, img;
         debug.render(makeBenchFrame(bs, *sc->mesh, 0, render::ShadingMode::Phong), w, h, ref);
-        std::vector<std::uint8_t> covered(ref.objectId.size());
-        for (std::size_t i = 0; i < covered.size(); ++i) covered[i] = ref.objectId[i] != render::RenderTarget::kNoObject;
+        std::vector<std::uint8_t> covered, highlight;
+        referenceMasks(ref, covered, highlight);
         std::ofstream csv(opt.out / "textures.csv");
         csv << "mode,layout,format,texture_size,bytes,ms_median,psnr_db,max_abs_err\n";
         md << "\n## Light-texture layouts (" << sc->label << ", " << w << "x" << h << ", " << opt.texture.size
@@ -353,15 +376,8 @@ int runShadingBench(const ShadingBenchOptions& opt) {
                     render::Renderer r2(o2);
                     r2.render(makeBenchFrame(bs, *sc->mesh, 0, mode), w, h, img);
                     const ImageError e = compareImages(ref.colour, img.colour, covered);
-                    std::vector<double> ms;
-                    for (int f = 0; f < opt.warmup + opt.frames; ++f) {
-                        const render::FrameDesc fd = makeBenchFrame(bs, *sc->mesh, f + 1, mode);
-                        const auto t0 = Clock::now();
-                        r2.render(fd, w, h, img);
-                        if (f >= opt.warmup) ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-                    }
+                    const double med = medianFrameMs(r2, bs, *sc->mesh, mode, w, h, opt.warmup, opt.frames);
                     const std::size_t bytes = r2.textures().get(32.0f).bytes();
-                    const double med = percentile(ms, 0.5);
                     csv << render::toString(mode) << ',' << render::toString(layout) << ',' << render::toString(format)
                         << ',' << opt.texture.size << ',' << bytes << ',' << fmt(med, 4) << ',' << fmt(e.psnrDb, 2)
                         << ',' << e.maxAbs << '\n';
@@ -381,11 +397,8 @@ int runShadingBench(const ShadingBenchOptions& opt) {
         const BenchScene bs = makeBenchScene(sc->columns, sc->rows, w, h);
         render::RenderTarget ref, img;
         debug.render(makeBenchFrame(bs, *sc->mesh, 0, render::ShadingMode::Phong), w, h, ref);
-        std::vector<std::uint8_t> covered(ref.objectId.size()), highlight(ref.objectId.size());
-        for (std::size_t i = 0; i < covered.size(); ++i) {
-            covered[i] = ref.objectId[i] != render::RenderTarget::kNoObject;
-            highlight[i] = covered[i] && ref.specular[i] >= 0.02f;
-        }
+        std::vector<std::uint8_t> covered, highlight;
+        referenceMasks(ref, covered, highlight);
         md << "\n## lighttex-split: V per object against V per vertex (" << sc->label << ", " << w << "x" << h
            << ")\n\n| view | ms median | PSNR dB | highlight dB | max err |\n|---|---:|---:|---:|---:|\n";
         for (auto view : {render::RenderOptions::View::PerObject, render::RenderOptions::View::PerVertex}) {
@@ -395,15 +408,10 @@ int runShadingBench(const ShadingBenchOptions& opt) {
             r2.render(makeBenchFrame(bs, *sc->mesh, 0, render::ShadingMode::LightTexSplit), w, h, img);
             const ImageError e = compareImages(ref.colour, img.colour, covered);
             const ImageError eh = compareImages(ref.colour, img.colour, highlight);
-            std::vector<double> ms;
-            for (int f = 0; f < opt.warmup + opt.frames; ++f) {
-                const render::FrameDesc fd = makeBenchFrame(bs, *sc->mesh, f + 1, render::ShadingMode::LightTexSplit);
-                const auto t0 = Clock::now();
-                r2.render(fd, w, h, img);
-                if (f >= opt.warmup) ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-            }
+            const double med =
+                medianFrameMs(r2, bs, *sc->mesh, render::ShadingMode::LightTexSplit, w, h, opt.warmup, opt.frames);
             md << "| " << (view == render::RenderOptions::View::PerObject ? "per object (paper)" : "per vertex")
-               << " | " << fmt(percentile(ms, 0.5), 3) << " | " << fmt(e.psnrDb, 1) << " | " << fmt(eh.psnrDb, 1)
+               << " | " << fmt(med, 3) << " | " << fmt(e.psnrDb, 1) << " | " << fmt(eh.psnrDb, 1)
                << " | " << e.maxAbs << " |\n";
         }
     }
