@@ -3,6 +3,7 @@
 # for a short fixed time, seeded with the real recordings. CI calls it as is (30 s per
 # target); a longer run is FUZZ_SECONDS=3600 tests/fuzz/run.sh, or one target by name:
 # tests/fuzz/run.sh igc. Crashes are written to build-fuzz/artifacts/ and fail the script.
+# The mutation seed is fixed (FUZZ_SEED, default 1) so a run can be repeated.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
@@ -45,7 +46,7 @@ for t in "${targets[@]}"; do
   mkdir -p "$corpus"
   echo "== fuzz_$t for ${seconds}s"
   if ! "$build/fuzz_$t" "$corpus" "$seeds/$t" -max_total_time="$seconds" -max_len=65536 \
-      -rss_limit_mb=2048 -timeout=10 -artifact_prefix="$build/artifacts/$t-" -print_final_stats=1 \
+      -rss_limit_mb=2048 -timeout=10 -seed="${FUZZ_SEED:-1}" -artifact_prefix="$build/artifacts/$t-" -print_final_stats=1 \
       2> "$build/fuzz_$t.log"; then
     echo "fuzz_$t FAILED; see $build/fuzz_$t.log"
     tail -40 "$build/fuzz_$t.log"

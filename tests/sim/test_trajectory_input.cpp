@@ -207,3 +207,14 @@ TEST(TrajectoryInput, OpenSkySyntheticFixture) {
     EXPECT_EQ(t.count(RepairKind::InvalidFix), 2);
     EXPECT_TRUE(hasWarning(t, 8, "stale position"));
 }
+
+// Pins the fuzz_detect crash: a frame time of 1e300 s reached Instant::plusSeconds' CHECK.
+TEST(TrajectoryInput, AcmiFrameTimeOutOfRangeIsCountedNotACrash) {
+    const std::string text =
+        "FileType=text/acmi/tacview\nFileVersion=2.2\n0,ReferenceTime=1990-05-01T06:00:00Z\n"
+        "#0\n1,T=1|2|3,Name=A\n#1e300\n1,T=1.1|2|3\n#1\n1,T=1.2|2|3\n";
+    const auto t = skylit::sim::parseTrajectory(text, "big.acmi");
+    ASSERT_EQ(t.objects.size(), 1u);
+    EXPECT_EQ(t.objects[0].samples.size(), 2u);
+    EXPECT_GE(t.count(skylit::sim::RepairKind::Malformed), 2);  // the frame line and its record
+}

@@ -142,9 +142,16 @@ void loadAcmiText(std::string_view text, LoadContext& ctx) {
         if (t.empty() || startsWith(t, "//")) continue;
         if (t[0] == '#') {
             auto v = parseDouble(t.substr(1));
+            // An offset beyond ~127 years cannot be an instant of a recording, and would
+            // overflow the Instant's nanoseconds (found by fuzz_detect).
+            constexpr double kMaxFrameSeconds = 4.0e9;
             if (!v) {
                 ctx.repair(RepairKind::Malformed, lineNo,
                            "time frame " + quoted(t) + " is not a number; its records skipped");
+                frameOk = false;
+            } else if (!std::isfinite(*v) || std::fabs(*v) > kMaxFrameSeconds) {
+                ctx.repair(RepairKind::Malformed, lineNo,
+                           "time frame " + quoted(t) + " is outside +-4e9 s of ReferenceTime; its records skipped");
                 frameOk = false;
             } else {
                 frameT = *v;
