@@ -353,7 +353,8 @@ int runShadingBench(const ShadingBenchOptions& opt) {
         }
     }
 
-    // The texture layouts and formats side by side on one scene, speed against error.
+    // The studies, on one scene (the 1600-triangle sphere when present) at the last size:
+    // texture layouts and formats, then the view direction of lighttex-split.
     if (opt.textureStudy && !scenes.empty()) {
         const SceneSpec* sc = &scenes.front();
         for (const auto& s : scenes) if (s.label == "sphere-1600") sc = &s;
@@ -387,18 +388,8 @@ int runShadingBench(const ShadingBenchOptions& opt) {
                 }
             }
         }
-    }
-    // One V per object (the paper) against the per-vertex view of lighttex-split, on the
-    // same scene: what the correction buys in error, and what it costs in time.
-    if (opt.textureStudy && !scenes.empty()) {
-        const SceneSpec* sc = &scenes.front();
-        for (const auto& s2 : scenes) if (s2.label == "sphere-1600") sc = &s2;
-        const auto [w, h] = opt.sizes.back();
-        const BenchScene bs = makeBenchScene(sc->columns, sc->rows, w, h);
-        render::RenderTarget ref, img;
-        debug.render(makeBenchFrame(bs, *sc->mesh, 0, render::ShadingMode::Phong), w, h, ref);
-        std::vector<std::uint8_t> covered, highlight;
-        referenceMasks(ref, covered, highlight);
+        // One V per object (the paper) against the per-vertex view of lighttex-split, on
+        // the same scene: what the correction buys in error, and what it costs in time.
         md << "\n## lighttex-split: V per object against V per vertex (" << sc->label << ", " << w << "x" << h
            << ")\n\n| view | ms median | PSNR dB | highlight dB | max err |\n|---|---:|---:|---:|---:|\n";
         for (auto view : {render::RenderOptions::View::PerObject, render::RenderOptions::View::PerVertex}) {
