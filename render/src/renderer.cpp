@@ -167,12 +167,10 @@ struct Renderer::Impl {
     void computeAttributes(const ObjectFrame& o, std::uint32_t local, float* out) const;
     std::uint64_t shadeVertices(int objectIndex, std::uint32_t begin, std::uint32_t end);
     void binBlock(std::size_t blockIndex, std::uint64_t begin, std::uint64_t end);
-    void binTriangle(Block& block, std::uint32_t objectIndex, const std::uint32_t idx[3],
-                     const std::uint32_t* meshTri);
-    void clipAndBin(Block& block, std::uint32_t objectIndex, const std::uint32_t idx[3],
-                    const std::uint32_t* meshTri);
+    void binTriangle(Block& block, std::uint32_t objectIndex, const std::uint32_t idx[3]);
+    void clipAndBin(Block& block, std::uint32_t objectIndex, const std::uint32_t idx[3]);
     bool binSnapped(Block& block, std::uint32_t objectIndex, const std::uint32_t ref[3],
-                    const PostVertex* pv[3], const std::uint32_t* meshTri);
+                    const PostVertex* pv[3]);
     void rasterTile(int tile, RenderTarget& target);
     void finishVertex(PostVertex& v) const;
 };
@@ -281,7 +279,7 @@ void Renderer::Impl::setupObjects(const FrameDesc& frame) {
             sh.halfVector[l] = hv.h;
         }
         switch (item.mode) {
-            case ShadingMode::Flat: sh.attrCount = 3; break;  // the provoking vertex's colour
+            case ShadingMode::Flat: sh.attrCount = 3; break;  // vertex colours, averaged per face
             case ShadingMode::Gouraud: sh.attrCount = 3; break;
             case ShadingMode::Phong: sh.attrCount = 6; break;
             case ShadingMode::LightTex: sh.attrCount = 2 * lightCount; break;
@@ -291,7 +289,7 @@ void Renderer::Impl::setupObjects(const FrameDesc& frame) {
             sh.texture = &bank.get(m.shininess);
         }
         sh.palette = nullptr;
-        if (item.mode == ShadingMode::LightTex && lightCount == 1 &&
+        if (!culled && item.mode == ShadingMode::LightTex && lightCount == 1 &&
             sh.texture->desc().layout == TextureLayout::Radial) {
             sh.palette = paletteFor(sh);
         }
@@ -467,7 +465,7 @@ void Renderer::Impl::computeAttributes(const ObjectFrame& o, std::uint32_t i, fl
 }
 
 bool Renderer::Impl::binSnapped(Block& block, std::uint32_t objectIndex, const std::uint32_t ref[3],
-                                const PostVertex* pv[3], const std::uint32_t* meshTri) {
+                                const PostVertex* pv[3]) {
     const std::int64_t X0 = pv[0]->X, Y0 = pv[0]->Y, X1 = pv[1]->X, Y1 = pv[1]->Y;
     const std::int64_t X2 = pv[2]->X, Y2 = pv[2]->Y;
     const std::int64_t area = (X1 - X0) * (Y2 - Y0) - (X2 - X0) * (Y1 - Y0);
@@ -514,7 +512,6 @@ bool Renderer::Impl::binSnapped(Block& block, std::uint32_t objectIndex, const s
         }
         if (!any) return false;
     }
-    (void)meshTri;
     const BinnedTri bt{{ref[0], ref[1], ref[2]}, objectIndex};
     const int tx0 = static_cast<int>(minX) / kTileSizePx, tx1 = static_cast<int>(maxX) / kTileSizePx;
     const int ty0 = static_cast<int>(minY) / kTileSizePx, ty1 = static_cast<int>(maxY) / kTileSizePx;
@@ -524,17 +521,16 @@ bool Renderer::Impl::binSnapped(Block& block, std::uint32_t objectIndex, const s
     return true;
 }
 
-void Renderer::Impl::binTriangle(Block& block, std::uint32_t objectIndex, const std::uint32_t idx[3],
-                                 const std::uint32_t* meshTri) {
+void Renderer::Impl::binTriangle(Block& block, std::uint32_t objectIndex, const std::uint32_t idx[3]) {
     const PostVertex* pv[3] = {&vertices[idx[0]], &vertices[idx[1]], &vertices[idx[2]]};
     const std::uint8_t all = pv[0]->outcode & pv[1]->outcode & pv[2]->outcode;
     if (all & (kOutLeft | kOutRight | kOutBottom | kOutTop | kOutNear)) return;
     const std::uint8_t any = pv[0]->outcode | pv[1]->outcode | pv[2]->outcode;
     if (any & (kOutNear | kOutGuard)) {
-        clipAndBin(block, objectIndex, idx, meshTri);
+        clipAndBin(block, objectIndex, idx);
         return;
     }
-    if (binSnapped(block, objectIndex, idx, pv, meshTri)) {
+    if (binSnapped(block, objectIndex, idx, pv)) {
         // Several blocks may mark one shared vertex; each writes the same value.
         for (int k = 0; k < 3; ++k) std::atomic_ref<std::uint8_t>(needed[idx[k]]).store(1, std::memory_order_relaxed);
     }
@@ -543,8 +539,7 @@ void Renderer::Impl::binTriangle(Block& block, std::uint32_t objectIndex, const 
 // Sutherland-Hodgman in homogeneous clip space against the near plane and the guard band.
 // An intersection is always computed from the inside vertex toward the outside one, so a
 // shared edge clipped by two triangles yields the same point: the mesh stays watertight.
-void Renderer::Impl::clipAndBin(Block& block, std::uint32_t objectIndex, const std::uint32_t idx[3],
-                                const std::uint32_t* meshTri) {
+void Renderer::Impl::clipAndBin(Block& block, std::uint32_t objectIndex, const std::uint32_t idx[3]) {
     const ObjectFrame& obj = objects[objectIndex];
     const int nAttr = obj.shading.attrCount;
     constexpr int kMaxPoly = 3 + 5;
@@ -625,7 +620,7 @@ void Renderer::Impl::clipAndBin(Block& block, std::uint32_t objectIndex, const s
         const std::uint32_t ref[3] = {(base + 0) | kClippedBit, (base + k) | kClippedBit,
                                       (base + k + 1) | kClippedBit};
         const PostVertex* pv[3] = {&block.clipped[base], &block.clipped[base + k], &block.clipped[base + k + 1]};
-        binSnapped(block, objectIndex, ref, pv, meshTri);
+        binSnapped(block, objectIndex, ref, pv);
     }
 }
 
@@ -648,7 +643,7 @@ void Renderer::Impl::binBlock(std::size_t blockIndex, std::uint64_t begin, std::
             const std::size_t local = static_cast<std::size_t>(t - o.firstTriangle);
             const std::uint32_t idx[3] = {o.firstVertex + ind[3 * local], o.firstVertex + ind[3 * local + 1],
                                           o.firstVertex + ind[3 * local + 2]};
-            binTriangle(block, static_cast<std::uint32_t>(oi), idx, &ind[3 * local]);
+            binTriangle(block, static_cast<std::uint32_t>(oi), idx);
         }
     }
 }
