@@ -3,6 +3,8 @@
 // light-texture lookup per layout. Whole-frame speed against error is `skylit bench shading`.
 #include <benchmark/benchmark.h>
 
+#include <random>
+
 #include <glm/geometric.hpp>
 
 #include "app/bench_scene.h"
@@ -72,13 +74,17 @@ static void BM_TextureSample(benchmark::State& state) {
 }
 BENCHMARK(BM_TextureSample)->ArgsProduct({{0, 1, 2}, {0, 1}});
 
-// What an object costs the renderer when it draws nothing: state.range(0) = 0 puts every
-// object behind the eye (culled by its bounding sphere), 1 puts it 100 km ahead where the
-// 1600-triangle sphere is smaller than a pixel (transformed and binned, never shaded).
-// Per object = (this frame - BM_ClearOnly/2) / 1000, both from the same run.
+// What a far or culled object costs: state.range(0) = 0 puts every object behind the eye
+// (culled by its bounding sphere); 1 puts it 100 km ahead on the image's centre row, where
+// the 1600-triangle sphere (0.01 px wide) falls between pixel centres; 2 scatters the far
+// spheres at seeded random sub-pixel positions, so the few that cover a pixel centre are
+// drawn whole (counter "drawn"). Per object = (this frame - BM_ClearOnly/2) / 1000, both
+// from the same run.
 static void BM_EmptyObjects(benchmark::State& state) {
-    const bool far = state.range(0) == 1;
+    const bool far = state.range(0) >= 1, scattered = state.range(0) == 2;
     const int count = 1000;
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<float> jitter(-300.0f, 300.0f);  // metres at 100 km: +-2 px
     render::RenderOptions o;
     o.threads = 2;
     render::Renderer r(o);
@@ -92,15 +98,19 @@ static void BM_EmptyObjects(benchmark::State& state) {
         const float x = static_cast<float>(i % 40) * 3.0f - 60.0f;
         item.renderFromObject = glm::mat4(1.0f);
         item.renderFromObject[3] = far ? glm::vec4(x * 100.0f, 0.0f, -100000.0f, 1.0f) : glm::vec4(x, 0.0f, 50.0f, 1.0f);
+        if (scattered) item.renderFromObject[3] += glm::vec4(jitter(rng), jitter(rng), 0.0f, 0.0f);
         f.items.push_back(item);
     }
     render::RenderTarget t;
+    std::uint64_t drawn = 0;
     for (auto _ : state) {
-        r.render(f, 1280, 720, t);
+        drawn = r.render(f, 1280, 720, t).objectsDrawn;
         benchmark::DoNotOptimize(t.colour.data());
     }
-    state.SetLabel(far ? "far (sub-pixel, 100 km)" : "culled (behind the eye)");
+    state.counters["drawn"] = static_cast<double>(drawn);
+    state.SetLabel(scattered ? "far, scattered sub-pixel (100 km)"
+                             : far ? "far, between pixel centres (100 km)" : "culled (behind the eye)");
 }
-BENCHMARK(BM_EmptyObjects)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_EmptyObjects)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 BENCHMARK_MAIN();

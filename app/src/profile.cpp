@@ -44,31 +44,6 @@ std::string writeAtomically(const std::filesystem::path& dir, const std::string&
     return path.string();
 }
 
-double percentile(const std::vector<double>& sorted, double p) {
-    if (sorted.empty()) return 0.0;
-    const double rank = std::ceil(p * static_cast<double>(sorted.size()));
-    const auto i =
-        static_cast<std::size_t>(std::clamp(rank, 1.0, static_cast<double>(sorted.size())));
-    return sorted[i - 1];
-}
-
-double lowFps(const std::vector<double>& sorted, double share) {
-    if (sorted.empty()) return 0.0;
-    const auto n = std::max<std::size_t>(
-        1, static_cast<std::size_t>(std::ceil(share * static_cast<double>(sorted.size()))));
-    const double mean =
-        std::accumulate(sorted.end() - static_cast<std::ptrdiff_t>(n), sorted.end(), 0.0) /
-        static_cast<double>(n);
-    return mean > 0.0 ? 1000.0 / mean : 0.0;
-}
-
-std::vector<double> frameTimes(const RunResult& r) {
-    std::vector<double> ms;
-    ms.reserve(r.frameMs.size());
-    for (float v : r.frameMs) ms.push_back(v);
-    return ms;
-}
-
 std::string fmt(const char* f, double v) {
     char buf[64];
     std::snprintf(buf, sizeof buf, f, v);
@@ -137,7 +112,7 @@ std::string csvLine(const FrameRecord& x) {
 }
 
 nlohmann::json summaryJson(const RunResult& r) {
-    const FrameTimeSummary s = summarizeFrameTimes(frameTimes(r), r.budgetMs);
+    const FrameTimeSummary s = r.frameTimes.summary();
     const MachineInfo m = machineInfo();
     nlohmann::json j;
     j["scene"] = r.source;
@@ -188,12 +163,12 @@ nlohmann::json summaryJson(const RunResult& r) {
 }
 
 std::string summaryMd(const RunResult& r) {
-    const FrameTimeSummary s = summarizeFrameTimes(frameTimes(r), r.budgetMs);
+    const FrameTimeSummary s = r.frameTimes.summary();
     const MachineInfo m = machineInfo();
     std::ostringstream o;
     o << "# skylit run: " << r.source << "\n\n";
     o << r.width << "x" << r.height << ", " << s.frames << " frames";
-    if (!r.frameMs.empty()) o << " (" << r.firstFrame << ".." << r.lastFrame << ")";
+    if (r.frameTimes.frames() > 0) o << " (" << r.firstFrame << ".." << r.lastFrame << ")";
     o << ", " << r.threads << " render threads.\n\n";
     o << summaryTable(r) << "\n";
     o << "Frame time is sim + scene + governor + render, wall clock. 1 % low: the fps of the mean "
@@ -280,34 +255,47 @@ std::string traceEvent(const GovernorEvent& e) {
 }
 
 std::string svg(const RunResult& r) {
-    const std::vector<double> ms = frameTimes(r);
+    const auto& cols = r.frameTimes.columns();
     const double w = 900, h = 300, left = 50, right = 10, top = 20, bottom = 30;
     double maxMs = r.budgetMs * 1.25;
-    for (double v : ms) maxMs = std::max(maxMs, v);
-    const double n = static_cast<double>(std::max<std::size_t>(ms.size(), 2) - 1);
+    for (const auto& c : cols) maxMs = std::max(maxMs, static_cast<double>(c.maxMs));
+    const double n = static_cast<double>(std::max<std::size_t>(cols.size(), 2) - 1);
     auto x = [&](double i) { return left + (w - left - right) * i / n; };
     auto y = [&](double v) { return top + (h - top - bottom) * (1.0 - v / maxMs); };
     std::ostringstream o;
     o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w << "\" height=\"" << h
       << "\" font-family=\"sans-serif\" font-size=\"11\">\n";
     o << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-    o << "<text x=\"" << left << "\" y=\"14\">" << r.source
-      << ": frame time (ms) per frame</text>\n";
+    o << "<text x=\"" << left << "\" y=\"14\">" << r.source << ": frame time (ms) per frame";
+    if (r.frameTimes.framesPerColumn() > 1) {
+        o << ", " << r.frameTimes.framesPerColumn() << " frames a column (band: min to max, line: mean)";
+    }
+    o << "</text>\n";
     for (int k = 0; k <= 4; ++k) {
         const double v = maxMs * k / 4.0;
         o << "<line x1=\"" << left << "\" x2=\"" << w - right << "\" y1=\"" << y(v) << "\" y2=\""
           << y(v) << "\" stroke=\"#ddd\"/><text x=\"4\" y=\"" << y(v) + 4 << "\">" << fmt("%.1f", v)
           << "</text>\n";
     }
+    if (r.frameTimes.framesPerColumn() > 1) {
+        // The band keeps the spikes that a mean alone would hide.
+        o << "<polygon fill=\"#aec7e8\" stroke=\"none\" points=\"";
+        for (std::size_t i = 0; i < cols.size(); ++i)
+            o << fmt("%.1f", x(static_cast<double>(i))) << ',' << fmt("%.1f", y(cols[i].maxMs)) << ' ';
+        for (std::size_t i = cols.size(); i-- > 0;)
+            o << fmt("%.1f", x(static_cast<double>(i))) << ',' << fmt("%.1f", y(cols[i].minMs)) << ' ';
+        o << "\"/>\n";
+    }
     o << "<polyline fill=\"none\" stroke=\"#1f77b4\" stroke-width=\"1\" points=\"";
-    for (std::size_t i = 0; i < ms.size(); ++i)
-        o << fmt("%.1f", x(static_cast<double>(i))) << ',' << fmt("%.1f", y(ms[i])) << ' ';
+    for (std::size_t i = 0; i < cols.size(); ++i)
+        o << fmt("%.1f", x(static_cast<double>(i))) << ','
+          << fmt("%.1f", y(cols[i].sumMs / std::max<std::uint32_t>(cols[i].frames, 1))) << ' ';
     o << "\"/>\n";
     o << "<line x1=\"" << left << "\" x2=\"" << w - right << "\" y1=\"" << y(r.budgetMs)
       << "\" y2=\"" << y(r.budgetMs) << "\" stroke=\"#d62728\" stroke-dasharray=\"6,3\"/><text x=\""
       << w - right - 120 << "\" y=\"" << y(r.budgetMs) - 4 << "\" fill=\"#d62728\">budget "
       << fmt("%.1f", r.budgetMs) << " ms</text>\n";
-    if (!r.frameMs.empty()) {
+    if (r.frameTimes.frames() > 0) {
         o << "<text x=\"" << left << "\" y=\"" << h - 8 << "\">frame " << r.firstFrame
           << "</text><text x=\"" << w - right - 80 << "\" y=\"" << h - 8 << "\">frame "
           << r.lastFrame << "</text>\n";
@@ -317,27 +305,6 @@ std::string svg(const RunResult& r) {
 }
 
 }  // namespace
-
-FrameTimeSummary summarizeFrameTimes(const std::vector<double>& frameMs, double budgetMs) {
-    FrameTimeSummary s;
-    s.budgetMs = budgetMs;
-    s.frames = frameMs.size();
-    if (frameMs.empty()) return s;
-    std::vector<double> sorted = frameMs;
-    std::sort(sorted.begin(), sorted.end());
-    s.p50 = percentile(sorted, 0.50);
-    s.p95 = percentile(sorted, 0.95);
-    s.p99 = percentile(sorted, 0.99);
-    s.p999 = percentile(sorted, 0.999);
-    s.maxMs = sorted.back();
-    s.meanMs =
-        std::accumulate(sorted.begin(), sorted.end(), 0.0) / static_cast<double>(sorted.size());
-    s.low1Fps = lowFps(sorted, 0.01);
-    s.low01Fps = lowFps(sorted, 0.001);
-    s.misses = static_cast<std::size_t>(
-        std::count_if(sorted.begin(), sorted.end(), [&](double v) { return v > budgetMs; }));
-    return s;
-}
 
 MachineInfo machineInfo() {
     MachineInfo m;
@@ -444,11 +411,11 @@ std::vector<std::string> ProfileWriter::finish(const RunResult& result) {
 }
 
 int profileExitCode(const RunResult& result) {
-    return summarizeFrameTimes(frameTimes(result), result.budgetMs).p99 > result.budgetMs ? 3 : 0;
+    return result.frameTimes.summary().p99 > result.budgetMs ? 3 : 0;
 }
 
 std::string summaryTable(const RunResult& r) {
-    const FrameTimeSummary s = summarizeFrameTimes(frameTimes(r), r.budgetMs);
+    const FrameTimeSummary s = r.frameTimes.summary();
     std::ostringstream o;
     o << "| frames | p50 ms | p95 ms | p99 ms | p99.9 ms | max ms | mean ms | 1% low fps | 0.1% "
          "low fps | budget ms | misses |\n"

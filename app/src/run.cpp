@@ -185,7 +185,7 @@ RunResult runScene(const RunOptions& o) {
     result.firstFrame = first;
     // Reserved before the RSS baseline so the vector does not reallocate mid-run; capped so a
     // huge --frames range does not ask for it all up front.
-    result.frameMs.reserve(static_cast<std::size_t>(std::min<std::int64_t>(last - first + 1, 10000000)));
+    result.frameTimes = FrameTimeRecorder(cfg.frameBudgetMs);
     std::unordered_map<std::uint32_t, int> lastDirection;  // per object, for reversals
     std::vector<GovernorEvent> frameEvents;
 
@@ -263,6 +263,7 @@ RunResult runScene(const RunOptions& o) {
             // rendered next is the same as without it.
             // The governor's LOD chains are built here too (about 0.2 s for the airliner).
             const auto tw = Clock::now();
+            renderer.reserve(desc, cfg.output.width, cfg.output.height, target);
             renderer.render(desc, cfg.output.width, cfg.output.height, target);
             if (governor) governor->prepare(desc);
             result.warmupMs = msSince(tw);
@@ -313,7 +314,7 @@ RunResult runScene(const RunOptions& o) {
             if (o.keepRecords) result.governorEvents.push_back(e);
         }
         frameEvents.clear();
-        result.frameMs.push_back(static_cast<float>(rec.totalMs));
+        result.frameTimes.add(rec.totalMs);
         if (f - first + 1 == kSettledFrames) result.rssSettledKiB = residentKiB();
         result.lastFrame = f;
         if (profile) profile->frame(rec);

@@ -74,6 +74,7 @@ struct ObjectFrame {
     std::uint64_t firstAttr;    // in the frame's attribute arena (attrCount floats a vertex)
     std::uint64_t firstTriangle;  // in the frame's global triangle numbering
     bool culled;
+    bool betweenSamples;  // culled because it covers no pixel centre
     ObjectShading shading;
 };
 

@@ -162,7 +162,9 @@ struct Renderer::Impl {
         pool = std::make_unique<ThreadPool>(n);
     }
 
+    void beginFrame(const FrameDesc& frame, int width, int height, RenderTarget& target);
     void setupObjects(const FrameDesc& frame);
+    bool coversNoPixelCentre(const glm::vec3& centreView, float radius, float xScale, float yScale) const;
     void transformPositions(int objectIndex, std::uint32_t begin, std::uint32_t end);
     void computeAttributes(const ObjectFrame& o, std::uint32_t local, float* out) const;
     std::uint64_t shadeVertices(int objectIndex, std::uint32_t begin, std::uint32_t end);
@@ -182,6 +184,20 @@ int Renderer::threadCount() const { return impl_->pool->size(); }
 LightTextureBank& Renderer::textures() { return impl_->bank; }
 const FrameStats& Renderer::lastStats() const { return impl_->stats; }
 
+namespace {
+// Interpolated floats per vertex for a mode.
+int attributeCount(ShadingMode mode, int lightCount) {
+    switch (mode) {
+        case ShadingMode::Flat: return 3;  // vertex colours, averaged per face
+        case ShadingMode::Gouraud: return 3;
+        case ShadingMode::Phong: return 6;
+        case ShadingMode::LightTex: return 2 * lightCount;
+        case ShadingMode::LightTexSplit: return 3 + 2 * lightCount;
+    }
+    return 3 + 2 * kMaxLights;
+}
+}  // namespace
+
 const std::uint32_t* Renderer::Impl::paletteFor(const ObjectShading& sh) {
     const glm::vec3 c = sh.colour, lc = sh.lightColour[0];
     const PaletteKey key{sh.texture,
@@ -198,6 +214,36 @@ const std::uint32_t* Renderer::Impl::paletteFor(const ObjectShading& sh) {
         pal[k] = shadeLightTexFaithful(sh, d, sp, 0);
     }
     return palettes.emplace(key, std::move(pal)).first->second.data();
+}
+
+// True when the sphere (view space, looking down -Z; radius in metres) lies wholly in
+// front of the near plane and its projection holds no pixel centre, so no triangle inside
+// it can cover a sample. Conservative: the projection of the sphere's view-space box
+// (the convex hull of its eight projected corners) bounds the sphere's, and a margin of
+// kSnapMarginPx covers the 1/2^kSubpixelBits snapping of the vertices and the float
+// rounding between this path and the vertex path (about 1e-6 of the coordinate).
+// xScale, yScale: clip x and y per unit of view x and y at unit depth.
+bool Renderer::Impl::coversNoPixelCentre(const glm::vec3& c, float radius, float xScale, float yScale) const {
+    const float zNear = -c.z - radius;  // distance in front of the eye of the nearest face
+    if (!(zNear >= nearM)) return false;
+    float x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+    for (int k = 0; k < 8; ++k) {
+        const float x = c.x + ((k & 1) ? radius : -radius);
+        const float y = c.y + ((k & 2) ? radius : -radius);
+        const float w = -c.z + ((k & 4) ? radius : -radius);
+        const float sx = (xScale * x / w + 1.0f) * 0.5f * static_cast<float>(width);
+        const float sy = (1.0f - yScale * y / w) * 0.5f * static_cast<float>(height);
+        x0 = std::min(x0, sx);
+        x1 = std::max(x1, sx);
+        y0 = std::min(y0, sy);
+        y1 = std::max(y1, sy);
+    }
+    const float mx = kSnapMarginPx + 1e-5f * std::max(std::fabs(x0), std::fabs(x1));
+    const float my = kSnapMarginPx + 1e-5f * std::max(std::fabs(y0), std::fabs(y1));
+    // Pixel centres are at i + 0.5; the box holds one on an axis iff this range of i is not empty.
+    const bool noColumn = std::floor(x1 + mx - 0.5f) < std::ceil(x0 - mx - 0.5f);
+    const bool noRow = std::floor(y1 + my - 0.5f) < std::ceil(y0 - my - 0.5f);
+    return noColumn || noRow;
 }
 
 void Renderer::Impl::setupObjects(const FrameDesc& frame) {
@@ -249,6 +295,10 @@ void Renderer::Impl::setupObjects(const FrameDesc& frame) {
         const glm::vec3 cView = cam.viewFromRender * centreRender;
         bool culled = mesh.indices.empty() || -cView.z + radius < nearM;
         for (const auto& n : planeN) culled = culled || glm::dot(n, cView) > radius;
+        if (!culled && options.cullBetweenSamples && coversNoPixelCentre(cView, radius, f / aspect, f)) {
+            culled = true;
+            o.betweenSamples = true;
+        }
         o.culled = culled;
 
         ObjectShading& sh = o.shading;
@@ -278,13 +328,7 @@ void Renderer::Impl::setupObjects(const FrameDesc& frame) {
             o.texFromObject[l] = frameH * o.normalRenderFromObject;
             sh.halfVector[l] = hv.h;
         }
-        switch (item.mode) {
-            case ShadingMode::Flat: sh.attrCount = 3; break;  // vertex colours, averaged per face
-            case ShadingMode::Gouraud: sh.attrCount = 3; break;
-            case ShadingMode::Phong: sh.attrCount = 6; break;
-            case ShadingMode::LightTex: sh.attrCount = 2 * lightCount; break;
-            case ShadingMode::LightTexSplit: sh.attrCount = 3 + 2 * lightCount; break;
-        }
+        sh.attrCount = attributeCount(item.mode, lightCount);
         if (item.mode == ShadingMode::LightTex || item.mode == ShadingMode::LightTexSplit) {
             sh.texture = &bank.get(m.shininess);
         }
@@ -704,33 +748,62 @@ void Renderer::Impl::rasterTile(int tile, RenderTarget& target) {
     pixelsPerTile[tile] = pixels;
 }
 
-const FrameStats& Renderer::render(const FrameDesc& frame, int width, int height, RenderTarget& target) {
-    Impl& s = *impl_;
-    if (width < 1 || height < 1 || width > kMaxTargetPx || height > kMaxTargetPx) {
-        throw std::invalid_argument("render target " + std::to_string(width) + "x" + std::to_string(height) +
+void Renderer::Impl::beginFrame(const FrameDesc& frame, int w, int h, RenderTarget& target) {
+    if (w < 1 || h < 1 || w > kMaxTargetPx || h > kMaxTargetPx) {
+        throw std::invalid_argument("render target " + std::to_string(w) + "x" + std::to_string(h) +
                                     " is outside 1.." + std::to_string(kMaxTargetPx) + " per side");
     }
     if (frame.lights.size() > static_cast<std::size_t>(kMaxLights)) {
         throw std::invalid_argument("at most " + std::to_string(kMaxLights) + " lights per frame");
     }
-    const auto t0 = Clock::now();
-    s.stats = FrameStats{};
-    s.width = width;
-    s.height = height;
-    s.tilesX = (width + kTileSizePx - 1) / kTileSizePx;
-    s.tilesY = (height + kTileSizePx - 1) / kTileSizePx;
-    s.nearM = std::max(frame.camera.nearM, 1e-6f);
-    s.gxHi = 2.0f * kGuardBandPx / static_cast<float>(width) - 1.0f;
-    s.gxLo = -2.0f * kGuardBandPx / static_cast<float>(width) - 1.0f;
-    s.gyLo = 1.0f - 2.0f * kGuardBandPx / static_cast<float>(height);
-    s.gyHi = 1.0f + 2.0f * kGuardBandPx / static_cast<float>(height);
-    s.clearColour = packRgba8(frame.clearColour);
-    target.resize(width, height);
+    stats = FrameStats{};
+    width = w;
+    height = h;
+    tilesX = (width + kTileSizePx - 1) / kTileSizePx;
+    tilesY = (height + kTileSizePx - 1) / kTileSizePx;
+    nearM = std::max(frame.camera.nearM, 1e-6f);
+    gxHi = 2.0f * kGuardBandPx / static_cast<float>(width) - 1.0f;
+    gxLo = -2.0f * kGuardBandPx / static_cast<float>(width) - 1.0f;
+    gyLo = 1.0f - 2.0f * kGuardBandPx / static_cast<float>(height);
+    gyHi = 1.0f + 2.0f * kGuardBandPx / static_cast<float>(height);
+    clearColour = packRgba8(frame.clearColour);
+    target.resize(w, h);
     const std::size_t npx = static_cast<std::size_t>(width) * height;
-    if (s.options.writeObjectId) target.objectId.resize(npx);
-    if (s.options.writeCoverageCount) target.coverageCount.resize(npx);
-    if (s.options.writeSpecular) target.specular.resize(npx);
+    if (options.writeObjectId) target.objectId.resize(npx);
+    if (options.writeCoverageCount) target.coverageCount.resize(npx);
+    if (options.writeSpecular) target.specular.resize(npx);
+}
 
+void Renderer::reserve(const FrameDesc& frame, int width, int height, RenderTarget& target) {
+    Impl& s = *impl_;
+    s.beginFrame(frame, width, height, target);
+    s.setupObjects(frame);  // textures, palettes and bounds of the objects in view
+    std::uint64_t vertexCount = 0, attrCount = 0;
+    for (const DrawItem& item : frame.items) {
+        const std::size_t nv = item.mesh->positions.size();
+        vertexCount += nv;
+        // The most any mode needs, so a later change of mode (the governor's) fits too.
+        int most = 0;
+        for (ShadingMode m : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong, ShadingMode::LightTex,
+                              ShadingMode::LightTexSplit}) {
+            most = std::max(most, attributeCount(m, static_cast<int>(frame.lights.size())));
+        }
+        attrCount += nv * static_cast<std::uint64_t>(most);
+        if (item.mode == ShadingMode::LightTex || item.mode == ShadingMode::LightTexSplit) {
+            s.bank.get(item.material.shininess);
+        }
+    }
+    // resize, not reserve: the pages are touched now, so the resident size is too.
+    if (s.vertices.size() < vertexCount) s.vertices.resize(vertexCount);
+    if (s.needed.size() < vertexCount) s.needed.resize(vertexCount);
+    if (s.attrs.size() < attrCount) s.attrs.resize(attrCount);
+    s.stats = FrameStats{};
+}
+
+const FrameStats& Renderer::render(const FrameDesc& frame, int width, int height, RenderTarget& target) {
+    Impl& s = *impl_;
+    const auto t0 = Clock::now();
+    s.beginFrame(frame, width, height, target);
     s.setupObjects(frame);
     s.stats.objectsMs = msSince(t0);
 
@@ -746,6 +819,7 @@ const FrameStats& Renderer::render(const FrameDesc& frame, int width, int height
         const ObjectFrame& o = s.objects[i];
         if (o.culled) {
             ++s.stats.objectsCulled;
+            if (o.betweenSamples) ++s.stats.objectsBetweenSamples;
             continue;
         }
         ++s.stats.objectsDrawn;

@@ -12,23 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "app/frame_times.h"
 #include "app/run.h"
 
 namespace skylit::app {
 
-struct FrameTimeSummary {
-    std::size_t frames = 0;
-    double p50 = 0, p95 = 0, p99 = 0, p999 = 0, maxMs = 0, meanMs = 0;  // frame ms
-    // "1 % low": the fps of the mean frame time of the slowest 1 % of frames (at least one
-    // frame); likewise 0.1 %.
-    double low1Fps = 0, low01Fps = 0;
-    double budgetMs = 0;
-    std::size_t misses = 0;  // frames over the budget
-};
-
-// Percentiles by nearest rank (the smallest value with at least p of the frames at or
-// below it), so each is a frame time that occurred. Empty input gives zeros.
-FrameTimeSummary summarizeFrameTimes(const std::vector<double>& frameMs, double budgetMs);
 
 struct MachineInfo {
     std::string cpuModel;   // /proc/cpuinfo "model name", or "unknown"
@@ -42,7 +30,7 @@ MachineInfo machineInfo();
 // Writes the profile into `dir` (created if needed) as the run goes, so that memory does
 // not grow with the frame count: frames.csv and trace.json are streamed to temporary
 // names and renamed into place by finish(), which also writes summary.json, summary.md
-// and frametimes.svg from the RunResult (its frameMs and counters). A writer destroyed
+// and frametimes.svg from the RunResult (its frame-time recorder and counters). A writer destroyed
 // before finish() removes its temporary files. Write errors throw std::runtime_error
 // naming the file.
 class ProfileWriter {

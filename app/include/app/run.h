@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "app/frame_times.h"
 #include "app/governor.h"
 #include "render/renderer.h"
 
@@ -87,7 +88,8 @@ struct RunResult {
     // after the last frame (before the profile is finished), KiB: from the second to the
     // third, memory should stay flat however long the run.
     double rssAfterWarmupKiB = 0, rssSettledKiB = 0, rssEndKiB = 0;
-    std::vector<float> frameMs;  // totalMs per frame of the range, for the statistics
+    // totalMs of each frame of the range, for the statistics and the plot, in fixed memory.
+    FrameTimeRecorder frameTimes;
     std::int64_t firstFrame = 0, lastFrame = -1;
     std::size_t governorDecisions = 0;
     std::size_t governorReversals = 0;  // changes undoing the same object's previous one (flicker)

@@ -15,6 +15,9 @@ namespace skylit::render {
 
 inline constexpr int kSubpixelBits = 8;
 inline constexpr std::int64_t kSubpixelOne = std::int64_t{1} << kSubpixelBits;
+// Slack of the cull of objects that cover no pixel centre (RenderOptions::
+// cullBetweenSamples): more than the half step of the snapping, 1/512 px.
+inline constexpr float kSnapMarginPx = 1.0f / 64.0f;
 inline constexpr int kGuardBandPx = 1 << 14;           // +-16384 px around the origin
 inline constexpr int kMaxTargetPx = kGuardBandPx / 2;  // 8192: the target sits in the band
 inline constexpr int kTileSizePx = 64;                 // square tiles, one worker each

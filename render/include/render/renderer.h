@@ -25,6 +25,11 @@ struct RenderOptions {
     Interp interp = Interp::Perspective;
     bool cullBackFaces = true;
     bool depthTest = true;
+    // Skip an object whose projected bounding sphere holds no pixel centre: it cannot cover
+    // a sample, so the image is the same with it off (tests/render hold that), and a far,
+    // sub-pixel aircraft then costs what a frustum-culled one does instead of its whole
+    // vertex and binning work (bench/RESULTS.md, "culled and far objects").
+    bool cullBetweenSamples = true;
     LightTextureDesc texture;  // layout, format and size of the bank's light textures
     // Where lighttex-split takes the view direction V. PerObject is the paper's (one V per
     // object, exact only at its centre, so the highlight drifts on objects of large angular
@@ -45,6 +50,7 @@ struct RenderOptions {
 struct FrameStats {
     double objectsMs = 0, verticesMs = 0, binningMs = 0, attributesMs = 0, tilesMs = 0, totalMs = 0;
     std::uint64_t objectsDrawn = 0, objectsCulled = 0;
+    std::uint64_t objectsBetweenSamples = 0;  // of objectsCulled: in view, but covering no pixel centre
     std::uint64_t trianglesIn = 0, trianglesBinned = 0, trianglesClipped = 0;
     std::uint64_t trianglesBackfacing = 0, pixelsShaded = 0, verticesShaded = 0;
 };
@@ -63,6 +69,16 @@ public:
     // its positions' buffer, so replace a mesh (or its positions vector) to change it;
     // editing positions in place between frames is not seen by the frustum cull.
     const FrameStats& render(const FrameDesc& frame, int width, int height, RenderTarget& target);
+
+    // Sizes every per-object buffer for `frame` with all of its objects drawn at once (no
+    // cull), builds the light textures and bounding spheres it needs, and the target's
+    // arrays, so that later frames of the same scene allocate nothing for vertices,
+    // attributes or textures however many objects come into view: memory is then flat
+    // after a warm-up instead of creeping up to the high-water mark of the visible set.
+    // Costs 33 B + 4 B x (the most attributes any mode needs: 6 with one light) per
+    // vertex of the scene. The image of any later frame is unchanged. Tile bins still grow with what is
+    // binned (bounded by the triangles in view). Throws as render() does for bad input.
+    void reserve(const FrameDesc& frame, int width, int height, RenderTarget& target);
 
     const RenderOptions& options() const;
     int threadCount() const;
