@@ -235,24 +235,27 @@ RunResult runScene(const RunOptions& o) {
         // 1. sim: every step at or before the frame's virtual time, compared in exact
         // integer-valued products (k / stepHz <= f / fps) so the rate does not enter.
         const sim::Instant tf = world.instantOfFrame(f);
-        std::optional<scene::Snapshot> snap;
         while (static_cast<double>(nextStep) * fps <= static_cast<double>(f) * stepHz) {
             const sim::Instant tk = stepInstant(nextStep);
-            scene::Snapshot s = world.snapshot(tk);
-            if (tk.taiNanoseconds() == tf.taiNanoseconds()) snap = std::move(s);
+            // A step on the frame's own instant is taken by the snapshot(t_f) below; the
+            // others only advance the World's state (the chase camera's lag).
+            if (tk.taiNanoseconds() != tf.taiNanoseconds()) world.step(tk);
             ++nextStep;
         }
         const double simMs = msSince(t0);
-        // 2. scene: the frame's snapshot (sampled at t_f unless a step fell on it).
+        // 2. scene: the frame's snapshot, which also advances the World's state to t_f.
         const auto t1 = Clock::now();
-        if (!snap) snap = world.snapshot(tf);
-        if (f < first) continue;  // replayed for the chase camera's history, not drawn
-        render::FrameDesc desc = render::frameFromSnapshot(*snap);
+        if (f < first) {
+            world.step(tf);  // replayed for the chase camera's history, not drawn
+            continue;
+        }
+        const scene::Snapshot snap = world.snapshot(tf);
+        render::FrameDesc desc = render::frameFromSnapshot(snap);
         const double sceneMs = msSince(t1);
 
         FrameRecord rec;
         rec.frame = f;
-        rec.simTimeIso = snap->t.toIso8601Utc(3);
+        rec.simTimeIso = snap.t.toIso8601Utc(3);
         rec.wallStartUs = frameStartUs;
         rec.simMs = simMs;
         rec.sceneMs = sceneMs;

@@ -315,6 +315,30 @@ sim::Instant World::instantOfFrame(std::int64_t frame) const {
     return config_.time.startUtc.plusSeconds(static_cast<double>(frame) / config_.output.frameRateHz * config_.time.rate);
 }
 
+CameraPose World::advanceCamera(double sceneSeconds, const ObjectState& target) {
+    // While the target is hidden (a recorded gap) the camera stays on its last pose; before
+    // it was ever seen, on the scene origin, level and facing north.
+    if (target.visible) {
+        lastTargetPose_ = target.pose;
+    } else if (!lastTargetPose_) {
+        BodyPose origin;
+        origin.ecefM = frame_.originEcefM;
+        origin.geodetic = frame_.origin;
+        origin.enuFromBody = glm::quat_cast(frame_.enuFromLocalEnu(frame_.origin.latDeg, frame_.origin.lonDeg) *
+                                            sim::enuFromNed());
+        lastTargetPose_ = origin;
+    }
+    return camera_.update(frame_, sceneSeconds, *lastTargetPose_);
+}
+
+void World::step(sim::Instant t) {
+    ObjectState target = base_[cameraTarget_];
+    const double sceneSeconds = t.secondsSince(config_.time.startUtc);
+    if (auto p = motions_[cameraTarget_]->at(t, sceneSeconds)) target.pose = *p;
+    else target.visible = false;
+    advanceCamera(sceneSeconds, target);
+}
+
 Snapshot World::snapshot(sim::Instant t) {
     Snapshot s;
     s.t = t;
@@ -329,20 +353,7 @@ Snapshot World::snapshot(sim::Instant t) {
         s.objects.push_back(o);
     }
 
-    // While the target is hidden (a recorded gap) the camera stays on its last pose; before
-    // it was ever seen, on the scene origin, level and facing north.
-    const ObjectState& target = s.objects[cameraTarget_];
-    if (target.visible) {
-        lastTargetPose_ = target.pose;
-    } else if (!lastTargetPose_) {
-        BodyPose origin;
-        origin.ecefM = frame_.originEcefM;
-        origin.geodetic = frame_.origin;
-        origin.enuFromBody = glm::quat_cast(frame_.enuFromLocalEnu(frame_.origin.latDeg, frame_.origin.lonDeg) *
-                                            sim::enuFromNed());
-        lastTargetPose_ = origin;
-    }
-    s.camera = camera_.update(frame_, s.sceneSeconds, *lastTargetPose_);
+    s.camera = advanceCamera(s.sceneSeconds, s.objects[cameraTarget_]);
 
     s.sun = sun_.direction(config_.origin, t);
     const double elevation = s.sun.elevationDeg;

@@ -187,9 +187,18 @@ void SunTracker::refresh(Instant t) {
 }
 
 SunDirection SunTracker::direction(const Geodetic& observer, Instant t, const Atmosphere& air) {
-    const std::int64_t age = t.nanosecondsSince(cachedAt_);
-    if (!valid_ || age > refreshNs_ || age < -refreshNs_) {
-        refresh(t);
+    // The anchor is t floored to a multiple of the refresh interval (TAI), so a result
+    // depends on t alone and not on which instants were asked before: a run split into
+    // ranges gives the same bits as the whole run.
+    Instant anchor = t;
+    if (refreshNs_ > 0) {
+        const std::int64_t ns = t.taiNanoseconds();
+        std::int64_t q = ns / refreshNs_;
+        if (ns % refreshNs_ < 0) --q;
+        anchor = Instant::fromTaiNanoseconds(q * refreshNs_);
+    }
+    if (!valid_ || anchor.taiNanoseconds() != cachedAt_.taiNanoseconds()) {
+        refresh(anchor);
         if (!valid_) return nanDirection();
     }
     if (!(std::fabs(observer.latDeg) <= 90.0)) return nanDirection();

@@ -51,6 +51,30 @@ TEST(World, DefaultSceneSharesOneMeshAcrossItsAircraft) {
     EXPECT_NEAR(glm::length(s.lights[0].towardLightEnu - s.sun.enu), 0.0, 1e-15);
 }
 
+TEST(World, StepAdvancesTheChaseCameraExactlyAsASnapshotDoes) {
+    // Two worlds take the same 120 Hz steps, one by snapshot() and one by step(); the
+    // frames they then sample must agree bit for bit (the chase camera is the only state).
+    World a(loadSceneFile(kRoot / "config/default.toml")), b(loadSceneFile(kRoot / "config/default.toml"));
+    const skylit::sim::Instant t0 = a.instantOfFrame(0);
+    for (int k = 0; k < 240; ++k) {
+        const skylit::sim::Instant tk = t0.plusNanoseconds(static_cast<std::int64_t>(k) * 8'333'333);
+        (void)a.snapshot(tk);
+        b.step(tk);
+    }
+    const skylit::sim::Instant t = t0.plusSeconds(2.01);
+    const Snapshot sa = a.snapshot(t), sb = b.snapshot(t);
+    EXPECT_EQ(sa.camera.ecefM.x, sb.camera.ecefM.x);
+    EXPECT_EQ(sa.camera.ecefM.y, sb.camera.ecefM.y);
+    EXPECT_EQ(sa.camera.ecefM.z, sb.camera.ecefM.z);
+    for (int c = 0; c < 3; ++c) {
+        for (int r = 0; r < 3; ++r) EXPECT_EQ(sa.camera.enuFromView[c][r], sb.camera.enuFromView[c][r]);
+    }
+    // And the lag is real: a world that skipped the steps sees another camera.
+    World c(loadSceneFile(kRoot / "config/default.toml"));
+    const Snapshot sc = c.snapshot(t);
+    EXPECT_NE(sa.camera.ecefM.x, sc.camera.ecefM.x);
+}
+
 TEST(World, CircleIsFlownAtItsAltitudeRadiusAndSpeedWithCoordinatedRoll) {
     World w(sceneWith(R"([[objects]]
 model = "models/sphere-1600.obj"

@@ -122,6 +122,23 @@ TEST(Sun, TrackerFollowsAMovingObserverFrameByFrame) {
     EXPECT_LE(worst, 1e-3);
 }
 
+TEST(Sun, TrackerResultsDependOnTheInstantAloneNotOnTheCallHistory) {
+    // A run split into frame ranges asks its first instants in a different order than the
+    // whole run; the bits must agree (the frames of `skylit run --frames A:B` are tested
+    // identical to those of a full run).
+    const Instant t0 = Instant::parseIso8601("2021-07-01T15:00:59.5Z");
+    const Geodetic at{47.4, 8.5, 500};
+    SunTracker whole(SunTier::Precise, 60.0), part(SunTier::Precise, 60.0);
+    for (int k = 0; k < 240; ++k) (void)whole.direction(at, t0.plusSeconds(-10.0 + k * 0.05));
+    for (const double dt : {0.0, 0.4, 0.6, 30.0, 61.0}) {
+        const Instant t = t0.plusSeconds(dt);
+        const SunDirection a = whole.direction(at, t), b = part.direction(at, t);
+        EXPECT_EQ(a.enu.x, b.enu.x) << dt;
+        EXPECT_EQ(a.enu.y, b.enu.y) << dt;
+        EXPECT_EQ(a.enu.z, b.enu.z) << dt;
+    }
+}
+
 TEST(Sun, SpaWorkedExample) {
     // Reda & Andreas (2008), NREL/TP-560-34302, Table A4.1: 2003-10-17 12:30:30 local time at
     // UTC-7, 820 hPa, 11 C: topocentric zenith 50.11162 deg (refracted), azimuth 194.34024.

@@ -4,13 +4,14 @@
 // `skylit run` (cmd_run.cpp) is a thin wrapper; tests call runScene directly.
 //
 // The loop, per output frame f (sim time t_f = f / output.frame_rate_hz * time.rate):
-//   1. sim:   every fixed step k (time.step_hz) with t_k <= t_f is taken in order, each a
-//             World::snapshot(t_k); it advances the only stateful part of the World, the
-//             chase camera's lag, at the fixed rate whatever the frame rate;
-//   2. scene: the frame's Snapshot. World has no interpolation between steps (its scripted
-//             paths and trajectories are closed-form in t), so the World is sampled at the
-//             frame's own instant; when t_f falls on a step (the default 120 Hz / 60 Hz),
-//             that step's Snapshot is the frame's;
+//   1. sim:   every fixed step k (time.step_hz) with t_k < t_f is taken in order, each a
+//             World::step(t_k): it advances the only stateful part of the World, the
+//             chase camera's lag, at the fixed rate whatever the frame rate, and poses
+//             the camera's target alone;
+//   2. scene: the frame's Snapshot, World::snapshot(t_f), which also takes the step on
+//             t_f when there is one (the default 120 Hz / 60 Hz). World has no
+//             interpolation between steps (its scripted paths and trajectories are
+//             closed-form in t), so the World is sampled at the frame's own instant;
 //   3. render: frameFromSnapshot, the governor's tiers (if on), Renderer::render.
 // A sub-range A:B replays steps and frames 0..A-1 through the World without rendering, so
 // the chase camera has the same history and frames A..B are bit-identical to those of a

@@ -100,6 +100,11 @@ public:
     // fixed, trajectories hidden outside their span).
     Snapshot snapshot(sim::Instant t);
 
+    // Advances the World's state (the chase camera's lag) to instant t exactly as
+    // snapshot(t) does, without posing the other objects or the sun: a fixed sim step
+    // whose snapshot nobody draws costs the camera target's pose alone.
+    void step(sim::Instant t);
+
     // The instant of output frame `frame` on the virtual clock: start + frame / rateHz * rate.
     sim::Instant instantOfFrame(std::int64_t frame) const;
 
@@ -120,6 +125,7 @@ private:
     std::uint32_t cameraTarget_ = 0;
     CameraRig camera_;
     std::optional<BodyPose> lastTargetPose_;
+    CameraPose advanceCamera(double sceneSeconds, const ObjectState& target);
     sim::SunTracker sun_;
     ObjectState ground_;
 };

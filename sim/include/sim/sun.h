@@ -71,8 +71,10 @@ glm::dvec3 sunCirsAu(Instant t);
 double earthRotationAngleRad(Instant t);
 
 // The fast path for consecutive frames: it keeps the slow celestial part (the table
-// evaluation, or the almanac's series) and its rate at one instant and reuses them,
-// linearly extrapolated, for instants within `refreshSeconds` of it; each call then costs
+// evaluation, or the almanac's series) and its rate at one anchor instant and reuses them,
+// linearly extrapolated, for instants up to `refreshSeconds` after it. Anchors lie on a
+// fixed grid (TAI multiples of refreshSeconds), so a result depends on t alone, never on
+// the order of calls (a run split into frame ranges gives the same bits); each call costs
 // the Earth rotation, the observer's position and frame, parallax and aberration. The sun's
 // celestial direction moves about 0.04"/s; the neglected curvature over 600 s is below
 // 0.001", so the cache adds no measurable error at the default 60 s. Not thread-safe:
