@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <numeric>
 #include <atomic>
 #include <cstring>
 #include <cmath>
@@ -128,6 +129,8 @@ struct Renderer::Impl {
     std::vector<std::uint8_t> needed;    // per vertex: used by a binned triangle
     std::vector<Block> blocks;
     std::vector<std::uint64_t> pixelsPerTile;
+    std::vector<int> rowOrder;             // tile rows in the order the workers take them
+    std::vector<std::uint64_t> rowCost;    // binned triangles per tile row
 
     // Frame constants.
     int width = 0, height = 0, tilesX = 0, tilesY = 0;
@@ -871,7 +874,19 @@ const FrameStats& Renderer::render(const FrameDesc& frame, int width, int height
     // Workers take whole rows of tiles: handing out single tiles interleaves the threads
     // along each pixel row, which measured 2x slower than one thread on this 2-core VM
     // (a 1280x720 clear: 0.84 ms on 2 threads against 0.13 ms on 1), while rows scale.
-    s.pool->parallelFor(s.tilesY, [&](int ty, int) {
+    // Rows go out busiest first (by binned triangles), so that the row a worker takes last
+    // is a cheap one and the workers finish together (longest-processing-time order). Rows
+    // are disjoint, so the order cannot change the image.
+    s.rowOrder.resize(static_cast<std::size_t>(s.tilesY));
+    s.rowCost.assign(static_cast<std::size_t>(s.tilesY), 0);
+    for (const Block& b : s.blocks) {
+        for (std::size_t t = 0; t < nTiles; ++t) s.rowCost[t / static_cast<std::size_t>(s.tilesX)] += b.bins[t].size();
+    }
+    std::iota(s.rowOrder.begin(), s.rowOrder.end(), 0);
+    std::stable_sort(s.rowOrder.begin(), s.rowOrder.end(),
+                     [&](int a, int b) { return s.rowCost[static_cast<std::size_t>(a)] > s.rowCost[static_cast<std::size_t>(b)]; });
+    s.pool->parallelFor(s.tilesY, [&](int k, int) {
+        const int ty = s.rowOrder[static_cast<std::size_t>(k)];
         for (int tx = 0; tx < s.tilesX; ++tx) s.rasterTile(ty * s.tilesX + tx, target);
     });
     for (auto p : s.pixelsPerTile) s.stats.pixelsShaded += p;
