@@ -18,9 +18,17 @@ void writePng(const std::filesystem::path& path, int w, int h, const std::uint32
     image.width = static_cast<png_uint_32>(w);
     image.height = static_cast<png_uint_32>(h);
     image.format = PNG_FORMAT_RGBA;
-    if (!png_image_write_to_file(&image, path.c_str(), 0, rgba, 0, nullptr)) {
+    // Through a temporary name renamed into place, so that a reader (or a run stopped by a
+    // full disk) never leaves half an image under the final name.
+    const std::filesystem::path tmp = path.string() + ".tmp";
+    if (!png_image_write_to_file(&image, tmp.c_str(), 0, rgba, 0, nullptr)) {
+        std::error_code ec;
+        std::filesystem::remove(tmp, ec);
         throw std::runtime_error("cannot write PNG " + path.string() + ": " + image.message);
     }
+    std::error_code ec;
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " + ec.message());
 }
 
 std::vector<std::uint32_t> readPng(const std::filesystem::path& path, int& w, int& h) {

@@ -3,6 +3,9 @@
 // files, the frame-time statistics, and bad input.
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
+#include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -187,6 +190,53 @@ TEST(Run, BadInputIsAnInputError) {
     RunOptions badSet = smallRun(1);
     badSet.overrides.push_back("output.widht=3");
     EXPECT_THROW(runScene(badSet), InputError);
+}
+
+// A disk that fills mid-run, made with RLIMIT_FSIZE (every write past the limit fails with
+// EFBIG; SIGXFSZ ignored so that it is an error, not a kill): the run stops with an error
+// naming the file, leaves no temporary file, and the profile of an earlier run in the
+// same folder stays whole.
+TEST(Run, AWriteThatFailsMidRunStopsItAndLeavesTheOldProfileWhole) {
+    const auto dir = std::filesystem::temp_directory_path() / "skylit-test-full-disk";
+    std::filesystem::remove_all(dir);
+    RunOptions o = smallRun(1);
+    o.overrides = {"output.width=32", "output.height=18"};
+    o.keepFrames = false;
+    o.writeProfile = true;
+    o.out = dir;
+    o.frames = 4;
+    runScene(o);  // the earlier, good profile
+    const std::string oldSummary = slurp(dir / "profile" / "summary.json");
+    ASSERT_FALSE(oldSummary.empty());
+
+    o.frames = 3000;  // its trace passes the limit after a few hundred frames
+    o.every = 7;      // and frame PNGs are being written too
+    struct rlimit old {};
+    ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &old), 0);
+    const auto oldHandler = std::signal(SIGXFSZ, SIG_IGN);
+    struct rlimit small = old;
+    small.rlim_cur = 256 * 1024;
+    ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+    std::string message;
+    try {
+        runScene(o);
+    } catch (const std::runtime_error& e) {
+        message = e.what();
+    }
+    setrlimit(RLIMIT_FSIZE, &old);
+    std::signal(SIGXFSZ, oldHandler);
+
+    EXPECT_NE(message.find("cannot write"), std::string::npos) << message;
+    EXPECT_NE(message.find(dir.string()), std::string::npos) << message;
+    for (const auto& e : std::filesystem::directory_iterator(dir / "profile")) {
+        EXPECT_NE(e.path().extension(), ".tmp") << e.path() << " left behind";
+    }
+    for (const auto& e : std::filesystem::directory_iterator(dir / "frames")) {
+        EXPECT_NE(e.path().extension(), ".tmp") << e.path() << " left behind";
+    }
+    EXPECT_EQ(slurp(dir / "profile" / "summary.json"), oldSummary);
+    EXPECT_TRUE(nlohmann::json::accept(slurp(dir / "profile" / "trace.json")));
+    std::filesystem::remove_all(dir);
 }
 
 }  // namespace
