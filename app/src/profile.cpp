@@ -254,6 +254,20 @@ std::string traceEvent(const GovernorEvent& e) {
         .dump();
 }
 
+// Text for an SVG element: the scene's name may hold <, > or & ("<embedded>").
+std::string xmlText(const std::string& text) {
+    std::string out;
+    for (const char c : text) {
+        switch (c) {
+            case '<': out += "&lt;"; break;
+            case '>': out += "&gt;"; break;
+            case '&': out += "&amp;"; break;
+            default: out += c;
+        }
+    }
+    return out;
+}
+
 std::string svg(const RunResult& r) {
     const auto& cols = r.frameTimes.columns();
     const double w = 900, h = 300, left = 50, right = 10, top = 20, bottom = 30;
@@ -266,7 +280,7 @@ std::string svg(const RunResult& r) {
     o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w << "\" height=\"" << h
       << "\" font-family=\"sans-serif\" font-size=\"11\">\n";
     o << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-    o << "<text x=\"" << left << "\" y=\"14\">" << r.source << ": frame time (ms) per frame";
+    o << "<text x=\"" << left << "\" y=\"14\">" << xmlText(r.source) << ": frame time (ms) per frame";
     if (r.frameTimes.framesPerColumn() > 1) {
         o << ", " << r.frameTimes.framesPerColumn() << " frames a column (band: min to max, line: mean)";
     }

@@ -95,6 +95,10 @@ TEST(Run, WritesTheProfileFilesAndFrames) {
               summary.at("frame_ms").at("max").get<double>());
     EXPECT_FALSE(std::filesystem::exists(dir / "profile" / "trace.json.tmp"));
     EXPECT_EQ(r.records.size(), 4u);
+    // The embedded scene is named "<embedded>": the plot must escape it to stay valid XML.
+    const std::string plot = slurp(dir / "profile" / "frametimes.svg");
+    EXPECT_NE(plot.find("&lt;embedded&gt;"), std::string::npos);
+    EXPECT_EQ(plot.find("<embedded>"), std::string::npos);
     std::filesystem::remove_all(dir);
 }
 
