@@ -11,6 +11,7 @@
 #include <memory>
 #include <string>
 
+#include "app/live_input.h"
 #include "app/profile.h"
 #include "app/run.h"
 #include "commands.h"
@@ -26,6 +27,7 @@ struct Args {
     std::string out = "out/run", frames, range;
     int every = 60, threads = 0, psnrEvery = 100;
     std::vector<std::string> sets;
+    std::vector<std::string> listen;  // native-fdm:udp:PORT, one per aircraft
 };
 
 // The options `run` and `profile` share; `profile` has no --every (it writes no frames).
@@ -65,6 +67,9 @@ CLI::Option* addSharedOptions(CLI::App* sub, Args& a, bool frames) {
            "With --governor: every K-th frame also rendered ungoverned, PSNR in summary (0: none)")
         ->check(CLI::Range(0, 10000000))
         ->capture_default_str();
+    sub->add_option("--listen", a.listen,
+                    "native-fdm:udp:[HOST:]PORT: drive the scene's k-th object from the k-th FlightGear "
+                    "native-FDM stream (repeatable; implies --realtime; docs/live-input.md)");
     return cfgOpt;
 }
 
@@ -145,6 +150,25 @@ void printSummary(const RunOptions& o, const RunResult& r) {
     for (const auto& note : r.notes) std::cout << "Note: " << note << "\n";
 }
 
+// The live inputs' counters and added latency, on stderr (they are in summary.json too).
+void printLiveInputs(const RunResult& r) {
+    for (const auto& x : r.liveInputs) {
+        std::string why;
+        long dropped = 0;
+        for (const auto& [reason, n] : x.dropped) {
+            dropped += n;
+            if (n > 0) why += (why.empty() ? "" : ", ") + reason + " " + std::to_string(n);
+        }
+        std::fprintf(stderr,
+                     "skylit: live %s -> %s: received %ld, accepted %ld, dropped %ld%s%s%s; render delay %.1f ms, "
+                     "added latency mean %.1f ms, max %.1f ms; frames interpolated %ld, extrapolated %ld, "
+                     "held %ld, before data %ld\n",
+                     x.spec.c_str(), x.object.c_str(), x.received, x.accepted, dropped, why.empty() ? "" : " (",
+                     why.c_str(), why.empty() ? "" : ")", x.renderDelayMs, x.latencyMeanMs, x.latencyMaxMs,
+                     x.framesInterpolated, x.framesExtrapolated, x.framesHeld, x.framesEarly + x.framesEmpty);
+    }
+}
+
 }  // namespace
 
 void registerRunCommand(CLI::App& root, int& exitCode) {
@@ -173,8 +197,15 @@ void registerRunCommand(CLI::App& root, int& exitCode) {
         "  parallel skylit run --frames {} --out out/part{#} ::: 0:299 300:599   # one run split "
         "in two\n");
     run->callback([args, cfgOpt, &exitCode] {
-        const RunOptions o = toRunOptions(*args, cfgOpt);
-        printSummary(o, runScene(o));
+        RunOptions o = toRunOptions(*args, cfgOpt);
+        std::unique_ptr<LiveInputs> live;  // bound before the run, so a bad port fails at once
+        if (!args->listen.empty()) {
+            live = std::make_unique<LiveInputs>(args->listen);
+            live->attach(o);
+        }
+        const RunResult r = runScene(o);
+        printSummary(o, r);
+        printLiveInputs(r);
         exitCode = 0;
     });
 
@@ -190,8 +221,14 @@ void registerRunCommand(CLI::App& root, int& exitCode) {
     prof->callback([pargs, pcfgOpt, &exitCode] {
         RunOptions o = toRunOptions(*pargs, pcfgOpt);
         o.every = 0;
+        std::unique_ptr<LiveInputs> live;
+        if (!pargs->listen.empty()) {
+            live = std::make_unique<LiveInputs>(pargs->listen);
+            live->attach(o);
+        }
         const RunResult r = runScene(o);
         printSummary(o, r);
+        printLiveInputs(r);
         exitCode = profileExitCode(r);
         if (exitCode == 3) std::cout << "p99 over the budget: exit 3\n";
     });

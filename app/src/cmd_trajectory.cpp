@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "app/trajectory_csv.h"
 #include "commands.h"
 #include "sim/error.h"
 #include "sim/trajectory.h"
@@ -131,23 +132,6 @@ std::vector<Instant> readTimes(const std::string& path) {
     return times;
 }
 
-void printRow(const Instant& t, const std::optional<TrajectoryState>& st) {
-    std::string ts = t.toIso8601Utc(6);
-    if (!st) {
-        std::printf("%s,,,,,,,,,,,,,\n", ts.c_str());
-        return;
-    }
-    std::printf("%s,%.9f,%.9f,%.3f,", ts.c_str(), st->position.latDeg, st->position.lonDeg, st->position.heightM);
-    if (st->hasAttitude) {
-        const auto& a = st->nedFromBodyHpr;
-        const auto& q = st->ecefFromBody;
-        std::printf("%.6f,%.6f,%.6f,%.9f,%.9f,%.9f,%.9f,", a.headingDeg, a.pitchDeg, a.rollDeg, q.w, q.x, q.y, q.z);
-    } else {
-        std::printf(",,,,,,,");
-    }
-    std::printf("%.3f,%.3f,%.3f\n", st->ecefM.x, st->ecefM.y, st->ecefM.z);
-}
-
 void runSample(const SampleOptions& o) {
     Trajectory tr = loadTrajectory(o.common.file, loadOptions(o.common));
     const TrajectoryObject* obj = nullptr;
@@ -164,11 +148,11 @@ void runSample(const SampleOptions& o) {
     GapPolicy gp = o.gaps == "hold" ? GapPolicy::Hold : GapPolicy::Hide;
     if (o.gaps != "hold" && o.gaps != "hide") throw InputError("--gaps " + o.gaps + ": expected hide or hold");
     TrajectoryInterpolator interp(*obj, gp);
-    const char* header = "t_utc,lat_deg,lon_deg,h_m,heading_deg,pitch_deg,roll_deg,qw,qx,qy,qz,ecef_x,ecef_y,ecef_z\n";
+    const char* header = kTrajectoryCsvHeader;
     if (!o.timesFile.empty()) {
         std::vector<Instant> times = readTimes(o.timesFile);  // all checked before any output
         std::fputs(header, stdout);
-        for (const Instant& t : times) printRow(t, interp.at(t));
+        for (const Instant& t : times) writeTrajectoryCsvRow(stdout, t, interp.at(t));
         return;
     }
     if (!(o.rateHz > 0) || !std::isfinite(o.rateHz) || o.rateHz > 1e6)
@@ -178,7 +162,7 @@ void runSample(const SampleOptions& o) {
     auto count = static_cast<long long>(std::floor(span * o.rateHz + 1e-9)) + 1;
     for (long long k = 0; k < count; ++k) {
         Instant t = interp.start().plusSeconds(static_cast<double>(k) / o.rateHz);
-        printRow(t, interp.at(t));
+        writeTrajectoryCsvRow(stdout, t, interp.at(t));
     }
 }
 

@@ -13,5 +13,6 @@ void registerBenchCommand(CLI::App& root, int& exitCode);  // cmd_bench.cpp
 void registerSunCommand(CLI::App& root, int& exitCode);    // cmd_sun.cpp
 void registerTrajectoryCommand(CLI::App& root, int& exitCode);  // cmd_trajectory.cpp
 void registerRunCommand(CLI::App& root, int& exitCode);  // cmd_run.cpp: run and profile
+void registerListenCommand(CLI::App& root, int& exitCode);  // cmd_listen.cpp
 
 }  // namespace skylit::app

@@ -179,6 +179,26 @@ nlohmann::json summaryJson(const RunResult& r) {
             {"mean_psnr_db", std::isfinite(p.meanDb) ? nlohmann::json(p.meanDb) : nlohmann::json()},
             {"identical_frames", p.identical}};
     }
+    if (!r.liveInputs.empty()) {
+        nlohmann::json live = nlohmann::json::array();
+        for (const auto& x : r.liveInputs) {
+            nlohmann::json dropped = nlohmann::json::object();
+            for (const auto& [reason, n] : x.dropped) dropped[reason] = n;
+            live.push_back({{"spec", x.spec},
+                            {"port", x.port},
+                            {"object", x.object},
+                            {"received", x.received},
+                            {"accepted", x.accepted},
+                            {"dropped", dropped},
+                            {"render_delay_ms", x.renderDelayMs},
+                            {"added_latency_ms", {{"mean", x.latencyMeanMs}, {"max", x.latencyMaxMs}}},
+                            {"frames", {{"interpolated", x.framesInterpolated},
+                                        {"extrapolated", x.framesExtrapolated},
+                                        {"held", x.framesHeld},
+                                        {"before_data", x.framesEarly + x.framesEmpty}}}});
+        }
+        j["live_input"] = live;
+    }
     j["machine"] = {{"cpu", m.cpuModel},
                     {"cores", m.cores},
                     {"compiler", m.compiler},
@@ -215,6 +235,25 @@ std::string summaryMd(const RunResult& r) {
         for (const auto& x : r.psnr) {
             o << "| " << x.frame << " | " << fmt("%.2f", x.psnrDb) << " | "
               << fmt("%.3f", x.meanAbs) << " | " << x.maxAbs << " |\n";
+        }
+        o << "\n";
+    }
+    if (!r.liveInputs.empty()) {
+        o << "## Live input\n\n| stream | object | received | accepted | dropped (why) | render delay ms | "
+             "added latency mean / max ms | frames interp / extrap / held / before data |\n"
+             "|---|---|---:|---:|---|---:|---:|---|\n";
+        for (const auto& x : r.liveInputs) {
+            long dropped = 0;
+            std::string why;
+            for (const auto& [reason, n] : x.dropped) {
+                dropped += n;
+                if (n > 0) why += (why.empty() ? "" : ", ") + reason + " " + std::to_string(n);
+            }
+            o << "| " << x.spec << " | " << x.object << " | " << x.received << " | " << x.accepted << " | "
+              << dropped << (why.empty() ? "" : " (" + why + ")") << " | " << fmt("%.1f", x.renderDelayMs)
+              << " | " << fmt("%.1f", x.latencyMeanMs) << " / " << fmt("%.1f", x.latencyMaxMs) << " | "
+              << x.framesInterpolated << " / " << x.framesExtrapolated << " / " << x.framesHeld << " / "
+              << x.framesEarly + x.framesEmpty << " |\n";
         }
         o << "\n";
     }

@@ -247,6 +247,7 @@ RunResult runScene(const RunOptions& o) {
         const auto t1 = Clock::now();
         if (!snap) snap = world.snapshot(tf);
         if (f < first) continue;  // replayed for the chase camera's history, not drawn
+        if (o.snapshotHook) o.snapshotHook(world, *snap);
         render::FrameDesc desc = render::frameFromSnapshot(*snap);
         const double sceneMs = msSince(t1);
 
@@ -329,6 +330,7 @@ RunResult runScene(const RunOptions& o) {
         }
     }
     result.rssEndKiB = residentKiB();
+    if (o.finishHook) o.finishHook(result);
     if (video) {
         video->finish();
         result.written.push_back((o.out / "run.mp4").string());

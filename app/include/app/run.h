@@ -29,7 +29,14 @@
 #include "app/governor.h"
 #include "render/renderer.h"
 
+namespace skylit::scene {
+class World;
+struct Snapshot;
+}  // namespace skylit::scene
+
 namespace skylit::app {
+
+struct RunResult;
 
 struct RunOptions {
     std::filesystem::path config;  // scene file; empty (or embedded) runs embeddedDefaultScene()
@@ -56,6 +63,11 @@ struct RunOptions {
     // count; the CLI turns it off, the profile is streamed either way).
     bool keepRecords = true;
     std::function<void(std::int64_t done, std::int64_t total)> progress;  // may be empty
+    // Live input (app/live_input.h): called on each rendered frame's Snapshot before it is
+    // drawn, to replace object poses; and once after the last frame, before the profile is
+    // written, to add its report to the result. Both may be empty.
+    std::function<void(const scene::World&, scene::Snapshot&)> snapshotHook;
+    std::function<void(RunResult&)> finishHook;
 };
 
 // Per frame, everything frames.csv holds.
@@ -75,6 +87,17 @@ struct PsnrSample {
     double psnrDb = 0;
     double meanAbs = 0;
     int maxAbs = 0;
+};
+
+// One live input's counters and latency for the summary (app/live_input.h).
+struct LiveInputReport {
+    std::string spec;
+    int port = 0;
+    std::string object;  // the scene object it drives
+    long received = 0, accepted = 0;
+    std::vector<std::pair<std::string, long>> dropped;  // per reason, every reason listed
+    double renderDelayMs = 0, latencyMeanMs = 0, latencyMaxMs = 0;
+    long framesInterpolated = 0, framesExtrapolated = 0, framesHeld = 0, framesEarly = 0, framesEmpty = 0;
 };
 
 struct RunResult {
@@ -98,6 +121,7 @@ struct RunResult {
     std::vector<std::vector<std::uint32_t>> frames;  // keepFrames: colour per frame of the range
     std::vector<std::string> written;                // files written, for the summary
     std::vector<std::string> notes;                  // things a person should be told (no ffmpeg)
+    std::vector<LiveInputReport> liveInputs;         // --listen, one per port
 };
 
 // Runs the scene. Throws InputError for a bad scene, range or an output folder that

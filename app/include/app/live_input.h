@@ -1,0 +1,75 @@
+// Live input in the app: FlightGear native-FDM streams (sim/net_fdm_listener.h) driving
+// scene objects in `skylit run --listen` (and, later, the viewer), and `skylit listen`,
+// which records one stream as a trajectory CSV with the columns of `skylit trajectory
+// sample` (app/trajectory_csv.h). docs/live-input.md describes the protocol, the mapping
+// and the latency model.
+//
+// Mapping: the k-th --listen spec drives the scene's k-th object (the order of the scene
+// file's objects, World::names()); more specs than objects is an error at start-up. A live
+// object is drawn at the pose the stream gives at the frame's wall-clock time (minus the
+// render delay); before its first packet it keeps its scripted pose. When the camera
+// follows a live object, the camera is recomputed from the live pose.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/run.h"
+#include "scene/camera.h"
+#include "sim/net_fdm_listener.h"
+#include "sim/trajectory_interp.h"
+
+namespace skylit::app {
+
+// A received packet as a trajectory state (the attitude normalised as the interpolator's:
+// heading [0, 360), roll (-180, 180]); altRef Msl, FlightGear's "above sea level".
+sim::TrajectoryState trajectoryStateFromLivePacket(const sim::LivePacket& p);
+// A live pose as a scene object's pose in the frame of `frame`.
+scene::BodyPose bodyPoseFromLivePose(const scene::SceneFrame& frame, const sim::LivePose& pose);
+// The UTC instant of a CLOCK_REALTIME stamp (exact to the nanosecond; leap seconds as POSIX).
+sim::Instant instantFromUnixNs(std::int64_t unixNs);
+
+// The live inputs of one run: binds every spec at construction (errors at start-up),
+// then, per frame, polls each listener without blocking and replaces its object's pose.
+class LiveInputs {
+public:
+    explicit LiveInputs(const std::vector<std::string>& specs, sim::LivePoseOptions options = {});
+    // Polls and samples at nowNs (sim::NetFdmListener::nowNs() clock) and overrides poses.
+    void apply(const scene::World& world, scene::Snapshot& snap, std::int64_t nowNs);
+    std::vector<LiveInputReport> report(const scene::World* world) const;
+    std::size_t size() const { return listeners_.size(); }
+    sim::NetFdmListener& listener(std::size_t i) { return *listeners_[i]; }
+    // Hooks for RunOptions: apply at the wall clock, and the report at the end.
+    void attach(RunOptions& o);
+
+private:
+    std::vector<std::unique_ptr<sim::NetFdmListener>> listeners_;
+    std::optional<scene::CameraRig> camera_;
+    std::vector<std::string> objectNames_;
+};
+
+struct ListenOptions {
+    std::string spec;                // native-fdm:udp:[HOST:]PORT
+    std::filesystem::path out;       // the CSV to write (written to OUT.tmp, renamed at the end)
+    std::optional<double> durationS; // stop after this many seconds; none: until stop() or SIGINT
+    std::function<bool()> stop;      // polled about every 50 ms; true ends the recording
+    std::function<void(std::uint16_t port)> onBound;  // the bound port (tests bind port 0)
+};
+
+struct ListenResult {
+    sim::NetFdmCounters counters;
+    long rows = 0;
+    std::uint16_t port = 0;
+};
+
+// `skylit listen`: records accepted packets, one CSV row each, stamped with the receive
+// time (UTC). Throws InputError for a bad spec, a port in use, a duration that is not a
+// positive finite number, or an output that cannot be written.
+ListenResult runListen(const ListenOptions& options);
+
+}  // namespace skylit::app

@@ -1,0 +1,167 @@
+// Live native-FDM input for the app: the poses of `skylit run --listen` objects and the
+// `skylit listen` recorder (app/live_input.h).
+#include "app/live_input.h"
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+
+#include "app/trajectory_csv.h"
+#include "scene/world.h"
+#include "sim/error.h"
+#include "sim/geodesy.h"
+
+namespace skylit::app {
+
+namespace {
+
+constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
+
+volatile std::sig_atomic_t gInterrupted = 0;
+extern "C" void onInterrupt(int) { gInterrupted = 1; }
+
+}  // namespace
+
+sim::Instant instantFromUnixNs(std::int64_t unixNs) {
+    std::int64_t s = unixNs / 1'000'000'000, ns = unixNs % 1'000'000'000;
+    if (ns < 0) {
+        ns += 1'000'000'000;
+        --s;
+    }
+    return sim::Instant::fromUnixSeconds(static_cast<double>(s)).plusNanoseconds(ns);
+}
+
+sim::TrajectoryState trajectoryStateFromLivePacket(const sim::LivePacket& p) {
+    sim::TrajectoryState st;
+    st.t = instantFromUnixNs(p.receiveNs);
+    st.position = {p.packet.latitude * kDegPerRad, p.packet.longitude * kDegPerRad, p.packet.altitude};
+    st.altRef = sim::AltitudeRef::Msl;
+    st.ecefM = p.ecefM;
+    st.ecefVelocityMps = p.ecefVelocityMps;
+    st.hasAttitude = true;
+    st.ecefFromBody = p.ecefFromBody.w < 0 ? -p.ecefFromBody : p.ecefFromBody;
+    st.nedFromBodyHpr = sim::headingPitchRollFromEcefFromBody(st.position, st.ecefFromBody);
+    return st;
+}
+
+scene::BodyPose bodyPoseFromLivePose(const scene::SceneFrame& frame, const sim::LivePose& pose) {
+    scene::BodyPose b;
+    b.ecefM = pose.ecefM;
+    b.geodetic = pose.position;
+    b.enuFromBody = glm::normalize(glm::quat_cast(frame.enuFromEcef) * pose.ecefFromBody);
+    return b;
+}
+
+LiveInputs::LiveInputs(const std::vector<std::string>& specs, sim::LivePoseOptions options) {
+    for (const auto& spec : specs) {
+        const sim::NetFdmEndpoint ep = sim::parseNetFdmSpec(spec);
+        for (const auto& l : listeners_) {
+            if (ep.port != 0 && l->endpoint().port == ep.port)
+                throw InputError("--listen " + spec + ": port " + std::to_string(ep.port) +
+                                 " is given twice; expected one port per aircraft");
+        }
+        listeners_.push_back(std::make_unique<sim::NetFdmListener>(ep, options));
+    }
+}
+
+void LiveInputs::apply(const scene::World& world, scene::Snapshot& snap, std::int64_t nowNs) {
+    if (listeners_.size() > snap.objects.size())
+        throw InputError("--listen: " + std::to_string(listeners_.size()) + " streams but the scene has " +
+                         std::to_string(snap.objects.size()) +
+                         " objects; expected at most one --listen per object (mapped in order)");
+    bool targetLive = false;
+    for (std::size_t i = 0; i < listeners_.size(); ++i) {
+        listeners_[i]->poll();
+        const auto pose = listeners_[i]->sample(nowNs);
+        if (!pose) continue;  // nothing received yet: the object keeps its scripted pose
+        snap.objects[i].pose = bodyPoseFromLivePose(snap.frame, *pose);
+        snap.objects[i].visible = true;
+        if (i == world.cameraTarget()) targetLive = true;
+    }
+    if (targetLive) {
+        if (!camera_) camera_.emplace(world.config().camera);
+        snap.camera = camera_->update(snap.frame, snap.sceneSeconds, snap.objects[world.cameraTarget()].pose);
+    }
+}
+
+std::vector<LiveInputReport> LiveInputs::report(const scene::World* world) const {
+    std::vector<LiveInputReport> out;
+    for (std::size_t i = 0; i < listeners_.size(); ++i) {
+        const auto& l = *listeners_[i];
+        LiveInputReport r;
+        r.spec = l.endpoint().spec;
+        r.port = l.port();
+        if (world && i < world->names().size()) r.object = world->names()[i];
+        else if (i < objectNames_.size()) r.object = objectNames_[i];
+        const auto& c = l.counters();
+        r.received = c.received;
+        r.accepted = c.accepted;
+        for (std::size_t k = 0; k < sim::kNetFdmDropKinds; ++k)
+            r.dropped.emplace_back(std::string(sim::toString(static_cast<sim::NetFdmDrop>(k))), c.dropped[k]);
+        const auto& s = l.buffer().stats();
+        r.renderDelayMs = static_cast<double>(l.buffer().options().renderDelayNs) * 1e-6;
+        r.latencyMeanMs = s.meanLatencyS() * 1e3;
+        r.latencyMaxMs = s.latencyMaxS * 1e3;
+        r.framesInterpolated = s.interpolated;
+        r.framesExtrapolated = s.extrapolated;
+        r.framesHeld = s.held;
+        r.framesEarly = s.early;
+        r.framesEmpty = s.empty;
+        out.push_back(std::move(r));
+    }
+    return out;
+}
+
+void LiveInputs::attach(RunOptions& o) {
+    o.realtime = true;  // live poses are on the wall clock; so must the frames be
+    o.snapshotHook = [this](const scene::World& world, scene::Snapshot& snap) {
+        if (objectNames_.empty()) objectNames_ = world.names();
+        apply(world, snap, sim::NetFdmListener::nowNs());
+    };
+    o.finishHook = [this](RunResult& r) { r.liveInputs = report(nullptr); };
+}
+
+ListenResult runListen(const ListenOptions& o) {
+    if (o.durationS && !(std::isfinite(*o.durationS) && *o.durationS > 0))
+        throw InputError("--duration " + std::to_string(*o.durationS) + ": expected a positive number of seconds");
+    if (o.out.empty()) throw InputError("--out: expected a CSV file name");
+    sim::NetFdmListener listener(sim::parseNetFdmSpec(o.spec));
+    const std::filesystem::path tmp = o.out.string() + ".tmp";
+    std::FILE* f = std::fopen(tmp.c_str(), "w");
+    if (!f) throw InputError("--out " + o.out.string() + ": cannot be written");
+    ListenResult result;
+    result.port = listener.port();
+    if (o.onBound) o.onBound(result.port);
+    std::fputs(kTrajectoryCsvHeader, f);
+    listener.onAccepted = [&](const sim::LivePacket& p) {
+        const sim::TrajectoryState st = trajectoryStateFromLivePacket(p);
+        writeTrajectoryCsvRow(f, st.t, st);
+        ++result.rows;
+    };
+    gInterrupted = 0;
+    auto* previous = std::signal(SIGINT, onInterrupt);
+    const auto start = std::chrono::steady_clock::now();
+    const auto elapsedS = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    while (!gInterrupted && !(o.durationS && elapsedS() >= *o.durationS) && !(o.stop && o.stop())) {
+        if (listener.waitReadable(50)) listener.poll();
+    }
+    listener.poll();
+    std::signal(SIGINT, previous);
+    const bool ok = std::fflush(f) == 0 && !std::ferror(f);
+    std::fclose(f);
+    std::error_code ec;
+    if (!ok) {
+        std::filesystem::remove(tmp, ec);
+        throw std::runtime_error("--out " + o.out.string() + ": writing failed");
+    }
+    std::filesystem::rename(tmp, o.out, ec);
+    if (ec) throw std::runtime_error("--out " + o.out.string() + ": cannot rename into place: " + ec.message());
+    result.counters = listener.counters();
+    return result;
+}
+
+}  // namespace skylit::app

@@ -1,0 +1,127 @@
+// The live pose buffer: ordering, duplicate and late checks on arrival, and the
+// interpolated / extrapolated / held pose at a render instant (sim/live_pose.h).
+#include "sim/live_pose.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <numbers>
+
+#include "sim/error.h"
+#include "sim/trajectory_interp.h"
+
+namespace skylit::sim {
+
+namespace {
+
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+
+double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
+
+}  // namespace
+
+LivePacket livePacketFromNetFdm(const NetFdm& p, std::int64_t receiveNs) {
+    LivePacket out;
+    out.receiveNs = receiveNs;
+    out.packet = p;
+    const Geodetic at{p.latitude * kDegPerRad, p.longitude * kDegPerRad, p.altitude};
+    out.ecefM = ecefFromGeodetic(at);
+    const glm::dvec3 nedMps = glm::dvec3(p.v_north, p.v_east, p.v_down) * kFeetToMetres;
+    out.ecefVelocityMps = ecefFromNed(at.latDeg, at.lonDeg) * nedMps;
+    const HeadingPitchRoll hpr{static_cast<double>(p.psi) * kDegPerRad, static_cast<double>(p.theta) * kDegPerRad,
+                               static_cast<double>(p.phi) * kDegPerRad};
+    out.ecefFromBody = ecefFromBodyQuat(at, hpr);
+    return out;
+}
+
+LivePoseBuffer::LivePoseBuffer(LivePoseOptions options) : options_(options) {
+    SKYLIT_CHECK(options_.capacity >= 2);
+    SKYLIT_CHECK(options_.renderDelayNs >= 0 && options_.maxExtrapolationNs >= 0);
+}
+
+std::optional<NetFdmDrop> LivePoseBuffer::push(const NetFdm& p, std::int64_t receiveNs) {
+    for (const LivePacket& k : ring_) {
+        if (std::memcmp(&k.packet, &p, sizeof(NetFdm)) == 0) return NetFdmDrop::Duplicate;
+    }
+    LivePacket next = livePacketFromNetFdm(p, receiveNs);
+    if (!ring_.empty()) {
+        const LivePacket& newest = ring_.back();
+        if (receiveNs < newest.receiveNs) return NetFdmDrop::Late;
+        const double speed2 = glm::dot(newest.ecefVelocityMps, newest.ecefVelocityMps);
+        if (speed2 >= kLiveReorderMinSpeedMps * kLiveReorderMinSpeedMps) {
+            const double alongS = glm::dot(next.ecefM - newest.ecefM, newest.ecefVelocityMps) / speed2;
+            if (alongS < -kLiveReorderToleranceS) return NetFdmDrop::Late;
+        }
+        // q and -q are one rotation: keep the ring sign-continuous so slerp takes the short arc
+        // without a test per sample.
+        if (glm::dot(newest.ecefFromBody, next.ecefFromBody) < 0) next.ecefFromBody = -next.ecefFromBody;
+        // Two packets in the same nanosecond cannot be interpolated between; the later wins.
+        if (receiveNs == newest.receiveNs) ring_.pop_back();
+    }
+    if (ring_.size() >= options_.capacity) ring_.pop_front();
+    ring_.push_back(next);
+    return std::nullopt;
+}
+
+std::optional<LivePose> LivePoseBuffer::peek(std::int64_t renderNs) const {
+    if (ring_.empty()) return std::nullopt;
+    const std::int64_t target = renderNs - options_.renderDelayNs;
+    LivePose out;
+    const LivePacket& newest = ring_.back();
+    const LivePacket& oldest = ring_.front();
+    if (target >= newest.receiveNs) {
+        const std::int64_t ahead = target - newest.receiveNs;
+        const std::int64_t used = std::min(ahead, options_.maxExtrapolationNs);
+        out.stateNs = newest.receiveNs + used;
+        out.ecefM = newest.ecefM + newest.ecefVelocityMps * seconds(used);
+        out.ecefVelocityMps = ahead > used ? glm::dvec3(0.0) : newest.ecefVelocityMps;
+        out.ecefFromBody = newest.ecefFromBody;
+        out.mode = ahead == 0 ? LivePoseMode::Interpolated
+                   : ahead > used ? LivePoseMode::Held
+                                  : LivePoseMode::Extrapolated;
+    } else if (target < oldest.receiveNs) {
+        out.stateNs = oldest.receiveNs;
+        out.ecefM = oldest.ecefM;
+        out.ecefVelocityMps = oldest.ecefVelocityMps;
+        out.ecefFromBody = oldest.ecefFromBody;
+        out.mode = LivePoseMode::Early;
+    } else {
+        // The first packet later than target; its predecessor is at or before it.
+        const auto after = std::upper_bound(ring_.begin(), ring_.end(), target,
+                                            [](std::int64_t t, const LivePacket& k) { return t < k.receiveNs; });
+        const LivePacket& b = *after;
+        const LivePacket& a = *(after - 1);
+        const double hS = seconds(b.receiveNs - a.receiveNs);
+        const double u = seconds(target - a.receiveNs) / hS;
+        const HermitePoint hp = hermite(a.ecefM, a.ecefVelocityMps, b.ecefM, b.ecefVelocityMps, hS, u);
+        out.stateNs = target;
+        out.ecefM = hp.position;
+        out.ecefVelocityMps = hp.velocity;
+        out.ecefFromBody = slerpShortest(a.ecefFromBody, b.ecefFromBody, u);
+        out.mode = LivePoseMode::Interpolated;
+    }
+    out.position = geodeticFromEcef(out.ecefM);
+    out.nedFromBodyHpr = headingPitchRollFromEcefFromBody(out.position, out.ecefFromBody);
+    out.addedLatencyS = seconds(renderNs - out.stateNs);
+    return out;
+}
+
+std::optional<LivePose> LivePoseBuffer::sample(std::int64_t renderNs) {
+    ++stats_.samples;
+    std::optional<LivePose> pose = peek(renderNs);
+    if (!pose) {
+        ++stats_.empty;
+        return pose;
+    }
+    switch (pose->mode) {
+        case LivePoseMode::Interpolated: ++stats_.interpolated; break;
+        case LivePoseMode::Extrapolated: ++stats_.extrapolated; break;
+        case LivePoseMode::Held: ++stats_.held; break;
+        case LivePoseMode::Early: ++stats_.early; break;
+    }
+    stats_.latencySumS += pose->addedLatencyS;
+    stats_.latencyMaxS = std::max(stats_.latencyMaxS, pose->addedLatencyS);
+    return pose;
+}
+
+}  // namespace skylit::sim

@@ -1,0 +1,176 @@
+// The native-FDM UDP listener: spec parsing, a non-blocking bound socket, and the drain
+// loop that stamps, parses, counts and buffers each datagram (sim/net_fdm_listener.h).
+#include "sim/net_fdm_listener.h"
+
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cstring>
+
+#include "sim/error.h"
+
+namespace skylit::sim {
+
+namespace {
+
+constexpr std::string_view kSpecPrefix = "native-fdm:udp:";
+constexpr const char* kSpecForm = "expected native-fdm:udp:PORT or native-fdm:udp:HOST:PORT (HOST an IPv4 address, PORT 0..65535)";
+
+[[noreturn]] void badSpec(std::string_view spec, const std::string& why) {
+    throw InputError(std::string(spec) + ": " + why + "; " + kSpecForm);
+}
+
+std::int64_t nsFromTimespec(const timespec& ts) {
+    return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
+}  // namespace
+
+NetFdmEndpoint parseNetFdmSpec(std::string_view spec) {
+    if (spec.substr(0, kSpecPrefix.size()) != kSpecPrefix) badSpec(spec, "unknown protocol");
+    std::string_view rest = spec.substr(kSpecPrefix.size());
+    NetFdmEndpoint ep;
+    ep.spec = std::string(spec);
+    const auto colon = rest.rfind(':');
+    std::string_view portText = rest;
+    if (colon != std::string_view::npos) {
+        ep.host = std::string(rest.substr(0, colon));
+        portText = rest.substr(colon + 1);
+        in_addr addr{};
+        if (inet_pton(AF_INET, ep.host.c_str(), &addr) != 1) badSpec(spec, "'" + ep.host + "' is not an IPv4 address");
+    }
+    unsigned value = 0;
+    const auto [end, ec] = std::from_chars(portText.data(), portText.data() + portText.size(), value);
+    if (portText.empty() || ec != std::errc() || end != portText.data() + portText.size() || value > 65535)
+        badSpec(spec, "'" + std::string(portText) + "' is not a port");
+    ep.port = static_cast<std::uint16_t>(value);
+    return ep;
+}
+
+long NetFdmCounters::droppedTotal() const {
+    long n = 0;
+    for (long d : dropped) n += d;
+    return n;
+}
+
+std::string describe(const NetFdmCounters& c) {
+    std::string out = "received " + std::to_string(c.received) + ", accepted " + std::to_string(c.accepted) +
+                      ", dropped " + std::to_string(c.droppedTotal());
+    std::string why;
+    for (std::size_t i = 0; i < kNetFdmDropKinds; ++i) {
+        if (c.dropped[i] == 0) continue;
+        if (!why.empty()) why += ", ";
+        why.append(toString(static_cast<NetFdmDrop>(i))).append(" ").append(std::to_string(c.dropped[i]));
+    }
+    if (!why.empty()) out += " (" + why + ")";
+    return out;
+}
+
+std::int64_t NetFdmListener::nowNs() {
+    timespec ts{};
+    clock_gettime(CLOCK_REALTIME, &ts);
+    return nsFromTimespec(ts);
+}
+
+NetFdmListener::NetFdmListener(const NetFdmEndpoint& endpoint, LivePoseOptions options)
+    : endpoint_(endpoint), buffer_(options) {
+    const std::string where = endpoint.spec;
+    fd_ = socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+    if (fd_ < 0) throw InputError(where + ": cannot create a UDP socket: " + std::strerror(errno));
+    const int on = 1;
+    // Kernel receive stamps and the count of datagrams the kernel dropped on overflow; both
+    // are optional (a kernel without them gives the read time and no overflow count).
+    (void)setsockopt(fd_, SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof on);
+    (void)setsockopt(fd_, SOL_SOCKET, SO_RXQ_OVFL, &on, sizeof on);
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_port = htons(endpoint.port);
+    if (inet_pton(AF_INET, endpoint.host.c_str(), &addr.sin_addr) != 1) {
+        close(fd_);
+        throw InputError(where + ": '" + endpoint.host + "' is not an IPv4 address");
+    }
+    if (bind(fd_, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) != 0) {
+        const int err = errno;
+        close(fd_);
+        if (err == EADDRINUSE)
+            throw InputError(where + ": UDP port " + std::to_string(endpoint.port) +
+                             " is already in use (another listener or fgfs instance?); expected a free port");
+        if (err == EADDRNOTAVAIL)
+            throw InputError(where + ": " + endpoint.host + " is not an address of this machine");
+        throw InputError(where + ": cannot bind: " + std::strerror(err));
+    }
+    sockaddr_in bound{};
+    socklen_t len = sizeof bound;
+    getsockname(fd_, reinterpret_cast<sockaddr*>(&bound), &len);
+    port_ = ntohs(bound.sin_port);
+}
+
+NetFdmListener::~NetFdmListener() {
+    if (fd_ >= 0) close(fd_);
+}
+
+bool NetFdmListener::waitReadable(int timeoutMs) const {
+    pollfd p{fd_, POLLIN, 0};
+    return ::poll(&p, 1, timeoutMs) > 0 && (p.revents & POLLIN);
+}
+
+std::size_t NetFdmListener::poll(std::size_t maxPackets) {
+    // One byte more than a packet, so that a long datagram shows as long; MSG_TRUNC makes
+    // recvmsg return the datagram's real length anyway.
+    std::uint8_t data[kNetFdmPacketBytes + 1];
+    alignas(cmsghdr) char control[256];
+    std::size_t n = 0;
+    while (n < maxPackets) {
+        iovec iov{data, sizeof data};
+        msghdr msg{};
+        msg.msg_iov = &iov;
+        msg.msg_iovlen = 1;
+        msg.msg_control = control;
+        msg.msg_controllen = sizeof control;
+        const ssize_t got = recvmsg(fd_, &msg, MSG_DONTWAIT | MSG_TRUNC);
+        if (got < 0) break;  // EAGAIN: empty; any other error: try again next poll
+        ++n;
+        std::int64_t stampNs = 0;
+        for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c; c = CMSG_NXTHDR(&msg, c)) {
+            if (c->cmsg_level != SOL_SOCKET) continue;
+            if (c->cmsg_type == SCM_TIMESTAMPNS) {
+                timespec ts{};
+                std::memcpy(&ts, CMSG_DATA(c), sizeof ts);
+                stampNs = nsFromTimespec(ts);
+            } else if (c->cmsg_type == SO_RXQ_OVFL) {
+                std::uint32_t drops = 0;
+                std::memcpy(&drops, CMSG_DATA(c), sizeof drops);
+                // A running total since the socket opened (it wraps at 2^32).
+                const std::uint32_t fresh = drops - kernelDropsSeen_;
+                kernelDropsSeen_ = drops;
+                counters_.received += fresh;
+                counters_.dropped[static_cast<std::size_t>(NetFdmDrop::QueueFull)] += fresh;
+            }
+        }
+        if (stampNs == 0) stampNs = nowNs();
+        ++counters_.received;
+        const auto size = static_cast<std::size_t>(got);
+        const NetFdmParse parsed =
+            size > kNetFdmPacketBytes ? NetFdmParse{} : parseNetFdm(std::span<const std::uint8_t>(data, size));
+        if (!parsed.packet) {
+            ++counters_.dropped[static_cast<std::size_t>(parsed.reason)];
+            continue;
+        }
+        if (const auto drop = buffer_.push(*parsed.packet, stampNs)) {
+            ++counters_.dropped[static_cast<std::size_t>(*drop)];
+            continue;
+        }
+        ++counters_.accepted;
+        if (onAccepted) onAccepted(buffer_.packets().back());
+    }
+    return n;
+}
+
+}  // namespace skylit::sim
