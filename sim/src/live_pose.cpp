@@ -44,19 +44,34 @@ std::optional<NetFdmDrop> LivePoseBuffer::push(const NetFdm& p, std::int64_t rec
         if (std::memcmp(&k.packet, &p, sizeof(NetFdm)) == 0) return NetFdmDrop::Duplicate;
     }
     LivePacket next = livePacketFromNetFdm(p, receiveNs);
+    next.senderNs = receiveNs;  // moved below when the motion says the packet was held up
     if (!ring_.empty()) {
         const LivePacket& newest = ring_.back();
         if (receiveNs < newest.receiveNs) return NetFdmDrop::Late;
+        const glm::dvec3 chord = next.ecefM - newest.ecefM;
         const double speed2 = glm::dot(newest.ecefVelocityMps, newest.ecefVelocityMps);
         if (speed2 >= kLiveReorderMinSpeedMps * kLiveReorderMinSpeedMps) {
-            const double alongS = glm::dot(next.ecefM - newest.ecefM, newest.ecefVelocityMps) / speed2;
-            if (alongS < -kLiveReorderToleranceS) return NetFdmDrop::Late;
+            if (glm::dot(chord, newest.ecefVelocityMps) / speed2 < -kLiveReorderToleranceS) return NetFdmDrop::Late;
+            // The send interval from the motion: the chord over the mean velocity, exact to
+            // second order (p1 - p0 = v0 h + a h^2 / 2 and (v0 + v1) / 2 = v0 + a h / 2). A
+            // packet that arrives more than the jitter tolerance later than that (held up on
+            // the way, but not overtaken) is placed where its motion puts it, not where it
+            // arrived; on time, the arrival stands, so the timeline never drifts off the clock.
+            const glm::dvec3 vMean = (newest.ecefVelocityMps + next.ecefVelocityMps) * 0.5;
+            const double vMean2 = glm::dot(vMean, vMean);
+            if (vMean2 >= kLiveReorderMinSpeedMps * kLiveReorderMinSpeedMps) {
+                const double hS = glm::dot(chord, vMean) / vMean2;
+                const double arrivalGapS = seconds(receiveNs - newest.senderNs);
+                // A reposition or a sim reset breaks the motion; then the arrival stands.
+                if (hS > 0 && arrivalGapS - hS > seconds(kLiveJitterToleranceNs) &&
+                    arrivalGapS - hS < kLiveMaxTimingMismatchS)
+                    next.senderNs = newest.senderNs + static_cast<std::int64_t>(std::llround(hS * 1e9));
+            }
         }
+        if (next.senderNs <= newest.senderNs) next.senderNs = newest.senderNs + 1;
         // q and -q are one rotation: keep the ring sign-continuous so slerp takes the short arc
         // without a test per sample.
         if (glm::dot(newest.ecefFromBody, next.ecefFromBody) < 0) next.ecefFromBody = -next.ecefFromBody;
-        // Two packets in the same nanosecond cannot be interpolated between; the later wins.
-        if (receiveNs == newest.receiveNs) ring_.pop_back();
     }
     if (ring_.size() >= options_.capacity) ring_.pop_front();
     ring_.push_back(next);
@@ -69,18 +84,18 @@ std::optional<LivePose> LivePoseBuffer::peek(std::int64_t renderNs) const {
     LivePose out;
     const LivePacket& newest = ring_.back();
     const LivePacket& oldest = ring_.front();
-    if (target >= newest.receiveNs) {
-        const std::int64_t ahead = target - newest.receiveNs;
+    if (target >= newest.senderNs) {
+        const std::int64_t ahead = target - newest.senderNs;
         const std::int64_t used = std::min(ahead, options_.maxExtrapolationNs);
-        out.stateNs = newest.receiveNs + used;
+        out.stateNs = newest.senderNs + used;
         out.ecefM = newest.ecefM + newest.ecefVelocityMps * seconds(used);
         out.ecefVelocityMps = ahead > used ? glm::dvec3(0.0) : newest.ecefVelocityMps;
         out.ecefFromBody = newest.ecefFromBody;
         out.mode = ahead == 0 ? LivePoseMode::Interpolated
                    : ahead > used ? LivePoseMode::Held
                                   : LivePoseMode::Extrapolated;
-    } else if (target < oldest.receiveNs) {
-        out.stateNs = oldest.receiveNs;
+    } else if (target < oldest.senderNs) {
+        out.stateNs = oldest.senderNs;
         out.ecefM = oldest.ecefM;
         out.ecefVelocityMps = oldest.ecefVelocityMps;
         out.ecefFromBody = oldest.ecefFromBody;
@@ -88,11 +103,11 @@ std::optional<LivePose> LivePoseBuffer::peek(std::int64_t renderNs) const {
     } else {
         // The first packet later than target; its predecessor is at or before it.
         const auto after = std::upper_bound(ring_.begin(), ring_.end(), target,
-                                            [](std::int64_t t, const LivePacket& k) { return t < k.receiveNs; });
+                                            [](std::int64_t t, const LivePacket& k) { return t < k.senderNs; });
         const LivePacket& b = *after;
         const LivePacket& a = *(after - 1);
-        const double hS = seconds(b.receiveNs - a.receiveNs);
-        const double u = seconds(target - a.receiveNs) / hS;
+        const double hS = seconds(b.senderNs - a.senderNs);
+        const double u = seconds(target - a.senderNs) / hS;
         const HermitePoint hp = hermite(a.ecefM, a.ecefVelocityMps, b.ecefM, b.ecefVelocityMps, hS, u);
         out.stateNs = target;
         out.ecefM = hp.position;

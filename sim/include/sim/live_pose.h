@@ -46,6 +46,8 @@ inline constexpr std::int64_t kLiveRenderDelayNs = 50'000'000;        // 3 packe
 inline constexpr std::int64_t kLiveMaxExtrapolationNs = 200'000'000;  // then the pose holds
 inline constexpr double kLiveReorderToleranceS = 1e-3;
 inline constexpr double kLiveReorderMinSpeedMps = 1.0;
+inline constexpr double kLiveMaxTimingMismatchS = 1.0;
+inline constexpr std::int64_t kLiveJitterToleranceNs = 1'000'000;  // arrival later than the motion says  // motion vs arrival gap: beyond, a reposition
 inline constexpr double kFeetToMetres = 0.3048;
 
 struct LivePoseOptions {
@@ -64,6 +66,7 @@ enum class LivePoseMode : std::uint8_t {
 // One received packet as the buffer keeps it.
 struct LivePacket {
     std::int64_t receiveNs = 0;
+    std::int64_t senderNs = 0;  // the receive time, or earlier when the packet was held up (below)
     NetFdm packet;
     glm::dvec3 ecefM{0.0};
     glm::dvec3 ecefVelocityMps{0.0};

@@ -1,0 +1,86 @@
+// Test helpers for live native-FDM input, shared by tests/sim and tests/app: a recorded
+// trajectory turned into the FGNetFDM packets FlightGear would send for it, and a loopback
+// UDP sender. Header-only (each test binary includes it once per file that needs it).
+#pragma once
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cstdint>
+#include <numbers>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "sim/geodesy.h"
+#include "sim/live_pose.h"
+#include "sim/net_fdm.h"
+#include "sim/trajectory.h"
+#include "sim/trajectory_interp.h"
+
+namespace skylit::testing {
+
+inline std::string sharedTrajectory(const std::string& rel) {
+    return std::string(SKYLIT_SHARED_DIR) + "/data/trajectories/" + rel;
+}
+
+// The packet FlightGear would send for a state: angles in radians (floats, as on the wire),
+// the NED velocity in ft/s from the interpolator's ECEF velocity. `serial` goes into fields
+// the pose does not use (cur_time, visibility), so consecutive packets are never byte-equal.
+inline sim::NetFdm netFdmFromState(const sim::TrajectoryState& st, std::uint32_t serial) {
+    constexpr double radPerDeg = std::numbers::pi / 180.0;
+    sim::NetFdm p;
+    p.latitude = st.position.latDeg * radPerDeg;
+    p.longitude = st.position.lonDeg * radPerDeg;
+    p.altitude = st.position.heightM;
+    p.psi = static_cast<float>(st.nedFromBodyHpr.headingDeg * radPerDeg);
+    p.theta = static_cast<float>(st.nedFromBodyHpr.pitchDeg * radPerDeg);
+    p.phi = static_cast<float>(st.nedFromBodyHpr.rollDeg * radPerDeg);
+    const glm::dvec3 ned = sim::nedFromEcef(st.position.latDeg, st.position.lonDeg) * st.ecefVelocityMps;
+    p.v_north = static_cast<float>(ned.x / sim::kFeetToMetres);
+    p.v_east = static_cast<float>(ned.y / sim::kFeetToMetres);
+    p.v_down = static_cast<float>(ned.z / sim::kFeetToMetres);
+    p.cur_time = 1600000000u + serial / 60u;
+    p.visibility = static_cast<float>(serial);
+    p.num_engines = 1;
+    return p;
+}
+
+// The truth a packet stands for: its own fields read back exactly as the receiver reads
+// them (float angles included), so comparisons measure the receiver, not float rounding.
+inline sim::LivePacket truthOf(const sim::NetFdm& p) { return sim::livePacketFromNetFdm(p, 0); }
+
+// A UDP socket that sends datagrams to 127.0.0.1:port.
+class LoopbackSender {
+public:
+    explicit LoopbackSender(std::uint16_t port) : fd_(socket(AF_INET, SOCK_DGRAM, 0)) {
+        to_.sin_family = AF_INET;
+        to_.sin_port = htons(port);
+        to_.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    }
+    ~LoopbackSender() { close(fd_); }
+    LoopbackSender(const LoopbackSender&) = delete;
+    LoopbackSender& operator=(const LoopbackSender&) = delete;
+    bool send(std::span<const std::uint8_t> bytes) const {
+        return sendto(fd_, bytes.data(), bytes.size(), 0, reinterpret_cast<const sockaddr*>(&to_), sizeof to_) ==
+               static_cast<ssize_t>(bytes.size());
+    }
+    bool send(const sim::NetFdm& p) const {
+        const auto wire = sim::encodeNetFdm(p);
+        return send(std::span<const std::uint8_t>(wire));
+    }
+
+private:
+    int fd_;
+    sockaddr_in to_{};
+};
+
+// Angle between two rotations, degrees.
+inline double angleBetweenDeg(const glm::dquat& a, const glm::dquat& b) {
+    const double d = std::min(1.0, std::abs(glm::dot(a, b)));
+    return 2.0 * std::acos(d) * 180.0 / std::numbers::pi;
+}
+
+}  // namespace skylit::testing

@@ -1,0 +1,177 @@
+// The live pose buffer (sim/live_pose.h) driven with chosen receive times, no sockets: a
+// real recording (the fighter d01 of the shared DCS ACMI file, with recorded attitude)
+// replayed as 60 Hz FGNetFDM packets with loss, reordering and duplicates; the poses read
+// back at render instants against the recording itself; extrapolation, hold, the early
+// case and the memory bound.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+
+#include "net_fdm_test_util.h"
+#include "sim/live_pose.h"
+
+namespace {
+
+using namespace skylit::sim;
+using skylit::testing::angleBetweenDeg;
+using skylit::testing::netFdmFromState;
+
+constexpr std::int64_t kStepNs = 16'666'667;  // 60 Hz, as fgfs --native-fdm=...,60,...
+constexpr std::int64_t kLinkNs = 3'000'000;   // a constant network delay; it adds to the latency
+
+struct Replay {
+    Trajectory tr;
+    const TrajectoryObject* obj = nullptr;
+    std::unique_ptr<TrajectoryInterpolator> interp;
+    Instant t0;
+    std::vector<NetFdm> packets;  // packet k is the state at t0 + k steps
+    Replay() {
+        tr = loadTrajectory(skylit::testing::sharedTrajectory("acmi/simple-acmi.txt.acmi"));
+        for (const auto& o : tr.objects)
+            if (o.id == "d01") obj = &o;
+        interp = std::make_unique<TrajectoryInterpolator>(*obj);
+        t0 = interp->start().plusSeconds(60.0);  // a minute in: airborne and manoeuvring
+        for (std::uint32_t k = 0; k < 600; ++k) packets.push_back(netFdmFromState(truth(k * kStepNs), k));
+    }
+    // The recording at the instant a receive stamp of `ns` (from packet 0's send) stands for.
+    TrajectoryState truth(std::int64_t ns) const { return *interp->at(t0.plusNanoseconds(ns)); }
+};
+
+const Replay& replay() {
+    static const Replay r;
+    return r;
+}
+
+TEST(LivePose, ReplayWithLossReorderAndDuplicatesMatchesTheRecording) {
+    const Replay& r = replay();
+    ASSERT_NE(r.obj, nullptr);
+    LivePoseBuffer buf;
+    struct Arrival {
+        std::size_t k;
+        std::int64_t atNs;
+    };
+    std::vector<Arrival> arrivals;
+    long lost = 0, delayed = 0, dups = 0, overtaken = 0;
+    for (std::size_t k = 0; k < r.packets.size(); ++k) {
+        const std::int64_t onTime = static_cast<std::int64_t>(k) * kStepNs + kLinkNs;
+        if (k % 13 == 5) {  // lost
+            ++lost;
+            continue;
+        }
+        if (k % 17 == 3) {  // delayed past its successor: arrives out of order
+            ++delayed;
+            overtaken += (k + 1) % 13 != 5;  // its successor, when not lost, arrives first
+            arrivals.push_back({k, onTime + kStepNs + 2'000'000});
+            continue;
+        }
+        arrivals.push_back({k, onTime});
+        if (k % 7 == 0) {  // duplicated on the way
+            ++dups;
+            arrivals.push_back({k, onTime + 500'000});
+        }
+    }
+    std::stable_sort(arrivals.begin(), arrivals.end(), [](const Arrival& a, const Arrival& b) { return a.atNs < b.atNs; });
+
+    double maxPosM = 0, maxAttDeg = 0;
+    long counted[kNetFdmDropKinds] = {};
+    std::size_t next = 0;
+    const std::int64_t endNs = static_cast<std::int64_t>(r.packets.size() - 1) * kStepNs;
+    long interpolated = 0;
+    // Render at 90 Hz (not a multiple of 60, so instants fall anywhere between packets).
+    for (std::int64_t render = 200'000'000; render < endNs; render += 11'111'111) {
+        while (next < arrivals.size() && arrivals[next].atNs <= render) {
+            if (auto d = buf.push(r.packets[arrivals[next].k], arrivals[next].atNs)) ++counted[static_cast<int>(*d)];
+            ++next;
+        }
+        const auto pose = buf.sample(render);
+        ASSERT_TRUE(pose);
+        EXPECT_EQ(pose->mode, LivePoseMode::Interpolated) << render;
+        interpolated += pose->mode == LivePoseMode::Interpolated;
+        EXPECT_NEAR(pose->addedLatencyS, kLiveRenderDelayNs * 1e-9, 1e-9);
+        const TrajectoryState want = r.truth(render - kLiveRenderDelayNs - kLinkNs);
+        maxPosM = std::max(maxPosM, glm::length(pose->ecefM - want.ecefM));
+        maxAttDeg = std::max(maxAttDeg, angleBetweenDeg(pose->ecefFromBody, want.ecefFromBody));
+    }
+    while (next < arrivals.size()) {  // the tail, for the counts
+        if (auto d = buf.push(r.packets[arrivals[next].k], arrivals[next].atNs)) ++counted[static_cast<int>(*d)];
+        ++next;
+    }
+    std::printf("replay: %ld lost, %ld delayed, %ld duplicated; %ld interpolated frames; max error %.4f m, %.5f deg\n",
+                lost, delayed, dups, interpolated, maxPosM, maxAttDeg);
+    // Every overtaken packet is seen as late and every duplicate as a duplicate; a delayed
+    // packet whose successor was lost is still in order, and is placed by its motion.
+    EXPECT_GT(overtaken, 0);
+    EXPECT_LT(overtaken, delayed);
+    EXPECT_EQ(counted[static_cast<int>(NetFdmDrop::Late)], overtaken);
+    EXPECT_EQ(counted[static_cast<int>(NetFdmDrop::Duplicate)], dups);
+    // Tolerances: 0.05 m and 0.05 deg. A pose one packet off in time would be about 4 m off
+    // (the aircraft flies at about 250 m/s here); float angles on the wire are 2e-5 deg.
+    EXPECT_LT(maxPosM, 0.05);
+    EXPECT_LT(maxAttDeg, 0.05);
+}
+
+TEST(LivePose, ExtrapolatesWithVelocityForABoundedHorizonThenHolds) {
+    const Replay& r = replay();
+    LivePoseBuffer buf;
+    for (std::size_t k = 0; k <= 30; ++k) ASSERT_FALSE(buf.push(r.packets[k], static_cast<std::int64_t>(k) * kStepNs));
+    const std::int64_t newest = 30 * kStepNs;
+    const LivePacket last = skylit::testing::truthOf(r.packets[30]);
+
+    const auto ex = buf.sample(newest + kLiveRenderDelayNs + 100'000'000);  // 100 ms past the newest
+    ASSERT_TRUE(ex);
+    EXPECT_EQ(ex->mode, LivePoseMode::Extrapolated);
+    EXPECT_LT(glm::length(ex->ecefM - (last.ecefM + last.ecefVelocityMps * 0.1)), 1e-6);
+    EXPECT_NEAR(ex->addedLatencyS, kLiveRenderDelayNs * 1e-9, 1e-9);
+    // Against the recording, the straight line is off by about a t^2 / 2 at 100 ms.
+    EXPECT_LT(glm::length(ex->ecefM - r.truth(newest + 100'000'000).ecefM), 2.0);
+
+    const auto held = buf.sample(newest + kLiveRenderDelayNs + 700'000'000);
+    ASSERT_TRUE(held);
+    EXPECT_EQ(held->mode, LivePoseMode::Held);
+    EXPECT_LT(glm::length(held->ecefM - (last.ecefM + last.ecefVelocityMps * (kLiveMaxExtrapolationNs * 1e-9))), 1e-9);
+    // Held: the pose stands for the horizon past the newest packet, and the latency says so.
+    EXPECT_EQ(held->stateNs, newest + kLiveMaxExtrapolationNs);
+    EXPECT_NEAR(held->addedLatencyS, (kLiveRenderDelayNs + 700'000'000 - kLiveMaxExtrapolationNs) * 1e-9, 1e-9);
+    EXPECT_LT(angleBetweenDeg(held->ecefFromBody, last.ecefFromBody), 1e-9);
+    EXPECT_EQ(buf.stats().extrapolated, 1);
+    EXPECT_EQ(buf.stats().held, 1);
+}
+
+TEST(LivePose, BeforeTheFirstPacketNothingThenTheOldestHeld) {
+    const Replay& r = replay();
+    LivePoseBuffer buf;
+    EXPECT_FALSE(buf.sample(0));
+    ASSERT_FALSE(buf.push(r.packets[0], 1'000'000'000));
+    ASSERT_FALSE(buf.push(r.packets[1], 1'000'000'000 + kStepNs));
+    const auto early = buf.sample(1'000'000'000 + 10'000'000);  // render delay not yet elapsed
+    ASSERT_TRUE(early);
+    EXPECT_EQ(early->mode, LivePoseMode::Early);
+    EXPECT_LT(glm::length(early->ecefM - skylit::testing::truthOf(r.packets[0]).ecefM), 1e-9);
+    EXPECT_EQ(buf.stats().empty, 1);
+    EXPECT_EQ(buf.stats().early, 1);
+}
+
+TEST(LivePose, StampsGoingBackAndSameBytesAreRejected) {
+    const Replay& r = replay();
+    LivePoseBuffer buf;
+    ASSERT_FALSE(buf.push(r.packets[10], 100));
+    EXPECT_EQ(buf.push(r.packets[11], 99), NetFdmDrop::Late);       // receive clock went back
+    EXPECT_EQ(buf.push(r.packets[10], 200), NetFdmDrop::Duplicate);  // same bytes
+    EXPECT_EQ(buf.push(r.packets[9], 300), NetFdmDrop::Late);        // behind along the track
+    EXPECT_FALSE(buf.push(r.packets[11], 400));
+    EXPECT_EQ(buf.size(), 2u);
+}
+
+TEST(LivePose, MemoryIsBoundedWhateverTheSenderDoes) {
+    const Replay& r = replay();
+    LivePoseOptions opt;
+    opt.capacity = 16;
+    LivePoseBuffer buf(opt);
+    for (std::size_t k = 0; k < r.packets.size(); ++k) (void)buf.push(r.packets[k], static_cast<std::int64_t>(k) * 1000);
+    EXPECT_EQ(buf.size(), 16u);
+    EXPECT_EQ(buf.packets().front().receiveNs, static_cast<std::int64_t>(r.packets.size() - 16) * 1000);
+}
+
+}  // namespace
