@@ -1,0 +1,190 @@
+// Live native-FDM input in the app (app/live_input.h), end to end on loopback:
+// `skylit listen` (runListen) recording a replayed flight to a CSV that the trajectory
+// loader reads back, its errors, and `skylit run --listen` replacing the first object's pose
+// and reporting its counters in summary.json.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <future>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <thread>
+
+#include <unistd.h>
+
+#include "app/live_input.h"
+#include "app/trajectory_csv.h"
+#include "app/run.h"
+#include "net_fdm_test_util.h"
+#include "scene/world.h"
+#include "sim/error.h"
+
+namespace {
+
+using namespace skylit;
+using namespace skylit::sim;
+using skylit::testing::angleBetweenDeg;
+using skylit::testing::LoopbackSender;
+
+std::filesystem::path tempDir(const std::string& name) {
+    auto d = std::filesystem::temp_directory_path() / ("skylit_live_" + name + "_" + std::to_string(getpid()));
+    std::filesystem::remove_all(d);
+    std::filesystem::create_directories(d);
+    return d;
+}
+
+TEST(Listen, RecordsTheStreamAsACsvTheLoaderReadsBack) {
+    const Trajectory tr = loadTrajectory(skylit::testing::sharedTrajectory("acmi/simple-acmi.txt.acmi"));
+    const TrajectoryObject* obj = nullptr;
+    for (const auto& o : tr.objects)
+        if (o.id == "d01") obj = &o;
+    ASSERT_NE(obj, nullptr);
+    const TrajectoryInterpolator interp(*obj);
+    std::vector<NetFdm> sent;
+    for (std::uint32_t k = 0; k < 90; ++k)
+        sent.push_back(skylit::testing::netFdmFromState(*interp.at(interp.start().plusSeconds(30.0 + k / 60.0)), k));
+
+    const auto dir = tempDir("listen");
+    app::ListenOptions o;
+    o.spec = "native-fdm:udp:127.0.0.1:0";
+    o.out = dir / "flight.csv";
+    std::promise<std::uint16_t> bound;
+    o.onBound = [&](std::uint16_t port) { bound.set_value(port); };
+    std::atomic<bool> done{false};
+    o.stop = [&] { return done.load(); };
+    auto result = std::async(std::launch::async, [&] { return app::runListen(o); });
+    const std::uint16_t port = bound.get_future().get();
+    {
+        LoopbackSender tx(port);
+        const std::uint8_t garbage[50] = {};
+        for (std::size_t k = 0; k < sent.size(); ++k) {
+            ASSERT_TRUE(tx.send(sent[k]));
+            if (k % 30 == 0) {
+                ASSERT_TRUE(tx.send(sent[k]));  // duplicate
+                ASSERT_TRUE(tx.send(std::span<const std::uint8_t>(garbage, sizeof garbage)));
+            }
+            // Distinct receive microseconds (the CSV's time resolution), and no overflow.
+            std::this_thread::sleep_for(std::chrono::microseconds(400));
+        }
+    }
+    done = true;
+    const app::ListenResult r = result.get();
+    EXPECT_EQ(r.counters.received, 96);
+    EXPECT_EQ(r.counters.accepted, 90);
+    EXPECT_EQ(r.counters.count(NetFdmDrop::Duplicate), 3);
+    EXPECT_EQ(r.counters.count(NetFdmDrop::WrongSize), 3);
+    EXPECT_EQ(r.rows, 90);
+
+    const Trajectory back = loadTrajectory(o.out.string());
+    EXPECT_EQ(back.format, TrajectoryFormat::CsvProject);
+    ASSERT_EQ(back.objects.size(), 1u);
+    const auto& samples = back.objects[0].samples;
+    ASSERT_EQ(samples.size(), 90u);
+    double maxPosM = 0, maxAttDeg = 0;
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+        const auto& s = samples[k];
+        const LivePacket want = skylit::testing::truthOf(sent[k]);
+        const glm::dvec3 p = ecefFromGeodetic({s.latDeg, s.lonDeg, s.heightM});
+        maxPosM = std::max(maxPosM, glm::length(p - want.ecefM));
+        ASSERT_EQ(s.attitude, AttitudeSource::Recorded);
+        const glm::dquat q = ecefFromBodyQuat({s.latDeg, s.lonDeg, s.heightM}, {s.headingDeg, s.pitchDeg, s.rollDeg});
+        maxAttDeg = std::max(maxAttDeg, angleBetweenDeg(q, want.ecefFromBody));
+        if (k > 0) {
+            EXPECT_GT(s.t, samples[k - 1].t);
+        }
+    }
+    std::printf("listen: %s; CSV round trip max error %.2e m, %.2e deg\n", describe(r.counters).c_str(), maxPosM,
+                maxAttDeg);
+    // The CSV's precision: 1e-9 deg (0.1 mm) in lat/lon, 1 mm in height, 1e-6 deg in angles.
+    EXPECT_LT(maxPosM, 2e-3);
+    EXPECT_LT(maxAttDeg, 1e-4);
+    std::filesystem::remove_all(dir);
+}
+
+TEST(Listen, StopsAfterTheDurationAndRejectsBadInput) {
+    const auto dir = tempDir("duration");
+    app::ListenOptions o;
+    o.spec = "native-fdm:udp:127.0.0.1:0";
+    o.out = dir / "empty.csv";
+    o.durationS = 0.2;
+    const auto t0 = std::chrono::steady_clock::now();
+    const app::ListenResult r = app::runListen(o);
+    const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_GE(took, 0.2);
+    EXPECT_LT(took, 3.0);
+    EXPECT_EQ(r.rows, 0);
+    std::ifstream f(o.out);
+    std::string header;
+    std::getline(f, header);
+    EXPECT_EQ(header + "\n", std::string(app::kTrajectoryCsvHeader));
+
+    app::ListenOptions bad = o;
+    bad.durationS = -1;
+    EXPECT_THROW(app::runListen(bad), InputError);
+    bad = o;
+    bad.spec = "native-fdm:udp:70000";
+    EXPECT_THROW(app::runListen(bad), InputError);
+    std::filesystem::remove_all(dir);
+}
+
+TEST(RunListen, TheStreamDrivesTheFirstObjectAndIsReported) {
+    const auto dir = tempDir("run");
+    app::RunOptions o;
+    o.embedded = true;
+    o.embeddedBaseDir = SKYLIT_SOURCE_DIR;
+    o.overrides = {"output.width=64", "output.height=36"};
+    o.frames = 12;
+    o.every = 0;
+    o.threads = 1;
+    o.out = dir;
+    app::LiveInputs live({"native-fdm:udp:127.0.0.1:0"});
+    live.attach(o);
+    EXPECT_TRUE(o.realtime);
+    // A parked aircraft near the scene: the pose must be this one in every frame.
+    NetFdm p;
+    p.latitude = 46.9 * std::numbers::pi / 180;
+    p.longitude = 7.4 * std::numbers::pi / 180;
+    p.altitude = 1200;
+    p.psi = 1.0f;
+    const LivePacket want = skylit::testing::truthOf(p);
+    {
+        LoopbackSender tx(live.listener(0).port());
+        for (std::uint32_t k = 0; k < 5; ++k) {
+            p.visibility = static_cast<float>(k);  // distinct bytes, the same pose
+            ASSERT_TRUE(tx.send(p));
+        }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(80));  // past the render delay
+    auto liveHook = o.snapshotHook;
+    double maxPosM = 0, maxAttDeg = 0;
+    long frames = 0;
+    o.snapshotHook = [&](const scene::World& world, scene::Snapshot& snap) {
+        liveHook(world, snap);
+        const auto& pose = snap.objects[0].pose;
+        maxPosM = std::max(maxPosM, glm::length(pose.ecefM - want.ecefM));
+        const glm::dquat ecefFromBody = glm::quat_cast(snap.frame.ecefFromEnu) * pose.enuFromBody;
+        maxAttDeg = std::max(maxAttDeg, angleBetweenDeg(ecefFromBody, want.ecefFromBody));
+        ++frames;
+    };
+    const app::RunResult r = app::runScene(o);
+    EXPECT_EQ(frames, 12);
+    EXPECT_LT(maxPosM, 1e-6);
+    EXPECT_LT(maxAttDeg, 1e-6);
+    ASSERT_EQ(r.liveInputs.size(), 1u);
+    EXPECT_EQ(r.liveInputs[0].received, 5);
+    EXPECT_EQ(r.liveInputs[0].accepted, 5);
+    EXPECT_EQ(r.liveInputs[0].framesEarly + r.liveInputs[0].framesEmpty, 0);
+    EXPECT_EQ(r.liveInputs[0].framesInterpolated + r.liveInputs[0].framesExtrapolated + r.liveInputs[0].framesHeld, 12);
+    EXPECT_GE(r.liveInputs[0].latencyMeanMs, 50.0);
+    std::ifstream f(dir / "profile" / "summary.json");
+    const auto j = nlohmann::json::parse(f);
+    ASSERT_TRUE(j.contains("live_input"));
+    EXPECT_EQ(j["live_input"][0]["accepted"], 5);
+    EXPECT_EQ(j["live_input"][0]["dropped"]["duplicate"], 0);
+    std::filesystem::remove_all(dir);
+}
+
+}  // namespace
