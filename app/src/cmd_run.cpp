@@ -150,6 +150,15 @@ void printSummary(const RunOptions& o, const RunResult& r) {
     for (const auto& note : r.notes) std::cout << "Note: " << note << "\n";
 }
 
+// The --listen streams, bound before the run so that a bad spec or a port in use fails at
+// once; null without --listen. It must outlive the run (the hooks point into it).
+std::unique_ptr<LiveInputs> attachLiveInputs(const Args& a, RunOptions& o) {
+    if (a.listen.empty()) return nullptr;
+    auto live = std::make_unique<LiveInputs>(a.listen);
+    live->attach(o);
+    return live;
+}
+
 // The live inputs' counters and added latency, on stderr (they are in summary.json too).
 void printLiveInputs(const RunResult& r) {
     for (const auto& x : r.liveInputs) {
@@ -198,11 +207,7 @@ void registerRunCommand(CLI::App& root, int& exitCode) {
         "in two\n");
     run->callback([args, cfgOpt, &exitCode] {
         RunOptions o = toRunOptions(*args, cfgOpt);
-        std::unique_ptr<LiveInputs> live;  // bound before the run, so a bad port fails at once
-        if (!args->listen.empty()) {
-            live = std::make_unique<LiveInputs>(args->listen);
-            live->attach(o);
-        }
+        const auto live = attachLiveInputs(*args, o);
         const RunResult r = runScene(o);
         printSummary(o, r);
         printLiveInputs(r);
@@ -221,11 +226,7 @@ void registerRunCommand(CLI::App& root, int& exitCode) {
     prof->callback([pargs, pcfgOpt, &exitCode] {
         RunOptions o = toRunOptions(*pargs, pcfgOpt);
         o.every = 0;
-        std::unique_ptr<LiveInputs> live;
-        if (!pargs->listen.empty()) {
-            live = std::make_unique<LiveInputs>(pargs->listen);
-            live->attach(o);
-        }
+        const auto live = attachLiveInputs(*pargs, o);
         const RunResult r = runScene(o);
         printSummary(o, r);
         printLiveInputs(r);

@@ -37,12 +37,7 @@ std::filesystem::path tempDir(const std::string& name) {
 }
 
 TEST(Listen, RecordsTheStreamAsACsvTheLoaderReadsBack) {
-    const Trajectory tr = loadTrajectory(skylit::testing::sharedTrajectory("acmi/simple-acmi.txt.acmi"));
-    const TrajectoryObject* obj = nullptr;
-    for (const auto& o : tr.objects)
-        if (o.id == "d01") obj = &o;
-    ASSERT_NE(obj, nullptr);
-    const TrajectoryInterpolator interp(*obj);
+    const TrajectoryInterpolator interp(skylit::testing::recordedFighter());
     std::vector<NetFdm> sent;
     for (std::uint32_t k = 0; k < 90; ++k)
         sent.push_back(skylit::testing::netFdmFromState(*interp.at(interp.start().plusSeconds(30.0 + k / 60.0)), k));

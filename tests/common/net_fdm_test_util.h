@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <numbers>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,14 @@ namespace skylit::testing {
 
 inline std::string sharedTrajectory(const std::string& rel) {
     return std::string(SKYLIT_SHARED_DIR) + "/data/trajectories/" + rel;
+}
+
+// The shared DCS recording's fighter "d01" (recorded attitude, about 250 m/s), loaded once.
+inline const sim::TrajectoryObject& recordedFighter() {
+    static const sim::Trajectory tr = sim::loadTrajectory(sharedTrajectory("acmi/simple-acmi.txt.acmi"));
+    for (const auto& o : tr.objects)
+        if (o.id == "d01") return o;
+    throw std::runtime_error("acmi/simple-acmi.txt.acmi: no object d01");
 }
 
 // The packet FlightGear would send for a state: angles in radians (floats, as on the wire),

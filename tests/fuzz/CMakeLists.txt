@@ -1,4 +1,4 @@
-# libFuzzer targets for the trajectory loaders: a separate, small CMake project (so the
+# libFuzzer targets for the trajectory loaders and the native-FDM packet parser: a separate, small CMake project (so the
 # main build is untouched) that builds skylit_sim with clang, ASan and UBSan, and one
 # fuzz_<loader> executable per loader. Off unless SKYLIT_FUZZ=ON; tests/fuzz/run.sh
 # configures, builds and runs them. Needs clang (14 is what the project installs).
@@ -32,3 +32,8 @@ foreach(loader acmi acmi_zip igc gpx csv detect)
   target_link_options(fuzz_${loader} PRIVATE -fsanitize=fuzzer)
   skylit_target_defaults(fuzz_${loader})
 endforeach()
+# The native-FDM packet parser and the live pose buffer (docs/live-input.md).
+add_executable(fuzz_net_fdm fuzz_net_fdm.cpp)
+target_link_libraries(fuzz_net_fdm PRIVATE skylit::sim)
+target_link_options(fuzz_net_fdm PRIVATE -fsanitize=fuzzer)
+skylit_target_defaults(fuzz_net_fdm)

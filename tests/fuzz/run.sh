@@ -13,7 +13,7 @@ build="${FUZZ_BUILD_DIR:-$root/build-fuzz}"
 seconds="${FUZZ_SECONDS:-30}"
 jobs="${FUZZ_JOBS:-2}"
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(acmi acmi_zip igc gpx csv detect)
+[ ${#targets[@]} -eq 0 ] && targets=(acmi acmi_zip igc gpx csv detect net_fdm)
 
 cmake -S "$here" -B "$build" -DSKYLIT_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_COMPILER="${CXX_FUZZ:-clang++}" >/dev/null
@@ -23,7 +23,7 @@ cmake --build "$build" -j"$jobs" --target $(printf 'fuzz_%s ' "${targets[@]}")
 # inputs faster), and a small zip is made from the F-14 recording.
 seeds="$build/seeds"
 rm -rf "$seeds"
-mkdir -p "$seeds"/{acmi,acmi_zip,igc,gpx,csv,detect}
+mkdir -p "$seeds"/{acmi,acmi_zip,igc,gpx,csv,detect,net_fdm}
 head -c 60000 "$mit/acmi/simple-acmi.txt.acmi" > "$seeds/acmi/f14-head.acmi"
 cp "$mit"/igc/* "$seeds/igc/"
 [ -d "$shared/gpx" ] && head -c 20000 "$shared/gpx/garmin_g1000_gpsbabel.gpx" > "$seeds/gpx/g1000.gpx"
@@ -38,6 +38,18 @@ PY
 [ -d "$shared/g1000-csv" ] && { printf '\x02'; head -c 20000 "$shared/g1000-csv/garmin_g1000.csv"; } > "$seeds/csv/g1000.csv"
 { printf '\x03'; cat "$mit/synthetic/opensky_states_synthetic.csv"; } > "$seeds/csv/opensky.csv"
 cp "$seeds"/acmi/* "$seeds"/acmi_zip/* "$seeds"/igc/0026.igc "$seeds/detect/"
+# Native-FDM seed: three valid v24 packets of a moving aircraft, each behind its 2-byte length.
+python3 - "$seeds/net_fdm/three-packets.bin" <<'PY'
+import struct, sys
+out = b""
+for k in range(3):
+    head = struct.pack(">II3d", 24, 0, 0.13 + k * 1e-6, 0.82, 1500.0)
+    floats = struct.pack(">22f", *([0.0, 0.1, 0.05, 4.0] + [0.0] * 7 + [300.0, 0.0, 0.0] + [0.0] * 8))
+    rest = bytes(408 - len(head) - len(floats))
+    pkt = head + floats + rest
+    out += struct.pack(">H", len(pkt)) + pkt
+open(sys.argv[1], "wb").write(out)
+PY
 
 mkdir -p "$build/artifacts" "$build/corpus"
 status=0

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <memory>
 #include <vector>
 
 #include "net_fdm_test_util.h"
@@ -22,16 +23,11 @@ constexpr std::int64_t kStepNs = 16'666'667;  // 60 Hz, as fgfs --native-fdm=...
 constexpr std::int64_t kLinkNs = 3'000'000;   // a constant network delay; it adds to the latency
 
 struct Replay {
-    Trajectory tr;
-    const TrajectoryObject* obj = nullptr;
     std::unique_ptr<TrajectoryInterpolator> interp;
     Instant t0;
     std::vector<NetFdm> packets;  // packet k is the state at t0 + k steps
     Replay() {
-        tr = loadTrajectory(skylit::testing::sharedTrajectory("acmi/simple-acmi.txt.acmi"));
-        for (const auto& o : tr.objects)
-            if (o.id == "d01") obj = &o;
-        interp = std::make_unique<TrajectoryInterpolator>(*obj);
+        interp = std::make_unique<TrajectoryInterpolator>(skylit::testing::recordedFighter());
         t0 = interp->start().plusSeconds(60.0);  // a minute in: airborne and manoeuvring
         for (std::uint32_t k = 0; k < 600; ++k) packets.push_back(netFdmFromState(truth(k * kStepNs), k));
     }
@@ -46,7 +42,6 @@ const Replay& replay() {
 
 TEST(LivePose, ReplayWithLossReorderAndDuplicatesMatchesTheRecording) {
     const Replay& r = replay();
-    ASSERT_NE(r.obj, nullptr);
     LivePoseBuffer buf;
     struct Arrival {
         std::size_t k;

@@ -68,12 +68,7 @@ TEST(NetFdmListener, PollNeverBlocksOnAnEmptySocket) {
 }
 
 TEST(NetFdmListener, LoopbackReplayWithLossReorderDuplicatesAndMalformedPackets) {
-    const Trajectory tr = loadTrajectory(skylit::testing::sharedTrajectory("acmi/simple-acmi.txt.acmi"));
-    const TrajectoryObject* obj = nullptr;
-    for (const auto& o : tr.objects)
-        if (o.id == "d01") obj = &o;
-    ASSERT_NE(obj, nullptr);
-    const TrajectoryInterpolator interp(*obj);
+    const TrajectoryInterpolator interp(skylit::testing::recordedFighter());
     const Instant t0 = interp.start().plusSeconds(60.0);
     constexpr std::int64_t stepNs = 16'666'667;  // the recording replayed at 60 Hz
     constexpr std::uint32_t kPackets = 240;

@@ -8,8 +8,11 @@
 // Time base: the receive time, in nanoseconds on the caller's clock (NetFdmListener uses the
 // kernel's CLOCK_REALTIME receive stamp). FGNetFDM v24 carries no sub-second sender time:
 // its cur_time is whole Unix seconds, too coarse to place 60 Hz packets, so it is not used
-// for timing. Arrival jitter therefore becomes pose error (speed x jitter, about 0.25 m at
-// 250 m/s per millisecond); on loopback and a LAN it is tens of microseconds.
+// for timing. A packet's place on the timeline (senderNs) is its receive time, except when
+// it arrives more than kLiveJitterToleranceNs later than its motion says (the chord from the
+// newest packet over the two packets' mean velocity, exact to second order): then it was
+// held up on the way, and the motion places it. Smaller arrival jitter becomes pose error
+// (speed x jitter: at most 0.25 m at 250 m/s); on loopback and a LAN it is microseconds.
 //
 // Order: a packet is Late (dropped, counted) when its receive stamp is earlier than the
 // newest one's, or when it lies behind the newest packet along the newest one's velocity
@@ -23,7 +26,8 @@
 // cubic Hermite in ECEF with the packets' own NED velocities (converted to ECEF), attitude by
 // shortest-arc slerp of the ecefFromBody quaternions (sim/trajectory_interp.h's hermite and
 // slerpShortest). Accuracy: that of the Hermite with exact end velocities, h^4 |p''''|/384
-// (micrometres at 60 Hz), plus the arrival jitter above. Extrapolation: position + velocity *
+// (micrometres at 60 Hz), plus the arrival jitter above; tested on a replayed DCS recording
+// with loss, reordering and duplicates: 4 mm and 0.011 deg (tests/sim/test_live_pose.cpp). Extrapolation: position + velocity *
 // dt with dt at most maxExtrapolationNs, attitude held (the Euler rates are not integrated:
 // 200 ms at 10 deg/s is 2 deg, and a wrong guess there is worse than a still one).
 // Memory: capacity packets, whatever the sender does.

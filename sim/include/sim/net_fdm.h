@@ -89,8 +89,8 @@ static_assert(offsetof(NetFdm, num_wheels) == 304 && offsetof(NetFdm, cur_time) 
 static_assert(offsetof(NetFdm, spoilers) == 404);
 
 // Why a packet was dropped. The first four are parseNetFdm's; Late and Duplicate are the
-// pose buffer's (sim/live_pose.h); QueueFull is the listener's (more arrived in one poll
-// than it takes).
+// pose buffer's (sim/live_pose.h); QueueFull is the listener's (the kernel's receive buffer
+// overflowed before the datagram was read, as SO_RXQ_OVFL reports).
 enum class NetFdmDrop : std::uint8_t {
     WrongSize,       // not 408 bytes
     UnknownVersion,  // not 24 or 25
@@ -98,7 +98,7 @@ enum class NetFdmDrop : std::uint8_t {
     OutOfRange,      // |lat| > pi/2, |lon| > pi, altitude, angles or speeds beyond the limits above
     Late,            // older than the newest accepted packet (out of order)
     Duplicate,       // the same bytes as an accepted packet still in the buffer
-    QueueFull,       // the per-poll bound was reached; left for the next poll would grow memory
+    QueueFull,       // dropped by the kernel: its receive buffer was full
     Count_
 };
 inline constexpr std::size_t kNetFdmDropKinds = static_cast<std::size_t>(NetFdmDrop::Count_);
