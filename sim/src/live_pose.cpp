@@ -3,6 +3,7 @@
 #include "sim/live_pose.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <numbers>
@@ -60,12 +61,22 @@ std::optional<NetFdmDrop> LivePoseBuffer::push(const NetFdm& p, std::int64_t rec
             const glm::dvec3 vMean = (newest.ecefVelocityMps + next.ecefVelocityMps) * 0.5;
             const double vMean2 = glm::dot(vMean, vMean);
             if (vMean2 >= kLiveReorderMinSpeedMps * kLiveReorderMinSpeedMps) {
-                const double hS = glm::dot(chord, vMean) / vMean2;
+                // The sender's sim time need not run at the wall clock's rate (a simulator
+                // that falls behind, a time warp): the send interval on the receive clock is
+                // the motion's interval times the median ratio of recent on-time arrivals.
+                const double motionS = glm::dot(chord, vMean) / vMean2;
+                const double hS = motionS * clockRatio();
                 const double arrivalGapS = seconds(receiveNs - newest.senderNs);
                 // A reposition or a sim reset breaks the motion; then the arrival stands.
                 if (hS > 0 && arrivalGapS - hS > seconds(kLiveJitterToleranceNs) &&
                     arrivalGapS - hS < kLiveMaxTimingMismatchS)
                     next.senderNs = newest.senderNs + static_cast<std::int64_t>(std::llround(hS * 1e9));
+                // Every arrival pair samples the clock ratio; the median keeps held-up ones out.
+                const double ratio = motionS > 0 ? seconds(receiveNs - newest.receiveNs) / motionS : 0.0;
+                if (ratio > 0.1 && ratio < 10) {
+                    if (ratios_.size() >= kRatioSamples) ratios_.pop_front();
+                    ratios_.push_back(ratio);
+                }
             }
         }
         if (next.senderNs <= newest.senderNs) next.senderNs = newest.senderNs + 1;
@@ -76,6 +87,15 @@ std::optional<NetFdmDrop> LivePoseBuffer::push(const NetFdm& p, std::int64_t rec
     if (ring_.size() >= options_.capacity) ring_.pop_front();
     ring_.push_back(next);
     return std::nullopt;
+}
+
+double LivePoseBuffer::clockRatio() const {
+    if (ratios_.empty()) return 1.0;
+    std::array<double, kRatioSamples> sorted{};
+    std::copy(ratios_.begin(), ratios_.end(), sorted.begin());
+    const auto n = static_cast<std::ptrdiff_t>(ratios_.size());
+    std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.begin() + n);
+    return sorted[static_cast<std::size_t>(n / 2)];
 }
 
 std::optional<LivePose> LivePoseBuffer::peek(std::int64_t renderNs) const {

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <random>
 #include <vector>
 
 #include "net_fdm_test_util.h"
@@ -20,7 +21,9 @@ using skylit::testing::angleBetweenDeg;
 using skylit::testing::netFdmFromState;
 
 constexpr std::int64_t kStepNs = 16'666'667;  // 60 Hz, as fgfs --native-fdm=...,60,...
-constexpr std::int64_t kLinkNs = 3'000'000;   // a constant network delay; it adds to the latency
+constexpr std::int64_t kLinkNs = 3'000'000;
+
+double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }   // a constant network delay; it adds to the latency
 
 struct Replay {
     std::unique_ptr<TrajectoryInterpolator> interp;
@@ -105,6 +108,42 @@ TEST(LivePose, ReplayWithLossReorderAndDuplicatesMatchesTheRecording) {
     // (the aircraft flies at about 250 m/s here); float angles on the wire are 2e-5 deg.
     EXPECT_LT(maxPosM, 0.05);
     EXPECT_LT(maxAttDeg, 0.05);
+}
+
+// A sender whose sim time runs at 0.8 of the wall clock (a simulator falling behind), with
+// +-2 ms of arrival jitter: the timeline must follow the arrivals, not the motion, so the
+// render instant stays between packets (a timeline built from the motion alone would fall
+// 4 ms further behind per packet and end in extrapolation and hold).
+TEST(LivePose, ASlowSenderIsFollowedOnTheArrivalClock) {
+    const Replay& r = replay();
+    LivePoseBuffer buf;
+    std::mt19937 rng(3);
+    std::uniform_int_distribution<std::int64_t> jitter(-2'000'000, 2'000'000);
+    const std::int64_t wallStepNs = kStepNs * 5 / 4;
+    std::vector<std::int64_t> arrivalNs;
+    for (std::int64_t k = 0; k < 450; ++k)
+        arrivalNs.push_back(std::max(arrivalNs.empty() ? 0 : arrivalNs.back() + 1, k * wallStepNs + jitter(rng)));
+    std::size_t next = 0;
+    long shown = 0, interpolated = 0;
+    double maxLagS = 0;
+    for (std::int64_t render = 0; render < 400 * wallStepNs; render += 11'111'111) {
+        while (next < arrivalNs.size() && arrivalNs[next] <= render) {
+            ASSERT_FALSE(buf.push(r.packets[next], arrivalNs[next]));
+            ++next;
+        }
+        if (render < 200'000'000) continue;
+        const auto pose = buf.sample(render);
+        ASSERT_TRUE(pose);
+        ++shown;
+        interpolated += pose->mode == LivePoseMode::Interpolated;
+        maxLagS = std::max(maxLagS, seconds(buf.packets().back().receiveNs - buf.packets().back().senderNs));
+    }
+    std::printf("slow sender: %ld of %ld frames interpolated, timeline at most %.1f ms behind the arrivals\n",
+                interpolated, shown, maxLagS * 1e3);
+    EXPECT_EQ(interpolated, shown);
+    // A packet placed by its motion lags its arrival; runs of late arrivals add up (21 ms
+    // measured with this jitter), and the render delay must cover it.
+    EXPECT_LT(maxLagS, kLiveRenderDelayNs * 1e-9);
 }
 
 TEST(LivePose, ExtrapolatesWithVelocityForABoundedHorizonThenHolds) {

@@ -10,8 +10,11 @@
 // its cur_time is whole Unix seconds, too coarse to place 60 Hz packets, so it is not used
 // for timing. A packet's place on the timeline (senderNs) is its receive time, except when
 // it arrives more than kLiveJitterToleranceNs later than its motion says (the chord from the
-// newest packet over the two packets' mean velocity, exact to second order): then it was
-// held up on the way, and the motion places it. Smaller arrival jitter becomes pose error
+// newest packet over the two packets' mean velocity, exact to second order, scaled by the
+// median ratio of arrival to motion intervals over the last 15 on-time pairs, so that a
+// sender whose sim time runs slower or faster than the wall clock is followed): then it was
+// held up on the way, and the motion places it. The timeline thus stays at or before the
+// arrivals and re-anchors on every packet that comes on time. Smaller arrival jitter becomes pose error
 // (speed x jitter: at most 0.25 m at 250 m/s); on loopback and a LAN it is microseconds.
 //
 // Order: a packet is Late (dropped, counted) when its receive stamp is earlier than the
@@ -124,6 +127,10 @@ private:
     LivePoseOptions options_;
     std::deque<LivePacket> ring_;
     LivePoseStats stats_;
+    // Receive interval / motion interval of recent pairs of on-time packets, and their median.
+    static constexpr std::size_t kRatioSamples = 15;
+    std::deque<double> ratios_;
+    double clockRatio() const;
 };
 
 }  // namespace skylit::sim
