@@ -79,6 +79,9 @@ std::optional<NetFdmDrop> LivePoseBuffer::push(const NetFdm& p, std::int64_t rec
                 }
             }
         }
+        // Runs of late arrivals would let the timeline walk away from the clock; half the render
+        // delay is as far as it may lag, so the render instant stays among the packets.
+        next.senderNs = std::max(next.senderNs, receiveNs - options_.renderDelayNs / 2);
         if (next.senderNs <= newest.senderNs) next.senderNs = newest.senderNs + 1;
         // q and -q are one rotation: keep the ring sign-continuous so slerp takes the short arc
         // without a test per sample.

@@ -143,7 +143,7 @@ TEST(LivePose, ASlowSenderIsFollowedOnTheArrivalClock) {
     EXPECT_EQ(interpolated, shown);
     // A packet placed by its motion lags its arrival; runs of late arrivals add up (21 ms
     // measured with this jitter), and the render delay must cover it.
-    EXPECT_LT(maxLagS, kLiveRenderDelayNs * 1e-9);
+    EXPECT_LE(maxLagS, kLiveRenderDelayNs * 0.5e-9);
 }
 
 TEST(LivePose, ExtrapolatesWithVelocityForABoundedHorizonThenHolds) {

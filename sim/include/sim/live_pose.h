@@ -13,8 +13,9 @@
 // newest packet over the two packets' mean velocity, exact to second order, scaled by the
 // median ratio of arrival to motion intervals over the last 15 on-time pairs, so that a
 // sender whose sim time runs slower or faster than the wall clock is followed): then it was
-// held up on the way, and the motion places it. The timeline thus stays at or before the
-// arrivals and re-anchors on every packet that comes on time. Smaller arrival jitter becomes pose error
+// held up on the way, and the motion places it, at most half the render delay before its
+// arrival. The timeline thus stays at or before the arrivals, within that bound, and
+// re-anchors on every packet that comes on time. Smaller arrival jitter becomes pose error
 // (speed x jitter: at most 0.25 m at 250 m/s); on loopback and a LAN it is microseconds.
 //
 // Order: a packet is Late (dropped, counted) when its receive stamp is earlier than the
