@@ -249,7 +249,8 @@ RunResult runScene(const RunOptions& o) {
             world.step(tf);  // replayed for the chase camera's history, not drawn
             continue;
         }
-        const scene::Snapshot snap = world.snapshot(tf);
+        scene::Snapshot snap = world.snapshot(tf);
+        if (o.snapshotHook) o.snapshotHook(world, snap);
         render::FrameDesc desc = render::frameFromSnapshot(snap);
         const double sceneMs = msSince(t1);
 
@@ -333,6 +334,7 @@ RunResult runScene(const RunOptions& o) {
         }
     }
     result.rssEndKiB = residentKiB();
+    if (o.finishHook) o.finishHook(result);
     if (video) {
         video->finish();
         result.written.push_back((o.out / "run.mp4").string());
