@@ -1,5 +1,5 @@
 # skylit: a C++ scene module for flight and VR simulation.
-# Modules depend one way, sim <- scene <- render <- app; each links its third-party
+# Modules depend one way, sim <- scene <- render <- embed <- app; each links its third-party
 # libraries privately so that a back-edge or a leaked dependency fails to build.
 cmake_minimum_required(VERSION 3.25)
 project(skylit VERSION 0.1.0 LANGUAGES CXX)
@@ -33,6 +33,7 @@ find_package(nlohmann_json CONFIG REQUIRED)
 add_subdirectory(sim)
 add_subdirectory(scene)
 add_subdirectory(render)
+add_subdirectory(embed)
 add_subdirectory(app)
 add_subdirectory(models)
 

@@ -4,7 +4,7 @@ list(FILTER APP_LIB_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(skylit_app STATIC ${APP_LIB_SOURCES})
 add_library(skylit::app ALIAS skylit_app)
 target_include_directories(skylit_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(skylit_app PUBLIC skylit::render skylit::scene skylit::sim
+target_link_libraries(skylit_app PUBLIC skylit::embed skylit::render skylit::scene skylit::sim
   PRIVATE PNG::PNG CLI11::CLI11 nlohmann_json::nlohmann_json)
 skylit_target_defaults(skylit_app)
 

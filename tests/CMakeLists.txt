@@ -3,7 +3,7 @@
 # the shared third-party recordings are read from ../shared via SKYLIT_SHARED_DIR.
 include(GoogleTest)
 set(SKYLIT_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder beside the checkout")
-foreach(mod sim scene render app)
+foreach(mod sim scene render embed app)
   file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${mod}/*.cpp)
   if(_srcs)
     add_executable(test_${mod} ${_srcs})
@@ -18,6 +18,11 @@ foreach(mod sim scene render app)
     gtest_discover_tests(test_${mod} NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endif()
 endforeach()
+# embed links the lower modules privately; its tests also reach them (and app, to compare
+# the API's frames with those of `skylit run`).
+if(TARGET test_embed)
+  target_link_libraries(test_embed PRIVATE skylit::render skylit::scene skylit::sim skylit::app)
+endif()
 if(TARGET test_sim)
   target_include_directories(test_sim PRIVATE ${GeographicLib_INCLUDE_DIRS})
   target_link_libraries(test_sim PRIVATE ${GeographicLib_LIBRARIES})

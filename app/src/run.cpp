@@ -13,7 +13,7 @@
 #include <thread>
 #include <unordered_map>
 
-#include "app/governor.h"
+#include "embed/governor.h"
 #include "app/image_error.h"
 #include "app/png_io.h"
 #include "app/profile.h"

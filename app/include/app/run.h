@@ -26,10 +26,17 @@
 #include <string>
 #include <vector>
 
-#include "app/governor.h"
+#include "embed/governor.h"
 #include "render/renderer.h"
 
 namespace skylit::app {
+
+// The governor moved down to the embedding layer (embed/governor.h) so that the library
+// API can run it too; the app keeps using it by its old names.
+using embed::Governor;
+using embed::GovernorEvent;
+using embed::GovernorOptions;
+using embed::kGovernorTiers;
 
 struct RunOptions {
     std::filesystem::path config;  // scene file; empty (or embedded) runs embeddedDefaultScene()

@@ -1,14 +1,14 @@
-// The frame-budget governor (app/governor.h): the online cost line, far/small objects
+// The frame-budget governor (embed/governor.h): the online cost line, far/small objects
 // degraded first, hysteresis (a reversal waits holdFrames), and nothing changed while the
 // frame fits.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "app/governor.h"
+#include "embed/governor.h"
 #include "scene/world.h"
 
-namespace skylit::app {
+namespace skylit::embed {
 namespace {
 
 TEST(OnlineLine, RecoversAStraightLineAndFallsBackToTheRatio) {
@@ -106,4 +106,4 @@ TEST(Governor, FarAndSmallObjectsLoseFirstAndReversalsWaitTheHold) {
 }
 
 }  // namespace
-}  // namespace skylit::app
+}  // namespace skylit::embed

@@ -1,6 +1,6 @@
 // The frame-budget governor: per-object tiers from screen size and an online-calibrated
-// cost model, with hysteresis (app/governor.h states the model and the policy).
-#include "app/governor.h"
+// cost model, with hysteresis (embed/governor.h states the model and the policy).
+#include "embed/governor.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 
 #include "render/snapshot.h"
 
-namespace skylit::app {
+namespace skylit::embed {
 
 namespace {
 
@@ -215,4 +215,4 @@ void Governor::observe(const render::FrameStats& stats, double nonRenderMs) {
     otherMs_ = 0.9 * otherMs_ + 0.1 * other;
 }
 
-}  // namespace skylit::app
+}  // namespace skylit::embed

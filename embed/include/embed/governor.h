@@ -40,7 +40,7 @@
 #include "render/types.h"
 #include "scene/lod.h"
 
-namespace skylit::app {
+namespace skylit::embed {
 
 inline constexpr int kGovernorTiers = 4;
 
@@ -126,4 +126,4 @@ class Governor {
     std::vector<std::uint32_t> perTier_;
 };
 
-}  // namespace skylit::app
+}  // namespace skylit::embed
