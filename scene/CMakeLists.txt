@@ -3,7 +3,7 @@
 file(GLOB_RECURSE SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(skylit_scene STATIC ${SCENE_SOURCES})
 add_library(skylit::scene ALIAS skylit_scene)
-target_include_directories(skylit_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+target_include_directories(skylit_scene PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(skylit_scene PUBLIC skylit::sim glm::glm
   PRIVATE OpenMeshCore OpenMeshTools tomlplusplus::tomlplusplus)

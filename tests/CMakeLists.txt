@@ -27,3 +27,18 @@ if(TARGET test_sim)
   target_include_directories(test_sim PRIVATE ${GeographicLib_INCLUDE_DIRS})
   target_link_libraries(test_sim PRIVATE ${GeographicLib_LIBRARIES})
 endif()
+
+# The installed package: `cmake --install` to a temporary prefix, then examples/embed built
+# against it with find_package(skylit) and run (tests/install/test_installed_package.cmake).
+# Single-config generators only (the build type is passed on to the example).
+add_executable(check_png ${CMAKE_CURRENT_SOURCE_DIR}/install/check_png.cpp)
+target_link_libraries(check_png PRIVATE skylit::app)
+skylit_target_defaults(check_png)
+add_test(NAME Install.ExampleAgainstInstalledPackage
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+    -DCXX=${CMAKE_CXX_COMPILER} -DGENERATOR=${CMAKE_GENERATOR} -DSANITIZE=${SKYLIT_SANITIZE}
+    -DCHECK_PNG=$<TARGET_FILE:check_png>
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/test_installed_package.cmake)
+set_tests_properties(Install.ExampleAgainstInstalledPackage PROPERTIES TIMEOUT 300)

@@ -8,19 +8,14 @@
 #include <string>
 
 #include "sim/error.h"
+#include "skylit/skylit.h"
 
 namespace skylit::app {
 
 void writePng(const std::filesystem::path& path, int w, int h, const std::uint32_t* rgba) {
-    png_image image;
-    std::memset(&image, 0, sizeof image);
-    image.version = PNG_IMAGE_VERSION;
-    image.width = static_cast<png_uint_32>(w);
-    image.height = static_cast<png_uint_32>(h);
-    image.format = PNG_FORMAT_RGBA;
-    if (!png_image_write_to_file(&image, path.c_str(), 0, rgba, 0, nullptr)) {
-        throw std::runtime_error("cannot write PNG " + path.string() + ": " + image.message);
-    }
+    // One encoder for the library and the command line (embed/src/png.cpp).
+    const std::size_t bytes = 4 * static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+    skylit::writePng(path, w, h, {reinterpret_cast<const std::uint8_t*>(rgba), bytes}, 4 * static_cast<std::size_t>(w));
 }
 
 std::vector<std::uint32_t> readPng(const std::filesystem::path& path, int& w, int& h) {

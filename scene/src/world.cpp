@@ -331,9 +331,10 @@ Snapshot World::snapshot(sim::Instant t) {
 
     // While the target is hidden (a recorded gap) the camera stays on its last pose; before
     // it was ever seen, on the scene origin, level and facing north.
-    const ObjectState& target = s.objects[cameraTarget_];
-    if (target.visible) {
-        lastTargetPose_ = target.pose;
+    // A World may have no objects (a scene built in code through the library API adds its
+    // own): then the camera stays on the origin.
+    if (cameraTarget_ < s.objects.size() && s.objects[cameraTarget_].visible) {
+        lastTargetPose_ = s.objects[cameraTarget_].pose;
     } else if (!lastTargetPose_) {
         BodyPose origin;
         origin.ecefM = frame_.originEcefM;
