@@ -42,7 +42,8 @@ struct Scene::Impl {
 
     void checkId(ObjectId id) const;
     void checkNewObject(const std::string& name, double scale) const;
-    ObjectId addState(const std::string& name, scene::TriangleMesh mesh, const scene::Material& material, double scale);
+    ObjectId addState(const std::string& name, scene::TriangleMesh mesh,
+                      const scene::Material& material, double scale);
     // The frame at the current time: World's snapshot with the caller's poses, objects and
     // camera put in. Advances the chase camera's lag.
     scene::Snapshot snapshot();
@@ -51,12 +52,12 @@ struct Scene::Impl {
     scene::World world;  // the file's objects (none for a scene built in code)
     scene::SceneFrame frame;
     sim::Instant t;
-    std::vector<std::string> names;             // per id: the file's, then the added ones
-    std::vector<Override> objects;              // per id
+    std::vector<std::string> names;               // per id: the file's, then the added ones
+    std::vector<Override> objects;                // per id
     std::vector<scene::ObjectState> addedStates;  // per added object, in id order
     std::vector<std::unique_ptr<scene::TriangleMesh>> meshes;  // of the added objects
-    std::optional<scene::CameraPose> camera;     // setCamera's; empty: the file's
-    std::optional<scene::CameraRig> rig;         // the file's camera, following posed targets
+    std::optional<scene::CameraPose> camera;                   // setCamera's; empty: the file's
+    std::optional<scene::CameraRig> rig;  // the file's camera, following posed targets
     std::optional<scene::BodyPose> lastTargetPose;
 };
 

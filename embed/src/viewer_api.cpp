@@ -21,31 +21,41 @@ static_assert(std::endian::native == std::endian::little,
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+double msSince(Clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
 
 render::ShadingMode modeOf(Shading s) {
     switch (s) {
-        case Shading::Flat: return render::ShadingMode::Flat;
-        case Shading::Gouraud: return render::ShadingMode::Gouraud;
-        case Shading::Phong: return render::ShadingMode::Phong;
-        case Shading::LightTex: return render::ShadingMode::LightTex;
-        case Shading::LightTexSplit: return render::ShadingMode::LightTexSplit;
+        case Shading::Flat:
+            return render::ShadingMode::Flat;
+        case Shading::Gouraud:
+            return render::ShadingMode::Gouraud;
+        case Shading::Phong:
+            return render::ShadingMode::Phong;
+        case Shading::LightTex:
+            return render::ShadingMode::LightTex;
+        case Shading::LightTexSplit:
+            return render::ShadingMode::LightTexSplit;
     }
-    throw Error("ViewerOptions.shading = " + std::to_string(static_cast<int>(s)) + ": expected a Shading value");
+    throw Error("ViewerOptions.shading = " + std::to_string(static_cast<int>(s)) +
+                ": expected a Shading value");
 }
 
 ViewerOptions checkedOptions(const ViewerOptions& o) {
     const auto side = [](int v, const char* what) {
         if (v < 1 || v > scene::kMaxOutputPx)
-            throw Error(std::string("ViewerOptions.") + what + " = " + std::to_string(v) + ": expected [1, " +
-                        std::to_string(scene::kMaxOutputPx) + "] pixels");
+            throw Error(std::string("ViewerOptions.") + what + " = " + std::to_string(v) +
+                        ": expected [1, " + std::to_string(scene::kMaxOutputPx) + "] pixels");
     };
     side(o.width, "width");
     side(o.height, "height");
     if (o.threads < 0 || o.threads > 1024)
-        throw Error("ViewerOptions.threads = " + std::to_string(o.threads) + ": expected 0 (all cores) to 1024");
+        throw Error("ViewerOptions.threads = " + std::to_string(o.threads) +
+                    ": expected 0 (all cores) to 1024");
     if (!(o.budgetMs > 0.0 && o.budgetMs <= 10000.0))
-        throw Error("ViewerOptions.budgetMs = " + std::to_string(o.budgetMs) + ": expected a value in (0, 10000]");
+        throw Error("ViewerOptions.budgetMs = " + std::to_string(o.budgetMs) +
+                    ": expected a value in (0, 10000]");
     (void)modeOf(o.shading);
     return o;
 }
@@ -96,23 +106,24 @@ void Viewer::Impl::frame(Scene& scene) {
         // Untimed in run.cpp's warm-up; here the first frame pays for the LOD chains.
         if (frameIndex == 0) governor->prepare(desc);
         events.clear();
-        const double wallUs = std::chrono::duration<double, std::micro>(Clock::now() - created).count();
+        const double wallUs =
+            std::chrono::duration<double, std::micro>(Clock::now() - created).count();
         governor->apply(desc, frameIndex, wallUs, events);
         s.governorMs = msSince(tg);
         s.objectsPerTier = governor->objectsPerTier();
         s.predictedMs = governor->predictedMs();
         for (const embed::GovernorEvent& e : events)
-            s.decisions.push_back({e.objectId, e.fromTier, e.toTier, e.projectedPx, e.predictedMs, e.reason});
+            s.decisions.push_back(
+                {e.objectId, e.fromTier, e.toTier, e.projectedPx, e.predictedMs, e.reason});
     } else {
         for (const render::DrawItem& item : desc.items) {
             if (item.id != render::kGroundObjectId) ++s.objectsPerTier[0];
         }
     }
 
-    const render::FrameStats& r =
-        translateErrors([&]() -> const render::FrameStats& {
-            return renderer.render(desc, options.width, options.height, target);
-        });
+    const render::FrameStats& r = translateErrors([&]() -> const render::FrameStats& {
+        return renderer.render(desc, options.width, options.height, target);
+    });
     if (governor) governor->observe(r, s.sceneMs + s.governorMs);
     s.objectsMs = r.objectsMs;
     s.verticesMs = r.verticesMs;
@@ -130,7 +141,9 @@ void Viewer::Impl::frame(Scene& scene) {
     ++frameIndex;
 }
 
-Scene::Impl& Viewer::sceneImpl(Scene& scene) { return *scene.impl_; }
+Scene::Impl& Viewer::sceneImpl(Scene& scene) {
+    return *scene.impl_;
+}
 
 Viewer::Viewer(const ViewerOptions& options) : impl_(std::make_unique<Impl>(options)) {}
 Viewer::~Viewer() = default;
@@ -142,22 +155,25 @@ const FrameStats& Viewer::render(Scene& scene) {
     return impl_->stats;
 }
 
-const FrameStats& Viewer::render(Scene& scene, std::span<std::uint8_t> rgba, std::size_t strideBytes) {
+const FrameStats& Viewer::render(Scene& scene, std::span<std::uint8_t> rgba,
+                                 std::size_t strideBytes) {
     const std::size_t w = static_cast<std::size_t>(impl_->options.width);
     const std::size_t h = static_cast<std::size_t>(impl_->options.height);
     const std::size_t rowBytes = 4 * w;
     if (strideBytes < rowBytes)
-        throw Error("render: strideBytes = " + std::to_string(strideBytes) + ": expected at least 4 * width = " +
-                    std::to_string(rowBytes));
+        throw Error("render: strideBytes = " + std::to_string(strideBytes) +
+                    ": expected at least 4 * width = " + std::to_string(rowBytes));
     const std::size_t need = (h - 1) * strideBytes + rowBytes;
     if (rgba.size() < need)
-        throw Error("render: the buffer has " + std::to_string(rgba.size()) + " bytes: expected at least " +
-                    std::to_string(need) + " for " + std::to_string(w) + "x" + std::to_string(h) + " at stride " +
+        throw Error("render: the buffer has " + std::to_string(rgba.size()) +
+                    " bytes: expected at least " + std::to_string(need) + " for " +
+                    std::to_string(w) + "x" + std::to_string(h) + " at stride " +
                     std::to_string(strideBytes));
     impl_->frame(scene);
     const auto tc = Clock::now();
     const std::span<const std::uint8_t> src = framebuffer();
-    for (std::size_t y = 0; y < h; ++y) std::memcpy(rgba.data() + y * strideBytes, src.data() + y * rowBytes, rowBytes);
+    for (std::size_t y = 0; y < h; ++y)
+        std::memcpy(rgba.data() + y * strideBytes, src.data() + y * rowBytes, rowBytes);
     impl_->stats.copyMs = msSince(tc);
     impl_->stats.totalMs += impl_->stats.copyMs;
     return impl_->stats;
@@ -169,13 +185,20 @@ std::span<const std::uint8_t> Viewer::framebuffer() const {
     return {reinterpret_cast<const std::uint8_t*>(c.data()), c.size() * sizeof(std::uint32_t)};
 }
 
-int Viewer::width() const { return impl_->options.width; }
-int Viewer::height() const { return impl_->options.height; }
-const FrameStats& Viewer::lastStats() const { return impl_->stats; }
+int Viewer::width() const {
+    return impl_->options.width;
+}
+int Viewer::height() const {
+    return impl_->options.height;
+}
+const FrameStats& Viewer::lastStats() const {
+    return impl_->stats;
+}
 
 std::string Viewer::tierName(int tier) {
     if (tier < 0 || tier >= embed::kGovernorTiers)
-        throw Error("tierName(" + std::to_string(tier) + "): expected 0 to " + std::to_string(embed::kGovernorTiers - 1));
+        throw Error("tierName(" + std::to_string(tier) + "): expected 0 to " +
+                    std::to_string(embed::kGovernorTiers - 1));
     return embed::Governor::tierName(tier);
 }
 

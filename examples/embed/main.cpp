@@ -1,18 +1,18 @@
 // The smallest embedding of skylit: a scene built in code (an airliner banking over Zurich
 // airport on a June morning), one camera pose, one frame rendered into our own buffer and
 // written to a PNG. Usage: embed_example [OUT.png]
+#include <skylit/skylit.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <vector>
-
-#include <skylit/skylit.h>
 
 int main(int argc, char** argv) {
     const std::filesystem::path out = argc > 1 ? argv[1] : "frame.png";
     try {
         skylit::SceneSettings settings;
-        settings.origin = {47.458, 8.548, 420.0};        // Zurich airport, metres above WGS84
-        settings.time = {2024, 6, 21, 10, 30, 0.0};     // UTC: the sun high in the south-east
+        settings.origin = {47.458, 8.548, 420.0};    // Zurich airport, metres above WGS84
+        settings.time = {2024, 6, 21, 10, 30, 0.0};  // UTC: the sun high in the south-east
         settings.groundHeightM = 420.0;
         skylit::Scene scene(settings);
 
@@ -35,9 +35,12 @@ int main(int argc, char** argv) {
         const skylit::FrameStats& s = viewer.render(scene, rgba, stride);
         skylit::writePng(out, options.width, options.height, rgba, stride);
 
-        std::printf("%s: %llu triangles binned, %llu pixels shaded, %.2f ms (tiles %.2f ms); sun %.1f deg up\n",
-                    out.string().c_str(), static_cast<unsigned long long>(s.trianglesBinned),
-                    static_cast<unsigned long long>(s.pixelsShaded), s.totalMs, s.tilesMs, scene.sunElevationDeg());
+        std::printf(
+            "%s: %llu triangles binned, %llu pixels shaded, %.2f ms (tiles %.2f ms); sun %.1f deg "
+            "up\n",
+            out.string().c_str(), static_cast<unsigned long long>(s.trianglesBinned),
+            static_cast<unsigned long long>(s.pixelsShaded), s.totalMs, s.tilesMs,
+            scene.sunElevationDeg());
         return 0;
     } catch (const skylit::Error& e) {
         std::fprintf(stderr, "embed_example: %s\n", e.what());

@@ -11,9 +11,9 @@
 ///     skylit::Viewer viewer(scene.viewerOptions());                  // size from the file
 ///     for (;;) {
 ///         scene.setTimeUtc(utcNow);                                  // moves the sun
-///         scene.setPose(jet, {{47.3, 8.5, 1500.0}, {0.0, 0.05, 1.2}}); // lat, lon, h; roll, pitch, yaw
-///         scene.setCamera(eyePose, 50.0);                            // vertical fov, degrees
-///         const skylit::FrameStats& s = viewer.render(scene, myRgba, myStrideBytes);
+///         scene.setPose(jet, {{47.3, 8.5, 1500.0}, {0.0, 0.05, 1.2}}); // lat, lon, h; roll,
+///         pitch, yaw scene.setCamera(eyePose, 50.0);                            // vertical fov,
+///         degrees const skylit::FrameStats& s = viewer.render(scene, myRgba, myStrideBytes);
 ///     }
 ///
 /// Units and frames. Positions are WGS84: geodetic (latitude, longitude in degrees, height
@@ -66,7 +66,7 @@ namespace skylit {
 /// Bad input to the API. what() says what was given and what was expected, naming the file
 /// and line for scene files.
 class Error : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
@@ -101,8 +101,9 @@ struct Quaternion {
 /// A pose given in ECEF (WGS84, metres): the body origin and ecefFromBody, the rotation
 /// taking body-axis components to ECEF components.
 struct EcefPose {
-    double xM = 0.0, yM = 0.0, zM = 0.0;
-    Quaternion ecefFromBody;
+    double xM = 0.0, yM = 0.0,
+           zM = 0.0;          ///< Earth-centred, Earth-fixed, metres, each in [-1e9, 1e9]
+    Quaternion ecefFromBody;  ///< body axes (x forward, y right, z down) to ECEF
 };
 
 /// A UTC instant, years 1950 to 2100. second in [0, 61) (60.x only within a leap second).
@@ -128,8 +129,8 @@ struct Material {
 /// gives metres) and body axes (x forward, y right, z down); triangles wind
 /// counter-clockwise seen from outside (back faces are culled).
 struct Mesh {
-    std::vector<float> positions;        ///< x, y, z per vertex
-    std::vector<float> normals;          ///< x, y, z per vertex; empty: computed (creases at 35 deg)
+    std::vector<float> positions;  ///< x, y, z per vertex
+    std::vector<float> normals;    ///< x, y, z per vertex; empty: computed (creases at 35 deg)
     std::vector<std::uint32_t> indices;  ///< three vertex indices per triangle
 };
 
@@ -152,7 +153,7 @@ struct SceneSettings {
 /// What a Viewer draws: size, threads, shading, and the frame-budget governor.
 struct ViewerOptions {
     int width = 1280, height = 720;  ///< pixels, [1, 8192] each
-    int threads = 0;                 ///< render workers; 0: one per hardware thread
+    int threads = 0;                 ///< render workers, [0, 1024]; 0: one per hardware thread
     Shading shading = Shading::LightTexSplit;  ///< every object's mode (the governor may lower it)
     /// The governor (docs/run.md) picks each object's shading and level of detail to keep
     /// the predicted frame time under budgetMs, from measured times; its frames therefore
@@ -185,15 +186,16 @@ struct FrameStats {
     std::uint64_t objectsDrawn = 0, objectsCulled = 0;
     std::uint64_t trianglesIn = 0, trianglesBinned = 0, pixelsShaded = 0;
     double predictedMs = 0.0;  ///< the governor's prediction of renderMs and the rest (0 when off)
-    std::vector<std::uint32_t> objectsPerTier;  ///< objects (not the ground) at each tier; all at 0 when off
-    std::vector<GovernorDecision> decisions;    ///< this frame's, empty when off
+    std::vector<std::uint32_t>
+        objectsPerTier;  ///< objects (not the ground) at each tier; all at 0 when off
+    std::vector<GovernorDecision> decisions;  ///< this frame's, empty when off
 };
 
 class Viewer;
 
 /// What exists and where: objects, time, camera. Movable, not copyable.
 class Scene {
-public:
+  public:
     /// An empty scene built in code; add objects with addObject. Throws Error for settings
     /// out of range.
     explicit Scene(const SceneSettings& settings = {});
@@ -201,9 +203,11 @@ public:
     /// applied first (as `skylit run --set`). Objects keep the motion the file gives them
     /// until setPose is called for them; the camera is the file's until setCamera. Throws
     /// Error naming file:line:col for a missing or bad file, model or recording.
-    static Scene fromFile(const std::filesystem::path& tomlFile, const std::vector<std::string>& overrides = {});
+    static Scene fromFile(const std::filesystem::path& tomlFile,
+                          const std::vector<std::string>& overrides = {});
     /// The same from text: `name` is used in messages, `baseDir` resolves relative paths.
-    static Scene fromToml(std::string_view text, const std::string& name, const std::filesystem::path& baseDir,
+    static Scene fromToml(std::string_view text, const std::string& name,
+                          const std::filesystem::path& baseDir,
                           const std::vector<std::string>& overrides = {});
     ~Scene();
     Scene(Scene&&) noexcept;
@@ -213,11 +217,12 @@ public:
     /// models (skylit_MODELS_DIR in CMake). `scale`: model units to metres, (0, 1e6]. The
     /// object is hidden until its first setPose. Throws Error for a missing or bad file, a
     /// name already used, or an out-of-range material or scale.
-    ObjectId addObject(const std::string& name, const std::filesystem::path& meshFile, const Material& material = {},
-                       double scale = 1.0);
+    ObjectId addObject(const std::string& name, const std::filesystem::path& meshFile,
+                       const Material& material = {}, double scale = 1.0);
     /// Adds an object with a mesh given in code (copied). Throws Error for an empty mesh,
     /// an index out of range, a count not a multiple of 3, or a non-finite coordinate.
-    ObjectId addObject(const std::string& name, const Mesh& mesh, const Material& material = {}, double scale = 1.0);
+    ObjectId addObject(const std::string& name, const Mesh& mesh, const Material& material = {},
+                       double scale = 1.0);
 
     std::size_t objectCount() const;
     /// The object's id; throws Error when there is none of that name (scene-file copies
@@ -255,11 +260,12 @@ public:
     ViewerOptions viewerOptions() const;
 
     /// The sun seen from the scene origin at the current time: azimuth clockwise from north
-    /// and geometric elevation (no refraction), degrees; within 1 arcsecond (sim/sun.h, Precise tier).
+    /// and geometric elevation (no refraction), degrees; within 1 arcsecond (sim/sun.h, Precise
+    /// tier).
     double sunAzimuthDeg() const;
     double sunElevationDeg() const;
 
-private:
+  private:
     friend class Viewer;
     struct Impl;
     explicit Scene(std::unique_ptr<Impl> impl);
@@ -269,7 +275,7 @@ private:
 /// Draws Scenes. Holds the framebuffer, the worker threads and the light textures (built
 /// on the first frame, a few tens of ms). Movable, not copyable.
 class Viewer {
-public:
+  public:
     /// Throws Error for a size outside [1, 8192] or a budget outside (0, 10000] ms.
     explicit Viewer(const ViewerOptions& options = {});
     ~Viewer();
@@ -295,7 +301,7 @@ public:
     /// down to "flat, LOD <= 4.0 px".
     static std::string tierName(int tier);
 
-private:
+  private:
     struct Impl;
     static Scene::Impl& sceneImpl(Scene& scene);  // Viewer is Scene's friend; Impl is not
     std::unique_ptr<Impl> impl_;
@@ -303,7 +309,7 @@ private:
 
 /// Writes an RGBA8 image (layout as Viewer::render's buffer) to a PNG file. Throws Error
 /// naming the path if it cannot be written.
-void writePng(const std::filesystem::path& path, int width, int height, std::span<const std::uint8_t> rgba,
-              std::size_t strideBytes);
+void writePng(const std::filesystem::path& path, int width, int height,
+              std::span<const std::uint8_t> rgba, std::size_t strideBytes);
 
 }  // namespace skylit
