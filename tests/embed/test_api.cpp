@@ -189,6 +189,33 @@ TEST(EmbedApi, FramesEqualThoseOfSkylitRunForTheSameSceneAndInstant) {
     EXPECT_NE(run.frames[0], run.frames[5]) << "the scene moves between the two frames";
 }
 
+TEST(EmbedApi, APosedFileObjectLeavesItsMotionAndTheFileCameraFollowsIt) {
+    // The default scene with every object hidden but the chase camera's target, which is
+    // posed at one fixed point: half a second apart (the file would have flown it 40 m
+    // on), the frames are the same, so the camera follows the pose, not the file's motion.
+    Scene scene =
+        Scene::fromToml(scene::embeddedDefaultScene(), "<embedded>", SKYLIT_SOURCE_DIR,
+                        {"output.width=160", "output.height=90", "camera.chase.time_constant_s=0"});
+    const ObjectId lead = scene.findObject("lead");
+    for (ObjectId id = 0; id < scene.objectCount(); ++id) scene.setVisible(id, id == lead);
+    Viewer viewer(scene.viewerOptions());
+    auto frameAt = [&](double second) {
+        scene.setTimeUtc(UtcTime{2024, 6, 21, 8, 0, second});
+        viewer.render(scene);
+        const auto fb = viewer.framebuffer();
+        return std::vector<std::uint8_t>(fb.begin(), fb.end());
+    };
+    const std::vector<std::uint8_t> flown0 = frameAt(0.0);
+    scene.setPose(lead, GeodeticPose{{46.8, 7.2, 1200.0}, {0.2, 0.0, 2.0}});
+    const std::vector<std::uint8_t> posed0 = frameAt(0.0), posed1 = frameAt(0.5);
+    EXPECT_LE(pixelsDiffering(posed0, posed1, 1), posed0.size() / 4 / 1000);
+    EXPECT_GT(pixelsDiffering(posed0, flown0, 1), posed0.size() / 4 / 100)
+        << "the pose changed nothing";
+    scene.setVisible(lead, false);
+    EXPECT_GT(pixelsDiffering(posed0, frameAt(0.0), 0), posed0.size() / 4 / 100)
+        << "the target is not in view";
+}
+
 TEST(EmbedApi, RendersIntoTheCallersBufferAtItsStride) {
     Scene scene(zurich());
     scene.setPose(scene.addObject("jet", kAirliner), kJet);
