@@ -273,7 +273,10 @@ class Scene {
 };
 
 /// Draws Scenes. Holds the framebuffer, the worker threads and the light textures (built
-/// on the first frame, a few tens of ms). Movable, not copyable.
+/// on the first frame, a few tens of ms). Movable, not copyable. Give each Scene its own
+/// Viewer and let the Viewer go with it: a Viewer caches per-mesh data (bounding spheres;
+/// with the governor, LOD chains) by the mesh's address, so a Scene destroyed and another
+/// made in the same memory could be drawn from stale caches.
 class Viewer {
   public:
     /// Throws Error for a size outside [1, 8192] or a budget outside (0, 10000] ms.
