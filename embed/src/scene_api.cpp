@@ -321,20 +321,21 @@ std::string Scene::timeUtc() const {
     return impl_->t.toIso8601Utc(3);
 }
 
-void Scene::setPose(ObjectId id, const GeodeticPose& pose) {
-    impl_->checkId(id);
-    const scene::BodyPose p = translateErrors(
-        [&] { return bodyPose(impl_->frame, pose, "setPose \"" + impl_->names[id] + "\""); });
-    impl_->objects[id].posed = true;
-    impl_->objects[id].pose = p;
+// Both pose forms: checked and converted before anything changes.
+template <class Pose>
+void Scene::Impl::setPose(ObjectId id, const Pose& pose) {
+    checkId(id);
+    const scene::BodyPose p =
+        translateErrors([&] { return bodyPose(frame, pose, "setPose \"" + names[id] + "\""); });
+    objects[id].posed = true;
+    objects[id].pose = p;
 }
 
+void Scene::setPose(ObjectId id, const GeodeticPose& pose) {
+    impl_->setPose(id, pose);
+}
 void Scene::setPose(ObjectId id, const EcefPose& pose) {
-    impl_->checkId(id);
-    const scene::BodyPose p = translateErrors(
-        [&] { return bodyPose(impl_->frame, pose, "setPose \"" + impl_->names[id] + "\""); });
-    impl_->objects[id].posed = true;
-    impl_->objects[id].pose = p;
+    impl_->setPose(id, pose);
 }
 
 void Scene::setVisible(ObjectId id, bool visible) {
@@ -357,16 +358,17 @@ scene::CameraPose cameraPose(const scene::SceneFrame& frame, const scene::BodyPo
 }
 }  // namespace
 
-void Scene::setCamera(const GeodeticPose& pose, double verticalFovDeg) {
-    impl_->camera = translateErrors([&] {
-        return cameraPose(impl_->frame, bodyPose(impl_->frame, pose, "setCamera"), verticalFovDeg);
-    });
+template <class Pose>
+void Scene::Impl::setCamera(const Pose& pose, double verticalFovDeg) {
+    camera = translateErrors(
+        [&] { return cameraPose(frame, bodyPose(frame, pose, "setCamera"), verticalFovDeg); });
 }
 
+void Scene::setCamera(const GeodeticPose& pose, double verticalFovDeg) {
+    impl_->setCamera(pose, verticalFovDeg);
+}
 void Scene::setCamera(const EcefPose& pose, double verticalFovDeg) {
-    impl_->camera = translateErrors([&] {
-        return cameraPose(impl_->frame, bodyPose(impl_->frame, pose, "setCamera"), verticalFovDeg);
-    });
+    impl_->setCamera(pose, verticalFovDeg);
 }
 
 void Scene::useSceneCamera() {

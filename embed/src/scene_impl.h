@@ -44,6 +44,11 @@ struct Scene::Impl {
     void checkNewObject(const std::string& name, double scale) const;
     ObjectId addState(const std::string& name, scene::TriangleMesh mesh,
                       const scene::Material& material, double scale);
+    // setPose and setCamera for either pose form (GeodeticPose, EcefPose); scene_api.cpp.
+    template <class Pose>
+    void setPose(ObjectId id, const Pose& pose);
+    template <class Pose>
+    void setCamera(const Pose& pose, double verticalFovDeg);
     // The frame at the current time: World's snapshot with the caller's poses, objects and
     // camera put in. Advances the chase camera's lag.
     scene::Snapshot snapshot();
