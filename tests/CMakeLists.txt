@@ -3,7 +3,7 @@
 # the shared third-party recordings are read from ../shared via SKYLIT_SHARED_DIR.
 include(GoogleTest)
 set(SKYLIT_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder beside the checkout")
-foreach(mod sim scene render app)
+foreach(mod sim scene render embed app)
   file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${mod}/*.cpp)
   if(_srcs)
     add_executable(test_${mod} ${_srcs})
@@ -23,7 +23,27 @@ if(TARGET test_app)
   add_dependencies(test_app skylit)
   target_compile_definitions(test_app PRIVATE SKYLIT_BIN="$<TARGET_FILE:skylit>")
 endif()
+# embed links the lower modules privately; its tests also reach them (and app, to compare
+# the API's frames with those of `skylit run`).
+if(TARGET test_embed)
+  target_link_libraries(test_embed PRIVATE skylit::render skylit::scene skylit::sim skylit::app)
+endif()
 if(TARGET test_sim)
   target_include_directories(test_sim PRIVATE ${GeographicLib_INCLUDE_DIRS})
   target_link_libraries(test_sim PRIVATE ${GeographicLib_LIBRARIES})
 endif()
+
+# The installed package: `cmake --install` to a temporary prefix, then examples/embed built
+# against it with find_package(skylit) and run (tests/install/test_installed_package.cmake).
+# Single-config generators only (the build type is passed on to the example).
+add_executable(check_png ${CMAKE_CURRENT_SOURCE_DIR}/install/check_png.cpp)
+target_link_libraries(check_png PRIVATE skylit::app)
+skylit_target_defaults(check_png)
+add_test(NAME Install.ExampleAgainstInstalledPackage
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+    -DCXX=${CMAKE_CXX_COMPILER} -DGENERATOR=${CMAKE_GENERATOR} -DSANITIZE=${SKYLIT_SANITIZE}
+    -DCHECK_PNG=$<TARGET_FILE:check_png>
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/test_installed_package.cmake)
+set_tests_properties(Install.ExampleAgainstInstalledPackage PROPERTIES TIMEOUT 300)

@@ -8,23 +8,22 @@
 #include <string>
 
 #include "sim/error.h"
+#include "skylit/skylit.h"
 
 namespace skylit::app {
 
 void writePng(const std::filesystem::path& path, int w, int h, const std::uint32_t* rgba) {
-    png_image image;
-    std::memset(&image, 0, sizeof image);
-    image.version = PNG_IMAGE_VERSION;
-    image.width = static_cast<png_uint_32>(w);
-    image.height = static_cast<png_uint_32>(h);
-    image.format = PNG_FORMAT_RGBA;
     // Through a temporary name renamed into place, so that a reader (or a run stopped by a
-    // full disk) never leaves half an image under the final name.
+    // full disk) never leaves half an image under the final name. One encoder for the
+    // library and the command line (embed/src/png.cpp).
     const std::filesystem::path tmp = path.string() + ".tmp";
-    if (!png_image_write_to_file(&image, tmp.c_str(), 0, rgba, 0, nullptr)) {
+    const std::size_t bytes = 4 * static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+    try {
+        skylit::writePng(tmp, w, h, {reinterpret_cast<const std::uint8_t*>(rgba), bytes}, 4 * static_cast<std::size_t>(w));
+    } catch (...) {
         std::error_code ec;
         std::filesystem::remove(tmp, ec);
-        throw std::runtime_error("cannot write PNG " + path.string() + ": " + image.message);
+        throw;
     }
     std::error_code ec;
     std::filesystem::rename(tmp, path, ec);

@@ -315,11 +315,11 @@ sim::Instant World::instantOfFrame(std::int64_t frame) const {
     return config_.time.startUtc.plusSeconds(static_cast<double>(frame) / config_.output.frameRateHz * config_.time.rate);
 }
 
-CameraPose World::advanceCamera(double sceneSeconds, const ObjectState& target) {
+CameraPose World::advanceCamera(double sceneSeconds, const ObjectState* target) {
     // While the target is hidden (a recorded gap) the camera stays on its last pose; before
     // it was ever seen, on the scene origin, level and facing north.
-    if (target.visible) {
-        lastTargetPose_ = target.pose;
+    if (target && target->visible) {
+        lastTargetPose_ = target->pose;
     } else if (!lastTargetPose_) {
         BodyPose origin;
         origin.ecefM = frame_.originEcefM;
@@ -332,11 +332,15 @@ CameraPose World::advanceCamera(double sceneSeconds, const ObjectState& target) 
 }
 
 void World::step(sim::Instant t) {
-    ObjectState target = base_[cameraTarget_];
     const double sceneSeconds = t.secondsSince(config_.time.startUtc);
+    if (cameraTarget_ >= base_.size()) {
+        advanceCamera(sceneSeconds, nullptr);
+        return;
+    }
+    ObjectState target = base_[cameraTarget_];
     if (auto p = motions_[cameraTarget_]->at(t, sceneSeconds)) target.pose = *p;
     else target.visible = false;
-    advanceCamera(sceneSeconds, target);
+    advanceCamera(sceneSeconds, &target);
 }
 
 Snapshot World::snapshot(sim::Instant t) {
@@ -353,7 +357,9 @@ Snapshot World::snapshot(sim::Instant t) {
         s.objects.push_back(o);
     }
 
-    s.camera = advanceCamera(s.sceneSeconds, s.objects[cameraTarget_]);
+    // A World may have no objects (a scene built in code through the library API adds its
+    // own): then the camera stays on the origin.
+    s.camera = advanceCamera(s.sceneSeconds, cameraTarget_ < s.objects.size() ? &s.objects[cameraTarget_] : nullptr);
 
     s.sun = sun_.direction(config_.origin, t);
     const double elevation = s.sun.elevationDeg;

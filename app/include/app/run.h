@@ -28,7 +28,7 @@
 #include <vector>
 
 #include "app/frame_times.h"
-#include "app/governor.h"
+#include "embed/governor.h"
 #include "render/renderer.h"
 
 namespace skylit::scene {
@@ -39,6 +39,13 @@ struct Snapshot;
 namespace skylit::app {
 
 struct RunResult;
+
+// The governor moved down to the embedding layer (embed/governor.h) so that the library
+// API can run it too; the app keeps using it by its old names.
+using embed::Governor;
+using embed::GovernorEvent;
+using embed::GovernorOptions;
+using embed::kGovernorTiers;
 
 struct RunOptions {
     std::filesystem::path config;  // scene file; empty (or embedded) runs embeddedDefaultScene()

@@ -125,7 +125,7 @@ private:
     std::uint32_t cameraTarget_ = 0;
     CameraRig camera_;
     std::optional<BodyPose> lastTargetPose_;
-    CameraPose advanceCamera(double sceneSeconds, const ObjectState& target);
+    CameraPose advanceCamera(double sceneSeconds, const ObjectState* target);  // null: none
     sim::SunTracker sun_;
     ObjectState ground_;
 };
