@@ -12,6 +12,7 @@ packages=(
   libcli11-dev libtomlplusplus-dev libpng-dev zlib1g-dev
   nlohmann-json3-dev libpugixml-dev libzip-dev
   liberfa-dev python3 python3-erfa python3-numpy
+  libepoxy-dev xvfb xauth libgl1-mesa-dri
 )
 
 missing=()

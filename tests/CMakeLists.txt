@@ -22,3 +22,19 @@ if(TARGET test_sim)
   target_include_directories(test_sim PRIVATE ${GeographicLib_INCLUDE_DIRS})
   target_link_libraries(test_sim PRIVATE ${GeographicLib_LIBRARIES})
 endif()
+
+# The viewer's end-to-end tests (tests/view): they run the skylit binary itself, under
+# xvfb-run where they need a window, and skip visibly where xvfb-run is absent.
+file(GLOB _view_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/view/*.cpp)
+if(_view_srcs)
+  add_executable(test_view ${_view_srcs})
+  target_link_libraries(test_view PRIVATE skylit::app GTest::gtest GTest::gtest_main)
+  add_dependencies(test_view skylit)
+  target_compile_definitions(test_view PRIVATE
+    SKYLIT_BIN="$<TARGET_FILE:skylit>"
+    SKYLIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SKYLIT_LSAN_SUPP="${CMAKE_CURRENT_SOURCE_DIR}/view/lsan_mesa.supp")
+  skylit_target_defaults(test_view)
+  gtest_discover_tests(test_view NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+endif()

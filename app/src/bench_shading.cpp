@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -19,6 +20,7 @@
 #include <glm/geometric.hpp>
 
 #include "app/bench_scene.h"
+#include "app/gl_backend.h"
 #include "app/image_error.h"
 #include "app/png_io.h"
 #include "render/renderer.h"
@@ -26,6 +28,7 @@
 #include "scene/mesh.h"
 #include "scene/mesh_io.h"
 #include "sim/error.h"
+#include "view/gl_window.h"
 
 namespace skylit::app {
 
@@ -49,6 +52,8 @@ struct Row {
     ImageError err, errHighlight, errAnalytic;
     bool hasAnalytic = false;
     std::array<double, 4> stages{};  // median ms: objects, vertices, binning, tiles
+    double glMsMedian = 0;            // --backend gl: the GL backend's median, glFinish included
+    ImageError glErr;                 // the GL image against the software one, covered pixels
 };
 
 double percentile(std::vector<double> v, double p) {
@@ -185,6 +190,14 @@ int runShadingBench(const ShadingBenchOptions& opt) {
     rd.threads = 0;
     render::Renderer debug(rd);
     const int threads = timed.threadCount();
+    // --backend gl: a hidden window for its context; the GL backend draws offscreen.
+    std::unique_ptr<GlWindow> glWindow;
+    std::unique_ptr<GlRenderer> gl;
+    if (opt.gl) {
+        glWindow = std::make_unique<GlWindow>("skylit bench shading", 64, 64, false, false);
+        gl = std::make_unique<GlRenderer>(opt.interp, opt.texture);
+        std::fprintf(stderr, "bench shading: GL backend on %s\n", GlRenderer::driverDescription().c_str());
+    }
 
     std::vector<Row> rows;
     const std::size_t total = scenes.size() * opt.sizes.size() * opt.modes.size();
@@ -266,6 +279,19 @@ int runShadingBench(const ShadingBenchOptions& opt) {
                 r.msMedian = percentile(ms, 0.5);
                 r.msP95 = percentile(ms, 0.95);
                 r.fps = r.msMedian > 0 ? 1000.0 / r.msMedian : 0;
+                if (gl) {
+                    gl->render(makeBenchFrame(bs, *sc.mesh, 0, mode), w, h);
+                    r.glErr = compareImages(img.colour, gl->readFrame(), covered);
+                    std::vector<double> glMs;
+                    for (int f = 0; f < opt.warmup + opt.frames; ++f) {
+                        const render::FrameDesc fd = makeBenchFrame(bs, *sc.mesh, f + 1, mode);
+                        const auto t0 = Clock::now();
+                        gl->render(fd, w, h);  // returns after glFinish
+                        if (f >= opt.warmup)
+                            glMs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+                    }
+                    r.glMsMedian = percentile(glMs, 0.5);
+                }
                 rows.push_back(r);
                 ++done;
                 std::fprintf(stderr,
@@ -350,6 +376,21 @@ int runShadingBench(const ShadingBenchOptions& opt) {
             auto it = paper.find(sc.label);
             if (it != paper.end()) md << fmt(it->second.first, 2) << " | " << fmt(it->second.second, 2) << " |\n";
             else md << " | |\n";
+        }
+    }
+
+    if (gl) {
+        md << "\n## GL backend beside the software renderer\n\n"
+           << GlRenderer::driverDescription()
+           << "; the same scenes and frames through app/gl_backend.h, each render ending in glFinish. "
+              "PSNR is the GL image against the software one over covered pixels.\n\n"
+              "| scene | size | mode | software ms | GL ms | GL / software | GL vs software PSNR dB |\n"
+              "|---|---|---|---:|---:|---:|---:|\n";
+        for (const Row& r : rows) {
+            md << "| " << r.scene << " | " << r.width << "x" << r.height << " | " << r.mode << " | "
+               << fmt(r.msMedian, 3) << " | " << fmt(r.glMsMedian, 3) << " | "
+               << fmt(r.msMedian > 0 ? r.glMsMedian / r.msMedian : 0.0, 2) << " | " << fmt(r.glErr.psnrDb, 1)
+               << " |\n";
         }
     }
 

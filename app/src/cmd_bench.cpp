@@ -46,6 +46,7 @@ void registerBenchCommand(CLI::App& root, int& exitCode) {
         int frames = 20, warmup = 3, threads = 0, textureSize = 256;
         std::string interp = "affine", layout = "radial", format = "f32", out = "out/bench-shading";
         bool quick = false, noTextureStudy = false;
+        std::string backend = "soft";
     };
     auto args = std::make_shared<Args>();
     auto* sh = bench->add_subcommand(
@@ -75,6 +76,10 @@ void registerBenchCommand(CLI::App& root, int& exitCode) {
     sh->add_option("--out", args->out, "Output directory")->capture_default_str();
     sh->add_flag("--quick", args->quick, "A subset that finishes within a minute (spheres to 16000, grid 10x10, 10 frames)");
     sh->add_flag("--no-texture-study", args->noTextureStudy, "Skip the layout x format comparison");
+    sh->add_option("--backend", args->backend,
+                   "soft, or gl: also time each row with the GL backend (needs a display: xvfb-run) and put "
+                   "GL beside software in shading.md")
+        ->check(CLI::IsMember({"soft", "gl"}))->capture_default_str();
     sh->footer(
         "\nExamples:\n"
         "  skylit bench shading --quick                       # the subset, under a minute\n"
@@ -101,6 +106,7 @@ void registerBenchCommand(CLI::App& root, int& exitCode) {
         o.out = args->out;
         o.quick = args->quick;
         o.textureStudy = !args->noTextureStudy;
+        o.gl = args->backend == "gl";
         applyShadingBenchDefaults(o);
         exitCode = runShadingBench(o);
     });

@@ -68,20 +68,6 @@ CLI::Option* addSharedOptions(CLI::App* sub, Args& a, bool frames) {
     return cfgOpt;
 }
 
-// Where the embedded scene's models/ paths are resolved: the current folder when it has a
-// models/ folder, else the folder two above the executable (build/app/skylit in a
-// checkout), else the current folder (and the error then names the missing model).
-std::filesystem::path embeddedBaseDir() {
-    std::error_code ec;
-    const auto cwd = std::filesystem::current_path();
-    if (std::filesystem::is_directory(cwd / "models", ec)) return cwd;
-    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-    if (!ec) {
-        const auto root = exe.parent_path().parent_path().parent_path();
-        if (std::filesystem::is_directory(root / "models", ec)) return root;
-    }
-    return cwd;
-}
 
 RunOptions toRunOptions(const Args& a, const CLI::Option* cfgOpt) {
     RunOptions o;
@@ -146,6 +132,21 @@ void printSummary(const RunOptions& o, const RunResult& r) {
 }
 
 }  // namespace
+
+// Where the embedded scene's models/ paths are resolved: the current folder when it has a
+// models/ folder, else the folder two above the executable (build/app/skylit in a
+// checkout), else the current folder (and the error then names the missing model).
+std::filesystem::path embeddedBaseDir() {
+    std::error_code ec;
+    const auto cwd = std::filesystem::current_path();
+    if (std::filesystem::is_directory(cwd / "models", ec)) return cwd;
+    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+        const auto root = exe.parent_path().parent_path().parent_path();
+        if (std::filesystem::is_directory(root / "models", ec)) return root;
+    }
+    return cwd;
+}
 
 void registerRunCommand(CLI::App& root, int& exitCode) {
     auto args = std::make_shared<Args>();

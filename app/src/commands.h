@@ -7,11 +7,17 @@
 
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
+
 namespace skylit::app {
 
 void registerBenchCommand(CLI::App& root, int& exitCode);  // cmd_bench.cpp
 void registerSunCommand(CLI::App& root, int& exitCode);    // cmd_sun.cpp
 void registerTrajectoryCommand(CLI::App& root, int& exitCode);  // cmd_trajectory.cpp
 void registerRunCommand(CLI::App& root, int& exitCode);  // cmd_run.cpp: run and profile
+void registerViewCommand(CLI::App& root, int& exitCode);  // cmd_view.cpp: the GLFW window
+
+// Where the embedded scene's models/ paths are resolved (cmd_run.cpp; `view` shares it).
+std::filesystem::path embeddedBaseDir();
 
 }  // namespace skylit::app

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
     skylit::app::registerSunCommand(root, exitCode);
     skylit::app::registerTrajectoryCommand(root, exitCode);
     skylit::app::registerRunCommand(root, exitCode);
+    skylit::app::registerViewCommand(root, exitCode);
     try {
         root.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -17,6 +17,7 @@
 #include "app/image_error.h"
 #include "app/png_io.h"
 #include "app/profile.h"
+#include "app/sim_stepper.h"
 #include "render/snapshot.h"
 #include "scene/scene_file.h"
 #include "scene/world.h"
@@ -60,18 +61,6 @@ void checkWritable(const std::filesystem::path& dir) {
         }
     }
     std::filesystem::remove(probe, ec);
-}
-
-scene::SceneConfig loadConfig(const RunOptions& o) {
-    if (o.embedded || o.config.empty()) {
-        const auto base =
-            o.embeddedBaseDir.empty() ? std::filesystem::current_path() : o.embeddedBaseDir;
-        return scene::parseSceneText(scene::embeddedDefaultScene(), "<embedded>", base,
-                                     o.overrides);
-    }
-    if (!std::filesystem::exists(o.config))
-        throw InputError(o.config.string() + ": no such scene file");
-    return scene::loadSceneFile(o.config, o.overrides);
 }
 
 // Raw RGBA frames piped into ffmpeg. pclose's status is checked at the end: an encoder
@@ -127,6 +116,18 @@ class VideoPipe {
 
 }  // namespace
 
+scene::SceneConfig loadRunConfig(const RunOptions& o) {
+    if (o.embedded || o.config.empty()) {
+        const auto base =
+            o.embeddedBaseDir.empty() ? std::filesystem::current_path() : o.embeddedBaseDir;
+        return scene::parseSceneText(scene::embeddedDefaultScene(), "<embedded>", base,
+                                     o.overrides);
+    }
+    if (!std::filesystem::exists(o.config))
+        throw InputError(o.config.string() + ": no such scene file");
+    return scene::loadSceneFile(o.config, o.overrides);
+}
+
 std::optional<std::filesystem::path> findOnPath(const std::string& name) {
     const char* path = std::getenv("PATH");
     if (!path) return std::nullopt;
@@ -161,7 +162,7 @@ std::pair<std::int64_t, std::int64_t> parseFrameRange(const std::string& flag,
 }
 
 RunResult runScene(const RunOptions& o) {
-    scene::SceneConfig cfg = loadConfig(o);
+    scene::SceneConfig cfg = loadRunConfig(o);
     if (o.frames) {
         if (*o.frames < 1)
             throw InputError("--frames " + std::to_string(*o.frames) + ": expected at least 1");
@@ -216,12 +217,8 @@ RunResult runScene(const RunOptions& o) {
     }
     render::RenderTarget target, reference;
 
-    const double stepHz = cfg.time.stepHz, fps = cfg.output.frameRateHz;
-    const sim::Instant start = cfg.time.startUtc;
-    auto stepInstant = [&](std::int64_t k) {
-        return start.plusSeconds(static_cast<double>(k) / stepHz * cfg.time.rate);
-    };
-    std::int64_t nextStep = 0;
+    const double fps = cfg.output.frameRateHz;
+    SimStepper stepper(world);
     const auto runStart = Clock::now();
     const auto wallUs = [&] {
         return std::chrono::duration<double, std::micro>(Clock::now() - runStart).count();
@@ -232,16 +229,9 @@ RunResult runScene(const RunOptions& o) {
     for (std::int64_t f = 0; f <= last; ++f) {
         const double frameStartUs = wallUs();
         const auto t0 = Clock::now();
-        // 1. sim: every step at or before the frame's virtual time, compared in exact
-        // integer-valued products (k / stepHz <= f / fps) so the rate does not enter.
+        // 1. sim: every step at or before the frame's virtual time (app/sim_stepper.h).
         const sim::Instant tf = world.instantOfFrame(f);
-        std::optional<scene::Snapshot> snap;
-        while (static_cast<double>(nextStep) * fps <= static_cast<double>(f) * stepHz) {
-            const sim::Instant tk = stepInstant(nextStep);
-            scene::Snapshot s = world.snapshot(tk);
-            if (tk.taiNanoseconds() == tf.taiNanoseconds()) snap = std::move(s);
-            ++nextStep;
-        }
+        std::optional<scene::Snapshot> snap = stepper.stepToFrame(f);
         const double simMs = msSince(t0);
         // 2. scene: the frame's snapshot (sampled at t_f unless a step fell on it).
         const auto t1 = Clock::now();

@@ -26,6 +26,11 @@ struct ShadingBenchOptions {
     std::filesystem::path out = "out/bench-shading";
     bool quick = false;
     bool textureStudy = true;  // the layout x format comparison table
+    // Also time every row with the GL backend (app/gl_backend.h) in a hidden window, on
+    // whatever OpenGL is present (Mesa llvmpipe without a GPU), and report GL beside the
+    // software renderer in shading.md: ms, the ratio, and the GL image's PSNR against the
+    // software one. Needs a display (xvfb-run); InputError without one.
+    bool gl = false;
 };
 
 // Fills unset lists with the full (or --quick) defaults.

@@ -28,6 +28,7 @@
 
 #include "app/governor.h"
 #include "render/renderer.h"
+#include "scene/scene_file.h"
 
 namespace skylit::app {
 
@@ -104,6 +105,10 @@ struct RunResult {
 // cannot be written (checked before any work starts); std::runtime_error when a write
 // fails mid-run.
 RunResult runScene(const RunOptions& options);
+
+// The scene a RunOptions names (config, embedded, overrides), before --frames applies.
+// Throws InputError as runScene does; `skylit view` loads its scene through it too.
+scene::SceneConfig loadRunConfig(const RunOptions& options);
 
 // The first executable `name` in the folders of $PATH, or nothing.
 std::optional<std::filesystem::path> findOnPath(const std::string& name);

@@ -1,0 +1,343 @@
+// `skylit view [CONFIG]`: the scene in a GLFW window. The same World, SimStepper,
+// frameFromSnapshot and renderer path as `skylit run`, on the wall clock, with keys for the
+// shading mode, the camera, the clock and the time of day, a HUD in the window title, and
+// screenshots read back from the window. `--backend gl` draws with the GL backend
+// (app/gl_backend.h) instead of presenting the software frame.
+//
+// With `--frames N` the clock is the virtual one of `skylit run`: frame i is at sim time
+// i / output.frame_rate_hz * time.rate after the start, stepped exactly as runScene steps it,
+// so frame N-1 (the one `--screenshot FILE` saves, read from the window) is `skylit run`'s
+// frame N-1 of the same config; with the software backend, pixel for pixel (tests/view).
+// GLFW is initialised only when this command runs (gl_window.h), never by headless commands.
+#include <epoxy/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "app/gl_backend.h"
+#include "app/png_io.h"
+#include "app/run.h"
+#include "app/sim_stepper.h"
+#include "commands.h"
+#include "render/renderer.h"
+#include "render/snapshot.h"
+#include "scene/world.h"
+#include "sim/error.h"
+#include "view/gl_window.h"
+
+namespace skylit::app {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct ViewArgs {
+    std::string config = "config/default.toml";
+    bool embedded = false, noVsync = false;
+    std::vector<std::string> sets;
+    std::string backend = "soft", mode = "lighttex-split", screenshot, shots = "out/view";
+    int frames = 0, threads = 0;
+};
+
+constexpr scene::CameraMode kCameraCycle[] = {scene::CameraMode::Chase, scene::CameraMode::Cockpit,
+                                              scene::CameraMode::Orbit, scene::CameraMode::Tower};
+
+// What the keys and the mouse change; the callbacks only record, the loop acts.
+struct ViewState {
+    render::ShadingMode mode = render::ShadingMode::LightTexSplit;
+    std::optional<scene::CameraConfig> camera;  // set once the user picks a camera; else the scene's
+    bool cameraChanged = false;
+    bool paused = false, hud = true, screenshotRequested = false;
+    double seekS = 0.0;      // virtual seconds to add at the next frame
+    double speed = 1.0;      // virtual seconds per wall second
+    int timeOfDayStepH = 0;  // hours to move the scene's start by (rebuilds the World)
+    bool dragging = false;
+    double lastX = 0, lastY = 0;
+    const scene::CameraConfig* sceneCamera = nullptr;
+};
+
+scene::CameraConfig& userCamera(ViewState& s) {
+    if (!s.camera) s.camera = *s.sceneCamera;
+    s.cameraChanged = true;
+    return *s.camera;
+}
+
+void onKey(GLFWwindow* w, int key, int, int action, int mods) {
+    if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
+    auto& s = *static_cast<ViewState*>(glfwGetWindowUserPointer(w));
+    const bool shift = (mods & GLFW_MOD_SHIFT) != 0;
+    switch (key) {
+        case GLFW_KEY_M: {
+            const int n = static_cast<int>(std::size(render::kAllModes));
+            s.mode = render::kAllModes[(static_cast<int>(s.mode) + (shift ? n - 1 : 1)) % n];
+            break;
+        }
+        case GLFW_KEY_C: {
+            scene::CameraConfig& c = userCamera(s);
+            int i = 0;
+            while (kCameraCycle[i] != c.mode) ++i;
+            c.mode = kCameraCycle[(i + (shift ? 3 : 1)) % 4];
+            break;
+        }
+        case GLFW_KEY_R: s.camera.reset(); s.cameraChanged = true; break;
+        case GLFW_KEY_SPACE: s.paused = !s.paused; break;
+        case GLFW_KEY_RIGHT: s.seekS += shift ? 60.0 : 5.0; break;
+        case GLFW_KEY_LEFT: s.seekS -= shift ? 60.0 : 5.0; break;
+        case GLFW_KEY_UP: s.speed = std::min(s.speed * 2.0, 64.0); break;
+        case GLFW_KEY_DOWN: s.speed = std::max(s.speed / 2.0, 1.0 / 64.0); break;
+        case GLFW_KEY_T: s.timeOfDayStepH += shift ? -1 : 1; break;
+        case GLFW_KEY_H: s.hud = !s.hud; break;
+        case GLFW_KEY_P:
+        case GLFW_KEY_F12: s.screenshotRequested = true; break;
+        case GLFW_KEY_ESCAPE:
+        case GLFW_KEY_Q: glfwSetWindowShouldClose(w, GLFW_TRUE); break;
+        default: break;
+    }
+}
+
+void onMouseButton(GLFWwindow* w, int button, int action, int) {
+    auto& s = *static_cast<ViewState*>(glfwGetWindowUserPointer(w));
+    if (button != GLFW_MOUSE_BUTTON_LEFT) return;
+    s.dragging = action == GLFW_PRESS;
+    glfwGetCursorPos(w, &s.lastX, &s.lastY);
+}
+
+// Dragging orbits the target: 0.3 degrees of azimuth or elevation per screen pixel.
+void onCursor(GLFWwindow* w, double x, double y) {
+    auto& s = *static_cast<ViewState*>(glfwGetWindowUserPointer(w));
+    if (!s.dragging) return;
+    scene::CameraConfig& c = userCamera(s);
+    c.mode = scene::CameraMode::Orbit;
+    c.orbitAzimuthDeg = std::fmod(c.orbitAzimuthDeg - 0.3 * (x - s.lastX) + 360.0, 360.0);
+    c.orbitElevationDeg = std::clamp(c.orbitElevationDeg + 0.3 * (y - s.lastY), -89.0, 89.0);
+    s.lastX = x;
+    s.lastY = y;
+}
+
+// The wheel zooms the orbit: 10 % of the distance per notch.
+void onScroll(GLFWwindow* w, double, double dy) {
+    auto& s = *static_cast<ViewState*>(glfwGetWindowUserPointer(w));
+    scene::CameraConfig& c = userCamera(s);
+    c.mode = scene::CameraMode::Orbit;
+    c.orbitDistanceM = std::clamp(c.orbitDistanceM * std::pow(0.9, dy), 1.0, 1e7);
+}
+
+const scene::ObjectState* findObject(const scene::Snapshot& snap, std::uint32_t id) {
+    for (const auto& o : snap.objects) {
+        if (o.id == id) return &o;
+    }
+    return nullptr;
+}
+
+void writeScreenshot(const std::filesystem::path& path, int w, int h) {
+    if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+    const std::vector<std::uint32_t> pixels = readWindowPixels(w, h);
+    writePng(path, w, h, pixels.data());
+    std::fprintf(stderr, "skylit view: wrote %s (%dx%d)\n", path.string().c_str(), w, h);
+}
+
+void runView(const ViewArgs& a, bool configGiven) {
+    RunOptions ro;
+    ro.config = a.config;
+    ro.embedded = a.embedded || (!configGiven && !std::filesystem::exists(ro.config));
+    if (ro.embedded) ro.embeddedBaseDir = embeddedBaseDir();
+    ro.overrides = a.sets;
+    scene::SceneConfig cfg = loadRunConfig(ro);
+    const bool gl = a.backend == "gl";
+    ViewState state;
+    if (!render::parseShadingMode(a.mode, state.mode))
+        throw InputError("--mode '" + a.mode + "': expected flat, gouraud, phong, lighttex or lighttex-split");
+    if (!a.screenshot.empty() && a.frames == 0)
+        std::fprintf(stderr, "skylit view: --screenshot without --frames: P writes %s\n", a.screenshot.c_str());
+
+    // The window last: a bad scene or option is reported without opening one.
+    auto world = std::make_unique<scene::World>(cfg);
+    auto stepper = std::make_unique<SimStepper>(*world);
+    GlWindow window("skylit view", cfg.output.width, cfg.output.height, true, !a.noVsync);
+    state.sceneCamera = &cfg.camera;
+    glfwSetWindowUserPointer(window.handle(), &state);
+    glfwSetKeyCallback(window.handle(), onKey);
+    glfwSetMouseButtonCallback(window.handle(), onMouseButton);
+    glfwSetCursorPosCallback(window.handle(), onCursor);
+    glfwSetScrollCallback(window.handle(), onScroll);
+
+    render::RenderOptions renderOpts;
+    renderOpts.threads = a.threads;
+    render::Renderer renderer(renderOpts);
+    render::RenderTarget target;
+    std::unique_ptr<GlRenderer> glRenderer;
+    std::unique_ptr<FramePresenter> presenter;
+    if (gl) {
+        glRenderer = std::make_unique<GlRenderer>(renderOpts.interp, renderOpts.texture);
+    } else {
+        presenter = std::make_unique<FramePresenter>();
+    }
+    std::fprintf(stderr, "skylit view: %s backend on %s\n", gl ? "gl" : "software",
+                 GlRenderer::driverDescription().c_str());
+
+    std::optional<scene::CameraRig> userRig;
+    double virtualS = 0.0;  // the view's clock: virtual seconds since the scene's start
+    auto wallLast = Clock::now(), titleLast = wallLast;
+    double frameMsSum = 0.0, frameMsMax = 0.0;
+    int framesSinceTitle = 0, shotCount = 0;
+    std::uint64_t drawn = 0;
+    for (std::int64_t frame = 0; !glfwWindowShouldClose(window.handle()); ++frame) {
+        glfwPollEvents();
+        if (state.timeOfDayStepH != 0) {
+            // Moving the start keeps every object at the same scene seconds; only the sun
+            // (and so the lights, sky and ambient) moves. The chase camera restarts its lag.
+            cfg.time.startUtc = cfg.time.startUtc.plusSeconds(3600.0 * state.timeOfDayStepH);
+            state.timeOfDayStepH = 0;
+            stepper.reset();
+            world = std::make_unique<scene::World>(cfg);
+            stepper = std::make_unique<SimStepper>(*world);
+            state.cameraChanged = true;
+        }
+        if (state.cameraChanged) {
+            state.cameraChanged = false;
+            if (state.camera) userRig.emplace(*state.camera); else userRig.reset();
+        }
+        const auto t0 = Clock::now();
+        const double wallDt = std::chrono::duration<double>(t0 - wallLast).count();
+        wallLast = t0;
+        std::optional<scene::Snapshot> snap;
+        if (a.frames > 0) {
+            snap = stepper->stepToFrame(frame);
+            if (!snap) snap = world->snapshot(world->instantOfFrame(frame));
+            virtualS = static_cast<double>(frame) / cfg.output.frameRateHz;
+        } else {
+            if (!state.paused) virtualS += wallDt * state.speed;
+            virtualS = std::max(0.0, virtualS + state.seekS);
+            state.seekS = 0.0;
+            snap = stepper->stepToTime(virtualS);
+            if (!snap) snap = world->snapshot(stepper->instantAt(virtualS));
+        }
+        if (userRig) {
+            if (const scene::ObjectState* followed = findObject(*snap, world->cameraTarget()))
+                snap->camera = userRig->update(snap->frame, snap->sceneSeconds, followed->pose);
+        }
+        render::SnapshotToFrameOptions frameOpts;
+        frameOpts.mode = state.mode;
+        const render::FrameDesc desc = render::frameFromSnapshot(*snap, frameOpts);
+
+        int w = 0, h = 0;
+        window.framebufferSize(w, h);
+        if (w < 1 || h < 1) {  // minimised: nothing to draw
+            glfwWaitEventsTimeout(0.1);
+            continue;
+        }
+        if (gl) {
+            glRenderer->render(desc, w, h);
+            glRenderer->blitToWindow();
+        } else {
+            const render::FrameStats& st = renderer.render(desc, w, h, target);
+            drawn = st.objectsDrawn;
+            presenter->present(target.colour.data(), w, h);
+        }
+        const double frameMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        frameMsSum += frameMs;
+        frameMsMax = std::max(frameMsMax, frameMs);
+        ++framesSinceTitle;
+
+        const bool last = a.frames > 0 && frame + 1 == a.frames;
+        if (state.screenshotRequested || (last && !a.screenshot.empty())) {
+            state.screenshotRequested = false;
+            std::filesystem::path path = a.screenshot;
+            if (path.empty() || (!last && a.frames > 0)) {
+                char name[48];
+                std::snprintf(name, sizeof name, "view_%04d.png", shotCount++);
+                path = std::filesystem::path(a.shots) / name;
+            }
+            writeScreenshot(path, w, h);
+        }
+        glfwSwapBuffers(window.handle());
+        if (last) break;
+
+        // The HUD, in the window title (four times a second): frame time against the budget,
+        // the mode, camera and clock. Every object is at tier 0 (the view runs no governor).
+        const double sinceTitle = std::chrono::duration<double>(Clock::now() - titleLast).count();
+        if (sinceTitle >= 0.25) {
+            char title[320];
+            if (state.hud) {
+                const double mean = frameMsSum / framesSinceTitle;
+                std::snprintf(title, sizeof title,
+                              "skylit view | %s %s | %.1f ms (max %.1f) / budget %.1f ms%s | tiers %zu/0/0/0 | "
+                              "%s | %s x%g%s",
+                              gl ? "gl" : "soft", std::string(render::toString(state.mode)).c_str(), mean,
+                              frameMsMax, cfg.frameBudgetMs, frameMsMax > cfg.frameBudgetMs ? " MISS" : "",
+                              gl ? desc.items.size() : static_cast<std::size_t>(drawn),
+                              std::string(scene::toString(state.camera ? state.camera->mode : cfg.camera.mode)).c_str(),
+                              snap->t.toIso8601Utc(1).c_str(), state.speed, state.paused ? " paused" : "");
+            } else {
+                std::snprintf(title, sizeof title, "skylit view");
+            }
+            glfwSetWindowTitle(window.handle(), title);
+            titleLast = Clock::now();
+            frameMsSum = frameMsMax = 0.0;
+            framesSinceTitle = 0;
+        }
+    }
+}
+
+}  // namespace
+
+void registerViewCommand(CLI::App& root, int& exitCode) {
+    auto a = std::make_shared<ViewArgs>();
+    auto* view = root.add_subcommand(
+        "view",
+        "The scene in a window (GLFW, OpenGL 3.3 core): the same sim loop as `run`, on the wall clock.\n"
+        "The software backend presents the CPU renderer's frame 1:1; --backend gl draws the same modes in\n"
+        "GLSL. With --frames N the clock is run's virtual one, and --screenshot FILE saves frame N-1 as\n"
+        "read back from the window (equal to `skylit run`'s frame N-1 with the software backend).\n"
+        "Needs a display: use `skylit run` headless, or xvfb-run -a skylit view ... See docs/view.md.");
+    auto* cfgOpt = view->add_option("CONFIG", a->config, "Scene file; when absent, the embedded default")
+                       ->capture_default_str();
+    view->add_flag("--embedded", a->embedded, "View the built-in default scene");
+    view->add_option("--set", a->sets, "Override a scene key: section.key=value (repeatable)");
+    view->add_option("--backend", a->backend, "soft (the CPU renderer) or gl (GLSL 3.30)")
+        ->check(CLI::IsMember({"soft", "gl"}))
+        ->capture_default_str();
+    view->add_option("--mode", a->mode, "Shading mode of the objects at start (M cycles it)")->capture_default_str();
+    view->add_option("--frames", a->frames,
+                     "Render frames 0..N-1 on the virtual clock of `skylit run`, then exit (0: until closed)")
+        ->check(CLI::Range(0, 100000000));
+    view->add_option("--screenshot", a->screenshot,
+                     "With --frames: save the last frame, read back from the window, as this PNG; else "
+                     "where P saves");
+    view->add_option("--shots", a->shots, "Folder for screenshots taken with P")->capture_default_str();
+    view->add_flag("--no-vsync", a->noVsync, "Swap without waiting for the vertical blank");
+    view->add_option("--threads", a->threads, "Software render threads (0: all cores)")
+        ->check(CLI::Range(0, 256));
+    view->footer(
+        "\nKeys:\n"
+        "  M / Shift+M     next / previous shading mode (flat, gouraud, phong, lighttex, lighttex-split)\n"
+        "  C / Shift+C     next / previous camera (chase, cockpit, orbit, tower); R: the scene's camera\n"
+        "  Space           pause / resume\n"
+        "  Right / Left    seek +5 s / -5 s (with Shift: 60 s)\n"
+        "  Up / Down       speed x2 / /2 (1/64 .. 64)\n"
+        "  T / Shift+T     time of day +1 h / -1 h (the sun moves, the aircraft do not)\n"
+        "  H               HUD on / off (in the window title: frame time, budget, tiers, camera, clock)\n"
+        "  P or F12        screenshot (PNG, read back from the window)\n"
+        "  Esc or Q        quit\n"
+        "Mouse: drag to orbit the target, wheel to zoom. The window resizes; frames follow its size.\n"
+        "\nExamples:\n"
+        "  skylit view config/default.toml\n"
+        "  skylit view --backend gl --mode phong\n"
+        "  xvfb-run -a skylit view --frames 30 --screenshot out/view/shot.png --set output.width=640 "
+        "--set output.height=360\n");
+    view->callback([a, cfgOpt, &exitCode] {
+        runView(*a, cfgOpt->count() > 0);
+        exitCode = 0;
+    });
+}
+
+}  // namespace skylit::app
