@@ -36,5 +36,7 @@ if(_view_srcs)
     SKYLIT_LSAN_SUPP="${CMAKE_CURRENT_SOURCE_DIR}/view/lsan_mesa.supp")
   skylit_target_defaults(test_view)
   gtest_discover_tests(test_view NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+    PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
+    # xvfb-run -a picks a free display number racily: one Xvfb at a time.
+    RESOURCE_LOCK xvfb)
 endif()

@@ -189,6 +189,8 @@ void runView(const ViewArgs& a, bool configGiven) {
     auto wallLast = Clock::now(), titleLast = wallLast;
     double frameMsSum = 0.0, frameMsMax = 0.0;
     int framesSinceTitle = 0, shotCount = 0;
+    double totalMs = 0.0;  // sim + scene + render + present, per frame, for the closing line
+    std::int64_t totalFrames = 0;
     std::uint64_t drawn = 0;
     for (std::int64_t frame = 0; !glfwWindowShouldClose(window.handle()); ++frame) {
         glfwPollEvents();
@@ -245,6 +247,8 @@ void runView(const ViewArgs& a, bool configGiven) {
         }
         const double frameMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
         frameMsSum += frameMs;
+        totalMs += frameMs;
+        ++totalFrames;
         frameMsMax = std::max(frameMsMax, frameMs);
         ++framesSinceTitle;
 
@@ -285,6 +289,11 @@ void runView(const ViewArgs& a, bool configGiven) {
             frameMsSum = frameMsMax = 0.0;
             framesSinceTitle = 0;
         }
+    }
+    if (totalFrames > 0) {
+        std::fprintf(stderr, "skylit view: %lld frames, mean %.2f ms (sim, scene, render, present; budget %.1f ms)\n",
+                     static_cast<long long>(totalFrames), totalMs / static_cast<double>(totalFrames),
+                     cfg.frameBudgetMs);
     }
 }
 

@@ -19,6 +19,7 @@
 #include "pipeline.h"
 #include "raster.h"
 #include "render/bisector.h"
+#include "render/projection.h"
 #include "render/shading.h"
 #include "thread_pool.h"
 
@@ -205,12 +206,7 @@ void Renderer::Impl::setupObjects(const FrameDesc& frame) {
     const float f = 1.0f / std::tan(0.5f * cam.verticalFovRad);
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
     // clip = P * view, with x_clip = f/aspect x, y_clip = f y, z_clip = near, w = -z.
-    glm::mat4 clipFromView(0.0f);
-    clipFromView[0][0] = f / aspect;
-    clipFromView[1][1] = f;
-    clipFromView[3][2] = nearM;
-    clipFromView[2][3] = -1.0f;
-    const glm::mat4 clipFromRender = clipFromView * glm::mat4(cam.viewFromRender);
+    const glm::mat4 clipFromRender = clipFromView(cam.verticalFovRad, nearM, aspect) * glm::mat4(cam.viewFromRender);
     // Frustum side planes in view space through the origin, for sphere culling.
     const float tx = aspect / f, ty = 1.0f / f;  // tan of the half angles
     const glm::vec3 planeN[4] = {

@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <string>
 
 #include "app/image_error.h"
@@ -59,11 +60,12 @@ std::string childEnv() {
 }
 
 // Runs `skylit view --frames kFrames --screenshot PNG` under a fresh Xvfb and reads the PNG.
-std::vector<std::uint32_t> viewScreenshot(const std::string& args, const std::string& name, int& w, int& h) {
+std::vector<std::uint32_t> viewScreenshot(const std::string& args, const std::string& name, int& w, int& h,
+                                          const std::string& size = kSize) {
     const auto png = tempDir() / name;
     std::filesystem::remove(png);
     const Result r = shell(childEnv() + "xvfb-run -a -s '-screen 0 1024x768x24' " + kSkylit +
-                           " view --embedded --no-vsync --frames " + std::to_string(kFrames) + kSize + " " +
+                           " view --embedded --no-vsync --frames " + std::to_string(kFrames) + size + " " +
                            args + " --screenshot " + png.string());
     EXPECT_EQ(r.exitCode, 0) << r.output;
     if (r.exitCode != 0) return {};
@@ -98,36 +100,54 @@ TEST(ViewXvfb, SoftwareScreenshotEqualsTheHeadlessFramePixelForPixel) {
     EXPECT_EQ(differing, 0u) << "pixels of the window that differ from runScene's frame " << kFrames - 1;
 }
 
-// GL against software in every mode, on the same config and virtual time. The thresholds
-// are set a few dB under what Mesa llvmpipe measured (docs/view.md): GL rasterizes with
-// its own fill rule and sub-pixel grid, so silhouette pixels of the many small aircraft
-// differ; a shader that got a mode's formula wrong measures far lower (a swapped light
-// direction or missing specular gives under 25 dB on this scene).
-struct GlCase {
-    const char* mode;
-    double minPsnrDb;
-};
-class ViewGl : public ::testing::TestWithParam<GlCase> {};
+// GL against software in every mode, on the same config and virtual time, over every
+// pixel of a close-up that the aircraft mostly fills. Mesa llvmpipe measured 84 to 90 dB
+// (docs/view.md: it rasterizes with the same 8-bit sub-pixel grid and top-left rule, so
+// only a few channel values differ by 1); the threshold, 70 dB, leaves 14 dB for other
+// Mesa versions. It is not loose: the test also requires each GL image to be below it
+// against the software image of the next mode, i.e. a GL shader that computed a
+// neighbouring mode's formula would fail.
+constexpr double kGlMinPsnrDb = 70.0;
+constexpr const char* kModes[] = {"flat", "gouraud", "phong", "lighttex", "lighttex-split"};
+
+std::vector<std::uint32_t> closeUp(const std::string& backend, const std::string& mode) {
+    static std::map<std::string, std::vector<std::uint32_t>> cache;
+    const std::string key = backend + " " + mode;
+    auto it = cache.find(key);
+    if (it != cache.end()) return it->second;
+    const std::string size =
+        " --set output.width=640 --set output.height=360 --set camera.mode=orbit"
+        " --set camera.orbit.distance_m=35 --set camera.orbit.elevation_deg=25";
+    int w = 0, h = 0;
+    auto img = viewScreenshot("--backend " + backend + " --mode " + mode, backend + "-" + mode + ".png", w, h, size);
+    EXPECT_EQ(w * h, 640 * 360);
+    return cache.emplace(key, std::move(img)).first->second;
+}
+
+class ViewGl : public ::testing::TestWithParam<int> {};
 
 TEST_P(ViewGl, MatchesTheSoftwareImageWithinAStatedPsnr) {
     if (!haveXvfbRun()) GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
-    const GlCase c = GetParam();
-    int ws = 0, hs = 0, wg = 0, hg = 0;
-    const auto soft = viewScreenshot(std::string("--backend soft --mode ") + c.mode, "s.png", ws, hs);
-    const auto gl = viewScreenshot(std::string("--backend gl --mode ") + c.mode, "g.png", wg, hg);
-    ASSERT_EQ(ws * hs, wg * hg);
-    ASSERT_FALSE(soft.empty());
+    const int m = GetParam();
+    const char* mode = kModes[m];
+    const char* other = kModes[(m + 1) % 5];
+    const auto gl = closeUp("gl", mode);
+    const auto soft = closeUp("soft", mode);
+    const auto softOther = closeUp("soft", other);
+    ASSERT_FALSE(gl.empty());
+    ASSERT_EQ(gl.size(), soft.size());
+    ASSERT_EQ(gl.size(), softOther.size());
     const ImageError e = compareImages(soft, gl, {});
-    std::printf("[ GL vs soft ] %s: PSNR %.2f dB, mean |d| %.3f, max |d| %d\n", c.mode, e.psnrDb, e.meanAbs,
-                e.maxAbs);
-    EXPECT_GE(e.psnrDb, c.minPsnrDb) << c.mode;
+    const ImageError eOther = compareImages(softOther, gl, {});
+    std::printf("[ GL vs soft ] %s: PSNR %.2f dB, mean |d| %.4f, max |d| %d; against soft %s: %.2f dB\n", mode,
+                e.psnrDb, e.meanAbs, e.maxAbs, other, eOther.psnrDb);
+    EXPECT_GE(e.psnrDb, kGlMinPsnrDb) << mode;
+    EXPECT_LT(eOther.psnrDb, kGlMinPsnrDb) << mode << " against " << other;
 }
 
-INSTANTIATE_TEST_SUITE_P(Modes, ViewGl,
-                         ::testing::Values(GlCase{"flat", 30.0}, GlCase{"gouraud", 30.0}, GlCase{"phong", 30.0},
-                                           GlCase{"lighttex", 30.0}, GlCase{"lighttex-split", 30.0}),
-                         [](const ::testing::TestParamInfo<GlCase>& param) {
-                             std::string n = param.param.mode;
+INSTANTIATE_TEST_SUITE_P(Modes, ViewGl, ::testing::Range(0, 5),
+                         [](const ::testing::TestParamInfo<int>& param) {
+                             std::string n = kModes[param.param];
                              for (char& ch : n) ch = ch == '-' ? '_' : ch;
                              return n;
                          });

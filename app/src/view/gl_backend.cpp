@@ -17,6 +17,7 @@
 
 #include "render/bisector.h"
 #include "render/limits.h"
+#include "render/projection.h"
 #include "render/shading.h"
 #include "sim/error.h"
 
@@ -430,15 +431,9 @@ struct GlRenderer::Impl {
 void GlRenderer::Impl::draw(const render::FrameDesc& frame) {
     const render::Camera& cam = frame.camera;
     const float nearM = std::max(cam.nearM, 1e-6f);
-    const float f = 1.0f / std::tan(0.5f * cam.verticalFovRad);
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
-    // render's projection: x_clip = f/aspect x, y_clip = f y, z_clip = near, w = -z_view.
-    glm::mat4 clipFromView(0.0f);
-    clipFromView[0][0] = f / aspect;
-    clipFromView[1][1] = f;
-    clipFromView[3][2] = nearM;
-    clipFromView[2][3] = -1.0f;
-    const glm::mat4 clipFromRender = clipFromView * glm::mat4(cam.viewFromRender);
+    const glm::mat4 clipFromRender =
+        render::clipFromView(cam.verticalFovRad, nearM, aspect) * glm::mat4(cam.viewFromRender);
     const int lightCount = static_cast<int>(frame.lights.size());
     if (lightCount > render::kMaxLights)
         throw std::invalid_argument("at most " + std::to_string(render::kMaxLights) + " lights per frame");
