@@ -14,6 +14,7 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -44,7 +45,7 @@ struct ViewArgs {
     std::string config = "config/default.toml";
     bool embedded = false, noVsync = false;
     std::vector<std::string> sets;
-    std::string backend = "soft", mode = "lighttex-split", screenshot, shots = "out/view";
+    std::string backend = "soft", mode = "lighttex-split", screenshot, shots = "out/view", keys;
     int frames = 0, threads = 0;
 };
 
@@ -71,10 +72,8 @@ scene::CameraConfig& userCamera(ViewState& s) {
     return *s.camera;
 }
 
-void onKey(GLFWwindow* w, int key, int, int action, int mods) {
-    if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
-    auto& s = *static_cast<ViewState*>(glfwGetWindowUserPointer(w));
-    const bool shift = (mods & GLFW_MOD_SHIFT) != 0;
+// One key press, from the window or from --keys.
+void applyKey(GLFWwindow* w, ViewState& s, int key, bool shift) {
     switch (key) {
         case GLFW_KEY_M: {
             const int n = static_cast<int>(std::size(render::kAllModes));
@@ -101,6 +100,21 @@ void onKey(GLFWwindow* w, int key, int, int action, int mods) {
         case GLFW_KEY_ESCAPE:
         case GLFW_KEY_Q: glfwSetWindowShouldClose(w, GLFW_TRUE); break;
         default: break;
+    }
+}
+
+void onKey(GLFWwindow* w, int key, int, int action, int mods) {
+    if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
+    applyKey(w, *static_cast<ViewState*>(glfwGetWindowUserPointer(w)), key, (mods & GLFW_MOD_SHIFT) != 0);
+}
+
+// --keys (letters only, checked before the window opens): pressed before the first frame, upper case meaning with Shift ("mmT":
+// M, M, Shift+T), so that a scripted view (and a test) can reach a state without a person.
+void applyScriptedKeys(GLFWwindow* w, ViewState& s, const std::string& keys) {
+    for (const char ch : keys) {
+        const bool upper = ch >= 'A' && ch <= 'Z';
+        const char lower = upper ? static_cast<char>(ch - 'A' + 'a') : ch;
+        applyKey(w, s, GLFW_KEY_A + (lower - 'a'), upper);
     }
 }
 
@@ -159,6 +173,10 @@ void runView(const ViewArgs& a, bool configGiven) {
     if (!a.screenshot.empty() && a.frames == 0)
         std::fprintf(stderr, "skylit view: --screenshot without --frames: P writes %s\n", a.screenshot.c_str());
 
+    for (const char ch : a.keys) {
+        if (!std::isalpha(static_cast<unsigned char>(ch)))
+            throw InputError("--keys '" + a.keys + "': expected letters only (upper case: with Shift)");
+    }
     // The window last: a bad scene or option is reported without opening one.
     auto world = std::make_unique<scene::World>(cfg);
     auto stepper = std::make_unique<SimStepper>(*world);
@@ -169,6 +187,7 @@ void runView(const ViewArgs& a, bool configGiven) {
     glfwSetMouseButtonCallback(window.handle(), onMouseButton);
     glfwSetCursorPosCallback(window.handle(), onCursor);
     glfwSetScrollCallback(window.handle(), onScroll);
+    applyScriptedKeys(window.handle(), state, a.keys);
 
     render::RenderOptions renderOpts;
     renderOpts.threads = a.threads;
@@ -323,6 +342,8 @@ void registerViewCommand(CLI::App& root, int& exitCode) {
                      "With --frames: save the last frame, read back from the window, as this PNG; else "
                      "where P saves");
     view->add_option("--shots", a->shots, "Folder for screenshots taken with P")->capture_default_str();
+    view->add_option("--keys", a->keys,
+                     "Letters pressed before the first frame, upper case with Shift (e.g. mmT: M, M, Shift+T)");
     view->add_flag("--no-vsync", a->noVsync, "Swap without waiting for the vertical blank");
     view->add_option("--threads", a->threads, "Software render threads (0: all cores)")
         ->check(CLI::Range(0, 256));

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -98,6 +99,46 @@ TEST(ViewXvfb, SoftwareScreenshotEqualsTheHeadlessFramePixelForPixel) {
     std::size_t differing = 0;
     for (std::size_t i = 0; i < frame.size(); ++i) differing += shot[i] != frame[i];
     EXPECT_EQ(differing, 0u) << "pixels of the window that differ from runScene's frame " << kFrames - 1;
+}
+
+// Pixels that differ between two images of the same size (all of them if the sizes differ).
+std::size_t differingPixels(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b) {
+    if (a.size() != b.size()) return std::max(a.size(), b.size());
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) n += a[i] != b[i];
+    return n;
+}
+
+// The keys, driven by --keys before the first frame, land where the equivalent scene keys
+// or options do: M twice from lighttex-split is gouraud; C from chase is the cockpit
+// camera; T moves the start an hour on (the sun moves, the aircraft keep their scene time).
+TEST(ViewXvfb, KeysReachTheSameFramesAsTheEquivalentOptions) {
+    if (!haveXvfbRun()) GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
+    int w = 0, h = 0;
+    const auto base = viewScreenshot("", "k0.png", w, h);
+    const auto mm = viewScreenshot("--keys mm", "k1.png", w, h);
+    const auto gouraud = viewScreenshot("--mode gouraud", "k2.png", w, h);
+    ASSERT_FALSE(base.empty());
+    EXPECT_EQ(differingPixels(mm, gouraud), 0u) << "--keys mm against --mode gouraud";
+    EXPECT_GT(differingPixels(mm, base), 0u) << "M changed nothing";
+
+    RunOptions cockpit = headless();
+    cockpit.overrides.push_back("camera.mode=cockpit");
+    const auto c = viewScreenshot("--keys c", "k3.png", w, h);
+    EXPECT_EQ(differingPixels(c, runScene(cockpit).frames.back()), 0u) << "--keys c against camera.mode=cockpit";
+    EXPECT_GT(differingPixels(c, base), 0u) << "C changed nothing";
+
+    RunOptions later = headless();
+    later.overrides.push_back("time.start_utc=2024-06-21T09:00:00Z");  // the embedded scene starts at 08:00
+    const auto t = viewScreenshot("--keys t", "k4.png", w, h);
+    EXPECT_EQ(differingPixels(t, runScene(later).frames.back()), 0u) << "--keys t against a start one hour later";
+    EXPECT_GT(differingPixels(t, base), 0u) << "T changed nothing";
+}
+
+TEST(ViewNoDisplay, BadKeysAreAnInputErrorBeforeAnyWindow) {
+    const Result r = shell("env -u DISPLAY -u WAYLAND_DISPLAY " + kSkylit + " view --embedded --keys 'm1'" + kSize);
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_NE(r.output.find("--keys"), std::string::npos) << r.output;
 }
 
 // GL against software in every mode, on the same config and virtual time, over every
