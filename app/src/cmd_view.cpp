@@ -25,6 +25,7 @@
 #include <string>
 
 #include "app/gl_backend.h"
+#include "app/governor.h"
 #include "app/png_io.h"
 #include "app/run.h"
 #include "app/sim_stepper.h"
@@ -43,7 +44,7 @@ using Clock = std::chrono::steady_clock;
 
 struct ViewArgs {
     std::string config = "config/default.toml";
-    bool embedded = false, noVsync = false;
+    bool embedded = false, noVsync = false, governor = false;
     std::vector<std::string> sets;
     std::string backend = "soft", mode = "lighttex-split", screenshot, shots = "out/view", keys;
     int frames = 0, threads = 0;
@@ -203,6 +204,18 @@ void runView(const ViewArgs& a, bool configGiven) {
     std::fprintf(stderr, "skylit view: %s backend on %s\n", gl ? "gl" : "software",
                  GlRenderer::driverDescription().c_str());
 
+    // --governor (software backend): the frame-budget governor of `skylit run`, calibrated
+    // on this window's measured frames; the HUD's tiers are its tiers.
+    std::unique_ptr<Governor> governor;
+    if (a.governor) {
+        if (gl) throw InputError("--governor: only with the software backend (it calibrates on render's stage times)");
+        GovernorOptions go;
+        go.budgetMs = cfg.frameBudgetMs;
+        go.viewportWidth = cfg.output.width;
+        go.viewportHeight = cfg.output.height;
+        governor = std::make_unique<Governor>(go);
+    }
+    std::vector<GovernorEvent> governorEvents;
     std::optional<scene::CameraRig> userRig;
     double virtualS = 0.0;  // the view's clock: virtual seconds since the scene's start
     auto wallLast = Clock::now(), titleLast = wallLast;
@@ -248,7 +261,13 @@ void runView(const ViewArgs& a, bool configGiven) {
         }
         render::SnapshotToFrameOptions frameOpts;
         frameOpts.mode = state.mode;
-        const render::FrameDesc desc = render::frameFromSnapshot(*snap, frameOpts);
+        render::FrameDesc desc = render::frameFromSnapshot(*snap, frameOpts);
+        const double beforeRenderMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        if (governor) {
+            if (frame == 0) governor->prepare(desc);
+            governorEvents.clear();
+            governor->apply(desc, frame, 0.0, governorEvents);
+        }
 
         int w = 0, h = 0;
         window.framebufferSize(w, h);
@@ -262,6 +281,7 @@ void runView(const ViewArgs& a, bool configGiven) {
         } else {
             const render::FrameStats& st = renderer.render(desc, w, h, target);
             drawn = st.objectsDrawn;
+            if (governor) governor->observe(st, beforeRenderMs);
             presenter->present(target.colour.data(), w, h);
         }
         const double frameMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
@@ -286,18 +306,25 @@ void runView(const ViewArgs& a, bool configGiven) {
         if (last) break;
 
         // The HUD, in the window title (four times a second): frame time against the budget,
-        // the mode, camera and clock. Every object is at tier 0 (the view runs no governor).
+        // the governor's tiers (without --governor every drawn object is at tier 0), the mode,
+        // camera and clock.
         const double sinceTitle = std::chrono::duration<double>(Clock::now() - titleLast).count();
         if (sinceTitle >= 0.25) {
             char title[320];
             if (state.hud) {
                 const double mean = frameMsSum / framesSinceTitle;
+                std::string tiers = std::to_string(gl ? desc.items.size() : drawn) + "/0/0/0";
+                if (governor) {
+                    tiers.clear();
+                    for (const std::uint32_t n : governor->objectsPerTier())
+                        tiers += (tiers.empty() ? "" : "/") + std::to_string(n);
+                }
                 std::snprintf(title, sizeof title,
-                              "skylit view | %s %s | %.1f ms (max %.1f) / budget %.1f ms%s | tiers %zu/0/0/0 | "
+                              "skylit view | %s %s | %.1f ms (max %.1f) / budget %.1f ms%s | tiers %s | "
                               "%s | %s x%g%s",
                               gl ? "gl" : "soft", std::string(render::toString(state.mode)).c_str(), mean,
                               frameMsMax, cfg.frameBudgetMs, frameMsMax > cfg.frameBudgetMs ? " MISS" : "",
-                              gl ? desc.items.size() : static_cast<std::size_t>(drawn),
+                              tiers.c_str(),
                               std::string(scene::toString(state.camera ? state.camera->mode : cfg.camera.mode)).c_str(),
                               snap->t.toIso8601Utc(1).c_str(), state.speed, state.paused ? " paused" : "");
             } else {
@@ -344,6 +371,8 @@ void registerViewCommand(CLI::App& root, int& exitCode) {
     view->add_option("--shots", a->shots, "Folder for screenshots taken with P")->capture_default_str();
     view->add_option("--keys", a->keys,
                      "Letters pressed before the first frame, upper case with Shift (e.g. mmT: M, M, Shift+T)");
+    view->add_flag("--governor", a->governor,
+                   "Software backend: hold the frame budget with run's governor (the HUD shows its tiers)");
     view->add_flag("--no-vsync", a->noVsync, "Swap without waiting for the vertical blank");
     view->add_option("--threads", a->threads, "Software render threads (0: all cores)")
         ->check(CLI::Range(0, 256));
