@@ -194,10 +194,13 @@ INSTANTIATE_TEST_SUITE_P(Modes, ViewGl, ::testing::Range(0, 5),
                          });
 
 TEST(ViewNoDisplay, FailsWithExit2AndSuggestsRunOrXvfb) {
-    const Result r = shell("env -u DISPLAY -u WAYLAND_DISPLAY " + kSkylit + " view --embedded --frames 1" + kSize);
-    EXPECT_EQ(r.exitCode, 2) << r.output;
-    EXPECT_NE(r.output.find("skylit run"), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find("xvfb-run"), std::string::npos) << r.output;
+    // No display at all, and a display that does not answer (GLFW's own failure).
+    for (const char* env : {"env -u DISPLAY -u WAYLAND_DISPLAY ", "env -u WAYLAND_DISPLAY DISPLAY=:8765 "}) {
+        const Result r = shell(childEnv() + env + kSkylit + " view --embedded --frames 1" + kSize);
+        EXPECT_EQ(r.exitCode, 2) << env << r.output;
+        EXPECT_NE(r.output.find("skylit run"), std::string::npos) << r.output;
+        EXPECT_NE(r.output.find("xvfb-run"), std::string::npos) << r.output;
+    }
 }
 
 // Headless commands never need a display: with none, and with one that does not exist
