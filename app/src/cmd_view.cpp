@@ -56,7 +56,8 @@ constexpr scene::CameraMode kCameraCycle[] = {scene::CameraMode::Chase, scene::C
 // What the keys and the mouse change; the callbacks only record, the loop acts.
 struct ViewState {
     render::ShadingMode mode = render::ShadingMode::LightTexSplit;
-    std::optional<scene::CameraConfig> camera;  // set once the user picks a camera; else the scene's
+    std::optional<scene::CameraConfig>
+        camera;  // set once the user picks a camera; else the scene's
     bool cameraChanged = false;
     bool paused = false, hud = true, screenshotRequested = false;
     double seekS = 0.0;      // virtual seconds to add at the next frame
@@ -88,29 +89,53 @@ void applyKey(GLFWwindow* w, ViewState& s, int key, bool shift) {
             c.mode = kCameraCycle[(i + (shift ? 3 : 1)) % 4];
             break;
         }
-        case GLFW_KEY_R: s.camera.reset(); s.cameraChanged = true; break;
-        case GLFW_KEY_SPACE: s.paused = !s.paused; break;
-        case GLFW_KEY_RIGHT: s.seekS += shift ? 60.0 : 5.0; break;
-        case GLFW_KEY_LEFT: s.seekS -= shift ? 60.0 : 5.0; break;
-        case GLFW_KEY_UP: s.speed = std::min(s.speed * 2.0, 64.0); break;
-        case GLFW_KEY_DOWN: s.speed = std::max(s.speed / 2.0, 1.0 / 64.0); break;
-        case GLFW_KEY_T: s.timeOfDayStepH += shift ? -1 : 1; break;
-        case GLFW_KEY_H: s.hud = !s.hud; break;
+        case GLFW_KEY_R:
+            s.camera.reset();
+            s.cameraChanged = true;
+            break;
+        case GLFW_KEY_SPACE:
+            s.paused = !s.paused;
+            break;
+        case GLFW_KEY_RIGHT:
+            s.seekS += shift ? 60.0 : 5.0;
+            break;
+        case GLFW_KEY_LEFT:
+            s.seekS -= shift ? 60.0 : 5.0;
+            break;
+        case GLFW_KEY_UP:
+            s.speed = std::min(s.speed * 2.0, 64.0);
+            break;
+        case GLFW_KEY_DOWN:
+            s.speed = std::max(s.speed / 2.0, 1.0 / 64.0);
+            break;
+        case GLFW_KEY_T:
+            s.timeOfDayStepH += shift ? -1 : 1;
+            break;
+        case GLFW_KEY_H:
+            s.hud = !s.hud;
+            break;
         case GLFW_KEY_P:
-        case GLFW_KEY_F12: s.screenshotRequested = true; break;
+        case GLFW_KEY_F12:
+            s.screenshotRequested = true;
+            break;
         case GLFW_KEY_ESCAPE:
-        case GLFW_KEY_Q: glfwSetWindowShouldClose(w, GLFW_TRUE); break;
-        default: break;
+        case GLFW_KEY_Q:
+            glfwSetWindowShouldClose(w, GLFW_TRUE);
+            break;
+        default:
+            break;
     }
 }
 
 void onKey(GLFWwindow* w, int key, int, int action, int mods) {
     if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
-    applyKey(w, *static_cast<ViewState*>(glfwGetWindowUserPointer(w)), key, (mods & GLFW_MOD_SHIFT) != 0);
+    applyKey(w, *static_cast<ViewState*>(glfwGetWindowUserPointer(w)), key,
+             (mods & GLFW_MOD_SHIFT) != 0);
 }
 
-// --keys (letters only, checked before the window opens): pressed before the first frame, upper case meaning with Shift ("mmT":
-// M, M, Shift+T), so that a scripted view (and a test) can reach a state without a person.
+// --keys (letters only, checked before the window opens): pressed before the first frame, upper
+// case meaning with Shift ("mmT": M, M, Shift+T), so that a scripted view (and a test) can reach a
+// state without a person.
 void applyScriptedKeys(GLFWwindow* w, ViewState& s, const std::string& keys) {
     for (const char ch : keys) {
         const bool upper = ch >= 'A' && ch <= 'Z';
@@ -170,13 +195,16 @@ void runView(const ViewArgs& a, bool configGiven) {
     const bool gl = a.backend == "gl";
     ViewState state;
     if (!render::parseShadingMode(a.mode, state.mode))
-        throw InputError("--mode '" + a.mode + "': expected flat, gouraud, phong, lighttex or lighttex-split");
+        throw InputError("--mode '" + a.mode +
+                         "': expected flat, gouraud, phong, lighttex or lighttex-split");
     if (!a.screenshot.empty() && a.frames == 0)
-        std::fprintf(stderr, "skylit view: --screenshot without --frames: P writes %s\n", a.screenshot.c_str());
+        std::fprintf(stderr, "skylit view: --screenshot without --frames: P writes %s\n",
+                     a.screenshot.c_str());
 
     for (const char ch : a.keys) {
         if (!std::isalpha(static_cast<unsigned char>(ch)))
-            throw InputError("--keys '" + a.keys + "': expected letters only (upper case: with Shift)");
+            throw InputError("--keys '" + a.keys +
+                             "': expected letters only (upper case: with Shift)");
     }
     // The window last: a bad scene or option is reported without opening one.
     auto world = std::make_unique<scene::World>(cfg);
@@ -208,7 +236,10 @@ void runView(const ViewArgs& a, bool configGiven) {
     // on this window's measured frames; the HUD's tiers are its tiers.
     std::unique_ptr<Governor> governor;
     if (a.governor) {
-        if (gl) throw InputError("--governor: only with the software backend (it calibrates on render's stage times)");
+        if (gl)
+            throw InputError(
+                "--governor: only with the software backend (it calibrates on render's stage "
+                "times)");
         GovernorOptions go;
         go.budgetMs = cfg.frameBudgetMs;
         go.viewportWidth = cfg.output.width;
@@ -238,7 +269,10 @@ void runView(const ViewArgs& a, bool configGiven) {
         }
         if (state.cameraChanged) {
             state.cameraChanged = false;
-            if (state.camera) userRig.emplace(*state.camera); else userRig.reset();
+            if (state.camera)
+                userRig.emplace(*state.camera);
+            else
+                userRig.reset();
         }
         const auto t0 = Clock::now();
         const double wallDt = std::chrono::duration<double>(t0 - wallLast).count();
@@ -262,7 +296,8 @@ void runView(const ViewArgs& a, bool configGiven) {
         render::SnapshotToFrameOptions frameOpts;
         frameOpts.mode = state.mode;
         render::FrameDesc desc = render::frameFromSnapshot(*snap, frameOpts);
-        const double beforeRenderMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        const double beforeRenderMs =
+            std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
         if (governor) {
             if (frame == 0) governor->prepare(desc);
             governorEvents.clear();
@@ -319,14 +354,17 @@ void runView(const ViewArgs& a, bool configGiven) {
                     for (const std::uint32_t n : governor->objectsPerTier())
                         tiers += (tiers.empty() ? "" : "/") + std::to_string(n);
                 }
-                std::snprintf(title, sizeof title,
-                              "skylit view | %s %s | %.1f ms (max %.1f) / budget %.1f ms%s | tiers %s | "
-                              "%s | %s x%g%s",
-                              gl ? "gl" : "soft", std::string(render::toString(state.mode)).c_str(), mean,
-                              frameMsMax, cfg.frameBudgetMs, frameMsMax > cfg.frameBudgetMs ? " MISS" : "",
-                              tiers.c_str(),
-                              std::string(scene::toString(state.camera ? state.camera->mode : cfg.camera.mode)).c_str(),
-                              snap->t.toIso8601Utc(1).c_str(), state.speed, state.paused ? " paused" : "");
+                std::snprintf(
+                    title, sizeof title,
+                    "skylit view | %s %s | %.1f ms (max %.1f) / budget %.1f ms%s | tiers %s | "
+                    "%s | %s x%g%s",
+                    gl ? "gl" : "soft", std::string(render::toString(state.mode)).c_str(), mean,
+                    frameMsMax, cfg.frameBudgetMs, frameMsMax > cfg.frameBudgetMs ? " MISS" : "",
+                    tiers.c_str(),
+                    std::string(
+                        scene::toString(state.camera ? state.camera->mode : cfg.camera.mode))
+                        .c_str(),
+                    snap->t.toIso8601Utc(1).c_str(), state.speed, state.paused ? " paused" : "");
             } else {
                 std::snprintf(title, sizeof title, "skylit view");
             }
@@ -337,9 +375,11 @@ void runView(const ViewArgs& a, bool configGiven) {
         }
     }
     if (totalFrames > 0) {
-        std::fprintf(stderr, "skylit view: %lld frames, mean %.2f ms (sim, scene, render, present; budget %.1f ms)\n",
-                     static_cast<long long>(totalFrames), totalMs / static_cast<double>(totalFrames),
-                     cfg.frameBudgetMs);
+        std::fprintf(stderr,
+                     "skylit view: %lld frames, mean %.2f ms (sim, scene, render, present; budget "
+                     "%.1f ms)\n",
+                     static_cast<long long>(totalFrames),
+                     totalMs / static_cast<double>(totalFrames), cfg.frameBudgetMs);
     }
 }
 
@@ -349,49 +389,65 @@ void registerViewCommand(CLI::App& root, int& exitCode) {
     auto a = std::make_shared<ViewArgs>();
     auto* view = root.add_subcommand(
         "view",
-        "The scene in a window (GLFW, OpenGL 3.3 core): the same sim loop as `run`, on the wall clock.\n"
-        "The software backend presents the CPU renderer's frame 1:1; --backend gl draws the same modes in\n"
-        "GLSL. With --frames N the clock is run's virtual one, and --screenshot FILE saves frame N-1 as\n"
+        "The scene in a window (GLFW, OpenGL 3.3 core): the same sim loop as `run`, on the wall "
+        "clock.\n"
+        "The software backend presents the CPU renderer's frame 1:1; --backend gl draws the same "
+        "modes in\n"
+        "GLSL. With --frames N the clock is run's virtual one, and --screenshot FILE saves frame "
+        "N-1 as\n"
         "read back from the window (equal to `skylit run`'s frame N-1 with the software backend).\n"
-        "Needs a display: use `skylit run` headless, or xvfb-run -a skylit view ... See docs/view.md.");
-    auto* cfgOpt = view->add_option("CONFIG", a->config, "Scene file; when absent, the embedded default")
-                       ->capture_default_str();
+        "Needs a display: use `skylit run` headless, or xvfb-run -a skylit view ... See "
+        "docs/view.md.");
+    auto* cfgOpt =
+        view->add_option("CONFIG", a->config, "Scene file; when absent, the embedded default")
+            ->capture_default_str();
     view->add_flag("--embedded", a->embedded, "View the built-in default scene");
     view->add_option("--set", a->sets, "Override a scene key: section.key=value (repeatable)");
     view->add_option("--backend", a->backend, "soft (the CPU renderer) or gl (GLSL 3.30)")
         ->check(CLI::IsMember({"soft", "gl"}))
         ->capture_default_str();
-    view->add_option("--mode", a->mode, "Shading mode of the objects at start (M cycles it)")->capture_default_str();
+    view->add_option("--mode", a->mode, "Shading mode of the objects at start (M cycles it)")
+        ->capture_default_str();
     view->add_option("--frames", a->frames,
-                     "Render frames 0..N-1 on the virtual clock of `skylit run`, then exit (0: until closed)")
+                     "Render frames 0..N-1 on the virtual clock of `skylit run`, then exit (0: "
+                     "until closed)")
         ->check(CLI::Range(0, 100000000));
-    view->add_option("--screenshot", a->screenshot,
-                     "With --frames: save the last frame, read back from the window, as this PNG; else "
-                     "where P saves");
-    view->add_option("--shots", a->shots, "Folder for screenshots taken with P")->capture_default_str();
-    view->add_option("--keys", a->keys,
-                     "Letters pressed before the first frame, upper case with Shift (e.g. mmT: M, M, Shift+T)");
-    view->add_flag("--governor", a->governor,
-                   "Software backend: hold the frame budget with run's governor (the HUD shows its tiers)");
+    view->add_option(
+        "--screenshot", a->screenshot,
+        "With --frames: save the last frame, read back from the window, as this PNG; else "
+        "where P saves");
+    view->add_option("--shots", a->shots, "Folder for screenshots taken with P")
+        ->capture_default_str();
+    view->add_option(
+        "--keys", a->keys,
+        "Letters pressed before the first frame, upper case with Shift (e.g. mmT: M, M, Shift+T)");
+    view->add_flag(
+        "--governor", a->governor,
+        "Software backend: hold the frame budget with run's governor (the HUD shows its tiers)");
     view->add_flag("--no-vsync", a->noVsync, "Swap without waiting for the vertical blank");
     view->add_option("--threads", a->threads, "Software render threads (0: all cores)")
         ->check(CLI::Range(0, 256));
     view->footer(
         "\nKeys:\n"
-        "  M / Shift+M     next / previous shading mode (flat, gouraud, phong, lighttex, lighttex-split)\n"
-        "  C / Shift+C     next / previous camera (chase, cockpit, orbit, tower); R: the scene's camera\n"
+        "  M / Shift+M     next / previous shading mode (flat, gouraud, phong, lighttex, "
+        "lighttex-split)\n"
+        "  C / Shift+C     next / previous camera (chase, cockpit, orbit, tower); R: the scene's "
+        "camera\n"
         "  Space           pause / resume\n"
         "  Right / Left    seek +5 s / -5 s (with Shift: 60 s)\n"
         "  Up / Down       speed x2 / /2 (1/64 .. 64)\n"
         "  T / Shift+T     time of day +1 h / -1 h (the sun moves, the aircraft do not)\n"
-        "  H               HUD on / off (in the window title: frame time, budget, tiers, camera, clock)\n"
+        "  H               HUD on / off (in the window title: frame time, budget, tiers, camera, "
+        "clock)\n"
         "  P or F12        screenshot (PNG, read back from the window)\n"
         "  Esc or Q        quit\n"
-        "Mouse: drag to orbit the target, wheel to zoom. The window resizes; frames follow its size.\n"
+        "Mouse: drag to orbit the target, wheel to zoom. The window resizes; frames follow its "
+        "size.\n"
         "\nExamples:\n"
         "  skylit view config/default.toml\n"
         "  skylit view --backend gl --mode phong\n"
-        "  xvfb-run -a skylit view --frames 30 --screenshot out/view/shot.png --set output.width=640 "
+        "  xvfb-run -a skylit view --frames 30 --screenshot out/view/shot.png --set "
+        "output.width=640 "
         "--set output.height=360\n");
     view->callback([a, cfgOpt, &exitCode] {
         runView(*a, cfgOpt->count() > 0);

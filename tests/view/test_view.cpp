@@ -42,15 +42,17 @@ Result shell(const std::string& command) {
     return r;
 }
 
-bool haveXvfbRun() { return shell("command -v xvfb-run").exitCode == 0; }
+bool haveXvfbRun() {
+    return shell("command -v xvfb-run").exitCode == 0;
+}
 
 const std::string kSkylit = SKYLIT_BIN;
 const std::string kSize = " --set output.width=320 --set output.height=180";
 constexpr int kFrames = 3;
 
 std::filesystem::path tempDir() {
-    const auto d = std::filesystem::temp_directory_path() /
-                   ("skylit-test-view-" + std::to_string(::getpid()));
+    const auto d =
+        std::filesystem::temp_directory_path() / ("skylit-test-view-" + std::to_string(::getpid()));
     std::filesystem::create_directories(d);
     return d;
 }
@@ -61,13 +63,13 @@ std::string childEnv() {
 }
 
 // Runs `skylit view --frames kFrames --screenshot PNG` under a fresh Xvfb and reads the PNG.
-std::vector<std::uint32_t> viewScreenshot(const std::string& args, const std::string& name, int& w, int& h,
-                                          const std::string& size = kSize) {
+std::vector<std::uint32_t> viewScreenshot(const std::string& args, const std::string& name, int& w,
+                                          int& h, const std::string& size = kSize) {
     const auto png = tempDir() / name;
     std::filesystem::remove(png);
     const Result r = shell(childEnv() + "xvfb-run -a -s '-screen 0 1024x768x24' " + kSkylit +
-                           " view --embedded --no-vsync --frames " + std::to_string(kFrames) + size + " " +
-                           args + " --screenshot " + png.string());
+                           " view --embedded --no-vsync --frames " + std::to_string(kFrames) +
+                           size + " " + args + " --screenshot " + png.string());
     EXPECT_EQ(r.exitCode, 0) << r.output;
     if (r.exitCode != 0) return {};
     return readPng(png, w, h);
@@ -86,7 +88,8 @@ RunOptions headless() {
 }
 
 TEST(ViewXvfb, SoftwareScreenshotEqualsTheHeadlessFramePixelForPixel) {
-    if (!haveXvfbRun()) GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
+    if (!haveXvfbRun())
+        GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
     int w = 0, h = 0;
     const auto shot = viewScreenshot("--backend soft", "soft.png", w, h);
     ASSERT_EQ(w, 320);
@@ -98,11 +101,13 @@ TEST(ViewXvfb, SoftwareScreenshotEqualsTheHeadlessFramePixelForPixel) {
     ASSERT_NE(run.frames.front(), frame);
     std::size_t differing = 0;
     for (std::size_t i = 0; i < frame.size(); ++i) differing += shot[i] != frame[i];
-    EXPECT_EQ(differing, 0u) << "pixels of the window that differ from runScene's frame " << kFrames - 1;
+    EXPECT_EQ(differing, 0u) << "pixels of the window that differ from runScene's frame "
+                             << kFrames - 1;
 }
 
 // Pixels that differ between two images of the same size (all of them if the sizes differ).
-std::size_t differingPixels(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b) {
+std::size_t differingPixels(const std::vector<std::uint32_t>& a,
+                            const std::vector<std::uint32_t>& b) {
     if (a.size() != b.size()) return std::max(a.size(), b.size());
     std::size_t n = 0;
     for (std::size_t i = 0; i < a.size(); ++i) n += a[i] != b[i];
@@ -113,7 +118,8 @@ std::size_t differingPixels(const std::vector<std::uint32_t>& a, const std::vect
 // or options do: M twice from lighttex-split is gouraud; C from chase is the cockpit
 // camera; T moves the start an hour on (the sun moves, the aircraft keep their scene time).
 TEST(ViewXvfb, KeysReachTheSameFramesAsTheEquivalentOptions) {
-    if (!haveXvfbRun()) GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
+    if (!haveXvfbRun())
+        GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
     int w = 0, h = 0;
     const auto base = viewScreenshot("", "k0.png", w, h);
     const auto mm = viewScreenshot("--keys mm", "k1.png", w, h);
@@ -125,18 +131,22 @@ TEST(ViewXvfb, KeysReachTheSameFramesAsTheEquivalentOptions) {
     RunOptions cockpit = headless();
     cockpit.overrides.push_back("camera.mode=cockpit");
     const auto c = viewScreenshot("--keys c", "k3.png", w, h);
-    EXPECT_EQ(differingPixels(c, runScene(cockpit).frames.back()), 0u) << "--keys c against camera.mode=cockpit";
+    EXPECT_EQ(differingPixels(c, runScene(cockpit).frames.back()), 0u)
+        << "--keys c against camera.mode=cockpit";
     EXPECT_GT(differingPixels(c, base), 0u) << "C changed nothing";
 
     RunOptions later = headless();
-    later.overrides.push_back("time.start_utc=2024-06-21T09:00:00Z");  // the embedded scene starts at 08:00
+    later.overrides.push_back(
+        "time.start_utc=2024-06-21T09:00:00Z");  // the embedded scene starts at 08:00
     const auto t = viewScreenshot("--keys t", "k4.png", w, h);
-    EXPECT_EQ(differingPixels(t, runScene(later).frames.back()), 0u) << "--keys t against a start one hour later";
+    EXPECT_EQ(differingPixels(t, runScene(later).frames.back()), 0u)
+        << "--keys t against a start one hour later";
     EXPECT_GT(differingPixels(t, base), 0u) << "T changed nothing";
 }
 
 TEST(ViewNoDisplay, BadKeysAreAnInputErrorBeforeAnyWindow) {
-    const Result r = shell("env -u DISPLAY -u WAYLAND_DISPLAY " + kSkylit + " view --embedded --keys 'm1'" + kSize);
+    const Result r = shell("env -u DISPLAY -u WAYLAND_DISPLAY " + kSkylit +
+                           " view --embedded --keys 'm1'" + kSize);
     EXPECT_EQ(r.exitCode, 2) << r.output;
     EXPECT_NE(r.output.find("--keys"), std::string::npos) << r.output;
 }
@@ -160,7 +170,8 @@ std::vector<std::uint32_t> closeUp(const std::string& backend, const std::string
         " --set output.width=640 --set output.height=360 --set camera.mode=orbit"
         " --set camera.orbit.distance_m=35 --set camera.orbit.elevation_deg=25";
     int w = 0, h = 0;
-    auto img = viewScreenshot("--backend " + backend + " --mode " + mode, backend + "-" + mode + ".png", w, h, size);
+    auto img = viewScreenshot("--backend " + backend + " --mode " + mode,
+                              backend + "-" + mode + ".png", w, h, size);
     EXPECT_EQ(w * h, 640 * 360);
     return cache.emplace(key, std::move(img)).first->second;
 }
@@ -168,7 +179,8 @@ std::vector<std::uint32_t> closeUp(const std::string& backend, const std::string
 class ViewGl : public ::testing::TestWithParam<int> {};
 
 TEST_P(ViewGl, MatchesTheSoftwareImageWithinAStatedPsnr) {
-    if (!haveXvfbRun()) GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
+    if (!haveXvfbRun())
+        GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
     const int m = GetParam();
     const char* mode = kModes[m];
     const char* other = kModes[(m + 1) % 5];
@@ -180,8 +192,9 @@ TEST_P(ViewGl, MatchesTheSoftwareImageWithinAStatedPsnr) {
     ASSERT_EQ(gl.size(), softOther.size());
     const ImageError e = compareImages(soft, gl, {});
     const ImageError eOther = compareImages(softOther, gl, {});
-    std::printf("[ GL vs soft ] %s: PSNR %.2f dB, mean |d| %.4f, max |d| %d; against soft %s: %.2f dB\n", mode,
-                e.psnrDb, e.meanAbs, e.maxAbs, other, eOther.psnrDb);
+    std::printf(
+        "[ GL vs soft ] %s: PSNR %.2f dB, mean |d| %.4f, max |d| %d; against soft %s: %.2f dB\n",
+        mode, e.psnrDb, e.meanAbs, e.maxAbs, other, eOther.psnrDb);
     EXPECT_GE(e.psnrDb, kGlMinPsnrDb) << mode;
     EXPECT_LT(eOther.psnrDb, kGlMinPsnrDb) << mode << " against " << other;
 }
@@ -195,7 +208,8 @@ INSTANTIATE_TEST_SUITE_P(Modes, ViewGl, ::testing::Range(0, 5),
 
 TEST(ViewNoDisplay, FailsWithExit2AndSuggestsRunOrXvfb) {
     // No display at all, and a display that does not answer (GLFW's own failure).
-    for (const char* env : {"env -u DISPLAY -u WAYLAND_DISPLAY ", "env -u WAYLAND_DISPLAY DISPLAY=:8765 "}) {
+    for (const char* env :
+         {"env -u DISPLAY -u WAYLAND_DISPLAY ", "env -u WAYLAND_DISPLAY DISPLAY=:8765 "}) {
         const Result r = shell(childEnv() + env + kSkylit + " view --embedded --frames 1" + kSize);
         EXPECT_EQ(r.exitCode, 2) << env << r.output;
         EXPECT_NE(r.output.find("skylit run"), std::string::npos) << r.output;
@@ -208,13 +222,15 @@ TEST(ViewNoDisplay, FailsWithExit2AndSuggestsRunOrXvfb) {
 TEST(ViewNoDisplay, RunAndProfileWorkWithoutADisplay) {
     const auto out = tempDir() / "headless";
     for (const char* display : {"env -u DISPLAY -u WAYLAND_DISPLAY ", "env DISPLAY=:8765 "}) {
-        const Result run = shell(std::string(display) + kSkylit + " run --embedded --frames 2 --every 1" + kSize +
-                                 " --out " + out.string());
+        const Result run =
+            shell(std::string(display) + kSkylit + " run --embedded --frames 2 --every 1" + kSize +
+                  " --out " + out.string());
         EXPECT_EQ(run.exitCode, 0) << run.output;
         EXPECT_TRUE(std::filesystem::exists(out / "frames" / "frame_000001.png"));
         // profile exits 3 when p99 is over the budget, which depends on the machine's load.
-        const Result prof = shell(std::string(display) + kSkylit + " profile --embedded --frames 2" + kSize +
-                                  " --out " + out.string());
+        const Result prof =
+            shell(std::string(display) + kSkylit + " profile --embedded --frames 2" + kSize +
+                  " --out " + out.string());
         EXPECT_TRUE(prof.exitCode == 0 || prof.exitCode == 3) << prof.output;
         EXPECT_TRUE(std::filesystem::exists(out / "profile" / "summary.json"));
         std::filesystem::remove_all(out);

@@ -8,12 +8,11 @@
 
 #include <cmath>
 #include <cstring>
+#include <glm/gtc/type_ptr.hpp>
 #include <map>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
-
-#include <glm/gtc/type_ptr.hpp>
 
 #include "render/bisector.h"
 #include "render/limits.h"
@@ -214,7 +213,8 @@ GLuint compile(GLenum type, const std::string& source, const char* what) {
         char log[4096];
         glGetShaderInfoLog(s, sizeof log, nullptr, log);
         glDeleteShader(s);
-        throw std::runtime_error(std::string("GL backend: the ") + what + " shader does not compile: " + log);
+        throw std::runtime_error(std::string("GL backend: the ") + what +
+                                 " shader does not compile: " + log);
     }
     return s;
 }
@@ -230,18 +230,24 @@ GLuint link(std::initializer_list<GLuint> shaders, const char* what) {
         char log[4096];
         glGetProgramInfoLog(p, sizeof log, nullptr, log);
         glDeleteProgram(p);
-        throw std::runtime_error(std::string("GL backend: the ") + what + " program does not link: " + log);
+        throw std::runtime_error(std::string("GL backend: the ") + what +
+                                 " program does not link: " + log);
     }
     return p;
 }
 
 const char* modeDefine(render::ShadingMode m) {
     switch (m) {
-        case render::ShadingMode::Flat: return "MODE_FLAT";
-        case render::ShadingMode::Gouraud: return "MODE_GOURAUD";
-        case render::ShadingMode::Phong: return "MODE_PHONG";
-        case render::ShadingMode::LightTex: return "MODE_LIGHTTEX";
-        case render::ShadingMode::LightTexSplit: return "MODE_LIGHTTEX_SPLIT";
+        case render::ShadingMode::Flat:
+            return "MODE_FLAT";
+        case render::ShadingMode::Gouraud:
+            return "MODE_GOURAUD";
+        case render::ShadingMode::Phong:
+            return "MODE_PHONG";
+        case render::ShadingMode::LightTex:
+            return "MODE_LIGHTTEX";
+        case render::ShadingMode::LightTexSplit:
+            return "MODE_LIGHTTEX_SPLIT";
     }
     return "MODE_GOURAUD";
 }
@@ -250,8 +256,8 @@ const char* modeDefine(render::ShadingMode m) {
 struct Program {
     GLuint id = 0;
     GLint clipFromObject, renderFromObject, normalRenderFromObject, texFromObject, texFromRender,
-        objectHalfVector, towardLight, lightColour, specWeight, lightCount, colour, ambientTerm, kd, ks,
-        shininess, highlightThreshold, texScale, lobeRow, textureSide, lightTexture;
+        objectHalfVector, towardLight, lightColour, specWeight, lightCount, colour, ambientTerm, kd,
+        ks, shininess, highlightThreshold, texScale, lobeRow, textureSide, lightTexture;
     void locate() {
         auto at = [this](const char* n) { return glGetUniformLocation(id, n); };
         clipFromObject = at("clipFromObject");
@@ -291,7 +297,8 @@ struct MeshKey {
 };
 struct MeshKeyHash {
     std::size_t operator()(const MeshKey& k) const {
-        return std::hash<const void*>()(k.mesh) ^ (std::hash<const void*>()(k.data) << 1) ^ (k.count << 2);
+        return std::hash<const void*>()(k.mesh) ^ (std::hash<const void*>()(k.data) << 1) ^
+               (k.count << 2);
     }
 };
 
@@ -314,16 +321,21 @@ struct GlRenderer::Impl {
                              std::string(render::toString(t.layout)) + ")");
         }
         clipControl = epoxy_gl_version() >= 45 || epoxy_has_gl_extension("GL_ARB_clip_control");
-        const std::string interpQualifier =
-            interp == render::Interp::Affine ? "#define INTERP noperspective\n" : "#define INTERP smooth\n";
+        const std::string interpQualifier = interp == render::Interp::Affine
+                                                ? "#define INTERP noperspective\n"
+                                                : "#define INTERP smooth\n";
         for (render::ShadingMode m : render::kAllModes) {
-            const std::string head = std::string("#version 330 core\n#define ") + modeDefine(m) + "\n" + interpQualifier;
+            const std::string head =
+                std::string("#version 330 core\n#define ") + modeDefine(m) + "\n" + interpQualifier;
             const std::string name(render::toString(m));
             Program& p = programs[static_cast<int>(m)];
-            const GLuint vs = compile(GL_VERTEX_SHADER, head + kCommon + kVertex, (name + " vertex").c_str());
-            const GLuint fs = compile(GL_FRAGMENT_SHADER, head + kCommon + kFragment, (name + " fragment").c_str());
+            const GLuint vs =
+                compile(GL_VERTEX_SHADER, head + kCommon + kVertex, (name + " vertex").c_str());
+            const GLuint fs = compile(GL_FRAGMENT_SHADER, head + kCommon + kFragment,
+                                      (name + " fragment").c_str());
             if (m == render::ShadingMode::Flat) {
-                const GLuint gs = compile(GL_GEOMETRY_SHADER, head + kGeometryFlat, "flat geometry");
+                const GLuint gs =
+                    compile(GL_GEOMETRY_SHADER, head + kGeometryFlat, "flat geometry");
                 p.id = link({vs, gs, fs}, name.c_str());
             } else {
                 p.id = link({vs, fs}, name.c_str());
@@ -352,7 +364,8 @@ struct GlRenderer::Impl {
     void resize(int w, int h) {
         if (w == width && h == height) return;
         if (w < 1 || h < 1 || w > render::kMaxTargetPx || h > render::kMaxTargetPx)
-            throw std::invalid_argument("GL target " + std::to_string(w) + "x" + std::to_string(h) + " is out of range");
+            throw std::invalid_argument("GL target " + std::to_string(w) + "x" + std::to_string(h) +
+                                        " is out of range");
         width = w;
         height = h;
         glBindRenderbuffer(GL_RENDERBUFFER, colourRb);
@@ -386,13 +399,16 @@ struct GlRenderer::Impl {
             glBindBuffer(target, id);
             glBufferData(target, static_cast<GLsizeiptr>(bytes), data, GL_STATIC_DRAW);
         };
-        buffer(GL_ARRAY_BUFFER, g.positions, mesh.positions.data(), mesh.positions.size() * sizeof(glm::vec3));
+        buffer(GL_ARRAY_BUFFER, g.positions, mesh.positions.data(),
+               mesh.positions.size() * sizeof(glm::vec3));
         glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
         glEnableVertexAttribArray(0);
-        buffer(GL_ARRAY_BUFFER, g.normals, mesh.normals.data(), mesh.normals.size() * sizeof(glm::vec3));
+        buffer(GL_ARRAY_BUFFER, g.normals, mesh.normals.data(),
+               mesh.normals.size() * sizeof(glm::vec3));
         glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
         glEnableVertexAttribArray(1);
-        buffer(GL_ELEMENT_ARRAY_BUFFER, g.indices, mesh.indices.data(), mesh.indices.size() * sizeof(std::uint32_t));
+        buffer(GL_ELEMENT_ARRAY_BUFFER, g.indices, mesh.indices.data(),
+               mesh.indices.size() * sizeof(std::uint32_t));
         g.indexCount = static_cast<GLsizei>(mesh.indices.size());
         glBindVertexArray(0);
         return meshes.emplace(key, g).first->second;
@@ -412,13 +428,15 @@ struct GlRenderer::Impl {
             for (int k = 0; k < cols; ++k) {
                 const std::size_t at = (static_cast<std::size_t>(r) * cols + k) * 2;
                 const bool f32 = t.desc().format == render::TextureFormat::F32;
-                rg[at] = f32 ? t.diffuseF32()[k] : static_cast<float>(t.diffuseU8()[k]) * (1.0f / 255.0f);
-                rg[at + 1] = f32 ? t.specularF32()[k] : static_cast<float>(t.specularU8()[k]) * (1.0f / 255.0f);
+                rg[at] = f32 ? t.diffuseF32()[k]
+                             : static_cast<float>(t.diffuseU8()[k]) * (1.0f / 255.0f);
+                rg[at + 1] = f32 ? t.specularF32()[k]
+                                 : static_cast<float>(t.specularU8()[k]) * (1.0f / 255.0f);
             }
         }
         glBindTexture(GL_TEXTURE_2D, lightTexture);
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RG32F, cols, static_cast<GLsizei>(lobeRows.size()), 0, GL_RG, GL_FLOAT,
-                     rg.data());
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RG32F, cols, static_cast<GLsizei>(lobeRows.size()), 0,
+                     GL_RG, GL_FLOAT, rg.data());
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
@@ -436,7 +454,8 @@ void GlRenderer::Impl::draw(const render::FrameDesc& frame) {
         render::clipFromView(cam.verticalFovRad, nearM, aspect) * glm::mat4(cam.viewFromRender);
     const int lightCount = static_cast<int>(frame.lights.size());
     if (lightCount > render::kMaxLights)
-        throw std::invalid_argument("at most " + std::to_string(render::kMaxLights) + " lights per frame");
+        throw std::invalid_argument("at most " + std::to_string(render::kMaxLights) +
+                                    " lights per frame");
 
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     glViewport(0, 0, width, height);
@@ -464,14 +483,16 @@ void GlRenderer::Impl::draw(const render::FrameDesc& frame) {
         const GpuMesh& g = upload(*item.mesh);
         const Program& p = programs[static_cast<int>(item.mode)];
         const scene::Material& m = item.material;
-        const bool textured = item.mode == render::ShadingMode::LightTex || item.mode == render::ShadingMode::LightTexSplit;
+        const bool textured = item.mode == render::ShadingMode::LightTex ||
+                              item.mode == render::ShadingMode::LightTexSplit;
         const int row = textured ? lobeRow(m.shininess) : 0;
         glUseProgram(p.id);
         const glm::mat4 clipFromObject = clipFromRender * item.renderFromObject;
         const glm::mat3 normalRenderFromObject = render::normalMatrix(item.renderFromObject);
         glUniformMatrix4fv(p.clipFromObject, 1, GL_FALSE, glm::value_ptr(clipFromObject));
         glUniformMatrix4fv(p.renderFromObject, 1, GL_FALSE, glm::value_ptr(item.renderFromObject));
-        glUniformMatrix3fv(p.normalRenderFromObject, 1, GL_FALSE, glm::value_ptr(normalRenderFromObject));
+        glUniformMatrix3fv(p.normalRenderFromObject, 1, GL_FALSE,
+                           glm::value_ptr(normalRenderFromObject));
         // Per light, as render's object stage: V from the object's centre (the centre of its
         // bounding box, which is render's bounding-sphere centre) toward the eye.
         const glm::vec3 centreRender = glm::vec3(item.renderFromObject * glm::vec4(g.centre, 1.0f));
@@ -530,8 +551,8 @@ void GlRenderer::render(const render::FrameDesc& frame, int width, int height) {
 void GlRenderer::blitToWindow() const {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, impl_->fbo);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    glBlitFramebuffer(0, 0, impl_->width, impl_->height, 0, 0, impl_->width, impl_->height, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
+    glBlitFramebuffer(0, 0, impl_->width, impl_->height, 0, 0, impl_->width, impl_->height,
+                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
@@ -544,7 +565,8 @@ std::vector<std::uint32_t> readBoundFramebuffer(int w, int h) {
     const auto row = static_cast<std::size_t>(w);
     for (int y = 0; y < h; ++y) {
         std::memcpy(out.data() + static_cast<std::size_t>(y) * row,
-                    bottomUp.data() + static_cast<std::size_t>(h - 1 - y) * row, row * sizeof(std::uint32_t));
+                    bottomUp.data() + static_cast<std::size_t>(h - 1 - y) * row,
+                    row * sizeof(std::uint32_t));
     }
     // A default framebuffer without alpha reads back 1.0; an RGBA8 one holds the 1.0 we wrote.
     return out;
@@ -558,9 +580,15 @@ std::vector<std::uint32_t> GlRenderer::readFrame() const {
     return out;
 }
 
-int GlRenderer::width() const { return impl_->width; }
-int GlRenderer::height() const { return impl_->height; }
-bool GlRenderer::reversedZExact() const { return impl_->clipControl; }
+int GlRenderer::width() const {
+    return impl_->width;
+}
+int GlRenderer::height() const {
+    return impl_->height;
+}
+bool GlRenderer::reversedZExact() const {
+    return impl_->clipControl;
+}
 
 std::string GlRenderer::driverDescription() {
     auto str = [](GLenum e) {

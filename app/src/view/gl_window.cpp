@@ -31,7 +31,8 @@ GlWindow::GlWindow(const std::string& title, int width, int height, bool visible
     const char* display = std::getenv("DISPLAY");
     const char* wayland = std::getenv("WAYLAND_DISPLAY");
     if ((!display || !*display) && (!wayland || !*wayland)) {
-        throw InputError(std::string("no display: DISPLAY is not set, so no window can open") + kNoDisplayHint);
+        throw InputError(std::string("no display: DISPLAY is not set, so no window can open") +
+                         kNoDisplayHint);
     }
     if (glfwInit() != GLFW_TRUE) {
         throw InputError("cannot open the display (" + lastGlfwError() + ")" + kNoDisplayHint);

@@ -6,7 +6,6 @@
 #pragma once
 
 #include <cmath>
-
 #include <glm/mat4x4.hpp>
 
 #include "render/types.h"
