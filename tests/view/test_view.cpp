@@ -144,6 +144,28 @@ TEST(ViewXvfb, KeysReachTheSameFramesAsTheEquivalentOptions) {
     EXPECT_GT(differingPixels(t, base), 0u) << "T changed nothing";
 }
 
+// bench shading --backend gl puts the GL backend beside the software renderer, with the
+// ratio, in shading.md; a tiny scene keeps it short.
+TEST(ViewXvfb, BenchShadingWithTheGlBackendWritesBothColumns) {
+    if (!haveXvfbRun()) GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
+    const auto out = tempDir() / "bench";
+    const Result r = shell(childEnv() + "xvfb-run -a " + kSkylit +
+                           " bench shading --backend gl --sphere 160 --size 160x120 --frames 2 --warmup 0"
+                           " --no-texture-study --out " +
+                           out.string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    std::FILE* f = std::fopen((out / "shading.md").c_str(), "r");
+    ASSERT_NE(f, nullptr);
+    std::string md;
+    char buf[4096];
+    while (std::fgets(buf, sizeof buf, f)) md += buf;
+    std::fclose(f);
+    EXPECT_NE(md.find("## GL backend beside the software renderer"), std::string::npos) << md;
+    EXPECT_NE(md.find("| GL / software |"), std::string::npos) << md;
+    // One row per mode in the GL table, each with a finite or inf PSNR.
+    EXPECT_NE(md.find("| sphere-160 | 160x120 | lighttex-split |"), std::string::npos) << md;
+}
+
 TEST(ViewNoDisplay, BadKeysAreAnInputErrorBeforeAnyWindow) {
     const Result r = shell("env -u DISPLAY -u WAYLAND_DISPLAY " + kSkylit +
                            " view --embedded --keys 'm1'" + kSize);
@@ -236,6 +258,16 @@ TEST(ViewNoDisplay, RunAndProfileWorkWithoutADisplay) {
         std::filesystem::remove_all(out);
     }
 }
+
+// Removes this process's temporary folder (screenshots, bench output) after the tests.
+class TempCleanup : public ::testing::Environment {
+  public:
+    void TearDown() override {
+        std::error_code ec;
+        std::filesystem::remove_all(tempDir(), ec);
+    }
+};
+const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new TempCleanup);
 
 }  // namespace
 }  // namespace skylit::app
