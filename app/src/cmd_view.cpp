@@ -310,6 +310,14 @@ void runView(const ViewArgs& a, bool configGiven) {
             glfwWaitEventsTimeout(0.1);
             continue;
         }
+        if (a.frames > 0 && frame == 0 && (w != cfg.output.width || h != cfg.output.height)) {
+            // Frames follow the window; one the screen or window manager resized is not the
+            // headless frame of the config, so say so rather than let a comparison puzzle.
+            std::fprintf(stderr,
+                         "skylit view: the window is %dx%d, not the config's %dx%d; frames are "
+                         "rendered at %dx%d\n",
+                         w, h, cfg.output.width, cfg.output.height, w, h);
+        }
         if (gl) {
             glRenderer->render(desc, w, h);
             glRenderer->blitToWindow();
