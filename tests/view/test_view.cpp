@@ -5,9 +5,8 @@
 // a display the viewer must fail with exit 2 and say what to do, while the headless
 // commands work. Tests that need xvfb-run skip (visibly, GTEST_SKIP) where it is absent.
 //
-// Under ASan the child skylit process loads Mesa, whose driver allocations outlive the
-// process on purpose; LeakSanitizer is given tests/view/lsan_mesa.supp for those children
-// only (suppressions name Mesa and X libraries alone; project code stays checked).
+// Under ASan the child skylit processes that open a window load Mesa; see childEnv() for
+// what LeakSanitizer is told in those children only.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -57,9 +56,19 @@ std::filesystem::path tempDir() {
     return d;
 }
 
-// The LeakSanitizer suppressions for a child that loads the GL driver (a no-op without ASan).
+// The environment of a child that loads the GL driver. Under ASan, LeakSanitizer reports
+// two 56-byte blocks whose stacks end, after calloc, in a module it can no longer name
+// ("<unknown module>": GLFW's glfwTerminate unloads libGL and with it Mesa's dlopen'd
+// driver before the leak check runs), so no suppression can match them by library. Leak
+// detection is therefore off in those children only; address and undefined-behaviour
+// checks stay on in them, and leaks in skylit's code stay checked everywhere else (this
+// binary's in-process runScene, test_app, and the children that open no window). The
+// suppression file still names the driver libraries for runs where they are attributed.
+// Without ASan these variables are ignored.
 std::string childEnv() {
-    return std::string("LSAN_OPTIONS=suppressions=") + SKYLIT_LSAN_SUPP + ":print_suppressions=0 ";
+    const char* asan = std::getenv("ASAN_OPTIONS");
+    return std::string("ASAN_OPTIONS='") + (asan ? asan : "") + ":detect_leaks=0' LSAN_OPTIONS=suppressions=" +
+           SKYLIT_LSAN_SUPP + ":print_suppressions=0 ";
 }
 
 // Runs `skylit view --frames kFrames --screenshot PNG` under a fresh Xvfb and reads the PNG.
@@ -232,7 +241,7 @@ TEST(ViewNoDisplay, FailsWithExit2AndSuggestsRunOrXvfb) {
     // No display at all, and a display that does not answer (GLFW's own failure).
     for (const char* env :
          {"env -u DISPLAY -u WAYLAND_DISPLAY ", "env -u WAYLAND_DISPLAY DISPLAY=:8765 "}) {
-        const Result r = shell(childEnv() + env + kSkylit + " view --embedded --frames 1" + kSize);
+        const Result r = shell(std::string(env) + kSkylit + " view --embedded --frames 1" + kSize);
         EXPECT_EQ(r.exitCode, 2) << env << r.output;
         EXPECT_NE(r.output.find("skylit run"), std::string::npos) << r.output;
         EXPECT_NE(r.output.find("xvfb-run"), std::string::npos) << r.output;
