@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     skylit::app::registerTrajectoryCommand(root, exitCode);
     skylit::app::registerRunCommand(root, exitCode);
     skylit::app::registerListenCommand(root, exitCode);
+    skylit::app::registerViewCommand(root, exitCode);
     try {
         root.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

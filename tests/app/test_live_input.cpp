@@ -152,6 +152,14 @@ TEST(RunListen, TheStreamDrivesTheFirstObjectAndIsReported) {
             ASSERT_TRUE(tx.send(p));
         }
     }
+    // On a loaded machine the kernel may hand loopback datagrams over late: wait until all
+    // five are in the listener (not only sent), then past the render delay, so that no
+    // frame can come before the first packet.
+    for (int i = 0; i < 500 && live.listener(0).counters().received < 5; ++i) {
+        live.listener(0).poll();
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_EQ(live.listener(0).counters().received, 5);
     std::this_thread::sleep_for(std::chrono::milliseconds(80));  // past the render delay
     auto liveHook = o.snapshotHook;
     double maxPosM = 0, maxAttDeg = 0;

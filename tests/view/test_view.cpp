@@ -1,0 +1,282 @@
+// `skylit view` end to end: the real binary opens a real window under Xvfb (Mesa llvmpipe),
+// renders N frames on the virtual clock and saves the window's contents; the software
+// backend's screenshot must equal runScene's headless frame pixel for pixel, and the GL
+// backend's must match the software image within a stated PSNR per shading mode. Without
+// a display the viewer must fail with exit 2 and say what to do, while the headless
+// commands work. Tests that need xvfb-run skip (visibly, GTEST_SKIP) where it is absent.
+//
+// Under ASan the child skylit processes that open a window load Mesa; see childEnv() for
+// what LeakSanitizer is told in those children only.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "app/image_error.h"
+#include "app/png_io.h"
+#include "app/run.h"
+#include "render/types.h"
+
+namespace skylit::app {
+namespace {
+
+struct Result {
+    int exitCode = -1;
+    std::string output;  // stdout and stderr together
+};
+
+Result shell(const std::string& command) {
+    Result r;
+    std::FILE* p = popen((command + " 2>&1").c_str(), "r");
+    if (!p) return r;
+    char buf[4096];
+    while (std::fgets(buf, sizeof buf, p)) r.output += buf;
+    const int status = pclose(p);
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    return r;
+}
+
+bool haveXvfbRun() {
+    return shell("command -v xvfb-run").exitCode == 0;
+}
+
+const std::string kSkylit = SKYLIT_BIN;
+const std::string kSize = " --set output.width=320 --set output.height=180";
+constexpr int kFrames = 3;
+
+std::filesystem::path tempDir() {
+    const auto d =
+        std::filesystem::temp_directory_path() / ("skylit-test-view-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(d);
+    return d;
+}
+
+// The environment of a child that loads the GL driver. Under ASan, LeakSanitizer reports
+// two 56-byte blocks whose stacks end, after calloc, in a module it can no longer name
+// ("<unknown module>": GLFW's glfwTerminate unloads libGL and with it Mesa's dlopen'd
+// driver before the leak check runs), so no suppression can match them by library. Leak
+// detection is therefore off in those children only; address and undefined-behaviour
+// checks stay on in them, and leaks in skylit's code stay checked everywhere else (this
+// binary's in-process runScene, test_app, and the children that open no window). The
+// suppression file still names the driver libraries for runs where they are attributed.
+// Without ASan these variables are ignored.
+std::string childEnv() {
+    const char* asan = std::getenv("ASAN_OPTIONS");
+    return std::string("ASAN_OPTIONS='") + (asan ? asan : "") + ":detect_leaks=0' LSAN_OPTIONS=suppressions=" +
+           SKYLIT_LSAN_SUPP + ":print_suppressions=0 ";
+}
+
+// Runs `skylit view --frames kFrames --screenshot PNG` under a fresh Xvfb and reads the PNG.
+std::vector<std::uint32_t> viewScreenshot(const std::string& args, const std::string& name, int& w,
+                                          int& h, const std::string& size = kSize) {
+    const auto png = tempDir() / name;
+    std::filesystem::remove(png);
+    const Result r = shell(childEnv() + "xvfb-run -a -s '-screen 0 1024x768x24' " + kSkylit +
+                           " view --embedded --no-vsync --frames " + std::to_string(kFrames) +
+                           size + " " + args + " --screenshot " + png.string());
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    if (r.exitCode != 0) return {};
+    return readPng(png, w, h);
+}
+
+RunOptions headless() {
+    RunOptions o;
+    o.embedded = true;
+    o.embeddedBaseDir = SKYLIT_SOURCE_DIR;
+    o.overrides = {"output.width=320", "output.height=180"};
+    o.frames = kFrames;
+    o.every = 0;
+    o.writeProfile = false;
+    o.keepFrames = true;
+    return o;
+}
+
+TEST(ViewXvfb, SoftwareScreenshotEqualsTheHeadlessFramePixelForPixel) {
+    if (!haveXvfbRun())
+        GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
+    int w = 0, h = 0;
+    const auto shot = viewScreenshot("--backend soft", "soft.png", w, h);
+    ASSERT_EQ(w, 320);
+    ASSERT_EQ(h, 180);
+    const RunResult run = runScene(headless());
+    ASSERT_EQ(run.frames.size(), static_cast<std::size_t>(kFrames));
+    const auto& frame = run.frames.back();  // frame N-1, the one the view saved
+    // Not equal by accident: the last frame differs from the first (the scene moves).
+    ASSERT_NE(run.frames.front(), frame);
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < frame.size(); ++i) differing += shot[i] != frame[i];
+    EXPECT_EQ(differing, 0u) << "pixels of the window that differ from runScene's frame "
+                             << kFrames - 1;
+}
+
+// Pixels that differ between two images of the same size (all of them if the sizes differ).
+std::size_t differingPixels(const std::vector<std::uint32_t>& a,
+                            const std::vector<std::uint32_t>& b) {
+    if (a.size() != b.size()) return std::max(a.size(), b.size());
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) n += a[i] != b[i];
+    return n;
+}
+
+// The keys, driven by --keys before the first frame, land where the equivalent scene keys
+// or options do: M twice from lighttex-split is gouraud; C from chase is the cockpit
+// camera; T moves the start an hour on (the sun moves, the aircraft keep their scene time).
+TEST(ViewXvfb, KeysReachTheSameFramesAsTheEquivalentOptions) {
+    if (!haveXvfbRun())
+        GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
+    int w = 0, h = 0;
+    const auto base = viewScreenshot("", "k0.png", w, h);
+    const auto mm = viewScreenshot("--keys mm", "k1.png", w, h);
+    const auto gouraud = viewScreenshot("--mode gouraud", "k2.png", w, h);
+    ASSERT_FALSE(base.empty());
+    EXPECT_EQ(differingPixels(mm, gouraud), 0u) << "--keys mm against --mode gouraud";
+    EXPECT_GT(differingPixels(mm, base), 0u) << "M changed nothing";
+
+    RunOptions cockpit = headless();
+    cockpit.overrides.push_back("camera.mode=cockpit");
+    const auto c = viewScreenshot("--keys c", "k3.png", w, h);
+    EXPECT_EQ(differingPixels(c, runScene(cockpit).frames.back()), 0u)
+        << "--keys c against camera.mode=cockpit";
+    EXPECT_GT(differingPixels(c, base), 0u) << "C changed nothing";
+
+    RunOptions later = headless();
+    later.overrides.push_back(
+        "time.start_utc=2024-06-21T09:00:00Z");  // the embedded scene starts at 08:00
+    const auto t = viewScreenshot("--keys t", "k4.png", w, h);
+    EXPECT_EQ(differingPixels(t, runScene(later).frames.back()), 0u)
+        << "--keys t against a start one hour later";
+    EXPECT_GT(differingPixels(t, base), 0u) << "T changed nothing";
+}
+
+// bench shading --backend gl puts the GL backend beside the software renderer, with the
+// ratio, in shading.md; a tiny scene keeps it short.
+TEST(ViewXvfb, BenchShadingWithTheGlBackendWritesBothColumns) {
+    if (!haveXvfbRun()) GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
+    const auto out = tempDir() / "bench";
+    const Result r = shell(childEnv() + "xvfb-run -a " + kSkylit +
+                           " bench shading --backend gl --sphere 160 --size 160x120 --frames 2 --warmup 0"
+                           " --no-texture-study --out " +
+                           out.string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    std::FILE* f = std::fopen((out / "shading.md").c_str(), "r");
+    ASSERT_NE(f, nullptr);
+    std::string md;
+    char buf[4096];
+    while (std::fgets(buf, sizeof buf, f)) md += buf;
+    std::fclose(f);
+    EXPECT_NE(md.find("## GL backend beside the software renderer"), std::string::npos) << md;
+    EXPECT_NE(md.find("| GL / software |"), std::string::npos) << md;
+    // One row per mode in the GL table, each with a finite or inf PSNR.
+    EXPECT_NE(md.find("| sphere-160 | 160x120 | lighttex-split |"), std::string::npos) << md;
+}
+
+TEST(ViewNoDisplay, BadKeysAreAnInputErrorBeforeAnyWindow) {
+    const Result r = shell("env -u DISPLAY -u WAYLAND_DISPLAY " + kSkylit +
+                           " view --embedded --keys 'm1'" + kSize);
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_NE(r.output.find("--keys"), std::string::npos) << r.output;
+}
+
+// GL against software in every mode, on the same config and virtual time, over every
+// pixel of a close-up that the aircraft mostly fills. Mesa llvmpipe measured 84 to 90 dB
+// (docs/view.md: it rasterizes with the same 8-bit sub-pixel grid and top-left rule, so
+// only a few channel values differ by 1); the threshold, 70 dB, leaves 14 dB for other
+// Mesa versions. It is not loose: the test also requires each GL image to be below it
+// against the software image of the next mode, i.e. a GL shader that computed a
+// neighbouring mode's formula would fail.
+constexpr double kGlMinPsnrDb = 70.0;
+constexpr const char* kModes[] = {"flat", "gouraud", "phong", "lighttex", "lighttex-split"};
+
+std::vector<std::uint32_t> closeUp(const std::string& backend, const std::string& mode) {
+    static std::map<std::string, std::vector<std::uint32_t>> cache;
+    const std::string key = backend + " " + mode;
+    auto it = cache.find(key);
+    if (it != cache.end()) return it->second;
+    const std::string size =
+        " --set output.width=640 --set output.height=360 --set camera.mode=orbit"
+        " --set camera.orbit.distance_m=35 --set camera.orbit.elevation_deg=25";
+    int w = 0, h = 0;
+    auto img = viewScreenshot("--backend " + backend + " --mode " + mode,
+                              backend + "-" + mode + ".png", w, h, size);
+    EXPECT_EQ(w * h, 640 * 360);
+    return cache.emplace(key, std::move(img)).first->second;
+}
+
+class ViewGl : public ::testing::TestWithParam<int> {};
+
+TEST_P(ViewGl, MatchesTheSoftwareImageWithinAStatedPsnr) {
+    if (!haveXvfbRun())
+        GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
+    const int m = GetParam();
+    const char* mode = kModes[m];
+    const char* other = kModes[(m + 1) % 5];
+    const auto gl = closeUp("gl", mode);
+    const auto soft = closeUp("soft", mode);
+    const auto softOther = closeUp("soft", other);
+    ASSERT_FALSE(gl.empty());
+    ASSERT_EQ(gl.size(), soft.size());
+    ASSERT_EQ(gl.size(), softOther.size());
+    const ImageError e = compareImages(soft, gl, {});
+    const ImageError eOther = compareImages(softOther, gl, {});
+    std::printf(
+        "[ GL vs soft ] %s: PSNR %.2f dB, mean |d| %.4f, max |d| %d; against soft %s: %.2f dB\n",
+        mode, e.psnrDb, e.meanAbs, e.maxAbs, other, eOther.psnrDb);
+    EXPECT_GE(e.psnrDb, kGlMinPsnrDb) << mode;
+    EXPECT_LT(eOther.psnrDb, kGlMinPsnrDb) << mode << " against " << other;
+}
+
+INSTANTIATE_TEST_SUITE_P(Modes, ViewGl, ::testing::Range(0, 5),
+                         [](const ::testing::TestParamInfo<int>& param) {
+                             std::string n = kModes[param.param];
+                             for (char& ch : n) ch = ch == '-' ? '_' : ch;
+                             return n;
+                         });
+
+TEST(ViewNoDisplay, FailsWithExit2AndSuggestsRunOrXvfb) {
+    // No display at all, and a display that does not answer (GLFW's own failure).
+    for (const char* env :
+         {"env -u DISPLAY -u WAYLAND_DISPLAY ", "env -u WAYLAND_DISPLAY DISPLAY=:8765 "}) {
+        const Result r = shell(std::string(env) + kSkylit + " view --embedded --frames 1" + kSize);
+        EXPECT_EQ(r.exitCode, 2) << env << r.output;
+        EXPECT_NE(r.output.find("skylit run"), std::string::npos) << r.output;
+        EXPECT_NE(r.output.find("xvfb-run"), std::string::npos) << r.output;
+    }
+}
+
+// Headless commands never need a display: with none, and with one that does not exist
+// (which GLFW would fail to open, were it initialised), run and profile still work.
+TEST(ViewNoDisplay, RunAndProfileWorkWithoutADisplay) {
+    const auto out = tempDir() / "headless";
+    for (const char* display : {"env -u DISPLAY -u WAYLAND_DISPLAY ", "env DISPLAY=:8765 "}) {
+        const Result run =
+            shell(std::string(display) + kSkylit + " run --embedded --frames 2 --every 1" + kSize +
+                  " --out " + out.string());
+        EXPECT_EQ(run.exitCode, 0) << run.output;
+        EXPECT_TRUE(std::filesystem::exists(out / "frames" / "frame_000001.png"));
+        // profile exits 3 when p99 is over the budget, which depends on the machine's load.
+        const Result prof =
+            shell(std::string(display) + kSkylit + " profile --embedded --frames 2" + kSize +
+                  " --out " + out.string());
+        EXPECT_TRUE(prof.exitCode == 0 || prof.exitCode == 3) << prof.output;
+        EXPECT_TRUE(std::filesystem::exists(out / "profile" / "summary.json"));
+        std::filesystem::remove_all(out);
+    }
+}
+
+// Removes this process's temporary folder (screenshots, bench output) after the tests.
+class TempCleanup : public ::testing::Environment {
+  public:
+    void TearDown() override {
+        std::error_code ec;
+        std::filesystem::remove_all(tempDir(), ec);
+    }
+};
+const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new TempCleanup);
+
+}  // namespace
+}  // namespace skylit::app
