@@ -145,24 +145,6 @@ std::unique_ptr<LiveInputs> attachLiveInputs(const Args& a, RunOptions& o) {
     return live;
 }
 
-// The live inputs' counters and added latency, on stderr (they are in summary.json too).
-void printLiveInputs(const RunResult& r) {
-    for (const auto& x : r.liveInputs) {
-        std::string why;
-        long dropped = 0;
-        for (const auto& [reason, n] : x.dropped) {
-            dropped += n;
-            if (n > 0) why += (why.empty() ? "" : ", ") + reason + " " + std::to_string(n);
-        }
-        std::fprintf(stderr,
-                     "skylit: live %s -> %s: received %ld, accepted %ld, dropped %ld%s%s%s; render delay %.1f ms, "
-                     "added latency mean %.1f ms, max %.1f ms; frames interpolated %ld, extrapolated %ld, "
-                     "held %ld, before data %ld\n",
-                     x.spec.c_str(), x.object.c_str(), x.received, x.accepted, dropped, why.empty() ? "" : " (",
-                     why.c_str(), why.empty() ? "" : ")", x.renderDelayMs, x.latencyMeanMs, x.latencyMaxMs,
-                     x.framesInterpolated, x.framesExtrapolated, x.framesHeld, x.framesEarly + x.framesEmpty);
-    }
-}
 
 }  // namespace
 
@@ -211,7 +193,7 @@ void registerRunCommand(CLI::App& root, int& exitCode) {
         const auto live = attachLiveInputs(*args, o);
         const RunResult r = runScene(o);
         printSummary(o, r);
-        printLiveInputs(r);
+        printLiveInputs(r.liveInputs);
         exitCode = 0;
     });
 
@@ -230,7 +212,7 @@ void registerRunCommand(CLI::App& root, int& exitCode) {
         const auto live = attachLiveInputs(*pargs, o);
         const RunResult r = runScene(o);
         printSummary(o, r);
-        printLiveInputs(r);
+        printLiveInputs(r.liveInputs);
         exitCode = profileExitCode(r);
         if (exitCode == 3) std::cout << "p99 over the budget: exit 3\n";
     });

@@ -25,11 +25,12 @@
 #include <string>
 
 #include "app/gl_backend.h"
-#include "embed/governor.h"
+#include "app/live_input.h"
 #include "app/png_io.h"
 #include "app/run.h"
 #include "app/sim_stepper.h"
 #include "commands.h"
+#include "embed/governor.h"
 #include "render/renderer.h"
 #include "render/snapshot.h"
 #include "scene/world.h"
@@ -45,7 +46,7 @@ using Clock = std::chrono::steady_clock;
 struct ViewArgs {
     std::string config = "config/default.toml";
     bool embedded = false, noVsync = false, governor = false;
-    std::vector<std::string> sets;
+    std::vector<std::string> sets, listen;
     std::string backend = "soft", mode = "lighttex-split", screenshot, shots = "out/view", keys;
     int frames = 0, threads = 0;
 };
@@ -206,8 +207,11 @@ void runView(const ViewArgs& a, bool configGiven) {
             throw InputError("--keys '" + a.keys +
                              "': expected letters only (upper case: with Shift)");
     }
-    // The window last: a bad scene or option is reported without opening one.
+    // The window last: a bad scene or option, a bad --listen spec or a port in use is
+    // reported without opening one.
     auto world = std::make_unique<scene::World>(cfg);
+    std::unique_ptr<LiveInputs> live;
+    if (!a.listen.empty()) live = std::make_unique<LiveInputs>(a.listen);
     auto stepper = std::make_unique<SimStepper>(*world);
     GlWindow window("skylit view", cfg.output.width, cfg.output.height, true, !a.noVsync);
     state.sceneCamera = &cfg.camera;
@@ -289,6 +293,8 @@ void runView(const ViewArgs& a, bool configGiven) {
             stepper->stepToTime(virtualS);
             snap = world->snapshot(stepper->instantAt(virtualS));
         }
+        // Live poses at the wall clock, polled without blocking (app/live_input.h).
+        if (live) live->apply(*world, *snap, sim::NetFdmListener::nowNs());
         if (userRig) {
             if (const scene::ObjectState* followed = findObject(*snap, world->cameraTarget()))
                 snap->camera = userRig->update(snap->frame, snap->sceneSeconds, followed->pose);
@@ -389,6 +395,7 @@ void runView(const ViewArgs& a, bool configGiven) {
                      static_cast<long long>(totalFrames),
                      totalMs / static_cast<double>(totalFrames), cfg.frameBudgetMs);
     }
+    if (live) printLiveInputs(live->report(world.get()));
 }
 
 }  // namespace
@@ -435,6 +442,9 @@ void registerViewCommand(CLI::App& root, int& exitCode) {
     view->add_flag("--no-vsync", a->noVsync, "Swap without waiting for the vertical blank");
     view->add_option("--threads", a->threads, "Software render threads (0: all cores)")
         ->check(CLI::Range(0, 256));
+    view->add_option("--listen", a->listen,
+                     "native-fdm:udp:[HOST:]PORT: drive the scene's k-th object from the k-th FlightGear "
+                     "native-FDM stream (repeatable; docs/live-input.md)");
     view->footer(
         "\nKeys:\n"
         "  M / Shift+M     next / previous shading mode (flat, gouraud, phong, lighttex, "

@@ -164,4 +164,22 @@ ListenResult runListen(const ListenOptions& o) {
     return result;
 }
 
+void printLiveInputs(const std::vector<LiveInputReport>& reports) {
+    for (const auto& x : reports) {
+        std::string why;
+        long dropped = 0;
+        for (const auto& [reason, n] : x.dropped) {
+            dropped += n;
+            if (n > 0) why += (why.empty() ? "" : ", ") + reason + " " + std::to_string(n);
+        }
+        std::fprintf(stderr,
+                     "skylit: live %s -> %s: received %ld, accepted %ld, dropped %ld%s%s%s; render delay %.1f ms, "
+                     "added latency mean %.1f ms, max %.1f ms; frames interpolated %ld, extrapolated %ld, "
+                     "held %ld, before data %ld\n",
+                     x.spec.c_str(), x.object.c_str(), x.received, x.accepted, dropped, why.empty() ? "" : " (",
+                     why.c_str(), why.empty() ? "" : ")", x.renderDelayMs, x.latencyMeanMs, x.latencyMaxMs,
+                     x.framesInterpolated, x.framesExtrapolated, x.framesHeld, x.framesEarly + x.framesEmpty);
+    }
+}
+
 }  // namespace skylit::app

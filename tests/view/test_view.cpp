@@ -7,20 +7,29 @@
 //
 // Under ASan the child skylit processes that open a window load Mesa; see childEnv() for
 // what LeakSanitizer is told in those children only.
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <regex>
 #include <string>
+#include <thread>
 
 #include "app/image_error.h"
 #include "app/png_io.h"
 #include "app/run.h"
 #include "render/types.h"
+#include "sim/net_fdm.h"
 
 namespace skylit::app {
 namespace {
@@ -180,6 +189,55 @@ TEST(ViewNoDisplay, BadKeysAreAnInputErrorBeforeAnyWindow) {
                            " view --embedded --keys 'm1'" + kSize);
     EXPECT_EQ(r.exitCode, 2) << r.output;
     EXPECT_NE(r.output.find("--keys"), std::string::npos) << r.output;
+}
+
+TEST(ViewNoDisplay, BadListenSpecIsAnInputErrorBeforeAnyWindow) {
+    const Result r = shell("env -u DISPLAY -u WAYLAND_DISPLAY " + kSkylit +
+                           " view --embedded --listen native-fdm:tcp:5501" + kSize);
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_NE(r.output.find("native-fdm:tcp:5501"), std::string::npos) << r.output;
+}
+
+// `skylit view --listen`: a FlightGear-shaped sender on loopback while the window renders;
+// the viewer's closing report must count the stream's packets as received and accepted.
+TEST(ViewXvfb, ListenTakesALiveStreamAndReportsIt) {
+    if (!haveXvfbRun()) GTEST_SKIP() << "xvfb-run not found: the window tests need it";
+    // A free port: bind port 0, read it back, release it for the child.
+    int probe = socket(AF_INET, SOCK_DGRAM, 0);
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ASSERT_EQ(bind(probe, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+    socklen_t len = sizeof addr;
+    ASSERT_EQ(getsockname(probe, reinterpret_cast<sockaddr*>(&addr), &len), 0);
+    const int port = ntohs(addr.sin_port);
+    close(probe);
+
+    std::atomic<bool> stop{false};
+    std::thread sender([&] {
+        const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+        sim::NetFdm p;
+        p.latitude = 47.0 * 3.141592653589793 / 180.0;
+        p.longitude = 8.0 * 3.141592653589793 / 180.0;
+        p.altitude = 1500.0;
+        for (std::uint32_t k = 0; !stop.load(); ++k) {
+            p.visibility = static_cast<float>(k);  // no two packets byte-equal (duplicates drop)
+            const auto wire = sim::encodeNetFdm(p);
+            sendto(fd, wire.data(), wire.size(), 0, reinterpret_cast<const sockaddr*>(&addr), sizeof addr);
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        }
+        close(fd);
+    });
+    const Result r = shell(childEnv() + "xvfb-run -a -s '-screen 0 1024x768x24' " + kSkylit +
+                           " view --embedded --no-vsync --frames 120 --listen native-fdm:udp:127.0.0.1:" +
+                           std::to_string(port) + kSize);
+    stop = true;
+    sender.join();
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r.output, m, std::regex(R"(received (\d+), accepted (\d+))"))) << r.output;
+    EXPECT_GT(std::stol(m[2].str()), 0) << r.output;
+    EXPECT_LE(std::stol(m[2].str()), std::stol(m[1].str())) << r.output;
 }
 
 // GL against software in every mode, on the same config and virtual time, over every

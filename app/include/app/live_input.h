@@ -53,6 +53,10 @@ private:
     std::vector<std::string> objectNames_;
 };
 
+// The counters and added latency of each stream, one line each on stderr (`run`, `profile`
+// and `view` print them at the end; summary.json has them too).
+void printLiveInputs(const std::vector<LiveInputReport>& reports);
+
 struct ListenOptions {
     std::string spec;                // native-fdm:udp:[HOST:]PORT
     std::filesystem::path out;       // the CSV to write (written to OUT.tmp, renamed at the end)
