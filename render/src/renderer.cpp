@@ -393,13 +393,17 @@ static glm::vec3 rotateOnto(const glm::vec3& x, const glm::vec3& from, const glm
 
 void Renderer::Impl::transformPositions(int objectIndex, std::uint32_t begin, std::uint32_t end) {
     const ObjectFrame& o = objects[objectIndex];
-    const scene::TriangleMesh& mesh = *o.mesh;
+    const glm::mat4 clipFromObject = o.clipFromObject;
+    const glm::vec3* positions = o.mesh->positions.data();
+    PostVertex* out = vertices.data() + o.firstVertex;
     for (std::uint32_t i = begin; i < end; ++i) {
-        PostVertex& v = vertices[o.firstVertex + i];
-        v.clip = o.clipFromObject * glm::vec4(mesh.positions[i], 1.0f);
+        PostVertex& v = out[i];
+        v.clip = clipFromObject * glm::vec4(positions[i], 1.0f);
         finishVertex(v);
-        needed[o.firstVertex + i] = 0;
     }
+    // Apart from the loop: a byte store may alias anything, so inside it every pointer and
+    // frame constant would be reloaded after each vertex.
+    std::fill(needed.begin() + o.firstVertex + begin, needed.begin() + o.firstVertex + end, std::uint8_t{0});
 }
 
 std::uint64_t Renderer::Impl::shadeVertices(int objectIndex, std::uint32_t begin, std::uint32_t end) {
