@@ -780,22 +780,15 @@ void Renderer::Impl::beginFrame(const FrameDesc& frame, int w, int h, RenderTarg
 void Renderer::reserve(const FrameDesc& frame, int width, int height, RenderTarget& target) {
     Impl& s = *impl_;
     s.beginFrame(frame, width, height, target);
-    s.setupObjects(frame);  // textures, palettes and bounds of the objects in view
-    std::uint64_t vertexCount = 0, attrCount = 0;
-    for (const DrawItem& item : frame.items) {
-        const std::size_t nv = item.mesh->positions.size();
-        vertexCount += nv;
-        // The most any mode needs, so a later change of mode (the governor's) fits too.
-        int most = 0;
-        for (ShadingMode m : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong, ShadingMode::LightTex,
-                              ShadingMode::LightTexSplit}) {
-            most = std::max(most, attributeCount(m, static_cast<int>(frame.lights.size())));
-        }
-        attrCount += nv * static_cast<std::uint64_t>(most);
-        if (item.mode == ShadingMode::LightTex || item.mode == ShadingMode::LightTexSplit) {
-            s.bank.get(item.material.shininess);
-        }
-    }
+    // Builds the light textures and bounding spheres of every object, and the palettes of
+    // those in view.
+    s.setupObjects(frame);
+    // The most attributes any mode needs, so a later change of mode (the governor's) fits.
+    int most = 0;
+    for (ShadingMode m : kAllModes) most = std::max(most, attributeCount(m, static_cast<int>(frame.lights.size())));
+    std::uint64_t vertexCount = 0;
+    for (const DrawItem& item : frame.items) vertexCount += item.mesh->positions.size();
+    const std::uint64_t attrCount = vertexCount * static_cast<std::uint64_t>(most);
     // resize, not reserve: the pages are touched now, so the resident size is too.
     if (s.vertices.size() < vertexCount) s.vertices.resize(vertexCount);
     if (s.needed.size() < vertexCount) s.needed.resize(vertexCount);
