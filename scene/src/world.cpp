@@ -331,15 +331,20 @@ CameraPose World::advanceCamera(double sceneSeconds, const ObjectState* target) 
     return camera_.update(frame_, sceneSeconds, *lastTargetPose_);
 }
 
+ObjectState World::objectAt(std::size_t i, sim::Instant t, double sceneSeconds) {
+    ObjectState o = base_[i];
+    if (auto p = motions_[i]->at(t, sceneSeconds)) o.pose = *p;
+    else o.visible = false;
+    return o;
+}
+
 void World::step(sim::Instant t) {
     const double sceneSeconds = t.secondsSince(config_.time.startUtc);
     if (cameraTarget_ >= base_.size()) {
         advanceCamera(sceneSeconds, nullptr);
         return;
     }
-    ObjectState target = base_[cameraTarget_];
-    if (auto p = motions_[cameraTarget_]->at(t, sceneSeconds)) target.pose = *p;
-    else target.visible = false;
+    const ObjectState target = objectAt(cameraTarget_, t, sceneSeconds);
     advanceCamera(sceneSeconds, &target);
 }
 
@@ -350,12 +355,7 @@ Snapshot World::snapshot(sim::Instant t) {
     s.frame = frame_;
     s.meshes = meshes_;
     s.objects.reserve(base_.size());
-    for (std::size_t i = 0; i < base_.size(); ++i) {
-        ObjectState o = base_[i];
-        if (auto p = motions_[i]->at(t, s.sceneSeconds)) o.pose = *p;
-        else o.visible = false;
-        s.objects.push_back(o);
-    }
+    for (std::size_t i = 0; i < base_.size(); ++i) s.objects.push_back(objectAt(i, t, s.sceneSeconds));
 
     // A World may have no objects (a scene built in code through the library API adds its
     // own): then the camera stays on the origin.

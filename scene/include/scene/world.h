@@ -126,6 +126,7 @@ private:
     CameraRig camera_;
     std::optional<BodyPose> lastTargetPose_;
     CameraPose advanceCamera(double sceneSeconds, const ObjectState* target);  // null: none
+    ObjectState objectAt(std::size_t i, sim::Instant t, double sceneSeconds);  // posed at t, or hidden
     sim::SunTracker sun_;
     ObjectState ground_;
 };
