@@ -55,6 +55,7 @@ if(_view_srcs)
   add_executable(test_view ${_view_srcs})
   target_link_libraries(test_view PRIVATE skylit::app GTest::gtest GTest::gtest_main)
   add_dependencies(test_view skylit)
+  target_include_directories(test_view PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
   target_compile_definitions(test_view PRIVATE
     SKYLIT_BIN="$<TARGET_FILE:skylit>"
     SKYLIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -3,38 +3,25 @@
 // profile` exits 3 when the p99 exceeds the budget; --help explains. Runs the built binary.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "shell.h"
+
 namespace {
 
-struct Outcome {
-    int code = -1;
-    std::string output;  // stdout and stderr
-};
+using Outcome = skylit::testing::ShellResult;
 
 Outcome run(const std::string& args) {
-    Outcome o;
-    const std::string cmd = std::string(SKYLIT_BIN) + " " + args + " 2>&1";
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p) return o;
-    char buf[4096];
-    std::size_t n;
-    while ((n = fread(buf, 1, sizeof buf, p)) > 0) o.output.append(buf, n);
-    const int status = pclose(p);
-    o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return o;
+    return skylit::testing::shell(std::string(SKYLIT_BIN) + " " + args);
 }
 
 const std::string kSmall = "--embedded --set output.width=32 --set output.height=18 --frames 3 ";
 
 TEST(Cli, MissingSceneFileIsExit2NamingIt) {
     const Outcome o = run("run /nonexistent/scene.toml");
-    EXPECT_EQ(o.code, 2) << o.output;
+    EXPECT_EQ(o.exitCode, 2) << o.output;
     EXPECT_NE(o.output.find("/nonexistent/scene.toml"), std::string::npos) << o.output;
 }
 
@@ -45,14 +32,14 @@ TEST(Cli, BadSceneKeyIsExit2NamingFileAndLine) {
         f << "[origin]\nlat_deg = 47.0\nlon_deg = 8.0\n\n[output]\nwidht = 3\n";
     }
     const Outcome o = run("run " + path.string() + " --out " + (path.parent_path() / "skylit-cli-out").string());
-    EXPECT_EQ(o.code, 2) << o.output;
+    EXPECT_EQ(o.exitCode, 2) << o.output;
     EXPECT_NE(o.output.find(path.string() + ":6"), std::string::npos) << o.output;
     std::filesystem::remove(path);
 }
 
 TEST(Cli, UnwritableOutputIsExit2BeforeAnyWork) {
     const Outcome o = run("run " + kSmall + "--out /proc/skylit-cli-cannot");
-    EXPECT_EQ(o.code, 2) << o.output;
+    EXPECT_EQ(o.exitCode, 2) << o.output;
     EXPECT_NE(o.output.find("/proc/skylit-cli-cannot"), std::string::npos) << o.output;
     EXPECT_EQ(o.output.find("frames |"), std::string::npos) << "a summary means frames were rendered";
 }
@@ -66,7 +53,7 @@ TEST(Cli, BadOptionValuesAreExit2NamingTheOptionAndWhatIsAllowed) {
                               {"run --embedded --set output.widht=3", "output.widht", "did you mean 'width'"}};
     for (const auto& c : cases) {
         const Outcome o = run(c[0]);
-        EXPECT_EQ(o.code, 2) << c[0] << "\n" << o.output;
+        EXPECT_EQ(o.exitCode, 2) << c[0] << "\n" << o.output;
         EXPECT_NE(o.output.find(c[1]), std::string::npos) << c[0] << "\n" << o.output;
         EXPECT_NE(o.output.find(c[2]), std::string::npos) << c[0] << "\n" << o.output;
     }
@@ -75,16 +62,16 @@ TEST(Cli, BadOptionValuesAreExit2NamingTheOptionAndWhatIsAllowed) {
 TEST(Cli, ProfileExitsThreeOverBudgetAndZeroUnder) {
     const auto out = std::filesystem::temp_directory_path() / "skylit-cli-profile";
     const Outcome over = run("profile " + kSmall + "--set budget.frame_ms=0.000001 --out " + out.string());
-    EXPECT_EQ(over.code, 3) << over.output;
+    EXPECT_EQ(over.exitCode, 3) << over.output;
     const Outcome under = run("profile " + kSmall + "--set budget.frame_ms=10000 --out " + out.string());
-    EXPECT_EQ(under.code, 0) << under.output;
+    EXPECT_EQ(under.exitCode, 0) << under.output;
     EXPECT_TRUE(std::filesystem::exists(out / "profile" / "summary.json"));
     std::filesystem::remove_all(out);
 }
 
 TEST(Cli, HelpExplainsTheRunOptions) {
     const Outcome o = run("run --help");
-    EXPECT_EQ(o.code, 0) << o.output;
+    EXPECT_EQ(o.exitCode, 0) << o.output;
     for (const char* opt : {"--frames", "--threads", "--governor", "--realtime", "--video", "--out"}) {
         EXPECT_NE(o.output.find(opt), std::string::npos) << opt;
     }

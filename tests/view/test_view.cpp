@@ -29,26 +29,14 @@
 #include "app/png_io.h"
 #include "app/run.h"
 #include "render/types.h"
+#include "shell.h"
 #include "sim/net_fdm.h"
 
 namespace skylit::app {
 namespace {
 
-struct Result {
-    int exitCode = -1;
-    std::string output;  // stdout and stderr together
-};
-
-Result shell(const std::string& command) {
-    Result r;
-    std::FILE* p = popen((command + " 2>&1").c_str(), "r");
-    if (!p) return r;
-    char buf[4096];
-    while (std::fgets(buf, sizeof buf, p)) r.output += buf;
-    const int status = pclose(p);
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    return r;
-}
+using Result = skylit::testing::ShellResult;
+using skylit::testing::shell;
 
 bool haveXvfbRun() {
     return shell("command -v xvfb-run").exitCode == 0;
