@@ -55,7 +55,7 @@ inline constexpr std::int64_t kLiveMaxExtrapolationNs = 200'000'000;  // then th
 inline constexpr double kLiveReorderToleranceS = 1e-3;
 inline constexpr double kLiveReorderMinSpeedMps = 1.0;
 inline constexpr double kLiveMaxTimingMismatchS = 1.0;
-inline constexpr std::int64_t kLiveJitterToleranceNs = 1'000'000;  // arrival later than the motion says  // motion vs arrival gap: beyond, a reposition
+inline constexpr std::int64_t kLiveJitterToleranceNs = 1'000'000;  // arrival later than the motion says
 inline constexpr double kFeetToMetres = 0.3048;
 
 struct LivePoseOptions {
