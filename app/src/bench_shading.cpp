@@ -51,7 +51,7 @@ struct Row {
     double msMedian = 0, msP95 = 0, fps = 0, coverage = 0;
     ImageError err, errHighlight, errAnalytic;
     bool hasAnalytic = false;
-    std::array<double, 4> stages{};  // median ms: objects, vertices, binning, tiles
+    std::array<double, 3> stages{};  // median ms: objects, geometry, tiles
     double glMsMedian = 0;            // --backend gl: the GL backend's median, glFinish included
     ImageError glErr;                 // the GL image against the software one, covered pixels
 };
@@ -259,7 +259,7 @@ int runShadingBench(const ShadingBenchOptions& opt) {
                 }
                 // Frames are built before the clock starts: the timed span is the render
                 // call, from the clear to the last pixel written with all workers joined.
-                std::vector<double> ms, stageObjects, stageVertices, stageBinning, stageTiles;
+                std::vector<double> ms, stageObjects, stageGeometry, stageTiles;
                 render::RenderTarget frameTarget;
                 for (int f = 0; f < opt.warmup + opt.frames; ++f) {
                     const render::FrameDesc fd = makeBenchFrame(bs, *sc.mesh, f + 1, mode);
@@ -269,13 +269,12 @@ int runShadingBench(const ShadingBenchOptions& opt) {
                     if (f >= opt.warmup) {
                         ms.push_back(dt);
                         stageObjects.push_back(st.objectsMs);
-                        stageVertices.push_back(st.verticesMs);
-                        stageBinning.push_back(st.binningMs);
+                        stageGeometry.push_back(st.geometryMs);
                         stageTiles.push_back(st.tilesMs);
                     }
                 }
-                r.stages = {percentile(stageObjects, 0.5), percentile(stageVertices, 0.5),
-                            percentile(stageBinning, 0.5), percentile(stageTiles, 0.5)};
+                r.stages = {percentile(stageObjects, 0.5), percentile(stageGeometry, 0.5),
+                            percentile(stageTiles, 0.5)};
                 r.msMedian = percentile(ms, 0.5);
                 r.msP95 = percentile(ms, 0.95);
                 r.fps = r.msMedian > 0 ? 1000.0 / r.msMedian : 0;
@@ -295,11 +294,10 @@ int runShadingBench(const ShadingBenchOptions& opt) {
                 rows.push_back(r);
                 ++done;
                 std::fprintf(stderr,
-                             "[%3zu/%zu] %-14s %4dx%-4d %-15s %9.3f ms  %6s dB  max %3d   (objects %.3f, vertices %.3f, "
-                             "binning %.3f, tiles %.3f ms)\n",
+                             "[%3zu/%zu] %-14s %4dx%-4d %-15s %9.3f ms  %6s dB  max %3d   (objects %.3f, geometry %.3f, "
+                             "tiles %.3f ms)\n",
                              done, total, sc.label.c_str(), w, h, r.mode.c_str(), r.msMedian,
-                             fmt(r.err.psnrDb, 1).c_str(), r.err.maxAbs, r.stages[0], r.stages[1], r.stages[2],
-                             r.stages[3]);
+                             fmt(r.err.psnrDb, 1).c_str(), r.err.maxAbs, r.stages[0], r.stages[1], r.stages[2]);
             }
         }
     }

@@ -224,6 +224,7 @@ void runView(const ViewArgs& a, bool configGiven) {
 
     render::RenderOptions renderOpts;
     renderOpts.threads = a.threads;
+    renderOpts.keepDepth = false;  // the window shows colour only
     render::Renderer renderer(renderOpts);
     render::RenderTarget target;
     std::unique_ptr<GlRenderer> glRenderer;

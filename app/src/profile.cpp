@@ -76,10 +76,8 @@ PsnrStats psnrStats(const RunResult& r) {
 
 std::string csvHeader() {
     std::ostringstream o;
-    o << "frame,sim_time_utc,sim_ms,scene_ms,governor_ms,render_objects_ms,render_vertices_ms,"
-         "render_binning_ms,"
-         "render_attributes_ms,render_tiles_ms,render_total_ms,total_ms,triangles_in,triangles_"
-         "binned,"
+    o << "frame,sim_time_utc,sim_ms,scene_ms,governor_ms,render_objects_ms,render_geometry_ms,"
+         "render_tiles_ms,render_total_ms,total_ms,triangles_in,triangles_binned,"
          "pixels_shaded,objects_drawn,objects_culled,governor_predicted_ms";
     for (int t = 0; t < kGovernorTiers; ++t) o << ",tier" << t << "_objects";
     o << "\n";
@@ -92,9 +90,9 @@ std::string csvLine(const FrameRecord& x) {
     const auto& s = x.render;
     std::snprintf(
         buf, sizeof buf,
-        "%lld,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%llu,%llu,%llu,%llu,%llu,%.4f",
+        "%lld,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%llu,%llu,%llu,%llu,%llu,%.4f",
         static_cast<long long>(x.frame), x.simTimeIso.c_str(), x.simMs, x.sceneMs, x.governorMs,
-        s.objectsMs, s.verticesMs, s.binningMs, s.attributesMs, s.tilesMs, s.totalMs, x.totalMs,
+        s.objectsMs, s.geometryMs, s.tilesMs, s.totalMs, x.totalMs,
         static_cast<unsigned long long>(s.trianglesIn),
         static_cast<unsigned long long>(s.trianglesBinned),
         static_cast<unsigned long long>(s.pixelsShaded),
@@ -256,9 +254,7 @@ std::string traceFrame(const FrameRecord& x) {
                                                      {"scene", x.sceneMs},
                                                      {"governor", x.governorMs},
                                                      {"objects", x.render.objectsMs},
-                                                     {"vertices", x.render.verticesMs},
-                                                     {"binning", x.render.binningMs},
-                                                     {"attributes", x.render.attributesMs},
+                                                     {"geometry", x.render.geometryMs},
                                                      {"tiles", x.render.tilesMs}};
     for (const auto& [name, ms] : stages) {
         out += ",\n";

@@ -205,8 +205,13 @@ RunResult runScene(const RunOptions& o) {
     scene::World world(cfg);
     render::RenderOptions ro;
     ro.threads = o.threads;
+    ro.keepDepth = false;  // nothing here reads the depth plane
     render::Renderer renderer(ro);
     result.threads = renderer.threadCount();
+    // The snapshot poses the objects on the render workers (the frames do not depend on it).
+    const scene::World::ParallelFor poseInParallel = [&renderer](int n, const std::function<void(int)>& fn) {
+        renderer.parallelFor(n, fn);
+    };
     std::unique_ptr<Governor> governor;
     if (o.governor) {
         GovernorOptions go;
@@ -239,7 +244,7 @@ RunResult runScene(const RunOptions& o) {
             world.step(tf);  // replayed for the chase camera's history, not drawn
             continue;
         }
-        scene::Snapshot snap = world.snapshot(tf);
+        scene::Snapshot snap = world.snapshot(tf, poseInParallel);
         if (o.snapshotHook) o.snapshotHook(world, snap);
         render::FrameDesc desc = render::frameFromSnapshot(snap);
         const double sceneMs = msSince(t1);

@@ -207,10 +207,9 @@ void Governor::apply(render::FrameDesc& frame, std::int64_t frameIndex, double w
 }
 
 void Governor::observe(const render::FrameStats& stats, double nonRenderMs) {
-    geometry_.add(lastTriangles_, stats.verticesMs + stats.binningMs + stats.attributesMs);
+    geometry_.add(lastTriangles_, stats.geometryMs);
     pixels_.add(lastPixels_, stats.tilesMs);
-    const double stages =
-        stats.objectsMs + stats.verticesMs + stats.binningMs + stats.attributesMs + stats.tilesMs;
+    const double stages = stats.objectsMs + stats.geometryMs + stats.tilesMs;
     const double other = stats.objectsMs + std::max(0.0, stats.totalMs - stages) + nonRenderMs;
     otherMs_ = 0.9 * otherMs_ + 0.1 * other;
 }

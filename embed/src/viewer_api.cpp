@@ -75,6 +75,7 @@ struct Viewer::Impl {
     static render::RenderOptions renderOptions(const ViewerOptions& o) {
         render::RenderOptions ro;
         ro.threads = o.threads;
+        ro.keepDepth = false;  // the API hands out colour only
         return ro;
     }
 
@@ -126,9 +127,7 @@ void Viewer::Impl::frame(Scene& scene) {
     });
     if (governor) governor->observe(r, s.sceneMs + s.governorMs);
     s.objectsMs = r.objectsMs;
-    s.verticesMs = r.verticesMs;
-    s.binningMs = r.binningMs;
-    s.attributesMs = r.attributesMs;
+    s.geometryMs = r.geometryMs;
     s.tilesMs = r.tilesMs;
     s.renderMs = r.totalMs;
     s.objectsDrawn = r.objectsDrawn;

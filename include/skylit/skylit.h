@@ -177,9 +177,10 @@ struct FrameStats {
     std::int64_t frame = 0;  ///< 0 for a Viewer's first frame, then 1, 2...
     double sceneMs = 0.0;    ///< poses to the camera-relative frame description
     double governorMs = 0.0;
-    /// The renderer's stages (docs/rendering.md): per-object setup, vertex transform,
-    /// clipping and binning into tiles, vertex attributes, tile rasterization and shading.
-    double objectsMs = 0.0, verticesMs = 0.0, binningMs = 0.0, attributesMs = 0.0, tilesMs = 0.0;
+    /// The renderer's stages (docs/rendering.md): per-object setup; geometry (vertex
+    /// transform, clipping, binning into tiles and vertex attributes, fused per block of
+    /// triangles); tile rasterization and shading.
+    double objectsMs = 0.0, geometryMs = 0.0, tilesMs = 0.0;
     double renderMs = 0.0;  ///< all render stages
     double copyMs = 0.0;    ///< the copy into the caller's buffer (0 without one)
     double totalMs = 0.0;   ///< scene + governor + render + copy

@@ -27,10 +27,10 @@ enum : std::uint8_t {
     kOutGuard = 32,  // beyond the guard band in x or y (only meaningful when not kOutNear)
 };
 
-// A vertex after projection: positions only. Attributes live in a separate arena (a
-// stride of the object's attribute count) and are computed only for vertices that a
-// binned triangle uses: on scenes of many small objects most triangles are back-facing or
-// cover no pixel centre, and their vertices never need shading.
+// A vertex after projection: positions only. Attributes live beside it in the geometry
+// block's arena and are computed only for vertices that a binned triangle uses: on scenes
+// of many small objects most triangles are back-facing or cover no pixel centre, and
+// their vertices never need shading.
 struct PostVertex {
     glm::vec4 clip;        // clip space: x, y, z = near (reversed-Z), w = -z_view
     std::int32_t X, Y;     // screen position, 24.8 fixed point, valid if !(outcode & near|guard)
@@ -61,7 +61,7 @@ struct ObjectShading {
     std::uint32_t id;
 };
 
-// One object's frame state: where its vertices are in the arena, its transforms.
+// One object's frame state: its transforms and where its triangles start.
 struct ObjectFrame {
     const scene::TriangleMesh* mesh;
     glm::mat4 clipFromObject;
@@ -70,22 +70,18 @@ struct ObjectFrame {
     glm::mat3 texFromObject[kMaxLights];
     glm::mat3 texFromRender[kMaxLights];  // frame(H) alone, for the per-vertex view path
     bool perVertexView;
-    std::uint32_t firstVertex;  // in the frame's vertex arena
-    std::uint64_t firstAttr;    // in the frame's attribute arena (attrCount floats a vertex)
     std::uint64_t firstTriangle;  // in the frame's global triangle numbering
     bool culled;
     bool betweenSamples;  // culled because it covers no pixel centre
     ObjectShading shading;
 };
 
-// A triangle binned into a tile: three vertex references and its object. A reference with
-// the top bit set points into the binning block's own arena of clipped vertices.
+// A triangle binned into a tile: three vertices of its geometry block's arena, and its object.
 struct BinnedTri {
     std::uint32_t v[3];
     std::uint32_t object;
 };
 static_assert(sizeof(BinnedTri) == 16, "BinnedTri layout");
-inline constexpr std::uint32_t kClippedBit = 0x80000000u;
 
 }  // namespace skylit::render::detail
 

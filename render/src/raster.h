@@ -20,9 +20,12 @@ struct TileRect {
 };
 
 struct RasterTarget {
-    int width;
+    int width;                   // the stride of colour and the debug planes
     std::uint32_t* colour;
+    // Depth of pixel (x, y) is depth[(y - depthY0) * depthStride + (x - depthX0)]: the
+    // frame's depth plane (origin 0, stride width) or a tile's own buffer.
     float* depth;
+    int depthStride, depthX0, depthY0;
     std::uint32_t* objectId;     // optional
     std::uint8_t* coverage;      // optional
     float* specular;             // optional (phong)

@@ -386,6 +386,7 @@ std::uint64_t rasterWith(const PostVertex* const vin[3], const float* const ain[
 
         const float yc = static_cast<float>(y) + 0.5f;
         const std::size_t row = static_cast<std::size_t>(y) * rt.width;
+        float* const depthRow = rt.depth + static_cast<std::size_t>(y - rt.depthY0) * rt.depthStride - rt.depthX0;
         const float wRow = pw.a0 + pw.dy * yc;
         float aRow[kAttrs > 0 ? kAttrs : 1];
         for (int q = 0; q < kAttrs; ++q) aRow[q] = pa[q].a0 + pa[q].dy * yc;
@@ -395,7 +396,8 @@ std::uint64_t rasterWith(const PostVertex* const vin[3], const float* const ain[
             const vf invW = wRow + pw.dx * xc;
             const vf z = invW * rt.nearM;
             const std::size_t idx = row + static_cast<std::size_t>(x);
-            const vf old = n == kLanes ? loadFull<vf>(rt.depth + idx) : loadPartial<vf>(rt.depth + idx, n);
+            float* const d = depthRow + x;
+            const vf old = n == kLanes ? loadFull<vf>(d) : loadPartial<vf>(d, n);
             vi pass = rt.depthTest ? (z > old) : (vi{} - 1);
             if (n < kLanes) pass &= kLaneIndexConst < n;
             const unsigned bits = laneBits(pass);
@@ -409,10 +411,10 @@ std::uint64_t rasterWith(const PostVertex* const vin[3], const float* const ain[
             const vu colour = shade(attrs, rt.specular ? &specLanes : nullptr);
             if (n == kLanes) {
                 const vu oldColour = loadFull<vu>(rt.colour + idx);
-                storeFull(rt.depth + idx, pass ? z : old);
+                storeFull(d, pass ? z : old);
                 storeFull(rt.colour + idx, pass ? colour : oldColour);
             } else {
-                storePartial(rt.depth + idx, z, pass, n);
+                storePartial(d, z, pass, n);
                 storePartial(rt.colour + idx, colour, pass, n);
             }
             shaded += static_cast<unsigned>(__builtin_popcount(bits));

@@ -1,6 +1,7 @@
-// The renderer's frame: object setup, vertex transform, clipping and binning, and the
-// tile stage that rasterizes and shades. The per-pixel loops live in raster.h, templated
-// on the shading mode and interpolation so that each combination compiles to straight code.
+// The renderer's frame: object setup, the geometry stage (vertex transform, clipping,
+// binning and vertex attributes, fused per block of triangles), and the tile stage that
+// rasterizes and shades. The per-pixel loops live in raster.h, templated on the shading
+// mode and interpolation so that each combination compiles to straight code.
 #include "render/renderer.h"
 
 #include <algorithm>
@@ -13,6 +14,10 @@
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
+
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -64,10 +69,28 @@ double msSince(Clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-// Triangles per binning block. Blocks are contiguous ranges of the frame's global triangle
-// numbering, so small objects share a block and large ones span several.
-constexpr std::uint64_t kTrianglesPerBlock = 8192;
-constexpr std::uint32_t kVerticesPerBlock = 8192;
+// Triangles per geometry block: blocks are contiguous ranges of the frame's global
+// triangle numbering, so small objects share a block and large ones span several. A frame
+// of few triangles gets smaller blocks, so that it still has a block for every worker;
+// which blocks there are does not change the image (every tile takes its triangles in
+// the global order whatever the partition).
+constexpr std::uint64_t kMaxTrianglesPerBlock = 8192;
+constexpr std::uint64_t kMinTrianglesPerBlock = 256;
+constexpr std::uint64_t kMinBlocks = 16;
+std::uint64_t trianglesPerBlock(std::uint64_t totalTris) {
+    return std::clamp((totalTris + kMinBlocks - 1) / kMinBlocks, kMinTrianglesPerBlock, kMaxTrianglesPerBlock);
+}
+
+// float to the nearest int, ties to even (the default rounding mode), as std::lrint; the
+// library call it compiles to otherwise spills the whole vertex loop's state around it.
+// In range for every caller: snapped coordinates lie within the guard band.
+inline std::int32_t roundToInt(float x) {
+#if defined(__SSE__) || defined(__x86_64__)
+    return _mm_cvtss_si32(_mm_set_ss(x));
+#else
+    return static_cast<std::int32_t>(std::lrint(x));
+#endif
+}
 
 struct Sphere {
     glm::vec3 centre;
@@ -93,11 +116,48 @@ struct ClipVertex {
     float attr[kMaxAttrs];
 };
 
-struct Block {
+// One geometry block's output: its binned triangles per tile, and the vertices they use
+// (transformed, with attributes), each stored once per block. Vertices made by clipping
+// are stored here too. Only what is binned is kept: on scenes of many small objects most
+// triangles are back-facing or cover no pixel centre, so the frame's memory traffic is
+// the binned set, not every transformed vertex. Cache-line aligned: two workers fill
+// neighbouring blocks at once, and the counters and vector ends they bump per triangle
+// would otherwise share a line (measured: 1.8x slower geometry on 2 threads).
+struct alignas(64) Block {
     std::vector<std::vector<BinnedTri>> bins;  // per tile
-    std::vector<PostVertex> clipped;           // vertices made by clipping
-    std::vector<float> clippedAttrs;           // their attributes, kMaxAttrs apiece
-    std::uint64_t binned = 0, clippedTris = 0, backfacing = 0;
+    std::vector<PostVertex> verts;
+    std::vector<float> attrs;                  // kMaxAttrs per vertex of verts
+    std::uint64_t binned = 0, clippedTris = 0, backfacing = 0, shaded = 0;
+};
+
+// A worker's view of the object it is binning: the transformed vertices, and where each
+// already stands in the current block. Entries are valid where their generation stamp
+// equals `gen`, so nothing is cleared between objects. Aligned as Block, for the same reason.
+struct alignas(64) Scratch {
+    // The depth of the tile being rasterized, when the frame's depth is not kept: it stays
+    // in the worker's cache instead of streaming 4 B a pixel to memory and back.
+    std::vector<float> tileDepth = std::vector<float>(static_cast<std::size_t>(kTileSizePx) * kTileSizePx);
+    std::vector<PostVertex> pv;
+    std::vector<std::uint32_t> transformedGen, slotGen, slot;
+    std::uint32_t gen = 0;
+    void begin(std::size_t vertexCount) {
+        if (pv.size() < vertexCount) {
+            pv.resize(vertexCount);
+            transformedGen.resize(vertexCount, 0);
+            slotGen.resize(vertexCount, 0);
+            slot.resize(vertexCount, 0);
+        }
+        if (++gen == 0) {  // wrapped: stale stamps could match again
+            std::fill(transformedGen.begin(), transformedGen.end(), 0u);
+            std::fill(slotGen.begin(), slotGen.end(), 0u);
+            gen = 1;
+        }
+    }
+};
+
+// The pixel-centre box of a binned triangle, in tiles.
+struct TileSpan {
+    int tx0, tx1, ty0, ty1;
 };
 
 }  // namespace
@@ -125,13 +185,13 @@ struct Renderer::Impl {
     std::unordered_map<BoundsKey, Sphere, BoundsHash> bounds;
 
     std::vector<ObjectFrame> objects;
-    std::vector<PostVertex> vertices;
-    std::vector<float> attrs;            // per used vertex, object's attrCount floats
-    std::vector<std::uint8_t> needed;    // per vertex: used by a binned triangle
+    std::vector<Scratch> scratch;          // per pool thread
     std::vector<Block> blocks;
     std::vector<std::uint64_t> pixelsPerTile;
     std::vector<int> rowOrder;             // tile rows in the order the workers take them
-    std::vector<std::uint64_t> rowCost;    // binned triangles per tile row
+    std::vector<double> rowCost;           // predicted cost per tile row
+    std::vector<double> rowNs;             // measured time per tile row, last frame
+    int rowNsWidth = 0, rowNsHeight = 0;   // the target size rowNs was measured at
 
     // Frame constants.
     int width = 0, height = 0, tilesX = 0, tilesY = 0;
@@ -164,20 +224,20 @@ struct Renderer::Impl {
         int n = o.threads;
         if (n <= 0) n = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
         pool = std::make_unique<ThreadPool>(n);
+        scratch.resize(static_cast<std::size_t>(pool->size()));
     }
 
     void beginFrame(const FrameDesc& frame, int width, int height, RenderTarget& target);
     void setupObjects(const FrameDesc& frame);
     bool coversNoPixelCentre(const glm::vec3& centreView, float radius, float xScale, float yScale) const;
-    void transformPositions(int objectIndex, std::uint32_t begin, std::uint32_t end);
+    void transformVertex(const glm::mat4& clipFromObject, const glm::vec3& p, PostVertex& v) const;
     void computeAttributes(const ObjectFrame& o, std::uint32_t local, float* out) const;
-    std::uint64_t shadeVertices(int objectIndex, std::uint32_t begin, std::uint32_t end);
-    void binBlock(std::size_t blockIndex, std::uint64_t begin, std::uint64_t end);
-    void binTriangle(Block& block, std::uint32_t objectIndex, const std::uint32_t idx[3]);
-    void clipAndBin(Block& block, std::uint32_t objectIndex, const std::uint32_t idx[3]);
-    bool binSnapped(Block& block, std::uint32_t objectIndex, const std::uint32_t ref[3],
-                    const PostVertex* pv[3]);
-    void rasterTile(int tile, RenderTarget& target);
+    void geometryBlock(std::size_t blockIndex, std::uint64_t begin, std::uint64_t end, Scratch& sc);
+    void binTriangle(Block& block, std::uint32_t objectIndex, Scratch& sc, const std::uint32_t idx[3]);
+    void clipAndBin(Block& block, std::uint32_t objectIndex, const PostVertex* src[3], const std::uint32_t idx[3]);
+    bool coverage(Block& block, const PostVertex* const pv[3], TileSpan& span) const;
+    void pushBins(Block& block, const TileSpan& span, const BinnedTri& bt) const;
+    void rasterTile(int tile, RenderTarget& target, Scratch& sc);
     void finishVertex(PostVertex& v) const;
 };
 
@@ -185,6 +245,9 @@ Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(
 Renderer::~Renderer() = default;
 const RenderOptions& Renderer::options() const { return impl_->options; }
 int Renderer::threadCount() const { return impl_->pool->size(); }
+void Renderer::parallelFor(int count, const std::function<void(int)>& fn) {
+    impl_->pool->parallelFor(count, [&fn](int i, int) { fn(i); });
+}
 LightTextureBank& Renderer::textures() { return impl_->bank; }
 const FrameStats& Renderer::lastStats() const { return impl_->stats; }
 
@@ -264,8 +327,7 @@ void Renderer::Impl::setupObjects(const FrameDesc& frame) {
 
     objects.clear();
     objects.reserve(frame.items.size());
-    std::uint32_t vertexCursor = 0;
-    std::uint64_t triCursor = 0, attrCursor = 0;
+    std::uint64_t triCursor = 0;
     const int lightCount = static_cast<int>(frame.lights.size());
     for (std::size_t i = 0; i < frame.items.size(); ++i) {
         const DrawItem& item = frame.items[i];
@@ -338,19 +400,10 @@ void Renderer::Impl::setupObjects(const FrameDesc& frame) {
         }
         o.perVertexView = item.mode == ShadingMode::LightTexSplit &&
                           options.lightTexSplitView == RenderOptions::View::PerVertex;
-        o.firstVertex = vertexCursor;
         o.firstTriangle = triCursor;
-        o.firstAttr = attrCursor;
-        if (!culled) {
-            vertexCursor += static_cast<std::uint32_t>(mesh.positions.size());
-            triCursor += mesh.triangleCount();
-            attrCursor += static_cast<std::uint64_t>(mesh.positions.size()) * static_cast<std::uint64_t>(sh.attrCount);
-        }
+        if (!culled) triCursor += mesh.triangleCount();
         objects.push_back(o);
     }
-    vertices.resize(vertexCursor);
-    needed.resize(vertexCursor);
-    attrs.resize(attrCursor);
 }
 
 void Renderer::Impl::finishVertex(PostVertex& v) const {
@@ -373,8 +426,8 @@ void Renderer::Impl::finishVertex(PostVertex& v) const {
         v.invW = 1.0f / c.w;
         const float sx = (c.x * v.invW + 1.0f) * 0.5f * static_cast<float>(width);
         const float sy = (1.0f - c.y * v.invW) * 0.5f * static_cast<float>(height);
-        v.X = static_cast<std::int32_t>(std::lrint(sx * static_cast<float>(kSubpixelOne)));
-        v.Y = static_cast<std::int32_t>(std::lrint(sy * static_cast<float>(kSubpixelOne)));
+        v.X = roundToInt(sx * static_cast<float>(kSubpixelOne));
+        v.Y = roundToInt(sy * static_cast<float>(kSubpixelOne));
     } else {
         v.invW = 0.0f;
         v.X = v.Y = 0;
@@ -391,31 +444,9 @@ static glm::vec3 rotateOnto(const glm::vec3& x, const glm::vec3& from, const glm
     return x * c + glm::cross(k, x) + k * (glm::dot(k, x) / (1.0f + c));
 }
 
-void Renderer::Impl::transformPositions(int objectIndex, std::uint32_t begin, std::uint32_t end) {
-    const ObjectFrame& o = objects[objectIndex];
-    const glm::mat4 clipFromObject = o.clipFromObject;
-    const glm::vec3* positions = o.mesh->positions.data();
-    PostVertex* out = vertices.data() + o.firstVertex;
-    for (std::uint32_t i = begin; i < end; ++i) {
-        PostVertex& v = out[i];
-        v.clip = clipFromObject * glm::vec4(positions[i], 1.0f);
-        finishVertex(v);
-    }
-    // Apart from the loop: a byte store may alias anything, so inside it every pointer and
-    // frame constant would be reloaded after each vertex.
-    std::fill(needed.begin() + o.firstVertex + begin, needed.begin() + o.firstVertex + end, std::uint8_t{0});
-}
-
-std::uint64_t Renderer::Impl::shadeVertices(int objectIndex, std::uint32_t begin, std::uint32_t end) {
-    const ObjectFrame& o = objects[objectIndex];
-    const auto stride = static_cast<std::uint64_t>(o.shading.attrCount);
-    std::uint64_t shaded = 0;
-    for (std::uint32_t i = begin; i < end; ++i) {
-        if (!needed[o.firstVertex + i]) continue;
-        ++shaded;
-        if (stride > 0) computeAttributes(o, i, attrs.data() + o.firstAttr + i * stride);
-    }
-    return shaded;
+void Renderer::Impl::transformVertex(const glm::mat4& clipFromObject, const glm::vec3& p, PostVertex& v) const {
+    v.clip = clipFromObject * glm::vec4(p, 1.0f);
+    finishVertex(v);
 }
 
 // Per-vertex attributes of each mode (see pipeline.h for the layout).
@@ -511,8 +542,10 @@ void Renderer::Impl::computeAttributes(const ObjectFrame& o, std::uint32_t i, fl
     }
 }
 
-bool Renderer::Impl::binSnapped(Block& block, std::uint32_t objectIndex, const std::uint32_t ref[3],
-                                const PostVertex* pv[3]) {
+// Whether a snapped triangle (no vertex behind the near plane or beyond the guard band)
+// covers a pixel centre, and if so the tiles its pixel-centre box touches. Counts
+// back faces in the block.
+bool Renderer::Impl::coverage(Block& block, const PostVertex* const pv[3], TileSpan& span) const {
     const std::int64_t X0 = pv[0]->X, Y0 = pv[0]->Y, X1 = pv[1]->X, Y1 = pv[1]->Y;
     const std::int64_t X2 = pv[2]->X, Y2 = pv[2]->Y;
     const std::int64_t area = (X1 - X0) * (Y2 - Y0) - (X2 - X0) * (Y1 - Y0);
@@ -559,44 +592,62 @@ bool Renderer::Impl::binSnapped(Block& block, std::uint32_t objectIndex, const s
         }
         if (!any) return false;
     }
-    const BinnedTri bt{{ref[0], ref[1], ref[2]}, objectIndex};
-    const int tx0 = static_cast<int>(minX) / kTileSizePx, tx1 = static_cast<int>(maxX) / kTileSizePx;
-    const int ty0 = static_cast<int>(minY) / kTileSizePx, ty1 = static_cast<int>(maxY) / kTileSizePx;
-    for (int ty = ty0; ty <= ty1; ++ty)
-        for (int tx = tx0; tx <= tx1; ++tx) block.bins[ty * tilesX + tx].push_back(bt);
-    ++block.binned;
+    span = {static_cast<int>(minX) / kTileSizePx, static_cast<int>(maxX) / kTileSizePx,
+            static_cast<int>(minY) / kTileSizePx, static_cast<int>(maxY) / kTileSizePx};
     return true;
 }
 
-void Renderer::Impl::binTriangle(Block& block, std::uint32_t objectIndex, const std::uint32_t idx[3]) {
-    const PostVertex* pv[3] = {&vertices[idx[0]], &vertices[idx[1]], &vertices[idx[2]]};
+void Renderer::Impl::pushBins(Block& block, const TileSpan& span, const BinnedTri& bt) const {
+    for (int ty = span.ty0; ty <= span.ty1; ++ty)
+        for (int tx = span.tx0; tx <= span.tx1; ++tx) block.bins[ty * tilesX + tx].push_back(bt);
+    ++block.binned;
+}
+
+// idx: the triangle's vertices, local to the object, all transformed in sc.pv.
+void Renderer::Impl::binTriangle(Block& block, std::uint32_t objectIndex, Scratch& sc, const std::uint32_t idx[3]) {
+    const PostVertex* pv[3] = {&sc.pv[idx[0]], &sc.pv[idx[1]], &sc.pv[idx[2]]};
     const std::uint8_t all = pv[0]->outcode & pv[1]->outcode & pv[2]->outcode;
     if (all & (kOutLeft | kOutRight | kOutBottom | kOutTop | kOutNear)) return;
     const std::uint8_t any = pv[0]->outcode | pv[1]->outcode | pv[2]->outcode;
     if (any & (kOutNear | kOutGuard)) {
-        clipAndBin(block, objectIndex, idx);
+        clipAndBin(block, objectIndex, pv, idx);
         return;
     }
-    if (binSnapped(block, objectIndex, idx, pv)) {
-        // Several blocks may mark one shared vertex; each writes the same value.
-        for (int k = 0; k < 3; ++k) std::atomic_ref<std::uint8_t>(needed[idx[k]]).store(1, std::memory_order_relaxed);
+    TileSpan span;
+    if (!coverage(block, pv, span)) return;
+    // The block keeps each vertex it uses once, shaded when first used.
+    const ObjectFrame& o = objects[objectIndex];
+    BinnedTri bt{{0, 0, 0}, objectIndex};
+    for (int k = 0; k < 3; ++k) {
+        const std::uint32_t i = idx[k];
+        if (sc.slotGen[i] != sc.gen) {
+            sc.slotGen[i] = sc.gen;
+            sc.slot[i] = static_cast<std::uint32_t>(block.verts.size());
+            block.verts.push_back(*pv[k]);
+            block.attrs.resize(block.attrs.size() + kMaxAttrs);
+            if (o.shading.attrCount > 0) computeAttributes(o, i, block.attrs.data() + block.attrs.size() - kMaxAttrs);
+            ++block.shaded;
+        }
+        bt.v[k] = sc.slot[i];
     }
+    pushBins(block, span, bt);
 }
 
 // Sutherland-Hodgman in homogeneous clip space against the near plane and the guard band.
 // An intersection is always computed from the inside vertex toward the outside one, so a
 // shared edge clipped by two triangles yields the same point: the mesh stays watertight.
-void Renderer::Impl::clipAndBin(Block& block, std::uint32_t objectIndex, const std::uint32_t idx[3]) {
+void Renderer::Impl::clipAndBin(Block& block, std::uint32_t objectIndex, const PostVertex* src[3],
+                                const std::uint32_t idx[3]) {
     const ObjectFrame& obj = objects[objectIndex];
     const int nAttr = obj.shading.attrCount;
     constexpr int kMaxPoly = 3 + 5;
     ClipVertex bufA[kMaxPoly + 1] = {}, bufB[kMaxPoly + 1] = {};
     int n = 3;
     for (int k = 0; k < 3; ++k) {
-        const PostVertex& v = vertices[idx[k]];
+        const PostVertex& v = *src[k];
         bufA[k].clip = v.clip;
         // The clip path is rare: it shades its source vertices itself.
-        if (nAttr > 0) computeAttributes(obj, idx[k] - obj.firstVertex, bufA[k].attr);
+        if (nAttr > 0) computeAttributes(obj, idx[k], bufA[k].attr);
         for (int a = 0; a < 4; ++a) {
             if (!std::isfinite(v.clip[a])) return;  // non-finite input never reaches pixels
         }
@@ -646,11 +697,11 @@ void Renderer::Impl::clipAndBin(Block& block, std::uint32_t objectIndex, const s
         if (n < 3) return;
     }
     ++block.clippedTris;
-    const std::uint32_t base = static_cast<std::uint32_t>(block.clipped.size());
+    const std::uint32_t base = static_cast<std::uint32_t>(block.verts.size());
     for (int k = 0; k < n; ++k) {
         PostVertex v{};
         v.clip = in[k].clip;
-        block.clippedAttrs.insert(block.clippedAttrs.end(), in[k].attr, in[k].attr + kMaxAttrs);
+        block.attrs.insert(block.attrs.end(), in[k].attr, in[k].attr + kMaxAttrs);
         finishVertex(v);
         // On the guard band or near plane by construction; rounding may set the bit.
         v.outcode &= static_cast<std::uint8_t>(~(kOutGuard | kOutNear));
@@ -658,25 +709,28 @@ void Renderer::Impl::clipAndBin(Block& block, std::uint32_t objectIndex, const s
             v.invW = 1.0f / std::max(v.clip.w, nearM);
             const float sx = (v.clip.x * v.invW + 1.0f) * 0.5f * static_cast<float>(width);
             const float sy = (1.0f - v.clip.y * v.invW) * 0.5f * static_cast<float>(height);
-            v.X = static_cast<std::int32_t>(std::lrint(std::clamp(sx, -1.0f * kGuardBandPx, 1.0f * kGuardBandPx) * kSubpixelOne));
-            v.Y = static_cast<std::int32_t>(std::lrint(std::clamp(sy, -1.0f * kGuardBandPx, 1.0f * kGuardBandPx) * kSubpixelOne));
+            v.X = roundToInt(std::clamp(sx, -1.0f * kGuardBandPx, 1.0f * kGuardBandPx) * kSubpixelOne);
+            v.Y = roundToInt(std::clamp(sy, -1.0f * kGuardBandPx, 1.0f * kGuardBandPx) * kSubpixelOne);
         }
-        block.clipped.push_back(v);
+        block.verts.push_back(v);
     }
     for (int k = 1; k + 1 < n; ++k) {
-        const std::uint32_t ref[3] = {(base + 0) | kClippedBit, (base + k) | kClippedBit,
-                                      (base + k + 1) | kClippedBit};
-        const PostVertex* pv[3] = {&block.clipped[base], &block.clipped[base + k], &block.clipped[base + k + 1]};
-        binSnapped(block, objectIndex, ref, pv);
+        const PostVertex* pv[3] = {&block.verts[base], &block.verts[base + k], &block.verts[base + k + 1]};
+        TileSpan span;
+        if (coverage(block, pv, span)) pushBins(block, span, BinnedTri{{base, base + k, base + k + 1}, objectIndex});
     }
 }
 
-void Renderer::Impl::binBlock(std::size_t blockIndex, std::uint64_t begin, std::uint64_t end) {
+// Transforms, clips, bins and shades the vertices of the triangles [begin, end) of the
+// frame's numbering. An object wholly inside the block is transformed in one pass over its
+// vertices; one that spans blocks has only the vertices its triangles here use
+// transformed, so a large mesh costs each block its share and not the whole mesh.
+void Renderer::Impl::geometryBlock(std::size_t blockIndex, std::uint64_t begin, std::uint64_t end, Scratch& sc) {
     Block& block = blocks[blockIndex];
     for (auto& b : block.bins) b.clear();
-    block.clipped.clear();
-    block.clippedAttrs.clear();
-    block.binned = block.clippedTris = block.backfacing = 0;
+    block.verts.clear();
+    block.attrs.clear();
+    block.binned = block.clippedTris = block.backfacing = block.shaded = 0;
     // Find the first object whose triangles overlap [begin, end).
     auto it = std::upper_bound(objects.begin(), objects.end(), begin,
                                [](std::uint64_t t, const ObjectFrame& o) { return t < o.firstTriangle; });
@@ -684,18 +738,35 @@ void Renderer::Impl::binBlock(std::size_t blockIndex, std::uint64_t begin, std::
     for (std::uint64_t t = begin; t < end;) {
         while (objects[oi].culled || t >= objects[oi].firstTriangle + objects[oi].mesh->triangleCount()) ++oi;
         const ObjectFrame& o = objects[oi];
-        const std::uint64_t objEnd = std::min(end, o.firstTriangle + o.mesh->triangleCount());
+        const std::uint64_t objTris = o.mesh->triangleCount();
+        const std::uint64_t objEnd = std::min(end, o.firstTriangle + objTris);
+        const bool whole = t == o.firstTriangle && objEnd == o.firstTriangle + objTris;
         const auto& ind = o.mesh->indices;
+        const glm::vec3* positions = o.mesh->positions.data();
+        const std::size_t nv = o.mesh->positions.size();
+        const glm::mat4 clipFromObject = o.clipFromObject;
+        sc.begin(nv);
+        if (whole) {
+            PostVertex* out = sc.pv.data();
+            for (std::size_t i = 0; i < nv; ++i) transformVertex(clipFromObject, positions[i], out[i]);
+        }
         for (; t < objEnd; ++t) {
             const std::size_t local = static_cast<std::size_t>(t - o.firstTriangle);
-            const std::uint32_t idx[3] = {o.firstVertex + ind[3 * local], o.firstVertex + ind[3 * local + 1],
-                                          o.firstVertex + ind[3 * local + 2]};
-            binTriangle(block, static_cast<std::uint32_t>(oi), idx);
+            const std::uint32_t idx[3] = {ind[3 * local], ind[3 * local + 1], ind[3 * local + 2]};
+            if (!whole) {
+                for (std::uint32_t i : idx) {
+                    if (sc.transformedGen[i] != sc.gen) {
+                        sc.transformedGen[i] = sc.gen;
+                        transformVertex(clipFromObject, positions[i], sc.pv[i]);
+                    }
+                }
+            }
+            binTriangle(block, static_cast<std::uint32_t>(oi), sc, idx);
         }
     }
 }
 
-void Renderer::Impl::rasterTile(int tile, RenderTarget& target) {
+void Renderer::Impl::rasterTile(int tile, RenderTarget& target, Scratch& sc) {
     const int tx = tile % tilesX, ty = tile / tilesX;
     TileRect rect;
     rect.x0 = tx * kTileSizePx;
@@ -705,7 +776,16 @@ void Renderer::Impl::rasterTile(int tile, RenderTarget& target) {
     RasterTarget rt;
     rt.width = width;
     rt.colour = target.colour.data();
-    rt.depth = target.depth.data();
+    if (options.keepDepth) {
+        rt.depth = target.depth.data();
+        rt.depthStride = width;
+        rt.depthX0 = rt.depthY0 = 0;
+    } else {
+        rt.depth = sc.tileDepth.data();
+        rt.depthStride = kTileSizePx;
+        rt.depthX0 = rect.x0;
+        rt.depthY0 = rect.y0;
+    }
     rt.objectId = options.writeObjectId ? target.objectId.data() : nullptr;
     rt.coverage = options.writeCoverageCount ? target.coverageCount.data() : nullptr;
     rt.specular = options.writeSpecular ? target.specular.data() : nullptr;
@@ -714,7 +794,8 @@ void Renderer::Impl::rasterTile(int tile, RenderTarget& target) {
     for (int y = rect.y0; y < rect.y1; ++y) {
         const std::size_t row = static_cast<std::size_t>(y) * width;
         std::fill(rt.colour + row + rect.x0, rt.colour + row + rect.x1, clearColour);
-        std::fill(rt.depth + row + rect.x0, rt.depth + row + rect.x1, 0.0f);
+        float* const depthRow = rt.depth + static_cast<std::size_t>(y - rt.depthY0) * rt.depthStride - rt.depthX0;
+        std::fill(depthRow + rect.x0, depthRow + rect.x1, 0.0f);
         if (rt.objectId) std::fill(rt.objectId + row + rect.x0, rt.objectId + row + rect.x1, RenderTarget::kNoObject);
         if (rt.coverage) std::fill(rt.coverage + row + rect.x0, rt.coverage + row + rect.x1, std::uint8_t{0});
         if (rt.specular) std::fill(rt.specular + row + rect.x0, rt.specular + row + rect.x1, 0.0f);
@@ -726,15 +807,8 @@ void Renderer::Impl::rasterTile(int tile, RenderTarget& target) {
             const PostVertex* pv[3];
             const float* pa[3];
             for (int k = 0; k < 3; ++k) {
-                if (bt.v[k] & kClippedBit) {
-                    const std::uint32_t c = bt.v[k] & ~kClippedBit;
-                    pv[k] = &block.clipped[c];
-                    pa[k] = block.clippedAttrs.data() + static_cast<std::size_t>(c) * kMaxAttrs;
-                } else {
-                    pv[k] = &vertices[bt.v[k]];
-                    pa[k] = attrs.data() + o.firstAttr +
-                            static_cast<std::uint64_t>(bt.v[k] - o.firstVertex) * static_cast<std::uint64_t>(o.shading.attrCount);
-                }
+                pv[k] = &block.verts[bt.v[k]];
+                pa[k] = block.attrs.data() + static_cast<std::size_t>(bt.v[k]) * kMaxAttrs;
             }
             // Flat: the mean of the three vertex colours, which is close to the colour at
             // the centroid and costs nothing beyond the (lazily shaded) vertices. The
@@ -770,8 +844,12 @@ void Renderer::Impl::beginFrame(const FrameDesc& frame, int w, int h, RenderTarg
     gyLo = 1.0f - 2.0f * kGuardBandPx / static_cast<float>(height);
     gyHi = 1.0f + 2.0f * kGuardBandPx / static_cast<float>(height);
     clearColour = packRgba8(frame.clearColour);
-    target.resize(w, h);
     const std::size_t npx = static_cast<std::size_t>(width) * height;
+    target.width = w;
+    target.height = h;
+    target.colour.resize(npx);
+    if (options.keepDepth) target.depth.resize(npx);
+    else target.depth = {};
     if (options.writeObjectId) target.objectId.resize(npx);
     if (options.writeCoverageCount) target.coverageCount.resize(npx);
     if (options.writeSpecular) target.specular.resize(npx);
@@ -783,16 +861,9 @@ void Renderer::reserve(const FrameDesc& frame, int width, int height, RenderTarg
     // Builds the light textures and bounding spheres of every object, and the palettes of
     // those in view.
     s.setupObjects(frame);
-    // The most attributes any mode needs, so a later change of mode (the governor's) fits.
-    int most = 0;
-    for (ShadingMode m : kAllModes) most = std::max(most, attributeCount(m, static_cast<int>(frame.lights.size())));
-    std::uint64_t vertexCount = 0;
-    for (const DrawItem& item : frame.items) vertexCount += item.mesh->positions.size();
-    const std::uint64_t attrCount = vertexCount * static_cast<std::uint64_t>(most);
-    // resize, not reserve: the pages are touched now, so the resident size is too.
-    if (s.vertices.size() < vertexCount) s.vertices.resize(vertexCount);
-    if (s.needed.size() < vertexCount) s.needed.resize(vertexCount);
-    if (s.attrs.size() < attrCount) s.attrs.resize(attrCount);
+    std::size_t most = 0;
+    for (const DrawItem& item : frame.items) most = std::max(most, item.mesh->positions.size());
+    for (Scratch& sc : s.scratch) sc.begin(most);
     s.stats = FrameStats{};
 }
 
@@ -803,16 +874,8 @@ const FrameStats& Renderer::render(const FrameDesc& frame, int width, int height
     s.setupObjects(frame);
     s.stats.objectsMs = msSince(t0);
 
-    // Vertices: fixed-size jobs over each drawn object's vertex range.
-    const auto t1 = Clock::now();
-    struct VertexJob {
-        int object;
-        std::uint32_t begin, end;
-    };
-    std::vector<VertexJob> vjobs;
     std::uint64_t totalTris = 0;
-    for (std::size_t i = 0; i < s.objects.size(); ++i) {
-        const ObjectFrame& o = s.objects[i];
+    for (const ObjectFrame& o : s.objects) {
         if (o.culled) {
             ++s.stats.objectsCulled;
             if (o.betweenSamples) ++s.stats.objectsBetweenSamples;
@@ -820,46 +883,33 @@ const FrameStats& Renderer::render(const FrameDesc& frame, int width, int height
         }
         ++s.stats.objectsDrawn;
         totalTris += o.mesh->triangleCount();
-        const auto nv = static_cast<std::uint32_t>(o.mesh->positions.size());
-        for (std::uint32_t b = 0; b < nv; b += kVerticesPerBlock) {
-            vjobs.push_back({static_cast<int>(i), b, std::min(nv, b + kVerticesPerBlock)});
-        }
     }
-    s.pool->parallelFor(static_cast<int>(vjobs.size()), [&](int j, int) {
-        s.transformPositions(vjobs[j].object, vjobs[j].begin, vjobs[j].end);
-    });
-    s.stats.verticesMs = msSince(t1);
     s.stats.trianglesIn = totalTris;
 
-    // Binning: fixed-size blocks of the global triangle numbering.
-    const auto t2 = Clock::now();
-    const std::size_t nBlocks = static_cast<std::size_t>((totalTris + kTrianglesPerBlock - 1) / kTrianglesPerBlock);
+    // Geometry: fixed-size blocks of the global triangle numbering, each transformed,
+    // clipped, binned and shaded by one worker, so that a vertex is used while it is
+    // still in that worker's cache.
+    const auto t1 = Clock::now();
+    const std::uint64_t perBlock = trianglesPerBlock(totalTris);
+    const std::size_t nBlocks = static_cast<std::size_t>((totalTris + perBlock - 1) / perBlock);
     const std::size_t nTiles = static_cast<std::size_t>(s.tilesX) * s.tilesY;
     if (s.blocks.size() < nBlocks) s.blocks.resize(nBlocks);
     for (std::size_t b = 0; b < nBlocks; ++b) {
         if (s.blocks[b].bins.size() != nTiles) s.blocks[b].bins.assign(nTiles, {});
     }
     s.blocks.resize(nBlocks);
-    s.pool->parallelFor(static_cast<int>(nBlocks), [&](int b, int) {
-        const std::uint64_t begin = static_cast<std::uint64_t>(b) * kTrianglesPerBlock;
-        s.binBlock(static_cast<std::size_t>(b), begin, std::min(totalTris, begin + kTrianglesPerBlock));
+    s.pool->parallelFor(static_cast<int>(nBlocks), [&](int b, int thread) {
+        const std::uint64_t begin = static_cast<std::uint64_t>(b) * perBlock;
+        s.geometryBlock(static_cast<std::size_t>(b), begin, std::min(totalTris, begin + perBlock),
+                        s.scratch[static_cast<std::size_t>(thread)]);
     });
     for (const Block& b : s.blocks) {
         s.stats.trianglesBinned += b.binned;
         s.stats.trianglesClipped += b.clippedTris;
         s.stats.trianglesBackfacing += b.backfacing;
+        s.stats.verticesShaded += b.shaded;
     }
-    s.stats.binningMs = msSince(t2);
-
-    // Attributes, for the vertices that binned triangles use.
-    const auto t25 = Clock::now();
-    std::atomic<std::uint64_t> verticesShaded{0};
-    s.pool->parallelFor(static_cast<int>(vjobs.size()), [&](int j, int) {
-        verticesShaded.fetch_add(s.shadeVertices(vjobs[j].object, vjobs[j].begin, vjobs[j].end),
-                                 std::memory_order_relaxed);
-    });
-    s.stats.verticesShaded = verticesShaded.load();
-    s.stats.attributesMs = msSince(t25);
+    s.stats.geometryMs = msSince(t1);
 
     // Tiles: each worker clears, rasterizes and shades whole tiles.
     const auto t3 = Clock::now();
@@ -867,21 +917,36 @@ const FrameStats& Renderer::render(const FrameDesc& frame, int width, int height
     // Workers take whole rows of tiles: handing out single tiles interleaves the threads
     // along each pixel row, which measured 2x slower than one thread on this 2-core VM
     // (a 1280x720 clear: 0.84 ms on 2 threads against 0.13 ms on 1), while rows scale.
-    // Rows go out busiest first (by binned triangles), so that the row a worker takes last
-    // is a cheap one and the workers finish together (longest-processing-time order). Rows
-    // are disjoint, so the order cannot change the image.
-    s.rowOrder.resize(static_cast<std::size_t>(s.tilesY));
-    s.rowCost.assign(static_cast<std::size_t>(s.tilesY), 0);
-    for (const Block& b : s.blocks) {
-        for (std::size_t t = 0; t < nTiles; ++t) s.rowCost[t / static_cast<std::size_t>(s.tilesX)] += b.bins[t].size();
+    // Rows go out costliest first, so that the row a worker takes last is a cheap one and
+    // the workers finish together (longest-processing-time order). The cost of a row is
+    // its time in the previous frame at the same size (frames change little from one to
+    // the next, and a row's time is mostly its pixels, which the triangle count does not
+    // tell: a row of sky and one of ground differ 5x with a handful of triangles each);
+    // on a first frame, the row's binned triangles. Rows are disjoint, so the order
+    // cannot change the image.
+    const auto rows = static_cast<std::size_t>(s.tilesY);
+    s.rowOrder.resize(rows);
+    s.rowCost.assign(rows, 0.0);
+    if (s.rowNsWidth == s.width && s.rowNsHeight == s.height && s.rowNs.size() == rows) {
+        s.rowCost = s.rowNs;
+    } else {
+        for (const Block& b : s.blocks) {
+            for (std::size_t t = 0; t < nTiles; ++t) s.rowCost[t / static_cast<std::size_t>(s.tilesX)] += static_cast<double>(b.bins[t].size());
+        }
     }
     std::iota(s.rowOrder.begin(), s.rowOrder.end(), 0);
     std::stable_sort(s.rowOrder.begin(), s.rowOrder.end(),
                      [&](int a, int b) { return s.rowCost[static_cast<std::size_t>(a)] > s.rowCost[static_cast<std::size_t>(b)]; });
-    s.pool->parallelFor(s.tilesY, [&](int k, int) {
+    s.rowNs.assign(rows, 0.0);
+    s.pool->parallelFor(s.tilesY, [&](int k, int thread) {
+        const auto tr = Clock::now();
         const int ty = s.rowOrder[static_cast<std::size_t>(k)];
-        for (int tx = 0; tx < s.tilesX; ++tx) s.rasterTile(ty * s.tilesX + tx, target);
+        Scratch& sc = s.scratch[static_cast<std::size_t>(thread)];
+        for (int tx = 0; tx < s.tilesX; ++tx) s.rasterTile(ty * s.tilesX + tx, target, sc);
+        s.rowNs[static_cast<std::size_t>(ty)] = std::chrono::duration<double, std::nano>(Clock::now() - tr).count();
     });
+    s.rowNsWidth = s.width;
+    s.rowNsHeight = s.height;
     for (auto p : s.pixelsPerTile) s.stats.pixelsShaded += p;
     s.stats.tilesMs = msSince(t3);
     s.stats.totalMs = msSince(t0);

@@ -331,7 +331,7 @@ CameraPose World::advanceCamera(double sceneSeconds, const ObjectState* target) 
     return camera_.update(frame_, sceneSeconds, *lastTargetPose_);
 }
 
-ObjectState World::objectAt(std::size_t i, sim::Instant t, double sceneSeconds) {
+ObjectState World::objectAt(std::size_t i, sim::Instant t, double sceneSeconds) const {
     ObjectState o = base_[i];
     if (auto p = motions_[i]->at(t, sceneSeconds)) o.pose = *p;
     else o.visible = false;
@@ -348,14 +348,26 @@ void World::step(sim::Instant t) {
     advanceCamera(sceneSeconds, &target);
 }
 
-Snapshot World::snapshot(sim::Instant t) {
+Snapshot World::snapshot(sim::Instant t, const ParallelFor& parallel) {
     Snapshot s;
     s.t = t;
     s.sceneSeconds = t.secondsSince(config_.time.startUtc);
     s.frame = frame_;
     s.meshes = meshes_;
-    s.objects.reserve(base_.size());
-    for (std::size_t i = 0; i < base_.size(); ++i) s.objects.push_back(objectAt(i, t, s.sceneSeconds));
+    // Objects per chunk: a scripted pose costs about 0.5 us, so a chunk is tens of us,
+    // well above the cost of handing it out.
+    constexpr std::size_t kChunk = 64;
+    const std::size_t n = base_.size();
+    if (parallel && n > kChunk) {
+        s.objects.resize(n);
+        parallel(static_cast<int>((n + kChunk - 1) / kChunk), [&](int c) {
+            const std::size_t begin = static_cast<std::size_t>(c) * kChunk;
+            for (std::size_t i = begin; i < std::min(n, begin + kChunk); ++i) s.objects[i] = objectAt(i, t, s.sceneSeconds);
+        });
+    } else {
+        s.objects.reserve(n);
+        for (std::size_t i = 0; i < n; ++i) s.objects.push_back(objectAt(i, t, s.sceneSeconds));
+    }
 
     // A World may have no objects (a scene built in code through the library API adds its
     // own): then the camera stays on the origin.

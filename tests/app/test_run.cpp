@@ -86,9 +86,10 @@ TEST(Run, WritesTheProfileFilesAndFrames) {
     EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5) << "a header and one line per frame";
     EXPECT_NE(slurp(dir / "profile" / "summary.json").find("\"p99_9\""), std::string::npos);
     // trace.json is streamed by hand during the run: it must still be one JSON document,
-    // two metadata events and per frame one frame span and eight stage spans.
+    // two metadata events and per frame one frame span and six stage spans (sim, scene,
+    // governor, objects, geometry, tiles).
     const auto trace = nlohmann::json::parse(slurp(dir / "profile" / "trace.json"));
-    EXPECT_EQ(trace.at("traceEvents").size(), 2u + 4u * 9u);
+    EXPECT_EQ(trace.at("traceEvents").size(), 2u + 4u * 7u);
     const auto summary = nlohmann::json::parse(slurp(dir / "profile" / "summary.json"));
     EXPECT_EQ(summary.at("frames"), 4);
     EXPECT_LE(summary.at("frame_ms").at("p50").get<double>(),

@@ -38,9 +38,10 @@ constexpr int kW = 333, kH = 211;
 
 RenderTarget renderScene(const scene::TriangleMesh& mesh, ShadingMode mode, render::Interp interp, int threads,
                          render::TextureLayout layout = render::TextureLayout::Radial,
-                         render::TextureFormat format = render::TextureFormat::F32) {
+                         render::TextureFormat format = render::TextureFormat::F32, bool keepDepth = true) {
     RenderOptions opt;
     opt.threads = threads;
+    opt.keepDepth = keepDepth;
     opt.interp = interp;
     opt.writeObjectId = true;
     opt.texture.layout = layout;
@@ -73,6 +74,23 @@ TEST(RenderDeterminism, IdenticalBitsForThreadCounts1238InEveryMode) {
         const RenderTarget b = renderScene(mesh, ShadingMode::LightTex, render::Interp::Affine, 3, layout,
                                            render::TextureFormat::U8);
         EXPECT_TRUE(a.colour == b.colour);
+    }
+}
+
+// With the frame's depth not kept, each tile tests against its worker's own buffer: the
+// colour and ids must be the same bits, and no stale depth plane may be handed out.
+TEST(RenderDeterminism, TileLocalDepthGivesTheSameImage) {
+    const scene::TriangleMesh mesh = scene::makeUvSphere(21, 40);
+    for (ShadingMode mode : render::kAllModes) {
+        const RenderTarget kept = renderScene(mesh, mode, render::Interp::Perspective, 1);
+        ASSERT_EQ(kept.depth.size(), static_cast<std::size_t>(kW) * kH);
+        for (int threads : {1, 3}) {
+            const RenderTarget t = renderScene(mesh, mode, render::Interp::Perspective, threads,
+                                               render::TextureLayout::Radial, render::TextureFormat::F32, false);
+            EXPECT_TRUE(t.colour == kept.colour) << render::toString(mode) << " threads " << threads;
+            EXPECT_TRUE(t.objectId == kept.objectId) << render::toString(mode);
+            EXPECT_TRUE(t.depth.empty());
+        }
     }
 }
 

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <thread>
 
 #include "scene/scene_file.h"
 #include "scene/world.h"
@@ -73,6 +75,38 @@ TEST(World, StepAdvancesTheChaseCameraExactlyAsASnapshotDoes) {
     World c(loadSceneFile(kRoot / "config/default.toml"));
     const Snapshot sc = c.snapshot(t);
     EXPECT_NE(sa.camera.ecefM.x, sc.camera.ecefM.x);
+}
+
+TEST(World, ASnapshotPosedInParallelEqualsTheSerialOneBitForBit) {
+    // The lent parallel-for runs the chunks on three threads, in reverse order, so a chunk
+    // that wrote outside its objects or a shared cursor would show.
+    World a(loadSceneFile(kRoot / "config/stress.toml")), b(loadSceneFile(kRoot / "config/stress.toml"));
+    int chunks = 0;
+    const World::ParallelFor threeThreads = [&chunks](int n, const std::function<void(int)>& fn) {
+        chunks = n;
+        std::vector<std::thread> ts;
+        for (int k = 0; k < 3; ++k) {
+            ts.emplace_back([&, k] {
+                for (int i = n - 1 - k; i >= 0; i -= 3) fn(i);
+            });
+        }
+        for (auto& t : ts) t.join();
+    };
+    for (int f : {0, 37, 600}) {
+        const Snapshot sa = a.snapshot(a.instantOfFrame(f));
+        const Snapshot sb = b.snapshot(b.instantOfFrame(f), threeThreads);
+        ASSERT_GT(chunks, 1) << "stress.toml's 1100 objects must be split";
+        ASSERT_EQ(sa.objects.size(), sb.objects.size());
+        for (std::size_t i = 0; i < sa.objects.size(); ++i) {
+            const ObjectState &x = sa.objects[i], &y = sb.objects[i];
+            ASSERT_EQ(x.id, y.id);
+            ASSERT_EQ(x.visible, y.visible);
+            ASSERT_EQ(x.mesh == nullptr, y.mesh == nullptr);
+            ASSERT_EQ(std::memcmp(&x.pose.ecefM, &y.pose.ecefM, sizeof x.pose.ecefM), 0) << "object " << i;
+            ASSERT_EQ(std::memcmp(&x.pose.enuFromBody, &y.pose.enuFromBody, sizeof x.pose.enuFromBody), 0) << "object " << i;
+        }
+        EXPECT_EQ(sa.camera.ecefM, sb.camera.ecefM);
+    }
 }
 
 TEST(World, CircleIsFlownAtItsAltitudeRadiusAndSpeedWithCoordinatedRoll) {

@@ -2,17 +2,19 @@
 // data to each other (as llvmpipe):
 //   1. objects:  per object, frustum cull of its bounding sphere, shading setup (the
 //                light-texture frame texFromObject per light, once per object per frame);
-//   2. vertices: transform to clip space and snap to fixed point;
-//   3. binning:  per block of triangles, clipping (near plane, guard band), back-face cull,
-//                and binning into 64x64 tiles in submission order; marks used vertices;
-//   4. attributes: the mode's per-vertex attributes, for used vertices only;
-//   5. tiles:    worker threads take rows of tiles; each clears a tile, then sets up and
+//   2. geometry: per block of triangles, fused so that a vertex is used while it is in the
+//                worker's cache: transform to clip space and snap to fixed point, clipping
+//                (near plane, guard band), back-face cull, binning into 64x64 tiles in
+//                submission order, and the mode's per-vertex attributes for the vertices
+//                of binned triangles only;
+//   3. tiles:    worker threads take rows of tiles; each clears a tile, then sets up and
 //                rasterizes its triangles in submission order and shades the pixels.
 // A pixel is written by one tile only, always in submission order, so the image is
 // identical bit for bit whatever the thread count.
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 
 #include "render/light_texture.h"
@@ -39,6 +41,11 @@ struct RenderOptions {
     // its own frame (DESIGN.md), without seams. The faithful lighttex is always PerObject.
     enum class View : std::uint8_t { PerObject, PerVertex };
     View lightTexSplitView = View::PerVertex;
+    // Keep the frame's depth in RenderTarget::depth. Off, each tile's depth lives in a
+    // worker's own 16 KiB buffer for the length of the tile and target.depth is left
+    // empty: the image is the same bit for bit, and the frame saves writing and
+    // clearing 4 B a pixel (bench/RESULTS.md). The run and profile commands turn it off.
+    bool keepDepth = true;
     // Debug planes (cost a branch per pixel when on): object ids, fragment counts, and the
     // phong reference's specular term.
     bool writeObjectId = false;
@@ -48,7 +55,7 @@ struct RenderOptions {
 
 // Per-frame counters, stage times in milliseconds of wall clock.
 struct FrameStats {
-    double objectsMs = 0, verticesMs = 0, binningMs = 0, attributesMs = 0, tilesMs = 0, totalMs = 0;
+    double objectsMs = 0, geometryMs = 0, tilesMs = 0, totalMs = 0;
     std::uint64_t objectsDrawn = 0, objectsCulled = 0;
     std::uint64_t objectsBetweenSamples = 0;  // of objectsCulled: in view, but covering no pixel centre
     std::uint64_t trianglesIn = 0, trianglesBinned = 0, trianglesClipped = 0;
@@ -70,15 +77,21 @@ public:
     // editing positions in place between frames is not seen by the frustum cull.
     const FrameStats& render(const FrameDesc& frame, int width, int height, RenderTarget& target);
 
-    // Sizes every per-object buffer for `frame` with all of its objects drawn at once (no
-    // cull), builds the light textures and bounding spheres it needs, and the target's
-    // arrays, so that later frames of the same scene allocate nothing for vertices,
-    // attributes or textures however many objects come into view: memory is then flat
-    // after a warm-up instead of creeping up to the high-water mark of the visible set.
-    // Costs 33 B + 4 B x (the most attributes any mode needs: 6 with one light) per
-    // vertex of the scene. The image of any later frame is unchanged. Tile bins still grow with what is
-    // binned (bounded by the triangles in view). Throws as render() does for bad input.
+    // Builds the light textures and bounding spheres of every object of `frame`, sizes the
+    // workers' vertex scratch for its largest mesh (44 B per vertex per thread) and the
+    // target's arrays, so that later frames of the same scene allocate nothing for
+    // textures or transformed vertices however many objects come into view. The image of
+    // any later frame is unchanged. The geometry blocks' arenas and tile bins still grow
+    // with what is binned (bounded by the triangles in view) and keep their capacity.
+    // Throws as render() does for bad input.
     void reserve(const FrameDesc& frame, int width, int height, RenderTarget& target);
+
+    // Runs fn(i) for every i in [0, count) on the renderer's workers and the calling thread,
+    // returning when all are done: for the caller's own per-frame work between renders
+    // (the scene's snapshot), which keeps the workers from going to sleep between frames
+    // and shares that work out. Not while render() runs; fn must be safe to run
+    // concurrently for different i.
+    void parallelFor(int count, const std::function<void(int)>& fn);
 
     const RenderOptions& options() const;
     int threadCount() const;

@@ -21,6 +21,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -96,9 +97,16 @@ public:
     World(const World&) = delete;
     World& operator=(const World&) = delete;
 
+    // Runs fn(i) for every i in [0, count), on several threads at once or not, and returns
+    // when all are done. Lent by the caller (the app lends the renderer's workers, which
+    // would otherwise wait through this stage), so the scene owns no threads.
+    using ParallelFor = std::function<void(int count, const std::function<void(int)>& fn)>;
+
     // The state at instant t (any instant; scripted paths are periodic, static objects
-    // fixed, trajectories hidden outside their span).
-    Snapshot snapshot(sim::Instant t);
+    // fixed, trajectories hidden outside their span). With `parallel`, the objects are
+    // posed in chunks through it; the snapshot is the same bit for bit (each object's
+    // pose depends on t alone, and the motions are read-only).
+    Snapshot snapshot(sim::Instant t, const ParallelFor& parallel = {});
 
     // Advances the World's state (the chase camera's lag) to instant t exactly as
     // snapshot(t) does, without posing the other objects or the sun: a fixed sim step
@@ -126,7 +134,7 @@ private:
     CameraRig camera_;
     std::optional<BodyPose> lastTargetPose_;
     CameraPose advanceCamera(double sceneSeconds, const ObjectState* target);  // null: none
-    ObjectState objectAt(std::size_t i, sim::Instant t, double sceneSeconds);  // posed at t, or hidden
+    ObjectState objectAt(std::size_t i, sim::Instant t, double sceneSeconds) const;  // posed at t, or hidden
     sim::SunTracker sun_;
     ObjectState ground_;
 };
