@@ -15,9 +15,11 @@
 
 using namespace skylit;
 
+// Args: threads, keepDepth (1: the frame's depth plane; 0: each tile's own buffer).
 static void BM_ClearOnly(benchmark::State& state) {
     render::RenderOptions o;
     o.threads = static_cast<int>(state.range(0));
+    o.keepDepth = state.range(1) != 0;
     render::Renderer r(o);
     render::FrameDesc f;
     render::RenderTarget t;
@@ -26,12 +28,14 @@ static void BM_ClearOnly(benchmark::State& state) {
         benchmark::DoNotOptimize(t.colour.data());
     }
 }
-BENCHMARK(BM_ClearOnly)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_ClearOnly)->ArgsProduct({{1, 2}, {1, 0}})->Unit(benchmark::kMicrosecond)->UseRealTime();
 
+// Args: shading mode, threads, keepDepth.
 static void BM_Sphere1600(benchmark::State& state) {
     const auto mode = static_cast<render::ShadingMode>(state.range(0));
     render::RenderOptions o;
     o.threads = static_cast<int>(state.range(1));
+    o.keepDepth = state.range(2) != 0;
     o.interp = render::Interp::Affine;
     render::Renderer r(o);
     const scene::TriangleMesh mesh = scene::makeUvSphere(21, 40);
@@ -45,7 +49,7 @@ static void BM_Sphere1600(benchmark::State& state) {
     state.SetLabel(std::string(render::toString(mode)));
 }
 BENCHMARK(BM_Sphere1600)
-    ->ArgsProduct({{0, 1, 2, 3, 4}, {1, 2}})
+    ->ArgsProduct({{0, 1, 2, 3, 4}, {1, 2}, {1, 0}})
     ->Unit(benchmark::kMicrosecond)
     ->UseRealTime();
 

@@ -188,7 +188,7 @@ struct Renderer::Impl {
     std::vector<Scratch> scratch;          // per pool thread
     std::vector<Block> blocks;
     std::vector<std::uint64_t> pixelsPerTile;
-    std::vector<int> rowOrder;             // tile rows in the order the workers take them
+    std::vector<int> rowSplit;             // each thread's share of the tile rows (pool boundaries)
     std::vector<double> rowCost;           // predicted cost per tile row
     std::vector<double> rowNs;             // measured time per tile row, last frame
     int rowNsWidth = 0, rowNsHeight = 0;   // the target size rowNs was measured at
@@ -917,15 +917,15 @@ const FrameStats& Renderer::render(const FrameDesc& frame, int width, int height
     // Workers take whole rows of tiles: handing out single tiles interleaves the threads
     // along each pixel row, which measured 2x slower than one thread on this 2-core VM
     // (a 1280x720 clear: 0.84 ms on 2 threads against 0.13 ms on 1), while rows scale.
-    // Rows go out costliest first, so that the row a worker takes last is a cheap one and
-    // the workers finish together (longest-processing-time order). The cost of a row is
-    // its time in the previous frame at the same size (frames change little from one to
-    // the next, and a row's time is mostly its pixels, which the triangle count does not
-    // tell: a row of sky and one of ground differ 5x with a handful of triangles each);
-    // on a first frame, the row's binned triangles. Rows are disjoint, so the order
-    // cannot change the image.
+    // Each thread's share is a contiguous run of rows of about equal predicted cost (the
+    // pool's shares keep a row on one thread from frame to frame, so its pixels stay in
+    // that core's cache; a thread that finishes early takes rows from the others). The
+    // cost of a row is its time in the previous frame at the same size (frames change
+    // little from one to the next, and a row's time is mostly its pixels, which the
+    // triangle count does not tell: a row of sky and one of ground differ 5x with a
+    // handful of triangles each); on a first frame, the row's binned triangles. Rows are
+    // disjoint, so who draws which cannot change the image.
     const auto rows = static_cast<std::size_t>(s.tilesY);
-    s.rowOrder.resize(rows);
     s.rowCost.assign(rows, 0.0);
     if (s.rowNsWidth == s.width && s.rowNsHeight == s.height && s.rowNs.size() == rows) {
         s.rowCost = s.rowNs;
@@ -934,17 +934,27 @@ const FrameStats& Renderer::render(const FrameDesc& frame, int width, int height
             for (std::size_t t = 0; t < nTiles; ++t) s.rowCost[t / static_cast<std::size_t>(s.tilesX)] += static_cast<double>(b.bins[t].size());
         }
     }
-    std::iota(s.rowOrder.begin(), s.rowOrder.end(), 0);
-    std::stable_sort(s.rowOrder.begin(), s.rowOrder.end(),
-                     [&](int a, int b) { return s.rowCost[static_cast<std::size_t>(a)] > s.rowCost[static_cast<std::size_t>(b)]; });
+    const int threads = s.pool->size();
+    s.rowSplit.assign(static_cast<std::size_t>(threads) + 1, s.tilesY);
+    s.rowSplit[0] = 0;
+    {
+        double total = 0.0;
+        for (double c : s.rowCost) total += c;
+        double cum = 0.0;
+        int t = 1;
+        for (int r = 0; r < s.tilesY && t < threads; ++r) {
+            cum += s.rowCost[static_cast<std::size_t>(r)];
+            // Row r ends share t-1 once the shares so far hold t/threads of the cost.
+            while (t < threads && cum >= total * t / threads) s.rowSplit[static_cast<std::size_t>(t++)] = r + 1;
+        }
+    }
     s.rowNs.assign(rows, 0.0);
-    s.pool->parallelFor(s.tilesY, [&](int k, int thread) {
+    s.pool->parallelFor(s.tilesY, [&](int ty, int thread) {
         const auto tr = Clock::now();
-        const int ty = s.rowOrder[static_cast<std::size_t>(k)];
         Scratch& sc = s.scratch[static_cast<std::size_t>(thread)];
         for (int tx = 0; tx < s.tilesX; ++tx) s.rasterTile(ty * s.tilesX + tx, target, sc);
         s.rowNs[static_cast<std::size_t>(ty)] = std::chrono::duration<double, std::nano>(Clock::now() - tr).count();
-    });
+    }, s.rowSplit.data());
     s.rowNsWidth = s.width;
     s.rowNsHeight = s.height;
     for (auto p : s.pixelsPerTile) s.stats.pixelsShaded += p;

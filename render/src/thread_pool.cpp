@@ -5,6 +5,8 @@
 // or the caller sees the worker and waits: a worker never runs a stale job.
 #include "thread_pool.h"
 
+#include <algorithm>
+
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
 #define SKYLIT_PAUSE() _mm_pause()
@@ -19,7 +21,7 @@ namespace {
 constexpr int kSpinIterations = 20000;
 }
 
-ThreadPool::ThreadPool(int threads) {
+ThreadPool::ThreadPool(int threads) : shares_(static_cast<std::size_t>(std::max(threads, 1))) {
     for (int i = 1; i < threads; ++i) workers_.emplace_back([this, i] { workerLoop(i); });
 }
 
@@ -35,11 +37,16 @@ ThreadPool::~ThreadPool() {
 
 void ThreadPool::runJob(int threadIndex) {
     const auto& fn = *job_;
-    const int count = jobCount_;
-    for (;;) {
-        const int i = next_.fetch_add(1, std::memory_order_relaxed);
-        if (i >= count) break;
-        fn(i, threadIndex);
+    const int n = static_cast<int>(shares_.size());
+    // Own share first, then the others' in turn. A cursor only grows, so an index is taken
+    // once whoever takes it.
+    for (int k = 0; k < n; ++k) {
+        Share& s = shares_[static_cast<std::size_t>((threadIndex + k) % n)];
+        for (;;) {
+            const int i = s.next.fetch_add(1, std::memory_order_relaxed);
+            if (i >= s.end) break;
+            fn(i, threadIndex);
+        }
     }
 }
 
@@ -65,15 +72,20 @@ void ThreadPool::workerLoop(int threadIndex) {
     }
 }
 
-void ThreadPool::parallelFor(int count, const std::function<void(int, int)>& fn) {
+void ThreadPool::parallelFor(int count, const std::function<void(int, int)>& fn, const int* split) {
     if (count <= 0) return;
     if (workers_.empty() || count == 1) {
         for (int i = 0; i < count; ++i) fn(i, 0);
         return;
     }
     job_ = &fn;
-    jobCount_ = count;
-    next_.store(0, std::memory_order_relaxed);
+    const int n = size();
+    for (int t = 0; t < n; ++t) {
+        const int lo = split ? split[t] : static_cast<int>(static_cast<std::int64_t>(count) * t / n);
+        const int hi = split ? split[t + 1] : static_cast<int>(static_cast<std::int64_t>(count) * (t + 1) / n);
+        shares_[static_cast<std::size_t>(t)].next.store(lo, std::memory_order_relaxed);
+        shares_[static_cast<std::size_t>(t)].end = hi;
+    }
     const std::uint64_t gen = generation_.fetch_add(1) + 1;  // publishes the job
     if (sleepers_.load() > 0) {
         std::lock_guard lock(mutex_);

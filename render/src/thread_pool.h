@@ -1,5 +1,10 @@
-// A small fork-join pool for the renderer's stages: parallelFor hands out indices through
-// an atomic counter to the workers and the calling thread, and returns when all are done.
+// A small fork-join pool for the renderer's stages: parallelFor gives each thread (the
+// workers and the calling thread) a contiguous share of the indices, which it takes
+// through its own atomic cursor; a thread that runs out takes what is left of the
+// others' shares. It returns when all are done. Shares, not one shared counter, because
+// the same index then goes to the same thread frame after frame, so the data a block or
+// a tile row writes stays in that core's cache: on the 2-vCPU VM, a 1280x720 clear whose
+// rows changed threads every frame ran 1.5x slower on 2 threads than on 1.
 // Workers spin briefly between jobs before they sleep, because a frame runs its stages
 // back to back and waking a sleeping thread can cost tens of microseconds on a virtual
 // machine. The caller never waits for a worker that has not started: once it has taken
@@ -26,8 +31,10 @@ public:
     ThreadPool& operator=(const ThreadPool&) = delete;
     int size() const { return static_cast<int>(workers_.size()) + 1; }
     // Calls fn(index, threadIndex) for index in [0, count); threadIndex in [0, size()).
-    // Not reentrant: one parallelFor at a time per pool.
-    void parallelFor(int count, const std::function<void(int, int)>& fn);
+    // Thread t's share is [split[t], split[t + 1]); without `split` (size() + 1 ascending
+    // boundaries from 0 to count), equal shares. Not reentrant: one parallelFor at a time
+    // per pool.
+    void parallelFor(int count, const std::function<void(int, int)>& fn, const int* split = nullptr);
 
 private:
     void workerLoop(int threadIndex);
@@ -37,8 +44,11 @@ private:
     std::mutex mutex_;
     std::condition_variable wake_;
     const std::function<void(int, int)>* job_ = nullptr;  // published by generation_
-    int jobCount_ = 0;
-    std::atomic<int> next_{0};
+    struct alignas(64) Share {  // a line each: the cursors are bumped by different threads
+        std::atomic<int> next{0};
+        int end = 0;
+    };
+    std::vector<Share> shares_;  // per thread
     std::atomic<int> active_{0};  // workers inside the current generation's job
     std::atomic<int> sleepers_{0};
     std::atomic<std::uint64_t> generation_{0};
