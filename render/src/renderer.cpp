@@ -7,8 +7,6 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
-#include <numeric>
-#include <atomic>
 #include <cstring>
 #include <cmath>
 #include <stdexcept>
@@ -886,9 +884,9 @@ const FrameStats& Renderer::render(const FrameDesc& frame, int width, int height
     }
     s.stats.trianglesIn = totalTris;
 
-    // Geometry: fixed-size blocks of the global triangle numbering, each transformed,
-    // clipped, binned and shaded by one worker, so that a vertex is used while it is
-    // still in that worker's cache.
+    // Geometry: blocks of the global triangle numbering (sized by trianglesPerBlock), each
+    // transformed, clipped, binned and shaded by one worker, so that a vertex is used
+    // while it is still in that worker's cache.
     const auto t1 = Clock::now();
     const std::uint64_t perBlock = trianglesPerBlock(totalTris);
     const std::size_t nBlocks = static_cast<std::size_t>((totalTris + perBlock - 1) / perBlock);
