@@ -3,14 +3,45 @@
 // unknown) and what was expected, and formats as "file:line:col: message". Loaders and
 // parsers throw it; the command line catches it, prints what() and exits with code 2.
 // Broken invariants are not input errors: they use SKYLIT_CHECK, which aborts.
+// Input reaches the message (a file name, a quoted field), so the formatted text escapes
+// control bytes: an escape sequence in a file must not reach the user's terminal.
 #pragma once
 
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace skylit {
+
+// Control bytes (C0 but newline and tab, DEL, and the C1 range as UTF-8 encodes it,
+// U+0080..U+009F, which terminals also obey) become \xNN; other bytes pass unchanged, so
+// UTF-8 names stay readable.
+inline std::string escapeControlBytes(std::string_view s) {
+    std::string out;
+    out.reserve(s.size());
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        const auto u = static_cast<unsigned char>(s[i]);
+        const bool c1 = u == 0xC2 && i + 1 < s.size() &&
+                        static_cast<unsigned char>(s[i + 1]) >= 0x80 &&
+                        static_cast<unsigned char>(s[i + 1]) <= 0x9F;
+        if ((u < 0x20 && u != '\n' && u != '\t') || u == 0x7F || c1) {
+            const int n = c1 ? 2 : 1;
+            for (int k = 0; k < n; ++k) {
+                static constexpr char hex[] = "0123456789ABCDEF";
+                const auto b = static_cast<unsigned char>(s[i + static_cast<std::size_t>(k)]);
+                out += "\\x";
+                out += hex[b >> 4];
+                out += hex[b & 15];
+            }
+            i += static_cast<std::size_t>(n - 1);
+        } else {
+            out += s[i];
+        }
+    }
+    return out;
+}
 
 class InputError : public std::runtime_error {
 public:
@@ -35,7 +66,7 @@ private:
         if (line > 0 && column > 0) out.append(":").append(std::to_string(column));
         if (!out.empty()) out.append(": ");
         out.append(message);
-        return out;
+        return escapeControlBytes(out);
     }
     std::string file_;
     long line_ = 0;

@@ -1,0 +1,100 @@
+// Every bound skylit puts on what it reads from outside, in one place: file sizes, counts
+// claimed by headers, nesting depth, plausible physical ranges. A loader checks a claimed
+// count against these (and against the bytes left in the file) before it reserves
+// anything, so that no input can make skylit allocate more than a small multiple of the
+// limit or run for longer than a few seconds. docs/limits.md holds the same table with
+// the reason for each value; a test checks that the two agree. A limit that is hit is a
+// located InputError naming the limit (limitMessage below), never an abort or bad_alloc.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace skylit::limits {
+
+// Files read whole (recordings, meshes, scene files). The largest real input seen, an
+// hour-long multiplayer ACMI, is a few hundred MB of text; past 1 GiB a user should cut
+// the recording. Raising: not at run time (the parsed form is several times the text).
+inline constexpr std::uint64_t kMaxInputFileBytes = std::uint64_t{1} << 30;  // 1 GiB
+// Scene files are a few kB; 16 MiB leaves room for generated scenes with thousands of
+// object groups.
+inline constexpr std::uint64_t kMaxSceneFileBytes = std::uint64_t{16} << 20;  // 16 MiB
+
+// A zipped ACMI entry's inflated text. Deflate reaches about 1032:1, so a ratio cap cannot
+// stop a bomb; only an absolute cap can. 256 MiB of ACMI text is about 5 M samples (an
+// hour of 140 aircraft at 10 Hz); a larger recording can be unzipped and loaded as text,
+// which is bounded only by kMaxInputFileBytes.
+inline constexpr std::uint64_t kMaxAcmiInflatedBytes = std::uint64_t{256} << 20;  // 256 MiB
+// Objects and samples per recording. 100 000 objects covers a day of a region's traffic
+// (OpenSky); 20 M samples is about 1.6 GB parsed, the most a 2 GiB host should give.
+inline constexpr std::size_t kMaxTrajectoryObjects = 100'000;
+inline constexpr std::size_t kMaxTrajectorySamples = 20'000'000;
+
+// Meshes. A count in a header (OFF, PLY) is checked against the bytes left: every record
+// takes at least kMinBytesPerCount bytes ("0 " in ASCII, one byte in binary PLY), so no
+// honest file claims more records than bytes. The absolute caps bound what a large but
+// honest file may allocate: 16 M vertices and faces is far above any aircraft model
+// (skylit's largest is 4 032 triangles) and about 1.5 GB of OpenMesh structures.
+inline constexpr std::size_t kMaxMeshVertices = 16'000'000;
+inline constexpr std::size_t kMaxMeshFaces = 16'000'000;
+// Corners of one polygon. OBJ and OFF allow any; a ring of 1 M corners is triangulated in
+// O(n log n) and fits easily, anything above it is not a model.
+inline constexpr std::size_t kMaxPolygonCorners = 1'000'000;
+
+// Scene files. TOML nesting (tables, arrays, dotted keys) past 64 levels is no scene
+// skylit reads (it uses 3); the check runs before the parser, whose recursion would
+// otherwise exhaust the stack.
+inline constexpr int kMaxTomlDepth = 64;
+// Objects one scene may place (the sum of every group's count) and groups one scene may
+// hold: a whole airspace is 10^5 aircraft; 10^7 leaves room for scaling tests and still
+// fits in memory (about 1 KB each).
+inline constexpr std::uint64_t kMaxSceneObjects = 10'000'000;
+inline constexpr std::size_t kMaxSceneObjectGroups = 100'000;
+
+// Plausible physical ranges; outside them a sample is dropped and counted as
+// invalid_fix. Heights: the Dead Sea shore is -430 m, a recorded pressure altitude
+// can read lower in a strong high; 1 000 km keeps every low orbit (the JSBSim ball
+// example orbits at 244 km). Speeds: 12 km/s is above Earth's escape speed.
+inline constexpr double kMinPlausibleHeightM = -2'000.0;
+inline constexpr double kMaxPlausibleHeightM = 1'000'000.0;
+inline constexpr double kMaxPlausibleSpeedMps = 12'000.0;
+
+// Times: every instant is between these years (Instant's validated range, that of the
+// leap-second table and the sun's series), and a relative time in a file may not exceed
+// the span of that range.
+inline constexpr int kFirstYear = 1950;
+inline constexpr int kLastYear = 2100;
+inline constexpr double kMaxTimeOffsetS = 151.0 * 366.0 * 86400.0;  // 1950..2100, s
+
+// Every limit above by name, for the test that holds docs/limits.md to these values.
+struct LimitEntry {
+    std::string_view name;
+    double value;
+};
+inline constexpr LimitEntry kAllLimits[] = {
+    {"kMaxInputFileBytes", static_cast<double>(kMaxInputFileBytes)},
+    {"kMaxSceneFileBytes", static_cast<double>(kMaxSceneFileBytes)},
+    {"kMaxAcmiInflatedBytes", static_cast<double>(kMaxAcmiInflatedBytes)},
+    {"kMaxTrajectoryObjects", static_cast<double>(kMaxTrajectoryObjects)},
+    {"kMaxTrajectorySamples", static_cast<double>(kMaxTrajectorySamples)},
+    {"kMaxMeshVertices", static_cast<double>(kMaxMeshVertices)},
+    {"kMaxMeshFaces", static_cast<double>(kMaxMeshFaces)},
+    {"kMaxPolygonCorners", static_cast<double>(kMaxPolygonCorners)},
+    {"kMaxTomlDepth", static_cast<double>(kMaxTomlDepth)},
+    {"kMaxSceneObjects", static_cast<double>(kMaxSceneObjects)},
+    {"kMaxSceneObjectGroups", static_cast<double>(kMaxSceneObjectGroups)},
+    {"kMinPlausibleHeightM", kMinPlausibleHeightM},
+    {"kMaxPlausibleHeightM", kMaxPlausibleHeightM},
+    {"kMaxPlausibleSpeedMps", kMaxPlausibleSpeedMps},
+    {"kFirstYear", static_cast<double>(kFirstYear)},
+    {"kLastYear", static_cast<double>(kLastYear)},
+    {"kMaxTimeOffsetS", kMaxTimeOffsetS},
+};
+
+// "limit kMaxMeshFaces = 16000000 (docs/limits.md); <how>": the tail of a message for a
+// limit that was hit. `raise` says how to raise it, or is empty when it cannot be.
+std::string limitMessage(std::string_view name, std::uint64_t value, std::string_view raise = {});
+
+}  // namespace skylit::limits
