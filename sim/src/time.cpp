@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "sim/error.h"
+#include "sim/input_limits.h"
 
 namespace skylit::sim {
 namespace {
@@ -397,9 +398,23 @@ double Instant::unixSeconds() const {
     return static_cast<double>(u.mjd - kUnixEpochMjd) * 86400.0 + static_cast<double>(ns) * 1e-9;
 }
 
+std::optional<Instant> Instant::tryPlusSeconds(double seconds) const {
+    if (!std::isfinite(seconds) || std::fabs(seconds) > limits::kMaxTimeOffsetS) return std::nullopt;
+    std::int64_t out = 0;
+    if (__builtin_add_overflow(taiNs_, toNs(seconds), &out)) return std::nullopt;
+    if (out < kEarliestTaiNs || out > kLatestTaiNs) return std::nullopt;
+    return Instant(out);
+}
+
 Instant Instant::plusSeconds(double seconds) const {
-    SKYLIT_CHECK(std::isfinite(seconds) && std::fabs(seconds) < 9.0e9);
-    return Instant(taiNs_ + toNs(seconds));
+    const std::optional<Instant> r = tryPlusSeconds(seconds);
+    if (!r) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.6g", seconds);
+        throw InputError(std::string("a time offset of ") + buf +
+                         " s leaves the range 1800-01-01..2101-01-01 an instant may hold");
+    }
+    return *r;
 }
 
 double Instant::secondsSince(Instant earlier) const {

@@ -70,7 +70,7 @@ TEST(TrajectoryInput, AcmiBadRecordsAreSkippedWithTheirLines) {
                        "1,T=1|2|3|4\n"                 // line 9: 4 fields
                        "zz9,T=1|2|3\n"                 // line 10: bad id
                        "1,T=1.2|abc|100\n"             // line 11: bad number
-                       "1,T=1.3|2.1|100\r\n"           // line 12: CRLF is fine
+                       "1,T=1.003|2.001|100\r\n"       // line 12: CRLF is fine
                        "// a comment\n"
                        "-77\n";                        // removal of an unknown id
     Trajectory t = parseTrajectory(text, "c.acmi");
@@ -212,7 +212,7 @@ TEST(TrajectoryInput, OpenSkySyntheticFixture) {
 TEST(TrajectoryInput, AcmiFrameTimeOutOfRangeIsCountedNotACrash) {
     const std::string text =
         "FileType=text/acmi/tacview\nFileVersion=2.2\n0,ReferenceTime=1990-05-01T06:00:00Z\n"
-        "#0\n1,T=1|2|3,Name=A\n#1e300\n1,T=1.1|2|3\n#1\n1,T=1.2|2|3\n";
+        "#0\n1,T=1|2|3,Name=A\n#1e300\n1,T=1.1|2|3\n#1\n1,T=1.002|2|3\n";
     const auto t = skylit::sim::parseTrajectory(text, "big.acmi");
     ASSERT_EQ(t.objects.size(), 1u);
     EXPECT_EQ(t.objects[0].samples.size(), 2u);

@@ -61,12 +61,15 @@ inline constexpr double kMinPlausibleHeightM = -2'000.0;
 inline constexpr double kMaxPlausibleHeightM = 1'000'000.0;
 inline constexpr double kMaxPlausibleSpeedMps = 12'000.0;
 
-// Times: every instant is between these years (Instant's validated range, that of the
-// leap-second table and the sun's series), and a relative time in a file may not exceed
-// the span of that range.
+// Times. Calendar conversion, the leap-second table and the sun's series hold for
+// 1950..2100, and so does every time a scene or the command line gives. Recordings may go
+// back to 1800: a recording's time is its mission's date, and real DCS files are dated
+// 1944 (Instant::kEarliestTaiNs). An offset added to an instant may not exceed 9e9 s
+// (285 years), which keeps the int64 nanosecond count from overflowing.
 inline constexpr int kFirstYear = 1950;
 inline constexpr int kLastYear = 2100;
-inline constexpr double kMaxTimeOffsetS = 151.0 * 366.0 * 86400.0;  // 1950..2100, s
+inline constexpr int kFirstRecordingYear = 1800;
+inline constexpr double kMaxTimeOffsetS = 9.0e9;
 
 // Every limit above by name, for the test that holds docs/limits.md to these values.
 struct LimitEntry {
@@ -90,6 +93,7 @@ inline constexpr LimitEntry kAllLimits[] = {
     {"kMaxPlausibleSpeedMps", kMaxPlausibleSpeedMps},
     {"kFirstYear", static_cast<double>(kFirstYear)},
     {"kLastYear", static_cast<double>(kLastYear)},
+    {"kFirstRecordingYear", static_cast<double>(kFirstRecordingYear)},
     {"kMaxTimeOffsetS", kMaxTimeOffsetS},
 };
 

@@ -21,6 +21,7 @@
 
 #include <compare>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -76,7 +77,18 @@ public:
     static Instant fromUnixSeconds(double unixSeconds);
     double unixSeconds() const;  // inverse; during a leap second returns the next day's 0h
 
+    // The range an Instant may hold after arithmetic on input: 1800-01-01T00:00:00 TAI
+    // (recordings carry mission dates such as DCS's 1944) to 2101-01-01T00:00:00 TAI.
+    // Conversions to calendar and the sun keep their own narrower range, 1950..2100.
+    static constexpr std::int64_t kEarliestTaiNs = -73'048LL * 86'400 * 1'000'000'000;
+    static constexpr std::int64_t kLatestTaiNs = 36'890LL * 86'400 * 1'000'000'000;
+
     // Arithmetic in SI seconds of TAI; the offset is rounded to the nearest nanosecond.
+    // tryPlusSeconds gives nullopt when the offset is not finite, exceeds
+    // limits::kMaxTimeOffsetS, or the result leaves [kEarliestTaiNs, kLatestTaiNs]; it never
+    // overflows. plusSeconds throws InputError in those cases (callers with a location
+    // use tryPlusSeconds and name it).
+    std::optional<Instant> tryPlusSeconds(double seconds) const;
     Instant plusSeconds(double seconds) const;
     constexpr Instant plusNanoseconds(std::int64_t ns) const { return Instant(taiNs_ + ns); }
     // Exact to 1 ns as an integer; as a double, exact below 104 days, else to ~1e-16 relative.

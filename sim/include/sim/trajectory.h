@@ -18,6 +18,7 @@
 #include <string_view>
 #include <vector>
 
+#include "sim/input_limits.h"
 #include "sim/time.h"
 
 namespace skylit::sim {
@@ -125,9 +126,9 @@ struct TrajectoryLoadOptions {
     // conversion writes the baro-corrected altitude there, so the user may say so.
     AltitudeRef gpxElevationRef = AltitudeRef::Msl;
     // Bound on the bytes a zipped ACMI may inflate to (zip bombs): the entry is rejected
-    // above min(maxInflatedBytes, inflateRatioLimit * archive size).
-    std::size_t maxInflatedBytes = std::size_t{1} << 31;
-    double inflateRatioLimit = 1100.0;  // deflate cannot exceed about 1032:1
+    // once its inflated text passes this (limits::kMaxAcmiInflatedBytes, docs/limits.md).
+    // Lower is allowed (the fuzzers stay under their memory limit); higher is clamped.
+    std::size_t maxInflatedBytes = limits::kMaxAcmiInflatedBytes;
     bool deriveAttitude = true;  // derive heading/pitch/roll where the format has none
     std::size_t maxWarningsPerKind = 20;
 };

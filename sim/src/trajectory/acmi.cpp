@@ -214,6 +214,7 @@ void loadAcmiText(std::string_view text, LoadContext& ctx) {
         auto [it, fresh] = state.try_emplace(*id);
         ObjectState& os = it->second;
         if (fresh) {
+            ctx.countObject(lineNo);
             os.index = objects.size();
             char buf[20];
             std::snprintf(buf, sizeof buf, "%llx", static_cast<unsigned long long>(*id));
@@ -279,6 +280,7 @@ void loadAcmiText(std::string_view text, LoadContext& ctx) {
             }
             // Tacview reads an angle never given as 0 (ships send only yaw).
             bool att = os.known[3] || os.known[4] || os.known[5];
+            ctx.countSample(lineNo);
             obj.samples.push_back({frameT, os.last[0], os.last[1], os.last[2], att, os.last[3],
                                    os.last[4], os.last[5], os.pendingBreak, lineNo});
             if (os.pendingBreak) {
@@ -312,7 +314,9 @@ void loadAcmiText(std::string_view text, LoadContext& ctx) {
         out.samples.reserve(o.samples.size());
         for (const RawSample& r : o.samples) {
             TrajectorySample s;
-            s.t = origin.plusSeconds(r.tRel);
+            const std::optional<Instant> t = ctx.sampleTime(origin, r.tRel, r.line);
+            if (!t) continue;
+            s.t = *t;
             s.latDeg = r.lat + refLat;
             double lon = r.lon + refLon;
             if (std::fabs(r.lat) > 10 || std::fabs(r.lon) > 10) allSmall = false;

@@ -1,13 +1,16 @@
 // Zipped Tacview ACMI (.zip.acmi): a ZIP archive holding one .txt.acmi, read from memory
 // with libzip and handed to the text loader. Inflation is bounded (a zip bomb must fail,
-// not exhaust memory): the entry may not grow past min(maxInflatedBytes, inflateRatioLimit
-// × archive size), and the bound is enforced on the bytes actually inflated, not on the
-// size the archive claims. Stored and deflated entries are accepted; CRC errors, other
+// not exhaust memory): the entry may not grow past limits::kMaxAcmiInflatedBytes (a ratio
+// cap cannot stop a bomb, since deflate reaches about 1032:1 and real text compresses
+// 10-30:1), and the bound is enforced on the bytes actually inflated, not on the size the
+// archive claims. Stored and deflated entries are accepted; CRC errors, other
 // compression methods and encrypted entries fail with the entry's name.
 #include <zip.h>
 
+#include <algorithm>
 #include <memory>
 
+#include "sim/input_limits.h"
 #include "trajectory/common.h"
 
 namespace skylit::sim::traj {
@@ -62,9 +65,7 @@ void loadAcmiZip(std::string_view bytes, LoadContext& ctx) {
     if ((st.valid & ZIP_STAT_ENCRYPTION_METHOD) && st.encryption_method != ZIP_EM_NONE)
         ctx.fail(0, 0, "entry " + quoted(chosenName) + " is encrypted; expected a plain entry");
 
-    double ratioCap = ctx.options().inflateRatioLimit * static_cast<double>(bytes.size()) + 65536.0;
-    std::size_t cap = ctx.options().maxInflatedBytes;
-    if (ratioCap < static_cast<double>(cap)) cap = static_cast<std::size_t>(ratioCap);
+    const std::size_t cap = std::min<std::size_t>(ctx.options().maxInflatedBytes, limits::kMaxAcmiInflatedBytes);
 
     zip_file_t* zf = zip_fopen_index(za, static_cast<zip_uint64_t>(chosen), 0);
     if (!zf) ctx.fail(0, 0, "cannot open entry " + quoted(chosenName) + ": " + zip_strerror(za));
@@ -80,9 +81,10 @@ void loadAcmiZip(std::string_view bytes, LoadContext& ctx) {
         if (got == 0) break;
         if (text.size() + static_cast<std::size_t>(got) > cap)
             ctx.fail(0, 0, "entry " + quoted(chosenName) + " inflates past " + std::to_string(cap) +
-                               " bytes; expected at most " +
-                               std::to_string(static_cast<long>(ctx.options().inflateRatioLimit)) +
-                               " times the archive size");
+                               " bytes, the " +
+                               limits::limitMessage("kMaxAcmiInflatedBytes", cap,
+                                                    "unzip the archive and load the .txt.acmi, "
+                                                    "which only kMaxInputFileBytes bounds"));
         text.append(buf, static_cast<std::size_t>(got));
     }
     fguard.reset();

@@ -2,6 +2,8 @@
 // line splitter, strict number parsing and the string helpers every loader uses.
 #include "trajectory/common.h"
 
+#include "sim/input_limits.h"
+
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -57,6 +59,30 @@ bool LineReader::next(std::string_view& line) {
     pos_ = end == std::string_view::npos ? text_.size() : end + 1;
     ++lineNo_;
     return true;
+}
+
+void LoadContext::countObject(long line) {
+    if (++objects_ > limits::kMaxTrajectoryObjects)
+        fail(line, 0, "more objects than the " +
+                          limits::limitMessage("kMaxTrajectoryObjects", limits::kMaxTrajectoryObjects,
+                                               "split the recording into files with fewer objects"));
+}
+
+void LoadContext::countSample(long line) {
+    if (++samples_ > limits::kMaxTrajectorySamples)
+        fail(line, 0, "more samples than the " +
+                          limits::limitMessage("kMaxTrajectorySamples", limits::kMaxTrajectorySamples,
+                                               "split the recording into shorter files"));
+}
+
+std::optional<Instant> LoadContext::sampleTime(Instant base, double seconds, long line) {
+    if (auto t = base.tryPlusSeconds(seconds)) return t;
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%.6g", seconds);
+    repair(RepairKind::InvalidFix, line,
+           std::string("time ") + buf + " s from " + base.toIso8601Utc(0) +
+               " is outside 1800..2100 (docs/limits.md); sample dropped");
+    return std::nullopt;
 }
 
 std::string_view trim(std::string_view s) {

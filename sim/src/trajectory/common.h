@@ -38,6 +38,15 @@ public:
     }
     // Appends "... and N more" lines for capped kinds. Called once, at the end.
     void flushSuppressed();
+    // Counts one more object or sample read from the file. Past limits::
+    // kMaxTrajectoryObjects or kMaxTrajectorySamples the load fails at `line`, naming the
+    // limit, so that no file makes a loader hold more than that.
+    void countObject(long line);
+    void countSample(long line);
+    // base + seconds for the sample at `line`, or nullopt when the result leaves the range
+    // an Instant may hold after arithmetic (1800..2100, Instant::tryPlusSeconds); the
+    // sample is then counted as invalid_fix with the reason.
+    std::optional<Instant> sampleTime(Instant base, double seconds, long line);
 
 private:
     std::string file_;
@@ -46,6 +55,8 @@ private:
     std::array<long, kRepairKinds> shown_{};
     long otherShown_ = 0;
     long otherSuppressed_ = 0;
+    std::size_t objects_ = 0;
+    std::size_t samples_ = 0;
 };
 
 // Iterates the lines of a text, 1-based, without their terminators. Accepts LF, CRLF

@@ -243,6 +243,7 @@ void loadCsv(std::string_view text, TrajectoryFormat format, LoadContext& ctx) {
     auto objectFor = [&](std::string id) -> TrajectoryObject& {
         auto [it, fresh] = objectIndex.try_emplace(id, ctx.out().objects.size());
         if (fresh) {
+            ctx.countObject(0);
             ctx.out().objects.emplace_back();
             ctx.out().objects.back().id = id.empty() ? "1" : id;
         }
@@ -286,7 +287,9 @@ void loadCsv(std::string_view text, TrajectoryFormat format, LoadContext& ctx) {
                 ctx.repair(RepairKind::InvalidFix, ln, "no usable Time; row skipped");
                 continue;
             }
-            t = relativeTimeOrigin().plusSeconds(*sec);
+            const std::optional<Instant> tt = ctx.sampleTime(relativeTimeOrigin(), *sec, ln);
+            if (!tt) continue;
+            t = *tt;
         } else if (format == TrajectoryFormat::CsvG1000) {
             std::string_view d = row.text(cDate), tm = row.text(cTime), off = row.text(cOffset);
             if (d.empty() || tm.empty()) {
@@ -309,7 +312,9 @@ void loadCsv(std::string_view text, TrajectoryFormat format, LoadContext& ctx) {
                                                          ": expected YYYY-MM-DD, HH:MM:SS, +hh:mm; row skipped");
                 continue;
             }
-            t = local->plusSeconds(-*offsetS);
+            const std::optional<Instant> tt = ctx.sampleTime(*local, -*offsetS, ln);
+            if (!tt) continue;
+            t = *tt;
         } else {
             auto sec = row.number(cTime);
             if (row.bad()) continue;
@@ -406,6 +411,7 @@ void loadCsv(std::string_view text, TrajectoryFormat format, LoadContext& ctx) {
         }
         TrajectoryObject& obj = objectFor(id);
         if (cName && obj.name.empty()) obj.name = std::string(trim(row.text(cName)));
+        ctx.countSample(ln);
         obj.samples.push_back(s);
     }
 }

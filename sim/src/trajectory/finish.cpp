@@ -2,7 +2,8 @@
 // output goes through, in this order, per object: (1) time order — a sample not later
 // than the one kept before it is dropped, counted as a duplicate (same instant, the first
 // kept) or a step back; (2) speed outliers, IGC and GPX only — a fix that implies more
-// than maxSpeedMps from the last kept fix is dropped as invalid; (3) gaps — a step above
+// than maxSpeedMps from the last kept fix is dropped as invalid, and in every format a
+// sample outside the plausible ranges of docs/limits.md (height, speed) is; (3) gaps — a step above
 // max(minGapS, gapFactor × median step) splits the track (not ACMI, which sends states
 // only on change); (4) derived attitude where the track has none. Objects left empty are
 // removed with a warning; a file with nothing usable fails.
@@ -14,6 +15,8 @@
 #include <sstream>
 
 #include "sim/geodesy.h"
+#include "sim/input_file.h"
+#include "sim/input_limits.h"
 #include "trajectory/common.h"
 #include "trajectory/derive.h"
 
@@ -151,8 +154,22 @@ void finishObject(TrajectoryObject& obj, TrajectoryFormat format, LoadContext& c
     kept.reserve(obj.samples.size());
     bool speedFilter = format == TrajectoryFormat::Igc || format == TrajectoryFormat::Gpx;
     bool pendingBreak = false;
+    // The last kept valid fix, tracked as samples are kept, so that the speed check below
+    // costs O(1) a sample whatever the run of 'V' fixes before it.
+    std::optional<std::size_t> lastValid;
     for (TrajectorySample& s : obj.samples) {
         if (s.segmentBreakBefore) pendingBreak = true;
+        if (!(s.latDeg >= -90.0 && s.latDeg <= 90.0) || !std::isfinite(s.lonDeg) ||
+            !(s.heightM >= limits::kMinPlausibleHeightM && s.heightM <= limits::kMaxPlausibleHeightM)) {
+            char buf[160];
+            std::snprintf(buf, sizeof buf,
+                          "position %.6g deg, %.6g deg, %.6g m is outside the plausible range "
+                          "(height %.0f..%.0f m, docs/limits.md); sample dropped",
+                          s.latDeg, s.lonDeg, s.heightM, limits::kMinPlausibleHeightM,
+                          limits::kMaxPlausibleHeightM);
+            ctx.repair(RepairKind::InvalidFix, s.line, "object " + obj.id + ": " + buf);
+            continue;
+        }
         if (!kept.empty()) {
             const TrajectorySample& prev = kept.back();
             if (s.t == prev.t) {
@@ -170,9 +187,20 @@ void finishObject(TrajectoryObject& obj, TrajectoryFormat format, LoadContext& c
             }
             // Speeds are judged from the last kept valid fix: a 'V' fix's position is
             // itself doubtful, so a jump away from it says nothing about this one.
-            const TrajectorySample* ref = nullptr;
-            for (auto it = kept.rbegin(); it != kept.rend() && !ref; ++it)
-                if (it->valid) ref = &*it;
+            const TrajectorySample* ref = lastValid ? &kept[*lastValid] : nullptr;
+            // Every format: no aircraft or orbiting object is faster than this.
+            if (ref) {
+                const double dt = s.t.secondsSince(ref->t);
+                const double d = chordM(*ref, s);
+                if (d > limits::kMaxPlausibleSpeedMps * dt) {
+                    ctx.repair(RepairKind::InvalidFix, s.line,
+                               "object " + obj.id + ": jump of " + std::to_string(d / 1000.0) + " km in " +
+                                   std::to_string(dt) + " s (above the plausible " +
+                                   std::to_string(static_cast<long>(limits::kMaxPlausibleSpeedMps)) +
+                                   " m/s, docs/limits.md); sample dropped");
+                    continue;
+                }
+            }
             if (speedFilter && ref) {
                 double dt = s.t.secondsSince(ref->t);
                 double d = chordM(*ref, s);
@@ -187,6 +215,7 @@ void finishObject(TrajectoryObject& obj, TrajectoryFormat format, LoadContext& c
         }
         s.segmentBreakBefore = pendingBreak && !kept.empty();
         pendingBreak = false;
+        if (s.valid) lastValid = kept.size();
         kept.push_back(s);
     }
     obj.samples = std::move(kept);
@@ -261,12 +290,8 @@ Trajectory parseTrajectory(std::string_view bytes, const std::string& file, cons
 }
 
 Trajectory loadTrajectory(const std::string& path, const TrajectoryLoadOptions& options) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, 0, 0, std::string("cannot open: ") + std::strerror(errno));
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    if (in.bad()) throw InputError(path, 0, 0, "read error");
-    std::string bytes = std::move(ss).str();
+    std::string bytes = readInputFile(path, limits::kMaxInputFileBytes, "kMaxInputFileBytes",
+                                      "a recording (ACMI, IGC, GPX or CSV)");
     if (bytes.empty()) throw InputError(path, 0, 0, "file is empty");
     return parseTrajectory(bytes, path, options);
 }

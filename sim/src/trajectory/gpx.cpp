@@ -76,6 +76,7 @@ void loadGpx(std::string_view text, LoadContext& ctx) {
     AltitudeRef eleRef = ctx.options().gpxElevationRef;
     for (pugi::xml_node trk = root.first_child(); trk; trk = trk.next_sibling()) {
         if (trk.type() != pugi::node_element || localName(trk.name()) != "trk") continue;
+        ctx.countObject(index.lineAt(trk.offset_debug()));
         TrajectoryObject obj;
         obj.id = std::to_string(++trkCount);
         if (pugi::xml_node nm = child(trk, "name")) obj.name = nm.child_value();
@@ -135,6 +136,7 @@ void loadGpx(std::string_view text, LoadContext& ctx) {
                 if (breakNext) ctx.repair(RepairKind::Gap, ln, "new <trkseg>: track split");
                 breakNext = false;
                 s.line = ln;
+                ctx.countSample(ln);
                 obj.samples.push_back(s);
             }
         }

@@ -51,7 +51,10 @@ void loadIgc(std::string_view text, LoadContext& ctx) {
         char rec = line[0];
         if (rec == 'A') {
             // A new recording: a new flight once the current one has fixes.
-            if (flights.empty() || flights.back().anyFix || flights.back().aLine != 0) flights.emplace_back();
+            if (flights.empty() || flights.back().anyFix || flights.back().aLine != 0) {
+                ctx.countObject(ln);
+                flights.emplace_back();
+            }
             flights.back().aLine = ln;
             sawA = true;
             continue;
@@ -199,10 +202,14 @@ void loadIgc(std::string_view text, LoadContext& ctx) {
                 ctx.warn(ln, "no HFDTE before the first fix; times are relative, counted from 2000-01-01");
                 ctx.out().timeIsRelative = true;
             }
-            dayStart = relativeTimeOrigin().plusSeconds(f.dayOffset * 86400.0);
+            const std::optional<Instant> d0 = ctx.sampleTime(relativeTimeOrigin(), f.dayOffset * 86400.0, ln);
+            if (!d0) continue;
+            dayStart = *d0;
         }
         TrajectorySample s;
-        s.t = dayStart.plusSeconds(secOfDay);
+        const std::optional<Instant> t = ctx.sampleTime(dayStart, secOfDay, ln);
+        if (!t) continue;
+        s.t = *t;
         s.latDeg = lat;
         s.lonDeg = normaliseLonDeg(lon);
         bool gnssMissing = *gAlt == 0 || *gAlt > 20000;
@@ -217,6 +224,7 @@ void loadIgc(std::string_view text, LoadContext& ctx) {
         s.valid = validity == 'A';
         if (!s.valid) ctx.repair(RepairKind::Flagged, ln, "fix with validity V kept and flagged");
         s.line = ln;
+        ctx.countSample(ln);
         f.obj.samples.push_back(s);
         f.anyFix = true;
     }
