@@ -12,6 +12,7 @@
 
 #include "commands.h"
 #include "sim/error.h"
+#include "sim/input_file.h"
 #include "sim/sun.h"
 
 namespace skylit::app {
@@ -91,6 +92,7 @@ void printOne(const SunArgs& a) {
 }
 
 void runCsv(const SunArgs& a) {
+    sim::requireRegularFile(a.csvIn, "a CSV with utc_iso,lat_deg,lon_deg,height_m");
     std::ifstream in(a.csvIn);
     if (!in) throw InputError(a.csvIn, 0, 0, "cannot open the input CSV");
     std::string line;

@@ -13,6 +13,7 @@
 #include "app/trajectory_csv.h"
 #include "commands.h"
 #include "sim/error.h"
+#include "sim/input_file.h"
 #include "sim/trajectory.h"
 #include "sim/trajectory_interp.h"
 
@@ -116,6 +117,7 @@ struct SampleOptions {
 };
 
 std::vector<Instant> readTimes(const std::string& path) {
+    sim::requireRegularFile(path, "a --times file, one ISO 8601 instant a line");
     std::ifstream in(path);
     if (!in) throw InputError(path, 0, 0, "cannot open the --times file");
     std::vector<Instant> times;
