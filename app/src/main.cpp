@@ -12,6 +12,10 @@ int main(int argc, char** argv) {
         "A CPU light-texture renderer, the sun from geodetic position and UTC, and replay of\n"
         "recorded flights. Run 'skylit SUBCOMMAND --help' for each command's options."};
     root.require_subcommand(1);
+    // Usage errors read like every other error: "skylit: error: <option>: <what>".
+    root.failure_message([](const CLI::App* app, const CLI::Error& e) {
+        return "skylit: error: " + CLI::FailureMessage::simple(app, e);
+    });
     root.set_version_flag("--version", "skylit 0.1.0");
     int exitCode = 0;
     skylit::app::registerBenchCommand(root, exitCode);

@@ -22,6 +22,7 @@
 #include "scene/scene_file.h"
 #include "scene/world.h"
 #include "sim/error.h"
+#include "sim/input_limits.h"
 
 namespace skylit::app {
 
@@ -171,6 +172,14 @@ RunResult runScene(const RunOptions& o) {
     const std::int64_t first = o.range ? o.range->first : 0;
     const std::int64_t last = o.range ? o.range->second : cfg.output.frames - 1;
     if (o.every < 0) throw InputError("--every: expected 0 or more");
+    // The last frame's instant must be one the sim can hold; checked here, before any frame,
+    // so that a huge --frames fails at once rather than hours into the run.
+    const double lastOffsetS = static_cast<double>(last) / cfg.output.frameRateHz * cfg.time.rate;
+    const auto lastT = cfg.time.startUtc.tryPlusSeconds(lastOffsetS);
+    if (!lastT || lastT->utc().year > limits::kLastYear || lastT->utc().year < limits::kFirstYear)
+        throw InputError("--frames: frame " + std::to_string(last) + " would be " + std::to_string(lastOffsetS) +
+                         " s of sim time from the scene's start, outside " + std::to_string(limits::kFirstYear) + ".." + std::to_string(limits::kLastYear) +
+                         "; expected fewer frames");
     if (o.writeProfile) checkWritable(o.out / "profile");
     if (o.every > 0) checkWritable(o.out / "frames");
 

@@ -128,6 +128,8 @@ case("set-frame-rate-tiny", 2, "--set", "profile", "{src}/config/default.toml", 
      "{dir}/out", "--set", "output.frame_rate_hz=1e-10")
 case("set-count-huge", 2, "--set", "profile", "{src}/config/default.toml", "--frames", "1", "--out",
      "{dir}/out", "--set", "objects.0.count=100000000000")
+case("frames-past-2100", 2, "--frames", "profile", "{src}/config/default.toml", "--frames",
+     "0:999999999999999", "--out", "{dir}/out")
 case("scene-dev-zero", 2, "/dev/zero", "profile", "/dev/zero", "--frames", "1", "--out", "{dir}/out")
 
 with open(os.path.join(out, "cases.tsv"), "w") as f:
