@@ -27,7 +27,7 @@ struct Args {
     std::string out = "out/run", frames, range;
     int every = 60, threads = 0, psnrEvery = 100;
     std::vector<std::string> sets;
-    std::vector<std::string> listen;  // native-fdm:udp:PORT, one per aircraft
+    std::vector<std::string> listen;  // native-fdm:udp:[HOST:]PORT[,from=...], one per aircraft
 };
 
 // The options `run` and `profile` share; `profile` has no --every (it writes no frames).
@@ -68,8 +68,9 @@ CLI::Option* addSharedOptions(CLI::App* sub, Args& a, bool frames) {
         ->check(CLI::Range(0, 10000000))
         ->capture_default_str();
     sub->add_option("--listen", a.listen,
-                    "native-fdm:udp:[HOST:]PORT: drive the scene's k-th object from the k-th FlightGear "
-                    "native-FDM stream (repeatable; implies --realtime; docs/live-input.md)");
+                    "native-fdm:udp:[HOST:]PORT[,from=ADDR[:PORT]]: drive the scene's k-th object "
+                    "from the k-th FlightGear native-FDM stream (repeatable; implies --realtime; "
+                    "docs/live-input.md)");
     return cfgOpt;
 }
 

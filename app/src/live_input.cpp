@@ -98,6 +98,8 @@ std::vector<LiveInputReport> LiveInputs::report(const scene::World* world) const
         const auto& c = l.counters();
         r.received = c.received;
         r.accepted = c.accepted;
+        r.restarts = c.restarts;
+        if (l.sender()) r.sender = sim::toString(*l.sender());
         for (std::size_t k = 0; k < sim::kNetFdmDropKinds; ++k)
             r.dropped.emplace_back(std::string(sim::toString(static_cast<sim::NetFdmDrop>(k))), c.dropped[k]);
         const auto& s = l.buffer().stats();
@@ -161,6 +163,7 @@ ListenResult runListen(const ListenOptions& o) {
     std::filesystem::rename(tmp, o.out, ec);
     if (ec) throw std::runtime_error("--out " + o.out.string() + ": cannot rename into place: " + ec.message());
     result.counters = listener.counters();
+    if (listener.sender()) result.sender = sim::toString(*listener.sender());
     return result;
 }
 
@@ -172,13 +175,16 @@ void printLiveInputs(const std::vector<LiveInputReport>& reports) {
             dropped += n;
             if (n > 0) why += (why.empty() ? "" : ", ") + reason + " " + std::to_string(n);
         }
-        std::fprintf(stderr,
-                     "skylit: live %s -> %s: received %ld, accepted %ld, dropped %ld%s%s%s; render delay %.1f ms, "
-                     "added latency mean %.1f ms, max %.1f ms; frames interpolated %ld, extrapolated %ld, "
-                     "held %ld, before data %ld\n",
-                     x.spec.c_str(), x.object.c_str(), x.received, x.accepted, dropped, why.empty() ? "" : " (",
-                     why.c_str(), why.empty() ? "" : ")", x.renderDelayMs, x.latencyMeanMs, x.latencyMaxMs,
-                     x.framesInterpolated, x.framesExtrapolated, x.framesHeld, x.framesEarly + x.framesEmpty);
+        std::fprintf(
+            stderr,
+            "skylit: live %s -> %s: received %ld, accepted %ld, dropped %ld%s%s%s, restarts %ld, "
+            "sender %s; render delay %.1f ms, added latency mean %.1f ms, max %.1f ms; frames "
+            "interpolated %ld, extrapolated %ld, held %ld, before data %ld\n",
+            x.spec.c_str(), x.object.c_str(), x.received, x.accepted, dropped,
+            why.empty() ? "" : " (", why.c_str(), why.empty() ? "" : ")", x.restarts,
+            x.sender.empty() ? "none" : x.sender.c_str(), x.renderDelayMs, x.latencyMeanMs,
+            x.latencyMaxMs, x.framesInterpolated, x.framesExtrapolated, x.framesHeld,
+            x.framesEarly + x.framesEmpty);
     }
 }
 

@@ -163,6 +163,8 @@ nlohmann::json summaryJson(const RunResult& r) {
                             {"received", x.received},
                             {"accepted", x.accepted},
                             {"dropped", dropped},
+                            {"restarts", x.restarts},
+                            {"sender", x.sender},
                             {"render_delay_ms", x.renderDelayMs},
                             {"added_latency_ms", {{"mean", x.latencyMeanMs}, {"max", x.latencyMaxMs}}},
                             {"frames", {{"interpolated", x.framesInterpolated},
@@ -212,9 +214,10 @@ std::string summaryMd(const RunResult& r) {
         o << "\n";
     }
     if (!r.liveInputs.empty()) {
-        o << "## Live input\n\n| stream | object | received | accepted | dropped (why) | render delay ms | "
-             "added latency mean / max ms | frames interp / extrap / held / before data |\n"
-             "|---|---|---:|---:|---|---:|---:|---|\n";
+        o << "## Live input\n\n| stream | object | received | accepted | dropped (why) | "
+             "restarts | render delay ms | added latency mean / max ms | frames interp / extrap / "
+             "held / before data |\n"
+             "|---|---|---:|---:|---|---:|---:|---:|---|\n";
         for (const auto& x : r.liveInputs) {
             long dropped = 0;
             std::string why;
@@ -222,10 +225,11 @@ std::string summaryMd(const RunResult& r) {
                 dropped += n;
                 if (n > 0) why += (why.empty() ? "" : ", ") + reason + " " + std::to_string(n);
             }
-            o << "| " << x.spec << " | " << x.object << " | " << x.received << " | " << x.accepted << " | "
-              << dropped << (why.empty() ? "" : " (" + why + ")") << " | " << fmt("%.1f", x.renderDelayMs)
-              << " | " << fmt("%.1f", x.latencyMeanMs) << " / " << fmt("%.1f", x.latencyMaxMs) << " | "
-              << x.framesInterpolated << " / " << x.framesExtrapolated << " / " << x.framesHeld << " / "
+            o << "| " << x.spec << " | " << x.object << " | " << x.received << " | " << x.accepted
+              << " | " << dropped << (why.empty() ? "" : " (" + why + ")") << " | " << x.restarts
+              << " | " << fmt("%.1f", x.renderDelayMs) << " | " << fmt("%.1f", x.latencyMeanMs)
+              << " / " << fmt("%.1f", x.latencyMaxMs) << " | " << x.framesInterpolated << " / "
+              << x.framesExtrapolated << " / " << x.framesHeld << " / "
               << x.framesEarly + x.framesEmpty << " |\n";
         }
         o << "\n";

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "sim/error.h"
+#include "sim/input_limits.h"
 #include "sim/trajectory_interp.h"
 
 namespace skylit::sim {
@@ -18,6 +19,17 @@ namespace {
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
+
+// Whether `next` cannot follow `from` in one stream: farther than the fastest plausible body
+// flies in the receive interval (plus the burst slack), or sim time rewound. cur_time is
+// unsigned; the difference is taken signed so that a wrap or a zero field is no rewind.
+bool isJump(const LivePacket& from, const LivePacket& next) {
+    const double gapS = std::max(0.0, seconds(next.receiveNs - from.receiveNs));
+    const double reachM = limits::kLiveJumpSlackM + limits::kMaxPlausibleSpeedMps * gapS;
+    if (glm::length(next.ecefM - from.ecefM) > reachM) return true;
+    const auto back = static_cast<std::int32_t>(from.packet.cur_time - next.packet.cur_time);
+    return back >= static_cast<std::int32_t>(limits::kLiveSimTimeStepBackS);
+}
 
 }  // namespace
 
@@ -46,13 +58,41 @@ std::optional<NetFdmDrop> LivePoseBuffer::push(const NetFdm& p, std::int64_t rec
     }
     LivePacket next = livePacketFromNetFdm(p, receiveNs);
     next.senderNs = receiveNs;  // moved below when the motion says the packet was held up
+    if (!ring_.empty() && isJump(ring_.back(), next)) {
+        lateRun_ = 0;
+        if (!jumpCandidate_ || isJump(*jumpCandidate_, next) ||
+            receiveNs < jumpCandidate_->receiveNs) {
+            jumpCandidate_ = next;
+            return NetFdmDrop::Jump;
+        }
+        restart();  // the candidate and this packet agree: a new track (a reset, a reposition)
+    }
+    jumpCandidate_.reset();  // this packet fits the stream: the candidate was a stray packet
     if (!ring_.empty()) {
         const LivePacket& newest = ring_.back();
-        if (receiveNs < newest.receiveNs) return NetFdmDrop::Late;
+        // Every packet late for a sustained run: the newest packet, not the stream, is wrong.
+        const auto late = [&] {
+            if (lateRun_++ == 0) lateRunStartNs_ = receiveNs;
+            if (lateRun_ < limits::kLiveLateRunRestartPackets ||
+                seconds(receiveNs - lateRunStartNs_) < limits::kLiveLateRunRestartS)
+                return true;
+            restart();
+            return false;
+        };
+        const glm::dvec3 chord = next.ecefM - newest.ecefM;
+        const double speed2 = glm::dot(newest.ecefVelocityMps, newest.ecefVelocityMps);
+        if (receiveNs < newest.receiveNs ||
+            (speed2 >= kLiveReorderMinSpeedMps * kLiveReorderMinSpeedMps &&
+             glm::dot(chord, newest.ecefVelocityMps) / speed2 < -kLiveReorderToleranceS)) {
+            if (late()) return NetFdmDrop::Late;
+        }
+    }
+    lateRun_ = 0;
+    if (!ring_.empty()) {
+        const LivePacket& newest = ring_.back();
         const glm::dvec3 chord = next.ecefM - newest.ecefM;
         const double speed2 = glm::dot(newest.ecefVelocityMps, newest.ecefVelocityMps);
         if (speed2 >= kLiveReorderMinSpeedMps * kLiveReorderMinSpeedMps) {
-            if (glm::dot(chord, newest.ecefVelocityMps) / speed2 < -kLiveReorderToleranceS) return NetFdmDrop::Late;
             // The send interval from the motion: the chord over the mean velocity, exact to
             // second order (p1 - p0 = v0 h + a h^2 / 2 and (v0 + v1) / 2 = v0 + a h / 2). A
             // packet that arrives more than the jitter tolerance later than that (held up on
@@ -90,6 +130,14 @@ std::optional<NetFdmDrop> LivePoseBuffer::push(const NetFdm& p, std::int64_t rec
     if (ring_.size() >= options_.capacity) ring_.pop_front();
     ring_.push_back(next);
     return std::nullopt;
+}
+
+void LivePoseBuffer::restart() {
+    ring_.clear();
+    ratios_.clear();
+    jumpCandidate_.reset();
+    lateRun_ = 0;
+    ++restarts_;
 }
 
 double LivePoseBuffer::clockRatio() const {

@@ -42,6 +42,10 @@ std::string_view toString(NetFdmDrop d) {
         case NetFdmDrop::Late: return "late";
         case NetFdmDrop::Duplicate: return "duplicate";
         case NetFdmDrop::QueueFull: return "queue_full";
+        case NetFdmDrop::Jump:
+            return "jump";
+        case NetFdmDrop::ForeignSender:
+            return "foreign_sender";
         case NetFdmDrop::Count_: break;
     }
     return "?";

@@ -10,18 +10,22 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
 
 #include "sim/error.h"
+#include "sim/input_limits.h"
 
 namespace skylit::sim {
 
 namespace {
 
 constexpr std::string_view kSpecPrefix = "native-fdm:udp:";
-constexpr const char* kSpecForm = "expected native-fdm:udp:PORT or native-fdm:udp:HOST:PORT (HOST an IPv4 address, PORT 0..65535)";
+constexpr const char* kSpecForm =
+    "expected native-fdm:udp:[HOST:]PORT[,from=ADDR[:PORT]] (HOST the IPv4 address to bind, "
+    "127.0.0.1 when absent; ADDR the IPv4 address of the only sender taken; PORT 0..65535)";
 
 [[noreturn]] void badSpec(std::string_view spec, const std::string& why) {
     throw InputError(std::string(spec) + ": " + why + "; " + kSpecForm);
@@ -31,26 +35,69 @@ std::int64_t nsFromTimespec(const timespec& ts) {
     return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
 
+std::uint16_t parsePort(std::string_view spec, std::string_view text) {
+    unsigned value = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (text.empty() || ec != std::errc() || end != text.data() + text.size() || value > 65535)
+        badSpec(spec, std::string("'").append(text).append("' is not a port"));
+    return static_cast<std::uint16_t>(value);
+}
+
+std::uint32_t parseAddress(std::string_view spec, const std::string& text) {
+    in_addr addr{};
+    if (inet_pton(AF_INET, text.c_str(), &addr) != 1)
+        badSpec(spec, "'" + text + "' is not an IPv4 address");
+    return ntohl(addr.s_addr);
+}
+
 }  // namespace
+
+std::string toString(const NetFdmSender& s) {
+    in_addr a{};
+    a.s_addr = htonl(s.address);
+    char text[INET_ADDRSTRLEN] = {};
+    inet_ntop(AF_INET, &a, text, sizeof text);
+    return std::string(text) + ":" + std::to_string(s.port);
+}
 
 NetFdmEndpoint parseNetFdmSpec(std::string_view spec) {
     if (spec.substr(0, kSpecPrefix.size()) != kSpecPrefix) badSpec(spec, "unknown protocol");
     std::string_view rest = spec.substr(kSpecPrefix.size());
     NetFdmEndpoint ep;
     ep.spec = std::string(spec);
+    const auto comma = rest.find(',');
+    std::string_view options =
+        comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
+    rest = rest.substr(0, comma);
     const auto colon = rest.rfind(':');
     std::string_view portText = rest;
     if (colon != std::string_view::npos) {
         ep.host = std::string(rest.substr(0, colon));
         portText = rest.substr(colon + 1);
-        in_addr addr{};
-        if (inet_pton(AF_INET, ep.host.c_str(), &addr) != 1) badSpec(spec, "'" + ep.host + "' is not an IPv4 address");
+        parseAddress(spec, ep.host);
     }
-    unsigned value = 0;
-    const auto [end, ec] = std::from_chars(portText.data(), portText.data() + portText.size(), value);
-    if (portText.empty() || ec != std::errc() || end != portText.data() + portText.size() || value > 65535)
-        badSpec(spec, "'" + std::string(portText) + "' is not a port");
-    ep.port = static_cast<std::uint16_t>(value);
+    ep.port = parsePort(spec, portText);
+    for (bool more = comma != std::string_view::npos; more;) {
+        const auto end = options.find(',');
+        const std::string_view option = options.substr(0, end);
+        more = end != std::string_view::npos;
+        if (more) options = options.substr(end + 1);
+        constexpr std::string_view kFrom = "from=";
+        if (option.substr(0, kFrom.size()) != kFrom)
+            badSpec(spec,
+                    "unknown option '" + std::string(option) + "' (the only option is from=)");
+        if (ep.from) badSpec(spec, "from= is given twice");
+        const std::string_view value = option.substr(kFrom.size());
+        const auto at = value.find(':');
+        NetFdmSender from;
+        from.address = parseAddress(spec, std::string(value.substr(0, at)));
+        if (at != std::string_view::npos) {
+            from.port = parsePort(spec, value.substr(at + 1));
+            if (from.port == 0)
+                badSpec(spec, "from= port 0 is no sender's port (leave the port out for any)");
+        }
+        ep.from = from;
+    }
     return ep;
 }
 
@@ -70,6 +117,7 @@ std::string describe(const NetFdmCounters& c) {
         why.append(toString(static_cast<NetFdmDrop>(i))).append(" ").append(std::to_string(c.dropped[i]));
     }
     if (!why.empty()) out += " (" + why + ")";
+    out += ", restarts " + std::to_string(c.restarts);
     return out;
 }
 
@@ -129,7 +177,10 @@ std::size_t NetFdmListener::poll(std::size_t maxPackets) {
     std::size_t n = 0;
     while (n < maxPackets) {
         iovec iov{data, sizeof data};
+        sockaddr_in from{};
         msghdr msg{};
+        msg.msg_name = &from;
+        msg.msg_namelen = sizeof from;
         msg.msg_iov = &iov;
         msg.msg_iovlen = 1;
         msg.msg_control = control;
@@ -155,22 +206,48 @@ std::size_t NetFdmListener::poll(std::size_t maxPackets) {
             }
         }
         if (stampNs == 0) stampNs = nowNs();
-        ++counters_.received;
-        const auto size = static_cast<std::size_t>(got);
-        const NetFdmParse parsed =
-            size > kNetFdmPacketBytes ? NetFdmParse{} : parseNetFdm(std::span<const std::uint8_t>(data, size));
-        if (!parsed.packet) {
-            ++counters_.dropped[static_cast<std::size_t>(parsed.reason)];
-            continue;
-        }
-        if (const auto drop = buffer_.push(*parsed.packet, stampNs)) {
-            ++counters_.dropped[static_cast<std::size_t>(*drop)];
-            continue;
-        }
-        ++counters_.accepted;
-        if (onAccepted) onAccepted(buffer_.packets().back());
+        NetFdmSender sender;
+        if (msg.msg_namelen >= sizeof(sockaddr_in) && from.sin_family == AF_INET)
+            sender = {ntohl(from.sin_addr.s_addr), ntohs(from.sin_port)};
+        // A datagram longer than a packet was cut to one byte more: WrongSize either way.
+        ingest(std::span<const std::uint8_t>(data,
+                                             std::min(static_cast<std::size_t>(got), sizeof data)),
+               sender, stampNs);
     }
     return n;
+}
+
+void NetFdmListener::ingest(std::span<const std::uint8_t> datagram, const NetFdmSender& sender,
+                            std::int64_t receiveNs) {
+    ++counters_.received;
+    const auto drop = [this](NetFdmDrop d) { ++counters_.dropped[static_cast<std::size_t>(d)]; };
+    // The sender is checked before the bytes are parsed: a stranger's datagram, valid or not,
+    // says nothing about this stream.
+    const auto& from = endpoint_.from;
+    if (from && (sender.address != from->address || (from->port != 0 && sender.port != from->port)))
+        return drop(NetFdmDrop::ForeignSender);
+    const bool locked = sender_ && *sender_ == sender;
+    const bool pinned = from && from->port != 0;
+    if (sender_ && !locked &&
+        (pinned ||
+         static_cast<double>(receiveNs - senderLastNs_) * 1e-9 < limits::kLiveSenderSilenceS))
+        return drop(NetFdmDrop::ForeignSender);
+    if (locked) senderLastNs_ = std::max(senderLastNs_, receiveNs);
+    const NetFdmParse parsed =
+        datagram.size() > kNetFdmPacketBytes ? NetFdmParse{} : parseNetFdm(datagram);
+    if (!parsed.packet) return drop(parsed.reason);
+    if (!locked) {
+        // The first valid packet locks the stream; a valid one from a new sender, once the
+        // locked one has been silent long enough, takes it over, and the stream starts afresh.
+        if (sender_) buffer_.restart();
+        sender_ = sender;
+        senderLastNs_ = receiveNs;
+    }
+    const auto dropped = buffer_.push(*parsed.packet, receiveNs);
+    counters_.restarts = buffer_.restarts();
+    if (dropped) return drop(*dropped);
+    ++counters_.accepted;
+    if (onAccepted) onAccepted(buffer_.packets().back());
 }
 
 }  // namespace skylit::sim

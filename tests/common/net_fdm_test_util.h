@@ -1,6 +1,8 @@
 // Test helpers for live native-FDM input, shared by tests/sim and tests/app: a recorded
 // trajectory turned into the FGNetFDM packets FlightGear would send for it, and a loopback
-// UDP sender. Header-only (each test binary includes it once per file that needs it).
+// UDP sender. Header-only (each test binary includes it once per file that needs it). The
+// recording is the MIT-licensed copy in tests/data (tests/data/trajectories/NOTICE.md), so
+// the tests run in a bare clone.
 #pragma once
 
 #include <arpa/inet.h>
@@ -23,13 +25,14 @@
 
 namespace skylit::testing {
 
-inline std::string sharedTrajectory(const std::string& rel) {
-    return std::string(SKYLIT_SHARED_DIR) + "/data/trajectories/" + rel;
+inline std::string testTrajectory(const std::string& rel) {
+    return std::string(SKYLIT_TEST_DATA) + "/trajectories/" + rel;
 }
 
-// The shared DCS recording's fighter "d01" (recorded attitude, about 250 m/s), loaded once.
+// The DCS recording's fighter "d01" (recorded attitude, about 250 m/s, 220 s), loaded once.
 inline const sim::TrajectoryObject& recordedFighter() {
-    static const sim::Trajectory tr = sim::loadTrajectory(sharedTrajectory("acmi/simple-acmi.txt.acmi"));
+    static const sim::Trajectory tr =
+        sim::loadTrajectory(testTrajectory("acmi/simple-acmi.txt.acmi"));
     for (const auto& o : tr.objects)
         if (o.id == "d01") return o;
     throw std::runtime_error("acmi/simple-acmi.txt.acmi: no object d01");
@@ -61,14 +64,24 @@ inline sim::NetFdm netFdmFromState(const sim::TrajectoryState& st, std::uint32_t
 // them (float angles included), so comparisons measure the receiver, not float rounding.
 inline sim::LivePacket truthOf(const sim::NetFdm& p) { return sim::livePacketFromNetFdm(p, 0); }
 
-// A UDP socket that sends datagrams to 127.0.0.1:port.
+// A UDP socket that sends datagrams to 127.0.0.1:port, from 127.0.0.1 and a port of its
+// own (port()), as an fgfs process does: two senders are two ports.
 class LoopbackSender {
 public:
     explicit LoopbackSender(std::uint16_t port) : fd_(socket(AF_INET, SOCK_DGRAM, 0)) {
         to_.sin_family = AF_INET;
         to_.sin_port = htons(port);
         to_.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+        sockaddr_in self{};
+        self.sin_family = AF_INET;
+        self.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+        socklen_t len = sizeof self;
+        if (bind(fd_, reinterpret_cast<const sockaddr*>(&self), sizeof self) != 0 ||
+            getsockname(fd_, reinterpret_cast<sockaddr*>(&self), &len) != 0)
+            throw std::runtime_error("LoopbackSender: cannot bind 127.0.0.1:0");
+        port_ = ntohs(self.sin_port);
     }
+    std::uint16_t port() const { return port_; }
     ~LoopbackSender() { close(fd_); }
     LoopbackSender(const LoopbackSender&) = delete;
     LoopbackSender& operator=(const LoopbackSender&) = delete;
@@ -84,6 +97,7 @@ public:
 private:
     int fd_;
     sockaddr_in to_{};
+    std::uint16_t port_ = 0;
 };
 
 // Angle between two rotations, degrees.

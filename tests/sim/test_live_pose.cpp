@@ -1,8 +1,10 @@
 // The live pose buffer (sim/live_pose.h) driven with chosen receive times, no sockets: a
-// real recording (the fighter d01 of the shared DCS ACMI file, with recorded attitude)
+// real recording (the fighter d01 of the DCS ACMI file in tests/data, with recorded attitude)
 // replayed as 60 Hz FGNetFDM packets with loss, reordering and duplicates; the poses read
 // back at render instants against the recording itself; extrapolation, hold, the early
-// case and the memory bound.
+// case and the memory bound; the stream restarting after a reset, a reposition, a rewind of
+// sim time or a forged packet before it (the bug where one such packet made every later
+// packet late).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,6 +14,7 @@
 #include <vector>
 
 #include "net_fdm_test_util.h"
+#include "sim/input_limits.h"
 #include "sim/live_pose.h"
 
 namespace {
@@ -19,6 +22,7 @@ namespace {
 using namespace skylit::sim;
 using skylit::testing::angleBetweenDeg;
 using skylit::testing::netFdmFromState;
+namespace limits = skylit::limits;
 
 constexpr std::int64_t kStepNs = 16'666'667;  // 60 Hz, as fgfs --native-fdm=...,60,...
 constexpr std::int64_t kLinkNs = 3'000'000;
@@ -206,6 +210,197 @@ TEST(LivePose, MemoryIsBoundedWhateverTheSenderDoes) {
     for (std::size_t k = 0; k < r.packets.size(); ++k) (void)buf.push(r.packets[k], static_cast<std::int64_t>(k) * 1000);
     EXPECT_EQ(buf.size(), 16u);
     EXPECT_EQ(buf.packets().front().receiveNs, static_cast<std::int64_t>(r.packets.size() - 16) * 1000);
+}
+
+// The restart cases replay the recording for 3322 packets at 60 Hz (55 s, the length of
+// the stream in the report of the bug), each on time, and count the real packets accepted.
+constexpr std::size_t kLongPackets = 3322;
+
+struct LongReplay {
+    std::unique_ptr<TrajectoryInterpolator> interp;
+    Instant t0;
+    LongReplay() {
+        interp = std::make_unique<TrajectoryInterpolator>(skylit::testing::recordedFighter());
+        t0 = interp->start().plusSeconds(60.0);
+    }
+    // The packet sent as the serial-th of the stream (cur_time from the serial: the sim
+    // clock runs on) for the recording at `step` 60 Hz steps after t0.
+    NetFdm packet(std::int64_t step, std::uint32_t serial) const {
+        return netFdmFromState(*interp->at(t0.plusNanoseconds(step * kStepNs)), serial);
+    }
+};
+
+const LongReplay& longReplay() {
+    static const LongReplay r;
+    return r;
+}
+
+// What a stream did: real packets accepted of those sent, the drops, and whether the pose
+// at the newest packet is that packet's (the buffer follows the real stream at the end).
+struct StreamOutcome {
+    long sent = 0, accepted = 0;
+    long drops[kNetFdmDropKinds] = {};
+    long restarts = 0;
+    double endErrorM = 0;
+    double acceptedShare() const {
+        return static_cast<double>(accepted) / static_cast<double>(sent);
+    }
+};
+
+// Pushes the real stream (step(k) for k in [0, kLongPackets)), packet k at k 60 Hz steps
+// after `startNs`, into `buf` (which may hold forged packets already).
+template <class StepOf>
+StreamOutcome pushRealStream(LivePoseBuffer& buf, std::int64_t startNs, StepOf stepOf) {
+    const LongReplay& r = longReplay();
+    StreamOutcome out;
+    NetFdm last;
+    for (std::size_t k = 0; k < kLongPackets; ++k) {
+        last = r.packet(stepOf(static_cast<std::int64_t>(k)), static_cast<std::uint32_t>(k));
+        ++out.sent;
+        if (const auto d = buf.push(last, startNs + static_cast<std::int64_t>(k) * kStepNs))
+            ++out.drops[static_cast<int>(*d)];
+        else
+            ++out.accepted;
+    }
+    out.restarts = buf.restarts();
+    const auto pose = buf.peek(buf.packets().back().senderNs + kLiveRenderDelayNs);
+    out.endErrorM = glm::length(pose->ecefM - skylit::testing::truthOf(last).ecefM);
+    return out;
+}
+
+void printOutcome(const char* what, const StreamOutcome& o) {
+    std::printf(
+        "%s: %ld of %ld real packets accepted (%.2f %%), late %ld, jump %ld, restarts %ld\n", what,
+        o.accepted, o.sent, 100.0 * o.acceptedShare(), o.drops[static_cast<int>(NetFdmDrop::Late)],
+        o.drops[static_cast<int>(NetFdmDrop::Jump)], o.restarts);
+}
+
+// The bug as reported: one forged packet 200 km up, climbing fast, before the real stream
+// (from the same sender, so no sender check can stop it). The real stream is a jump from
+// it; the second real packet confirms the new track, and the stream restarts.
+TEST(LivePose, ASpoofedPacketBeforeTheStreamDoesNotMakeTheStreamLate) {
+    LivePoseBuffer buf;
+    NetFdm spoof = longReplay().packet(0, 999'999);
+    spoof.altitude = 200'000.0;
+    spoof.v_down = -20'000.0f;  // ft/s: climbing at 6 km/s
+    ASSERT_FALSE(buf.push(spoof, 0));
+    const StreamOutcome o = pushRealStream(buf, kStepNs, [](std::int64_t k) { return k; });
+    printOutcome("spoofed packet 200 km up first", o);
+    EXPECT_GE(o.acceptedShare(), 0.95);
+    EXPECT_EQ(o.accepted, o.sent - 1);  // the first real packet is the unconfirmed jump
+    EXPECT_EQ(o.restarts, 1);
+    EXPECT_LT(o.endErrorM, 1e-3);  // m: the pose is the real stream's
+}
+
+// A forged packet close by (400 m ahead along the track, within the jump slack): no jump,
+// so the real packets are late behind it; after the late run the stream restarts.
+TEST(LivePose, ASpoofedPacketJustAheadEndsInALateRunRestart) {
+    LivePoseBuffer buf;
+    const LongReplay& r = longReplay();
+    // 1.6 s ahead (about 400 m), its sim clock too (a cur_time far ahead would be a jump).
+    NetFdm spoof = r.packet(96, 96);
+    spoof.visibility = -1.0f;  // not the bytes of real packet 96
+    ASSERT_LT(glm::length(skylit::testing::truthOf(spoof).ecefM -
+                          skylit::testing::truthOf(r.packet(0, 0)).ecefM),
+              limits::kLiveJumpSlackM);
+    ASSERT_FALSE(buf.push(spoof, 0));
+    const StreamOutcome o = pushRealStream(buf, kStepNs, [](std::int64_t k) { return k; });
+    printOutcome("spoofed packet 400 m ahead first", o);
+    EXPECT_GE(o.acceptedShare(), 0.95);
+    EXPECT_EQ(o.restarts, 1);
+    // The run lasts kLiveLateRunRestartS (0.25 s: 15 packets at 60 Hz), then one more.
+    EXPECT_EQ(o.drops[static_cast<int>(NetFdmDrop::Late)], 15);
+    EXPECT_LT(o.endErrorM, 1e-3);
+}
+
+// A FlightGear reset half-way: the aircraft is back where the stream began (about 6 km
+// behind), the sim clock runs on.
+TEST(LivePose, AResetToTheStartRestartsTheStream) {
+    LivePoseBuffer buf;
+    const std::int64_t resetAt = 1500;
+    const LongReplay& r = longReplay();
+    ASSERT_GT(glm::length(skylit::testing::truthOf(r.packet(0, 0)).ecefM -
+                          skylit::testing::truthOf(r.packet(resetAt, 0)).ecefM),
+              limits::kLiveJumpSlackM + limits::kMaxPlausibleSpeedMps * 1.0 / 60);
+    const StreamOutcome o =
+        pushRealStream(buf, 0, [&](std::int64_t k) { return k < resetAt ? k : k - resetAt; });
+    printOutcome("reset to the start", o);
+    EXPECT_GE(o.acceptedShare(), 0.95);
+    EXPECT_EQ(o.restarts, 1);
+    EXPECT_EQ(o.drops[static_cast<int>(NetFdmDrop::Jump)], 1);
+    EXPECT_LT(o.endErrorM, 1e-3);
+}
+
+// A reposition a few hundred metres behind (2 s back along the track, within the jump
+// slack): the stream is late from there on, until the late run restarts it.
+TEST(LivePose, ARepositionJustBehindRestartsAfterTheLateRun) {
+    LivePoseBuffer buf;
+    const std::int64_t at = 1500;
+    const StreamOutcome o =
+        pushRealStream(buf, 0, [&](std::int64_t k) { return k < at ? k : k - 120; });
+    printOutcome("reposition 2 s behind", o);
+    EXPECT_GE(o.acceptedShare(), 0.95);
+    EXPECT_EQ(o.restarts, 1);
+    EXPECT_EQ(o.drops[static_cast<int>(NetFdmDrop::Late)], 15);
+    EXPECT_LT(o.endErrorM, 1e-3);
+}
+
+// Sim time rewound by 10 s (cur_time) while the aircraft moves back only 1 s (250 m):
+// a jump by the clock, confirmed by the next packet.
+TEST(LivePose, ARewindOfSimTimeRestartsAtOnce) {
+    LivePoseBuffer buf;
+    const LongReplay& r = longReplay();
+    StreamOutcome o;
+    NetFdm last;
+    for (std::uint32_t k = 0; k < kLongPackets; ++k) {
+        const bool rewound = k >= 1500;
+        last = r.packet(rewound ? k - 60 : k, rewound ? k - 600 : k);
+        ++o.sent;
+        if (const auto d = buf.push(last, static_cast<std::int64_t>(k) * kStepNs))
+            ++o.drops[static_cast<int>(*d)];
+        else
+            ++o.accepted;
+    }
+    o.restarts = buf.restarts();
+    printOutcome("sim time rewound", o);
+    EXPECT_EQ(o.accepted, o.sent - 1);
+    EXPECT_EQ(o.drops[static_cast<int>(NetFdmDrop::Jump)], 1);
+    EXPECT_EQ(buf.restarts(), 1);
+}
+
+// One forged packet far away inside a running stream: dropped as a jump and forgotten when
+// the next real packet fits the stream; no restart, nothing else lost.
+TEST(LivePose, AStrayPacketInsideTheStreamIsDroppedNotFollowed) {
+    LivePoseBuffer buf;
+    const LongReplay& r = longReplay();
+    long accepted = 0, jumps = 0;
+    for (std::uint32_t k = 0; k < 600; ++k) {
+        const std::int64_t at = static_cast<std::int64_t>(k) * kStepNs;
+        accepted += !buf.push(r.packet(k, k), at);
+        if (k % 100 == 50) {
+            NetFdm stray = r.packet(k, 999'000 + k);
+            stray.altitude = 150'000.0;
+            jumps += buf.push(stray, at + 1000) == NetFdmDrop::Jump;
+        }
+    }
+    EXPECT_EQ(accepted, 600);
+    EXPECT_EQ(jumps, 6);
+    EXPECT_EQ(buf.restarts(), 0);
+}
+
+// Honest reordering never looks like a late run: every other packet overtaken by its
+// successor, over the whole stream, costs only the overtaken packets.
+TEST(LivePose, ReorderingIsNoLateRun) {
+    LivePoseBuffer buf;
+    const LongReplay& r = longReplay();
+    long late = 0;
+    for (std::uint32_t k = 0; k + 1 < kLongPackets; k += 2) {
+        const std::int64_t at = static_cast<std::int64_t>(k) * kStepNs;
+        ASSERT_FALSE(buf.push(r.packet(k + 1, k + 1), at + kStepNs));
+        late += buf.push(r.packet(k, k), at + kStepNs + 100'000) == NetFdmDrop::Late;
+    }
+    EXPECT_EQ(late, static_cast<long>(kLongPackets / 2));
+    EXPECT_EQ(buf.restarts(), 0);
 }
 
 }  // namespace

@@ -1,8 +1,11 @@
 // The native-FDM UDP listener (sim/net_fdm_listener.h) on loopback: spec errors, a port in
-// use, and a sender thread replaying the shared DCS recording as FGNetFDM packets with
+// use, and a sender thread replaying the DCS recording in tests/data as FGNetFDM packets with
 // loss, reordering, duplicates and malformed datagrams of every kind in between. Checks
 // the counters exactly, that every accepted packet arrives bit for bit, and that the poses
-// read back (at each packet and half-way between packets) match the recording.
+// read back (at each packet and half-way between packets) match the recording. Then the
+// sender lock: strangers dropped as foreign_sender (over real sockets, and with chosen
+// senders and receive times through ingest()), from= pinning, a forged packet from another
+// port before the real stream, and a new sender taking over a silent stream.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -26,23 +29,55 @@ using skylit::testing::LoopbackSender;
 using skylit::testing::netFdmFromState;
 
 TEST(NetFdmSpec, ParsesPortAndHost) {
+    // Without a HOST, this machine only: another interface is bound only when asked for.
     const NetFdmEndpoint a = parseNetFdmSpec("native-fdm:udp:5500");
     EXPECT_EQ(a.port, 5500);
-    EXPECT_EQ(a.host, "0.0.0.0");
+    EXPECT_EQ(a.host, "127.0.0.1");
+    EXPECT_FALSE(a.from);
+    EXPECT_EQ(parseNetFdmSpec("native-fdm:udp:0.0.0.0:5500").host, "0.0.0.0");
     const NetFdmEndpoint b = parseNetFdmSpec("native-fdm:udp:127.0.0.1:0");
     EXPECT_EQ(b.port, 0);
     EXPECT_EQ(b.host, "127.0.0.1");
-    for (const char* bad : {"native-fdm:tcp:5500", "native-fdm:udp:", "native-fdm:udp:65536", "native-fdm:udp:55x",
-                            "native-fdm:udp:-1", "native-fdm:udp:localhost:5500", "fdm:udp:5500",
-                            "native-fdm:udp:1.2.3:5500"}) {
+    for (const char* bad :
+         {"native-fdm:tcp:5500", "native-fdm:udp:", "native-fdm:udp:65536", "native-fdm:udp:55x",
+          "native-fdm:udp:-1", "native-fdm:udp:localhost:5500", "fdm:udp:5500",
+          "native-fdm:udp:1.2.3:5500", "native-fdm:udp:5500,",
+          "native-fdm:udp:5500,from=", "native-fdm:udp:5500,from=host",
+          "native-fdm:udp:5500,from=10.0.0.1:", "native-fdm:udp:5500,from=10.0.0.1:0",
+          "native-fdm:udp:5500,from=10.0.0.1:70000", "native-fdm:udp:5500,bind=10.0.0.1",
+          "native-fdm:udp:5500,from=10.0.0.1,from=10.0.0.2",
+          "native-fdm:udp:5500 ,from=10.0.0.1"}) {
         EXPECT_THROW(parseNetFdmSpec(bad), InputError) << bad;
     }
     try {
         parseNetFdmSpec("native-fdm:udp:abc");
         FAIL();
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("expected native-fdm:udp:PORT"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("native-fdm:udp:abc: 'abc' is not a port; expected "
+                                             "native-fdm:udp:[HOST:]PORT[,from=ADDR[:PORT]]"),
+                  std::string::npos)
+            << e.what();
     }
+    try {
+        parseNetFdmSpec("native-fdm:udp:5500,via=1.2.3.4");
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("unknown option 'via=1.2.3.4'"), std::string::npos)
+            << e.what();
+    }
+}
+
+TEST(NetFdmSpec, ParsesTheSender) {
+    const NetFdmEndpoint a = parseNetFdmSpec("native-fdm:udp:0.0.0.0:5500,from=192.168.1.20");
+    EXPECT_EQ(a.host, "0.0.0.0");
+    EXPECT_EQ(a.port, 5500);
+    ASSERT_TRUE(a.from);
+    EXPECT_EQ(toString(*a.from), "192.168.1.20:0");
+    const NetFdmEndpoint b = parseNetFdmSpec("native-fdm:udp:5500,from=127.0.0.1:40001");
+    EXPECT_EQ(b.host, "127.0.0.1");
+    ASSERT_TRUE(b.from);
+    EXPECT_EQ(b.from->address, 0x7f000001u);
+    EXPECT_EQ(b.from->port, 40001);
 }
 
 TEST(NetFdmListener, PortInUseAndForeignAddressAreStartUpErrors) {
@@ -203,6 +238,173 @@ TEST(NetFdmListener, LoopbackReplayWithLossReorderDuplicatesAndMalformedPackets)
     // packet off is about 4 m).
     EXPECT_LT(maxMidM, 0.02);
     EXPECT_LT(maxMidDeg, 0.05);
+}
+
+// Driving ingest() with chosen senders and receive times: the sender lock without the
+// timing of real sockets (the socket path is checked over loopback below).
+constexpr std::int64_t kStepNs = 16'666'667;  // 60 Hz
+constexpr std::size_t kStreamPackets = 3322;  // 55 s, as in the report of the bug
+const NetFdmSender kReal{0x7f000001u, 40001}, kOtherPort{0x7f000001u, 40002},
+    kOtherHost{0x0a000001u, 40001};
+
+std::vector<NetFdm> realStream() {
+    const TrajectoryInterpolator interp(skylit::testing::recordedFighter());
+    const Instant t0 = interp.start().plusSeconds(60.0);
+    std::vector<NetFdm> out;
+    for (std::uint32_t k = 0; k < kStreamPackets; ++k)
+        out.push_back(
+            netFdmFromState(*interp.at(t0.plusNanoseconds(std::int64_t{k} * kStepNs)), k));
+    return out;
+}
+
+const std::vector<NetFdm>& stream() {
+    static const std::vector<NetFdm> s = realStream();
+    return s;
+}
+
+void ingestPacket(NetFdmListener& l, const NetFdm& p, const NetFdmSender& from, std::int64_t atNs) {
+    const auto w = encodeNetFdm(p);
+    l.ingest(w, from, atNs);
+}
+
+// The forgery: 200 km up, climbing fast.
+NetFdm spoofOf(const NetFdm& real) {
+    NetFdm s = real;
+    s.altitude = 200'000.0;
+    s.v_down = -20'000.0f;  // ft/s
+    s.visibility = -1.0f;   // not the bytes of any real packet
+    return s;
+}
+
+// Feeds the real stream from kReal at 60 Hz from startNs; returns the real packets accepted.
+long feedRealStream(NetFdmListener& l, std::int64_t startNs) {
+    const long before = l.counters().accepted;
+    for (std::size_t k = 0; k < kStreamPackets; ++k)
+        ingestPacket(l, stream()[k], kReal, startNs + static_cast<std::int64_t>(k) * kStepNs);
+    return l.counters().accepted - before;
+}
+
+TEST(NetFdmListener, ASpoofedPacketFromAnotherPortBeforeTheStream) {
+    NetFdmListener l(parseNetFdmSpec("native-fdm:udp:127.0.0.1:0"));
+    ingestPacket(l, spoofOf(stream()[0]), kOtherPort, 0);
+    const long accepted = feedRealStream(l, kStepNs);
+    const NetFdmCounters& c = l.counters();
+    std::printf("spoof from another port first: %ld of %zu real packets accepted (%.2f %%); %s\n",
+                accepted, kStreamPackets, 100.0 * static_cast<double>(accepted) / kStreamPackets,
+                describe(c).c_str());
+    EXPECT_GE(static_cast<double>(accepted), 0.95 * kStreamPackets);
+    // The spoofer held the lock until it had been silent for kLiveSenderSilenceS (0.5 s: 30
+    // real packets, the 30th at 30 steps = 0.5 s after the spoof), then the real sender took over.
+    EXPECT_EQ(c.count(NetFdmDrop::ForeignSender), 29);
+    EXPECT_EQ(c.restarts, 1);
+    ASSERT_TRUE(l.sender());
+    EXPECT_EQ(*l.sender(), kReal);
+    const auto pose = l.buffer().peek(l.buffer().packets().back().senderNs + kLiveRenderDelayNs);
+    EXPECT_LT(glm::length(pose->ecefM - skylit::testing::truthOf(stream().back()).ecefM),
+              1e-3);  // m
+}
+
+TEST(NetFdmListener, ASpoofedPacketFromTheSameSenderBeforeTheStream) {
+    NetFdmListener l(parseNetFdmSpec("native-fdm:udp:127.0.0.1:0"));
+    ingestPacket(l, spoofOf(stream()[0]), kReal, 0);
+    const long accepted = feedRealStream(l, kStepNs);
+    std::printf(
+        "spoof from the same sender first: %ld of %zu real packets accepted (%.2f %%); %s\n",
+        accepted, kStreamPackets, 100.0 * static_cast<double>(accepted) / kStreamPackets,
+        describe(l.counters()).c_str());
+    EXPECT_GE(static_cast<double>(accepted), 0.95 * kStreamPackets);
+    EXPECT_EQ(l.counters().count(NetFdmDrop::Jump), 1);
+    EXPECT_EQ(l.counters().restarts, 1);
+}
+
+TEST(NetFdmListener, AStrangerCannotMoveALiveStream) {
+    NetFdmListener l(parseNetFdmSpec("native-fdm:udp:127.0.0.1:0"));
+    long strangers = 0;
+    for (std::size_t k = 0; k < 600; ++k) {
+        const std::int64_t at = static_cast<std::int64_t>(k) * kStepNs;
+        ingestPacket(l, stream()[k], kReal, at);
+        if (k % 10 == 5) {  // a valid packet, in between, from another port and another host
+            ingestPacket(l, spoofOf(stream()[k]), kOtherPort, at + 1000);
+            ingestPacket(l, spoofOf(stream()[k]), kOtherHost, at + 2000);
+            strangers += 2;
+        }
+    }
+    EXPECT_EQ(l.counters().accepted, 600);
+    EXPECT_EQ(l.counters().count(NetFdmDrop::ForeignSender), strangers);
+    EXPECT_EQ(l.counters().restarts, 0);
+}
+
+TEST(NetFdmListener, ANewSenderTakesOverASilentStream) {
+    // fgfs restarted: the old port falls silent, the new one streams.
+    NetFdmListener l(parseNetFdmSpec("native-fdm:udp:127.0.0.1:0"));
+    for (std::size_t k = 0; k < 120; ++k)
+        ingestPacket(l, stream()[k], kReal, static_cast<std::int64_t>(k) * kStepNs);
+    const std::int64_t silentFrom = 119 * kStepNs;
+    // Within the silence threshold the newcomer is a stranger; past it, the stream's sender.
+    ingestPacket(l, stream()[200], kOtherPort, silentFrom + 400'000'000);
+    EXPECT_EQ(l.counters().count(NetFdmDrop::ForeignSender), 1);
+    for (std::size_t k = 201; k < 400; ++k)
+        ingestPacket(l, stream()[k], kOtherPort,
+                     silentFrom + 600'000'000 + static_cast<std::int64_t>(k) * kStepNs);
+    EXPECT_EQ(l.counters().accepted, 120 + 199);
+    EXPECT_EQ(l.counters().restarts, 1);
+    EXPECT_EQ(*l.sender(), kOtherPort);
+}
+
+TEST(NetFdmListener, FromPinsTheSender) {
+    // from=ADDR:PORT: nobody else, first or not, silent or not.
+    NetFdmListener pinned(parseNetFdmSpec("native-fdm:udp:127.0.0.1:0,from=127.0.0.1:40001"));
+    ingestPacket(pinned, spoofOf(stream()[0]), kOtherPort, 0);
+    EXPECT_FALSE(pinned.sender());
+    for (std::size_t k = 0; k < 100; ++k)
+        ingestPacket(pinned, stream()[k], kReal, kStepNs + static_cast<std::int64_t>(k) * kStepNs);
+    ingestPacket(pinned, stream()[300], kOtherPort,
+                 10'000'000'000);  // 8 s after the real one fell silent
+    EXPECT_EQ(pinned.counters().accepted, 100);
+    EXPECT_EQ(pinned.counters().count(NetFdmDrop::ForeignSender), 2);
+    EXPECT_EQ(pinned.counters().restarts, 0);
+    // from=ADDR: any port of that host, no other host.
+    NetFdmListener host(parseNetFdmSpec("native-fdm:udp:127.0.0.1:0,from=127.0.0.1"));
+    ingestPacket(host, spoofOf(stream()[0]), kOtherHost, 0);
+    ingestPacket(host, stream()[0], kReal, kStepNs);
+    EXPECT_EQ(host.counters().accepted, 1);
+    EXPECT_EQ(host.counters().count(NetFdmDrop::ForeignSender), 1);
+}
+
+TEST(NetFdmListener, MalformedDatagramsDoNotLockTheStream) {
+    NetFdmListener l(parseNetFdmSpec("native-fdm:udp:127.0.0.1:0"));
+    const std::uint8_t garbage[40] = {};
+    l.ingest(garbage, kOtherPort, 0);
+    ingestPacket(l, stream()[0], kReal, 1000);
+    EXPECT_EQ(l.counters().count(NetFdmDrop::WrongSize), 1);
+    EXPECT_EQ(l.counters().accepted, 1);
+    EXPECT_EQ(*l.sender(), kReal);
+}
+
+// Over real sockets: the sender is the datagram's source address and port, as the kernel
+// gives it. Two senders on loopback are two ports; the first locks the stream.
+TEST(NetFdmListener, LoopbackDatagramsFromASecondPortAreForeign) {
+    NetFdmListener l(parseNetFdmSpec("native-fdm:udp:127.0.0.1:0"));
+    LoopbackSender real(l.port()), stranger(l.port());
+    ASSERT_NE(real.port(), stranger.port());
+    constexpr long kReals = 40, kStrangers = 10;
+    for (long k = 0; k < kReals; ++k) {
+        ASSERT_TRUE(real.send(stream()[static_cast<std::size_t>(k)]));
+        if (k % 4 == 1) {
+            ASSERT_TRUE(stranger.send(spoofOf(stream()[static_cast<std::size_t>(k)])));
+        }
+        // Read as we go: the stranger is foreign from the first real packet on.
+        for (int i = 0; i < 2000 && l.counters().received < k + 1 + (k + 3) / 4; ++i)
+            if (l.waitReadable(5)) l.poll();
+    }
+    for (int i = 0; i < 2000 && l.counters().received < kReals + kStrangers; ++i)
+        if (l.waitReadable(5)) l.poll();
+    std::printf("loopback, two senders: %s\n", describe(l.counters()).c_str());
+    EXPECT_EQ(l.counters().received, kReals + kStrangers);
+    EXPECT_EQ(l.counters().accepted, kReals);
+    EXPECT_EQ(l.counters().count(NetFdmDrop::ForeignSender), kStrangers);
+    ASSERT_TRUE(l.sender());
+    EXPECT_EQ(toString(*l.sender()), "127.0.0.1:" + std::to_string(real.port()));
 }
 
 }  // namespace

@@ -58,7 +58,7 @@ private:
 void printLiveInputs(const std::vector<LiveInputReport>& reports);
 
 struct ListenOptions {
-    std::string spec;                // native-fdm:udp:[HOST:]PORT
+    std::string spec;                // native-fdm:udp:[HOST:]PORT[,from=ADDR[:PORT]]
     std::filesystem::path out;       // the CSV to write (written to OUT.tmp, renamed at the end)
     std::optional<double> durationS; // stop after this many seconds; none: until stop() or SIGINT
     std::function<bool()> stop;      // polled about every 50 ms; true ends the recording
@@ -69,6 +69,7 @@ struct ListenResult {
     sim::NetFdmCounters counters;
     long rows = 0;
     std::uint16_t port = 0;
+    std::string sender;  // the address:port the stream locked to; empty when nothing valid came
 };
 
 // `skylit listen`: records accepted packets, one CSV row each, stamped with the receive

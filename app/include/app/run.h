@@ -105,7 +105,9 @@ struct LiveInputReport {
     int port = 0;
     std::string object;  // the scene object it drives
     long received = 0, accepted = 0;
+    long restarts = 0;  // times the stream started afresh (a reset, a reposition, a new sender)
     std::vector<std::pair<std::string, long>> dropped;  // per reason, every reason listed
+    std::string sender;  // the address:port the stream is locked to; empty before any packet
     double renderDelayMs = 0, latencyMeanMs = 0, latencyMaxMs = 0;
     long framesInterpolated = 0, framesExtrapolated = 0, framesHeld = 0, framesEarly = 0, framesEmpty = 0;
 };

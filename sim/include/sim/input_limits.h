@@ -68,6 +68,29 @@ inline constexpr int kFirstYear = 1950;
 inline constexpr int kLastYear = 2100;
 inline constexpr double kMaxTimeOffsetS = 151.0 * 366.0 * 86400.0;  // 1950..2100, s
 
+// Live FlightGear native-FDM streams (sim/live_pose.h, sim/net_fdm_listener.h): when a
+// stream starts afresh, and when another sender may take it over. docs/live-input.md gives
+// the reasons at length.
+// A packet this far from the newest one beyond what the fastest plausible body
+// (kMaxPlausibleSpeedMps) covers in the receive interval is a jump (a reset, a reposition,
+// a forged packet). The slack covers packets that queued and arrive in a burst: at 12 km/s
+// a 60 Hz step is 200 m, and a 10 Hz sender's step at 250 m/s is 25 m.
+inline constexpr double kLiveJumpSlackM = 1'000.0;
+// A step back in FGNetFDM's cur_time (whole Unix seconds of sim time) of at least this is a
+// rewind of the sim (a reset, a replay): honest reordering moves it back at most 1 s.
+inline constexpr double kLiveSimTimeStepBackS = 2.0;
+// A stream whose every packet has been late (behind the newest accepted one) for this long
+// and this many packets starts afresh: network reordering holds a packet up by milliseconds
+// (and one later than the 50 ms render delay is useless anyway), so a quarter second of
+// nothing but late packets means the newest packet, not the stream, is wrong. The count
+// keeps a slow sender (a few Hz) from restarting on one overtaken packet.
+inline constexpr double kLiveLateRunRestartS = 0.25;
+inline constexpr int kLiveLateRunRestartPackets = 5;
+// Another sender takes a stream over (without from=ADDR:PORT) only when the locked sender
+// has been silent this long: FlightGear sends at 10..120 Hz, so a live sender is never
+// silent for half a second, while a restarted fgfs (a new source port) is followed.
+inline constexpr double kLiveSenderSilenceS = 0.5;
+
 // Every limit above by name, for the test that holds docs/limits.md to these values.
 struct LimitEntry {
     std::string_view name;
@@ -91,6 +114,11 @@ inline constexpr LimitEntry kAllLimits[] = {
     {"kFirstYear", static_cast<double>(kFirstYear)},
     {"kLastYear", static_cast<double>(kLastYear)},
     {"kMaxTimeOffsetS", kMaxTimeOffsetS},
+    {"kLiveJumpSlackM", kLiveJumpSlackM},
+    {"kLiveSimTimeStepBackS", kLiveSimTimeStepBackS},
+    {"kLiveLateRunRestartS", kLiveLateRunRestartS},
+    {"kLiveLateRunRestartPackets", static_cast<double>(kLiveLateRunRestartPackets)},
+    {"kLiveSenderSilenceS", kLiveSenderSilenceS},
 };
 
 // "limit kMaxMeshFaces = 16000000 (docs/limits.md); <how>": the tail of a message for a

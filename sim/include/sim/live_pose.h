@@ -26,15 +26,29 @@
 // and does not matter (the poses are the same to centimetres). Duplicate: the same bytes as
 // a packet still in the ring.
 //
+// Restarts: a stream can also go back for good (a FlightGear reset or reposition behind the
+// aircraft) or be led astray by one forged packet far ahead; with no sender time, every
+// later packet would then be Late forever. So the stream starts afresh (the ring emptied,
+// the clock ratio forgotten, restarts() counted) in two cases (thresholds in
+// sim/input_limits.h, reasons in docs/live-input.md):
+// - a jump: a packet farther from the newest than kMaxPlausibleSpeedMps covers in the
+//   receive interval plus kLiveJumpSlackM, or whose cur_time is kLiveSimTimeStepBackS or
+//   more behind the newest's. It is dropped as Jump and kept as a candidate; when the next
+//   packet is no jump from the candidate (the new track is confirmed), the stream restarts
+//   with that packet. A packet that fits the old stream drops the candidate: one stray
+//   packet costs itself, not the stream.
+// - a late run: every packet Late for kLiveLateRunRestartS of receive time and at least
+//   kLiveLateRunRestartPackets packets; the stream restarts with the packet that ends it.
+//
 // Interpolation between the two packets around t = render time - render delay: position by
 // cubic Hermite in ECEF with the packets' own NED velocities (converted to ECEF), attitude by
 // shortest-arc slerp of the ecefFromBody quaternions (sim/trajectory_interp.h's hermite and
 // slerpShortest). Accuracy: that of the Hermite with exact end velocities, h^4 |p''''|/384
 // (micrometres at 60 Hz), plus the arrival jitter above; tested on a replayed DCS recording
-// with loss, reordering and duplicates: 4 mm and 0.011 deg (tests/sim/test_live_pose.cpp). Extrapolation: position + velocity *
-// dt with dt at most maxExtrapolationNs, attitude held (the Euler rates are not integrated:
-// 200 ms at 10 deg/s is 2 deg, and a wrong guess there is worse than a still one).
-// Memory: capacity packets, whatever the sender does.
+// with loss, reordering and duplicates: 4 mm and 0.011 deg (tests/sim/test_live_pose.cpp).
+// Extrapolation: position + velocity * dt with dt at most maxExtrapolationNs, attitude held (the
+// Euler rates are not integrated: 200 ms at 10 deg/s is 2 deg, and a wrong guess there is worse
+// than a still one). Memory: capacity packets, whatever the sender does.
 #pragma once
 
 #include <cstddef>
@@ -111,9 +125,12 @@ class LivePoseBuffer {
 public:
     explicit LivePoseBuffer(LivePoseOptions options = {});
 
-    // Accepts the packet, or returns why not (Late, Duplicate). The oldest packet leaves
-    // when the ring is full.
+    // Accepts the packet, or returns why not (Late, Duplicate, Jump). The oldest packet
+    // leaves when the ring is full. May restart the stream (above).
     std::optional<NetFdmDrop> push(const NetFdm& p, std::int64_t receiveNs);
+    // Forgets the stream: the next packet is the first (a new sender took over). Counted.
+    void restart();
+    long restarts() const { return restarts_; }
     // The pose shown at renderNs (nullopt before any packet); counts the mode and latency.
     std::optional<LivePose> sample(std::int64_t renderNs);
     // The same without counting.
@@ -132,6 +149,10 @@ private:
     static constexpr std::size_t kRatioSamples = 15;
     std::deque<double> ratios_;
     double clockRatio() const;
+    long restarts_ = 0;
+    std::optional<LivePacket> jumpCandidate_;  // the first packet of what may be a new track
+    long lateRun_ = 0;                         // Late packets since the last accepted one
+    std::int64_t lateRunStartNs_ = 0;          // the receive time of the first of them
 };
 
 }  // namespace skylit::sim

@@ -99,6 +99,9 @@ enum class NetFdmDrop : std::uint8_t {
     Late,            // older than the newest accepted packet (out of order)
     Duplicate,       // the same bytes as an accepted packet still in the buffer
     QueueFull,       // dropped by the kernel: its receive buffer was full
+    Jump,  // a step no aircraft could fly, or sim time rewound, not (yet) confirmed by the next
+           // packet
+    ForeignSender,  // from another address or port than the stream is locked to
     Count_
 };
 inline constexpr std::size_t kNetFdmDropKinds = static_cast<std::size_t>(NetFdmDrop::Count_);

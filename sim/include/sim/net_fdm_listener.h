@@ -1,6 +1,7 @@
-// Receiving FlightGear's native FDM stream: a UDP socket bound to the port of a
-// `native-fdm:udp:[HOST:]PORT` spec, drained without blocking, each datagram stamped with
-// the kernel's receive time, parsed (sim/net_fdm.h), counted, and pushed into a
+// Receiving FlightGear's native FDM stream: a UDP socket bound to the address of a
+// `native-fdm:udp:[HOST:]PORT[,from=ADDR[:PORT]]` spec (127.0.0.1 unless HOST is given),
+// drained without blocking, each datagram stamped with the kernel's receive time, checked
+// against the stream's sender, parsed (sim/net_fdm.h), counted, and pushed into a
 // LivePoseBuffer (sim/live_pose.h) that gives the pose at any render instant.
 //
 // Why in sim: it needs nothing but POSIX sockets and the codec, and both the headless run
@@ -13,13 +14,20 @@
 // (or waitReadable() first, where blocking is the point, as in `skylit listen`). The receive
 // stamp is the kernel's (SO_TIMESTAMPNS, CLOCK_REALTIME), so the time a datagram waits
 // before poll() reads it does not enter the pose; nowNs() is the same clock.
-// Not thread-safe: one owner.
+//
+// One sender per stream: the stream locks to the sender (address and port) of its first
+// valid packet, or to the from= address (any port, or the one given). Datagrams from anyone
+// else are dropped as ForeignSender before they are parsed, so a stranger cannot move the
+// pose. Without a from= port, another sender takes the stream over only once the locked one
+// has been silent for kLiveSenderSilenceS (a restarted fgfs sends from a new port); the
+// stream then restarts. Not thread-safe: one owner.
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -28,19 +36,31 @@
 
 namespace skylit::sim {
 
+// A datagram's source, IPv4, both in host byte order.
+struct NetFdmSender {
+    std::uint32_t address = 0;
+    std::uint16_t port = 0;
+    bool operator==(const NetFdmSender&) const = default;
+};
+std::string toString(const NetFdmSender& s);  // "127.0.0.1:40000"
+
 struct NetFdmEndpoint {
-    std::string spec;               // as given, for messages
-    std::string host = "0.0.0.0";   // IPv4 address to bind (all interfaces by default)
-    std::uint16_t port = 0;         // 0: the system picks one (tests); see NetFdmListener::port()
+    std::string spec;                // as given, for messages
+    std::string host = "127.0.0.1";  // IPv4 address to bind (this machine only by default)
+    std::uint16_t port = 0;          // 0: the system picks one (tests); see NetFdmListener::port()
+    // from=ADDR[:PORT]: the only sender taken (port 0: any port of ADDR).
+    std::optional<NetFdmSender> from;
 };
 
-// "native-fdm:udp:PORT" or "native-fdm:udp:HOST:PORT" (HOST an IPv4 address, PORT 0..65535).
-// Throws InputError naming the spec and the expected form.
+// "native-fdm:udp:[HOST:]PORT[,from=ADDR[:PORT]]": HOST the IPv4 address to bind (127.0.0.1
+// when absent; 0.0.0.0 for every interface), PORT 0..65535, ADDR an IPv4 address. Throws
+// InputError naming the spec and the expected form.
 NetFdmEndpoint parseNetFdmSpec(std::string_view spec);
 
 struct NetFdmCounters {
     long received = 0;  // datagrams read (and kernel overflow drops, which count as received)
     long accepted = 0;
+    long restarts = 0;  // times the stream started afresh (a jump, a late run, a new sender)
     std::array<long, kNetFdmDropKinds> dropped{};
     long droppedTotal() const;
     long count(NetFdmDrop d) const { return dropped[static_cast<std::size_t>(d)]; }
@@ -62,6 +82,12 @@ public:
     std::size_t poll(std::size_t maxPackets = 256);
     // Blocks up to timeoutMs for a datagram; true when one is waiting.
     bool waitReadable(int timeoutMs) const;
+    // What poll() does with one datagram: the sender check, parse, counters and buffer.
+    // Public so that tests can drive the stream with chosen senders and receive times.
+    void ingest(std::span<const std::uint8_t> datagram, const NetFdmSender& sender,
+                std::int64_t receiveNs);
+    // The sender the stream is locked to (none before the first valid packet).
+    const std::optional<NetFdmSender>& sender() const { return sender_; }
 
     // The pose at renderNs (nowNs() clock), counted in the buffer's stats.
     std::optional<LivePose> sample(std::int64_t renderNs) { return buffer_.sample(renderNs); }
@@ -80,9 +106,11 @@ private:
     LivePoseBuffer buffer_;
     NetFdmCounters counters_;
     std::uint32_t kernelDropsSeen_ = 0;
+    std::optional<NetFdmSender> sender_;
+    std::int64_t senderLastNs_ = 0;  // the locked sender's latest datagram
 };
 
-// One line for people: "received N, accepted A, dropped D (wrong_size a, ...)".
+// One line for people: "received N, accepted A, dropped D (wrong_size a, ...), restarts R".
 std::string describe(const NetFdmCounters& c);
 
 }  // namespace skylit::sim
