@@ -56,6 +56,9 @@ std::optional<NetFdmDrop> LivePoseBuffer::push(const NetFdm& p, std::int64_t rec
     for (const LivePacket& k : ring_) {
         if (std::memcmp(&k.packet, &p, sizeof(NetFdm)) == 0) return NetFdmDrop::Duplicate;
     }
+    // A stray packet sent twice must not confirm itself as a new track.
+    if (jumpCandidate_ && std::memcmp(&jumpCandidate_->packet, &p, sizeof(NetFdm)) == 0)
+        return NetFdmDrop::Duplicate;
     LivePacket next = livePacketFromNetFdm(p, receiveNs);
     next.senderNs = receiveNs;  // moved below when the motion says the packet was held up
     if (!ring_.empty() && isJump(ring_.back(), next)) {

@@ -369,11 +369,12 @@ TEST(LivePose, ARewindOfSimTimeRestartsAtOnce) {
 }
 
 // One forged packet far away inside a running stream: dropped as a jump and forgotten when
-// the next real packet fits the stream; no restart, nothing else lost.
+// the next real packet fits the stream; no restart, nothing else lost. Sent twice, it
+// does not confirm itself.
 TEST(LivePose, AStrayPacketInsideTheStreamIsDroppedNotFollowed) {
     LivePoseBuffer buf;
     const LongReplay& r = longReplay();
-    long accepted = 0, jumps = 0;
+    long accepted = 0, jumps = 0, dups = 0;
     for (std::uint32_t k = 0; k < 600; ++k) {
         const std::int64_t at = static_cast<std::int64_t>(k) * kStepNs;
         accepted += !buf.push(r.packet(k, k), at);
@@ -381,10 +382,12 @@ TEST(LivePose, AStrayPacketInsideTheStreamIsDroppedNotFollowed) {
             NetFdm stray = r.packet(k, 999'000 + k);
             stray.altitude = 150'000.0;
             jumps += buf.push(stray, at + 1000) == NetFdmDrop::Jump;
+            dups += buf.push(stray, at + 2000) == NetFdmDrop::Duplicate;
         }
     }
     EXPECT_EQ(accepted, 600);
     EXPECT_EQ(jumps, 6);
+    EXPECT_EQ(dups, 6);
     EXPECT_EQ(buf.restarts(), 0);
 }
 

@@ -7,6 +7,7 @@
 // senders and receive times through ingest()), from= pinning, a forged packet from another
 // port before the real stream, and a new sender taking over a silent stream.
 #include <gtest/gtest.h>
+#include <ifaddrs.h>
 
 #include <atomic>
 #include <chrono>
@@ -405,6 +406,59 @@ TEST(NetFdmListener, LoopbackDatagramsFromASecondPortAreForeign) {
     EXPECT_EQ(l.counters().count(NetFdmDrop::ForeignSender), kStrangers);
     ASSERT_TRUE(l.sender());
     EXPECT_EQ(toString(*l.sender()), "127.0.0.1:" + std::to_string(real.port()));
+}
+
+// The first IPv4 address of this machine that is not loopback (host order), or 0.
+std::uint32_t nonLoopbackAddress() {
+    ifaddrs* list = nullptr;
+    if (getifaddrs(&list) != 0) return 0;
+    std::uint32_t found = 0;
+    for (ifaddrs* i = list; i && !found; i = i->ifa_next) {
+        if (!i->ifa_addr || i->ifa_addr->sa_family != AF_INET) continue;
+        const std::uint32_t a =
+            ntohl(reinterpret_cast<const sockaddr_in*>(i->ifa_addr)->sin_addr.s_addr);
+        if ((a >> 24) != 127) found = a;
+    }
+    freeifaddrs(list);
+    return found;
+}
+
+// Sends one packet to address:port from a fresh socket; true when sendto took it.
+bool sendTo(std::uint32_t address, std::uint16_t port, const NetFdm& p) {
+    const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+    sockaddr_in to{};
+    to.sin_family = AF_INET;
+    to.sin_port = htons(port);
+    to.sin_addr.s_addr = htonl(address);
+    const auto w = encodeNetFdm(p);
+    const bool ok = sendto(fd, w.data(), w.size(), 0, reinterpret_cast<const sockaddr*>(&to),
+                           sizeof to) == static_cast<ssize_t>(w.size());
+    close(fd);
+    return ok;
+}
+
+// native-fdm:udp:PORT listens on loopback only: a datagram to this machine's network
+// address does not reach it, while one to 0.0.0.0:PORT (asked for) does.
+TEST(NetFdmListener, ThePlainSpecBindsLoopbackOnly) {
+    const std::uint32_t lan = nonLoopbackAddress();
+    if (lan == 0) GTEST_SKIP() << "no non-loopback IPv4 address on this machine";
+    NetFdmListener plain(parseNetFdmSpec("native-fdm:udp:0"));
+    NetFdmListener all(parseNetFdmSpec("native-fdm:udp:0.0.0.0:0"));
+    ASSERT_TRUE(sendTo(lan, all.port(), stream()[0]));
+    // The datagram to `all` shows the network path works; give it up to 10 s on a loaded host.
+    for (int i = 0; i < 2000 && all.counters().received == 0; ++i)
+        if (all.waitReadable(5)) all.poll();
+    ASSERT_EQ(all.counters().received, 1);
+    (void)sendTo(lan, plain.port(), stream()[0]);  // may be refused outright: nobody listens there
+    ASSERT_TRUE(sendTo(0x7f000001u, plain.port(), stream()[1]));
+    // The loopback datagram, sent after the other, is in once it shows; the other never is.
+    for (int i = 0; i < 2000 && plain.counters().received == 0; ++i)
+        if (plain.waitReadable(5)) plain.poll();
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    plain.poll();
+    EXPECT_EQ(plain.counters().received, 1);
+    EXPECT_EQ(plain.counters().accepted, 1);
+    EXPECT_EQ(plain.buffer().packets().back().packet.visibility, stream()[1].visibility);
 }
 
 }  // namespace

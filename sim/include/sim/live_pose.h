@@ -24,7 +24,7 @@
 // is how an older packet that arrives after a newer one shows: with no sender time stamp,
 // the motion is the only witness of order. Below kLiveReorderMinSpeedMps it cannot be seen
 // and does not matter (the poses are the same to centimetres). Duplicate: the same bytes as
-// a packet still in the ring.
+// a packet still in the ring (or as the jump candidate, below).
 //
 // Restarts: a stream can also go back for good (a FlightGear reset or reposition behind the
 // aircraft) or be led astray by one forged packet far ahead; with no sender time, every
