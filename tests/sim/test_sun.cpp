@@ -1,8 +1,8 @@
 // Tests of sim/sun.h against ERFA's full IAU 2006/2000A topocentric sun
-// (tests/data/sun/sun_vectors.csv, made by tests/data/sun/make_sun_data.py): every row, for
-// each tier, the cached tracker against the isolated path, and the hard cases of issue 3
-// (the SPA worked example, poles, antimeridian, horizon and zenith, polar day and night,
-// leap-second days, 2100-02-28 .. 03-01).
+// (tests/data/sun/sun_vectors.csv, made by tests/data/sun/make_sun_data.py): every row, each
+// tier held to its published max and rms error, the cached tracker against the isolated
+// path, and the hard cases of issue 3 (the SPA worked example, poles, antimeridian, horizon
+// and zenith, polar day and night, leap-second days, 2100-02-28 .. 03-01).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -67,27 +67,54 @@ double arcsecBetween(const glm::dvec3& a, const glm::dvec3& b) {
     return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)) * kRadToArcsec;
 }
 
-TEST(Sun, PreciseTierIsWithinOneArcsecondOfErfaOnEveryVector) {
-    ASSERT_GT(vectors().size(), 3000u);
-    double worst = 0;
-    std::string worstName;
+// The published accuracy (bench/RESULTS.md "## Sun", docs/sun.md, sim/sun.h), held with a
+// stated margin so that a regression far below the 1" target still fails. The figures are
+// deterministic (no -ffast-math, -ffp-contract=off), so the margins only absorb another
+// compiler's or libm's last bits, not noise.
+//   precise: published max 0.0075", rms 0.0018"; held to max 0.010" (+33%), rms 0.0025" (+39%)
+//   almanac: published max 48.3",   rms 15.6";   held to max 50.0" (+3.5%), rms 17.0" (+9%)
+constexpr double kPreciseMaxArcsec = 0.010;
+constexpr double kPreciseRmsArcsec = 0.0025;
+constexpr double kAlmanacMaxArcsec = 50.0;
+constexpr double kAlmanacRmsArcsec = 17.0;
+
+struct TierError {
+    double maxArcsec = 0, rmsArcsec = 0;
+    std::string worst;
+};
+
+TierError tierError(SunTier tier) {
+    TierError e;
+    double sumSq = 0;
     for (const Row& r : vectors()) {
-        const SunDirection d = sunDirection(r.at, Instant::parseIso8601(r.iso));
-        const double e = arcsecBetween(d.enu, r.enu);
-        EXPECT_LE(e, 1.0) << r.name << " " << r.iso;
-        EXPECT_LE(arcsecBetween(d.ecef, r.ecef), 1.0) << r.name;
-        EXPECT_NEAR(glm::length(d.enu), 1.0, 1e-15);
-        if (e > worst) worst = e, worstName = r.name + " " + r.iso;
+        const SunDirection d = sunDirection(r.at, Instant::parseIso8601(r.iso), tier);
+        const double a = arcsecBetween(d.enu, r.enu);
+        sumSq += a * a;
+        if (a > e.maxArcsec) e.maxArcsec = a, e.worst = r.name + " " + r.iso;
     }
-    // The bench reports these figures; the test only records the worst case in its log.
-    std::printf("precise tier: worst %.4f arcsec (%s)\n", worst, worstName.c_str());
+    e.rmsArcsec = std::sqrt(sumSq / static_cast<double>(vectors().size()));
+    return e;
 }
 
-TEST(Sun, AlmanacTierIsWithinItsStatedErrorOnEveryVector) {
+TEST(Sun, PreciseTierHoldsItsPublishedErrorAgainstErfaOnEveryVector) {
+    ASSERT_GT(vectors().size(), 3000u);
     for (const Row& r : vectors()) {
-        const SunDirection d = sunDirection(r.at, Instant::parseIso8601(r.iso), SunTier::Almanac);
-        EXPECT_LE(arcsecBetween(d.enu, r.enu), 60.0) << r.name << " " << r.iso;
+        const SunDirection d = sunDirection(r.at, Instant::parseIso8601(r.iso));
+        EXPECT_LE(arcsecBetween(d.enu, r.enu), kPreciseMaxArcsec) << r.name << " " << r.iso << " (arcsec, ENU)";
+        EXPECT_LE(arcsecBetween(d.ecef, r.ecef), kPreciseMaxArcsec) << r.name << " (arcsec, ECEF)";
+        EXPECT_NEAR(glm::length(d.enu), 1.0, 1e-15);
     }
+    const TierError e = tierError(SunTier::Precise);
+    EXPECT_LE(e.maxArcsec, kPreciseMaxArcsec) << e.worst;
+    EXPECT_LE(e.rmsArcsec, kPreciseRmsArcsec) << "rms over the vector rows, arcsec";
+    std::printf("precise tier: max %.4f arcsec (%s), rms %.4f arcsec\n", e.maxArcsec, e.worst.c_str(), e.rmsArcsec);
+}
+
+TEST(Sun, AlmanacTierHoldsItsPublishedErrorAgainstErfaOnEveryVector) {
+    const TierError e = tierError(SunTier::Almanac);
+    EXPECT_LE(e.maxArcsec, kAlmanacMaxArcsec) << e.worst << " (arcsec)";
+    EXPECT_LE(e.rmsArcsec, kAlmanacRmsArcsec) << "rms over the vector rows, arcsec";
+    std::printf("almanac tier: max %.2f arcsec (%s), rms %.2f arcsec\n", e.maxArcsec, e.worst.c_str(), e.rmsArcsec);
 }
 
 TEST(Sun, TrackerMatchesTheIsolatedPathAcrossItsCacheWindow) {
@@ -103,7 +130,7 @@ TEST(Sun, TrackerMatchesTheIsolatedPathAcrossItsCacheWindow) {
             const SunDirection slow = sunDirection(r.at, t, tier);
             EXPECT_LE(arcsecBetween(fast.enu, slow.enu), 1e-3) << r.name;
             if (tier == SunTier::Precise) {
-                EXPECT_LE(arcsecBetween(fast.enu, r.enu), 1.0) << r.name;
+                EXPECT_LE(arcsecBetween(fast.enu, r.enu), kPreciseMaxArcsec) << r.name;
             }
         }
     }
@@ -148,7 +175,7 @@ TEST(Sun, SpaWorkedExample) {
     EXPECT_NEAR(90.0 - d.apparentElevationDeg, 50.11162, 0.0003);
     EXPECT_NEAR(d.azimuthDeg, 194.34024, 0.0003);
     // And against ERFA, unrefracted.
-    EXPECT_LE(arcsecBetween(d.enu, row("spa_example").enu), 1.0);
+    EXPECT_LE(arcsecBetween(d.enu, row("spa_example").enu), kPreciseMaxArcsec);
 }
 
 TEST(Sun, PolesUseTheGivenMeridianForNorth) {
@@ -157,11 +184,11 @@ TEST(Sun, PolesUseTheGivenMeridianForNorth) {
     // The same sky, seen with north turned 123 degrees east: elevation equal, azimuth shifted.
     EXPECT_NEAR(a.elevationDeg, b.elevationDeg, 1e-12);
     EXPECT_NEAR(std::remainder(b.azimuthDeg - a.azimuthDeg - 123.0, 360.0), 0.0, 1e-9);
-    EXPECT_LE(arcsecBetween(a.enu, row("north_pole").enu), 1.0);
-    EXPECT_LE(arcsecBetween(b.enu, row("north_pole_lon").enu), 1.0);
+    EXPECT_LE(arcsecBetween(a.enu, row("north_pole").enu), kPreciseMaxArcsec);
+    EXPECT_LE(arcsecBetween(b.enu, row("north_pole_lon").enu), kPreciseMaxArcsec);
     EXPECT_LE(arcsecBetween(sunDirection({-90, -45, 2835}, Instant::parseIso8601("2020-12-21T00:00:00Z")).enu,
                             row("south_pole_lon").enu),
-              1.0);
+              kPreciseMaxArcsec);
 }
 
 TEST(Sun, AntimeridianIsContinuous) {
@@ -173,7 +200,7 @@ TEST(Sun, AntimeridianIsContinuous) {
     EXPECT_LE(step, 0.01);
     for (const char* n : {"antimeridian_p180", "antimeridian_m180", "antimeridian_p179", "antimeridian_m179"}) {
         const Row& r = row(n);
-        EXPECT_LE(arcsecBetween(sunDirection(r.at, Instant::parseIso8601(r.iso)).enu, r.enu), 1.0) << n;
+        EXPECT_LE(arcsecBetween(sunDirection(r.at, Instant::parseIso8601(r.iso)).enu, r.enu), kPreciseMaxArcsec) << n;
     }
 }
 
@@ -182,12 +209,12 @@ TEST(Sun, NearZenithAndHorizon) {
         const Row& z = row("near_zenith_" + std::to_string(k));
         const SunDirection d = sunDirection(z.at, Instant::parseIso8601(z.iso));
         EXPECT_GT(d.elevationDeg, 89.9);
-        EXPECT_LE(arcsecBetween(d.enu, z.enu), 1.0);
+        EXPECT_LE(arcsecBetween(d.enu, z.enu), kPreciseMaxArcsec);
         EXPECT_NEAR(d.apparentElevationDeg, d.elevationDeg, 1e-4);  // refraction ~0 at the zenith
         for (const char* off : {"-1.0", "-0.5", "+0.0", "+0.5", "+1.0"}) {
             const Row& h = row("near_horizon_" + std::to_string(k) + "_" + off);
             const SunDirection dh = sunDirection(h.at, Instant::parseIso8601(h.iso));
-            EXPECT_LE(arcsecBetween(dh.enu, h.enu), 1.0) << h.name;
+            EXPECT_LE(arcsecBetween(dh.enu, h.enu), kPreciseMaxArcsec) << h.name;
             EXPECT_NEAR(dh.elevationDeg, h.elDeg, 1.0 / 3600.0) << h.name;
             if (dh.elevationDeg >= -1.0) {
                 EXPECT_GT(dh.apparentElevationDeg - dh.elevationDeg, 0.35) << h.name;  // ~0.5 deg at the horizon
@@ -224,14 +251,14 @@ TEST(Sun, PolarDayAndNight) {
     }
     EXPECT_LE(arcsecBetween(sunDirection({90, 0, 0}, Instant::parseIso8601("2020-12-21T12:00:00Z")).enu,
                             row("north_pole_night").enu),
-              1.0);
+              kPreciseMaxArcsec);
 }
 
 TEST(Sun, LeapSecondDaysAndTheEndOf2100) {
     for (const Row& r : vectors()) {
         if (r.name.rfind("leap_", 0) != 0 && r.name.rfind("y2100", 0) != 0 && r.name != "y1950_start") continue;
         const SunDirection d = sunDirection(r.at, Instant::parseIso8601(r.iso));
-        EXPECT_LE(arcsecBetween(d.enu, r.enu), 1.0) << r.name;
+        EXPECT_LE(arcsecBetween(d.enu, r.enu), kPreciseMaxArcsec) << r.name;
     }
     // Across 2100-02-28 .. 03-01 the sun moves on by one day, not two.
     const Geodetic at{10, 20, 0};
@@ -243,7 +270,7 @@ TEST(Sun, LeapSecondDaysAndTheEndOf2100) {
 TEST(Sun, HeightsFromBelowSeaLevelTo100Km) {
     for (const char* n : {"high_100km", "low_m500"}) {
         const Row& r = row(n);
-        EXPECT_LE(arcsecBetween(sunDirection(r.at, Instant::parseIso8601(r.iso)).enu, r.enu), 1.0) << n;
+        EXPECT_LE(arcsecBetween(sunDirection(r.at, Instant::parseIso8601(r.iso)).enu, r.enu), kPreciseMaxArcsec) << n;
     }
 }
 

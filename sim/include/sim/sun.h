@@ -5,15 +5,15 @@
 //
 // Tiers (measured by `skylit bench sun` against tests/data/sun/sun_vectors.csv; figures in
 // bench/RESULTS.md, section "Sun"):
-// - SunTier::Precise: at most 1 arcsecond (measured max 0.008", rms 0.002"; the tests hold
-//   every vector to 1") from the full IAU 2006/2000A
+// - SunTier::Precise: at most 1 arcsecond (measured max 0.0075", rms 0.0018"; the tests hold
+//   every vector to 0.010" and the rms to 0.0025") from the full IAU 2006/2000A
 //   topocentric direction computed by ERFA, 1950-2100, heights -500 m .. 100 km. The sun's
 //   geocentric apparent place in CIRS comes from a Chebyshev table (sim/src/sun_table.cpp,
 //   fitted to ERFA by tests/data/sun/make_sun_data.py); Earth rotation (ERA, IAU 2000),
 //   WGS84 parallax (up to 8.8") and diurnal aberration (up to 0.32") are computed here.
 // - SunTier::Almanac: the Astronomical Almanac's low-precision formulas (mean elements,
-//   two-term equation of centre, GMST). No table. Measured rms 16", max 48" (tested: 60") over
-//   1950-2100: below a pixel at 60 degrees over 1920 px (113"). It is NOT cheaper than Precise
+//   two-term equation of centre, GMST). No table. Measured rms 15.6", max 48.3" (tested:
+//   17", 50") over 1950-2100: below a pixel at 60 degrees over 1920 px (113"). It is NOT cheaper than Precise
 //   (the table lookup costs ~30 ns; the series costs as much), so it is kept only as a
 //   table-free cross-check and for uses that must not carry the 390 KB table.
 //
