@@ -422,10 +422,9 @@ void Renderer::Impl::finishVertex(PostVertex& v) const {
     v.outcode = oc;
     if (!(oc & (kOutNear | kOutGuard))) {
         v.invW = 1.0f / c.w;
-        const float sx = (c.x * v.invW + 1.0f) * 0.5f * static_cast<float>(width);
-        const float sy = (1.0f - c.y * v.invW) * 0.5f * static_cast<float>(height);
-        v.X = roundToInt(sx * static_cast<float>(kSubpixelOne));
-        v.Y = roundToInt(sy * static_cast<float>(kSubpixelOne));
+        const glm::vec2 s = screenFromNdc(c.x * v.invW, c.y * v.invW, width, height);
+        v.X = roundToInt(s.x * static_cast<float>(kSubpixelOne));
+        v.Y = roundToInt(s.y * static_cast<float>(kSubpixelOne));
     } else {
         v.invW = 0.0f;
         v.X = v.Y = 0;
@@ -705,10 +704,9 @@ void Renderer::Impl::clipAndBin(Block& block, std::uint32_t objectIndex, const P
         v.outcode &= static_cast<std::uint8_t>(~(kOutGuard | kOutNear));
         if (!(v.invW > 0.0f)) {
             v.invW = 1.0f / std::max(v.clip.w, nearM);
-            const float sx = (v.clip.x * v.invW + 1.0f) * 0.5f * static_cast<float>(width);
-            const float sy = (1.0f - v.clip.y * v.invW) * 0.5f * static_cast<float>(height);
-            v.X = roundToInt(std::clamp(sx, -1.0f * kGuardBandPx, 1.0f * kGuardBandPx) * kSubpixelOne);
-            v.Y = roundToInt(std::clamp(sy, -1.0f * kGuardBandPx, 1.0f * kGuardBandPx) * kSubpixelOne);
+            const glm::vec2 s = screenFromNdc(v.clip.x * v.invW, v.clip.y * v.invW, width, height);
+            v.X = roundToInt(std::clamp(s.x, -1.0f * kGuardBandPx, 1.0f * kGuardBandPx) * kSubpixelOne);
+            v.Y = roundToInt(std::clamp(s.y, -1.0f * kGuardBandPx, 1.0f * kGuardBandPx) * kSubpixelOne);
         }
         block.verts.push_back(v);
     }
@@ -896,9 +894,13 @@ const FrameStats& Renderer::render(const FrameDesc& frame, int width, int height
         if (s.blocks[b].bins.size() != nTiles) s.blocks[b].bins.assign(nTiles, {});
     }
     s.blocks.resize(nBlocks);
-    s.pool->parallelFor(static_cast<int>(nBlocks), [&](int b, int thread) {
-        const std::uint64_t begin = static_cast<std::uint64_t>(b) * perBlock;
-        s.geometryBlock(static_cast<std::size_t>(b), begin, std::min(totalTris, begin + perBlock),
+    // The jobs capture at most two references: std::function keeps a callable of up to 16
+    // bytes in place, and a larger one (three references) is a heap allocation per frame
+    // (tests/alloc/test_frame_allocations.cpp holds later frames to none).
+    const struct { std::uint64_t perBlock, totalTris; } range{perBlock, totalTris};
+    s.pool->parallelFor(static_cast<int>(nBlocks), [&s, &range](int b, int thread) {
+        const std::uint64_t begin = static_cast<std::uint64_t>(b) * range.perBlock;
+        s.geometryBlock(static_cast<std::size_t>(b), begin, std::min(range.totalTris, begin + range.perBlock),
                         s.scratch[static_cast<std::size_t>(thread)]);
     });
     for (const Block& b : s.blocks) {

@@ -2,8 +2,10 @@
 // references:
 // - ECEF scale: an aircraft 6 378 km from Earth's centre moving at 1 m/s, seen from 50 m:
 //   its screen motion per frame through frameFromSnapshot and render's own float
-//   projection matches the double projection within 0.05 px; a naive float pipeline
-//   (float ECEF positions, float view matrix) misses by far more on the same scene.
+//   projection (render/projection.h, as the renderer calls it) matches an independent
+//   double-precision pinhole projection of the snapshot within 1e-4 px (published in
+//   docs/scene.md: 7.1e-5 px); a naive float pipeline (float ECEF positions, float view
+//   matrix) misses by far more (19 px) on the same scene.
 // - Depth from 0.5 m to 100 km with reversed-Z float depth and an infinite far plane:
 //   two surfaces 0.1% of the distance apart resolve at every distance, in the renderer
 //   itself; a conventional [0, 1] float depth cannot tell them apart at 100 km.
@@ -14,6 +16,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "render/projection.h"
 #include "render/renderer.h"
 #include "render/snapshot.h"
 #include "scene/scene_file.h"
@@ -59,22 +62,13 @@ target = "marker"
     return scene::parseSceneText(text, "precision.toml", SKYLIT_SOURCE_DIR);
 }
 
-// Render's projection, as renderer.cpp sets it up: clip = clipFromView * viewFromRender *
-// renderFromObject * p, all float; screen x = (x/w + 1) W / 2, y = (1 - y/w) H / 2.
-glm::mat4 clipFromView(float verticalFovRad, float nearM) {
-    const float f = 1.0f / std::tan(0.5f * verticalFovRad);
-    const float aspect = static_cast<float>(kWidth) / static_cast<float>(kHeight);
-    glm::mat4 m(0.0f);
-    m[0][0] = f / aspect;
-    m[1][1] = f;
-    m[3][2] = nearM;
-    m[2][3] = -1.0f;
-    return m;
-}
+constexpr float kAspect = static_cast<float>(kWidth) / static_cast<float>(kHeight);
+
+// Render's own projection and viewport (render/projection.h), which renderer.cpp uses for
+// every vertex: clip = clipFromView * viewFromRender * renderFromObject * p, all float.
 glm::dvec2 screenFromClip(const glm::vec4& c) {
     const float invW = 1.0f / c.w;
-    return {(c.x * invW + 1.0f) * 0.5f * static_cast<float>(kWidth),
-            (1.0f - c.y * invW) * 0.5f * static_cast<float>(kHeight)};
+    return glm::dvec2(render::screenFromNdc(c.x * invW, c.y * invW, kWidth, kHeight));
 }
 
 // The reference: the same point projected entirely in double.
@@ -90,7 +84,8 @@ glm::dvec2 screenDouble(const scene::Snapshot& s, const glm::dvec3& objectPoint)
 // The pipeline under test: frameFromSnapshot, then render's float projection.
 glm::dvec2 screenCameraRelative(const scene::Snapshot& s, const glm::vec3& objectPoint) {
     const FrameDesc f = render::frameFromSnapshot(s);
-    const glm::mat4 clipFromRender = clipFromView(f.camera.verticalFovRad, f.camera.nearM) * glm::mat4(f.camera.viewFromRender);
+    const glm::mat4 clipFromRender =
+        render::clipFromView(f.camera.verticalFovRad, f.camera.nearM, kAspect) * glm::mat4(f.camera.viewFromRender);
     return screenFromClip(clipFromRender * f.items.at(0).renderFromObject * glm::vec4(objectPoint, 1.0f));
 }
 
@@ -103,7 +98,8 @@ glm::dvec2 screenNaive(const scene::Snapshot& s, const glm::vec3& objectPoint) {
     const glm::mat3 viewFromEcef(glm::transpose(s.camera.enuFromView) * s.frame.enuFromEcef);
     glm::mat4 viewFromEcef4(viewFromEcef);
     viewFromEcef4[3] = glm::vec4(-(viewFromEcef * glm::vec3(s.camera.ecefM)), 1.0f);
-    const glm::mat4 clip = clipFromView(static_cast<float>(s.camera.verticalFovRad), static_cast<float>(s.camera.nearM));
+    const glm::mat4 clip =
+        render::clipFromView(static_cast<float>(s.camera.verticalFovRad), static_cast<float>(s.camera.nearM), kAspect);
     return screenFromClip(clip * viewFromEcef4 * glm::vec4(pointEcef, 1.0f));
 }
 
@@ -146,20 +142,47 @@ TEST(Precision, EcefScaleSceneIsWhatTheTestClaims) {
     EXPECT_EQ(std::nextafter(x, std::numeric_limits<float>::infinity()) - x, 0.5f);
 }
 
-TEST(Precision, CameraRelativeScreenMotionMatchesDoubleWithin005Px) {
+// The published figure (docs/scene.md) is 7.1e-5 px; the limit leaves 40% for another
+// compiler's rounding (the arithmetic is float without contraction, so it is deterministic
+// here). The 0.05 px this test once allowed would let a 700x regression through.
+constexpr double kCameraRelativeMaxErrorPx = 1.0e-4;
+
+TEST(Precision, CameraRelativeScreenMotionMatchesDoubleWithinPublishedFigure) {
     const MotionError e = motionError(screenCameraRelative);
     // The motion is real: 1/60 m at 50 m is about 0.33 px per frame at 1280x720, 40 degrees.
     EXPECT_GT(e.minMotionPx, 0.3);
     EXPECT_LT(e.maxMotionPx, 0.36);
-    EXPECT_LT(e.maxErrorPx, 0.05) << "camera-relative float pipeline, px per frame";
+    EXPECT_LT(e.maxErrorPx, kCameraRelativeMaxErrorPx) << "camera-relative float pipeline, px per frame";
     RecordProperty("camera_relative_max_error_px", std::to_string(e.maxErrorPx));
     std::printf("camera-relative: max per-frame motion error %.3g px (motion %.3f px/frame)\n", e.maxErrorPx,
                 e.maxMotionPx);
 }
 
+// The positions themselves, not only their motion: render's projection of the
+// camera-relative floats lands where the double pinhole puts the point, within the float
+// spacing of a screen coordinate near 1000 px (6e-5 px) plus the 3.8 um rounding of the
+// object's 50 m offset (about 1e-4 px at 50 m): 5e-4 px. A wrong aspect, field of view or
+// y direction in either would be off by pixels.
+TEST(Precision, CameraRelativeScreenPositionMatchesTheDoubleProjection) {
+    scene::World world(ecefScaleScene());
+    const sim::Instant t0 = world.config().time.startUtc;
+    double worst = 0.0;
+    for (int k = 0; k <= 120; k += 10) {
+        const scene::Snapshot s = world.snapshot(t0.plusSeconds(k * kFrameS));
+        for (const glm::dvec3& p : {glm::dvec3(0, 0, 0), glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0)}) {
+            const glm::dvec2 ref = screenDouble(s, p);
+            EXPECT_GT(ref.x, 0.0);
+            EXPECT_LT(ref.x, kWidth);
+            worst = std::max(worst, glm::length(screenCameraRelative(s, glm::vec3(p)) - ref));
+        }
+    }
+    EXPECT_LT(worst, 5e-4) << "px";
+    std::printf("camera-relative: max screen position error %.3g px\n", worst);
+}
+
 TEST(Precision, NaiveFloatEcefPipelineFailsTheSameTest) {
     const MotionError e = motionError(screenNaive);
-    EXPECT_GT(e.maxErrorPx, 0.05) << "the naive pipeline should shake";
+    EXPECT_GT(e.maxErrorPx, 0.05) << "the naive pipeline should shake (px per frame)";
     // Half a metre of rounding at 50 m is about 10 px: it shakes, it does not drift.
     EXPECT_GT(e.maxErrorPx, 1.0);
     std::printf("naive float ECEF: max per-frame motion error %.3g px\n", e.maxErrorPx);
