@@ -33,6 +33,14 @@ if(TARGET test_sim)
   target_link_libraries(test_sim PRIVATE ${GeographicLib_LIBRARIES})
 endif()
 
+# Frame allocations (tests/alloc): this binary replaces the global operator new to count
+# heap allocations, so it is kept apart from the module binaries.
+add_executable(test_alloc ${CMAKE_CURRENT_SOURCE_DIR}/alloc/test_frame_allocations.cpp)
+target_link_libraries(test_alloc PRIVATE skylit::render skylit::scene GTest::gtest GTest::gtest_main)
+skylit_target_defaults(test_alloc)
+gtest_discover_tests(test_alloc NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+
 # The installed package: `cmake --install` to a temporary prefix, then examples/embed built
 # against it with find_package(skylit) and run (tests/install/test_installed_package.cmake).
 # Single-config generators only (the build type is passed on to the example).
