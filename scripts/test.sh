@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The README's second command: builds and runs the whole test suite twice, in a Release
 # build (build/) and under AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/).
-# Warnings are errors when CI=true. Exits non-zero on any failure.
+# Warnings are errors when CI=true. Exits non-zero on any failure. Under CI=true a skipped
+# test fails the run too: SKYLIT_SKIP (tests/common/skip.h) fails instead of skipping, and
+# any test ctest still reports as skipped fails the run here (ctest counts a skip as a pass).
 # Options: SKYLIT_SKIP_ASAN=1 runs the Release pass only (for quick local iteration).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -10,17 +12,30 @@ jobs="$(nproc)"
 werror=OFF
 if [ "${CI:-}" = "true" ]; then werror=ON; fi
 
+# ctest with its output kept, then, under CI=true, a failure if any test was skipped.
+run_ctest() {
+  local dir="$1"
+  shift
+  local log="$dir/ctest-output.log"
+  "$@" ctest --test-dir "$dir" --output-on-failure -j"$jobs" 2>&1 | tee "$log"
+  if [ "${CI:-}" = "true" ] && grep -Eq '\*\*\*Skipped|\(Skipped\)' "$log"; then
+    echo "== CI=true: these tests were skipped, which counts as a failure here:" >&2
+    grep -E '\*\*\*Skipped' "$log" >&2 || true
+    return 1
+  fi
+}
+
 echo "== Release build and tests (build/)"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSKYLIT_WERROR="$werror"
 cmake --build build -j"$jobs"
-ctest --test-dir build --output-on-failure -j"$jobs"
+run_ctest build
 
 if [ "${SKYLIT_SKIP_ASAN:-0}" != "1" ]; then
   echo "== ASan+UBSan build and tests (build-asan/)"
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSKYLIT_WERROR="$werror" \
     -DSKYLIT_SANITIZE=address,undefined -DSKYLIT_BUILD_BENCH=OFF
   cmake --build build-asan -j"$jobs"
-  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir build-asan --output-on-failure -j"$jobs"
+  run_ctest build-asan env ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+    UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 fi
 echo "== all tests passed"

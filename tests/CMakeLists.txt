@@ -15,7 +15,10 @@ foreach(mod sim scene render embed app)
     target_include_directories(test_${mod} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/${mod} ${CMAKE_CURRENT_SOURCE_DIR}/common)
     skylit_target_defaults(test_${mod})
     # NO_PRETTY_VALUES: parameter values printed as raw bytes (pointers) would make names unstable.
-    gtest_discover_tests(test_${mod} NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    # SKIP_REGULAR_EXPRESSION: ctest reports a skipped test as skipped (scripts/test.sh fails
+    # on that under CI=true), not as passed.
+    gtest_discover_tests(test_${mod} NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60
+      PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
   endif()
 endforeach()
 # test_app also runs the built command line (tests/app/test_cli.cpp).
@@ -40,6 +43,11 @@ target_link_libraries(test_alloc PRIVATE skylit::render skylit::scene GTest::gte
 skylit_target_defaults(test_alloc)
 gtest_discover_tests(test_alloc NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+
+# Skips go through SKYLIT_SKIP (tests/common/skip.h), which fails under CI=true; this test
+# fails on any raw GTEST_SKIP left in a test source.
+add_test(NAME Tests.NoRawGtestSkip
+  COMMAND ${CMAKE_COMMAND} -DTESTS_DIR=${CMAKE_CURRENT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_raw_skip.cmake)
 
 # The installed package: `cmake --install` to a temporary prefix, then examples/embed built
 # against it with find_package(skylit) and run (tests/install/test_installed_package.cmake).

@@ -18,6 +18,7 @@
 #include "render/renderer.h"
 #include "render_test_util.h"
 #include "scene/mesh.h"
+#include "skip.h"
 
 extern char** environ;
 
@@ -168,7 +169,7 @@ TEST(RenderDeterminism, BaselineAndAvx2KernelsGiveIdenticalBits) {
     a >> ka >> ha;
     ASSERT_FALSE(hb.empty());
     EXPECT_EQ(hb, ha) << "baseline " << base << " vs " << best;
-    if (ka != "avx2") GTEST_SKIP() << "this machine runs the baseline kernels only (" << ka << ")";
+    if (ka != "avx2") SKYLIT_SKIP() << "this machine runs the baseline kernels only (" << ka << ")";
 }
 
 }  // namespace

@@ -3,7 +3,8 @@
 // backend's screenshot must equal runScene's headless frame pixel for pixel, and the GL
 // backend's must match the software image within a stated PSNR per shading mode. Without
 // a display the viewer must fail with exit 2 and say what to do, while the headless
-// commands work. Tests that need xvfb-run skip (visibly, GTEST_SKIP) where it is absent.
+// commands work. Tests that need xvfb-run skip (visibly, SKYLIT_SKIP: under CI=true a failure)
+// where it is absent.
 //
 // Under ASan the child skylit processes that open a window load Mesa; see childEnv() for
 // what LeakSanitizer is told in those children only.
@@ -30,6 +31,7 @@
 #include "app/run.h"
 #include "render/types.h"
 #include "shell.h"
+#include "skip.h"
 #include "sim/net_fdm.h"
 
 namespace skylit::app {
@@ -95,7 +97,7 @@ RunOptions headless() {
 
 TEST(ViewXvfb, SoftwareScreenshotEqualsTheHeadlessFramePixelForPixel) {
     if (!haveXvfbRun())
-        GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
+        SKYLIT_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
     int w = 0, h = 0;
     const auto shot = viewScreenshot("--backend soft", "soft.png", w, h);
     ASSERT_EQ(w, 320);
@@ -125,7 +127,7 @@ std::size_t differingPixels(const std::vector<std::uint32_t>& a,
 // camera; T moves the start an hour on (the sun moves, the aircraft keep their scene time).
 TEST(ViewXvfb, KeysReachTheSameFramesAsTheEquivalentOptions) {
     if (!haveXvfbRun())
-        GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
+        SKYLIT_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
     int w = 0, h = 0;
     const auto base = viewScreenshot("", "k0.png", w, h);
     const auto mm = viewScreenshot("--keys mm", "k1.png", w, h);
@@ -153,7 +155,7 @@ TEST(ViewXvfb, KeysReachTheSameFramesAsTheEquivalentOptions) {
 // bench shading --backend gl puts the GL backend beside the software renderer, with the
 // ratio, in shading.md; a tiny scene keeps it short.
 TEST(ViewXvfb, BenchShadingWithTheGlBackendWritesBothColumns) {
-    if (!haveXvfbRun()) GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
+    if (!haveXvfbRun()) SKYLIT_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
     const auto out = tempDir() / "bench";
     const Result r = shell(childEnv() + "xvfb-run -a " + kSkylit +
                            " bench shading --backend gl --sphere 160 --size 160x120 --frames 2 --warmup 0"
@@ -189,7 +191,7 @@ TEST(ViewNoDisplay, BadListenSpecIsAnInputErrorBeforeAnyWindow) {
 // `skylit view --listen`: a FlightGear-shaped sender on loopback while the window renders;
 // the viewer's closing report must count the stream's packets as received and accepted.
 TEST(ViewXvfb, ListenTakesALiveStreamAndReportsIt) {
-    if (!haveXvfbRun()) GTEST_SKIP() << "xvfb-run not found: the window tests need it";
+    if (!haveXvfbRun()) SKYLIT_SKIP() << "xvfb-run not found: the window tests need it";
     // A free port: bind port 0, read it back, release it for the child.
     int probe = socket(AF_INET, SOCK_DGRAM, 0);
     sockaddr_in addr{};
@@ -257,7 +259,7 @@ class ViewGl : public ::testing::TestWithParam<int> {};
 
 TEST_P(ViewGl, MatchesTheSoftwareImageWithinAStatedPsnr) {
     if (!haveXvfbRun())
-        GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
+        SKYLIT_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
     const int m = GetParam();
     const char* mode = kModes[m];
     const char* other = kModes[(m + 1) % 5];

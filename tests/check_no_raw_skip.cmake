@@ -1,0 +1,28 @@
+# Fails when a test source under tests/ skips with a raw GTEST_SKIP instead of SKYLIT_SKIP
+# (tests/common/skip.h), which fails under CI=true: ctest counts a skip as a pass, so a raw
+# skip could let a CI run go green on a test that never ran. Run as a ctest test:
+#   cmake -DTESTS_DIR=<tests> -P check_no_raw_skip.cmake
+cmake_minimum_required(VERSION 3.20)
+file(GLOB_RECURSE _sources "${TESTS_DIR}/*.cpp" "${TESTS_DIR}/*.h" "${TESTS_DIR}/*.inl")
+set(_bad "")
+foreach(_f IN LISTS _sources)
+  if(_f MATCHES "/common/skip\\.h$")
+    continue()
+  endif()
+  file(STRINGS "${_f}" _hits REGEX "GTEST_SKIP[ \t]*\\(")
+  foreach(_h IN LISTS _hits)
+    string(STRIP "${_h}" _h)
+    if(NOT _h MATCHES "^//")
+      list(APPEND _bad "${_f}: ${_h}")
+    endif()
+  endforeach()
+endforeach()
+list(LENGTH _sources _n)
+if(_n EQUAL 0)
+  message(FATAL_ERROR "no test sources found under '${TESTS_DIR}'")
+endif()
+if(_bad)
+  list(JOIN _bad "\n  " _list)
+  message(FATAL_ERROR "raw GTEST_SKIP in tests (use SKYLIT_SKIP from tests/common/skip.h):\n  ${_list}")
+endif()
+message(STATUS "no raw GTEST_SKIP in ${_n} test sources")
