@@ -235,7 +235,7 @@ TEST_F(CliCommands, TrajectorySampleBadOptionsAreExit2) {
         const Outcome o = run("trajectory sample " + track + " " + c[0]);
         EXPECT_EQ(o.exitCode, 2) << c[0] << "\n" << o.output;
         EXPECT_TRUE(has(o, c[1])) << c[0] << "\n" << o.output;
-        EXPECT_EQ(o.output.find("2020-01-01T00:00:01Z,"), std::string::npos) << "no rows before the error: " << c[0];
+        EXPECT_EQ(o.output.find("t_utc,"), std::string::npos) << "no CSV before the error: " << c[0] << "\n" << o.output;
     }
 }
 
