@@ -32,6 +32,8 @@ using render::ShadingMode;
 
 constexpr int kW = 200, kH = 150;
 constexpr int kLevelTolerance = 1;  // 8-bit levels (of 255) per channel
+constexpr int kTextureM = 256;      // the light texture's side M (radial, float: the default)
+constexpr int kRadialEntries = render::kRadialPerSide * kTextureM;  // texels in r^2 on [0, 1)
 
 // A UV sphere of radius 1 turned and placed 3.5 m in front of the camera, in the render
 // frame (so both rasterizers start from the same float vertices with renderFromObject = I).
@@ -82,6 +84,7 @@ Rendered renderBoth(const scene::TriangleMesh& mesh, const render::FrameDesc& fr
     render::RenderOptions opt;
     opt.threads = 1;
     opt.writeObjectId = true;
+    opt.texture = {kTextureM, render::TextureLayout::Radial, render::TextureFormat::F32};
     render::Renderer r(opt);
     r.render(frame, kW, kH, out.fast);
     return out;
@@ -167,9 +170,6 @@ TEST(LightingReference, PhongWithThreeColouredLightsMatchesThePerPixelSum) {
 }
 
 // --- faithful lighttex ------------------------------------------------------------------
-
-constexpr int kTextureM = 256;                              // RenderOptions' default texture side
-constexpr int kRadialEntries = render::kRadialPerSide * kTextureM;  // texels in r^2 on [0, 1)
 
 // The radial texture's texel k, analytic at its centre r^2 = (k + 1/2) / N (zero at and
 // beyond the rim): z = n.H and z^s.
