@@ -4,7 +4,6 @@
 // naming the option, or the file and line, and what was expected. Runs the built binary;
 // inputs are written to a temporary folder by the tests themselves.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <cmath>
@@ -28,10 +27,11 @@ Outcome run(const std::string& args) {
 
 // A fresh folder per test, removed at the end.
 class CliCommands : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir_ = fs::temp_directory_path() / (std::string("skylit-cli-") + info->name() + "-" + std::to_string(::getpid()));
+        dir_ = fs::temp_directory_path() /
+               (std::string("skylit-cli-") + info->name() + "-" + std::to_string(::getpid()));
         fs::remove_all(dir_);
         fs::create_directories(dir_);
     }
@@ -67,16 +67,20 @@ double field(const std::string& output, const std::string& key) {
     return NAN;
 }
 
-bool has(const Outcome& o, const std::string& text) { return o.output.find(text) != std::string::npos; }
+bool has(const Outcome& o, const std::string& text) {
+    return o.output.find(text) != std::string::npos;
+}
 
 // --- skylit sun ----------------------------------------------------------------------
 
 TEST_F(CliCommands, SunOnePointPrintsTheSpaWorkedExample) {
     // Reda & Andreas (2008), Table A4.1: azimuth 194.34024 deg; refraction leaves it alone.
-    const Outcome o = run("sun --lat 39.742476 --lon -105.1786 --height 1830.14 --utc 2003-10-17T12:30:30-07:00");
+    const Outcome o =
+        run("sun --lat 39.742476 --lon -105.1786 --height 1830.14 --utc 2003-10-17T12:30:30-07:00");
     ASSERT_EQ(o.exitCode, 0) << o.output;
     EXPECT_NEAR(field(o.output, "azimuth_deg"), 194.34024, 0.0003) << o.output;  // degrees
-    EXPECT_NEAR(90.0 - field(o.output, "elevation_deg"), 50.11, 0.05) << o.output;  // degrees, unrefracted
+    EXPECT_NEAR(90.0 - field(o.output, "elevation_deg"), 50.11, 0.05)
+        << o.output;  // degrees, unrefracted
     EXPECT_TRUE(has(o, "utc                     2003-10-17T19:30:30.000000000Z")) << o.output;
     EXPECT_TRUE(has(o, "tier                    precise")) << o.output;
     EXPECT_TRUE(has(o, "enu ")) << o.output;
@@ -115,11 +119,13 @@ TEST_F(CliCommands, SunCsvWritesOneRowPerInputRowMatchingTheOnePointCommand) {
     const std::vector<std::string> rows = lines(readFile(out));
     ASSERT_EQ(rows.size(), 3u) << readFile(out);
     EXPECT_EQ(rows[0],
-              "utc_iso,lat_deg,lon_deg,height_m,az_deg,el_deg,el_apparent_deg,enu_x,enu_y,enu_z,ecef_x,ecef_y,ecef_z");
+              "utc_iso,lat_deg,lon_deg,height_m,az_deg,el_deg,el_apparent_deg,enu_x,enu_y,enu_z,"
+              "ecef_x,ecef_y,ecef_z");
     EXPECT_EQ(rows[1].rfind("2003-10-17T19:30:30Z,39.742476,-105.1786,1830.14,", 0), 0u) << rows[1];
     EXPECT_EQ(rows[2].rfind("2020-06-21T12:00:00Z,90,0,0,", 0), 0u) << rows[2];
     // The CSV's azimuth is the one-point command's, to all 17 digits.
-    const Outcome one = run("sun --lat 39.742476 --lon -105.1786 --height 1830.14 --utc 2003-10-17T19:30:30Z");
+    const Outcome one =
+        run("sun --lat 39.742476 --lon -105.1786 --height 1830.14 --utc 2003-10-17T19:30:30Z");
     ASSERT_EQ(one.exitCode, 0) << one.output;
     std::vector<std::string> cells;
     std::stringstream ss(rows[1]);
@@ -141,13 +147,16 @@ TEST_F(CliCommands, SunCsvBadLineIsExit2NamingFileLineAndColumnAndWritesNothing)
     EXPECT_TRUE(has(o, "'ten'")) << o.output;
     EXPECT_FALSE(fs::exists(out)) << "a bad row must leave no partial output";
 
-    const Outcome lat = run("sun --csv " + write("lat.csv", "utc_iso,lat_deg,lon_deg,height_m\n2020-01-01T00:00:00Z,95,0,0\n") +
-                            " --out " + out);
+    const Outcome lat =
+        run("sun --csv " +
+            write("lat.csv", "utc_iso,lat_deg,lon_deg,height_m\n2020-01-01T00:00:00Z,95,0,0\n") +
+            " --out " + out);
     EXPECT_EQ(lat.exitCode, 2) << lat.output;
     EXPECT_TRUE(has(lat, "lat.csv:2")) << lat.output;
     EXPECT_TRUE(has(lat, "-90..90")) << lat.output;
 
-    const Outcome header = run("sun --csv " + write("hdr.csv", "utc_iso,lat_deg,height_m\n") + " --out " + out);
+    const Outcome header =
+        run("sun --csv " + write("hdr.csv", "utc_iso,lat_deg,height_m\n") + " --out " + out);
     EXPECT_EQ(header.exitCode, 2) << header.output;
     EXPECT_TRUE(has(header, "hdr.csv:1")) << header.output;
     EXPECT_TRUE(has(header, "lon_deg")) << header.output;
@@ -172,9 +181,10 @@ const char* kTrack =
 TEST_F(CliCommands, TrajectoryInfoPrintsTheJsonSummary) {
     const Outcome o = run("trajectory info " + write("track.csv", kTrack));
     ASSERT_EQ(o.exitCode, 0) << o.output;
-    for (const char* want : {"\"samples\": 4", "\"t_start\": \"2020-01-01T00:00:00.000Z\"",
-                             "\"t_end\": \"2020-01-01T00:00:03.000Z\"", "\"dropped\": 1", "\"malformed\": 1",
-                             "\"line\": 4", "\"alt_max\": 503", "\"segments\": 1"}) {
+    for (const char* want :
+         {"\"samples\": 4", "\"t_start\": \"2020-01-01T00:00:00.000Z\"",
+          "\"t_end\": \"2020-01-01T00:00:03.000Z\"", "\"dropped\": 1", "\"malformed\": 1",
+          "\"line\": 4", "\"alt_max\": 503", "\"segments\": 1"}) {
         EXPECT_TRUE(has(o, want)) << want << "\n" << o.output;
     }
 }
@@ -183,7 +193,8 @@ TEST_F(CliCommands, TrajectoryInfoBadFilesAreExit2NamingThem) {
     const Outcome missing = run("trajectory info " + path("absent.igc"));
     EXPECT_EQ(missing.exitCode, 2) << missing.output;
     EXPECT_TRUE(has(missing, "absent.igc")) << missing.output;
-    const Outcome empty = run("trajectory info " + write("nothing.csv", "t_utc,lat_deg,lon_deg,h_m\n"));
+    const Outcome empty =
+        run("trajectory info " + write("nothing.csv", "t_utc,lat_deg,lon_deg,h_m\n"));
     EXPECT_EQ(empty.exitCode, 2) << empty.output;
     EXPECT_TRUE(has(empty, "nothing.csv")) << empty.output;
     const Outcome noFile = run("trajectory info");
@@ -207,7 +218,8 @@ TEST_F(CliCommands, TrajectorySampleAtARateGivesOneRowPerTick) {
 }
 
 TEST_F(CliCommands, TrajectorySampleAtGivenTimes) {
-    const std::string times = write("times.txt", "# instants\n2020-01-01T00:00:01.5Z\n\n2020-01-01T00:00:02Z\n");
+    const std::string times =
+        write("times.txt", "# instants\n2020-01-01T00:00:01.5Z\n\n2020-01-01T00:00:02Z\n");
     const Outcome o = run("trajectory sample " + write("track.csv", kTrack) + " --times " + times);
     ASSERT_EQ(o.exitCode, 0) << o.output;
     const std::vector<std::string> rows = lines(o.output);
@@ -235,14 +247,17 @@ TEST_F(CliCommands, TrajectorySampleBadOptionsAreExit2) {
         const Outcome o = run("trajectory sample " + track + " " + c[0]);
         EXPECT_EQ(o.exitCode, 2) << c[0] << "\n" << o.output;
         EXPECT_TRUE(has(o, c[1])) << c[0] << "\n" << o.output;
-        EXPECT_EQ(o.output.find("t_utc,"), std::string::npos) << "no CSV before the error: " << c[0] << "\n" << o.output;
+        EXPECT_EQ(o.output.find("t_utc,"), std::string::npos)
+            << "no CSV before the error: " << c[0] << "\n"
+            << o.output;
     }
 }
 
 // --- skylit bench ------------------------------------------------------------------------
 
 TEST_F(CliCommands, BenchSunReportsBothTiersWithinTheirPublishedError) {
-    const Outcome o = run("bench sun --vectors " + std::string(SKYLIT_TEST_DATA) + "/sun/sun_vectors.csv --frames 1200");
+    const Outcome o = run("bench sun --vectors " + std::string(SKYLIT_TEST_DATA) +
+                          "/sun/sun_vectors.csv --frames 1200");
     ASSERT_EQ(o.exitCode, 0) << o.output;
     // The table: tier, max_arcsec, rms_arcsec, cold_ns/eval, warm_ns/eval.
     double preciseMax = NAN, almanacMax = NAN;
@@ -260,9 +275,10 @@ TEST_F(CliCommands, BenchSunReportsBothTiersWithinTheirPublishedError) {
 
 TEST_F(CliCommands, BenchShadingTinyRunWritesItsTables) {
     const std::string out = path("bench");
-    const Outcome o = run("bench shading --sphere 16 --size 32x18 --mode phong --mode lighttex --frames 1 --warmup 0 "
-                          "--threads 1 --no-texture-study --out " +
-                          out);
+    const Outcome o = run(
+        "bench shading --sphere 16 --size 32x18 --mode phong --mode lighttex --frames 1 --warmup 0 "
+        "--threads 1 --no-texture-study --out " +
+        out);
     ASSERT_EQ(o.exitCode, 0) << o.output;
     EXPECT_TRUE(fs::exists(fs::path(out) / "shading.csv")) << o.output;
     EXPECT_TRUE(fs::exists(fs::path(out) / "shading.md")) << o.output;
@@ -288,7 +304,8 @@ TEST_F(CliCommands, BenchBadOptionsAreExit2NamingThem) {
         EXPECT_EQ(o.exitCode, 2) << c[0] << "\n" << o.output;
         EXPECT_TRUE(has(o, c[1])) << c[0] << "\n" << o.output;
     }
-    EXPECT_FALSE(fs::exists(fs::path(out) / "shading.csv")) << "a bad option must stop the run before any work";
+    EXPECT_FALSE(fs::exists(fs::path(out) / "shading.csv"))
+        << "a bad option must stop the run before any work";
 }
 
 }  // namespace

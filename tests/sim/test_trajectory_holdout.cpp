@@ -24,7 +24,9 @@ using namespace skylit::sim;
 
 namespace {
 
-double lerpAngleDeg(double a, double b, double u) { return a + std::remainder(b - a, 360.0) * u; }
+double lerpAngleDeg(double a, double b, double u) {
+    return a + std::remainder(b - a, 360.0) * u;
+}
 
 double rotationAngleDeg(const glm::dquat& a, const glm::dquat& b) {
     return 2.0 * std::acos(std::min(1.0, std::fabs(glm::dot(a, b)))) * 180.0 / M_PI;
@@ -96,7 +98,8 @@ void holdOut(const TrajectoryObject& obj, std::size_t keep, Result& res) {
             pendingBreak = false;
         }
     }
-    const TrajectoryInterpolator ref(kept, kOptions[0]), better(kept, kOptions[1]), dequant(kept, kOptions[2]);
+    const TrajectoryInterpolator ref(kept, kOptions[0]), better(kept, kOptions[1]),
+        dequant(kept, kOptions[2]);
     const TrajectoryInterpolator* ours[3] = {&ref, &better, &dequant};
     std::vector<std::int64_t> labelsNs;
     for (const auto& k : s) labelsNs.push_back(k.t.nanosecondsSince(s.front().t));
@@ -129,16 +132,19 @@ void holdOut(const TrajectoryObject& obj, std::size_t keep, Result& res) {
         res.floorM.push_back(glm::length(chord) / chordT * quantumS / std::sqrt(12.0));
         addError(res.e[0], pLin, pTrue, dir);
         for (int m = 0; m < 3; ++m) addError(res.e[m + 1], st[m]->ecefM, pTrue, dir);
-        bool att = truth.attitude == AttitudeSource::Recorded && a.attitude == AttitudeSource::Recorded &&
-                   b.attitude == AttitudeSource::Recorded;
+        bool att = truth.attitude == AttitudeSource::Recorded &&
+                   a.attitude == AttitudeSource::Recorded && b.attitude == AttitudeSource::Recorded;
         if (!att) continue;
         Geodetic gTrue{truth.latDeg, truth.lonDeg, truth.heightM};
-        glm::dquat qTrue = ecefFromBodyQuat(gTrue, {truth.headingDeg, truth.pitchDeg, truth.rollDeg});
-        HeadingPitchRoll lerped{lerpAngleDeg(a.headingDeg, b.headingDeg, u), lerpAngleDeg(a.pitchDeg, b.pitchDeg, u),
+        glm::dquat qTrue =
+            ecefFromBodyQuat(gTrue, {truth.headingDeg, truth.pitchDeg, truth.rollDeg});
+        HeadingPitchRoll lerped{lerpAngleDeg(a.headingDeg, b.headingDeg, u),
+                                lerpAngleDeg(a.pitchDeg, b.pitchDeg, u),
                                 lerpAngleDeg(a.rollDeg, b.rollDeg, u)};
         Geodetic gLin = geodeticFromEcef(pLin);
         res.e[0].att.push_back(rotationAngleDeg(ecefFromBodyQuat(gLin, lerped), qTrue));
-        for (int m = 0; m < 3; ++m) res.e[m + 1].att.push_back(rotationAngleDeg(st[m]->ecefFromBody, qTrue));
+        for (int m = 0; m < 3; ++m)
+            res.e[m + 1].att.push_back(rotationAngleDeg(st[m]->ecefFromBody, qTrue));
     }
 }
 
@@ -146,18 +152,24 @@ struct Row {
     const char* file;
     bool airOnly;
     std::size_t n;
-    double posRmsM[kMethods];   // baseline, default, 5-point + tangent, + de-quantised
+    double posRmsM[kMethods];  // baseline, default, 5-point + tangent, + de-quantised
     double attRmsDeg[kMethods];
 };
 
 // bench/RESULTS.md, the "1 in 2" rows.
 constexpr Row kPublished[] = {
-    {"simple-acmi.txt.acmi", false, 3550, {0.367, 0.364, 0.368, 0.434}, {0.1724, 0.1723, 0.1000, 0.1013}},
+    {"simple-acmi.txt.acmi",
+     false,
+     3550,
+     {0.367, 0.364, 0.368, 0.434},
+     {0.1724, 0.1723, 0.1000, 0.1013}},
     {"sample.zip.acmi", false, 45762, {6.788, 2.434, 0.980, 0.999}, {0.838, 0.837, 0.744, 0.744}},
     {"sample.zip.acmi", true, 33388, {0.768, 0.667, 0.682, 0.572}, {0.843, 0.842, 0.748, 0.747}},
 };
 
-double allowed(double published) { return 0.005 * published + 0.001; }
+double allowed(double published) {
+    return 0.005 * published + 0.001;
+}
 
 Result holdOutEveryOther(const Trajectory& t, bool airOnly) {
     Result r;
@@ -168,7 +180,8 @@ Result holdOutEveryOther(const Trajectory& t, bool airOnly) {
 
 TEST(TrajectoryHoldout, EveryOtherSampleHeldOutGivesThePublishedErrors) {
     for (const Row& p : kPublished) {
-        const Trajectory t = loadTrajectory(std::string(SKYLIT_TEST_DATA) + "/trajectories/acmi/" + p.file);
+        const Trajectory t =
+            loadTrajectory(std::string(SKYLIT_TEST_DATA) + "/trajectories/acmi/" + p.file);
         const Result r = holdOutEveryOther(t, p.airOnly);
         const std::string what = std::string(p.file) + (p.airOnly ? ", Air" : ", all");
         EXPECT_EQ(r.e[0].pos.size(), p.n) << what << ": held-out samples";
@@ -182,8 +195,10 @@ TEST(TrajectoryHoldout, EveryOtherSampleHeldOutGivesThePublishedErrors) {
 }
 
 TEST(TrajectoryHoldout, PublishedRatiosAgainstTheBaseline) {
-    const Trajectory f14 = loadTrajectory(std::string(SKYLIT_TEST_DATA) + "/trajectories/acmi/simple-acmi.txt.acmi");
-    const Trajectory normandy = loadTrajectory(std::string(SKYLIT_TEST_DATA) + "/trajectories/acmi/sample.zip.acmi");
+    const Trajectory f14 =
+        loadTrajectory(std::string(SKYLIT_TEST_DATA) + "/trajectories/acmi/simple-acmi.txt.acmi");
+    const Trajectory normandy =
+        loadTrajectory(std::string(SKYLIT_TEST_DATA) + "/trajectories/acmi/sample.zip.acmi");
     const Result a = holdOutEveryOther(f14, false), b = holdOutEveryOther(normandy, false);
     // "met for Normandy position over all objects (0.14)"; "F-14 attitude (0.58)".
     EXPECT_NEAR(stats(b.e[2].pos).rms / stats(b.e[0].pos).rms, 0.14, 0.005);
