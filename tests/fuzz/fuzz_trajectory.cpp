@@ -3,7 +3,11 @@
 // loader sees every input; detect: detection first). An InputError is the expected
 // outcome for bad input; anything else (a crash, a sanitizer report, another exception,
 // a SKYLIT_CHECK) is a bug. Each loaded object is also interpolated at a few instants,
-// since a loader must only hand on tracks the interpolator accepts.
+// since a loader must only hand on tracks the interpolator accepts. The zip target also
+// wraps each input, as text, in a stored and in a deflated archive, so that the mutated
+// text reaches the archive reader's success path and the text loader behind it (raw
+// archive bytes rarely pass the CRC check), and the inflate cap is hit at random sizes.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
@@ -11,13 +15,15 @@
 #include "sim/error.h"
 #include "sim/trajectory.h"
 #include "sim/trajectory_interp.h"
+#include "../common/zip_util.h"
 
 using namespace skylit::sim;
 
 namespace {
 
 void exercise(std::string_view bytes, TrajectoryLoadOptions options) {
-    options.maxInflatedBytes = std::size_t{64} << 20;  // stay under libFuzzer's RSS limit
+    // Stay under libFuzzer's RSS limit; a caller's smaller cap stands.
+    options.maxInflatedBytes = std::min(options.maxInflatedBytes, std::size_t{64} << 20);
     Trajectory t = parseTrajectory(bytes, "fuzz", options);
     for (const auto& obj : t.objects) {
         TrajectoryInterpolator in(obj);
@@ -51,5 +57,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         exercise(bytes, options);
     } catch (const skylit::InputError&) {
     }
+#if defined(SKYLIT_FUZZ_ACMI_ZIP)
+    for (const bool deflate : {false, true}) {
+        const std::string zip = skylit::testing::zipOf("fuzz.txt.acmi", bytes, deflate);
+        TrajectoryLoadOptions small = options;
+        small.maxInflatedBytes = 1 + size % 4096 * 16;  // caps below and above the text's size
+        try {
+            exercise(zip, deflate ? options : small);
+        } catch (const skylit::InputError&) {
+        }
+    }
+#endif
     return 0;
 }

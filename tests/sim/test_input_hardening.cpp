@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
-#include <zip.h>
 
 #include <algorithm>
 #include <cmath>
@@ -23,6 +22,7 @@
 #include "sim/input_limits.h"
 #include "sim/time.h"
 #include "sim/trajectory.h"
+#include "zip_util.h"
 
 using namespace skylit::sim;
 namespace limits = skylit::limits;
@@ -56,29 +56,6 @@ std::string jsbsimCsv(const std::vector<std::string>& times) {
     for (std::size_t i = 0; i < times.size(); ++i)
         s += times[i] + ",47.0," + std::to_string(8.0 + 1e-5 * static_cast<double>(i)) + ",3000\n";
     return s;
-}
-
-// A ZIP archive (deflate) holding one entry, in memory.
-std::string zipOf(const std::string& entryName, const std::string& content) {
-    zip_error_t err;
-    zip_error_init(&err);
-    zip_source_t* out = zip_source_buffer_create(nullptr, 0, 0, &err);
-    zip_t* za = zip_open_from_source(out, ZIP_TRUNCATE, &err);
-    zip_source_keep(out);
-    zip_source_t* entry = zip_source_buffer(za, content.data(), content.size(), 0);
-    zip_int64_t idx = zip_file_add(za, entryName.c_str(), entry, ZIP_FL_OVERWRITE);
-    zip_set_file_compression(za, static_cast<zip_uint64_t>(idx), ZIP_CM_DEFLATE, 9);
-    zip_close(za);
-    zip_source_open(out);
-    zip_source_seek(out, 0, SEEK_END);
-    const zip_int64_t size = zip_source_tell(out);
-    zip_source_seek(out, 0, SEEK_SET);
-    std::string bytes(static_cast<std::size_t>(size), '\0');
-    zip_source_read(out, bytes.data(), static_cast<zip_uint64_t>(size));
-    zip_source_close(out);
-    zip_source_free(out);
-    zip_error_fini(&err);
-    return bytes;
 }
 
 std::filesystem::path tempPath(const std::string& name) {
@@ -251,7 +228,7 @@ TEST(TrajectoryHardening, ZipBombFailsNamingTheInflateLimit) {
     std::string text = "FileType=text/acmi/tacview\nFileVersion=2.2\n0,ReferenceTime=2020-01-01T00:00:00Z\n";
     text.append(std::size_t{3} << 20, '\n');  // 3 MiB of empty lines: deflates about 1000:1
     text += "#0\n1,T=1|2|300\n";
-    const std::string zip = zipOf("bomb.txt.acmi", text);
+    const std::string zip = skylit::testing::zipOf("bomb.txt.acmi", text);
     EXPECT_LT(zip.size(), 20'000u);
     TrajectoryLoadOptions o;
     o.maxInflatedBytes = std::size_t{1} << 20;

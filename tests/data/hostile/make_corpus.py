@@ -113,6 +113,11 @@ cases.append("\t".join(["obj-200k-corner-polygon", "0|2", "", "profile", "{src}/
                         "--frames", "1", "--out", "{dir}/out", "--set", "objects.0.model=" + f]))
 case("mesh-dev-zero", 2, "/dev/zero", "profile", "{src}/config/default.toml", "--frames", "1", "--out",
      "{dir}/out", "--set", "objects.0.model=/dev/zero")
+# Faces that exist but have no area: the mesh loads or is refused, and the governor's LOD
+# chain, built from it, must not meet an empty triangle list.
+f = write("collinear.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\nf 1 1 2\n")
+cases.append("\t".join(["mesh-collinear-governor", "0|2", "", "profile", "{src}/config/default.toml",
+                        "--frames", "2", "--governor", "--out", "{dir}/out", "--set", "objects.0.model=" + f]))
 mesh_case("mesh-escape-bytes", "esc.off", "OFF\n\x1b[2J\x1b]0;owned\x07\n", "esc.off")
 
 # --- scene files and --set
