@@ -1,19 +1,32 @@
-// Mesh import and export. OpenMesh's readers do the parsing, but they are lenient in ways
+// Mesh import and export. OpenMesh's readers do the parsing, but they trust their input
+// (they reserve what a header claims and loop on a failed stream) and are lenient in ways
 // that lose data silently (an OBJ "v nan 0 0" record is dropped, shifting every later
 // index; an OFF "inf" reads as 0; an OBJ vn record that fails to parse shifts the normals),
-// so text files are first scanned here for coordinates that are not finite floats, and
-// OBJ normals are taken from that scan. Faces are recorded as OpenMesh hands them to its
-// importer, before it drops or rewrites any, so degenerate and non-manifold faces can be
-// counted; the cleaned soup then goes through openmesh_bridge.h like every other mesh.
+// so the bytes are first read here under kMaxInputFileBytes and checked: OFF and PLY walk
+// their whole layout as OpenMesh will (mesh_layout.h), OBJ and STL are scanned for
+// coordinates that are not finite floats and for counts over the limits, and OBJ normals
+// are taken from that scan. OpenMesh then reads a private copy of exactly the checked
+// bytes, so a file changed meanwhile cannot reach it. Its readers are process-wide objects
+// that keep per-read state (the OFF reader's header flags, the PLY reader's element list),
+// so every OpenMesh IO call holds one process-wide mutex (openMeshIo below). Faces are
+// recorded as OpenMesh's reader hands them over, without OpenMesh's importer (whose
+// duplicate-corner test is quadratic in a polygon's corners), so degenerate and
+// non-manifold faces can be counted; the cleaned soup then goes through openmesh_bridge.h
+// like every other mesh. Every step is O(n log n) or better in the file's size.
 #include "scene/mesh_io.h"
 
 #include <OpenMesh/Core/IO/IOManager.hh>
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/IO/importer/ImporterT.hh>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
+#include <OpenMesh/Core/System/omstream.hh>
+
+#include <stdlib.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cstring>
 #include <charconv>
 #include <cmath>
@@ -21,6 +34,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <numbers>
 #include <optional>
 #include <sstream>
@@ -28,8 +42,11 @@
 
 #include <glm/geometric.hpp>
 
+#include "mesh_layout.h"
 #include "openmesh_bridge.h"
 #include "sim/error.h"
+#include "sim/input_file.h"
+#include "sim/input_limits.h"
 
 namespace skylit::scene {
 namespace {
@@ -67,18 +84,70 @@ struct TextScan {
     // Faces with fewer than three distinct vertices: OpenMesh's OBJ reader drops them
     // before its importer sees them, so only the scan can count them.
     std::size_t objFacesRepeated = 0;
+    // OBJ faces with three or more distinct corners, as OpenMesh's reader would hand them
+    // over (0-based vertex record indices, -1 or more for none), and the text OpenMesh is
+    // given instead of the file: the same lines without the face records, and without
+    // mtllib (skylit takes materials from the scene file, and the reader would open
+    // whatever path a mtllib line names).
+    std::vector<std::size_t> objFaceStart;
+    std::vector<int> objFaceCorners;
+    std::string objVerticesOnly;
 };
 
-std::string readAll(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) {
-        throw InputError(file.string(), 0, 0, std::string("cannot be opened for reading; ") +
-                                                  kExpected);
-    }
-    std::ostringstream s;
-    s << in.rdbuf();
-    return std::move(s).str();
+// OpenMesh's IOManager and its readers and writers are process-wide singletons, and the
+// readers keep per-read state between their header check and their read (OFFReader's
+// options_, PLYReader's element list). Every OpenMesh IO call in skylit holds this lock,
+// so that loads and saves on several threads (two embedded skylit::Scene objects) cannot
+// see each other's state. Only the OpenMesh call is serialised; the checks, the repair and
+// the normals run in parallel.
+std::mutex& openMeshIo() {
+    static std::mutex m;
+    return m;
 }
+
+// A private file holding exactly the checked bytes, for OpenMesh's readers, which take a
+// path (their stream entry points rely on state left by a path's header check). Removed
+// when it goes out of scope.
+class CheckedCopy {
+public:
+    CheckedCopy(std::string_view bytes, const std::string& ext, const std::string& name) {
+        std::string tmpl;
+        std::error_code ec;
+        const std::filesystem::path dir = std::filesystem::temp_directory_path(ec);
+        tmpl = ((ec ? std::filesystem::path("/tmp") : dir) / "skylit-mesh-XXXXXX").string() + ext;
+        const int fd = ::mkstemps(tmpl.data(), static_cast<int>(ext.size()));
+        if (fd < 0) {
+            const int e = errno;
+            throw InputError(name, 0, 0,
+                             "cannot make a private copy for the mesh reader in " + tmpl + ": " +
+                                 std::strerror(e) + "; set TMPDIR to a writable folder");
+        }
+        path_ = tmpl;
+        std::size_t done = 0;
+        while (done < bytes.size()) {
+            const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+            if (n < 0 && errno == EINTR) continue;
+            if (n <= 0) {
+                const int e = errno;
+                ::close(fd);
+                ::unlink(path_.c_str());
+                throw InputError(name, 0, 0,
+                                 "cannot write a private copy for the mesh reader: " +
+                                     std::string(std::strerror(e)) +
+                                     "; set TMPDIR to a writable folder");
+            }
+            done += static_cast<std::size_t>(n);
+        }
+        ::close(fd);
+    }
+    CheckedCopy(const CheckedCopy&) = delete;
+    CheckedCopy& operator=(const CheckedCopy&) = delete;
+    ~CheckedCopy() { ::unlink(path_.c_str()); }
+    const std::string& path() const { return path_; }
+
+private:
+    std::string path_;
+};
 
 struct Token {
     std::string_view text;
@@ -149,8 +218,13 @@ void forEachLine(std::string_view all, F&& f) {
 
 void scanObj(const std::filesystem::path& file, std::string_view all, TextScan& scan) {
     scan.text = true;
+    scan.objVerticesOnly.reserve(all.size());
     forEachLine(all, [&](long line, std::string_view text) {
         const auto tok = tokenize(text);
+        if (tok.empty() || (tok[0].text != "f" && tok[0].text != "mtllib")) {
+            scan.objVerticesOnly.append(text);
+        }
+        scan.objVerticesOnly.push_back('\n');
         if (tok.empty()) return true;
         if (tok[0].text == "v") {
             if (tok.size() < 4) {
@@ -162,6 +236,12 @@ void scanObj(const std::filesystem::path& file, std::string_view all, TextScan& 
                 finiteCoordinate(file, line, tok[i], "vertex coordinate");
             }
             ++scan.vertexRecords;
+            if (scan.vertexRecords > limits::kMaxMeshVertices) {
+                throw InputError(file.string(), line, 1,
+                                 "more vertices than the " +
+                                     limits::limitMessage("kMaxMeshVertices",
+                                                          limits::kMaxMeshVertices));
+            }
             scan.objNormalOfVertex.push_back(-1);
         } else if (tok[0].text == "vn") {
             glm::dvec3 n(std::numeric_limits<double>::quiet_NaN());
@@ -171,14 +251,63 @@ void scanObj(const std::filesystem::path& file, std::string_view all, TextScan& 
             scan.objNormals.push_back(n);
         } else if (tok[0].text == "f") {
             ++scan.objFaceRecords;
-            std::vector<std::string_view> distinct;
+            if (scan.objFaceRecords > limits::kMaxMeshFaces) {
+                throw InputError(file.string(), line, 1,
+                                 "more faces than the " +
+                                     limits::limitMessage("kMaxMeshFaces", limits::kMaxMeshFaces));
+            }
+            if (tok.size() - 1 > limits::kMaxPolygonCorners) {
+                throw InputError(file.string(), line, 1,
+                                 "a face of " + std::to_string(tok.size() - 1) +
+                                     " corners is over the " +
+                                     limits::limitMessage("kMaxPolygonCorners",
+                                                          limits::kMaxPolygonCorners));
+            }
+            // The corners as OpenMesh's OBJ reader takes them (the index before the first
+            // '/', negative counting back from the last vertex record, 1-based), repeats
+            // dropped keeping the first of each. The reader does the same with a search per
+            // corner, O(n^2) (a 200 000-corner face took minutes), so faces are taken from
+            // here and OpenMesh reads only the vertices; this costs O(n log n).
+            std::vector<std::pair<std::int64_t, std::size_t>> corners;  // (index, position)
+            corners.reserve(tok.size() - 1);
+            const auto verticesSoFar = static_cast<std::int64_t>(scan.vertexRecords);
             for (std::size_t i = 1; i < tok.size(); ++i) {
                 const std::string_view v = tok[i].text.substr(0, tok[i].text.find('/'));
-                if (std::find(distinct.begin(), distinct.end(), v) == distinct.end()) {
-                    distinct.push_back(v);
+                std::int64_t value = 0;
+                const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), value);
+                if (ec != std::errc() || end != v.data() + v.size() || value == 0 ||
+                    value > verticesSoFar || value < -verticesSoFar) {
+                    throw InputError(file.string(), line, tok[i].column,
+                                     "face corner '" + std::string(tok[i].text) +
+                                         "' does not name a vertex record before it; expected "
+                                         "v, v/t, v/t/n or v//n with v in 1.." +
+                                         std::to_string(verticesSoFar) + " or -1..-" +
+                                         std::to_string(verticesSoFar));
+                }
+                if (value < 0) value += verticesSoFar + 1;
+                corners.emplace_back(value - 1, i);
+            }
+            std::sort(corners.begin(), corners.end());
+            std::vector<std::size_t> firsts;  // positions of each index's first corner
+            for (std::size_t k = 0; k < corners.size(); ++k) {
+                if (k == 0 || corners[k].first != corners[k - 1].first) {
+                    firsts.push_back(corners[k].second);
                 }
             }
-            if (distinct.size() < 3) ++scan.objFacesRepeated;
+            if (firsts.size() < 3) {
+                ++scan.objFacesRepeated;
+            } else {
+                std::sort(firsts.begin(), firsts.end());
+                scan.objFaceStart.push_back(scan.objFaceCorners.size());
+                for (const std::size_t position : firsts) {
+                    const std::string_view v =
+                        tok[position].text.substr(0, tok[position].text.find('/'));
+                    std::int64_t value = 0;
+                    std::from_chars(v.data(), v.data() + v.size(), value);
+                    if (value < 0) value += verticesSoFar + 1;
+                    scan.objFaceCorners.push_back(static_cast<int>(value - 1));
+                }
+            }
             for (std::size_t i = 1; i < tok.size(); ++i) {
                 // v, v/t, v/t/n or v//n; negative indices count back from the last record.
                 const std::string_view t = tok[i].text;
@@ -212,106 +341,13 @@ void scanObj(const std::filesystem::path& file, std::string_view all, TextScan& 
     });
 }
 
-// OFF: a header keyword ending in "OFF", the counts "nv nf ne" (possibly on the same
-// line), then nv vertex lines. Comments (#) and blank lines are skipped as OpenMesh does.
+// OFF and PLY: the whole layout is checked as OpenMesh will read it (mesh_layout.h).
 void scanOff(const std::filesystem::path& file, std::string_view all, TextScan& scan) {
-    enum { Header, Counts, Vertices, Done } state = Header;
-    std::size_t remaining = 0;
-    forEachLine(all, [&](long line, std::string_view text) {
-        auto tok = tokenize(text);
-        if (tok.empty()) return true;
-        if (state == Header) {
-            const std::string_view key = tok[0].text;
-            if (key.size() < 3 || key.substr(key.size() - 3) != "OFF") return false;
-            for (const auto& t : tok) {
-                if (t.text == "BINARY") return false;
-            }
-            state = Counts;
-            tok.erase(tok.begin());
-            if (tok.empty()) return true;
-        }
-        if (state == Counts) {
-            std::size_t nv = 0;
-            const std::string_view s = tok[0].text;
-            if (std::from_chars(s.data(), s.data() + s.size(), nv).ec != std::errc()) {
-                return false;  // not a layout we follow; OpenMesh will judge it
-            }
-            scan.text = true;
-            scan.vertexRecords = nv;
-            remaining = nv;
-            state = remaining > 0 ? Vertices : Done;
-            return state != Done;
-        }
-        if (state == Vertices) {
-            if (tok.size() < 3) {
-                throw InputError(file.string(), line, 1,
-                                 "vertex line has " + std::to_string(tok.size()) +
-                                     " numbers; expected 'x y z'");
-            }
-            for (std::size_t i = 0; i < 3; ++i) {
-                finiteCoordinate(file, line, tok[i], "vertex coordinate");
-            }
-            if (--remaining == 0) state = Done;
-        }
-        return state != Done;
-    });
+    scan.vertexRecords = detail::checkOffLayout(file.string(), all).vertices;
 }
 
-// ASCII PLY: elements in header order, one line per record after end_header. Only the
-// vertex element's x, y and z properties are checked.
 void scanPly(const std::filesystem::path& file, std::string_view all, TextScan& scan) {
-    struct Element {
-        std::string name;
-        std::size_t count = 0;
-        std::vector<std::string> properties;
-    };
-    std::vector<Element> elements;
-    bool ascii = false, inHeader = true;
-    std::size_t element = 0, remaining = 0;
-    forEachLine(all, [&](long line, std::string_view text) {
-        const auto tok = tokenize(text);
-        if (inHeader) {
-            if (tok.empty()) return true;
-            if (tok[0].text == "format") {
-                ascii = tok.size() > 1 && tok[1].text == "ascii";
-                if (!ascii) return false;
-            } else if (tok[0].text == "element" && tok.size() >= 3) {
-                Element e;
-                e.name = tok[1].text;
-                std::from_chars(tok[2].text.data(), tok[2].text.data() + tok[2].text.size(),
-                                e.count);
-                elements.push_back(e);
-            } else if (tok[0].text == "property" && !elements.empty()) {
-                elements.back().properties.emplace_back(tok.back().text);
-            } else if (tok[0].text == "end_header") {
-                inHeader = false;
-                if (!ascii) return false;
-                scan.text = true;
-                while (element < elements.size() && elements[element].count == 0) ++element;
-                if (element < elements.size()) remaining = elements[element].count;
-            }
-            return true;
-        }
-        if (tok.empty()) return true;
-        if (element >= elements.size()) return false;
-        const Element& e = elements[element];
-        if (e.name == "vertex") {
-            if (scan.vertexRecords == 0) scan.vertexRecords = e.count;
-            for (std::size_t i = 0; i < e.properties.size() && i < tok.size(); ++i) {
-                const auto& p = e.properties[i];
-                if (p == "x" || p == "y" || p == "z") {
-                    finiteCoordinate(file, line, tok[i], "vertex coordinate");
-                }
-            }
-        }
-        if (--remaining == 0) {
-            ++element;
-            while (element < elements.size() && elements[element].count == 0) ++element;
-            if (element >= elements.size()) return false;
-            remaining = elements[element].count;
-        }
-        return true;
-    });
+    scan.vertexRecords = detail::checkPlyLayout(file.string(), all).vertices;
 }
 
 bool isBinaryStl(std::string_view all) {
@@ -327,6 +363,11 @@ void scanStl(const std::filesystem::path& file, std::string_view all, TextScan& 
         // (the facet vanishes), so check the fixed layout here: 84-byte head, then per
         // facet a normal, three vertices (float32 x 3 each) and two attribute bytes.
         const std::size_t facets = (all.size() - 84) / 50;
+        if (facets > limits::kMaxMeshFaces) {
+            throw InputError(file.string(), 0, 0,
+                             std::to_string(facets) + " facets is over the " +
+                                 limits::limitMessage("kMaxMeshFaces", limits::kMaxMeshFaces));
+        }
         for (std::size_t f = 0; f < facets; ++f) {
             for (std::size_t k = 0; k < 9; ++k) {
                 float x = 0.0f;
@@ -342,10 +383,20 @@ void scanStl(const std::filesystem::path& file, std::string_view all, TextScan& 
         }
         return;
     }
-    if (all.substr(0, 5) != "solid") return;
+    // OpenMesh reads every STL whose size does not match a binary one as text, with or
+    // without the "solid" keyword, so every such file gets the text scan.
     scan.text = true;
+    std::size_t facets = 0;
     forEachLine(all, [&](long line, std::string_view text) {
         const auto tok = tokenize(text);
+        if (text.find("outer") != std::string_view::npos ||
+            text.find("OUTER") != std::string_view::npos) {
+            if (++facets > limits::kMaxMeshFaces) {
+                throw InputError(file.string(), line, 1,
+                                 "more facets than the " +
+                                     limits::limitMessage("kMaxMeshFaces", limits::kMaxMeshFaces));
+            }
+        }
         if (!tok.empty() && tok[0].text == "vertex") {
             if (tok.size() != 4) {
                 throw InputError(file.string(), line, tok[0].column,
@@ -367,9 +418,11 @@ struct PolyTraits : public OpenMesh::DefaultTraits {
 };
 using OmPolyMesh = OpenMesh::PolyMesh_ArrayKernelT<PolyTraits>;
 
-// Records every face as the reader hands it over, before ImporterT drops faces with a
-// repeated vertex or rewrites non-manifold ones, so both can be counted; then lets the
-// base class do what it does, because the readers use what it returns.
+// Records every face as the reader hands it over, so that faces with a repeated vertex
+// and non-manifold ones can be counted, and adds none to OpenMesh's mesh: buildOmMesh
+// builds the mesh from the recorded corners, and ImporterT::add_face would cost O(n^2) in
+// a polygon's corners (it compares every pair). The readers take the invalid handle it
+// returns as "face not added" and skip per-face attributes, which skylit does not read.
 class RecordingImporter : public OpenMesh::IO::ImporterT<OmPolyMesh> {
 public:
     using Base = OpenMesh::IO::ImporterT<OmPolyMesh>;
@@ -377,8 +430,7 @@ public:
     using Base::add_vertex;
     explicit RecordingImporter(OmPolyMesh& mesh) : Base(mesh) {}
 
-    // Readers add vertices through all three; ImporterT's own copies for non-manifold
-    // faces bypass them and may sit between records (STL), so record indices.
+    // Readers add vertices through all three; record indices.
     OpenMesh::VertexHandle add_vertex(const OpenMesh::Vec3f& p) override {
         return record(Base::add_vertex(p));
     }
@@ -389,7 +441,7 @@ public:
     OpenMesh::FaceHandle add_face(const VHandles& corners) override {
         faceStart.push_back(faceCorners.size());
         for (const auto& vh : corners) faceCorners.push_back(vh.idx());
-        return Base::add_face(corners);
+        return OpenMesh::FaceHandle();
     }
 
     std::vector<int> recordVertex;  // OpenMesh index of each vertex record, in file order
@@ -405,18 +457,14 @@ private:
 
 }  // namespace
 
-TriangleMesh loadMesh(const std::filesystem::path& file, const MeshImportOptions& options,
-                      MeshImportReport* reportOut) {
+namespace {
+
+// loadMesh and loadMeshFromMemory after the bytes are in hand: checks, then OpenMesh on a
+// private copy of exactly these bytes, then repair and normals.
+TriangleMesh loadCheckedBytes(const std::string& all, const std::filesystem::path& file,
+                              Format format, const MeshImportOptions& options,
+                              MeshImportReport* reportOut) {
     const std::string name = file.string();
-    const Format format = formatOf(file);
-    std::error_code ec;
-    if (!std::filesystem::exists(file, ec)) {
-        throw InputError(name, 0, 0, std::string("does not exist; ") + kExpected);
-    }
-    if (!std::filesystem::is_regular_file(file, ec)) {
-        throw InputError(name, 0, 0, std::string("is not a regular file; ") + kExpected);
-    }
-    const std::string all = readAll(file);
     if (all.find_first_not_of(" \t\r\n") == std::string::npos) {
         throw InputError(name, 0, 0, std::string("is empty; ") + kExpected);
     }
@@ -438,15 +486,37 @@ TriangleMesh loadMesh(const std::filesystem::path& file, const MeshImportOptions
     poly.request_vertex_normals();
     RecordingImporter importer(poly);
     OpenMesh::IO::Options opt = OpenMesh::IO::Options::VertexNormal;
-    importer.prepare();
-    const bool ok = OpenMesh::IO::IOManager().read(name, importer, opt);
-    importer.finish();
+    bool ok = false;
+    {
+        std::string ext = file.extension().string();
+        std::transform(ext.begin(), ext.end(), ext.begin(),
+                       [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        const CheckedCopy copy(format == Format::Obj ? scan.objVerticesOnly : all, ext, name);
+        const std::lock_guard<std::mutex> lock(openMeshIo());
+        // OpenMesh reports on its own streams (faces it "could not add", which here is
+        // every face, unsupported header entries); a library must not write to the host's
+        // stderr, and what matters is reported by the checks and the report instead.
+        const bool errWasOn = ::omerr().is_enabled(), logWasOn = ::omlog().is_enabled();
+        ::omerr().disable();
+        ::omlog().disable();
+        importer.prepare();
+        ok = OpenMesh::IO::IOManager().read(copy.path(), importer, opt);
+        importer.finish();
+        if (errWasOn) ::omerr().enable();
+        if (logWasOn) ::omlog().enable();
+    }
     if (!ok) {
         throw InputError(name, 0, 0,
                          std::string("OpenMesh could not parse it; ") + kExpected +
                              " in a layout its readers accept");
     }
 
+    if (format == Format::Obj) {
+        // OpenMesh read the vertices only; the faces come from the scan, indexed by
+        // vertex record, which for OBJ is also the OpenMesh index.
+        importer.faceStart = std::move(scan.objFaceStart);
+        importer.faceCorners = std::move(scan.objFaceCorners);
+    }
     MeshImportReport report;
     report.verticesRead = importer.recordVertex.size();
     report.facesRead = importer.faceStart.size() + scan.objFacesRepeated;
@@ -463,8 +533,7 @@ TriangleMesh loadMesh(const std::filesystem::path& file, const MeshImportOptions
                              " vertices but no faces; expected a polygon or triangle mesh");
     }
 
-    // Positions of the records (not of the copies ImporterT appends for non-manifold
-    // faces: those are rebuilt by buildOmMesh from the recorded faces).
+    // Positions of the records (non-manifold faces get their copies in buildOmMesh).
     TriangleSoup soup;
     soup.positions.reserve(importer.recordVertex.size());
     std::vector<int> recordOfOm(poly.n_vertices(), -1);
@@ -552,6 +621,34 @@ TriangleMesh loadMesh(const std::filesystem::path& file, const MeshImportOptions
     return out;
 }
 
+}  // namespace
+
+TriangleMesh loadMesh(const std::filesystem::path& file, const MeshImportOptions& options,
+                      MeshImportReport* reportOut) {
+    const std::string name = file.string();
+    const Format format = formatOf(file);
+    std::error_code ec;
+    if (!std::filesystem::exists(file, ec)) {
+        throw InputError(name, 0, 0, std::string("does not exist; ") + kExpected);
+    }
+    // Refuses a directory, a device (/dev/zero) or a FIFO before a byte is read.
+    const std::string all =
+        sim::readInputFile(file, limits::kMaxInputFileBytes, "kMaxInputFileBytes", kExpected);
+    return loadCheckedBytes(all, file, format, options, reportOut);
+}
+
+TriangleMesh loadMeshFromMemory(std::string_view bytes, const std::string& name,
+                                const MeshImportOptions& options, MeshImportReport* reportOut) {
+    const Format format = formatOf(name);
+    if (bytes.size() > limits::kMaxInputFileBytes) {
+        throw InputError(name, 0, 0,
+                         "is " + std::to_string(bytes.size()) + " bytes, over the " +
+                             limits::limitMessage("kMaxInputFileBytes",
+                                                  limits::kMaxInputFileBytes));
+    }
+    return loadCheckedBytes(std::string(bytes), name, format, options, reportOut);
+}
+
 TriangleMesh weldAndComputeNormals(const TriangleMesh& mesh, double creaseAngleDeg,
                                    MeshImportReport* reportOut) {
     SKYLIT_CHECK(creaseAngleDeg >= 0.0 && creaseAngleDeg <= 180.0);
@@ -621,7 +718,12 @@ void saveMesh(const TriangleMesh& mesh, const std::filesystem::path& file) {
     OpenMesh::IO::Options opt;
     if (format == Format::Ply || format == Format::Stl) opt += OpenMesh::IO::Options::Binary;
     // 9 significant digits read back every float exactly (the points are floats widened).
-    if (!OpenMesh::IO::write_mesh(om, file.string(), opt, 9)) {
+    bool written = false;
+    {
+        const std::lock_guard<std::mutex> lock(openMeshIo());
+        written = OpenMesh::IO::write_mesh(om, file.string(), opt, 9);
+    }
+    if (!written) {
         throw InputError(file.string(), 0, 0, "OpenMesh could not write it");
     }
 }
@@ -778,6 +880,7 @@ TriangleMesh omToTriangleMesh(const OmMesh& mesh, double creaseAngleDeg,
     std::vector<std::uint32_t> cornerVertex(mesh.n_halfedges(), 0);
     std::vector<OpenMesh::HalfedgeHandle> around;
     std::vector<int> parent;
+    std::vector<std::pair<int, int>> faceSlot;  // (face index, position in around), sorted
     std::vector<glm::dvec3> groupSum;
     std::vector<int> groupOut;
     for (const auto v : mesh.vertices()) {
@@ -793,16 +896,22 @@ TriangleMesh omToTriangleMesh(const OmMesh& mesh, double creaseAngleDeg,
         if (vertexNormals == nullptr) {
             // Join faces across each smooth edge around v. The faces on either side of
             // outgoing edge around[i] are face(around[i]) and face(opposite(around[i])),
-            // the latter being the face of some around[j].
+            // the latter being the face of some around[j], found by binary search so that
+            // a vertex of valence n costs O(n log n) (the centre of a fanned 200 000-gon).
+            faceSlot.clear();
+            for (std::size_t j = 0; j < n; ++j) {
+                faceSlot.emplace_back(mesh.face_handle(around[j]).idx(), static_cast<int>(j));
+            }
+            std::sort(faceSlot.begin(), faceSlot.end());
             for (std::size_t i = 0; i < n; ++i) {
                 const auto e = mesh.edge_handle(around[i]);
                 if (mesh.is_boundary(e) || crease[static_cast<std::size_t>(e.idx())]) continue;
-                const auto other = mesh.face_handle(mesh.opposite_halfedge_handle(around[i]));
-                for (std::size_t j = 0; j < n; ++j) {
-                    if (mesh.face_handle(around[j]) == other) {
-                        parent[static_cast<std::size_t>(findRoot(parent, static_cast<int>(i)))] =
-                            findRoot(parent, static_cast<int>(j));
-                    }
+                const int other = mesh.face_handle(mesh.opposite_halfedge_handle(around[i])).idx();
+                for (auto it = std::lower_bound(faceSlot.begin(), faceSlot.end(),
+                                                std::make_pair(other, -1));
+                     it != faceSlot.end() && it->first == other; ++it) {
+                    parent[static_cast<std::size_t>(findRoot(parent, static_cast<int>(i)))] =
+                        findRoot(parent, it->second);
                 }
             }
         }

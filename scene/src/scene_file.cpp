@@ -5,10 +5,16 @@
 // error carries the toml++ source region of the offending node. Overrides are parsed as
 // TOML documents of their own ("a.b.c = value", named "--set a.b.c=value") and merged
 // into the file's tree before the check, so their nodes carry their own source and an
-// error in one names it.
+// error in one names it. Before toml++ sees any text (file or override), a linear scan
+// bounds its nesting by kMaxTomlDepth (toml++ recurses per level and a 300 000-deep key
+// overflows the stack), and the file is read with readInputFile under kMaxSceneFileBytes,
+// so a device or a directory is refused before it is read. After the check no setting is
+// outside a documented range: object counts are bounded by kMaxSceneObjects, and the run
+// (frames over the frame rate, times the time rate) ends within the years Instant holds.
 #include "scene/scene_file.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -19,6 +25,8 @@
 #include <toml++/toml.h>
 
 #include "sim/error.h"
+#include "sim/input_file.h"
+#include "sim/input_limits.h"
 
 namespace skylit::scene {
 
@@ -61,6 +69,139 @@ std::size_t editDistance(std::string_view a, std::string_view b) {
 namespace {
 
 constexpr std::string_view kOverridePrefix = "--set ";
+
+// Refuses TOML nested deeper than kMaxTomlDepth, before toml++ parses it: its parser
+// recurses once per level of arrays, inline tables and dotted keys, so depth is stack. The
+// scan is linear and follows TOML's lexical structure just far enough: strings (basic,
+// literal, both multi-line) and comments are skipped, brackets and braces of values are
+// counted across lines, and the dots of each key (table headers included) are counted up
+// to its '='. A key's depth is the enclosing table header's, plus its own dots, plus the
+// open brackets and braces around it; any depth over the limit is an InputError at the
+// line where it is reached. Malformed text is left for toml++ to report.
+void checkNesting(std::string_view text, const std::string& name) {
+    const int limit = limits::kMaxTomlDepth;
+    long line = 1;
+    std::size_t lineStart = 0;
+    std::vector<char> open;      // '[' or '{' of values
+    std::vector<int> savedDots;  // the key dots outside each of them
+    int outerDots = 0;           // their sum
+    int headerDepth = 0;         // levels of the last [table] header
+    int keyDots = 0;
+    bool expectKey = true;   // at a statement's start, or after '{' or ',' in an inline table
+    bool inKey = false;
+    auto fail = [&](std::size_t at, int depth) {
+        const bool isOverride = name.rfind(kOverridePrefix, 0) == 0;
+        throw InputError(name, isOverride ? 0 : line, isOverride ? 0 : static_cast<long>(at - lineStart + 1),
+                         "nesting " + std::to_string(depth) + " deep (tables, arrays, inline tables and dotted keys) is over the " +
+                             limits::limitMessage("kMaxTomlDepth", static_cast<std::uint64_t>(limit)));
+    };
+    auto depthNow = [&] { return headerDepth + outerDots + static_cast<int>(open.size()) + keyDots + 1; };
+    // Skips a string starting at i (at its quote); returns the index after it.
+    auto skipString = [&](std::size_t i) {
+        const char q = text[i];
+        const bool multi = text.substr(i, 3) == std::string_view(q == '"' ? "\"\"\"" : "'''");
+        std::size_t j = i + (multi ? 3 : 1);
+        while (j < text.size()) {
+            const char c = text[j];
+            if (c == '\\' && q == '"') {
+                j += 2;
+                continue;
+            }
+            if (c == '\n') {
+                if (!multi) return j;  // unterminated: toml++ reports it
+                ++line;
+                lineStart = j + 1;
+            }
+            if (c == q) {
+                if (!multi) return j + 1;
+                if (text.substr(j, 3) == std::string_view(q == '"' ? "\"\"\"" : "'''")) {
+                    j += 3;
+                    while (j < text.size() && text[j] == q) ++j;  // up to two quotes end the content
+                    return j;
+                }
+            }
+            ++j;
+        }
+        return j;
+    };
+    std::size_t i = 0;
+    while (i < text.size()) {
+        const char c = text[i];
+        if (c == '\n') {
+            ++line;
+            lineStart = i + 1;
+            if (open.empty()) {
+                expectKey = true;
+                inKey = false;
+                keyDots = 0;
+                outerDots = 0;
+                savedDots.clear();
+            }
+            ++i;
+            continue;
+        }
+        if (c == ' ' || c == '\t' || c == '\r') {
+            ++i;
+            continue;
+        }
+        if (c == '#') {
+            while (i < text.size() && text[i] != '\n') ++i;
+            continue;
+        }
+        if (expectKey && open.empty() && c == '[') {
+            // A table header: [a.b] or [[a.b]].
+            std::size_t j = i + 1;
+            if (j < text.size() && text[j] == '[') ++j;
+            int dots = 0;
+            while (j < text.size() && text[j] != ']' && text[j] != '\n') {
+                if (text[j] == '"' || text[j] == '\'') {
+                    j = skipString(j);
+                    continue;
+                }
+                if (text[j] == '.' && ++dots + 1 > limit) fail(j, dots + 1);
+                ++j;
+            }
+            headerDepth = dots + (text.substr(i, 2) == "[[" ? 2 : 1);
+            expectKey = false;
+            i = j;
+            while (i < text.size() && text[i] == ']') ++i;
+            continue;
+        }
+        if (c == '"' || c == '\'') {
+            if (expectKey) inKey = true, expectKey = false;
+            i = skipString(i);
+            continue;
+        }
+        if (expectKey) inKey = true, expectKey = false;
+        if (inKey) {
+            if (c == '.') {
+                ++keyDots;
+                if (depthNow() > limit) fail(i, depthNow());
+            } else if (c == '=') {
+                inKey = false;
+            }
+            ++i;
+            continue;
+        }
+        if (c == '[' || c == '{') {
+            open.push_back(c);
+            savedDots.push_back(keyDots);
+            outerDots += keyDots;
+            keyDots = 0;
+            if (depthNow() > limit) fail(i, depthNow());
+            if (c == '{') expectKey = true;
+        } else if ((c == ']' || c == '}') && !open.empty()) {
+            open.pop_back();
+            outerDots -= savedDots.back();
+            savedDots.pop_back();
+            keyDots = 0;
+        } else if (c == ',' && !open.empty() && open.back() == '{') {
+            expectKey = true;
+            keyDots = 0;
+        }
+        ++i;
+    }
+}
 
 // The nearest candidate, if it is close enough to be a likely typo: within a third of the
 // word's length (at least 2 edits), so "radius" suggests "radius_m" but "zzz" suggests nothing.
@@ -426,10 +567,13 @@ void mergeNode(toml::table& parent, const toml::key& k, toml::node& v, const std
         // objects.2.count: a numbered key indexes an array of tables.
         toml::array& arr = *existing->as_array();
         for (auto&& [ik, iv] : *v.as_table()) {
-            const std::string& idx = std::string(ik.str());
+            const std::string idx(ik.str());
             std::size_t pos = 0;
-            bool digits = !idx.empty() && std::all_of(idx.begin(), idx.end(), [](char c) { return c >= '0' && c <= '9'; });
-            if (digits) pos = std::stoul(idx);
+            // An index too large for size_t is simply out of range (it was std::stoul's
+            // out_of_range, an internal error).
+            const auto [end, ec] = std::from_chars(idx.data(), idx.data() + idx.size(), pos);
+            const bool digits = !idx.empty() && idx[0] != '-' && idx[0] != '+' && ec == std::errc() &&
+                                end == idx.data() + idx.size();
             if (!digits || pos >= arr.size()) {
                 throw InputError(name, 0, 0, "'" + std::string(k.str()) + "' is an array of " + std::to_string(arr.size()) +
                                                  "; expected an index in [0, " + std::to_string(arr.size()) +
@@ -459,6 +603,7 @@ void applyOverride(toml::table& root, const std::string& text) {
         throw InputError(name, 0, 0, "expected section.key=value");
     }
     const std::string key = text.substr(0, eq), value = text.substr(eq + 1);
+    checkNesting(key + " = " + value, name);
     toml::table parsed;
     try {
         parsed = toml::parse(key + " = " + value, name);
@@ -560,7 +705,7 @@ SceneConfig check(const toml::table& root, const std::string& file, const std::f
         cfg.output.width = r.integer("width", cfg.output.width, 1, kMaxOutputPx);
         cfg.output.height = r.integer("height", cfg.output.height, 1, kMaxOutputPx);
         cfg.output.frames = r.integer("frames", cfg.output.frames, 1, 10000000);
-        cfg.output.frameRateHz = r.number("frame_rate_hz", cfg.output.frameRateHz, openLo(0.0, 1000.0, "Hz"));
+        cfg.output.frameRateHz = r.number("frame_rate_hz", cfg.output.frameRateHz, closed(limits::kMinFrameRateHz, limits::kMaxFrameRateHz, "Hz"));
         r.finish();
     }
     if (const toml::table* t = top.table("budget")) {
@@ -572,7 +717,12 @@ SceneConfig check(const toml::table& root, const std::string& file, const std::f
     const toml::node& objs = top.required("objects", "one or more [[objects]] tables");
     auto* arr = objs.as_array();
     if (!arr || !arr->is_array_of_tables() || arr->empty()) top.wrongType(objs, "objects", "one or more [[objects]] tables");
+    if (arr->size() > limits::kMaxSceneObjectGroups) {
+        top.fail(objs, "objects: " + std::to_string(arr->size()) + " [[objects]] groups is over the " +
+                           limits::limitMessage("kMaxSceneObjectGroups", limits::kMaxSceneObjectGroups));
+    }
     std::set<std::string> names;
+    std::uint64_t totalObjects = 0;
     for (std::size_t i = 0; i < arr->size(); ++i) {
         const toml::table& ot = *arr->get(i)->as_table();
         TableReader r(ot, "objects[" + std::to_string(i) + "]", file);
@@ -604,7 +754,14 @@ SceneConfig check(const toml::table& root, const std::string& file, const std::f
                 r.wrongType(*mn, "material", "a material name or an inline table");
             }
         }
-        o.count = r.integer("count", 1, 1, 100000);
+        o.count = r.integer("count", 1, 1, static_cast<int>(limits::kMaxObjectsPerGroup));
+        totalObjects += static_cast<std::uint64_t>(o.count);
+        if (totalObjects > limits::kMaxSceneObjects) {
+            const toml::node* cn = r.find("count");
+            failAt(cn ? cn->source() : ot.source(), file,
+                   r.keyPath("count") + ": the groups so far place " + std::to_string(totalObjects) +
+                       " objects, over the " + limits::limitMessage("kMaxSceneObjects", limits::kMaxSceneObjects));
+        }
         o.offsetEnuM = r.vec3("offset_enu_m", glm::dvec3(0.0), closed(-1e6, 1e6, "metres"));
         o.offsetStepEnuM = r.vec3("offset_step_enu_m", glm::dvec3(0.0), closed(-1e6, 1e6, "metres"));
         const toml::table* mt = r.table("motion");
@@ -653,6 +810,19 @@ SceneConfig check(const toml::table& root, const std::string& file, const std::f
     if (cfg.sky.nightElevationDeg >= cfg.sky.dayElevationDeg) {
         top.failHere("sky: night_elevation_deg must be below day_elevation_deg");
     }
+    // The headless run covers frames / frame_rate_hz virtual seconds, time.rate simulated
+    // seconds each; the last frame's instant must be one Instant holds (up to kLastYear).
+    const double runS = static_cast<double>(cfg.output.frames) / cfg.output.frameRateHz * cfg.time.rate;
+    const sim::Instant lastInstant = sim::Instant::fromUtc(limits::kLastYear, 12, 31, 23, 59, 59.0);
+    if (runS > lastInstant.secondsSince(cfg.time.startUtc)) {
+        const toml::node* n = root.at_path("output.frames").node();
+        failAt(n ? n->source() : root.source(), file,
+               "output: " + std::to_string(cfg.output.frames) + " frames at " + formatNumber(cfg.output.frameRateHz) +
+                   " Hz and time.rate " + formatNumber(cfg.time.rate) + " cover " + formatNumber(runS) +
+                   " simulated seconds, ending after " + std::to_string(limits::kLastYear) +
+                   "; expected a run that ends by the end of " + std::to_string(limits::kLastYear) +
+                   " (fewer frames, a higher frame rate or a lower time.rate)");
+    }
     return cfg;
 }
 
@@ -660,6 +830,7 @@ SceneConfig check(const toml::table& root, const std::string& file, const std::f
 
 SceneConfig parseSceneText(std::string_view text, const std::string& name, const std::filesystem::path& baseDir,
                            const std::vector<std::string>& overrides) {
+    checkNesting(text, name);
     toml::table root;
     try {
         root = toml::parse(text, name);
@@ -671,11 +842,9 @@ SceneConfig parseSceneText(std::string_view text, const std::string& name, const
 }
 
 SceneConfig loadSceneFile(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path.string(), 0, 0, "cannot open the scene file; expected a readable TOML file");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return parseSceneText(ss.str(), path.string(), path.parent_path(), overrides);
+    const std::string text =
+        sim::readInputFile(path, limits::kMaxSceneFileBytes, "kMaxSceneFileBytes", "a readable TOML scene file");
+    return parseSceneText(text, path.string(), path.parent_path(), overrides);
 }
 
 }  // namespace skylit::scene

@@ -244,14 +244,15 @@ TEST(LoadMesh, MissingEmptyOrFacelessFilesSayWhatWasExpected) {
 
 TEST(LoadMesh, VerticesOpenMeshSkipsSilentlyAreAnError) {
     // OpenMesh 9's OFF reader returns success with no vertices when a comment follows the
-    // header; the scan's record count catches it rather than loading an empty mesh.
-    expectInputError(kData / "off_comment.off", 0, "OpenMesh read 0 of 8 vertex records");
+    // header; the layout check refuses the comment where the counts should be, with its line.
+    expectInputError(kData / "off_comment.off", 2,
+                     "the vertex count '#' is not an unsigned integer");
 }
 
 TEST(LoadMesh, FaceIndexOutOfRangeIsAnError) {
     const fs::path file = tempDir() / "out_of_range.off";
     std::ofstream(file) << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n";
-    expectInputError(file, 0, "refers to a vertex that does not exist");
+    expectInputError(file, 6, "refers to a vertex that does not exist");
 }
 
 }  // namespace

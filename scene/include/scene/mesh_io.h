@@ -4,12 +4,19 @@
 // non-manifold re-attached on duplicated vertices, and normals computed (or repaired) and
 // split at creases, so that the result is a TriangleMesh (mesh.h) with one normal per
 // vertex. Everything it changed is counted in a MeshImportReport. What it refuses — a
-// missing, unreadable or empty file, a NaN or infinite coordinate — is an InputError that
-// names the file (and the line, for text formats). OpenMesh stays behind this header.
+// missing, unreadable or empty file, a path that is not a regular file, a NaN or infinite
+// coordinate, a count over its limit in docs/limits.md or over what the file can hold — is
+// an InputError that names the file (and the line, for text formats). Time and memory are
+// O(n log n) in the file's size for any input. Safe to call from several threads at once:
+// OpenMesh's reader and writer objects are process-wide, so skylit serialises its calls
+// into them behind one mutex (the rest of a load runs in parallel). OpenMesh stays behind
+// this header.
 #pragma once
 
 #include <cstddef>
 #include <filesystem>
+#include <string>
+#include <string_view>
 
 #include "scene/mesh.h"
 
@@ -59,6 +66,13 @@ struct MeshImportReport {
 // file, an unknown extension, a face index out of range, or a non-finite coordinate.
 TriangleMesh loadMesh(const std::filesystem::path& file, const MeshImportOptions& options = {},
                       MeshImportReport* report = nullptr);
+
+// The same for a file's bytes in memory: `name` gives the format by its extension and names
+// the input in messages. (OpenMesh reads from a path, so the bytes go through a private
+// temporary file.)
+TriangleMesh loadMeshFromMemory(std::string_view bytes, const std::string& name,
+                                const MeshImportOptions& options = {},
+                                MeshImportReport* report = nullptr);
 
 // Writes a mesh; the format is chosen by extension. OBJ carries the split normals exactly
 // (positions welded where equal, one vn per vertex, f v//vn), written with 9 significant

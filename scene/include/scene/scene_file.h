@@ -120,7 +120,7 @@ struct ObjectConfig {
     double scale = 1.0;            // model units to metres, (0, 1e6]
     Material material;
     MotionConfig motion;
-    int count = 1;                 // [1, 100000]
+    int count = 1;                 // [1, limits::kMaxObjectsPerGroup]
     glm::dvec3 offsetEnuM{0.0};
     glm::dvec3 offsetStepEnuM{0.0};
     double phaseStepDeg = 0.0;     // set to 360 / count by the loader when not given
@@ -153,7 +153,7 @@ struct OutputConfig {
     int width = 1280;      // [1, kMaxOutputPx]
     int height = 720;      // [1, kMaxOutputPx]
     int frames = 600;      // [1, 10^7]
-    double frameRateHz = 60.0;  // virtual clock rate of the headless run, (0, 1000]
+    double frameRateHz = 60.0;  // virtual clock rate of the headless run, [1, 1000] (limits::kMin/kMaxFrameRateHz)
 };
 
 struct SceneConfig {

@@ -52,6 +52,14 @@ inline constexpr int kMaxTomlDepth = 64;
 // fits in memory (about 1 KB each).
 inline constexpr std::uint64_t kMaxSceneObjects = 10'000'000;
 inline constexpr std::size_t kMaxSceneObjectGroups = 100'000;
+// Copies one [[objects]] group may make (its count): a group is one formation or one
+// stream of traffic; a whole airspace takes several groups.
+inline constexpr std::size_t kMaxObjectsPerGroup = 100'000;
+// Headless frame rate (output.frame_rate_hz). Below 1 Hz a run is no animation (a
+// time-lapse raises time.rate instead); above 1 kHz no display or video can show the
+// frames. A run must also end by kLastYear: frames / rate * time.rate is checked.
+inline constexpr double kMinFrameRateHz = 1.0;
+inline constexpr double kMaxFrameRateHz = 1000.0;
 
 // Plausible physical ranges; outside them a sample is dropped and counted as
 // invalid_fix. Heights: the Dead Sea shore is -430 m, a recorded pressure altitude
@@ -85,6 +93,9 @@ inline constexpr LimitEntry kAllLimits[] = {
     {"kMaxTomlDepth", static_cast<double>(kMaxTomlDepth)},
     {"kMaxSceneObjects", static_cast<double>(kMaxSceneObjects)},
     {"kMaxSceneObjectGroups", static_cast<double>(kMaxSceneObjectGroups)},
+    {"kMaxObjectsPerGroup", static_cast<double>(kMaxObjectsPerGroup)},
+    {"kMinFrameRateHz", kMinFrameRateHz},
+    {"kMaxFrameRateHz", kMaxFrameRateHz},
     {"kMinPlausibleHeightM", kMinPlausibleHeightM},
     {"kMaxPlausibleHeightM", kMaxPlausibleHeightM},
     {"kMaxPlausibleSpeedMps", kMaxPlausibleSpeedMps},
