@@ -1,6 +1,7 @@
-# libFuzzer targets for the trajectory loaders and the native-FDM packet parser: a separate, small CMake project (so the
-# main build is untouched) that builds skylit_sim with clang, ASan and UBSan, and one
-# fuzz_<loader> executable per loader. Off unless SKYLIT_FUZZ=ON; tests/fuzz/run.sh
+# libFuzzer targets for the trajectory loaders, the native-FDM packet parser, the mesh
+# loaders and scene files: a separate, small CMake project (so the main build is untouched)
+# that builds skylit_sim and skylit_scene with clang, ASan and UBSan (every UBSan report is
+# fatal, so undefined behaviour fails a run), and one fuzz_<target> executable per input. Off unless SKYLIT_FUZZ=ON; tests/fuzz/run.sh
 # configures, builds and runs them. Needs clang (14 is what the project installs).
 cmake_minimum_required(VERSION 3.25)
 project(skylit_fuzz LANGUAGES CXX)
@@ -19,11 +20,15 @@ list(APPEND CMAKE_MODULE_PATH "${SKYLIT_ROOT}/cmake" "/usr/share/cmake/geographi
 include(SkylitWarnings)
 find_package(glm CONFIG REQUIRED)
 find_package(GeographicLib REQUIRED)
+find_package(OpenMesh CONFIG REQUIRED)
+find_package(tomlplusplus CONFIG REQUIRED)
 # Instrument everything, including the library under test; link libFuzzer's main only
 # into the targets.
-add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
-add_link_options(-fsanitize=address,undefined)
+add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                    -fno-omit-frame-pointer -g)
+add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 add_subdirectory(${SKYLIT_ROOT}/sim sim)
+add_subdirectory(${SKYLIT_ROOT}/scene scene)
 foreach(loader acmi acmi_zip igc gpx csv detect)
   add_executable(fuzz_${loader} fuzz_trajectory.cpp)
   string(TOUPPER ${loader} upper)
@@ -37,3 +42,16 @@ add_executable(fuzz_net_fdm fuzz_net_fdm.cpp)
 target_link_libraries(fuzz_net_fdm PRIVATE skylit::sim)
 target_link_options(fuzz_net_fdm PRIVATE -fsanitize=fuzzer)
 skylit_target_defaults(fuzz_net_fdm)
+# The mesh loaders, one target per format (the bytes are loaded under a name with that
+# extension), and scene files with --set overrides.
+foreach(format obj off ply stl)
+  add_executable(fuzz_mesh_${format} fuzz_mesh.cpp)
+  target_compile_definitions(fuzz_mesh_${format} PRIVATE SKYLIT_FUZZ_MESH_EXT=".${format}")
+  target_link_libraries(fuzz_mesh_${format} PRIVATE skylit::scene)
+  target_link_options(fuzz_mesh_${format} PRIVATE -fsanitize=fuzzer)
+  skylit_target_defaults(fuzz_mesh_${format})
+endforeach()
+add_executable(fuzz_scene fuzz_scene.cpp)
+target_link_libraries(fuzz_scene PRIVATE skylit::scene)
+target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer)
+skylit_target_defaults(fuzz_scene)

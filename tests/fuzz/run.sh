@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Builds the trajectory fuzz targets with clang (libFuzzer + ASan + UBSan) and runs each
-# for a short fixed time, seeded with the real recordings. CI calls it as is (30 s per
+# Builds the fuzz targets with clang (libFuzzer + ASan + UBSan, UBSan fatal) and runs each
+# for a short fixed time, seeded with the real recordings, the repository's meshes
+# (models/, tests/data/meshes/, plus binary PLY, OFF and STL made here) and scene files
+# (config/*.toml, some with --set overrides in front). CI calls it as is (30 s per
 # target); a longer run is FUZZ_SECONDS=3600 tests/fuzz/run.sh, or one target by name:
 # tests/fuzz/run.sh igc. Crashes are written to build-fuzz/artifacts/ and fail the script.
 # The mutation seed is fixed (FUZZ_SEED, default 1) so a run can be repeated.
@@ -13,7 +15,7 @@ build="${FUZZ_BUILD_DIR:-$root/build-fuzz}"
 seconds="${FUZZ_SECONDS:-30}"
 jobs="${FUZZ_JOBS:-2}"
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(acmi acmi_zip igc gpx csv detect net_fdm)
+[ ${#targets[@]} -eq 0 ] && targets=(acmi acmi_zip igc gpx csv detect net_fdm mesh_obj mesh_off mesh_ply mesh_stl scene)
 
 cmake -S "$here" -B "$build" -DSKYLIT_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_COMPILER="${CXX_FUZZ:-clang++}" >/dev/null
@@ -23,7 +25,7 @@ cmake --build "$build" -j"$jobs" --target $(printf 'fuzz_%s ' "${targets[@]}")
 # inputs faster), and a small zip is made from the F-14 recording.
 seeds="$build/seeds"
 rm -rf "$seeds"
-mkdir -p "$seeds"/{acmi,acmi_zip,igc,gpx,csv,detect,net_fdm}
+mkdir -p "$seeds"/{acmi,acmi_zip,igc,gpx,csv,detect,net_fdm,mesh_obj,mesh_off,mesh_ply,mesh_stl,scene}
 head -c 60000 "$mit/acmi/simple-acmi.txt.acmi" > "$seeds/acmi/f14-head.acmi"
 cp "$mit"/igc/* "$seeds/igc/"
 [ -d "$shared/gpx" ] && head -c 20000 "$shared/gpx/garmin_g1000_gpsbabel.gpx" > "$seeds/gpx/g1000.gpx"
@@ -50,6 +52,38 @@ for k in range(3):
     out += struct.pack(">H", len(pkt)) + pkt
 open(sys.argv[1], "wb").write(out)
 PY
+# Mesh seeds: every mesh in the repository by format (big models cut to their first
+# 60 kB, which keeps their vertex records), and binary PLY, OFF and STL of a tetrahedron.
+meshes="$root/tests/data/meshes"
+for m in "$root"/models/*.obj "$meshes"/*.obj; do head -c 60000 "$m" > "$seeds/mesh_obj/$(basename "$m")"; done
+cp "$meshes"/*.off "$seeds/mesh_off/"
+cp "$meshes"/*.ply "$seeds/mesh_ply/"
+cp "$meshes"/*.stl "$seeds/mesh_stl/"
+python3 - "$seeds" <<'PY'
+import struct, sys
+d = sys.argv[1]
+v = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)]
+f = [(0, 2, 1), (0, 1, 3), (0, 3, 2), (1, 2, 3)]
+for fmt, end in (("binary_little_endian", "<"), ("binary_big_endian", ">")):
+    head = ("ply\nformat %s 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+            "property float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n" % fmt)
+    body = b"".join(struct.pack(end + "3f", *p) for p in v)
+    body += b"".join(struct.pack(end + "B3i", 3, *t) for t in f)
+    open("%s/mesh_ply/tetra-%s.ply" % (d, fmt), "wb").write(head.encode() + body)
+off = b"OFF BINARY\n" + struct.pack("<3I", 4, 4, 0)
+off += b"".join(struct.pack("<3f", *p) for p in v) + b"".join(struct.pack("<4I", 3, *t) for t in f)
+open(d + "/mesh_off/tetra-binary.off", "wb").write(off)
+open(d + "/mesh_off/tetra-normals.off", "w").write(
+    "NOFF\n4 4 0\n" + "".join("%d %d %d 0 0 1\n" % p for p in v) + "".join("3 %d %d %d\n" % t for t in f))
+stl = b"tetra".ljust(80, b" ") + struct.pack("<I", len(f))
+for t in f:
+    stl += struct.pack("<3f", 0, 0, 0) + b"".join(struct.pack("<3f", *v[i]) for i in t) + b"\0\0"
+open(d + "/mesh_stl/tetra-binary.stl", "wb").write(stl)
+PY
+# Scene seeds: the shipped scenes, alone and behind --set lines (the fuzzer's split).
+cp "$root"/config/*.toml "$seeds/scene/"
+{ printf -- '--set output.frames=2\n--set objects.0.count=3\n--set camera.mode=orbit\n'; cat "$root/config/default.toml"; } > "$seeds/scene/default-set.toml"
+{ printf -- '--set time.rate=10\n--set sky.day=[0.1, 0.2, 0.3]\n'; cat "$root/config/formation.toml"; } > "$seeds/scene/formation-set.toml"
 
 mkdir -p "$build/artifacts" "$build/corpus"
 status=0

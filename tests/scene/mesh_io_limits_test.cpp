@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -130,6 +131,60 @@ TEST(MeshLimits, PlyFaceListClaimingMoreCornersThanTheFileHoldsIsAnError) {
     for (std::int32_t i : {0, 1, 2}) put(bin, i);
     const std::string msg2 = errorOf(writeFile("list.bin.ply", bin));
     EXPECT_NE(msg2.find("left in the file"), std::string::npos) << msg2;
+}
+
+// The layout checks must pass what OpenMesh reads correctly: binary OFF, NOFF, and binary
+// PLY of either byte order, each a tetrahedron.
+TEST(MeshLimits, ValidBinaryAndNormalLayoutsStillLoad) {
+    const float v[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    const int f[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+    std::string off = "OFF BINARY\n";
+    for (std::uint32_t n : {4u, 4u, 0u}) put(off, n);
+    for (const auto& p : v) {
+        for (float x : p) put(off, x);
+    }
+    for (const auto& t : f) {
+        put<std::uint32_t>(off, 3);
+        for (int i : t) put(off, static_cast<std::uint32_t>(i));
+    }
+    EXPECT_EQ(loadMesh(writeFile("tetra.bin.off", off)).triangleCount(), 4u);
+
+    std::string noff = "NOFF\n4 4 0\n";
+    for (const auto& p : v) {
+        for (float x : p) noff.append(std::to_string(x)).append(" ");
+        noff.append("0 0 1\n");
+    }
+    for (const auto& t : f) {
+        noff.append("3");
+        for (int i : t) noff.append(" ").append(std::to_string(i));
+        noff.append("\n");
+    }
+    EXPECT_EQ(loadMesh(writeFile("tetra.noff.off", noff)).triangleCount(), 4u);
+
+    for (const bool big : {false, true}) {
+        std::string ply = big ? "ply\nformat binary_big_endian 1.0\n"
+                              : "ply\nformat binary_little_endian 1.0\n";
+        ply.append(
+            "comment a tetrahedron\nelement vertex 4\nproperty float x\nproperty float y\n"
+            "property float z\nelement face 4\nproperty list uchar int vertex_indices\n"
+            "end_header\n");
+        auto putBig = [&](auto x) {
+            std::string b;
+            put(b, x);
+            if (big) std::reverse(b.begin(), b.end());
+            ply.append(b);
+        };
+        for (const auto& p : v) {
+            for (float x : p) putBig(x);
+        }
+        for (const auto& t : f) {
+            ply.push_back(3);
+            for (int i : t) putBig(static_cast<std::int32_t>(i));
+        }
+        const TriangleMesh m = loadMesh(writeFile(big ? "tetra.be.ply" : "tetra.le.ply", ply));
+        EXPECT_EQ(m.triangleCount(), 4u) << (big ? "big endian" : "little endian");
+        EXPECT_NEAR(signedVolume(m), 1.0 / 6.0, 1e-6);  // cubic units, float rounding
+    }
 }
 
 TEST(MeshLimits, ObjPolygonWith200000CornersLoadsInSeconds) {
