@@ -39,8 +39,8 @@ inline constexpr std::size_t kMaxTrajectorySamples = 20'000'000;
 // (skylit's largest is 4 032 triangles) and about 1.5 GB of OpenMesh structures.
 inline constexpr std::size_t kMaxMeshVertices = 16'000'000;
 inline constexpr std::size_t kMaxMeshFaces = 16'000'000;
-// Corners of one polygon. OBJ and OFF allow any; a ring of 1 M corners is triangulated in
-// O(n log n) and fits easily, anything above it is not a model.
+// Corners of one polygon. OBJ, OFF and PLY allow any; a ring of 1 M corners is
+// triangulated in O(n log n) and fits easily, anything above it is not a model.
 inline constexpr std::size_t kMaxPolygonCorners = 1'000'000;
 
 // Scene files. TOML nesting (tables, arrays, dotted keys) past 64 levels is no scene
