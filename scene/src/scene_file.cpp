@@ -205,10 +205,16 @@ void checkNesting(std::string_view text, const std::string& name) {
 
 // The nearest candidate, if it is close enough to be a likely typo: within a third of the
 // word's length (at least 2 edits), so "radius" suggests "radius_m" but "zzz" suggests nothing.
+// The edit distance costs the product of the lengths, so a candidate that cannot be within
+// the limit (the length difference alone exceeds it) or is over 1024 characters is not
+// measured: a long unknown name must not take minutes to report.
 std::string suggestion(std::string_view word, const std::vector<std::string>& candidates) {
     std::string best;
     std::size_t bestD = std::numeric_limits<std::size_t>::max();
     for (const auto& c : candidates) {
+        const std::size_t longer = std::max(word.size(), c.size());
+        const std::size_t gap = longer - std::min(word.size(), c.size());
+        if (longer > 1024 || gap > std::max<std::size_t>(2, longer / 3)) continue;
         const std::size_t d = editDistance(word, c);
         if (d < bestD) bestD = d, best = c;
     }

@@ -6,6 +6,7 @@
 // failure it pins.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <initializer_list>
 #include <string>
@@ -134,6 +135,28 @@ TEST(SceneLimits, ObjectCountSummedOverGroupsIsLimited) {
     const InputError e = errorOf(text);
     EXPECT_NE(std::string(e.what()).find("kMaxSceneObjects"), std::string::npos) << e.what();
     EXPECT_GT(e.line(), 0);
+}
+
+TEST(SceneLimits, HugeUnknownNamesAreReportedQuickly) {
+    // Was: the did-you-mean search measured the edit distance of every pair, O(length x
+    // length): a 100 000-character material name against another took about 10^10 steps.
+    const std::string defined(100'000, 'a'), asked(100'000, 'b');
+    const std::string text =
+        cat({"[origin]\nlat_deg = 0\nlon_deg = 0\n[materials.", defined,
+             "]\ndiffuse = 0.5\n[[objects]]\nmodel = \"m.obj\"\nmaterial = \"", asked,
+             "\"\nmotion = { type = \"static\", lat_deg = 0, lon_deg = 0 }\n"});
+    const auto t0 = std::chrono::steady_clock::now();
+    const InputError e = errorOf(text);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_NE(std::string(e.what()).find("no material"), std::string::npos);
+    EXPECT_LT(seconds, 2.0);
+    // A long unknown key and value: no suggestion, and quick.
+    const InputError k =
+        errorOf(cat({kMinimal, "[camera]\n", std::string(4'000'000, 'k'), " = 1\n"}));
+    EXPECT_NE(std::string(k.what()).find("unknown key"), std::string::npos);
+    const InputError v = errorOf(kMinimal, {"camera.mode=" + std::string(4'000'000, 'o')});
+    EXPECT_NE(std::string(v.what()).find("unknown value"), std::string::npos);
 }
 
 TEST(SceneLimits, SceneFileThatIsNotARegularFileIsRefused) {
