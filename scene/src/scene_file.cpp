@@ -792,17 +792,22 @@ SceneConfig check(const toml::table& root, const std::string& file, const std::f
     if (!cfg.camera.target.empty()) {
         bool found = false;
         std::vector<std::string> candidates;
+        // The '#' is found once, and names are compared as views: a long target against
+        // many objects stays linear in their sizes.
+        const std::string_view target = cfg.camera.target;
+        const auto hash = target.find('#');
+        const std::string_view base = hash == std::string_view::npos ? target : target.substr(0, hash);
+        const std::string_view copy = hash == std::string_view::npos ? std::string_view() : target.substr(hash + 1);
         for (const auto& o : cfg.objects) {
             candidates.push_back(o.name);
-            if (cfg.camera.target == o.name) found = true;
-            const auto hash = cfg.camera.target.find('#');
-            if (hash != std::string::npos && cfg.camera.target.substr(0, hash) == o.name &&
-                o.motion.kind == MotionKind::Trajectory && o.motion.objectId == "*") {
+            if (target == o.name) found = true;
+            if (hash == std::string_view::npos || base != o.name) continue;
+            if (o.motion.kind == MotionKind::Trajectory && o.motion.objectId == "*") {
                 found = true;  // a recorded id: World checks it when it reads the file
-            } else if (hash != std::string::npos && cfg.camera.target.substr(0, hash) == o.name) {
-                const std::string k = cfg.camera.target.substr(hash + 1);
-                found = !k.empty() && std::all_of(k.begin(), k.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
-                        k.size() < 7 && std::stoi(k) < o.count;
+            } else {
+                found = !copy.empty() && copy.size() < 7 &&
+                        std::all_of(copy.begin(), copy.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
+                        std::stoi(std::string(copy)) < o.count;
             }
         }
         if (!found) {

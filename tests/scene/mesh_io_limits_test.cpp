@@ -28,6 +28,19 @@ namespace fs = std::filesystem;
 
 const fs::path kData = fs::path(SKYLIT_TEST_DATA) / "meshes";
 
+// Time limits below are for an optimised build; sanitizers slow a run down up to about 10x.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr double kSlowdown = 10.0;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
+constexpr double kSlowdown = 10.0;
+#else
+constexpr double kSlowdown = 1.0;
+#endif
+#else
+constexpr double kSlowdown = 1.0;
+#endif
+
 fs::path tempDir() {
     const fs::path d =
         fs::temp_directory_path() / ("skylit_mesh_limits_" + std::to_string(::getpid()));
@@ -211,7 +224,7 @@ TEST(MeshLimits, ObjPolygonWith200000CornersLoadsInSeconds) {
     }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    EXPECT_LT(seconds, 10.0);  // a few seconds in Release; sanitizers are slower
+    EXPECT_LT(seconds, 3.0 * kSlowdown);  // under a second in Release
 }
 
 TEST(MeshLimits, ObjPolygonOverTheCornerLimitIsAnError) {

@@ -46,6 +46,19 @@ std::string cat(std::initializer_list<std::string_view> parts) {
     return out;
 }
 
+// Time limits below are for an optimised build; sanitizers slow a run down up to about 10x.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr double kSlowdown = 10.0;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
+constexpr double kSlowdown = 10.0;
+#else
+constexpr double kSlowdown = 1.0;
+#endif
+#else
+constexpr double kSlowdown = 1.0;
+#endif
+
 std::string repeat(const std::string& s, std::size_t n) {
     std::string out;
     out.reserve(s.size() * n);
@@ -150,13 +163,30 @@ TEST(SceneLimits, HugeUnknownNamesAreReportedQuickly) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_NE(std::string(e.what()).find("no material"), std::string::npos);
-    EXPECT_LT(seconds, 2.0);
+    EXPECT_LT(seconds, 2.0 * kSlowdown);
     // A long unknown key and value: no suggestion, and quick.
     const InputError k =
         errorOf(cat({kMinimal, "[camera]\n", std::string(4'000'000, 'k'), " = 1\n"}));
     EXPECT_NE(std::string(k.what()).find("unknown key"), std::string::npos);
     const InputError v = errorOf(kMinimal, {"camera.mode=" + std::string(4'000'000, 'o')});
     EXPECT_NE(std::string(v.what()).find("unknown value"), std::string::npos);
+}
+
+TEST(SceneLimits, LongCameraTargetAgainstManyObjectsIsQuick) {
+    // Was: the target was searched for '#' once per object, O(objects x target length).
+    std::string text = "[origin]\nlat_deg = 0\nlon_deg = 0\n";
+    for (int i = 0; i < 20'000; ++i) {
+        text +=
+            "[[objects]]\nmodel = \"m.obj\"\nmotion = { type = \"static\", lat_deg = 0, "
+            "lon_deg = 0 }\n";
+    }
+    text += cat({"[camera]\ntarget = \"", std::string(8'000'000, 't'), "\"\n"});
+    const auto t0 = std::chrono::steady_clock::now();
+    const InputError e = errorOf(text);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_NE(std::string(e.what()).find("camera.target: no object"), std::string::npos);
+    EXPECT_LT(seconds, 2.0 * kSlowdown);
 }
 
 TEST(SceneLimits, SceneFileThatIsNotARegularFileIsRefused) {
