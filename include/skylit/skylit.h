@@ -41,7 +41,10 @@
 /// so the scene may not be touched by another thread during it. Each Viewer owns a pool of
 /// worker threads that run only inside render() and are idle between frames; the image does
 /// not depend on how many there are. The one process-wide choice is made once at first use
-/// and never changes: the raster kernel (AVX2 or baseline) from what the CPU supports.
+/// and never changes: the raster kernel (AVX2 or baseline) from what the CPU supports. The
+/// one process-wide lock is around OpenMesh's file readers and writers (themselves
+/// process-wide objects): Scenes loading meshes on several threads take turns for the
+/// OpenMesh call alone.
 ///
 /// Errors. Bad input (a missing or malformed file, a non-finite or out-of-range pose, an
 /// unknown object id, a buffer too small for its stated size) throws skylit::Error, whose
