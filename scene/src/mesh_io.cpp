@@ -19,7 +19,6 @@
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/IO/importer/ImporterT.hh>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
-#include <OpenMesh/Core/System/omstream.hh>
 
 #include <stdlib.h>
 #include <unistd.h>
@@ -421,8 +420,11 @@ using OmPolyMesh = OpenMesh::PolyMesh_ArrayKernelT<PolyTraits>;
 // Records every face as the reader hands it over, so that faces with a repeated vertex
 // and non-manifold ones can be counted, and adds none to OpenMesh's mesh: buildOmMesh
 // builds the mesh from the recorded corners, and ImporterT::add_face would cost O(n^2) in
-// a polygon's corners (it compares every pair). The readers take the invalid handle it
-// returns as "face not added" and skip per-face attributes, which skylit does not read.
+// a polygon's corners (it compares every pair). It returns the face's number as a handle,
+// so that the readers do not report every face as one they "could not add"; they use a
+// face handle only for per-face attributes (colour, normal, texcoords, custom
+// properties), which loadMesh does not request, and for a texture index, which the
+// importer drops for a mesh without that property, as this one is.
 class RecordingImporter : public OpenMesh::IO::ImporterT<OmPolyMesh> {
 public:
     using Base = OpenMesh::IO::ImporterT<OmPolyMesh>;
@@ -441,7 +443,7 @@ public:
     OpenMesh::FaceHandle add_face(const VHandles& corners) override {
         faceStart.push_back(faceCorners.size());
         for (const auto& vh : corners) faceCorners.push_back(vh.idx());
-        return OpenMesh::FaceHandle();
+        return OpenMesh::FaceHandle(static_cast<int>(faceStart.size() - 1));
     }
 
     std::vector<int> recordVertex;  // OpenMesh index of each vertex record, in file order
@@ -493,17 +495,9 @@ TriangleMesh loadCheckedBytes(const std::string& all, const std::filesystem::pat
                        [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
         const CheckedCopy copy(format == Format::Obj ? scan.objVerticesOnly : all, ext, name);
         const std::lock_guard<std::mutex> lock(openMeshIo());
-        // OpenMesh reports on its own streams (faces it "could not add", which here is
-        // every face, unsupported header entries); a library must not write to the host's
-        // stderr, and what matters is reported by the checks and the report instead.
-        const bool errWasOn = ::omerr().is_enabled(), logWasOn = ::omlog().is_enabled();
-        ::omerr().disable();
-        ::omlog().disable();
         importer.prepare();
         ok = OpenMesh::IO::IOManager().read(copy.path(), importer, opt);
         importer.finish();
-        if (errWasOn) ::omerr().enable();
-        if (logWasOn) ::omlog().enable();
     }
     if (!ok) {
         throw InputError(name, 0, 0,
