@@ -104,6 +104,10 @@ void checkNesting(std::string_view text, const std::string& name) {
         while (j < text.size()) {
             const char c = text[j];
             if (c == '\\' && q == '"') {
+                if (j + 1 < text.size() && text[j + 1] == '\n') {  // a line-ending backslash
+                    ++line;
+                    lineStart = j + 2;
+                }
                 j += 2;
                 continue;
             }

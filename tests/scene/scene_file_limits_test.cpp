@@ -50,7 +50,8 @@ std::string cat(std::initializer_list<std::string_view> parts) {
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
 constexpr double kSlowdown = 10.0;
 #elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
+    __has_feature(memory_sanitizer)
 constexpr double kSlowdown = 10.0;
 #else
 constexpr double kSlowdown = 1.0;
@@ -106,6 +107,14 @@ TEST(SceneLimits, BracketsInStringsAndCommentsAreNotNesting) {
     const std::string text2 = cat({kMinimal, "[camera]\ntarget = \"\"\"\n", deep, "\n\"\"\"\n"});
     const InputError e2 = errorOf(text2);
     EXPECT_EQ(std::string(e2.what()).find("kMaxTomlDepth"), std::string::npos) << e2.what();
+}
+
+TEST(SceneLimits, DepthErrorLineCountsLinesInsideMultiLineStrings) {
+    const std::string text = cat({kMinimal, "[camera]\ntarget = \"\"\"one \\\ntwo\nthree\"\"\"\n",
+                                  "x = ", repeat("[", 100), repeat("]", 100), "\n"});
+    const InputError e = errorOf(text);
+    EXPECT_NE(std::string(e.what()).find("kMaxTomlDepth"), std::string::npos) << e.what();
+    EXPECT_EQ(e.line(), 12);
 }
 
 TEST(SceneLimits, DeepOverrideIsRefused) {
