@@ -98,7 +98,7 @@ for t in "${targets[@]}"; do
     tail -40 "$build/fuzz_$t.log"
     status=1
   else
-    grep -E "stat::number_of_executed_units|cov:" "$build/fuzz_$t.log" | tail -2
+    grep -aE "stat::number_of_executed_units|cov:" "$build/fuzz_$t.log" | tail -2
   fi
 done
 exit $status
