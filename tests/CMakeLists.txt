@@ -32,7 +32,8 @@ if(TARGET test_embed)
   target_link_libraries(test_embed PRIVATE skylit::render skylit::scene skylit::sim skylit::app)
 endif()
 if(TARGET test_sim)
-  target_include_directories(test_sim PRIVATE ${GeographicLib_INCLUDE_DIRS})
+  # bench/trajectory_holdout.h: the hold-out computation the bench and its test share.
+  target_include_directories(test_sim PRIVATE ${GeographicLib_INCLUDE_DIRS} ${PROJECT_SOURCE_DIR}/bench)
   target_link_libraries(test_sim PRIVATE ${GeographicLib_LIBRARIES})
 endif()
 
