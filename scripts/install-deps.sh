@@ -13,6 +13,7 @@ packages=(
   nlohmann-json3-dev libpugixml-dev libzip-dev
   liberfa-dev python3 python3-erfa python3-numpy
   doxygen libepoxy-dev xvfb xauth libgl1-mesa-dri
+  ffmpeg
 )
 
 missing=()

@@ -1,8 +1,22 @@
 # One test binary per module, each globbing tests/<module>/*.cpp, so tests sit beside the
-# behaviour they pin and new files need no edit here. Data for tests lives in tests/data;
-# the shared third-party recordings are read from ../shared via SKYLIT_SHARED_DIR.
+# behaviour they pin and new files need no edit here. Every file a test reads lives in
+# tests/data, so the suite runs in a clone that stands alone.
+#
+# SKYLIT_SHARED_DIR is an optional extra-data folder: where it holds
+# data/trajectories/{g1000-csv,gpx,jsbsim-csv} (the GPL/LGPL reference recordings that
+# tests/data replaces with synthetic files), tests/sim also runs its checks on those
+# (TrajectoryFilesExtra.*). Absent, nothing is skipped: those tests are not built.
 include(GoogleTest)
-set(SKYLIT_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder beside the checkout")
+set(SKYLIT_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
+  "Optional folder of extra test data (data/trajectories/...); unused when absent")
+set(_extra_recordings OFF)
+if(EXISTS "${SKYLIT_SHARED_DIR}/data/trajectories/g1000-csv/garmin_g1000.csv"
+   AND EXISTS "${SKYLIT_SHARED_DIR}/data/trajectories/gpx/garmin_g1000_gpsbabel.gpx"
+   AND EXISTS "${SKYLIT_SHARED_DIR}/data/trajectories/jsbsim-csv/JSBout172B.csv"
+   AND EXISTS "${SKYLIT_SHARED_DIR}/data/trajectories/jsbsim-csv/BallOut.csv")
+  set(_extra_recordings ON)
+endif()
+message(STATUS "skylit tests: extra recordings in ${SKYLIT_SHARED_DIR}: ${_extra_recordings}")
 foreach(mod sim scene render embed app)
   file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${mod}/*.cpp)
   if(_srcs)
@@ -32,6 +46,9 @@ if(TARGET test_embed)
   target_link_libraries(test_embed PRIVATE skylit::render skylit::scene skylit::sim skylit::app)
 endif()
 if(TARGET test_sim)
+  if(_extra_recordings)
+    target_compile_definitions(test_sim PRIVATE SKYLIT_HAVE_EXTRA_RECORDINGS=1)
+  endif()
   target_include_directories(test_sim PRIVATE ${GeographicLib_INCLUDE_DIRS})
   target_link_libraries(test_sim PRIVATE ${GeographicLib_LIBRARIES})
 endif()

@@ -46,7 +46,7 @@ CLI::Option* addSharedOptions(CLI::App* sub, Args& a, bool frames) {
     if (frames) {
         sub->add_flag(
             "--video", a.video,
-            "Also write DIR/run.mp4 through ffmpeg when ffmpeg is on PATH (says so when not)");
+            "Also write DIR/run.mp4 through ffmpeg, which must be on PATH (exit 2 at start-up when not)");
         sub->add_option("--every", a.every, "Write every K-th frame's PNG to DIR/frames (0: none)")
             ->check(CLI::Range(0, 10000000))
             ->capture_default_str();
@@ -105,10 +105,6 @@ RunOptions toRunOptions(const Args& a, const CLI::Option* cfgOpt) {
     o.governor = a.governor;
     o.psnrEvery = a.psnrEvery;
     o.video = a.video;
-    if (o.video && !findOnPath("ffmpeg")) {
-        // Said before the run, so nobody waits for a video that will not come.
-        std::fprintf(stderr, "skylit: --video: ffmpeg is not on PATH; running without the MP4\n");
-    }
     o.keepRecords = false;  // the profile is streamed; memory stays flat on long runs
     if (isatty(STDERR_FILENO)) {
         o.progress = [](std::int64_t done, std::int64_t total) {

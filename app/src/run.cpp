@@ -163,6 +163,15 @@ std::pair<std::int64_t, std::int64_t> parseFrameRange(const std::string& flag,
 }
 
 RunResult runScene(const RunOptions& o) {
+    // --video without ffmpeg is a usage error, found before anything is loaded or drawn:
+    // a run that renders for minutes and then cannot write its MP4 wastes those minutes.
+    std::optional<std::filesystem::path> ffmpeg;
+    if (o.video) {
+        ffmpeg = findOnPath("ffmpeg");
+        if (!ffmpeg)
+            throw InputError("--video needs ffmpeg on PATH (scripts/install-deps.sh installs it); "
+                             "none found, so nothing was rendered");
+    }
     scene::SceneConfig cfg = loadRunConfig(o);
     if (o.frames) {
         if (*o.frames < 1)
@@ -200,15 +209,10 @@ RunResult runScene(const RunOptions& o) {
     std::vector<GovernorEvent> frameEvents;
 
     std::unique_ptr<VideoPipe> video;
-    if (o.video) {
-        if (const auto ffmpeg = findOnPath("ffmpeg")) {
-            checkWritable(o.out);
-            video = std::make_unique<VideoPipe>(*ffmpeg, o.out / "run.mp4", cfg.output.width,
-                                                cfg.output.height, cfg.output.frameRateHz);
-        } else {
-            result.notes.push_back(
-                "--video: ffmpeg is not on PATH, so no MP4 was written (frames and profile were)");
-        }
+    if (ffmpeg) {
+        checkWritable(o.out);
+        video = std::make_unique<VideoPipe>(*ffmpeg, o.out / "run.mp4", cfg.output.width,
+                                            cfg.output.height, cfg.output.frameRateHz);
     }
 
     scene::World world(cfg);

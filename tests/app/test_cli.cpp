@@ -1,6 +1,7 @@
 // The `skylit` command line end to end, as a user meets it: bad input gives exit 2 and a
 // message naming the file (and line) or the option and what was expected; `skylit
-// profile` exits 3 when the p99 exceeds the budget; --help explains. Runs the built binary.
+// profile` exits 3 when the p99 exceeds the budget; --video without ffmpeg stops before the
+// first frame; --help explains. Runs the built binary.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -42,6 +43,20 @@ TEST(Cli, UnwritableOutputIsExit2BeforeAnyWork) {
     EXPECT_EQ(o.exitCode, 2) << o.output;
     EXPECT_NE(o.output.find("/proc/skylit-cli-cannot"), std::string::npos) << o.output;
     EXPECT_EQ(o.output.find("frames |"), std::string::npos) << "a summary means frames were rendered";
+}
+
+TEST(Cli, VideoWithoutFfmpegIsExit2AtStartUp) {
+    // PATH without ffmpeg (an empty folder); the binary is named by its full path.
+    const auto dir = std::filesystem::temp_directory_path() / "skylit-cli-no-ffmpeg";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir / "bin");
+    const Outcome o = skylit::testing::shell("env PATH=" + (dir / "bin").string() + " " + std::string(SKYLIT_BIN) +
+                                             " run " + kSmall + "--video --out " + (dir / "out").string());
+    EXPECT_EQ(o.exitCode, 2) << o.output;
+    EXPECT_NE(o.output.find("skylit: error: --video needs ffmpeg on PATH"), std::string::npos) << o.output;
+    EXPECT_EQ(o.output.find("frames |"), std::string::npos) << "a summary means frames were rendered";
+    EXPECT_FALSE(std::filesystem::exists(dir / "out" / "frames"));
+    std::filesystem::remove_all(dir);
 }
 
 TEST(Cli, BadOptionValuesAreExit2NamingTheOptionAndWhatIsAllowed) {

@@ -128,7 +128,7 @@ TEST(Run, ProfileExitsThreeWhenP99IsOverTheBudget) {
 
 // --video through a stand-in ffmpeg that stores its stdin in its last argument, so the
 // pipe (frame count, size, byte order of the RGBA stream) is checked without ffmpeg.
-TEST(Run, VideoPipesRawFramesToFfmpegOrSaysItIsMissing) {
+TEST(Run, VideoPipesRawFramesToFfmpegOrRefusesToStartWithoutIt) {
     const auto dir = std::filesystem::temp_directory_path() / "skylit-test-run-video";
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir / "bin");
@@ -151,11 +151,17 @@ TEST(Run, VideoPipesRawFramesToFfmpegOrSaysItIsMissing) {
     ASSERT_EQ(raw.size(), 3u * 16u * 9u * 4u);
     EXPECT_EQ(std::memcmp(raw.data() + 2 * 16 * 9 * 4, r.frames[2].data(), 16 * 9 * 4), 0)
         << "frame 2's bytes";
+    // Without ffmpeg: an input error before the first frame, and nothing written.
+    std::filesystem::remove_all(dir / "out");
     setenv("PATH", (dir / "empty").c_str(), 1);
-    const RunResult none = runScene(o);
+    try {
+        runScene(o);
+        ADD_FAILURE() << "expected an InputError";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("--video needs ffmpeg on PATH"), std::string::npos) << e.what();
+    }
     setenv("PATH", oldPath.c_str(), 1);
-    ASSERT_EQ(none.notes.size(), 1u);
-    EXPECT_NE(none.notes[0].find("ffmpeg is not on PATH"), std::string::npos);
+    EXPECT_FALSE(std::filesystem::exists(dir / "out"));
     std::filesystem::remove_all(dir);
 }
 

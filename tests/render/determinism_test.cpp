@@ -159,7 +159,7 @@ std::string runChild(bool baseline, const std::string& outPath) {
 }
 
 TEST(RenderDeterminism, BaselineAndAvx2KernelsGiveIdenticalBits) {
-    const std::string dir = testing::TempDir();
+    const std::string dir = ::testing::TempDir();
     const std::string base = runChild(true, dir + "skylit_hash_baseline.txt");
     const std::string best = runChild(false, dir + "skylit_hash_best.txt");
     ASSERT_EQ(base.rfind("baseline ", 0), 0u) << base;

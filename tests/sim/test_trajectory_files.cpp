@@ -1,9 +1,14 @@
-// Pins what each real recording in ../shared/data/trajectories (and its MIT copy in
-// tests/data/trajectories) holds, from the facts its README states independently of this
-// loader: object and fix counts, time spans, areas, and each quirk handled (BOM, mixed T
-// forms, pre-1970 reference time, pitch past 90°, midnight rollover, joined logs, 0/0 V
-// fixes, CR CR LF, LAD/LOD, duplicates, G1000 local time, GPX baro <ele>, JSBSim
-// geocentric latitude and the antimeridian).
+// Pins what each recording in tests/data/trajectories holds, from facts stated
+// independently of this loader (tests/data/trajectories/NOTICE.md for the third-party
+// copies, make_synthetic.py for the synthetic ones): object and fix counts, time spans,
+// areas, and each quirk handled (BOM, mixed T forms, pre-1970 reference time, pitch past
+// 90°, midnight rollover, joined logs, 0/0 V fixes, CR CR LF, LAD/LOD, duplicates, G1000
+// local time, GPX baro <ele>, JSBSim geocentric latitude and the antimeridian).
+//
+// The G1000, GPX and JSBSim files are synthetic: the real ones (GPSBabel's and JSBSim's
+// reference files) are GPL/LGPL and stay out of the repository. The same checks run on the
+// real files too when the build finds them (SKYLIT_SHARED_DIR in tests/CMakeLists.txt, an
+// optional extra-data folder); a clone without it runs the synthetic ones alone.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,11 +24,15 @@ using namespace skylit::sim;
 
 namespace {
 
-// MIT files are copied into tests/data; the GPL/LGPL ones are read from ../shared.
 std::string mitFile(const std::string& rel) { return std::string(SKYLIT_TEST_DATA) + "/trajectories/" + rel; }
-std::string sharedFile(const std::string& rel) {
+std::string syntheticFile(const std::string& rel) {
+    return std::string(SKYLIT_TEST_DATA) + "/trajectories/synthetic/" + rel;
+}
+#ifdef SKYLIT_HAVE_EXTRA_RECORDINGS
+std::string extraFile(const std::string& rel) {
     return std::string(SKYLIT_SHARED_DIR) + "/data/trajectories/" + rel;
 }
+#endif
 
 const TrajectoryObject* findObject(const Trajectory& t, const std::string& id) {
     for (const auto& o : t.objects)
@@ -233,14 +242,28 @@ TEST(TrajectoryFiles, IgcLadLodAndDuplicates) {
     EXPECT_TRUE(finer);
 }
 
-TEST(TrajectoryFiles, G1000LocalTimeAttitudeAndEllipsoidAltitude) {
-    Trajectory t = loadTrajectory(sharedFile("g1000-csv/garmin_g1000.csv"));
+namespace {
+
+// What a G1000 log is known to hold; the checks below hold it to these.
+struct G1000Facts {
+    std::string file;
+    std::size_t rows;
+    std::string firstUtc, lastUtc;
+    double utcOffsetS;                   // UTCOfst: local = UTC + offset
+    double pitchMin, pitchMax, rollMin, rollMax;
+    long headingLine;                    // a row with this HDG (magnetic) ...
+    double headingMagDeg, magVarDeg;     // ... and this MagVar (east)
+    double firstAltBFt, firstAltMslFt;   // AltB and AltMSL of the first row
+};
+
+void checkG1000(const G1000Facts& f) {
+    Trajectory t = loadTrajectory(f.file);
     EXPECT_EQ(t.format, TrajectoryFormat::CsvG1000);
     ASSERT_EQ(t.objects.size(), 1u);
     const auto& s = t.objects[0].samples;
-    EXPECT_EQ(s.size(), 442u);
-    EXPECT_EQ(s.front().t.toIso8601Utc(0), "2014-03-29T22:50:22Z");  // UTCOfst +00:00
-    EXPECT_EQ(s.back().t.toIso8601Utc(0), "2014-03-29T22:57:57Z");
+    EXPECT_EQ(s.size(), f.rows);
+    EXPECT_EQ(s.front().t.toIso8601Utc(0), f.firstUtc);  // local time minus UTCOfst
+    EXPECT_EQ(s.back().t.toIso8601Utc(0), f.lastUtc);
     // Attitude is empty in the first 3 rows (AHRS aligning): derived there, counted.
     EXPECT_EQ(t.count(RepairKind::AttitudeFilled), 3);
     for (int i = 0; i < 3; ++i) EXPECT_EQ(s[static_cast<std::size_t>(i)].attitude, AttitudeSource::Derived);
@@ -254,26 +277,26 @@ TEST(TrajectoryFiles, G1000LocalTimeAttitudeAndEllipsoidAltitude) {
             rMax = std::max(rMax, x.rollDeg);
             EXPECT_EQ(x.altRef, AltitudeRef::Ellipsoid);  // AltGPS, "ft wgs"
         }
-    // README: Pitch 0.4-10°, Roll -26…+2°.
-    EXPECT_NEAR(pMin, 0.4, 0.6);
-    EXPECT_NEAR(pMax, 10.0, 0.6);
-    EXPECT_NEAR(rMin, -26.0, 1.0);
-    EXPECT_NEAR(rMax, 2.0, 1.0);
-    // README: HDG is magnetic; +MagVar (11.6-11.7° E) gives true. Row 100 (line 100) is
-    // taxiing north with HDG 359.2, so true heading is about 10.9°.
-    auto row = std::find_if(s.begin(), s.end(), [](const TrajectorySample& x) { return x.line == 100; });
+    EXPECT_NEAR(pMin, f.pitchMin, 0.6);
+    EXPECT_NEAR(pMax, f.pitchMax, 0.6);
+    EXPECT_NEAR(rMin, f.rollMin, 1.0);
+    EXPECT_NEAR(rMax, f.rollMax, 1.0);
+    // HDG is magnetic; +MagVar gives true.
+    auto row = std::find_if(s.begin(), s.end(), [&](const TrajectorySample& x) { return x.line == f.headingLine; });
     ASSERT_NE(row, s.end());
-    EXPECT_NEAR(std::fmod(row->headingDeg, 360.0), 359.2 + 11.7 - 360.0, 1e-9);
+    EXPECT_NEAR(std::fmod(row->headingDeg, 360.0), std::fmod(f.headingMagDeg + f.magVarDeg, 360.0), 1e-9);
 }
 
-TEST(TrajectoryFiles, GpxIsTheSameFlightWithBaroElevation) {
-    Trajectory g = loadTrajectory(sharedFile("gpx/garmin_g1000_gpsbabel.gpx"));
-    Trajectory c = loadTrajectory(sharedFile("g1000-csv/garmin_g1000.csv"));
+// GPSBabel's GPX of the same log: the same fixes, <ele> the baro-corrected AltB in metres,
+// and the local time written with a Z (GPSBabel ignores UTCOfst).
+void checkGpxOfG1000(const std::string& gpxFile, const G1000Facts& f) {
+    Trajectory g = loadTrajectory(gpxFile);
+    Trajectory c = loadTrajectory(f.file);
     EXPECT_EQ(g.format, TrajectoryFormat::Gpx);
     ASSERT_EQ(g.objects.size(), 1u);
     const auto& gs = g.objects[0].samples;
     const auto& cs = c.objects[0].samples;
-    ASSERT_EQ(gs.size(), 442u);
+    ASSERT_EQ(gs.size(), f.rows);
     ASSERT_EQ(gs.size(), cs.size());
     EXPECT_EQ(gs.front().altRef, AltitudeRef::Msl);  // tagged by the schema unless told
     EXPECT_FALSE(g.objects[0].hasRecordedAttitude());
@@ -282,24 +305,25 @@ TEST(TrajectoryFiles, GpxIsTheSameFlightWithBaroElevation) {
     for (std::size_t i = 0; i < gs.size(); ++i) {
         ASSERT_NEAR(gs[i].latDeg, cs[i].latDeg, 1e-6) << i;
         ASSERT_NEAR(gs[i].lonDeg, cs[i].lonDeg, 1e-6) << i;
-        ASSERT_EQ(gs[i].t, cs[i].t) << i;  // UTCOfst is 0 here, so GPSBabel's Z is right
+        ASSERT_DOUBLE_EQ(gs[i].t.secondsSince(cs[i].t), f.utcOffsetS) << i;
     }
-    // <ele> is AltB in metres: 4517.8 ft = 1377.025 m in the first row, not AltMSL.
-    EXPECT_NEAR(gs.front().heightM, 4517.8 * 0.3048, 0.001);
-    EXPECT_GT(std::fabs(gs.front().heightM - 4503.9 * 0.3048), 3.0);
+    // <ele> is AltB in metres, not AltMSL.
+    EXPECT_NEAR(gs.front().heightM, f.firstAltBFt * 0.3048, 0.001);
+    EXPECT_GT(std::fabs(gs.front().heightM - f.firstAltMslFt * 0.3048), 3.0);
     TrajectoryLoadOptions baro;
     baro.gpxElevationRef = AltitudeRef::BaroCorrected;
-    EXPECT_EQ(loadTrajectory(sharedFile("gpx/garmin_g1000_gpsbabel.gpx"), baro).objects[0].samples[0].altRef,
-              AltitudeRef::BaroCorrected);
+    EXPECT_EQ(loadTrajectory(gpxFile, baro).objects[0].samples[0].altRef, AltitudeRef::BaroCorrected);
 }
 
-TEST(TrajectoryFiles, JsbsimC172GeocentricLatitudeConverted) {
-    Trajectory t = loadTrajectory(sharedFile("jsbsim-csv/JSBout172B.csv"));
+// A JSBSim take-off near Ellington Field (29.59 N, 95.16 W) with only the geocentric
+// 'Latitude (deg)': 21 rows every 10 s.
+void checkJsbsimC172(const std::string& file) {
+    Trajectory t = loadTrajectory(file);
     EXPECT_EQ(t.format, TrajectoryFormat::CsvJsbsim);
     EXPECT_TRUE(t.timeIsRelative);
     ASSERT_EQ(t.objects.size(), 1u);
     const auto& s = t.objects[0].samples;
-    EXPECT_EQ(s.size(), 21u);  // README: 21 rows, 0-200 s
+    EXPECT_EQ(s.size(), 21u);
     EXPECT_DOUBLE_EQ(s.back().t.secondsSince(s.front().t), 200.0);
     // Geodetic exceeds geocentric latitude by about 0.19° sin(2φ) at φ = 29.6° (0.166°).
     EXPECT_NEAR(s.front().latDeg, 29.59 + 0.166, 0.02);
@@ -307,17 +331,79 @@ TEST(TrajectoryFiles, JsbsimC172GeocentricLatitudeConverted) {
     EXPECT_TRUE(t.objects[0].hasRecordedAttitude());
 }
 
-TEST(TrajectoryFiles, JsbsimOrbitCrossesTheAntimeridianAndAgreesWithGeodeticColumn) {
-    Trajectory t = loadTrajectory(sharedFile("jsbsim-csv/BallOut.csv"));
+// A JSBSim ball in a circular orbit at 800,000 ft: 11 rows every 1000 s, the longitude
+// crossing the antimeridian twice, and both latitude columns.
+void checkJsbsimOrbit(const std::string& file) {
+    Trajectory t = loadTrajectory(file);
     ASSERT_EQ(t.objects.size(), 1u);
     const auto& s = t.objects[0].samples;
     EXPECT_EQ(s.size(), 11u);
     EXPECT_EQ(t.count(RepairKind::Gap), 0);  // 1000 s steps are this file's rate, not gaps
     long crossings = 0;
     for (std::size_t i = 1; i < s.size(); ++i) crossings += (s[i - 1].lonDeg > 90 && s[i].lonDeg < -90);
-    EXPECT_EQ(crossings, 2);  // README: 126 -> -171 and 144 -> -153
+    EXPECT_EQ(crossings, 2);
     // The conversion from geocentric latitude agreed with 'Latitude Geodetic (deg)'.
     EXPECT_FALSE(anyWarningContains(t, "differs from 'Latitude Geodetic'"));
     // 800,000 ft orbit: ellipsoid height near 243.8 km.
     EXPECT_NEAR(s.front().heightM, 800000 * 0.3048, 2000.0);
 }
+
+// make_synthetic.py: 16:50:22-16:57:46 local at UTCOfst -06:00, three seconds missing,
+// HDG 359.2 magnetic while taxiing, AltB 13.9 ft above AltMSL.
+const G1000Facts kSyntheticG1000{syntheticFile("g1000_synthetic.csv"),
+                                 442,
+                                 "2014-03-29T22:50:22Z",
+                                 "2014-03-29T22:57:46Z",
+                                 -6 * 3600.0,
+                                 0.51, 10.07, -26.15, 2.15,
+                                 101, 359.2, 11.7,
+                                 4517.8, 4503.9};
+
+}  // namespace
+
+TEST(TrajectoryFiles, G1000LocalTimeAttitudeAndEllipsoidAltitude) { checkG1000(kSyntheticG1000); }
+
+TEST(TrajectoryFiles, G1000MissingSecondsAreStepsNotGaps) {
+    const Trajectory t = loadTrajectory(kSyntheticG1000.file);
+    const auto& s = t.objects[0].samples;
+    int twoSecondSteps = 0;
+    for (std::size_t i = 1; i < s.size(); ++i) twoSecondSteps += s[i].t.secondsSince(s[i - 1].t) == 2.0;
+    EXPECT_EQ(twoSecondSteps, 3);
+    expectIncreasing(t);
+}
+
+TEST(TrajectoryFiles, GpxIsTheSameFlightWithBaroElevation) {
+    checkGpxOfG1000(syntheticFile("g1000_synthetic_gpx.gpx"), kSyntheticG1000);
+}
+
+TEST(TrajectoryFiles, JsbsimC172GeocentricLatitudeConverted) { checkJsbsimC172(syntheticFile("jsbsim_c172_synthetic.csv")); }
+
+TEST(TrajectoryFiles, JsbsimOrbitCrossesTheAntimeridianAndAgreesWithGeodeticColumn) {
+    checkJsbsimOrbit(syntheticFile("jsbsim_orbit_synthetic.csv"));
+}
+
+#ifdef SKYLIT_HAVE_EXTRA_RECORDINGS
+// The real files these synthetic ones stand in for, from the optional extra-data folder.
+// The G1000 log: Cessna T182T at Provo, Utah, 2014-03-29, UTCOfst +00:00; row 100 is
+// taxiing north with HDG 359.2 and MagVar 11.7° E.
+const G1000Facts kRealG1000{extraFile("g1000-csv/garmin_g1000.csv"),
+                            442,
+                            "2014-03-29T22:50:22Z",
+                            "2014-03-29T22:57:57Z",
+                            0.0,
+                            0.4, 10.0, -26.0, 2.0,
+                            100, 359.2, 11.7,
+                            4517.8, 4503.9};
+
+TEST(TrajectoryFilesExtra, G1000LocalTimeAttitudeAndEllipsoidAltitude) { checkG1000(kRealG1000); }
+
+TEST(TrajectoryFilesExtra, GpxIsTheSameFlightWithBaroElevation) {
+    checkGpxOfG1000(extraFile("gpx/garmin_g1000_gpsbabel.gpx"), kRealG1000);
+}
+
+TEST(TrajectoryFilesExtra, JsbsimC172GeocentricLatitudeConverted) { checkJsbsimC172(extraFile("jsbsim-csv/JSBout172B.csv")); }
+
+TEST(TrajectoryFilesExtra, JsbsimOrbitCrossesTheAntimeridianAndAgreesWithGeodeticColumn) {
+    checkJsbsimOrbit(extraFile("jsbsim-csv/BallOut.csv"));
+}
+#endif
