@@ -17,7 +17,16 @@ set(SKYLIT_SANITIZE "" CACHE STRING "Sanitizers: empty, address,undefined or thr
 option(SKYLIT_BUILD_TESTS "Build the unit tests" ON)
 option(SKYLIT_BUILD_BENCH "Build the Google Benchmark kernels" ON)
 
-list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake" "/usr/share/cmake/geographiclib")
+# BUILD_SHARED_LIBS=ON makes the embed library a shared libskylit.so; the modules below it
+# stay static archives linked into it, so they are compiled position-independent.
+option(BUILD_SHARED_LIBS "Build libskylit (the embed library) as a shared library" OFF)
+if(BUILD_SHARED_LIBS)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
+# cmake/FindGeographicLib.cmake: GeographicLib as an imported target, from its own CMake
+# package where installed.
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(SkylitWarnings)
 
 find_package(Threads REQUIRED)

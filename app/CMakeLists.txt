@@ -15,3 +15,7 @@ skylit_target_defaults(skylit_app)
 add_executable(skylit ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
 target_link_libraries(skylit PRIVATE skylit_app CLI11::CLI11)
 skylit_target_defaults(skylit)
+# `cmake --install` puts the program in bin/ (it links the static libraries, whichever
+# libskylit the install holds).
+include(GNUInstallDirs)
+install(TARGETS skylit RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

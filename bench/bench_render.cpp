@@ -1,5 +1,5 @@
 // Google Benchmark kernels of the renderer: the frame clear alone, whole frames of the
-// BENCH_SCENES.md sphere per mode and thread count, the per-object bisector frame, and the
+// docs/bench-scenes.md sphere per mode and thread count, the per-object bisector frame, and the
 // light-texture lookup per layout. Whole-frame speed against error is `skylit bench shading`.
 #include <benchmark/benchmark.h>
 

@@ -1,4 +1,4 @@
-// Hold-out accuracy of trajectory interpolation on the real ACMI recordings (issue 4):
+// Hold-out accuracy of trajectory interpolation on the real ACMI recordings:
 // drop every other sample, predict the dropped ones from the rest at their recorded times,
 // and compare with the recorded state. Methods: the default TrajectoryInterpolator (cubic
 // Hermite in ECEF with three-point velocities + quaternion slerp), five-point slopes with
@@ -168,7 +168,7 @@ void runHoldOut() {
     std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     for (const char* name : {"simple-acmi.txt.acmi", "sample.zip.acmi"}) {
         Trajectory t = loadTrajectory(dataDir() + name);
-        // keep = 2 is the issue's hold-out (every other sample dropped); 4 and 8 show how
+        // keep = 2 is the published hold-out (every other sample dropped); 4 and 8 show how
         // the methods part as the step grows past the recording's own noise.
         for (std::size_t keep : {2u, 4u, 8u}) {
             Result all, air;

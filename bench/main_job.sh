@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The main job's targets (issue 6) in one run, for bench/RESULTS.md: frame-time p50/p99 of
+# The main job's targets in one run, for bench/RESULTS.md: frame-time p50/p99 of
 # config/default.toml and config/stress.toml on 1 and 2 render threads, interleaved and
 # repeated so that the machine's drift hits both alike, the 2-thread speedup as a ratio of
 # medians from the same run, and the resident-memory growth of a long run at a small size.

@@ -1,37 +1,68 @@
 # embed: the library API that simulators link (include/skylit/, exported as skylit::skylit)
 # and the parts of the frame loop it shares with the command line (the governor). Sits
 # between render and app: sim <- scene <- render <- embed <- app.
+#
+# skylit_embed is the static libskylit.a that the tree itself links (app, tests). With
+# BUILD_SHARED_LIBS=ON a second target, skylit_shared, builds libskylit.so from the same
+# sources for the install: it exports include/skylit alone (its classes carry SKYLIT_API,
+# default visibility; everything else is hidden, and --exclude-libs keeps the symbols of the
+# static modules linked into it, render, scene and sim, from being exported again). app
+# keeps the static one because it also uses embed's internal headers (the governor).
 include(GNUInstallDirs)
 file(GLOB_RECURSE EMBED_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(skylit_embed STATIC ${EMBED_SOURCES})
-add_library(skylit::embed ALIAS skylit_embed)
-add_library(skylit::skylit ALIAS skylit_embed)  # the name an installed package's users see
-set_target_properties(skylit_embed PROPERTIES EXPORT_NAME skylit)
 # include/skylit is the public API (installed); embed/include holds headers for the tree
 # only (app, tests), not installed. The lower modules stay private: no OpenMesh,
 # GeographicLib or GLM type crosses include/skylit.
-target_include_directories(skylit_embed
-  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-         $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_compile_features(skylit_embed PUBLIC cxx_std_20)
-target_link_libraries(skylit_embed PRIVATE skylit_render skylit_scene skylit_sim PNG::PNG)
-skylit_target_defaults(skylit_embed)
+function(skylit_embed_library target type)
+  add_library(${target} ${type} ${EMBED_SOURCES})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME skylit OUTPUT_NAME skylit)
+  target_include_directories(${target}
+    PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+           $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_compile_features(${target} PUBLIC cxx_std_20)
+  target_link_libraries(${target} PRIVATE skylit_render skylit_scene skylit_sim PNG::PNG)
+  skylit_target_defaults(${target})
+endfunction()
+
+skylit_embed_library(skylit_embed STATIC)
+add_library(skylit::embed ALIAS skylit_embed)
+if(BUILD_SHARED_LIBS)
+  skylit_embed_library(skylit_shared SHARED)
+  set_target_properties(skylit_shared PROPERTIES
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+  target_link_options(skylit_shared PRIVATE "LINKER:--exclude-libs,ALL" "LINKER:--no-undefined")
+  add_library(skylit::skylit ALIAS skylit_shared)  # the name an installed package's users see
+else()
+  add_library(skylit::skylit ALIAS skylit_embed)
+endif()
 
 # --- install and export ----------------------------------------------------------------
-# find_package(skylit CONFIG) + target_link_libraries(app PRIVATE skylit::skylit). The
-# libraries are static, so the archives below skylit (render, scene, sim) and their own
-# link-only dependencies travel with it: skylitConfig.cmake finds those again. The lower
-# modules' headers are not installed; their targets carry no include path once installed.
+# find_package(skylit CONFIG) + target_link_libraries(app PRIVATE skylit::skylit). Static
+# (the default): the archives below skylit (render, scene, sim) and their own link-only
+# dependencies travel with it, and skylitConfig.cmake finds those again (GeographicLib
+# through the FindGeographicLib.cmake installed beside it). Shared: libskylit.so holds
+# the modules and names its shared dependencies itself, so the package needs none. The
+# lower modules' headers are not installed; their targets carry no include path once
+# installed. The `skylit` program goes to bin/ (app/CMakeLists.txt).
 include(CMakePackageConfigHelpers)
 set_target_properties(skylit_render PROPERTIES EXPORT_NAME render)
 set_target_properties(skylit_scene PROPERTIES EXPORT_NAME scene)
 set_target_properties(skylit_sim PROPERTIES EXPORT_NAME sim)
 set(SKYLIT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/skylit)
 set(SKYLIT_MODELS_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/skylit/models)
-install(TARGETS skylit_embed skylit_render skylit_scene skylit_sim EXPORT skylitTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+if(BUILD_SHARED_LIBS)
+  set(SKYLIT_SHARED ON)
+  install(TARGETS skylit_shared EXPORT skylitTargets
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+else()
+  set(SKYLIT_SHARED OFF)
+  install(TARGETS skylit_embed skylit_render skylit_scene skylit_sim EXPORT skylitTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(FILES ${PROJECT_SOURCE_DIR}/cmake/FindGeographicLib.cmake DESTINATION ${SKYLIT_CMAKE_DIR})
+endif()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/skylit DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT skylitTargets NAMESPACE skylit:: DESTINATION ${SKYLIT_CMAKE_DIR})
 configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/skylitConfig.cmake.in
@@ -46,6 +77,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/skylitConfig.cmake ${CMAKE_CURRENT_BIN
 # The built-in models (models/README.md: provenance, units, axes), for addObject.
 file(GLOB SKYLIT_MODEL_FILES ${PROJECT_SOURCE_DIR}/models/*.obj)
 install(FILES ${SKYLIT_MODEL_FILES} ${PROJECT_SOURCE_DIR}/models/README.md DESTINATION ${SKYLIT_MODELS_INSTALL_DIR})
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/skylit)
 
 # --- API reference ---------------------------------------------------------------------
 # `cmake --build build --target docs` writes build/docs/html/index.html from the public

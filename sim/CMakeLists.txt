@@ -9,8 +9,8 @@ add_library(skylit_sim STATIC ${SIM_SOURCES})
 set_target_properties(skylit_sim PROPERTIES LINKER_LANGUAGE CXX)
 add_library(skylit::sim ALIAS skylit_sim)
 target_include_directories(skylit_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${GeographicLib_INCLUDE_DIRS})
-target_link_libraries(skylit_sim PUBLIC glm::glm PRIVATE ${GeographicLib_LIBRARIES})
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(skylit_sim PUBLIC glm::glm PRIVATE GeographicLib::GeographicLib)
 skylit_target_defaults(skylit_sim)
 
 # Trajectory loaders: libzip for zipped ACMI, pugixml for GPX (both private to sim).

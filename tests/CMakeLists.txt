@@ -49,8 +49,7 @@ if(TARGET test_sim)
   if(_extra_recordings)
     target_compile_definitions(test_sim PRIVATE SKYLIT_HAVE_EXTRA_RECORDINGS=1)
   endif()
-  target_include_directories(test_sim PRIVATE ${GeographicLib_INCLUDE_DIRS})
-  target_link_libraries(test_sim PRIVATE ${GeographicLib_LIBRARIES})
+  target_link_libraries(test_sim PRIVATE GeographicLib::GeographicLib)
 endif()
 
 # Frame allocations (tests/alloc): this binary replaces the global operator new to count

@@ -1,4 +1,4 @@
-// Construction of the BENCH_SCENES.md grid, camera, light and material.
+// Construction of the docs/bench-scenes.md grid, camera, light and material.
 #include "app/bench_scene.h"
 
 #include <algorithm>

@@ -161,7 +161,7 @@ int runShadingBench(const ShadingBenchOptions& opt) {
         int s = 0, l = 0;
         if (!sphereForTarget(target, s, l)) {
             throw InputError("--sphere " + std::to_string(target) +
-                             ": expected one of 16, 160, 1600, 16000, 160000, 1600000 (BENCH_SCENES.md)");
+                             ": expected one of 16, 160, 1600, 16000, 160000, 1600000 (docs/bench-scenes.md)");
         }
         const std::string key = "sphere-" + std::to_string(target);
         if (!meshes.count(key)) meshes.emplace(key, scene::makeUvSphere(s, l));
@@ -302,7 +302,7 @@ int runShadingBench(const ShadingBenchOptions& opt) {
         }
     }
 
-    // shading.csv, with exactly the columns the issue fixes.
+    // shading.csv: a fixed set of columns, in this order, so that scripts can rely on them.
     {
         std::ofstream csv(opt.out / "shading.csv");
         csv << "mode,triangles,objects,width,height,threads,interp,texture_size,ms_median,ms_p95,fps,coverage,"

@@ -51,7 +51,7 @@ void registerBenchCommand(CLI::App& root, int& exitCode) {
     auto args = std::make_shared<Args>();
     auto* sh = bench->add_subcommand(
         "shading",
-        "The paper's Table 1 on the BENCH_SCENES.md scenes: frames/s of every shading mode with its error "
+        "The paper's Table 1 on the docs/bench-scenes.md scenes: frames/s of every shading mode with its error "
         "against per-pixel Phong (PSNR, max and mean absolute error, highlight PSNR, analytic-sphere PSNR).\n"
         "Writes DIR/shading.csv, DIR/shading.md, DIR/textures.csv and a PNG per mode.\n"
         "Defaults: spheres of 16..1.6M triangles, grids 5x2, 10x10, 40x25, sizes 640x480 and 1280x720, all modes.");

@@ -1,8 +1,8 @@
 // `skylit trajectory info|sample`: load a recorded trajectory (any supported format,
 // detected by content unless --format says otherwise) and print a JSON summary, or the
 // interpolated state as CSV at a fixed rate or at the instants listed in a file. Bad
-// input throws skylit::InputError (exit code 2); the output formats are those of issue 4
-// and docs/trajectories.md.
+// input throws skylit::InputError (exit code 2); the output formats are those of
+// docs/trajectories.md.
 #include <cmath>
 #include <cstdio>
 #include <fstream>

@@ -59,13 +59,21 @@
 #include <string_view>
 #include <vector>
 
+/// Marks what libskylit.so exports (BUILD_SHARED_LIBS=ON builds it with every other symbol
+/// hidden); with the static library it changes nothing.
+#if defined(__GNUC__) || defined(__clang__)
+#define SKYLIT_API __attribute__((visibility("default")))
+#else
+#define SKYLIT_API
+#endif
+
 /// skylit's public API (see the file comment of skylit/skylit.h for units, frames,
 /// threads and errors).
 namespace skylit {
 
 /// Bad input to the API. what() says what was given and what was expected, naming the file
 /// and line for scene files.
-class Error : public std::runtime_error {
+class SKYLIT_API Error : public std::runtime_error {
   public:
     using std::runtime_error::runtime_error;
 };
@@ -195,7 +203,7 @@ struct FrameStats {
 class Viewer;
 
 /// What exists and where: objects, time, camera. Movable, not copyable.
-class Scene {
+class SKYLIT_API Scene {
   public:
     /// An empty scene built in code; add objects with addObject. Throws Error for settings
     /// out of range.
@@ -278,7 +286,7 @@ class Scene {
 /// Viewer and let the Viewer go with it: a Viewer caches per-mesh data (bounding spheres;
 /// with the governor, LOD chains) by the mesh's address, so a Scene destroyed and another
 /// made in the same memory could be drawn from stale caches.
-class Viewer {
+class SKYLIT_API Viewer {
   public:
     /// Throws Error for a size outside [1, 8192] or a budget outside (0, 10000] ms.
     explicit Viewer(const ViewerOptions& options = {});
@@ -313,7 +321,7 @@ class Viewer {
 
 /// Writes an RGBA8 image (layout as Viewer::render's buffer) to a PNG file. Throws Error
 /// naming the path if it cannot be written.
-void writePng(const std::filesystem::path& path, int width, int height,
+SKYLIT_API void writePng(const std::filesystem::path& path, int width, int height,
               std::span<const std::uint8_t> rgba, std::size_t strideBytes);
 
 }  // namespace skylit

@@ -1,9 +1,9 @@
-// The accuracy floor of the corrected light texture on the BENCH_SCENES.md scenes: on the
+// The accuracy floor of the corrected light texture on the docs/bench-scenes.md scenes: on the
 // one-sphere scene at 640x480, lighttex-split against per-pixel phong (the error reference)
 // over covered pixels reaches PSNR >= 45 dB with max absolute error <= 8 (0-255 units) at
 // 1600 triangles, and >= 40 dB over the highlight (pixels where phong's specular term is at
 // least 0.02, as the bench defines it); and it has less error than gouraud at 16, 160 and
-// 1600 triangles. These are the error targets, held as accuracy (never timing).
+// 1600 triangles. These are the method's error targets, held as accuracy (never timing).
 #include <gtest/gtest.h>
 
 #include "app/bench_scene.h"

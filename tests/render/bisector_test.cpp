@@ -1,5 +1,5 @@
 // The light-texture frame (render/bisector.h): the paper's printed formula (1) fails to
-// take H to +Z (DESIGN.md's two counterexamples), while frameFromDirection does, in float
+// take H to +Z (docs/method.md's two counterexamples), while frameFromDirection does, in float
 // within 1e-6 and in double within 1e-12, for H over a dense Fibonacci sphere plus the six
 // axes and directions within 1e-7 of -Z (the branch point of Duff's basis); the frame is
 // orthonormal and right-handed; and normalMatrix keeps normals perpendicular to
@@ -41,7 +41,7 @@ std::vector<glm::dvec3> denseDirections() {
 }
 
 TEST(Bisector, PaperFormula1FailsToTakeHToPlusZ) {
-    // DESIGN.md: H = +Z maps to the zero vector, H = (1,1,1)/sqrt3 to (0.41, 0.82, 0.41).
+    // docs/method.md: H = +Z maps to the zero vector, H = (1,1,1)/sqrt3 to (0.41, 0.82, 0.41).
     const glm::dvec3 z = paperFormula1({0, 0, 1}) * glm::dvec3(0, 0, 1);
     EXPECT_LT(glm::length(z), 1e-12);
     const glm::dvec3 h = glm::normalize(glm::dvec3(1, 1, 1));
@@ -69,7 +69,7 @@ TEST(Bisector, FrameTakesEveryDirectionToPlusZOrthonormalRightHanded) {
         EXPECT_NEAR(glm::determinant(md), 1.0, 1e-12) << d.x << " " << d.y << " " << d.z;  // a rotation
         ASSERT_TRUE(std::isfinite(glm::determinant(md)));
     }
-    EXPECT_LT(worstF, 1e-6);  // float: DESIGN.md's bound
+    EXPECT_LT(worstF, 1e-6);  // float: the bound of docs/method.md
     EXPECT_LT(worstD, 1e-12);
     EXPECT_LT(worstOrthoF, 1e-6);
     EXPECT_LT(worstOrthoD, 1e-12);

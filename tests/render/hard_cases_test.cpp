@@ -1,4 +1,4 @@
-// Hard cases of the renderer (DESIGN.md section 3): the half vector along each axis and
+// Hard cases of the renderer (docs/architecture.md): the half vector along each axis and
 // within 1e-7 of -Z; L = -V exactly and nearly (no NaN, and the highlight fades smoothly);
 // zero, NaN and infinite normals in a mesh handed to render (taken as facing the viewer);
 // degenerate and sliver triangles; triangles through the near plane; huge triangles;
@@ -28,7 +28,7 @@ struct Shot {
     int covered = 0;
 };
 
-// One sphere (radius 1, BENCH_SCENES material) at `centre` in the render frame, seen by a
+// One sphere (radius 1, docs/bench-scenes.md material) at `centre` in the render frame, seen by a
 // camera looking at it, lit from `towardLight`.
 Shot shootSphere(const scene::TriangleMesh& mesh, const glm::vec3& centre, const glm::vec3& towardLight,
                  ShadingMode mode, int w = 96, int h = 96, float ks = 0.6f) {

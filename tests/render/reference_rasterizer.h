@@ -75,7 +75,7 @@ SnappedVertex vertexSnap(const glm::mat4& clipFromRender, const glm::vec3& p, in
 RefImage referenceRasterize(const render::Camera& camera, int width, int height,
                             const std::vector<RefTriangle>& triangles, const RefOptions& options);
 
-// Blinn-Phong in double from the definition in BENCH_SCENES.md (one light, white unless
+// Blinn-Phong in double from the definition in docs/bench-scenes.md (one light, white unless
 // given): C*(ka*A + kd*max(n.L,0)*Ic) + ks*w*max(n.H,0)^s*Ic, H = normalize(L + V), with the
 // renderer's documented fade w = min(|L+V| / 1e-3, 1) where L = -V.
 glm::dvec3 blinnPhongRef(const glm::dvec3& n, const glm::dvec3& towardEye, const glm::dvec3& towardLight,

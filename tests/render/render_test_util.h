@@ -64,7 +64,7 @@ inline scene::Material benchMaterial(glm::vec3 colour = {0.8f, 0.5f, 0.3f}) {
 }
 
 // A frame of one mesh drawn `count` times in a row across the view at distance ~4 m, each
-// instance turned differently, with the light of BENCH_SCENES.md.
+// instance turned differently, with the light of docs/bench-scenes.md.
 inline render::FrameDesc rowOfMeshes(const scene::TriangleMesh& mesh, int count, render::ShadingMode mode) {
     render::FrameDesc f;
     f.lights.push_back({glm::normalize(glm::vec3(-1.0f, 1.0f, 2.0f)), glm::vec3(1.0f), 1.0f});

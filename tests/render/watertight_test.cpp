@@ -2,7 +2,7 @@
 // closed surface is entered as often as it is left, so with culling and depth test off
 // every pixel gets an even count, and with back faces culled (depth test off) exactly half
 // of it; for a convex mesh that is 0 or 2, and 0 or 1. A hole shows up as an odd count, a
-// double hit on a shared edge as a count too high. Cases: the BENCH_SCENES UV sphere, a
+// double hit on a shared edge as a count too high. Cases: the docs/bench-scenes.md UV sphere, a
 // randomly rotated and radially jittered (non-convex) one, one at many random sub-pixel
 // offsets, a camera inside a closed box whose walls cross the near plane and reach far
 // beyond the guard band, and a sphere cut by the near plane (against the reference).

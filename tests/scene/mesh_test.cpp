@@ -1,4 +1,4 @@
-// The bench UV sphere of BENCH_SCENES.md: its triangle count for each size the bench uses,
+// The bench UV sphere of docs/bench-scenes.md: its triangle count for each size the bench uses,
 // its winding (counter-clockwise seen from outside, which back-face culling relies on), and
 // that its vertices lie on the unit sphere with normals equal to positions.
 #include <gtest/gtest.h>

@@ -268,7 +268,7 @@ void ingestPacket(NetFdmListener& l, const NetFdm& p, const NetFdmSender& from, 
     l.ingest(w, from, atNs);
 }
 
-// The forgery: 200 km up, climbing fast.
+// A forged packet: 200 km up, climbing fast.
 NetFdm spoofOf(const NetFdm& real) {
     NetFdm s = real;
     s.altitude = 200'000.0;

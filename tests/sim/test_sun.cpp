@@ -1,7 +1,7 @@
 // Tests of sim/sun.h against ERFA's full IAU 2006/2000A topocentric sun
 // (tests/data/sun/sun_vectors.csv, made by tests/data/sun/make_sun_data.py): every row, each
 // tier held to its published max and rms error, the cached tracker against the isolated
-// path, and the hard cases of issue 3 (the SPA worked example, poles, antimeridian, horizon
+// path, and the hard cases (the SPA worked example, poles, antimeridian, horizon
 // and zenith, polar day and night, leap-second days, 2100-02-28 .. 03-01).
 #include <gtest/gtest.h>
 

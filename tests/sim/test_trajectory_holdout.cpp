@@ -1,5 +1,5 @@
 // The hold-out accuracy of trajectory interpolation as bench/RESULTS.md ("## Trajectories")
-// publishes it, for the test (every other sample dropped and predicted from the rest)
+// publishes it, for the standard hold-out (every other sample dropped and predicted from the rest)
 // on the two real ACMI recordings in tests/data/trajectories/acmi: position RMS (m) and
 // attitude RMS (deg) of the FlightGear-style baseline and of each method. The computation is
 // bench/bench_trajectory_holdout.cpp's (the table's source, which is built only with the

@@ -1,4 +1,4 @@
-// `skylit bench shading`: the paper's Table 1 reproduced on the scenes of BENCH_SCENES.md,
+// `skylit bench shading`: the paper's Table 1 reproduced on the scenes of docs/bench-scenes.md,
 // with what the paper never gave, the error of each mode against per-pixel Phong on the
 // same geometry (and, for spheres, against the exact analytic sphere), all in one run.
 #pragma once
@@ -13,7 +13,7 @@
 namespace skylit::app {
 
 struct ShadingBenchOptions {
-    std::vector<int> spheres;                  // target triangle counts (BENCH_SCENES table)
+    std::vector<int> spheres;                  // target triangle counts (docs/bench-scenes.md)
     std::vector<std::string> meshes;           // --mesh files, each normalised to radius 1
     std::vector<std::pair<int, int>> grids;    // A x B grids of the 1600-triangle sphere
     std::vector<std::pair<int, int>> sizes;    // W x H

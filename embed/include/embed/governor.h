@@ -1,4 +1,4 @@
-// The frame-budget governor (DESIGN.md "Frame budget"): per object a tier, a LOD level
+// The frame-budget governor (docs/architecture.md): per object a tier, a LOD level
 // and a shading mode, chosen so that the frame's predicted cost fits its budget.
 //
 // Tiers, best first (a tier couples a mode with the screen error its LOD may show):

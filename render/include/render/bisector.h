@@ -1,5 +1,5 @@
 // The per-object rotation of the light-texture method: a rotation whose third row is the
-// half vector H, so that H lands on the texture's centre (DESIGN.md section 1).
+// half vector H, so that H lands on the texture's centre (docs/method.md).
 //
 // The paper's formula (1), R = Ry(theta) Rx(phi) with angles from two projections, is
 // wrong as printed (it maps H = +Z to the zero vector); paperFormula1 reproduces it only so

@@ -1,4 +1,4 @@
-// The shared light textures of the method (DESIGN.md section 1): images of a unit sphere
+// The shared light textures of the method (docs/method.md): images of a unit sphere
 // seen along +Z and lit from the viewer, so that the texel at disc point (x, y) holds the
 // shading of the normal (x, y, z), z = sqrt(1 - x^2 - y^2). Each texture has two channels,
 // computed analytically and sampled nearest:

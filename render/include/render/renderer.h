@@ -38,7 +38,7 @@ struct RenderOptions {
     // size); PerVertex keeps the one texture frame per object but turns each vertex normal
     // by the small rotation taking that vertex's half vector onto the object's, so the
     // lookup reads (n.H_vertex)^s: the limit of splitting the object into parts, each with
-    // its own frame (DESIGN.md), without seams. The faithful lighttex is always PerObject.
+    // its own frame (docs/method.md), without seams. The faithful lighttex is always PerObject.
     enum class View : std::uint8_t { PerObject, PerVertex };
     View lightTexSplitView = View::PerVertex;
     // Keep the frame's depth in RenderTarget::depth. Off, each tile's depth lives in a

@@ -1,4 +1,4 @@
-// Blinn-Phong as BENCH_SCENES.md defines it, the one formula that the `phong` and
+// Blinn-Phong as docs/bench-scenes.md defines it, the one formula that the `phong` and
 // `gouraud` modes, the bench's analytic reference and the tests all evaluate:
 //   colour = C*(ka*A + sum kd*max(n.L,0)*Ic) + sum ks*max(n.H,0)^s*Ic,  H = norm(L+V)
 // with Ic the light's colour times intensity. Inputs are unit vectors in one frame.
@@ -63,7 +63,7 @@ inline glm::vec3 blinnPhong(const glm::vec3& n, const glm::vec3& towardEye,
     return m.colour * diffuse + spec;
 }
 
-// Linear [0,1] colour to RGBA8 as BENCH_SCENES.md asks: clamped, rounded to nearest,
+// Linear [0,1] colour to RGBA8 as docs/bench-scenes.md asks: clamped, rounded to nearest,
 // no sRGB encoding, alpha 255.
 inline std::uint32_t packRgba8(const glm::vec3& c) {
     auto q = [](float v) {

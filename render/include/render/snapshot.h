@@ -4,7 +4,7 @@
 // rotated into the render frame (the scene ENU axes with the origin at the eye) in double,
 // and only then rounded to float. An aircraft 6 378 km from Earth's centre seen from 50 m
 // is thus handed to render as a ~50 m offset with ~4 um float spacing, not as an ECEF
-// coordinate with 0.5 m spacing (DESIGN.md "Precision").
+// coordinate with 0.5 m spacing (docs/architecture.md, "Precision").
 //
 // Each call reports the largest float magnitude it handed to render (the largest absolute
 // component of any object's renderFromObject translation) and that value's spacing

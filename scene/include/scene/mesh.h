@@ -23,7 +23,7 @@ struct TriangleMesh {
     std::size_t vertexCount() const { return positions.size(); }
 };
 
-// The UV sphere of BENCH_SCENES.md, radius 1, exactly as specified there: a north pole
+// The UV sphere of docs/bench-scenes.md, radius 1, exactly as specified there: a north pole
 // vertex (0,1,0), rings i = 1..S-1 at theta = pi*i/S with L vertices at phi = 2*pi*j/L,
 // position (sin t cos p, cos t, -sin t sin p), a south pole; normals equal positions;
 // 2*L*(S-1) triangles. Domain: stacks >= 2, slices >= 3 (throws InputError otherwise).
@@ -31,7 +31,7 @@ struct TriangleMesh {
 TriangleMesh makeUvSphere(int stacks, int slices);
 
 // Centres a mesh on its bounding-box centre and scales it to bounding radius 1 (the
-// largest vertex distance from that centre), as BENCH_SCENES.md asks of --mesh files.
+// largest vertex distance from that centre), as docs/bench-scenes.md asks of --mesh files.
 // Normals are unchanged (uniform scale). A mesh with all vertices equal is left as is.
 void normalizeToUnitRadius(TriangleMesh& mesh);
 

@@ -37,7 +37,7 @@ inline constexpr int kMaxOutputPx = 8192;
 struct TimeConfig {
     sim::Instant startUtc = sim::Instant::fromUtc(2024, 6, 21, 12, 0, 0.0);
     double rate = 1.0;     // simulated seconds per wall (or virtual) second, [0, 1e4]
-    double stepHz = 120.0; // fixed simulation step (DESIGN.md "Simulation loop"), [1, 10000]
+    double stepHz = 120.0; // fixed simulation step (docs/architecture.md), [1, 10000]
 };
 
 struct LightConfig {

@@ -1,4 +1,4 @@
-// The fixed-step simulation loop (DESIGN.md §2 "Simulation loop"). A model advances the
+// The fixed-step simulation loop (docs/architecture.md). A model advances the
 // state of every object in fixed steps, 120 Hz by default; step n is *scheduled* at
 // start + round(n · 10⁹ / rateHz) ns, an integer computed from n, never a sum of floats, so
 // step 3,600,000 is as exactly placed as step 1. A clock says how much time has passed: a

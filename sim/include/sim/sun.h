@@ -1,7 +1,7 @@
 // The sun seen from a point on Earth: the topocentric direction of the sun's centre, as
 // unit vectors in the observer's ENU frame and in ECEF, as azimuth and elevation, and as
 // apparent elevation after atmospheric refraction. This is the light direction L of the
-// renderer (DESIGN.md section 1) and drives polar day and night in scenes.
+// renderer (docs/method.md) and drives polar day and night in scenes.
 //
 // Tiers (measured by `skylit bench sun` against tests/data/sun/sun_vectors.csv; figures in
 // bench/RESULTS.md, section "Sun"):

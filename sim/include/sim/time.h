@@ -3,7 +3,7 @@
 // count of TAI nanoseconds (a uniform scale, so differences are exact SI durations); UTC
 // is a labelling of that count with leap seconds, read from a table embedded in time.cpp.
 //
-// Conventions (DESIGN.md "Time"):
+// Conventions (docs/architecture.md, "Time"):
 // - TAI - UTC is ERFA's eraDat: 0 before 1960, the drifting "rubber second" offsets of
 //   1960-1971, then whole leap seconds from 1972-01-01 (10 s) to 2017-01-01 (37 s). The
 //   table is taken from the USNO file tai-utc.dat and IERS Bulletin C; see time.cpp for
