@@ -20,6 +20,7 @@
 #include "net_fdm_test_util.h"
 #include "sim/error.h"
 #include "sim/net_fdm_listener.h"
+#include "skip.h"
 
 namespace {
 
@@ -441,7 +442,7 @@ bool sendTo(std::uint32_t address, std::uint16_t port, const NetFdm& p) {
 // address does not reach it, while one to 0.0.0.0:PORT (asked for) does.
 TEST(NetFdmListener, ThePlainSpecBindsLoopbackOnly) {
     const std::uint32_t lan = nonLoopbackAddress();
-    if (lan == 0) GTEST_SKIP() << "no non-loopback IPv4 address on this machine";
+    if (lan == 0) SKYLIT_SKIP() << "no non-loopback IPv4 address on this machine";
     NetFdmListener plain(parseNetFdmSpec("native-fdm:udp:0"));
     NetFdmListener all(parseNetFdmSpec("native-fdm:udp:0.0.0.0:0"));
     ASSERT_TRUE(sendTo(lan, all.port(), stream()[0]));

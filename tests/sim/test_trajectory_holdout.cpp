@@ -156,7 +156,7 @@ struct Row {
     double attRmsDeg[kMethods];
 };
 
-// bench/RESULTS.md, the "1 in 2" rows.
+// bench/RESULTS.md and bench/HISTORY.md ("Trajectories"), the "1 in 2" rows.
 constexpr Row kPublished[] = {
     {"simple-acmi.txt.acmi",
      false,
