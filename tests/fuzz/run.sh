@@ -91,9 +91,14 @@ for t in "${targets[@]}"; do
   corpus="$build/corpus/$t"
   mkdir -p "$corpus"
   echo "== fuzz_$t for ${seconds}s"
+  # OpenMesh prints a line to stderr for each odd face ("complex vertex"), megabytes a
+  # minute under the mesh fuzzers; the target's stderr is closed for them (libFuzzer's own
+  # output and crash reports still come through).
+  quiet=()
+  case "$t" in mesh_*) quiet=(-close_fd_mask=2) ;; esac
   if ! "$build/fuzz_$t" "$corpus" "$seeds/$t" -max_total_time="$seconds" -max_len=65536 \
       -rss_limit_mb=2048 -timeout=10 -seed="${FUZZ_SEED:-1}" -artifact_prefix="$build/artifacts/$t-" -print_final_stats=1 \
-      2> "$build/fuzz_$t.log"; then
+      "${quiet[@]}" 2> "$build/fuzz_$t.log"; then
     echo "fuzz_$t FAILED; see $build/fuzz_$t.log"
     tail -40 "$build/fuzz_$t.log"
     status=1
