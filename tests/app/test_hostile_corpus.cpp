@@ -2,9 +2,9 @@
 // crashed, hung, wrapped or exhausted skylit (one per class of fault), and this test runs
 // the built `skylit` on each, as a user would, under a 2 GiB address-space limit and a
 // 20 s timeout. Every case must end with its expected exit code (0: loaded, with what was
-// dropped counted; 2: refused), never a signal, a timeout or exit 1 ("internal error"),
-// and its output must hold the case's token: the file and line, the limit, or the --set
-// option that was at fault.
+// dropped counted; 2: refused; 3: `profile` missed its frame budget), never a signal, a
+// timeout or exit 1 ("internal error"), and its output must hold the case's token: the file
+// and line, the limit, or the --set option that was at fault.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/resource.h>
@@ -111,7 +111,7 @@ TEST(HostileCorpus, EveryCaseExitsCleanlyWithItsLocation) {
         for (std::string cell; std::getline(ls, cell, '\t');) f.push_back(cell);
         ASSERT_GE(f.size(), 4u) << line;
         const std::string& name = f[0];
-        const std::string& expect = f[1];  // "0", "2" or "0|2"
+        const std::string& expect = f[1];  // "0", "2", "0|2" or "0|2|3"
         const std::string& token = f[2];
         std::vector<std::string> args;
         for (std::size_t i = 3; i < f.size(); ++i)

@@ -154,9 +154,10 @@ TEST(TrajectoryHardening, ImplausibleHeightsAreDroppedAndCounted) {
     // GPX: ele + geoidheight overflow to +inf.
     const std::string gpx =
         "<gpx version=\"1.1\"><trk><trkseg>"
-        "<trkpt lat=\"10\" lon=\"20\"><ele>100</ele><time>2020-01-01T00:00:00Z</time></trkpt>"
-        "<trkpt lat=\"10\" lon=\"20.0001\"><ele>1.7e308</ele><time>2020-01-01T00:00:01Z</time>"
+        // First, so that no speed check from an earlier fix can catch it.
+        "<trkpt lat=\"10\" lon=\"20.0001\"><ele>1.7e308</ele><time>2020-01-01T00:00:00Z</time>"
         "<geoidheight>1.7e308</geoidheight></trkpt>"
+        "<trkpt lat=\"10\" lon=\"20\"><ele>100</ele><time>2020-01-01T00:00:01Z</time></trkpt>"
         "<trkpt lat=\"10\" lon=\"20.0002\"><ele>101</ele><time>2020-01-01T00:00:02Z</time></trkpt>"
         "</trkseg></trk></gpx>";
     const Trajectory g = parseTrajectory(gpx, "h.gpx");

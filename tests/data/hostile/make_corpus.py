@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
 """Writes skylit's hostile corpus into a folder: small files (and a few large generated
 ones) that once crashed, hung, wrapped or exhausted skylit, one per class of fault, and
-cases.tsv, one case a line: name, the exit code expected (0 or 2), a token the output must
-hold (the location: the file's name and line, or the --set option), then the arguments
-after `skylit`, tab-separated, with {dir} standing for the folder and {src} for the
-repository root. tests/app/test_hostile_corpus.cpp runs each case under a 2 GiB address
+cases.tsv, one case a line: name, the exit codes expected ("0|2"; 3 where `profile` may
+miss its budget), a token the output must hold (the location: the file's name and line, or
+the --set option), then the arguments after `skylit`, tab-separated, with {dir} standing
+for the folder and {src} for the repository root. tests/app/test_hostile_corpus.cpp runs each case under a 2 GiB address
 space limit and a 20 s timeout. Usage: make_corpus.py OUT_DIR"""
 import os
 import sys
@@ -51,9 +51,9 @@ case("acmi-heights", 0, '"invalid_fix": 2', "trajectory", "info", f)
 
 f = write("gpx-inf.gpx",
           '<gpx version="1.1"><trk><trkseg>'
-          '<trkpt lat="10" lon="20"><ele>100</ele><time>2020-01-01T00:00:00Z</time></trkpt>'
-          '<trkpt lat="10" lon="20.0001"><ele>1.7e308</ele><time>2020-01-01T00:00:01Z</time>'
+          '<trkpt lat="10" lon="20.0001"><ele>1.7e308</ele><time>2020-01-01T00:00:00Z</time>'
           '<geoidheight>1.7e308</geoidheight></trkpt>'
+          '<trkpt lat="10" lon="20"><ele>100</ele><time>2020-01-01T00:00:01Z</time></trkpt>'
           '<trkpt lat="10" lon="20.0002"><ele>101</ele><time>2020-01-01T00:00:02Z</time></trkpt>'
           '</trkseg></trk></gpx>\n')
 case("gpx-inf", 0, '"invalid_fix": 1', "trajectory", "info", f)
@@ -109,14 +109,16 @@ obj = ["v %f %f 0" % (__import__("math").cos(6.283185307 * k / corners), __impor
        for k in range(corners)]
 obj.append("f " + " ".join(str(k + 1) for k in range(corners)))
 f = write("ring-200k.obj", "\n".join(obj) + "\n")
-cases.append("\t".join(["obj-200k-corner-polygon", "0|2", "", "profile", "{src}/config/default.toml",
+# It loads; `profile` then exits 3 if its one frame misses the 60 Hz budget (it does under
+# the sanitizers), a documented outcome, not a fault.
+cases.append("\t".join(["obj-200k-corner-polygon", "0|2|3", "", "profile", "{src}/config/default.toml",
                         "--frames", "1", "--out", "{dir}/out", "--set", "objects.0.model=" + f]))
 case("mesh-dev-zero", 2, "/dev/zero", "profile", "{src}/config/default.toml", "--frames", "1", "--out",
      "{dir}/out", "--set", "objects.0.model=/dev/zero")
 # Faces that exist but have no area: the mesh loads or is refused, and the governor's LOD
 # chain, built from it, must not meet an empty triangle list.
 f = write("collinear.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\nf 1 1 2\n")
-cases.append("\t".join(["mesh-collinear-governor", "0|2", "", "profile", "{src}/config/default.toml",
+cases.append("\t".join(["mesh-collinear-governor", "0|2|3", "", "profile", "{src}/config/default.toml",
                         "--frames", "2", "--governor", "--out", "{dir}/out", "--set", "objects.0.model=" + f]))
 mesh_case("mesh-escape-bytes", "esc.off", "OFF\n\x1b[2J\x1b]0;owned\x07\n", "esc.off")
 
