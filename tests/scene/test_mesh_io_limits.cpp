@@ -8,7 +8,6 @@
 #include <sys/stat.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -27,19 +26,6 @@ namespace {
 namespace fs = std::filesystem;
 
 const fs::path kData = fs::path(SKYLIT_TEST_DATA) / "meshes";
-
-// Time limits below are for an optimised build; sanitizers slow a run down up to about 10x.
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr double kSlowdown = 10.0;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
-constexpr double kSlowdown = 10.0;
-#else
-constexpr double kSlowdown = 1.0;
-#endif
-#else
-constexpr double kSlowdown = 1.0;
-#endif
 
 fs::path tempDir() {
     const fs::path d =
@@ -200,9 +186,11 @@ TEST(MeshLimits, ValidBinaryAndNormalLayoutsStillLoad) {
     }
 }
 
-TEST(MeshLimits, ObjPolygonWith200000CornersLoadsInSeconds) {
+TEST(MeshLimits, ObjPolygonWith200000CornersLoadsWhole) {
     // Was: did not finish in 20 s (a quadratic duplicate test in the scan, in OpenMesh's
-    // importer, and in the face-around-vertex loop of the normal computation).
+    // importer, and in the face-around-vertex loop of the normal computation). Speed is not
+    // asserted here: the hostile corpus (tests/app/test_hostile_corpus.cpp) holds the same
+    // polygon to its 20 s limit; this test holds what the load gives.
     constexpr int n = 200'000;
     std::string s;
     s.reserve(static_cast<std::size_t>(n) * 40);
@@ -215,16 +203,12 @@ TEST(MeshLimits, ObjPolygonWith200000CornersLoadsInSeconds) {
     for (int i = 1; i <= n; ++i) s.append(" ").append(std::to_string(i));
     s += "\n";
     const fs::path p = writeFile("ring.obj", s);
-    const auto t0 = std::chrono::steady_clock::now();
     MeshImportReport r;
-    try {
-        loadMesh(p, {}, &r);
-    } catch (const InputError&) {
-        // Failing clearly is also allowed; hanging is not.
-    }
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    EXPECT_LT(seconds, 3.0 * kSlowdown);  // under a second in Release
+    const TriangleMesh m = loadMesh(p, {}, &r);
+    EXPECT_EQ(r.verticesRead, static_cast<std::size_t>(n));
+    EXPECT_EQ(r.facesRead, 1u);
+    EXPECT_EQ(r.trianglesIn, static_cast<std::size_t>(n - 2));  // one fan
+    EXPECT_EQ(m.triangleCount() + r.degenerateZeroArea, static_cast<std::size_t>(n - 2));
 }
 
 TEST(MeshLimits, ObjPolygonOverTheCornerLimitIsAnError) {

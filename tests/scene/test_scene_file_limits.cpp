@@ -6,7 +6,6 @@
 // failure it pins.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <filesystem>
 #include <initializer_list>
 #include <string>
@@ -45,20 +44,6 @@ std::string cat(std::initializer_list<std::string_view> parts) {
     for (const auto p : parts) out.append(p);
     return out;
 }
-
-// Time limits below are for an optimised build; sanitizers slow a run down up to about 10x.
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr double kSlowdown = 10.0;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
-    __has_feature(memory_sanitizer)
-constexpr double kSlowdown = 10.0;
-#else
-constexpr double kSlowdown = 1.0;
-#endif
-#else
-constexpr double kSlowdown = 1.0;
-#endif
 
 std::string repeat(const std::string& s, std::size_t n) {
     std::string out;
@@ -159,20 +144,17 @@ TEST(SceneLimits, ObjectCountSummedOverGroupsIsLimited) {
     EXPECT_GT(e.line(), 0);
 }
 
-TEST(SceneLimits, HugeUnknownNamesAreReportedQuickly) {
+TEST(SceneLimits, HugeUnknownNamesAreReportedWithoutASuggestion) {
     // Was: the did-you-mean search measured the edit distance of every pair, O(length x
-    // length): a 100 000-character material name against another took about 10^10 steps.
+    // length): a 100 000-character material name against another took about 10^10 steps
+    // (60 s). The hostile corpus holds the time (20 s limit); this test, the messages.
     const std::string defined(100'000, 'a'), asked(100'000, 'b');
     const std::string text =
         cat({"[origin]\nlat_deg = 0\nlon_deg = 0\n[materials.", defined,
              "]\ndiffuse = 0.5\n[[objects]]\nmodel = \"m.obj\"\nmaterial = \"", asked,
              "\"\nmotion = { type = \"static\", lat_deg = 0, lon_deg = 0 }\n"});
-    const auto t0 = std::chrono::steady_clock::now();
     const InputError e = errorOf(text);
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_NE(std::string(e.what()).find("no material"), std::string::npos);
-    EXPECT_LT(seconds, 2.0 * kSlowdown);
     // A long unknown key and value: no suggestion, and quick.
     const InputError k =
         errorOf(cat({kMinimal, "[camera]\n", std::string(4'000'000, 'k'), " = 1\n"}));
@@ -181,8 +163,9 @@ TEST(SceneLimits, HugeUnknownNamesAreReportedQuickly) {
     EXPECT_NE(std::string(v.what()).find("unknown value"), std::string::npos);
 }
 
-TEST(SceneLimits, LongCameraTargetAgainstManyObjectsIsQuick) {
-    // Was: the target was searched for '#' once per object, O(objects x target length).
+TEST(SceneLimits, LongCameraTargetAgainstManyObjectsIsALocatedError) {
+    // Was: the target was searched for '#' once per object, O(objects x target length),
+    // over 120 s. The hostile corpus holds the time (20 s limit); this test, the message.
     std::string text = "[origin]\nlat_deg = 0\nlon_deg = 0\n";
     for (int i = 0; i < 20'000; ++i) {
         text +=
@@ -190,12 +173,8 @@ TEST(SceneLimits, LongCameraTargetAgainstManyObjectsIsQuick) {
             "lon_deg = 0 }\n";
     }
     text += cat({"[camera]\ntarget = \"", std::string(8'000'000, 't'), "\"\n"});
-    const auto t0 = std::chrono::steady_clock::now();
     const InputError e = errorOf(text);
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_NE(std::string(e.what()).find("camera.target: no object"), std::string::npos);
-    EXPECT_LT(seconds, 2.0 * kSlowdown);
 }
 
 TEST(SceneLimits, SceneFileThatIsNotARegularFileIsRefused) {

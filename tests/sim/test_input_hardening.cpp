@@ -279,6 +279,27 @@ TEST(TrajectoryHardening, ControlBytesInMessagesAreEscaped) {
     EXPECT_EQ(skylit::escapeControlBytes("a\xC2\x9B" "b \xC3\xA9\n"), "a\\xC2\\x9Bb \xC3\xA9\n");
 }
 
+// A message quoting a huge input is cut in the middle (an 8 MB unknown name once made an
+// 8 MB error), at character boundaries, keeping the location and the reason at its end.
+TEST(TrajectoryHardening, HugeMessagesAreCutInTheMiddleWithACount) {
+    const std::string name(10'000, 'n');
+    const skylit::InputError e("f.toml", 3, 4, "no object \"" + name + "\"; expected one of the scene's");
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind("f.toml:3:4: no object \"nnn", 0), 0u) << m.substr(0, 80);
+    EXPECT_LT(m.size(), 3200u);
+    EXPECT_NE(m.find(" bytes left out] ... "), std::string::npos);
+    EXPECT_NE(m.find("\"; expected one of the scene's"), std::string::npos);
+    // Never inside a UTF-8 sequence: 2-byte characters are cut between characters.
+    std::string accents;
+    for (int i = 0; i < 3000; ++i) accents += "\xC3\xA9";
+    const std::string c = skylit::cutLongMessage(accents);
+    const std::size_t head = c.find(" ... [");
+    ASSERT_NE(head, std::string::npos);
+    EXPECT_EQ(head % 2, 0u);
+    EXPECT_EQ((c.size() - (c.find("] ... ") + 6)) % 2, 0u);
+    EXPECT_EQ(skylit::cutLongMessage("short"), "short");
+}
+
 // A file larger than its limit is refused from its size, before it is read.
 TEST(TrajectoryHardening, FileOverItsLimitIsRefusedBeforeReading) {
     const auto p = tempPath("big.txt");

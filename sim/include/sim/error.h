@@ -43,6 +43,25 @@ inline std::string escapeControlBytes(std::string_view s) {
     return out;
 }
 
+// A message that quotes a huge input (an 8 MB name, a 4 MB --set value) is cut in the
+// middle, by default to its first 2 KiB and last 1 KiB, at UTF-8 character boundaries,
+// with the count of what was left out. InputError cuts its location and its message
+// separately, so the reason after a huge location, and the end of a message, both stay.
+inline std::string cutLongMessage(const std::string& s, std::size_t headBytes = 2048,
+                                  std::size_t tailBytes = 1024) {
+    if (s.size() <= headBytes + tailBytes + 64) return s;
+    const auto continuation = [&](std::size_t k) {
+        return (static_cast<unsigned char>(s[k]) & 0xC0) == 0x80;
+    };
+    std::size_t head = headBytes, tail = s.size() - tailBytes;
+    while (head > 0 && continuation(head)) --head;
+    while (tail < s.size() && continuation(tail)) ++tail;
+    std::string out = s.substr(0, head);
+    out.append(" ... [").append(std::to_string(tail - head)).append(" bytes left out] ... ");
+    out.append(s, tail, std::string::npos);
+    return out;
+}
+
 class InputError : public std::runtime_error {
 public:
     InputError(std::string file, long line, long column, const std::string& message)
@@ -60,13 +79,12 @@ private:
     static std::string format(const std::string& file, long line, long column,
                               const std::string& message) {
         // Built with append: GCC 12's -Wrestrict misfires on chains of operator+ here.
-        std::string out;
-        out.append(file);
+        std::string out = cutLongMessage(escapeControlBytes(file), 512, 256);
         if (line > 0) out.append(":").append(std::to_string(line));
         if (line > 0 && column > 0) out.append(":").append(std::to_string(column));
         if (!out.empty()) out.append(": ");
-        out.append(message);
-        return escapeControlBytes(out);
+        out.append(cutLongMessage(escapeControlBytes(message)));
+        return out;
     }
     std::string file_;
     long line_ = 0;

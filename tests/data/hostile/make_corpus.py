@@ -137,6 +137,16 @@ case("set-count-huge", 2, "--set", "profile", "{src}/config/default.toml", "--fr
      "{dir}/out", "--set", "objects.0.count=100000000000")
 case("frames-past-2100", 2, "--frames", "profile", "{src}/config/default.toml", "--frames",
      "0:999999999999999", "--out", "{dir}/out")
+# Quadratic name searches once: a 100 000-character unknown material name against a
+# defined one (did-you-mean), and an 8 MB camera target against 20 000 objects.
+f = write("long-material.toml", "[origin]\nlat_deg = 0\nlon_deg = 0\n[materials." + "a" * 100_000 +
+          "]\ndiffuse = 0.5\n[[objects]]\nmodel = \"{src}/models/gear.obj\"\nmaterial = \"" + "b" * 100_000 +
+          "\"\nmotion = { type = \"static\", lat_deg = 0, lon_deg = 0 }\n")
+case("scene-long-unknown-material", 2, "long-material.toml", "profile", f, "--frames", "1", "--out", "{dir}/out")
+f = write("long-target.toml", "[origin]\nlat_deg = 0\nlon_deg = 0\n" +
+          "[[objects]]\nmodel = \"{src}/models/gear.obj\"\nmotion = { type = \"static\", lat_deg = 0, lon_deg = 0 }\n" * 20_000 +
+          "[camera]\ntarget = \"" + "t" * 8_000_000 + "\"\n")
+case("scene-long-camera-target", 2, "long-target.toml", "profile", f, "--frames", "1", "--out", "{dir}/out")
 case("scene-dev-zero", 2, "/dev/zero", "profile", "/dev/zero", "--frames", "1", "--out", "{dir}/out")
 
 with open(os.path.join(out, "cases.tsv"), "w") as f:
