@@ -8,12 +8,15 @@
 #include <string>
 
 #include "scene/scene_file.h"
+#include "scene_test_util.h"
 #include "sim/error.h"
 
 namespace {
 
 using skylit::InputError;
 using namespace skylit::scene;
+using skylit::scene::testing::errorOf;
+using skylit::scene::testing::kMinimal;
 
 const std::filesystem::path kConfig = std::filesystem::path(SKYLIT_SOURCE_DIR) / "config";
 
@@ -22,26 +25,6 @@ int totalObjects(const SceneConfig& c) {
     for (const auto& o : c.objects) n += o.count;
     return n;
 }
-
-// Parses `text` as "scene.toml" and returns the error; fails the test if none is thrown.
-InputError errorOf(const std::string& text, const std::vector<std::string>& overrides = {}) {
-    try {
-        parseSceneText(text, "scene.toml", "/base", overrides);
-    } catch (const InputError& e) {
-        return e;
-    }
-    ADD_FAILURE() << "no error for:\n" << text;
-    return InputError("none");
-}
-
-const std::string kMinimal = R"([origin]
-lat_deg = 10.0
-lon_deg = 20.0
-
-[[objects]]
-model = "m.obj"
-motion = { type = "static", lat_deg = 10.0, lon_deg = 20.0 }
-)";
 
 TEST(SceneFile, DefaultSceneIsTheMainJob) {
     const SceneConfig c = loadSceneFile(kConfig / "default.toml");

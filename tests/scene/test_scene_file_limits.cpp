@@ -12,31 +12,15 @@
 #include <string_view>
 
 #include "scene/scene_file.h"
+#include "scene_test_util.h"
 #include "sim/error.h"
 
 namespace {
 
 using skylit::InputError;
 using namespace skylit::scene;
-
-const std::string kMinimal = R"([origin]
-lat_deg = 10.0
-lon_deg = 20.0
-
-[[objects]]
-model = "m.obj"
-motion = { type = "static", lat_deg = 10.0, lon_deg = 20.0 }
-)";
-
-InputError errorOf(const std::string& text, const std::vector<std::string>& overrides = {}) {
-    try {
-        parseSceneText(text, "scene.toml", "/base", overrides);
-    } catch (const InputError& e) {
-        return e;
-    }
-    ADD_FAILURE() << "no error";
-    return InputError("none");
-}
+using skylit::scene::testing::errorOf;
+using skylit::scene::testing::kMinimal;
 
 // Concatenation by append: GCC 12's -Wrestrict misfires on chains of operator+.
 std::string cat(std::initializer_list<std::string_view> parts) {

@@ -1,0 +1,35 @@
+// Shared by the scene-file tests: a minimal valid scene and the error a text gives.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "scene/scene_file.h"
+#include "sim/error.h"
+
+namespace skylit::scene::testing {
+
+inline const std::string kMinimal = R"([origin]
+lat_deg = 10.0
+lon_deg = 20.0
+
+[[objects]]
+model = "m.obj"
+motion = { type = "static", lat_deg = 10.0, lon_deg = 20.0 }
+)";
+
+// Parses `text` as "scene.toml" (base folder "/base") and returns the error; fails the
+// test, quoting the text's start (texts here can be megabytes), if none is thrown.
+inline InputError errorOf(const std::string& text, const std::vector<std::string>& overrides = {}) {
+    try {
+        parseSceneText(text, "scene.toml", "/base", overrides);
+    } catch (const InputError& e) {
+        return e;
+    }
+    ADD_FAILURE() << "no error for:\n" << text.substr(0, 400);
+    return InputError("none");
+}
+
+}  // namespace skylit::scene::testing
