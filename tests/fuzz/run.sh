@@ -9,7 +9,6 @@
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
-shared="${SKYLIT_SHARED_DIR:-$root/../shared}/data/trajectories"
 mit="$root/tests/data/trajectories"
 build="${FUZZ_BUILD_DIR:-$root/build-fuzz}"
 seconds="${FUZZ_SECONDS:-30}"
@@ -28,7 +27,7 @@ rm -rf "$seeds"
 mkdir -p "$seeds"/{acmi,acmi_zip,igc,gpx,csv,detect,net_fdm,mesh_obj,mesh_off,mesh_ply,mesh_stl,scene}
 head -c 60000 "$mit/acmi/simple-acmi.txt.acmi" > "$seeds/acmi/f14-head.acmi"
 cp "$mit"/igc/* "$seeds/igc/"
-[ -d "$shared/gpx" ] && head -c 20000 "$shared/gpx/garmin_g1000_gpsbabel.gpx" > "$seeds/gpx/g1000.gpx"
+head -c 20000 "$mit/synthetic/g1000_synthetic_gpx.gpx" > "$seeds/gpx/g1000.gpx"
 python3 - "$seeds/acmi/f14-head.acmi" "$seeds/acmi_zip/f14-head.zip.acmi" <<'PY'
 import sys, zipfile
 with zipfile.ZipFile(sys.argv[2], "w", zipfile.ZIP_DEFLATED) as z:
@@ -36,8 +35,8 @@ with zipfile.ZipFile(sys.argv[2], "w", zipfile.ZIP_DEFLATED) as z:
 PY
 # CSV seeds carry the map selector byte (0 project, 1 JSBSim, 2 G1000, 3 OpenSky).
 { printf '\x00'; printf 't_utc,lat_deg,lon_deg,h_m,heading_deg,pitch_deg,roll_deg\n2020-01-01T00:00:00Z,1,2,3,4,5,6\n2020-01-01T00:00:01Z,1.1,2,3,4,5,6\n'; } > "$seeds/csv/project.csv"
-[ -d "$shared/jsbsim-csv" ] && { printf '\x01'; head -c 20000 "$shared/jsbsim-csv/BallOut.csv"; } > "$seeds/csv/jsbsim.csv"
-[ -d "$shared/g1000-csv" ] && { printf '\x02'; head -c 20000 "$shared/g1000-csv/garmin_g1000.csv"; } > "$seeds/csv/g1000.csv"
+{ printf '\x01'; head -c 20000 "$mit/synthetic/jsbsim_orbit_synthetic.csv"; } > "$seeds/csv/jsbsim.csv"
+{ printf '\x02'; head -c 20000 "$mit/synthetic/g1000_synthetic.csv"; } > "$seeds/csv/g1000.csv"
 { printf '\x03'; cat "$mit/synthetic/opensky_states_synthetic.csv"; } > "$seeds/csv/opensky.csv"
 cp "$seeds"/acmi/* "$seeds"/acmi_zip/* "$seeds"/igc/0026.igc "$seeds/detect/"
 # Native-FDM seed: three valid v24 packets of a moving aircraft, each behind its 2-byte length.
