@@ -1,11 +1,11 @@
-// `skylit view [CONFIG]`: the scene in a GLFW window. The same World, SimStepper,
-// frameFromSnapshot and renderer path as `skylit run`, on the wall clock, with keys for the
+// `skylit view [CONFIG]`: the scene in a GLFW window. The same World and frame loop
+// (embed::FrameLoop) as `skylit run`, on the wall clock, with keys for the
 // shading mode, the camera, the clock and the time of day, a HUD in the window title, and
 // screenshots read back from the window. `--backend gl` draws with the GL backend
 // (app/gl_backend.h) instead of presenting the software frame.
 //
 // With `--frames N` the clock is the virtual one of `skylit run`: frame i is at sim time
-// i / output.frame_rate_hz * time.rate after the start, stepped exactly as runScene steps it,
+// i / output.frame_rate_hz * time.rate after the start, drawn by the same loop as runScene's,
 // so frame N-1 (the one `--screenshot FILE` saves, read from the window) is `skylit run`'s
 // frame N-1 of the same config; with the software backend, pixel for pixel (tests/view).
 // GLFW is initialised only when this command runs (gl_window.h), never by headless commands.
@@ -28,11 +28,9 @@
 #include "app/live_input.h"
 #include "app/png_io.h"
 #include "app/run.h"
-#include "app/sim_stepper.h"
 #include "commands.h"
-#include "embed/governor.h"
+#include "embed/frame_loop.h"
 #include "render/renderer.h"
-#include "render/snapshot.h"
 #include "scene/world.h"
 #include "sim/error.h"
 #include "view/gl_window.h"
@@ -172,13 +170,6 @@ void onScroll(GLFWwindow* w, double, double dy) {
     c.orbitDistanceM = std::clamp(c.orbitDistanceM * std::pow(0.9, dy), 1.0, 1e7);
 }
 
-const scene::ObjectState* findObject(const scene::Snapshot& snap, std::uint32_t id) {
-    for (const auto& o : snap.objects) {
-        if (o.id == id) return &o;
-    }
-    return nullptr;
-}
-
 void writeScreenshot(const std::filesystem::path& path, int w, int h) {
     if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
     const std::vector<std::uint32_t> pixels = readWindowPixels(w, h);
@@ -207,12 +198,17 @@ void runView(const ViewArgs& a, bool configGiven) {
             throw InputError("--keys '" + a.keys +
                              "': expected letters only (upper case: with Shift)");
     }
+    // --governor (software backend): the frame-budget governor of `skylit run`, calibrated
+    // on this window's measured frames; the HUD's tiers are its tiers.
+    if (a.governor && gl)
+        throw InputError(
+            "--governor: only with the software backend (it calibrates on render's stage "
+            "times)");
     // The window last: a bad scene or option, a bad --listen spec or a port in use is
     // reported without opening one.
     auto world = std::make_unique<scene::World>(cfg);
     std::unique_ptr<LiveInputs> live;
     if (!a.listen.empty()) live = std::make_unique<LiveInputs>(a.listen);
-    auto stepper = std::make_unique<SimStepper>(*world);
     GlWindow window("skylit view", cfg.output.width, cfg.output.height, true, !a.noVsync);
     state.sceneCamera = &cfg.camera;
     glfwSetWindowUserPointer(window.handle(), &state);
@@ -222,44 +218,32 @@ void runView(const ViewArgs& a, bool configGiven) {
     glfwSetScrollCallback(window.handle(), onScroll);
     applyScriptedKeys(window.handle(), state, a.keys);
 
-    render::RenderOptions renderOpts;
-    renderOpts.threads = a.threads;
-    renderOpts.keepDepth = false;  // the window shows colour only
-    render::Renderer renderer(renderOpts);
-    render::RenderTarget target;
+    embed::FrameLoopOptions lo;
+    lo.render.threads = a.threads;
+    lo.render.keepDepth = false;  // the window shows colour only
+    lo.governor = a.governor;
+    lo.governorOptions.budgetMs = cfg.frameBudgetMs;
+    lo.governorOptions.viewportWidth = cfg.output.width;
+    lo.governorOptions.viewportHeight = cfg.output.height;
+    embed::FrameLoop loop(lo);
+    // Live poses at the wall clock, polled without blocking (app/live_input.h).
+    if (live) loop.setPoseSource([&live](scene::World& w) { live->apply(w, sim::NetFdmListener::nowNs()); });
     std::unique_ptr<GlRenderer> glRenderer;
     std::unique_ptr<FramePresenter> presenter;
     if (gl) {
-        glRenderer = std::make_unique<GlRenderer>(renderOpts.interp, renderOpts.texture);
+        glRenderer = std::make_unique<GlRenderer>(lo.render.interp, lo.render.texture);
     } else {
         presenter = std::make_unique<FramePresenter>();
     }
     std::fprintf(stderr, "skylit view: %s backend on %s\n", gl ? "gl" : "software",
                  GlRenderer::driverDescription().c_str());
 
-    // --governor (software backend): the frame-budget governor of `skylit run`, calibrated
-    // on this window's measured frames; the HUD's tiers are its tiers.
-    std::unique_ptr<Governor> governor;
-    if (a.governor) {
-        if (gl)
-            throw InputError(
-                "--governor: only with the software backend (it calibrates on render's stage "
-                "times)");
-        GovernorOptions go;
-        go.budgetMs = cfg.frameBudgetMs;
-        go.viewportWidth = cfg.output.width;
-        go.viewportHeight = cfg.output.height;
-        governor = std::make_unique<Governor>(go);
-    }
-    std::vector<GovernorEvent> governorEvents;
-    std::optional<scene::CameraRig> userRig;
     double virtualS = 0.0;  // the view's clock: virtual seconds since the scene's start
     auto wallLast = Clock::now(), titleLast = wallLast;
     double frameMsSum = 0.0, frameMsMax = 0.0;
     int framesSinceTitle = 0, shotCount = 0;
     double totalMs = 0.0;  // sim + scene + render + present, per frame, for the closing line
     std::int64_t totalFrames = 0;
-    std::uint64_t drawn = 0;
     for (std::int64_t frame = 0; !glfwWindowShouldClose(window.handle()); ++frame) {
         glfwPollEvents();
         if (state.timeOfDayStepH != 0) {
@@ -267,53 +251,31 @@ void runView(const ViewArgs& a, bool configGiven) {
             // (and so the lights, sky and ambient) moves. The chase camera restarts its lag.
             cfg.time.startUtc = cfg.time.startUtc.plusSeconds(3600.0 * state.timeOfDayStepH);
             state.timeOfDayStepH = 0;
-            stepper.reset();
             world = std::make_unique<scene::World>(cfg);
-            stepper = std::make_unique<SimStepper>(*world);
             state.cameraChanged = true;
         }
         if (state.cameraChanged) {
             state.cameraChanged = false;
-            if (state.camera)
-                userRig.emplace(*state.camera);
-            else
-                userRig.reset();
+            world->setCameraConfig(state.camera ? *state.camera : cfg.camera);
         }
         const auto t0 = Clock::now();
         const double wallDt = std::chrono::duration<double>(t0 - wallLast).count();
         wallLast = t0;
-        std::optional<scene::Snapshot> snap;
+        sim::Instant t;
         if (a.frames > 0) {
-            stepper->stepToFrame(frame);
-            snap = world->snapshot(world->instantOfFrame(frame));
+            t = world->instantOfFrame(frame);
             virtualS = static_cast<double>(frame) / cfg.output.frameRateHz;
         } else {
             if (!state.paused) virtualS += wallDt * state.speed;
             virtualS = std::max(0.0, virtualS + state.seekS);
             state.seekS = 0.0;
-            stepper->stepToTime(virtualS);
-            snap = world->snapshot(stepper->instantAt(virtualS));
-        }
-        // Live poses at the wall clock, polled without blocking (app/live_input.h).
-        if (live) live->apply(*world, *snap, sim::NetFdmListener::nowNs());
-        if (userRig) {
-            if (const scene::ObjectState* followed = findObject(*snap, world->cameraTarget()))
-                snap->camera = userRig->update(snap->frame, snap->sceneSeconds, followed->pose);
-        }
-        render::SnapshotToFrameOptions frameOpts;
-        frameOpts.mode = state.mode;
-        render::FrameDesc desc = render::frameFromSnapshot(*snap, frameOpts);
-        const double beforeRenderMs =
-            std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-        if (governor) {
-            if (frame == 0) governor->prepare(desc);
-            governorEvents.clear();
-            governor->apply(desc, frame, 0.0, governorEvents);
+            t = cfg.time.startUtc.plusSeconds(virtualS * cfg.time.rate);
         }
 
         int w = 0, h = 0;
         window.framebufferSize(w, h);
-        if (w < 1 || h < 1) {  // minimised: nothing to draw
+        if (w < 1 || h < 1) {  // minimised: nothing to draw, but the clock and camera go on
+            loop.skip(*world, t);
             glfwWaitEventsTimeout(0.1);
             continue;
         }
@@ -325,15 +287,20 @@ void runView(const ViewArgs& a, bool configGiven) {
                          "rendered at %dx%d\n",
                          w, h, cfg.output.width, cfg.output.height, w, h);
         }
+        embed::FrameRequest rq;
+        rq.frame = frame;
+        rq.t = t;
+        rq.width = w;
+        rq.height = h;
+        rq.shading.mode = state.mode;
         if (gl) {
-            glRenderer->render(desc, w, h);
-            glRenderer->blitToWindow();
-        } else {
-            const render::FrameStats& st = renderer.render(desc, w, h, target);
-            drawn = st.objectsDrawn;
-            if (governor) governor->observe(st, beforeRenderMs);
-            presenter->present(target.colour.data(), w, h);
+            rq.draw = [&glRenderer](const render::FrameDesc& desc, int dw, int dh) {
+                glRenderer->render(desc, dw, dh);
+                glRenderer->blitToWindow();
+            };
         }
+        const embed::FrameOutcome& out = loop.frame(*world, rq);
+        if (!gl) presenter->present(loop.target().colour.data(), w, h);
         const double frameMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
         frameMsSum += frameMs;
         totalMs += frameMs;
@@ -363,12 +330,9 @@ void runView(const ViewArgs& a, bool configGiven) {
             char title[320];
             if (state.hud) {
                 const double mean = frameMsSum / framesSinceTitle;
-                std::string tiers = std::to_string(gl ? desc.items.size() : drawn) + "/0/0/0";
-                if (governor) {
-                    tiers.clear();
-                    for (const std::uint32_t n : governor->objectsPerTier())
-                        tiers += (tiers.empty() ? "" : "/") + std::to_string(n);
-                }
+                std::string tiers;
+                for (const std::uint32_t n : out.objectsPerTier)
+                    tiers += (tiers.empty() ? "" : "/") + std::to_string(n);
                 std::snprintf(
                     title, sizeof title,
                     "skylit view | %s %s | %.1f ms (max %.1f) / budget %.1f ms%s | tiers %s | "
@@ -379,7 +343,7 @@ void runView(const ViewArgs& a, bool configGiven) {
                     std::string(
                         scene::toString(state.camera ? state.camera->mode : cfg.camera.mode))
                         .c_str(),
-                    snap->t.toIso8601Utc(1).c_str(), state.speed, state.paused ? " paused" : "");
+                    t.toIso8601Utc(1).c_str(), state.speed, state.paused ? " paused" : "");
             } else {
                 std::snprintf(title, sizeof title, "skylit view");
             }

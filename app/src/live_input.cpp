@@ -66,23 +66,18 @@ LiveInputs::LiveInputs(const std::vector<std::string>& specs, sim::LivePoseOptio
     }
 }
 
-void LiveInputs::apply(const scene::World& world, scene::Snapshot& snap, std::int64_t nowNs) {
-    if (listeners_.size() > snap.objects.size())
+void LiveInputs::apply(scene::World& world, std::int64_t nowNs) {
+    if (objectNames_.empty()) objectNames_ = world.names();
+    if (listeners_.size() > world.names().size())
         throw InputError("--listen: " + std::to_string(listeners_.size()) + " streams but the scene has " +
-                         std::to_string(snap.objects.size()) +
+                         std::to_string(world.names().size()) +
                          " objects; expected at most one --listen per object (mapped in order)");
-    bool targetLive = false;
     for (std::size_t i = 0; i < listeners_.size(); ++i) {
         listeners_[i]->poll();
         const auto pose = listeners_[i]->sample(nowNs);
         if (!pose) continue;  // nothing received yet: the object keeps its scripted pose
-        snap.objects[i].pose = bodyPoseFromLivePose(snap.frame, *pose);
-        snap.objects[i].visible = true;
-        if (i == world.cameraTarget()) targetLive = true;
-    }
-    if (targetLive) {
-        if (!camera_) camera_.emplace(world.config().camera);
-        snap.camera = camera_->update(snap.frame, snap.sceneSeconds, snap.objects[world.cameraTarget()].pose);
+        // A held pose (World::setPose): the camera's fixed steps follow it like any motion.
+        world.setPose(static_cast<std::uint32_t>(i), bodyPoseFromLivePose(world.frame(), *pose));
     }
 }
 
@@ -118,10 +113,7 @@ std::vector<LiveInputReport> LiveInputs::report(const scene::World* world) const
 
 void LiveInputs::attach(RunOptions& o) {
     o.realtime = true;  // live poses are on the wall clock; so must the frames be
-    o.snapshotHook = [this](const scene::World& world, scene::Snapshot& snap) {
-        if (objectNames_.empty()) objectNames_ = world.names();
-        apply(world, snap, sim::NetFdmListener::nowNs());
-    };
+    o.poseSource = [this](scene::World& world) { apply(world, sim::NetFdmListener::nowNs()); };
     o.finishHook = [this](RunResult& r) { r.liveInputs = report(nullptr); };
 }
 

@@ -1,5 +1,6 @@
-// The main job's loop: fixed-step sim, one Snapshot per frame, the governor, the renderer,
-// PNGs and the profile (app/run.h describes the loop and what is deterministic).
+// The main job: embed::FrameLoop's frames over a range, on the virtual clock or paced to
+// the wall clock, with the PNGs, the video, the PSNR samples and the profile around them
+// (app/run.h says what is deterministic).
 #include "app/run.h"
 
 #include <unistd.h>
@@ -17,8 +18,7 @@
 #include "app/image_error.h"
 #include "app/png_io.h"
 #include "app/profile.h"
-#include "app/sim_stepper.h"
-#include "render/snapshot.h"
+#include "embed/frame_loop.h"
 #include "scene/scene_file.h"
 #include "scene/world.h"
 #include "sim/error.h"
@@ -41,10 +41,6 @@ double residentKiB() {
     long long pages = 0, resident = 0;
     if (!(f >> pages >> resident)) return 0.0;
     return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / 1024.0;
-}
-
-double msSince(Clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
 // Creates `dir` and writes and removes a probe file in it, so that an output folder that
@@ -206,7 +202,6 @@ RunResult runScene(const RunOptions& o) {
     // huge --frames range does not ask for it all up front.
     result.frameTimes = FrameTimeRecorder(cfg.frameBudgetMs);
     std::unordered_map<std::uint32_t, int> lastDirection;  // per object, for reversals
-    std::vector<GovernorEvent> frameEvents;
 
     std::unique_ptr<VideoPipe> video;
     if (ffmpeg) {
@@ -216,97 +211,60 @@ RunResult runScene(const RunOptions& o) {
     }
 
     scene::World world(cfg);
-    render::RenderOptions ro;
-    ro.threads = o.threads;
-    ro.keepDepth = false;  // nothing here reads the depth plane
-    render::Renderer renderer(ro);
-    result.threads = renderer.threadCount();
-    // The snapshot poses the objects on the render workers (the frames do not depend on it).
-    const scene::World::ParallelFor poseInParallel = [&renderer](int n, const std::function<void(int)>& fn) {
-        renderer.parallelFor(n, fn);
-    };
-    std::unique_ptr<Governor> governor;
-    if (o.governor) {
-        GovernorOptions go;
-        go.budgetMs = cfg.frameBudgetMs;
-        go.viewportWidth = cfg.output.width;
-        go.viewportHeight = cfg.output.height;
-        governor = std::make_unique<Governor>(go);
-    }
-    render::RenderTarget target, reference;
+    embed::FrameLoopOptions lo;
+    lo.render.threads = o.threads;
+    lo.render.keepDepth = false;  // nothing here reads the depth plane
+    lo.warmUp = true;             // the profile's first frame is no outlier
+    lo.governor = o.governor;
+    lo.governorOptions.budgetMs = cfg.frameBudgetMs;
+    lo.governorOptions.viewportWidth = cfg.output.width;
+    lo.governorOptions.viewportHeight = cfg.output.height;
+    embed::FrameLoop loop(lo);
+    if (o.poseSource) loop.setPoseSource(o.poseSource);
+    if (o.snapshotObserver) loop.setSnapshotObserver(o.snapshotObserver);
+    result.threads = loop.renderer().threadCount();
+    render::RenderTarget reference;
 
     const double fps = cfg.output.frameRateHz;
-    SimStepper stepper(world);
-    const auto runStart = Clock::now();
-    const auto wallUs = [&] {
-        return std::chrono::duration<double, std::micro>(Clock::now() - runStart).count();
-    };
     const std::int64_t total = last - first + 1;
     std::optional<Clock::time_point> pacingStart;
 
     for (std::int64_t f = 0; f <= last; ++f) {
-        const double frameStartUs = wallUs();
-        const auto t0 = Clock::now();
-        // 1. sim: every step at or before the frame's virtual time (app/sim_stepper.h).
         const sim::Instant tf = world.instantOfFrame(f);
-        stepper.stepToFrame(f);
-        const double simMs = msSince(t0);
-        // 2. scene: the frame's snapshot, which also advances the World's state to t_f.
-        const auto t1 = Clock::now();
         if (f < first) {
-            world.step(tf);  // replayed for the chase camera's history, not drawn
+            loop.skip(world, tf);  // replayed for the chase camera's history, not drawn
             continue;
         }
-        scene::Snapshot snap = world.snapshot(tf, poseInParallel);
-        if (o.snapshotHook) o.snapshotHook(world, snap);
-        render::FrameDesc desc = render::frameFromSnapshot(snap);
-        const double sceneMs = msSince(t1);
+        const bool psnrFrame = o.governor && o.psnrEvery > 0 && (f - first) % o.psnrEvery == 0;
+        embed::FrameRequest rq;
+        rq.frame = f;
+        rq.t = tf;
+        rq.width = cfg.output.width;
+        rq.height = cfg.output.height;
+        rq.reference = psnrFrame ? &reference : nullptr;
+        const embed::FrameOutcome& out = loop.frame(world, rq);
+        const render::RenderTarget& target = loop.target();
 
         FrameRecord rec;
         rec.frame = f;
-        rec.simTimeIso = snap.t.toIso8601Utc(3);
-        rec.wallStartUs = frameStartUs;
-        rec.simMs = simMs;
-        rec.sceneMs = sceneMs;
+        rec.simTimeIso = tf.toIso8601Utc(3);
+        rec.wallStartUs = out.wallStartUs;
+        rec.simMs = out.poseMs + out.simMs;
+        rec.sceneMs = out.sceneMs;
+        rec.governorMs = out.governorMs;
+        rec.predictedMs = out.predictedMs;
+        rec.objectsPerTier = out.objectsPerTier;
+        rec.render = out.render;
+        rec.totalMs = out.totalMs;
         if (f == first) {
-            pacingStart = Clock::now();  // --realtime paces from here, after any replayed frames
-            // Untimed warm-up: the first render builds the light-texture bank (tens of ms,
-            // once per run); the texture is a pure function of the lobe, so the frame
-            // rendered next is the same as without it.
-            // The governor's LOD chains are built here too (about 0.2 s for the airliner).
-            const auto tw = Clock::now();
-            renderer.reserve(desc, cfg.output.width, cfg.output.height, target);
-            renderer.render(desc, cfg.output.width, cfg.output.height, target);
-            if (governor) governor->prepare(desc);
-            result.warmupMs = msSince(tw);
+            result.warmupMs = loop.warmupMs();
             result.rssAfterWarmupKiB = residentKiB();
+            pacingStart = Clock::now();  // --realtime paces from here, after the warm-up
         }
-        const bool psnrFrame = governor && o.psnrEvery > 0 && (f - first) % o.psnrEvery == 0;
-        if (psnrFrame) {
-            // Outside the frame's timing: the reference is extra work the profile is not about.
-            renderer.render(desc, cfg.output.width, cfg.output.height, reference);
-        }
-        if (governor) {
-            const auto tg = Clock::now();
-            frameEvents.clear();
-            governor->apply(desc, f, wallUs(), frameEvents);
-            rec.governorMs = msSince(tg);
-            rec.objectsPerTier = governor->objectsPerTier();
-            rec.predictedMs = governor->predictedMs();
-        } else {
-            rec.objectsPerTier.assign(kGovernorTiers, 0);
-            for (const auto& item : desc.items) {
-                if (item.id != render::kGroundObjectId) ++rec.objectsPerTier[0];
-            }
-        }
-        rec.render = renderer.render(desc, cfg.output.width, cfg.output.height, target);
-        rec.totalMs = rec.simMs + rec.sceneMs + rec.governorMs + rec.render.totalMs;
-        if (governor) governor->observe(rec.render, rec.simMs + rec.sceneMs + rec.governorMs);
         if (psnrFrame) {
             const ImageError e = compareImages(reference.colour, target.colour, {});
             result.psnr.push_back({f, e.psnrDb, e.meanAbs, e.maxAbs});
         }
-
         if (o.every > 0 && f % o.every == 0) {
             char name[32];
             std::snprintf(name, sizeof name, "frame_%06lld.png", static_cast<long long>(f));
@@ -316,7 +274,7 @@ RunResult runScene(const RunOptions& o) {
         }
         if (video) video->write(target.colour);  // outside the frame's timing, as the PNGs
         if (o.keepFrames) result.frames.push_back(target.colour);
-        for (const GovernorEvent& e : frameEvents) {
+        for (const GovernorEvent& e : out.decisions) {
             const int dir = e.toTier > e.fromTier ? 1 : -1;
             int& lastDir = lastDirection[e.objectId];
             if (lastDir != 0 && lastDir != dir) ++result.governorReversals;
@@ -325,7 +283,6 @@ RunResult runScene(const RunOptions& o) {
             if (profile) profile->event(e);
             if (o.keepRecords) result.governorEvents.push_back(e);
         }
-        frameEvents.clear();
         result.frameTimes.add(rec.totalMs);
         if (f - first + 1 == kSettledFrames) result.rssSettledKiB = residentKiB();
         result.lastFrame = f;

@@ -1,9 +1,9 @@
 // skylit::Scene (include/skylit/skylit.h) over the project's own modules: a scene::World
-// supplies what a scene file describes (objects and their motion, sun, sky, ground, the
-// file's camera), and the Scene keeps on top of it what the caller set: the time, poses
-// that replace the file's motion, objects added in code, and the camera. snapshot() merges
-// the two into the scene::Snapshot that render takes. Every entry point checks its input
-// and turns the modules' InputError into skylit::Error, so a caller sees one error type.
+// holds what a scene file describes (objects and their motion, sun, sky, ground, the
+// file's camera) and what the caller sets on top: poses held in place of the file's
+// motion, objects added in code, a fixed camera. The Scene adds the time of the next
+// frame. Every entry point checks its input before anything changes and turns the
+// modules' InputError into skylit::Error, so a caller sees one error type.
 #include <cmath>
 #include <glm/gtc/quaternion.hpp>
 #include <numbers>
@@ -159,37 +159,15 @@ sim::Instant instantOf(const UtcTime& u) {
 
 // --- Scene::Impl ---------------------------------------------------------------------
 
-Scene::Impl::Impl(const scene::SceneConfig& cfg)
-    : config(cfg), world(cfg), frame(cfg.origin), t(cfg.time.startUtc) {
-    names = world.names();
-    objects.resize(names.size());
-    if (!names.empty()) rig.emplace(cfg.camera);
-}
-
 void Scene::Impl::checkId(ObjectId id) const {
-    if (id >= names.size())
+    if (id >= world.names().size())
         throw Error("object id " + std::to_string(id) + ": no such object (the scene has " +
-                    std::to_string(names.size()) + ")");
-}
-
-ObjectId Scene::Impl::addState(const std::string& name, scene::TriangleMesh mesh,
-                               const scene::Material& material, double scale) {
-    meshes.push_back(std::make_unique<scene::TriangleMesh>(std::move(mesh)));
-    scene::ObjectState s;
-    s.id = static_cast<ObjectId>(names.size());
-    s.mesh = meshes.back().get();
-    s.material = material;
-    s.scale = scale;
-    s.visible = false;  // until its first pose
-    names.push_back(name);
-    objects.emplace_back();
-    addedStates.push_back(s);
-    return s.id;
+                    std::to_string(world.names().size()) + ")");
 }
 
 void Scene::Impl::checkNewObject(const std::string& name, double scale) const {
     if (name.empty()) throw Error("addObject: expected a non-empty name");
-    for (const std::string& n : names) {
+    for (const std::string& n : world.names()) {
         if (n == name)
             throw Error("addObject \"" + name + "\": the scene already has an object of that name");
     }
@@ -197,37 +175,6 @@ void Scene::Impl::checkNewObject(const std::string& name, double scale) const {
     if (!(scale > 0.0) || scale > 1e6)
         throw Error("addObject \"" + name + "\": scale = " + fmt(scale) +
                     ": expected a value in (0, 1e6]");
-}
-
-scene::Snapshot Scene::Impl::snapshot() {
-    scene::Snapshot s = world.snapshot(t);
-    for (std::size_t i = 0; i < s.objects.size(); ++i) {
-        const Override& o = objects[i];
-        if (o.posed) {
-            s.objects[i].pose = o.pose;
-            s.objects[i].visible = true;
-        }
-        if (o.hidden) s.objects[i].visible = false;
-    }
-    const std::size_t fileObjects = s.objects.size();
-    for (std::size_t k = 0; k < addedStates.size(); ++k) {
-        scene::ObjectState a = addedStates[k];
-        const Override& o = objects[fileObjects + k];
-        a.visible = o.posed && !o.hidden;
-        a.pose = o.pose;
-        s.objects.push_back(a);
-    }
-    if (camera) {
-        s.camera = *camera;
-    } else if (rig) {
-        // The file's camera follows its target as posed here (World's own camera follows
-        // the file's motion, which a setPose replaces); while the target is hidden it stays
-        // on the last pose seen, and before any, it is World's (on the scene origin).
-        const scene::ObjectState& target = s.objects[world.cameraTarget()];
-        if (target.visible) lastTargetPose = target.pose;
-        if (lastTargetPose) s.camera = rig->update(s.frame, s.sceneSeconds, *lastTargetPose);
-    }
-    return s;
 }
 
 // --- Scene ---------------------------------------------------------------------------
@@ -279,7 +226,7 @@ ObjectId Scene::addObject(const std::string& name, const std::filesystem::path& 
     return translateErrors([&] {
         impl_->checkNewObject(name, scale);
         const scene::Material m = checkedMaterial(material, "addObject \"" + name + "\": material");
-        return impl_->addState(name, scene::loadMesh(meshFile), m, scale);
+        return impl_->world.addObject(name, scene::loadMesh(meshFile), m, scale);
     });
 }
 
@@ -288,25 +235,26 @@ ObjectId Scene::addObject(const std::string& name, const Mesh& mesh, const Mater
     return translateErrors([&] {
         impl_->checkNewObject(name, scale);
         const scene::Material m = checkedMaterial(material, "addObject \"" + name + "\": material");
-        return impl_->addState(name, checkedMesh(mesh, "addObject \"" + name + "\": mesh"), m,
-                               scale);
+        return impl_->world.addObject(name, checkedMesh(mesh, "addObject \"" + name + "\": mesh"), m,
+                                      scale);
     });
 }
 
 std::size_t Scene::objectCount() const {
-    return impl_->names.size();
+    return impl_->world.names().size();
 }
 
 ObjectId Scene::findObject(std::string_view name) const {
-    for (std::size_t i = 0; i < impl_->names.size(); ++i) {
-        if (impl_->names[i] == name) return static_cast<ObjectId>(i);
+    const std::vector<std::string>& names = impl_->world.names();
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        if (names[i] == name) return static_cast<ObjectId>(i);
     }
     throw Error("findObject \"" + std::string(name) + "\": no object of that name");
 }
 
 const std::string& Scene::objectName(ObjectId id) const {
     impl_->checkId(id);
-    return impl_->names[id];
+    return impl_->world.names()[id];
 }
 
 void Scene::setTimeUtc(const UtcTime& utc) {
@@ -325,10 +273,9 @@ std::string Scene::timeUtc() const {
 template <class Pose>
 void Scene::Impl::setPose(ObjectId id, const Pose& pose) {
     checkId(id);
-    const scene::BodyPose p =
-        translateErrors([&] { return bodyPose(frame, pose, "setPose \"" + names[id] + "\""); });
-    objects[id].posed = true;
-    objects[id].pose = p;
+    const scene::BodyPose p = translateErrors(
+        [&] { return bodyPose(world.frame(), pose, "setPose \"" + world.names()[id] + "\""); });
+    world.setPose(id, p);
 }
 
 void Scene::setPose(ObjectId id, const GeodeticPose& pose) {
@@ -340,7 +287,7 @@ void Scene::setPose(ObjectId id, const EcefPose& pose) {
 
 void Scene::setVisible(ObjectId id, bool visible) {
     impl_->checkId(id);
-    impl_->objects[id].hidden = !visible;
+    impl_->world.setHidden(id, !visible);
 }
 
 namespace {
@@ -360,8 +307,9 @@ scene::CameraPose cameraPose(const scene::SceneFrame& frame, const scene::BodyPo
 
 template <class Pose>
 void Scene::Impl::setCamera(const Pose& pose, double verticalFovDeg) {
-    camera = translateErrors(
-        [&] { return cameraPose(frame, bodyPose(frame, pose, "setCamera"), verticalFovDeg); });
+    const scene::SceneFrame& frame = world.frame();
+    world.setFixedCamera(translateErrors(
+        [&] { return cameraPose(frame, bodyPose(frame, pose, "setCamera"), verticalFovDeg); }));
 }
 
 void Scene::setCamera(const GeodeticPose& pose, double verticalFovDeg) {
@@ -372,7 +320,7 @@ void Scene::setCamera(const EcefPose& pose, double verticalFovDeg) {
 }
 
 void Scene::useSceneCamera() {
-    impl_->camera.reset();
+    impl_->world.setFixedCamera(std::nullopt);
 }
 
 ViewerOptions Scene::viewerOptions() const {

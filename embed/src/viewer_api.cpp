@@ -1,15 +1,12 @@
-// skylit::Viewer (include/skylit/skylit.h): one frame is the steps of `skylit run`'s loop
-// (app/run.h) for a caller-driven scene: the Scene's snapshot at its current time,
-// render::frameFromSnapshot (the one double-to-float conversion), the governor's tiers when
-// on, Renderer::render; then the optional copy into the caller's buffer. Stage times are
-// wall clock, taken around each step as run.cpp takes them.
+// skylit::Viewer (include/skylit/skylit.h): one frame is embed::FrameLoop's frame of the
+// Scene's World at the Scene's current time, the frame loop `skylit run` draws with too
+// (embed/frame_loop.h); then the optional copy into the caller's buffer. Stage times are
+// the loop's.
 #include <bit>
 #include <chrono>
 #include <cstring>
 
-#include "embed/governor.h"
-#include "render/renderer.h"
-#include "render/snapshot.h"
+#include "embed/frame_loop.h"
 #include "scene/scene_file.h"
 #include "scene_impl.h"
 
@@ -63,69 +60,47 @@ ViewerOptions checkedOptions(const ViewerOptions& o) {
 }  // namespace
 
 struct Viewer::Impl {
-    explicit Impl(const ViewerOptions& o) : options(checkedOptions(o)), renderer(renderOptions(o)) {
-        if (options.governor) {
-            embed::GovernorOptions go;
-            go.budgetMs = options.budgetMs;
-            go.viewportWidth = options.width;
-            go.viewportHeight = options.height;
-            governor = std::make_unique<embed::Governor>(go);
-        }
-    }
-    static render::RenderOptions renderOptions(const ViewerOptions& o) {
-        render::RenderOptions ro;
-        ro.threads = o.threads;
-        ro.keepDepth = false;  // the API hands out colour only
-        return ro;
+    explicit Impl(const ViewerOptions& o) : options(checkedOptions(o)), loop(loopOptions(options)) {}
+    static embed::FrameLoopOptions loopOptions(const ViewerOptions& o) {
+        embed::FrameLoopOptions lo;
+        lo.render.threads = o.threads;
+        lo.render.keepDepth = false;  // the API hands out colour only
+        lo.governor = o.governor;
+        lo.governorOptions.budgetMs = o.budgetMs;
+        lo.governorOptions.viewportWidth = o.width;
+        lo.governorOptions.viewportHeight = o.height;
+        return lo;
     }
 
     void frame(Scene& scene);
 
     ViewerOptions options;
-    render::Renderer renderer;
-    render::RenderTarget target;
-    std::unique_ptr<embed::Governor> governor;
-    std::vector<embed::GovernorEvent> events;
+    embed::FrameLoop loop;
     std::int64_t frameIndex = 0;
-    Clock::time_point created = Clock::now();
     FrameStats stats;
 };
 
 void Viewer::Impl::frame(Scene& scene) {
+    Scene::Impl& si = sceneImpl(scene);
+    embed::FrameRequest rq;
+    rq.frame = frameIndex;
+    rq.t = si.t;
+    rq.width = options.width;
+    rq.height = options.height;
+    rq.shading.mode = modeOf(options.shading);
+    const embed::FrameOutcome& out = translateErrors([&]() -> const embed::FrameOutcome& {
+        return loop.frame(si.world, rq);
+    });
     FrameStats s;
     s.frame = frameIndex;
-    const auto t0 = Clock::now();
-    const scene::Snapshot snap = translateErrors([&] { return sceneImpl(scene).snapshot(); });
-    render::SnapshotToFrameOptions so;
-    so.mode = modeOf(options.shading);
-    render::FrameDesc desc = render::frameFromSnapshot(snap, so);
-    s.sceneMs = msSince(t0);
-
-    s.objectsPerTier.assign(embed::kGovernorTiers, 0);
-    if (governor) {
-        const auto tg = Clock::now();
-        // Untimed in run.cpp's warm-up; here the first frame pays for the LOD chains.
-        if (frameIndex == 0) governor->prepare(desc);
-        events.clear();
-        const double wallUs =
-            std::chrono::duration<double, std::micro>(Clock::now() - created).count();
-        governor->apply(desc, frameIndex, wallUs, events);
-        s.governorMs = msSince(tg);
-        s.objectsPerTier = governor->objectsPerTier();
-        s.predictedMs = governor->predictedMs();
-        for (const embed::GovernorEvent& e : events)
-            s.decisions.push_back(
-                {e.objectId, e.fromTier, e.toTier, e.projectedPx, e.predictedMs, e.reason});
-    } else {
-        for (const render::DrawItem& item : desc.items) {
-            if (item.id != render::kGroundObjectId) ++s.objectsPerTier[0];
-        }
-    }
-
-    const render::FrameStats& r = translateErrors([&]() -> const render::FrameStats& {
-        return renderer.render(desc, options.width, options.height, target);
-    });
-    if (governor) governor->observe(r, s.sceneMs + s.governorMs);
+    s.simMs = out.poseMs + out.simMs;
+    s.sceneMs = out.sceneMs;
+    s.governorMs = out.governorMs;
+    s.objectsPerTier = out.objectsPerTier;
+    s.predictedMs = out.predictedMs;
+    for (const embed::GovernorEvent& e : out.decisions)
+        s.decisions.push_back({e.objectId, e.fromTier, e.toTier, e.projectedPx, e.predictedMs, e.reason});
+    const render::FrameStats& r = out.render;
     s.objectsMs = r.objectsMs;
     s.geometryMs = r.geometryMs;
     s.tilesMs = r.tilesMs;
@@ -135,7 +110,7 @@ void Viewer::Impl::frame(Scene& scene) {
     s.trianglesIn = r.trianglesIn;
     s.trianglesBinned = r.trianglesBinned;
     s.pixelsShaded = r.pixelsShaded;
-    s.totalMs = s.sceneMs + s.governorMs + s.renderMs;
+    s.totalMs = out.totalMs;
     stats = std::move(s);
     ++frameIndex;
 }
@@ -179,7 +154,7 @@ const FrameStats& Viewer::render(Scene& scene, std::span<std::uint8_t> rgba,
 }
 
 std::span<const std::uint8_t> Viewer::framebuffer() const {
-    const auto& c = impl_->target.colour;
+    const auto& c = impl_->loop.target().colour;
     // Bytes of the uint32 words (R in the low byte): unsigned char may alias any object.
     return {reinterpret_cast<const std::uint8_t*>(c.data()), c.size() * sizeof(std::uint32_t)};
 }

@@ -186,7 +186,10 @@ struct GovernorDecision {
 /// What a frame cost, wall-clock milliseconds per stage, and what the governor did.
 struct FrameStats {
     std::int64_t frame = 0;  ///< 0 for a Viewer's first frame, then 1, 2...
-    double sceneMs = 0.0;    ///< poses to the camera-relative frame description
+    /// The fixed sim steps since the last frame (time.step_hz of the scene file, 120 Hz by
+    /// default): the chase camera's lag follows its target on them, as in `skylit run`.
+    double simMs = 0.0;
+    double sceneMs = 0.0;  ///< poses to the camera-relative frame description
     double governorMs = 0.0;
     /// The renderer's stages (docs/rendering.md): per-object setup; geometry (vertex
     /// transform, clipping, binning into tiles and vertex attributes, fused per block of
@@ -194,7 +197,7 @@ struct FrameStats {
     double objectsMs = 0.0, geometryMs = 0.0, tilesMs = 0.0;
     double renderMs = 0.0;  ///< all render stages
     double copyMs = 0.0;    ///< the copy into the caller's buffer (0 without one)
-    double totalMs = 0.0;   ///< scene + governor + render + copy
+    double totalMs = 0.0;   ///< sim + scene + governor + render + copy
     std::uint64_t objectsDrawn = 0, objectsCulled = 0;
     std::uint64_t trianglesIn = 0, trianglesBinned = 0, pixelsShaded = 0;
     double predictedMs = 0.0;  ///< the governor's prediction of renderMs and the rest (0 when off)

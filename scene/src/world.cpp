@@ -207,6 +207,12 @@ private:
     std::int64_t shiftNs_;
 };
 
+// An object added in code: no motion of its own, only the pose World::setPose holds.
+class HeldOnlyMotion final : public World::Motion {
+public:
+    std::optional<BodyPose> at(sim::Instant, double) const override { return std::nullopt; }
+};
+
 }  // namespace
 
 World::World(const SceneConfig& config)
@@ -234,6 +240,7 @@ World::World(const SceneConfig& config)
         s.scale = o.scale;
         names_.push_back(name);
         base_.push_back(s);
+        held_.emplace_back();
         motions_.push_back(std::move(motion));
     };
 
@@ -277,9 +284,12 @@ World::World(const SceneConfig& config)
         }
     }
 
-    // The camera target: a name, or name#k / name#id; a bare name of copies means copy 0.
+    // The camera target: a name, or name#k / name#id; a bare name of copies means copy 0;
+    // none given, the first object. A scene without objects has none: objects added in
+    // code later do not capture the camera.
     const std::string& target = config_.camera.target;
     bool found = target.empty();
+    if (found && !names_.empty()) cameraTarget_ = 0;
     for (std::size_t i = 0; i < names_.size() && !found; ++i) {
         if (names_[i] == target || names_[i] == target + "#0") {
             cameraTarget_ = static_cast<std::uint32_t>(i);
@@ -315,6 +325,50 @@ sim::Instant World::instantOfFrame(std::int64_t frame) const {
     return config_.time.startUtc.plusSeconds(static_cast<double>(frame) / config_.output.frameRateHz * config_.time.rate);
 }
 
+sim::Instant World::instantOfStep(std::int64_t k) const {
+    return config_.time.startUtc.plusSeconds(static_cast<double>(k) / config_.time.stepHz * config_.time.rate);
+}
+
+std::int64_t World::lastStepAtOrBefore(sim::Instant t) const {
+    // The estimate from the virtual seconds is off by one at most, and only where t lies
+    // within rounding of a step; the exact comparisons of instants settle it.
+    const double virtualS = t.secondsSince(config_.time.startUtc) / config_.time.rate;
+    auto k = static_cast<std::int64_t>(std::floor(virtualS * config_.time.stepHz));
+    for (int i = 0; i < 4 && instantOfStep(k + 1).nanosecondsSince(t) <= 0; ++i) ++k;
+    for (int i = 0; i < 4 && instantOfStep(k).nanosecondsSince(t) > 0; ++i) --k;
+    return k;
+}
+
+void World::setPose(std::uint32_t id, const BodyPose& pose) {
+    SKYLIT_CHECK(id < held_.size());
+    held_[id].posed = true;
+    held_[id].pose = pose;
+}
+
+void World::setHidden(std::uint32_t id, bool hidden) {
+    SKYLIT_CHECK(id < held_.size());
+    held_[id].hidden = hidden;
+}
+
+std::uint32_t World::addObject(const std::string& name, TriangleMesh mesh, const Material& material, double scale) {
+    meshes_->meshes.push_back(std::make_unique<TriangleMesh>(std::move(mesh)));
+    ObjectState s;
+    s.id = static_cast<std::uint32_t>(names_.size());
+    s.mesh = meshes_->meshes.back().get();
+    s.material = material;
+    s.scale = scale;
+    names_.push_back(name);
+    base_.push_back(s);
+    held_.emplace_back();
+    motions_.push_back(std::make_unique<HeldOnlyMotion>());
+    if (ground_.mesh) ground_.id = static_cast<std::uint32_t>(names_.size());
+    return s.id;
+}
+
+void World::setCameraConfig(const CameraConfig& camera) { camera_ = CameraRig(camera); }
+
+void World::setFixedCamera(const std::optional<CameraPose>& pose) { fixedCamera_ = pose; }
+
 CameraPose World::advanceCamera(double sceneSeconds, const ObjectState* target) {
     // While the target is hidden (a recorded gap) the camera stays on its last pose; before
     // it was ever seen, on the scene origin, level and facing north.
@@ -333,12 +387,15 @@ CameraPose World::advanceCamera(double sceneSeconds, const ObjectState* target) 
 
 ObjectState World::objectAt(std::size_t i, sim::Instant t, double sceneSeconds) const {
     ObjectState o = base_[i];
-    if (auto p = motions_[i]->at(t, sceneSeconds)) o.pose = *p;
+    const Held& h = held_[i];
+    if (h.posed) o.pose = h.pose;
+    else if (auto p = motions_[i]->at(t, sceneSeconds)) o.pose = *p;
     else o.visible = false;
+    if (h.hidden) o.visible = false;
     return o;
 }
 
-void World::step(sim::Instant t) {
+void World::stepCamera(sim::Instant t) {
     const double sceneSeconds = t.secondsSince(config_.time.startUtc);
     if (cameraTarget_ >= base_.size()) {
         advanceCamera(sceneSeconds, nullptr);
@@ -348,7 +405,30 @@ void World::step(sim::Instant t) {
     advanceCamera(sceneSeconds, &target);
 }
 
+void World::runStepsBefore(sim::Instant t) {
+    if (!(config_.time.rate > 0.0)) return;  // the clock stands still: every step is on t
+    const std::int64_t due = lastStepAtOrBefore(t);
+    const auto maxSteps = static_cast<std::int64_t>(kMaxCatchUpVirtualS * config_.time.stepHz);
+    // nextStep_ - 1 is the last step taken (-1 before any: the first call from the start
+    // is no jump).
+    if (due < nextStep_ - 1 || due - nextStep_ >= maxSteps) nextStep_ = due;
+    for (; nextStep_ <= due; ++nextStep_) {
+        const sim::Instant tk = instantOfStep(nextStep_);
+        // A step on t itself is the camera update at t that follows (advanceTo, snapshot).
+        if (tk.nanosecondsSince(t) != 0) {
+            stepCamera(tk);
+            ++stepsTaken_;
+        }
+    }
+}
+
+void World::advanceTo(sim::Instant t) {
+    runStepsBefore(t);
+    stepCamera(t);
+}
+
 Snapshot World::snapshot(sim::Instant t, const ParallelFor& parallel) {
+    runStepsBefore(t);
     Snapshot s;
     s.t = t;
     s.sceneSeconds = t.secondsSince(config_.time.startUtc);
@@ -372,6 +452,7 @@ Snapshot World::snapshot(sim::Instant t, const ParallelFor& parallel) {
     // A World may have no objects (a scene built in code through the library API adds its
     // own): then the camera stays on the origin.
     s.camera = advanceCamera(s.sceneSeconds, cameraTarget_ < s.objects.size() ? &s.objects[cameraTarget_] : nullptr);
+    if (fixedCamera_) s.camera = *fixedCamera_;
 
     s.sun = sun_.direction(config_.origin, t);
     const double elevation = s.sun.elevationDeg;

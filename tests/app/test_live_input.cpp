@@ -164,11 +164,9 @@ TEST(RunListen, TheStreamDrivesTheFirstObjectAndIsReported) {
     }
     ASSERT_EQ(live.listener(0).counters().received, 5);
     std::this_thread::sleep_for(std::chrono::milliseconds(80));  // past the render delay
-    auto liveHook = o.snapshotHook;
     double maxPosM = 0, maxAttDeg = 0;
     long frames = 0;
-    o.snapshotHook = [&](const scene::World& world, scene::Snapshot& snap) {
-        liveHook(world, snap);
+    o.snapshotObserver = [&](const scene::Snapshot& snap) {
         const auto& pose = snap.objects[0].pose;
         maxPosM = std::max(maxPosM, glm::length(pose.ecefM - want.ecefM));
         const glm::dquat ecefFromBody = glm::quat_cast(snap.frame.ecefFromEnu) * pose.enuFromBody;
@@ -250,10 +248,8 @@ TEST(RunListen, TwoStreamsDriveTwoObjectsWithTheirOwnCounters) {
     ASSERT_EQ(live.listener(0).counters().received, 4);
     ASSERT_EQ(live.listener(1).counters().received, 7);
     std::this_thread::sleep_for(std::chrono::milliseconds(80));  // past the render delay
-    auto liveHook = o.snapshotHook;
     double maxPosM[2] = {0, 0};
-    o.snapshotHook = [&](const scene::World& world, scene::Snapshot& snap) {
-        liveHook(world, snap);
+    o.snapshotObserver = [&](const scene::Snapshot& snap) {
         for (int i = 0; i < 2; ++i) {
             const LivePacket want = skylit::testing::truthOf(parked[i]);
             maxPosM[i] = std::max(
@@ -266,7 +262,10 @@ TEST(RunListen, TwoStreamsDriveTwoObjectsWithTheirOwnCounters) {
     EXPECT_LT(maxPosM[1], 1e-6);
     ASSERT_EQ(r.liveInputs.size(), 2u);
     for (int i = 0; i < 2; ++i) {
-        EXPECT_EQ(r.liveInputs[static_cast<std::size_t>(i)].accepted, sends[i]) << i;
+        std::string dropped;  // the reasons, so that a failure under load says which
+        for (const auto& [why, n] : r.liveInputs[static_cast<std::size_t>(i)].dropped)
+            if (n) dropped += why + " " + std::to_string(n) + "; ";
+        EXPECT_EQ(r.liveInputs[static_cast<std::size_t>(i)].accepted, sends[i]) << i << ": dropped " << dropped;
         EXPECT_EQ(r.liveInputs[static_cast<std::size_t>(i)].restarts, 0) << i;
     }
     EXPECT_EQ(r.liveInputs[1].received, 7);

@@ -12,6 +12,7 @@
 
 #include "app/run.h"
 #include "scene/scene_file.h"
+#include "sim/time.h"
 #include "skylit/skylit.h"
 
 namespace skylit {
@@ -155,38 +156,53 @@ TEST(EmbedApi, GeodeticAndEcefPosesDrawTheSameImage) {
         differing, 320u * 180u, jetPixels);
 }
 
-TEST(EmbedApi, FramesEqualThoseOfSkylitRunForTheSameSceneAndInstant) {
-    // A rigid chase camera: then a frame depends on its instant alone, not on the steps
-    // before it (run.cpp takes 120 Hz steps, the API one snapshot per frame).
-    const std::vector<std::string> overrides = {"output.width=160", "output.height=90",
-                                                "camera.chase.time_constant_s=0"};
+// The library draws through the same frame loop as `skylit run` (embed/frame_loop.h): with
+// the file's smoothed chase camera, whose lag is the World's fixed-step state, frame f set
+// through setTimeUtc equals run's frame f byte for byte, every frame of the sequence.
+app::RunResult runFrames(const std::vector<std::string>& overrides, int frames) {
     app::RunOptions o;
     o.embedded = true;
     o.embeddedBaseDir = SKYLIT_SOURCE_DIR;
     o.overrides = overrides;
-    o.frames = 6;
+    o.frames = frames;
     o.every = 0;
     o.threads = 2;
     o.writeProfile = false;
     o.keepFrames = true;
     o.keepRecords = false;
-    const app::RunResult run = app::runScene(o);
-    ASSERT_EQ(run.frames.size(), 6u);
+    return app::runScene(o);
+}
+
+TEST(EmbedApi, SmoothedChaseFramesEqualThoseOfSkylitRunByteForByte) {
+    const std::vector<std::string> overrides = {"output.width=160", "output.height=90"};
+    constexpr int kFrames = 40;
+    const app::RunResult run = runFrames(overrides, kFrames);
+    ASSERT_EQ(run.frames.size(), static_cast<std::size_t>(kFrames));
 
     Scene scene =
         Scene::fromToml(scene::embeddedDefaultScene(), "<embedded>", SKYLIT_SOURCE_DIR, overrides);
+    const scene::SceneConfig cfg = scene::parseSceneText(scene::embeddedDefaultScene(), "<embedded>",
+                                                         SKYLIT_SOURCE_DIR, overrides);
+    ASSERT_EQ(cfg.camera.mode, scene::CameraMode::Chase);
+    ASSERT_GT(cfg.camera.chaseTimeConstantS, 0.0) << "the camera must be smoothed for this test";
     ViewerOptions vo = scene.viewerOptions();
-    ASSERT_EQ(vo.width, 160);
-    vo.threads = 1;
+    vo.threads = 1;  // another thread count than run's: the frames do not depend on it
     Viewer viewer(vo);
-    for (int f : {0, 5}) {
-        scene.setTimeUtc(UtcTime{2024, 6, 21, 8, 0, f / 60.0});
+    for (int f = 0; f < kFrames; ++f) {
+        // run's instant of frame f, to the nanosecond (ISO 8601 with nine digits is exact).
+        const sim::Instant t = cfg.time.startUtc.plusSeconds(f / cfg.output.frameRateHz * cfg.time.rate);
+        scene.setTimeUtc(t.toIso8601Utc(9));
+        ASSERT_EQ(sim::Instant::parseIso8601(t.toIso8601Utc(9)).taiNanoseconds(), t.taiNanoseconds());
         viewer.render(scene);
         const auto fb = viewer.framebuffer();
-        ASSERT_EQ(fb.size(), run.frames[f].size() * 4);
-        EXPECT_EQ(std::memcmp(fb.data(), run.frames[f].data(), fb.size()), 0) << "frame " << f;
+        ASSERT_EQ(fb.size(), run.frames[static_cast<std::size_t>(f)].size() * 4);
+        ASSERT_EQ(std::memcmp(fb.data(), run.frames[static_cast<std::size_t>(f)].data(), fb.size()), 0)
+            << "frame " << f;
     }
-    EXPECT_NE(run.frames[0], run.frames[5]) << "the scene moves between the two frames";
+    // The equality is not that of a rigid camera: without the lag the frames differ.
+    const app::RunResult rigid = runFrames({"output.width=160", "output.height=90", "camera.chase.time_constant_s=0"}, kFrames);
+    EXPECT_NE(rigid.frames.back(), run.frames.back()) << "the chase camera's lag shows in the frame";
+    EXPECT_NE(run.frames.front(), run.frames.back()) << "the scene moves over the sequence";
 }
 
 TEST(EmbedApi, APosedFileObjectLeavesItsMotionAndTheFileCameraFollowsIt) {

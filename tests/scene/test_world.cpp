@@ -53,28 +53,69 @@ TEST(World, DefaultSceneSharesOneMeshAcrossItsAircraft) {
     EXPECT_NEAR(glm::length(s.lights[0].towardLightEnu - s.sun.enu), 0.0, 1e-15);
 }
 
-TEST(World, StepAdvancesTheChaseCameraExactlyAsASnapshotDoes) {
-    // Two worlds take the same 120 Hz steps, one by snapshot() and one by step(); the
-    // frames they then sample must agree bit for bit (the chase camera is the only state).
-    World a(loadSceneFile(kRoot / "config/default.toml")), b(loadSceneFile(kRoot / "config/default.toml"));
-    const skylit::sim::Instant t0 = a.instantOfFrame(0);
+void expectSameCamera(const CameraPose& a, const CameraPose& b, const char* what) {
+    EXPECT_EQ(std::memcmp(&a.ecefM, &b.ecefM, sizeof a.ecefM), 0) << what;
+    EXPECT_EQ(std::memcmp(&a.enuFromView, &b.enuFromView, sizeof a.enuFromView), 0) << what;
+}
+
+TEST(World, TheFixedStepsAreTheSameHoweverTheInstantsAreAskedFor) {
+    // The chase camera (the World's one state) advances on the 120 Hz steps. A World asked
+    // for a snapshot at every step, one advanced to every step, and one asked only for the
+    // last instant must agree bit for bit: the steps are the World's, not the caller's.
+    World a(loadSceneFile(kRoot / "config/default.toml")), b(loadSceneFile(kRoot / "config/default.toml")),
+        c(loadSceneFile(kRoot / "config/default.toml"));
     for (int k = 0; k < 240; ++k) {
-        const skylit::sim::Instant tk = t0.plusNanoseconds(static_cast<std::int64_t>(k) * 8'333'333);
-        (void)a.snapshot(tk);
-        b.step(tk);
+        (void)a.snapshot(a.instantOfStep(k));
+        b.advanceTo(b.instantOfStep(k));
     }
-    const skylit::sim::Instant t = t0.plusSeconds(2.01);
-    const Snapshot sa = a.snapshot(t), sb = b.snapshot(t);
-    EXPECT_EQ(sa.camera.ecefM.x, sb.camera.ecefM.x);
-    EXPECT_EQ(sa.camera.ecefM.y, sb.camera.ecefM.y);
-    EXPECT_EQ(sa.camera.ecefM.z, sb.camera.ecefM.z);
-    for (int c = 0; c < 3; ++c) {
-        for (int r = 0; r < 3; ++r) EXPECT_EQ(sa.camera.enuFromView[c][r], sb.camera.enuFromView[c][r]);
-    }
-    // And the lag is real: a world that skipped the steps sees another camera.
-    World c(loadSceneFile(kRoot / "config/default.toml"));
-    const Snapshot sc = c.snapshot(t);
-    EXPECT_NE(sa.camera.ecefM.x, sc.camera.ecefM.x);
+    const skylit::sim::Instant t = a.instantOfFrame(0).plusSeconds(2.01);
+    const Snapshot sa = a.snapshot(t), sb = b.snapshot(t), sc = c.snapshot(t);
+    expectSameCamera(sa.camera, sb.camera, "snapshot vs advanceTo");
+    expectSameCamera(sa.camera, sc.camera, "every step vs the last instant alone");
+    EXPECT_EQ(c.stepsTaken(), 242);  // steps 0..241 are at or before 2.01 s, none on it
+    // And the lag is real: another step rate gives another camera.
+    World d(loadSceneFile(kRoot / "config/default.toml", {"time.step_hz=10"}));
+    const Snapshot sd = d.snapshot(t);
+    EXPECT_NE(sa.camera.ecefM.x, sd.camera.ecefM.x);
+}
+
+TEST(World, AJumpRestartsTheStepsAtTheInstantAndCostsNoCatchUp) {
+    World w(loadSceneFile(kRoot / "config/default.toml"));
+    const skylit::sim::Instant start = w.instantOfFrame(0);
+    (void)w.snapshot(start.plusSeconds(1.0));
+    const std::int64_t before = w.stepsTaken();
+    EXPECT_EQ(before, 120);  // steps 0..119; step 120 is on the instant itself
+    // An hour later is a jump (over kMaxCatchUpVirtualS): one step, not 432 000.
+    (void)w.snapshot(start.plusSeconds(3601.0 + 0.5 / 120.0));
+    EXPECT_EQ(w.stepsTaken() - before, 1);
+    // Back in time is a jump too: the lag restarts there, so the camera depends on nothing
+    // before the jump (a World that jumped back from the hour alone sees the same).
+    const skylit::sim::Instant back = start.plusSeconds(5.0 + 0.25 / 120.0);
+    const Snapshot s = w.snapshot(back);
+    World other(loadSceneFile(kRoot / "config/default.toml"));
+    (void)other.snapshot(start.plusSeconds(3601.0 + 0.5 / 120.0));
+    expectSameCamera(s.camera, other.snapshot(back).camera, "a jump back");
+}
+
+TEST(World, HeldPosesReplaceTheMotionAndTheCameraFollowsThem) {
+    World w(loadSceneFile(kRoot / "config/default.toml"));
+    const std::uint32_t target = w.cameraTarget();
+    const skylit::sim::Instant t0 = w.instantOfFrame(0);
+    const Snapshot before = w.snapshot(t0);
+    BodyPose p = before.objects[target].pose;
+    p.geodetic.heightM += 500.0;
+    p.ecefM = skylit::sim::ecefFromGeodetic(p.geodetic);
+    w.setPose(target, p);
+    const Snapshot s = w.snapshot(t0.plusSeconds(30.0));
+    EXPECT_EQ(s.objects[target].pose.ecefM, p.ecefM);  // held whatever t
+    EXPECT_TRUE(s.objects[target].visible);
+    // 30 s of steps behind a target that stands still: the chase lag has converged, so the
+    // eye is the chase offset from the held pose (within 1 mm).
+    const glm::dvec3 want = p.ecefM + s.frame.ecefFromEnu * chaseOffsetEnu(s.frame, p, w.config().camera.chaseDistanceM,
+                                                                            w.config().camera.chaseHeightM);
+    EXPECT_LT(glm::length(s.camera.ecefM - want), 1e-3);  // m
+    w.setHidden(target, true);
+    EXPECT_FALSE(w.snapshot(t0.plusSeconds(31.0)).objects[target].visible);
 }
 
 TEST(World, ASnapshotPosedInParallelEqualsTheSerialOneBitForBit) {

@@ -7,8 +7,9 @@
 // Mapping: the k-th --listen spec drives the scene's k-th object (the order of the scene
 // file's objects, World::names()); more specs than objects is an error at start-up. A live
 // object is drawn at the pose the stream gives at the frame's wall-clock time (minus the
-// render delay); before its first packet it keeps its scripted pose. When the camera
-// follows a live object, the camera is recomputed from the live pose.
+// render delay); before its first packet it keeps its scripted pose. The live pose is a
+// held pose of the World (World::setPose), so a camera that follows a live object follows
+// it on the fixed step, as it follows any other motion.
 #pragma once
 
 #include <cstdint>
@@ -39,17 +40,18 @@ sim::Instant instantFromUnixNs(std::int64_t unixNs);
 class LiveInputs {
 public:
     explicit LiveInputs(const std::vector<std::string>& specs, sim::LivePoseOptions options = {});
-    // Polls and samples at nowNs (sim::NetFdmListener::nowNs() clock) and overrides poses.
-    void apply(const scene::World& world, scene::Snapshot& snap, std::int64_t nowNs);
+    // Polls and samples at nowNs (sim::NetFdmListener::nowNs() clock) and sets the poses
+    // as the World's held poses (the pose source of embed::FrameLoop).
+    void apply(scene::World& world, std::int64_t nowNs);
     std::vector<LiveInputReport> report(const scene::World* world) const;
     std::size_t size() const { return listeners_.size(); }
     sim::NetFdmListener& listener(std::size_t i) { return *listeners_[i]; }
-    // Hooks for RunOptions: apply at the wall clock, and the report at the end.
+    // Hooks for RunOptions: apply at the wall clock as the pose source, and the report at
+    // the end.
     void attach(RunOptions& o);
 
 private:
     std::vector<std::unique_ptr<sim::NetFdmListener>> listeners_;
-    std::optional<scene::CameraRig> camera_;
     std::vector<std::string> objectNames_;
 };
 

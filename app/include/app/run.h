@@ -3,21 +3,15 @@
 // frame-budget governor, and write the frames and the profile (app/profile.h) to a folder.
 // `skylit run` (cmd_run.cpp) is a thin wrapper; tests call runScene directly.
 //
-// The loop, per output frame f (sim time t_f = f / output.frame_rate_hz * time.rate):
-//   1. sim:   every fixed step k (time.step_hz) with t_k < t_f is taken in order, each a
-//             World::step(t_k): it advances the only stateful part of the World, the
-//             chase camera's lag, at the fixed rate whatever the frame rate, and poses
-//             the camera's target alone;
-//   2. scene: the frame's Snapshot, World::snapshot(t_f), which also takes the step on
-//             t_f when there is one (the default 120 Hz / 60 Hz). World has no
-//             interpolation between steps (its scripted paths and trajectories are
-//             closed-form in t), so the World is sampled at the frame's own instant;
-//   3. render: frameFromSnapshot, the governor's tiers (if on), Renderer::render.
-// A sub-range A:B replays steps and frames 0..A-1 through the World without rendering, so
-// the chase camera has the same history and frames A..B are bit-identical to those of a
-// full run. Under the virtual clock with the governor off, frames do not depend on the
-// thread count or the run (tests/app/test_run.cpp). The governor decides from measured
-// times, so with it on the frames depend on the machine's speed; it logs every decision.
+// Frame f is at sim time t_f = start + f / output.frame_rate_hz * time.rate, and is drawn
+// by embed::FrameLoop (embed/frame_loop.h), the frame loop every caller shares: the fixed
+// steps up to t_f (World::runStepsBefore), the frame's Snapshot, frameFromSnapshot, the
+// governor's tiers (if on) and Renderer::render. A sub-range A:B replays frames 0..A-1
+// through FrameLoop::skip without drawing them, so the chase camera has the same history
+// and frames A..B are bit-identical to those of a full run. Under the virtual clock with
+// the governor off, frames do not depend on the thread count or the run
+// (tests/app/test_run.cpp). The governor decides from measured times, so with it on the
+// frames depend on the machine's speed; it logs every decision.
 #pragma once
 
 #include <cstdint>
@@ -73,10 +67,12 @@ struct RunOptions {
     // count; the CLI turns it off, the profile is streamed either way).
     bool keepRecords = true;
     std::function<void(std::int64_t done, std::int64_t total)> progress;  // may be empty
-    // Live input (app/live_input.h): called on each rendered frame's Snapshot before it is
-    // drawn, to replace object poses; and once after the last frame, before the profile is
-    // written, to add its report to the result. Both may be empty.
-    std::function<void(const scene::World&, scene::Snapshot&)> snapshotHook;
+    // Live input (app/live_input.h): poseSource is called at the start of every frame to
+    // set held poses in the World (FrameLoop::setPoseSource); finishHook once after the
+    // last frame, before the profile is written, to add its report to the result.
+    // snapshotObserver sees each drawn frame's Snapshot (tests). All may be empty.
+    std::function<void(scene::World&)> poseSource;
+    std::function<void(const scene::Snapshot&)> snapshotObserver;
     std::function<void(RunResult&)> finishHook;
 };
 

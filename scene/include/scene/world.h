@@ -13,8 +13,9 @@
 // instead would tilt an aircraft 300 km away by about 2.7 degrees.
 //
 // Scripted paths are evaluated in closed form at each instant (no integration), so a
-// snapshot depends only on t, except for the chase camera's lag (camera.h), which depends
-// on the sequence of instants asked for. Accuracy of positions: exact to double rounding
+// snapshot depends only on t, except for the chase camera's lag (camera.h), which World
+// advances on its fixed step (runStepsBefore) and so depends on where the steps restarted
+// after a jump. Accuracy of positions: exact to double rounding
 // for static and scripted motion (about 1e-9 m at ECEF magnitude); for trajectories, as
 // sim::TrajectoryInterpolator. Not thread-safe (the sun tracker and the camera rig keep
 // state): one World per thread; Snapshots may be read from any thread.
@@ -102,38 +103,92 @@ public:
     // would otherwise wait through this stage), so the scene owns no threads.
     using ParallelFor = std::function<void(int count, const std::function<void(int)>& fn)>;
 
+    // The World's one loop. Step k is at startUtc + k / time.step_hz * time.rate; the
+    // only state a step advances is the chase camera's lag (camera.h), posing the camera's
+    // target alone. Every motion is a closed-form function of t (or a pose held from
+    // outside), so nothing else needs stepping or interpolation between steps.
+    //
+    // runStepsBefore(t) takes, in order, every step not yet taken whose instant is at or
+    // before t; a step exactly on t is counted but left to the camera update at t that
+    // advanceTo and snapshot make. A t before the last step taken, or more than
+    // kMaxCatchUpVirtualS * step_hz steps after it, is a jump: the steps restart at the last
+    // one at or before t (the chase camera then restarts its lag, as on any jump), so a seek
+    // costs at most that many steps. With time.rate 0 the clock stands still and no step
+    // is taken. snapshot and advanceTo call it first; calling it yourself only splits its
+    // time from theirs.
+    void runStepsBefore(sim::Instant t);
+    // The steps up to t and the camera at t, without posing the other objects or the sun:
+    // a frame nobody draws (a sub-range's earlier frames) costs the camera target's poses.
+    void advanceTo(sim::Instant t);
     // The state at instant t (any instant; scripted paths are periodic, static objects
-    // fixed, trajectories hidden outside their span). With `parallel`, the objects are
-    // posed in chunks through it; the snapshot is the same bit for bit (each object's
-    // pose depends on t alone, and the motions are read-only).
+    // fixed, trajectories hidden outside their span), after the steps up to t. With
+    // `parallel`, the objects are posed in chunks through it; the snapshot is the same bit
+    // for bit (each object's pose depends on t alone, and the motions are read-only).
     Snapshot snapshot(sim::Instant t, const ParallelFor& parallel = {});
 
-    // Advances the World's state (the chase camera's lag) to instant t exactly as
-    // snapshot(t) does, without posing the other objects or the sun: a fixed sim step
-    // whose snapshot nobody draws costs the camera target's pose alone.
-    void step(sim::Instant t);
+    static constexpr double kMaxCatchUpVirtualS = 10.0;
+
+    // Poses given from outside (the library's setPose, a live stream) are a motion kind of
+    // their own: from setPose on, the object is held at that pose whatever t, replacing its
+    // scripted or recorded motion, and the camera's steps follow it like any other motion.
+    // `id` must be an object of this World (checked: aborts otherwise, a caller's bug).
+    void setPose(std::uint32_t id, const BodyPose& pose);
+    // Hides an object (or shows it again) without forgetting its motion or held pose.
+    void setHidden(std::uint32_t id, bool hidden);
+    // An object added in code: its mesh (owned from here on), material and scale. It has
+    // no motion but a held pose, so it is hidden until its first setPose. Returns its id
+    // (the next one after the scene file's objects and the earlier additions).
+    std::uint32_t addObject(const std::string& name, TriangleMesh mesh, const Material& material,
+                            double scale);
+
+    // The camera. setCameraConfig replaces the rig (the view's keys and mouse; the lag
+    // starts afresh); setFixedCamera overrides the rig's pose with a pose given from
+    // outside (the library's setCamera) until it is cleared with nullopt. The rig keeps
+    // stepping meanwhile, so clearing it returns to a camera with its lag history.
+    void setCameraConfig(const CameraConfig& camera);
+    const CameraConfig& cameraConfig() const { return camera_.config(); }
+    void setFixedCamera(const std::optional<CameraPose>& pose);
 
     // The instant of output frame `frame` on the virtual clock: start + frame / rateHz * rate.
     sim::Instant instantOfFrame(std::int64_t frame) const;
+    // The instant of fixed step k: start + k / step_hz * rate.
+    sim::Instant instantOfStep(std::int64_t k) const;
 
     const SceneConfig& config() const { return config_; }
+    const SceneFrame& frame() const { return frame_; }
     const std::vector<std::string>& names() const { return names_; }  // per object id
+    // The object the camera follows, or kNoCameraTarget (a World with no objects in its
+    // file: the camera stays on the scene origin, whatever is added in code).
     std::uint32_t cameraTarget() const { return cameraTarget_; }
+    static constexpr std::uint32_t kNoCameraTarget = 0xFFFFFFFFu;
     std::size_t meshCount() const { return meshes_->meshes.size(); }
+    std::int64_t stepsTaken() const { return stepsTaken_; }
 
     struct Motion;  // one object's motion (world.cpp)
 
 private:
+    // What was set from outside for one object.
+    struct Held {
+        bool posed = false;  // pose replaces the motion
+        bool hidden = false;
+        BodyPose pose;
+    };
     SceneConfig config_;
     SceneFrame frame_;
     std::shared_ptr<MeshLibrary> meshes_;
     std::vector<std::string> names_;
     std::vector<std::unique_ptr<Motion>> motions_;  // per object
     std::vector<ObjectState> base_;                 // mesh, material, scale per object
-    std::uint32_t cameraTarget_ = 0;
+    std::vector<Held> held_;                        // per object
+    std::uint32_t cameraTarget_ = kNoCameraTarget;
     CameraRig camera_;
+    std::optional<CameraPose> fixedCamera_;
     std::optional<BodyPose> lastTargetPose_;
+    std::int64_t nextStep_ = 0;
+    std::int64_t stepsTaken_ = 0;
     CameraPose advanceCamera(double sceneSeconds, const ObjectState* target);  // null: none
+    void stepCamera(sim::Instant t);
+    std::int64_t lastStepAtOrBefore(sim::Instant t) const;
     ObjectState objectAt(std::size_t i, sim::Instant t, double sceneSeconds) const;  // posed at t, or hidden
     sim::SunTracker sun_;
     ObjectState ground_;

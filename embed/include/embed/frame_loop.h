@@ -1,0 +1,124 @@
+// The one frame loop. `skylit run` and `skylit profile` (app/run.h), `skylit view`
+// (app/src/cmd_view.cpp) and the library's Viewer (include/skylit/skylit.h) each hand a
+// World and an instant to FrameLoop::frame, which owns the order of a frame:
+//
+//   1. poses:    the pose source, if any (live streams), sets held poses in the World
+//                (scripted, recorded and API-set poses are already World motions);
+//   2. sim:      World::runStepsBefore(t), the fixed steps up to t (the chase camera's lag);
+//   3. scene:    World::snapshot(t) (every object, the camera, the sun, the lights), then
+//                render::frameFromSnapshot, the one double-to-float conversion;
+//   4. governor: when on, each object's tier (mode and LOD) from the frame budget;
+//   5. render:   the CPU renderer, or the caller's drawer (the GL backend) in its place;
+//   6. stats:    the stage times, the tiers and the governor's decisions of this frame.
+//
+// None of the callers assembles a frame itself, so a scene gives the same frame through
+// any of them: under the virtual clock with the governor off, frame f of `skylit run` is
+// the library's frame at the same instant, byte for byte (tests/embed/test_frame_loop.cpp),
+// and `skylit view --frames N` shows run's frame N-1. The governor decides from measured
+// times, so with it on frames depend on the machine's speed.
+//
+// One FrameLoop may draw several Worlds (the stepping state is each World's own), but
+// not at once: not thread-safe, as the renderer it owns.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "embed/governor.h"
+#include "render/renderer.h"
+#include "render/snapshot.h"
+#include "render/types.h"
+#include "scene/world.h"
+
+namespace skylit::embed {
+
+struct FrameLoopOptions {
+    render::RenderOptions render;  // threads, interpolation, texture, depth plane
+    bool governor = false;
+    GovernorOptions governorOptions;  // with `governor`
+    // The first drawn frame is rendered once untimed before it is timed (it builds the
+    // light-texture bank, and with the governor the LOD chains): a profile's first frame
+    // is then no outlier. The frame drawn is the same either way (the textures are pure
+    // functions of their lobe). Off (the library): the first frame pays for them.
+    bool warmUp = false;
+    // Lend the renderer's workers to World::snapshot to pose the objects (the snapshot is
+    // the same bit for bit).
+    bool poseInParallel = true;
+};
+
+struct FrameRequest {
+    std::int64_t frame = 0;  // the frame's number, for the governor's decisions and log
+    sim::Instant t;          // the frame's sim instant
+    int width = 0, height = 0;
+    render::SnapshotToFrameOptions shading;  // every object's mode (the governor may lower it)
+    // Also render the frame before the governor changes it into this target, untimed
+    // (run's PSNR of the governor's frames against ungoverned ones). Needs the governor.
+    render::RenderTarget* reference = nullptr;
+    // Draws the frame instead of the CPU renderer (the GL backend); its time is the render
+    // stage's total. Empty: the CPU renderer draws into target().
+    std::function<void(const render::FrameDesc&, int width, int height)> draw;
+};
+
+// What one frame cost and what the governor did. Milliseconds of the steady clock.
+struct FrameOutcome {
+    std::int64_t frame = 0;
+    double wallStartUs = 0;  // the frame's start, from the FrameLoop's creation
+    double poseMs = 0, simMs = 0, sceneMs = 0, governorMs = 0;
+    render::FrameStats render;  // the CPU renderer's stages; with `draw`, only totalMs
+    double totalMs = 0;         // pose + sim + scene + governor + render
+    double predictedMs = 0;     // the governor's prediction of totalMs (0 when off)
+    std::vector<std::uint32_t> objectsPerTier;  // objects (not the ground) per tier; all at 0 when off
+    std::vector<GovernorEvent> decisions;       // this frame's, empty when off
+};
+
+class FrameLoop {
+public:
+    explicit FrameLoop(const FrameLoopOptions& options);
+    ~FrameLoop();
+    FrameLoop(const FrameLoop&) = delete;
+    FrameLoop& operator=(const FrameLoop&) = delete;
+
+    // Called at the start of each frame, before the steps (live streams set their poses).
+    void setPoseSource(std::function<void(scene::World&)> source) { poseSource_ = std::move(source); }
+    // Sees each drawn frame's Snapshot before it is converted (tests, the live input's
+    // checks); may be empty.
+    void setSnapshotObserver(std::function<void(const scene::Snapshot&)> observer) {
+        observer_ = std::move(observer);
+    }
+
+    // Draws `world` at request.t through the steps above. Throws InputError for a bad
+    // size or a frame render refuses (render/renderer.h); World's own input was checked
+    // when it was built.
+    const FrameOutcome& frame(scene::World& world, const FrameRequest& request);
+    // A frame nobody draws: the pose source, then the steps and the camera up to t
+    // (World::advanceTo), so that the frames drawn after it have the history of a run
+    // that drew it.
+    void skip(scene::World& world, sim::Instant t);
+
+    const FrameOutcome& last() const { return outcome_; }
+    const render::RenderTarget& target() const { return target_; }
+    const render::FrameDesc& lastFrameDesc() const { return desc_; }
+    render::Renderer& renderer() { return renderer_; }
+    const Governor* governor() const { return governor_.get(); }
+    double warmupMs() const { return warmupMs_; }  // the untimed first render (warmUp)
+    std::int64_t framesDrawn() const { return framesDrawn_; }
+
+private:
+    using Clock = std::chrono::steady_clock;
+    FrameLoopOptions options_;
+    render::Renderer renderer_;
+    std::unique_ptr<Governor> governor_;
+    render::RenderTarget target_;
+    render::FrameDesc desc_;
+    FrameOutcome outcome_;
+    std::function<void(scene::World&)> poseSource_;
+    std::function<void(const scene::Snapshot&)> observer_;
+    Clock::time_point created_ = Clock::now();
+    double warmupMs_ = 0;
+    std::int64_t framesDrawn_ = 0;
+};
+
+}  // namespace skylit::embed

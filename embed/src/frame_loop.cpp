@@ -1,0 +1,95 @@
+// The per-frame order of embed/frame_loop.h: poses, steps, snapshot, governor, render,
+// stats. Each stage is timed on the steady clock around its own call.
+#include "embed/frame_loop.h"
+
+namespace skylit::embed {
+
+namespace {
+double msSince(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+}  // namespace
+
+FrameLoop::FrameLoop(const FrameLoopOptions& options) : options_(options), renderer_(options.render) {
+    if (options_.governor) governor_ = std::make_unique<Governor>(options_.governorOptions);
+}
+
+FrameLoop::~FrameLoop() = default;
+
+void FrameLoop::skip(scene::World& world, sim::Instant t) {
+    if (poseSource_) poseSource_(world);
+    world.advanceTo(t);
+}
+
+const FrameOutcome& FrameLoop::frame(scene::World& world, const FrameRequest& rq) {
+    FrameOutcome& out = outcome_;
+    out = FrameOutcome{};
+    out.frame = rq.frame;
+    const auto t0 = Clock::now();
+    out.wallStartUs = std::chrono::duration<double, std::micro>(t0 - created_).count();
+
+    // 1. poses set from outside, before the steps so that the camera's steps follow them.
+    if (poseSource_) poseSource_(world);
+    out.poseMs = msSince(t0);
+
+    // 2. sim: the fixed steps up to the frame's instant.
+    const auto t1 = Clock::now();
+    world.runStepsBefore(rq.t);
+    out.simMs = msSince(t1);
+
+    // 3. scene: the snapshot (the camera's update on t itself included) and its conversion.
+    const auto t2 = Clock::now();
+    const scene::World::ParallelFor poseInParallel = [this](int n, const std::function<void(int)>& fn) {
+        renderer_.parallelFor(n, fn);
+    };
+    const scene::Snapshot snap = world.snapshot(rq.t, options_.poseInParallel ? poseInParallel : scene::World::ParallelFor{});
+    if (observer_) observer_(snap);
+    desc_ = render::frameFromSnapshot(snap, rq.shading);
+    out.sceneMs = msSince(t2);
+
+    if (framesDrawn_ == 0 && options_.warmUp) {
+        const auto tw = Clock::now();
+        if (!rq.draw) {
+            renderer_.reserve(desc_, rq.width, rq.height, target_);
+            renderer_.render(desc_, rq.width, rq.height, target_);
+        }
+        if (governor_) governor_->prepare(desc_);
+        warmupMs_ = msSince(tw);
+    }
+    if (rq.reference) renderer_.render(desc_, rq.width, rq.height, *rq.reference);
+
+    // 4. governor.
+    if (governor_) {
+        const auto tg = Clock::now();
+        // Without the warm-up the first frame's governor time includes the LOD chains.
+        if (framesDrawn_ == 0 && !options_.warmUp) governor_->prepare(desc_);
+        const double wallUs = std::chrono::duration<double, std::micro>(tg - created_).count();
+        governor_->apply(desc_, rq.frame, wallUs, out.decisions);
+        out.governorMs = msSince(tg);
+        out.objectsPerTier = governor_->objectsPerTier();
+        out.predictedMs = governor_->predictedMs();
+    } else {
+        out.objectsPerTier.assign(kGovernorTiers, 0);
+        for (const render::DrawItem& item : desc_.items) {
+            if (item.id != render::kGroundObjectId) ++out.objectsPerTier[0];
+        }
+    }
+
+    // 5. render.
+    const double beforeRenderMs = out.poseMs + out.simMs + out.sceneMs + out.governorMs;
+    if (rq.draw) {
+        const auto tr = Clock::now();
+        rq.draw(desc_, rq.width, rq.height);
+        out.render.totalMs = msSince(tr);
+    } else {
+        out.render = renderer_.render(desc_, rq.width, rq.height, target_);
+        if (governor_) governor_->observe(out.render, beforeRenderMs);
+    }
+
+    // 6. stats.
+    out.totalMs = beforeRenderMs + out.render.totalMs;
+    ++framesDrawn_;
+    return out;
+}
+
+}  // namespace skylit::embed
