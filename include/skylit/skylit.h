@@ -246,8 +246,11 @@ class SKYLIT_API Scene {
     const std::string& objectName(ObjectId id) const;
 
     /// Sets the instant of the next frames; the sun follows it. A scene file's scripted
-    /// motion and recordings are evaluated at this instant too. Throws Error outside the
-    /// years 1950 to 2100 or for a malformed date.
+    /// motion and recordings are evaluated at this instant too. A smoothed chase camera
+    /// follows its target on the scene's fixed step (time.step_hz) from the last frame's
+    /// instant to this one, exactly as `skylit run` steps it, so the frames are run's; a
+    /// step back in time, or one of more than 10 s of steps, restarts its lag. Throws Error
+    /// outside the years 1950 to 2100 or for a malformed date.
     void setTimeUtc(const UtcTime& utc);
     /// The same from ISO 8601 text: "2024-06-21T12:00:00Z", fraction and offset allowed.
     void setTimeUtc(std::string_view iso8601);
