@@ -19,6 +19,16 @@ endif()
 message(STATUS "skylit tests: extra recordings in ${SKYLIT_SHARED_DIR}: ${_extra_recordings}")
 foreach(mod sim scene render embed app)
   file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${mod}/*.cpp)
+  # The naming rule (tests/README.md): a file of tests is test_<what it tests>.cpp; other
+  # sources are helpers named here. Anything else fails the configure, so a misnamed file
+  # cannot sit unnoticed beside the tests.
+  foreach(_src ${_srcs})
+    get_filename_component(_name ${_src} NAME)
+    if(NOT _name MATCHES "^test_[a-z0-9_]+\\.cpp$" AND NOT _name STREQUAL "reference_rasterizer.cpp")
+      message(FATAL_ERROR "tests/${mod}/${_name}: test files are named test_<name>.cpp "
+                          "(lower case), see tests/README.md")
+    endif()
+  endforeach()
   if(_srcs)
     add_executable(test_${mod} ${_srcs})
     target_link_libraries(test_${mod} PRIVATE skylit::${mod} GTest::gtest GTest::gtest_main GTest::gmock)
