@@ -1,6 +1,7 @@
 # skylit: a C++ scene module for flight and VR simulation.
-# Modules depend one way, sim <- scene <- render <- embed <- app; each links its third-party
-# libraries privately so that a back-edge or a leaked dependency fails to build.
+# Modules depend one way, base <- sim <- scene <- render <- embed <- app (base: the error
+# type and the checks, header-only); each links its third-party libraries privately so that
+# a back-edge or a leaked dependency fails to build.
 cmake_minimum_required(VERSION 3.25)
 project(skylit VERSION 0.1.0 LANGUAGES CXX)
 
@@ -39,6 +40,7 @@ find_package(tomlplusplus CONFIG REQUIRED)
 find_package(PNG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 
+add_subdirectory(base)
 add_subdirectory(sim)
 add_subdirectory(scene)
 add_subdirectory(render)

@@ -1,6 +1,6 @@
 # embed: the library API that simulators link (include/skylit/, exported as skylit::skylit)
 # and the parts of the frame loop it shares with the command line (the governor). Sits
-# between render and app: sim <- scene <- render <- embed <- app.
+# between render and app: base <- sim <- scene <- render <- embed <- app.
 #
 # skylit_embed is the static libskylit.a that the tree itself links (app, tests). With
 # BUILD_SHARED_LIBS=ON a second target, skylit_shared, builds libskylit.so from the same
@@ -41,16 +41,18 @@ endif()
 
 # --- install and export ----------------------------------------------------------------
 # find_package(skylit CONFIG) + target_link_libraries(app PRIVATE skylit::skylit). Static
-# (the default): the archives below skylit (render, scene, sim) and their own link-only
-# dependencies travel with it, and skylitConfig.cmake finds those again (GeographicLib
-# through the FindGeographicLib.cmake installed beside it). Shared: libskylit.so holds
-# the modules and names its shared dependencies itself, so the package needs none. The
-# lower modules' headers are not installed; their targets carry no include path once
-# installed. The `skylit` program goes to bin/ (app/CMakeLists.txt).
+# (the default): the archives below skylit (render, scene, sim; base is header-only, an
+# empty target that sim names) and their own link-only dependencies travel with it, and
+# skylitConfig.cmake finds those again (GeographicLib through the FindGeographicLib.cmake
+# installed beside it). Shared: libskylit.so holds the modules and names its shared
+# dependencies itself, so the package needs none. The lower modules' headers are not
+# installed; their targets carry no include path once installed. The `skylit` program goes
+# to bin/ (app/CMakeLists.txt).
 include(CMakePackageConfigHelpers)
 set_target_properties(skylit_render PROPERTIES EXPORT_NAME render)
 set_target_properties(skylit_scene PROPERTIES EXPORT_NAME scene)
 set_target_properties(skylit_sim PROPERTIES EXPORT_NAME sim)
+set_target_properties(skylit_base PROPERTIES EXPORT_NAME base)
 set(SKYLIT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/skylit)
 set(SKYLIT_MODELS_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/skylit/models)
 if(BUILD_SHARED_LIBS)
@@ -59,7 +61,7 @@ if(BUILD_SHARED_LIBS)
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 else()
   set(SKYLIT_SHARED OFF)
-  install(TARGETS skylit_embed skylit_render skylit_scene skylit_sim EXPORT skylitTargets
+  install(TARGETS skylit_embed skylit_render skylit_scene skylit_sim skylit_base EXPORT skylitTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(FILES ${PROJECT_SOURCE_DIR}/cmake/FindGeographicLib.cmake DESTINATION ${SKYLIT_CMAKE_DIR})
 endif()

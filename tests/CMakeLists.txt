@@ -17,7 +17,7 @@ if(EXISTS "${SKYLIT_SHARED_DIR}/data/trajectories/g1000-csv/garmin_g1000.csv"
   set(_extra_recordings ON)
 endif()
 message(STATUS "skylit tests: extra recordings in ${SKYLIT_SHARED_DIR}: ${_extra_recordings}")
-foreach(mod sim scene render embed app)
+foreach(mod base sim scene render embed app)
   file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${mod}/*.cpp)
   if(_srcs)
     add_executable(test_${mod} ${_srcs})

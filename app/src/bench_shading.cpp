@@ -23,11 +23,11 @@
 #include "app/gl_backend.h"
 #include "app/image_error.h"
 #include "app/png_io.h"
+#include "base/error.h"
 #include "render/renderer.h"
 #include "render/shading.h"
 #include "scene/mesh.h"
 #include "scene/mesh_io.h"
-#include "sim/error.h"
 #include "view/gl_window.h"
 
 namespace skylit::app {

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "base/error.h"
 #include "bench_sun.h"
-#include "sim/error.h"
 #include "sim/sun.h"
 
 namespace skylit::app {

@@ -4,8 +4,8 @@
 #include <string>
 
 #include "app/bench_shading.h"
+#include "base/error.h"
 #include "commands.h"
-#include "sim/error.h"
 
 #if __has_include("bench_sun.h")
 #include "bench_sun.h"

@@ -14,8 +14,8 @@
 #include "app/live_input.h"
 #include "app/profile.h"
 #include "app/run.h"
+#include "base/error.h"
 #include "commands.h"
-#include "sim/error.h"
 
 namespace skylit::app {
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "base/error.h"
 #include "commands.h"
-#include "sim/error.h"
 #include "sim/input_file.h"
 #include "sim/sun.h"
 

@@ -11,8 +11,8 @@
 #include <string>
 
 #include "app/trajectory_csv.h"
+#include "base/error.h"
 #include "commands.h"
-#include "sim/error.h"
 #include "sim/input_file.h"
 #include "sim/trajectory.h"
 #include "sim/trajectory_interp.h"

@@ -29,12 +29,12 @@
 #include "app/png_io.h"
 #include "app/run.h"
 #include "app/sim_stepper.h"
+#include "base/error.h"
 #include "commands.h"
 #include "embed/governor.h"
 #include "render/renderer.h"
 #include "render/snapshot.h"
 #include "scene/world.h"
-#include "sim/error.h"
 #include "view/gl_window.h"
 
 namespace skylit::app {

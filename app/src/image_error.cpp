@@ -3,14 +3,18 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <stdexcept>
+#include <string>
+
+#include "base/error.h"
 
 namespace skylit::app {
 
 ImageError compareImages(const std::vector<std::uint32_t>& reference, const std::vector<std::uint32_t>& test,
                          const std::vector<std::uint8_t>& mask) {
     if (reference.size() != test.size() || (!mask.empty() && mask.size() != reference.size())) {
-        throw std::invalid_argument("compareImages: images and mask differ in size");
+        throw InputError("compareImages: " + std::to_string(reference.size()) + " reference, " +
+                         std::to_string(test.size()) + " test and " + std::to_string(mask.size()) +
+                         " mask pixels; expected images of one size and an empty mask or one of theirs");
     }
     ImageError e;
     double sumSq = 0.0, sumAbs = 0.0;

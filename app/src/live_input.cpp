@@ -9,8 +9,8 @@
 #include <filesystem>
 
 #include "app/trajectory_csv.h"
+#include "base/error.h"
 #include "scene/world.h"
-#include "sim/error.h"
 #include "sim/geodesy.h"
 
 namespace skylit::app {

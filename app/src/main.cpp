@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <exception>
 
+#include "base/error.h"
 #include "commands.h"
-#include "sim/error.h"
 
 int main(int argc, char** argv) {
     CLI::App root{

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "sim/error.h"
+#include "base/error.h"
 #include "skylit/skylit.h"
 
 namespace skylit::app {

@@ -13,6 +13,7 @@
 #include <thread>
 #include <unordered_map>
 
+#include "base/error.h"
 #include "embed/governor.h"
 #include "app/image_error.h"
 #include "app/png_io.h"
@@ -21,7 +22,6 @@
 #include "render/snapshot.h"
 #include "scene/scene_file.h"
 #include "scene/world.h"
-#include "sim/error.h"
 #include "sim/input_limits.h"
 
 namespace skylit::app {

@@ -9,9 +9,9 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "base/error.h"
 #include "scene/mesh_io.h"
 #include "scene_impl.h"
-#include "sim/error.h"
 #include "sim/sun.h"
 
 namespace skylit {

@@ -8,15 +8,15 @@
 #include <type_traits>
 #include <vector>
 
+#include "base/error.h"
 #include "scene/camera.h"
 #include "scene/world.h"
-#include "sim/error.h"
 #include "skylit/skylit.h"
 
 namespace skylit {
 
-// Runs f, turning the modules' input errors (InputError; std::invalid_argument from
-// render's own checks) into the API's one error type with the same message.
+// Runs f, turning the modules' input errors (InputError, which every module throws for bad
+// input and bad arguments) into the API's one error type with the same message.
 template <class F>
 auto translateErrors(F&& f) -> std::invoke_result_t<F&> {
     try {
@@ -24,8 +24,6 @@ auto translateErrors(F&& f) -> std::invoke_result_t<F&> {
     } catch (const Error&) {
         throw;
     } catch (const InputError& e) {
-        throw Error(e.what());
-    } catch (const std::invalid_argument& e) {
         throw Error(e.what());
     }
 }

@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
+#include <cstdio>
 #include <string>
+
+#include "base/error.h"
 
 namespace skylit::render {
 
@@ -31,8 +33,12 @@ bool parseTextureFormat(std::string_view s, TextureFormat& out) {
 
 LightTexture::LightTexture(float shininess, const LightTextureDesc& desc)
     : shininess_(shininess), desc_(desc) {
-    if (desc.size < 2) throw std::invalid_argument("light texture size must be >= 2");
-    if (!(shininess > 0.0f)) throw std::invalid_argument("light texture shininess must be > 0");
+    if (desc.size < 2) throw InputError("light texture size " + std::to_string(desc.size) + ": expected >= 2");
+    if (!(shininess > 0.0f)) {
+        char value[32];
+        std::snprintf(value, sizeof value, "%g", static_cast<double>(shininess));
+        throw InputError(std::string("light texture shininess ").append(value).append(": expected > 0"));
+    }
     const int m = desc.size;
     // Every entry is evaluated at its texel centre in double, then rounded once.
     std::vector<double> r2;

@@ -9,7 +9,6 @@
 #include <limits>
 #include <cstring>
 #include <cmath>
-#include <stdexcept>
 #include <string>
 #include <unordered_map>
 
@@ -20,6 +19,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "base/error.h"
 #include "pipeline.h"
 #include "raster.h"
 #include "render/bisector.h"
@@ -329,10 +329,14 @@ void Renderer::Impl::setupObjects(const FrameDesc& frame) {
     const int lightCount = static_cast<int>(frame.lights.size());
     for (std::size_t i = 0; i < frame.items.size(); ++i) {
         const DrawItem& item = frame.items[i];
-        if (!item.mesh) throw std::invalid_argument("draw item " + std::to_string(i) + " has no mesh");
+        if (!item.mesh) throw InputError("draw item " + std::to_string(i) + " has no mesh; expected one per item");
         const scene::TriangleMesh& mesh = *item.mesh;
         if (mesh.normals.size() != mesh.positions.size() || mesh.indices.size() % 3 != 0) {
-            throw std::invalid_argument("mesh '" + mesh.name + "' has inconsistent arrays");
+            throw InputError("mesh '" + mesh.name + "' has inconsistent arrays (" +
+                             std::to_string(mesh.positions.size()) + " positions, " +
+                             std::to_string(mesh.normals.size()) + " normals, " +
+                             std::to_string(mesh.indices.size()) +
+                             " indices); expected a normal per position and three indices per triangle");
         }
         ObjectFrame o{};
         o.mesh = &mesh;
@@ -823,11 +827,12 @@ void Renderer::Impl::rasterTile(int tile, RenderTarget& target, Scratch& sc) {
 
 void Renderer::Impl::beginFrame(const FrameDesc& frame, int w, int h, RenderTarget& target) {
     if (w < 1 || h < 1 || w > kMaxTargetPx || h > kMaxTargetPx) {
-        throw std::invalid_argument("render target " + std::to_string(w) + "x" + std::to_string(h) +
-                                    " is outside 1.." + std::to_string(kMaxTargetPx) + " per side");
+        throw InputError("render target " + std::to_string(w) + "x" + std::to_string(h) + ": expected 1.." +
+                         std::to_string(kMaxTargetPx) + " pixels per side");
     }
     if (frame.lights.size() > static_cast<std::size_t>(kMaxLights)) {
-        throw std::invalid_argument("at most " + std::to_string(kMaxLights) + " lights per frame");
+        throw InputError(std::to_string(frame.lights.size()) + " lights in the frame; expected at most " +
+                         std::to_string(kMaxLights));
     }
     stats = FrameStats{};
     width = w;

@@ -17,8 +17,9 @@
 
 #include <glm/geometric.hpp>
 
+#include "base/check.h"
+#include "base/error.h"
 #include "openmesh_bridge.h"
-#include "sim/error.h"
 
 namespace skylit::scene {
 namespace {
@@ -89,7 +90,7 @@ public:
             // Nearer child last, so it is popped first and prunes the other.
             const std::uint32_t l = n.first, r = n.first + 1;
             const bool leftNearer = boxDistance2(nodes_[l], p) < boxDistance2(nodes_[r], p);
-            SKYLIT_CHECK(top + 2 <= stack.size());
+            SKYLIT_CHECK_LE(top + 2, stack.size());
             stack[top++] = leftNearer ? r : l;
             stack[top++] = leftNearer ? l : r;
         }

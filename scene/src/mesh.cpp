@@ -7,7 +7,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "sim/error.h"
+#include "base/error.h"
 
 namespace skylit::scene {
 

@@ -41,9 +41,10 @@
 
 #include <glm/geometric.hpp>
 
+#include "base/check.h"
+#include "base/error.h"
 #include "mesh_layout.h"
 #include "openmesh_bridge.h"
-#include "sim/error.h"
 #include "sim/input_file.h"
 #include "sim/input_limits.h"
 
@@ -788,7 +789,7 @@ OmMesh buildOmMesh(const TriangleSoup& soup, MeshImportReport& report,
         return OpenMesh::VertexHandle(omOfSource[s]);
     };
     for (const auto& t : soup.triangles) {
-        for (const auto v : t) SKYLIT_CHECK(v < soup.positions.size());
+        for (const auto v : t) SKYLIT_CHECK_LT(v, soup.positions.size());
         if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) {
             ++report.degenerateRepeated;
             continue;
@@ -842,7 +843,7 @@ int findRoot(std::vector<int>& parent, int i) {
 TriangleMesh omToTriangleMesh(const OmMesh& mesh, double creaseAngleDeg,
                               const std::vector<glm::dvec3>* vertexNormals,
                               MeshImportReport& report) {
-    if (vertexNormals) SKYLIT_CHECK(vertexNormals->size() == mesh.n_vertices());
+    if (vertexNormals) SKYLIT_CHECK_EQ(vertexNormals->size(), mesh.n_vertices());
     std::vector<glm::dvec3> faceNormal(mesh.n_faces(), glm::dvec3(0.0));
     for (const auto f : mesh.faces()) {
         if (mesh.status(f).deleted()) continue;

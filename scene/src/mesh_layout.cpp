@@ -14,7 +14,7 @@
 #include <limits>
 #include <vector>
 
-#include "sim/error.h"
+#include "base/error.h"
 #include "sim/input_limits.h"
 
 namespace skylit::scene::detail {

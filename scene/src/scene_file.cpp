@@ -24,7 +24,7 @@
 
 #include <toml++/toml.h>
 
-#include "sim/error.h"
+#include "base/error.h"
 #include "sim/input_file.h"
 #include "sim/input_limits.h"
 

@@ -9,8 +9,9 @@
 #include <map>
 #include <optional>
 
+#include "base/check.h"
+#include "base/error.h"
 #include "scene/mesh_io.h"
-#include "sim/error.h"
 #include "sim/trajectory.h"
 #include "sim/trajectory_interp.h"
 

@@ -8,7 +8,7 @@
 #include <GeographicLib/Math.hpp>
 #include <cmath>
 
-#include "sim/error.h"
+#include "base/check.h"
 
 namespace skylit::sim {
 namespace {

@@ -9,7 +9,7 @@
 #include <cstring>
 #include <memory>
 
-#include "sim/error.h"
+#include "base/error.h"
 #include "sim/input_limits.h"
 
 namespace skylit::sim {

@@ -8,7 +8,7 @@
 #include <cstring>
 #include <numbers>
 
-#include "sim/error.h"
+#include "base/check.h"
 #include "sim/input_limits.h"
 #include "sim/trajectory_interp.h"
 
@@ -48,7 +48,7 @@ LivePacket livePacketFromNetFdm(const NetFdm& p, std::int64_t receiveNs) {
 }
 
 LivePoseBuffer::LivePoseBuffer(LivePoseOptions options) : options_(options) {
-    SKYLIT_CHECK(options_.capacity >= 2);
+    SKYLIT_CHECK_GE(options_.capacity, 2);
     SKYLIT_CHECK(options_.renderDelayNs >= 0 && options_.maxExtrapolationNs >= 0);
 }
 

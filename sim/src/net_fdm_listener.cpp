@@ -15,7 +15,7 @@
 #include <charconv>
 #include <cstring>
 
-#include "sim/error.h"
+#include "base/error.h"
 #include "sim/input_limits.h"
 
 namespace skylit::sim {

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "sim/error.h"
+#include "base/check.h"
 
 namespace skylit::sim {
 

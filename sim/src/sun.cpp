@@ -8,7 +8,7 @@
 #include <cmath>
 #include <limits>
 
-#include "sim/error.h"
+#include "base/check.h"
 #include "sun_table.h"
 
 namespace skylit::sim {

@@ -9,7 +9,8 @@
 #include <cstdio>
 #include <limits>
 
-#include "sim/error.h"
+#include "base/check.h"
+#include "base/error.h"
 #include "sim/input_limits.h"
 
 namespace skylit::sim {

@@ -6,10 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <string>
 
-#include "sim/error.h"
+#include "base/check.h"
+#include "base/error.h"
 #include "trajectory/slope.h"
 
 namespace skylit::sim {
@@ -165,8 +165,8 @@ TrajectoryInterpolator::TrajectoryInterpolator(const TrajectoryObject& object, G
 TrajectoryInterpolator::TrajectoryInterpolator(const TrajectoryObject& object, const TrajectoryInterpOptions& options)
     : samples_(object.samples), gaps_(options.gaps), attitude_(options.attitude) {
     if (options.slopePoints != 3 && options.slopePoints != 5)
-        // Built with append: GCC 12's -Wrestrict misfires on chains of operator+ (see error.h).
-        throw std::invalid_argument(std::string("slopePoints ").append(std::to_string(options.slopePoints)).append(": must be 3 or 5"));
+        // Built with append: GCC 12's -Wrestrict misfires on chains of operator+ (see base/error.h).
+        throw InputError(std::string("slopePoints ").append(std::to_string(options.slopePoints)).append(": expected 3 or 5"));
     SKYLIT_CHECK(!samples_.empty());
     const std::size_t n = samples_.size();
     nodes_.resize(n);

@@ -20,10 +20,10 @@
 #include "app/live_input.h"
 #include "app/run.h"
 #include "app/trajectory_csv.h"
+#include "base/error.h"
 #include "net_fdm_test_util.h"
 #include "scene/world.h"
 #include "shell.h"
-#include "sim/error.h"
 
 namespace {
 

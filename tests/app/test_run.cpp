@@ -15,7 +15,7 @@
 
 #include "app/profile.h"
 #include "app/run.h"
-#include "sim/error.h"
+#include "base/error.h"
 
 namespace skylit::app {
 namespace {

@@ -27,6 +27,7 @@ find_package(tomlplusplus CONFIG REQUIRED)
 add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
                     -fno-omit-frame-pointer -g)
 add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+add_subdirectory(${SKYLIT_ROOT}/base base)
 add_subdirectory(${SKYLIT_ROOT}/sim sim)
 add_subdirectory(${SKYLIT_ROOT}/scene scene)
 foreach(loader acmi acmi_zip igc gpx csv detect)

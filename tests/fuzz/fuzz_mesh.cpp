@@ -10,20 +10,21 @@
 #include <cstdint>
 #include <string_view>
 
+#include "base/check.h"
+#include "base/error.h"
 #include "scene/mesh_io.h"
-#include "sim/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view bytes(reinterpret_cast<const char*>(data), size);
     try {
         const skylit::scene::TriangleMesh m =
             skylit::scene::loadMeshFromMemory(bytes, "fuzz" SKYLIT_FUZZ_MESH_EXT);
-        SKYLIT_CHECK(m.normals.size() == m.positions.size());
-        SKYLIT_CHECK(m.indices.size() % 3 == 0);
-        for (const auto i : m.indices) SKYLIT_CHECK(i < m.positions.size());
+        SKYLIT_CHECK_EQ(m.normals.size(), m.positions.size());
+        SKYLIT_CHECK_EQ(m.indices.size() % 3, 0u);
+        for (const auto i : m.indices) SKYLIT_CHECK_LT(i, m.positions.size());
         for (const auto& n : m.normals) {
             const float len = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
-            SKYLIT_CHECK(std::fabs(len - 1.0f) < 1e-3f);
+            SKYLIT_CHECK_LT(std::fabs(len - 1.0f), 1e-3f);
         }
     } catch (const skylit::InputError&) {
     }

@@ -12,7 +12,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "sim/error.h"
+#include "base/error.h"
 #include "sim/trajectory.h"
 #include "sim/trajectory_interp.h"
 #include "../common/zip_util.h"

@@ -7,10 +7,10 @@
 
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "base/error.h"
 #include "render/limits.h"
 #include "render/renderer.h"
 #include "render_test_util.h"
@@ -265,20 +265,20 @@ TEST(HardCases, BadArgumentsThrow) {
     RenderTarget t;
     const render::FrameDesc f = rowOfMeshes(mesh, 1, ShadingMode::Flat);
     for (auto [w, h] : {std::pair{0, 10}, {10, 0}, {-1, 10}, {render::kMaxTargetPx + 1, 10}, {10, render::kMaxTargetPx + 1}}) {
-        EXPECT_THROW(r.render(f, w, h, t), std::invalid_argument) << w << "x" << h;
+        EXPECT_THROW(r.render(f, w, h, t), skylit::InputError) << w << "x" << h;
     }
     EXPECT_NO_THROW(r.render(f, render::kMaxTargetPx, 1, t));
     render::FrameDesc lights = f;
     lights.lights.assign(render::kMaxLights + 1, f.lights[0]);
-    EXPECT_THROW(r.render(lights, 8, 8, t), std::invalid_argument);
+    EXPECT_THROW(r.render(lights, 8, 8, t), skylit::InputError);
     render::FrameDesc null = f;
     null.items[0].mesh = nullptr;
-    EXPECT_THROW(r.render(null, 8, 8, t), std::invalid_argument);
+    EXPECT_THROW(r.render(null, 8, 8, t), skylit::InputError);
     scene::TriangleMesh broken = mesh;
     broken.normals.pop_back();
     render::FrameDesc inconsistent = f;
     inconsistent.items[0].mesh = &broken;
-    EXPECT_THROW(r.render(inconsistent, 8, 8, t), std::invalid_argument);
+    EXPECT_THROW(r.render(inconsistent, 8, 8, t), skylit::InputError);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <random>
 
+#include "base/error.h"
 #include "render/light_texture.h"
 #include "render/renderer.h"
 #include "render_test_util.h"
@@ -89,8 +90,8 @@ TEST(LightTexture, TexelsEqualAnalyticValuesAtTexelCentres) {
     const LightTexture two(1.0f, {2, TextureLayout::Full, TextureFormat::F32});
     ASSERT_EQ(two.entries(), 4);
     for (int k = 0; k < 4; ++k) EXPECT_FLOAT_EQ(two.diffuseF32()[k], std::sqrt(0.5f));
-    EXPECT_THROW(LightTexture(1.0f, {1, TextureLayout::Full, TextureFormat::F32}), std::invalid_argument);
-    EXPECT_THROW(LightTexture(0.0f, {8, TextureLayout::Full, TextureFormat::F32}), std::invalid_argument);
+    EXPECT_THROW(LightTexture(1.0f, {1, TextureLayout::Full, TextureFormat::F32}), skylit::InputError);
+    EXPECT_THROW(LightTexture(0.0f, {8, TextureLayout::Full, TextureFormat::F32}), skylit::InputError);
 }
 
 // Nearest-texel sampling error bound, in intensity units [0,1]: |d(z^s)/dr| <= 3.6 for s = 32

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "base/error.h"
 #include "scene/scene_file.h"
-#include "sim/error.h"
 
 namespace skylit::scene::testing {
 

@@ -7,9 +7,9 @@
 
 #include <glm/geometric.hpp>
 
+#include "base/error.h"
 #include "scene/mesh.h"
 #include "scene/mesh_io.h"
-#include "sim/error.h"
 
 namespace skylit::scene {
 namespace {

@@ -16,9 +16,9 @@
 #include <thread>
 #include <vector>
 
+#include "base/error.h"
 #include "scene/mesh.h"
 #include "scene/mesh_io.h"
-#include "sim/error.h"
 
 namespace skylit::scene {
 namespace {

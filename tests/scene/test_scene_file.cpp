@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <string>
 
+#include "base/error.h"
 #include "scene/scene_file.h"
 #include "scene_test_util.h"
-#include "sim/error.h"
 
 namespace {
 

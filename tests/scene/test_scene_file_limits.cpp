@@ -11,9 +11,9 @@
 #include <string>
 #include <string_view>
 
+#include "base/error.h"
 #include "scene/scene_file.h"
 #include "scene_test_util.h"
-#include "sim/error.h"
 
 namespace {
 

@@ -9,9 +9,9 @@
 #include <filesystem>
 #include <thread>
 
+#include "base/error.h"
 #include "scene/scene_file.h"
 #include "scene/world.h"
-#include "sim/error.h"
 #include "sim/geodesy.h"
 #include "sim/trajectory.h"
 #include "sim/trajectory_interp.h"

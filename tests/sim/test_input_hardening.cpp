@@ -17,7 +17,7 @@
 #include <sstream>
 #include <string>
 
-#include "sim/error.h"
+#include "base/error.h"
 #include "sim/input_file.h"
 #include "sim/input_limits.h"
 #include "sim/time.h"
@@ -268,36 +268,14 @@ TEST(TrajectoryHardening, PathsThatAreNotRegularFilesAreRefused) {
 }
 
 // Raw bytes from a file reached the terminal in messages (an escape sequence could
-// recolour or retitle it); every InputError now escapes control bytes.
+// recolour or retitle it); every InputError now escapes control bytes (the rule itself:
+// tests/base/test_error.cpp).
 TEST(TrajectoryHardening, ControlBytesInMessagesAreEscaped) {
     const std::string e = errorOf(std::string("FileType=\x1b]0;owned\x07\x1b[2J\n", 22), "esc\x1b[31m.acmi");
     ASSERT_FALSE(e.empty());
     EXPECT_EQ(e.find('\x1b'), std::string::npos) << e;
     EXPECT_EQ(e.find('\x07'), std::string::npos) << e;
     EXPECT_NE(e.find("esc\\x1B[31m.acmi"), std::string::npos) << e;
-    // C1 controls as UTF-8 (U+009B is a CSI on many terminals) too; other UTF-8 passes.
-    EXPECT_EQ(skylit::escapeControlBytes("a\xC2\x9B" "b \xC3\xA9\n"), "a\\xC2\\x9Bb \xC3\xA9\n");
-}
-
-// A message quoting a huge input is cut in the middle (an 8 MB unknown name once made an
-// 8 MB error), at character boundaries, keeping the location and the reason at its end.
-TEST(TrajectoryHardening, HugeMessagesAreCutInTheMiddleWithACount) {
-    const std::string name(10'000, 'n');
-    const skylit::InputError e("f.toml", 3, 4, "no object \"" + name + "\"; expected one of the scene's");
-    const std::string m = e.what();
-    EXPECT_EQ(m.rfind("f.toml:3:4: no object \"nnn", 0), 0u) << m.substr(0, 80);
-    EXPECT_LT(m.size(), 3200u);
-    EXPECT_NE(m.find(" bytes left out] ... "), std::string::npos);
-    EXPECT_NE(m.find("\"; expected one of the scene's"), std::string::npos);
-    // Never inside a UTF-8 sequence: 2-byte characters are cut between characters.
-    std::string accents;
-    for (int i = 0; i < 3000; ++i) accents += "\xC3\xA9";
-    const std::string c = skylit::cutLongMessage(accents);
-    const std::size_t head = c.find(" ... [");
-    ASSERT_NE(head, std::string::npos);
-    EXPECT_EQ(head % 2, 0u);
-    EXPECT_EQ((c.size() - (c.find("] ... ") + 6)) % 2, 0u);
-    EXPECT_EQ(skylit::cutLongMessage("short"), "short");
 }
 
 // A file larger than its limit is refused from its size, before it is read.

@@ -17,9 +17,9 @@
 #include <thread>
 #include <vector>
 
+#include "base/error.h"
 #include "net_fdm_test_util.h"
 #include "skip.h"
-#include "sim/error.h"
 #include "sim/net_fdm_listener.h"
 #include "skip.h"
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/error.h"
+#include "base/error.h"
 #include "sim/time.h"
 
 namespace skylit::sim {

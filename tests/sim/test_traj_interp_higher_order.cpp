@@ -7,8 +7,8 @@
 
 #include <cmath>
 #include <random>
-#include <stdexcept>
 
+#include "base/error.h"
 #include "sim/geodesy.h"
 #include "sim/trajectory.h"
 #include "sim/trajectory_interp.h"
@@ -175,8 +175,8 @@ TEST(TrajectoryInterpHigherOrder, FivePointSlopesReduceThePositionError) {
     }
     EXPECT_GT(e3, 0.015);
     EXPECT_LT(e5, 0.1 * e3);
-    EXPECT_THROW((TrajectoryInterpolator(obj, {.slopePoints = 7})), std::invalid_argument);
-    EXPECT_THROW((TrajectoryInterpolator(obj, {.slopePoints = 0})), std::invalid_argument);
+    EXPECT_THROW((TrajectoryInterpolator(obj, {.slopePoints = 7})), skylit::InputError);
+    EXPECT_THROW((TrajectoryInterpolator(obj, {.slopePoints = 0})), skylit::InputError);
 }
 
 TEST(TrajectoryInterpHigherOrder, SampleTimeQuantum) {

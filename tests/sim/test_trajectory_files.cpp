@@ -16,7 +16,7 @@
 #include <filesystem>
 #include <string>
 
-#include "sim/error.h"
+#include "base/error.h"
 #include "sim/geodesy.h"
 #include "sim/trajectory.h"
 

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <string>
 
-#include "sim/error.h"
+#include "base/error.h"
 #include "sim/trajectory.h"
 
 using namespace skylit::sim;

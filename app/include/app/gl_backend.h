@@ -35,7 +35,9 @@ namespace skylit::app {
 // Draws FrameDescs with OpenGL. Needs a current OpenGL 3.3 core context on the calling
 // thread for its whole life (GlWindow provides one). Throws std::runtime_error when a shader
 // does not compile or the framebuffer cannot be made, and InputError for a light-texture
-// layout other than radial.
+// layout other than radial and, as render::Renderer does, for a frame it cannot draw (a
+// size outside [1, kMaxTargetPx], a null mesh or one with inconsistent arrays, too many
+// lights).
 class GlRenderer {
   public:
     explicit GlRenderer(render::Interp interp = render::Interp::Perspective,

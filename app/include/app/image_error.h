@@ -17,7 +17,8 @@ struct ImageError {
 };
 
 // `mask` selects pixels (nonzero = compared); empty compares every pixel. Both images are
-// RGBA8 as packed by render (bytes R, G, B, A); alpha is ignored.
+// RGBA8 as packed by render (bytes R, G, B, A); alpha is ignored. Throws InputError
+// (base/error.h) unless the images, and a mask that is not empty, have one size.
 ImageError compareImages(const std::vector<std::uint32_t>& reference, const std::vector<std::uint32_t>& test,
                          const std::vector<std::uint8_t>& mask);
 

@@ -14,11 +14,11 @@
 #include <string>
 #include <unordered_map>
 
+#include "base/error.h"
 #include "render/bisector.h"
 #include "render/limits.h"
 #include "render/projection.h"
 #include "render/shading.h"
-#include "sim/error.h"
 
 namespace skylit::app {
 
@@ -364,8 +364,8 @@ struct GlRenderer::Impl {
     void resize(int w, int h) {
         if (w == width && h == height) return;
         if (w < 1 || h < 1 || w > render::kMaxTargetPx || h > render::kMaxTargetPx)
-            throw std::invalid_argument("GL target " + std::to_string(w) + "x" + std::to_string(h) +
-                                        " is out of range");
+            throw InputError("GL target " + std::to_string(w) + "x" + std::to_string(h) + ": expected 1.." +
+                             std::to_string(render::kMaxTargetPx) + " pixels per side");
         width = w;
         height = h;
         glBindRenderbuffer(GL_RENDERBUFFER, colourRb);
@@ -384,7 +384,11 @@ struct GlRenderer::Impl {
         auto it = meshes.find(key);
         if (it != meshes.end()) return it->second;
         if (mesh.normals.size() != mesh.positions.size() || mesh.indices.size() % 3 != 0)
-            throw std::invalid_argument("mesh '" + mesh.name + "' has inconsistent arrays");
+            throw InputError("mesh '" + mesh.name + "' has inconsistent arrays (" +
+                             std::to_string(mesh.positions.size()) + " positions, " +
+                             std::to_string(mesh.normals.size()) + " normals, " +
+                             std::to_string(mesh.indices.size()) +
+                             " indices); expected a normal per position and three indices per triangle");
         GpuMesh g;
         glm::vec3 lo = mesh.positions.empty() ? glm::vec3(0.0f) : mesh.positions[0], hi = lo;
         for (const auto& q : mesh.positions) {
@@ -454,8 +458,8 @@ void GlRenderer::Impl::draw(const render::FrameDesc& frame) {
         render::clipFromView(cam.verticalFovRad, nearM, aspect) * glm::mat4(cam.viewFromRender);
     const int lightCount = static_cast<int>(frame.lights.size());
     if (lightCount > render::kMaxLights)
-        throw std::invalid_argument("at most " + std::to_string(render::kMaxLights) +
-                                    " lights per frame");
+        throw InputError(std::to_string(lightCount) + " lights in the frame; expected at most " +
+                         std::to_string(render::kMaxLights));
 
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     glViewport(0, 0, width, height);
@@ -478,7 +482,7 @@ void GlRenderer::Impl::draw(const render::FrameDesc& frame) {
         lightColour[l] = frame.lights[l].colour * frame.lights[l].intensity;
     }
     for (const render::DrawItem& item : frame.items) {
-        if (!item.mesh) throw std::invalid_argument("draw item has no mesh");
+        if (!item.mesh) throw InputError("draw item has no mesh; expected one per item");
         if (item.mesh->indices.empty()) continue;
         const GpuMesh& g = upload(*item.mesh);
         const Program& p = programs[static_cast<int>(item.mode)];

@@ -9,7 +9,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "sim/error.h"
+#include "base/error.h"
 
 namespace skylit::app {
 

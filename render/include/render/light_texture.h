@@ -41,8 +41,8 @@ struct LightTextureDesc {
 
 class LightTexture {
 public:
-    // Builds the texture for lobe `shininess` (> 0). Throws std::invalid_argument if
-    // size < 2 or shininess <= 0.
+    // Builds the texture for lobe `shininess` (> 0). Throws InputError (base/error.h) if
+    // size < 2 or shininess is not > 0.
     LightTexture(float shininess, const LightTextureDesc& desc);
 
     float shininess() const { return shininess_; }

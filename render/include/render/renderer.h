@@ -70,7 +70,7 @@ public:
     Renderer& operator=(const Renderer&) = delete;
 
     // Renders `frame` into `target` (resized as needed to width x height). Throws
-    // std::invalid_argument if the size is outside [1, kMaxTargetPx], a mesh is null or
+    // InputError (base/error.h) if the size is outside [1, kMaxTargetPx], a mesh is null or
     // has inconsistent arrays, or more than kMaxLights lights are given.
     // Meshes are read-only inputs: a mesh's bounding sphere is cached by its address and
     // its positions' buffer, so replace a mesh (or its positions vector) to change it;

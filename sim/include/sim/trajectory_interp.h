@@ -63,7 +63,7 @@ struct TrajectoryInterpOptions {
     bool dequantiseTimes = false;
     // Samples each slope (velocity, body rate) is fitted through: 3 (the parabola, O(h²))
     // or 5 (the quartic, O(h⁴), but it weighs the samples' noise more). Anything else
-    // throws std::invalid_argument (seven points amplify the noise: bench/RESULTS.md).
+    // throws InputError (seven points amplify the noise: bench/RESULTS.md).
     std::size_t slopePoints = 3;
 };
 

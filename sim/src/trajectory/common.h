@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-#include "sim/error.h"
+#include "base/error.h"
 #include "sim/trajectory.h"
 
 namespace skylit::sim::traj {

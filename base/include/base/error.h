@@ -1,17 +1,18 @@
-// The one error type for bad user input, shared by every module (sim is the bottom of the
+// The one error type for bad user input, shared by every module (base is the bottom of the
 // stack, so it lives here). It carries where the input was (file, line, column; 0 when
-// unknown) and what was expected, and formats as "file:line:col: message". Loaders and
-// parsers throw it; the command line catches it, prints what() and exits with code 2.
-// Broken invariants are not input errors: they use SKYLIT_CHECK, which aborts.
+// unknown) and what was expected, and formats as "file:line:col: message". Loaders,
+// parsers and every function that refuses its arguments throw it; the command line catches
+// it, prints what() and exits with code 2, and the library API turns it into skylit::Error.
+// Broken invariants are not input errors: they use SKYLIT_CHECK (base/check.h), which aborts.
 // Input reaches the message (a file name, a quoted field), so the formatted text escapes
 // control bytes: an escape sequence in a file must not reach the user's terminal.
 #pragma once
 
-#include <cstdio>
-#include <cstdlib>
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 
 namespace skylit {
 
@@ -92,12 +93,3 @@ private:
 };
 
 }  // namespace skylit
-
-// A broken invariant: always on, prints the condition and location, then aborts.
-#define SKYLIT_CHECK(cond)                                                               \
-    do {                                                                                 \
-        if (!(cond)) {                                                                   \
-            std::fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
-            std::abort();                                                                \
-        }                                                                                \
-    } while (0)
