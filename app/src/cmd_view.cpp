@@ -28,11 +28,11 @@
 #include "app/live_input.h"
 #include "app/png_io.h"
 #include "app/run.h"
+#include "base/error.h"
 #include "commands.h"
 #include "embed/frame_loop.h"
 #include "render/renderer.h"
 #include "scene/world.h"
-#include "sim/error.h"
 #include "view/gl_window.h"
 
 namespace skylit::app {

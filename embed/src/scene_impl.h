@@ -1,19 +1,19 @@
 // The state behind skylit::Scene (scene_api.cpp), shared with skylit::Viewer
-// (viewer_api.cpp), which asks it for each frame's Snapshot. Private to embed.
+// (viewer_api.cpp), which draws its World through embed::FrameLoop. Private to embed.
 #pragma once
 
 #include <memory>
 #include <string>
 #include <type_traits>
 
+#include "base/error.h"
 #include "scene/world.h"
-#include "sim/error.h"
 #include "skylit/skylit.h"
 
 namespace skylit {
 
-// Runs f, turning the modules' input errors (InputError; std::invalid_argument from
-// render's own checks) into the API's one error type with the same message.
+// Runs f, turning the modules' input errors (InputError, which every module throws for bad
+// input and bad arguments) into the API's one error type with the same message.
 template <class F>
 auto translateErrors(F&& f) -> std::invoke_result_t<F&> {
     try {
@@ -21,8 +21,6 @@ auto translateErrors(F&& f) -> std::invoke_result_t<F&> {
     } catch (const Error&) {
         throw;
     } catch (const InputError& e) {
-        throw Error(e.what());
-    } catch (const std::invalid_argument& e) {
         throw Error(e.what());
     }
 }
