@@ -12,6 +12,7 @@
 
 #include "render/light_texture.h"
 #include "render/limits.h"
+#include "render/object_lighting.h"
 #include "render/types.h"
 
 namespace skylit::render::detail {
@@ -66,9 +67,9 @@ struct ObjectFrame {
     const scene::TriangleMesh* mesh;
     glm::mat4 clipFromObject;
     glm::mat4 renderFromObject;
-    glm::mat3 normalRenderFromObject;  // inverse-transpose, not normalised
-    glm::mat3 texFromObject[kMaxLights];
-    glm::mat3 texFromRender[kMaxLights];  // frame(H) alone, for the per-vertex view path
+    // The normal matrix and, per light, texFromObject and frame(H) alone (texFromRender,
+    // for the per-vertex view path): render/object_lighting.h, shared with the GL backend.
+    ObjectLighting lighting;
     bool perVertexView;
     std::uint64_t firstTriangle;  // in the frame's global triangle numbering
     bool culled;

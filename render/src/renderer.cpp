@@ -22,7 +22,7 @@
 
 #include "pipeline.h"
 #include "raster.h"
-#include "render/bisector.h"
+#include "render/object_lighting.h"
 #include "render/projection.h"
 #include "render/shading.h"
 #include "thread_pool.h"
@@ -88,24 +88,6 @@ inline std::int32_t roundToInt(float x) {
 #else
     return static_cast<std::int32_t>(std::lrint(x));
 #endif
-}
-
-struct Sphere {
-    glm::vec3 centre;
-    float radius;
-};
-
-Sphere boundingSphere(const scene::TriangleMesh& m) {
-    if (m.positions.empty()) return {glm::vec3(0.0f), 0.0f};
-    glm::vec3 lo = m.positions[0], hi = lo;
-    for (const auto& p : m.positions) {
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
-    }
-    const glm::vec3 c = 0.5f * (lo + hi);
-    float r2 = 0.0f;
-    for (const auto& p : m.positions) r2 = std::max(r2, glm::dot(p - c, p - c));
-    return {c, std::sqrt(r2)};
 }
 
 // A clip-space vertex with attributes, for the clipping path only.
@@ -180,7 +162,7 @@ struct Renderer::Impl {
             return std::hash<const void*>()(k.mesh) ^ (std::hash<const void*>()(k.data) << 1) ^ (k.count << 2);
         }
     };
-    std::unordered_map<BoundsKey, Sphere, BoundsHash> bounds;
+    std::unordered_map<BoundsKey, BoundingSphere, BoundsHash> bounds;
 
     std::vector<ObjectFrame> objects;
     std::vector<Scratch> scratch;          // per pool thread
@@ -338,7 +320,6 @@ void Renderer::Impl::setupObjects(const FrameDesc& frame) {
         o.mesh = &mesh;
         o.renderFromObject = item.renderFromObject;
         o.clipFromObject = clipFromRender * item.renderFromObject;
-        o.normalRenderFromObject = normalMatrix(item.renderFromObject);
 
         const BoundsKey key{&mesh, mesh.positions.data(), mesh.positions.size()};
         auto it = bounds.find(key);
@@ -346,8 +327,9 @@ void Renderer::Impl::setupObjects(const FrameDesc& frame) {
             if (bounds.size() > 65536) bounds.clear();  // bounded: meshes come and go
             it = bounds.emplace(key, boundingSphere(mesh)).first;
         }
-        const Sphere& bs = it->second;
-        const glm::vec3 centreRender = glm::vec3(item.renderFromObject * glm::vec4(bs.centre, 1.0f));
+        const BoundingSphere& bs = it->second;
+        o.lighting = objectLighting(frame, item, bs.centre);
+        const glm::vec3 centreRender = o.lighting.centreRender;
         const glm::mat3 lin(item.renderFromObject);
         const float scale = std::max({glm::length(lin[0]), glm::length(lin[1]), glm::length(lin[2])});
         const float radius = bs.radius * scale;
@@ -365,27 +347,18 @@ void Renderer::Impl::setupObjects(const FrameDesc& frame) {
         sh.mode = item.mode;
         sh.lightCount = lightCount;
         sh.colour = m.colour;
-        sh.ambientTerm = m.ambient * frame.ambient;
+        sh.ambientTerm = o.lighting.ambientTerm;
         sh.kd = m.diffuse;
         sh.ks = m.specular;
         sh.shininess = m.shininess;
         sh.highlightThreshold = m.highlightThreshold;
         sh.id = item.id;
         sh.texture = nullptr;
-        // V from the object's centre toward the eye (the eye is the render origin).
-        const float cLen = glm::length(centreRender);
-        const glm::vec3 towardEye = cLen > 0.0f ? -centreRender / cLen : glm::vec3(0, 0, 1);
         for (int l = 0; l < lightCount; ++l) {
-            const DirectionalLight& light = frame.lights[l];
-            sh.lightColour[l] = light.colour * light.intensity;
-            sh.towardLight[l] = light.towardLight;
-            const HalfVector hv = halfVector(light.towardLight, towardEye);
-            sh.specWeight[l] = m.specular * hv.weight;
-            // Frame in double: once per object, and it keeps the 1e-6 bound for any H.
-            const glm::mat3 frameH(frameFromDirection(glm::dvec3(hv.h)));
-            o.texFromRender[l] = frameH;
-            o.texFromObject[l] = frameH * o.normalRenderFromObject;
-            sh.halfVector[l] = hv.h;
+            sh.lightColour[l] = o.lighting.lightColour[l];
+            sh.towardLight[l] = o.lighting.towardLight[l];
+            sh.specWeight[l] = o.lighting.specWeight[l];
+            sh.halfVector[l] = o.lighting.halfVector[l];
         }
         sh.attrCount = attributeCount(item.mode, lightCount);
         if (item.mode == ShadingMode::LightTex || item.mode == ShadingMode::LightTexSplit) {
@@ -485,14 +458,14 @@ void Renderer::Impl::computeAttributes(const ObjectFrame& o, std::uint32_t i, fl
             mat.specular = sh.ks;
             mat.shininess = sh.shininess;
             const glm::vec3 pr(o.renderFromObject * p);
-            const glm::vec3 n = glm::normalize(o.normalRenderFromObject * nObj);
+            const glm::vec3 n = glm::normalize(o.lighting.normalRenderFromObject * nObj);
             const glm::vec3 c = blinnPhong(n, glm::normalize(-pr), lights, sh.lightCount, mat, 1.0f);
             attr[0] = c.r; attr[1] = c.g; attr[2] = c.b;
             break;
         }
         case ShadingMode::Phong: {
             const glm::vec3 pr(o.renderFromObject * p);
-            const glm::vec3 n = glm::normalize(o.normalRenderFromObject * nObj);
+            const glm::vec3 n = glm::normalize(o.lighting.normalRenderFromObject * nObj);
             attr[0] = n.x; attr[1] = n.y; attr[2] = n.z;
             attr[3] = pr.x; attr[4] = pr.y; attr[5] = pr.z;
             break;
@@ -502,7 +475,7 @@ void Renderer::Impl::computeAttributes(const ObjectFrame& o, std::uint32_t i, fl
             int a = 0;
             glm::vec3 n(0.0f), towardEye(0.0f);
             if (sh.mode == ShadingMode::LightTexSplit) {
-                n = glm::normalize(o.normalRenderFromObject * nObj);
+                n = glm::normalize(o.lighting.normalRenderFromObject * nObj);
                 if (o.perVertexView) {
                     const glm::vec3 pr(o.renderFromObject * p);
                     const float len = glm::length(pr);
@@ -519,9 +492,9 @@ void Renderer::Impl::computeAttributes(const ObjectFrame& o, std::uint32_t i, fl
             for (int l = 0; l < sh.lightCount; ++l) {
                 glm::vec3 t;
                 if (o.perVertexView) {
-                    t = o.texFromRender[l] * rotateOnto(n, halfVector(sh.towardLight[l], towardEye).h, sh.halfVector[l]);
+                    t = o.lighting.texFromRender[l] * rotateOnto(n, halfVector(sh.towardLight[l], towardEye).h, sh.halfVector[l]);
                 } else {
-                    t = o.texFromObject[l] * nObj;
+                    t = o.lighting.texFromObject[l] * nObj;
                 }
                 const float len = glm::length(t);
                 t = len > 0.0f ? t / len : glm::vec3(0.0f, 0.0f, 1.0f);

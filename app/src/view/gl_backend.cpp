@@ -1,7 +1,8 @@
 // The GL backend (app/gl_backend.h): one GLSL program per shading mode, built from one
-// source with the mode as a #define, per-object uniforms computed on the CPU exactly as
-// render's object stage computes them, meshes uploaded once and cached by address, and the
-// light textures of every lobe in one RG32F texture behind one sampler.
+// source with the mode as a #define, per-object uniforms from render::objectLighting (the
+// function render's object stage calls, so the two cannot drift apart), meshes uploaded
+// once and cached by address, and the light textures of every lobe in one RG32F texture
+// behind one sampler.
 #include "app/gl_backend.h"
 
 #include <epoxy/gl.h>
@@ -14,10 +15,9 @@
 #include <string>
 #include <unordered_map>
 
-#include "render/bisector.h"
 #include "render/limits.h"
+#include "render/object_lighting.h"
 #include "render/projection.h"
-#include "render/shading.h"
 #include "sim/error.h"
 
 namespace skylit::app {
@@ -286,7 +286,7 @@ struct Program {
 struct GpuMesh {
     GLuint vao = 0, positions = 0, normals = 0, indices = 0;
     GLsizei indexCount = 0;
-    glm::vec3 centre{0.0f};  // of the bounding box, object frame
+    glm::vec3 centre{0.0f};  // of render::boundingSphere, object frame: where V is taken from
 };
 
 struct MeshKey {
@@ -386,12 +386,7 @@ struct GlRenderer::Impl {
         if (mesh.normals.size() != mesh.positions.size() || mesh.indices.size() % 3 != 0)
             throw std::invalid_argument("mesh '" + mesh.name + "' has inconsistent arrays");
         GpuMesh g;
-        glm::vec3 lo = mesh.positions.empty() ? glm::vec3(0.0f) : mesh.positions[0], hi = lo;
-        for (const auto& q : mesh.positions) {
-            lo = glm::min(lo, q);
-            hi = glm::max(hi, q);
-        }
-        g.centre = 0.5f * (lo + hi);
+        g.centre = render::boundingSphere(mesh).centre;
         glGenVertexArrays(1, &g.vao);
         glBindVertexArray(g.vao);
         auto buffer = [](GLenum target, GLuint& id, const void* data, std::size_t bytes) {
@@ -472,11 +467,6 @@ void GlRenderer::Impl::draw(const render::FrameDesc& frame) {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glActiveTexture(GL_TEXTURE0);
 
-    glm::vec3 towardLight[render::kMaxLights], lightColour[render::kMaxLights];
-    for (int l = 0; l < lightCount; ++l) {
-        towardLight[l] = frame.lights[l].towardLight;
-        lightColour[l] = frame.lights[l].colour * frame.lights[l].intensity;
-    }
     for (const render::DrawItem& item : frame.items) {
         if (!item.mesh) throw std::invalid_argument("draw item has no mesh");
         if (item.mesh->indices.empty()) continue;
@@ -488,37 +478,22 @@ void GlRenderer::Impl::draw(const render::FrameDesc& frame) {
         const int row = textured ? lobeRow(m.shininess) : 0;
         glUseProgram(p.id);
         const glm::mat4 clipFromObject = clipFromRender * item.renderFromObject;
-        const glm::mat3 normalRenderFromObject = render::normalMatrix(item.renderFromObject);
+        const render::ObjectLighting o = render::objectLighting(frame, item, g.centre);
         glUniformMatrix4fv(p.clipFromObject, 1, GL_FALSE, glm::value_ptr(clipFromObject));
         glUniformMatrix4fv(p.renderFromObject, 1, GL_FALSE, glm::value_ptr(item.renderFromObject));
         glUniformMatrix3fv(p.normalRenderFromObject, 1, GL_FALSE,
-                           glm::value_ptr(normalRenderFromObject));
-        // Per light, as render's object stage: V from the object's centre (the centre of its
-        // bounding box, which is render's bounding-sphere centre) toward the eye.
-        const glm::vec3 centreRender = glm::vec3(item.renderFromObject * glm::vec4(g.centre, 1.0f));
-        const float cLen = glm::length(centreRender);
-        const glm::vec3 towardEye = cLen > 0.0f ? -centreRender / cLen : glm::vec3(0, 0, 1);
-        glm::mat3 texFromObject[render::kMaxLights], texFromRender[render::kMaxLights];
-        glm::vec3 objectH[render::kMaxLights];
-        float specWeight[render::kMaxLights] = {};
-        for (int l = 0; l < lightCount; ++l) {
-            const render::HalfVector hv = render::halfVector(towardLight[l], towardEye);
-            specWeight[l] = m.specular * hv.weight;
-            const glm::mat3 frameH(render::frameFromDirection(glm::dvec3(hv.h)));
-            texFromRender[l] = frameH;
-            texFromObject[l] = frameH * normalRenderFromObject;
-            objectH[l] = hv.h;
-        }
+                           glm::value_ptr(o.normalRenderFromObject));
+        // Arrays of at least one: a frame without lights still sets a defined uniform.
         const GLsizei n = std::max(lightCount, 1);
-        glUniformMatrix3fv(p.texFromObject, n, GL_FALSE, glm::value_ptr(texFromObject[0]));
-        glUniformMatrix3fv(p.texFromRender, n, GL_FALSE, glm::value_ptr(texFromRender[0]));
-        glUniform3fv(p.objectHalfVector, n, glm::value_ptr(objectH[0]));
-        glUniform3fv(p.towardLight, n, glm::value_ptr(towardLight[0]));
-        glUniform3fv(p.lightColour, n, glm::value_ptr(lightColour[0]));
-        glUniform1fv(p.specWeight, n, specWeight);
+        glUniformMatrix3fv(p.texFromObject, n, GL_FALSE, glm::value_ptr(o.texFromObject[0]));
+        glUniformMatrix3fv(p.texFromRender, n, GL_FALSE, glm::value_ptr(o.texFromRender[0]));
+        glUniform3fv(p.objectHalfVector, n, glm::value_ptr(o.halfVector[0]));
+        glUniform3fv(p.towardLight, n, glm::value_ptr(o.towardLight[0]));
+        glUniform3fv(p.lightColour, n, glm::value_ptr(o.lightColour[0]));
+        glUniform1fv(p.specWeight, n, o.specWeight);
         glUniform1i(p.lightCount, lightCount);
         glUniform3fv(p.colour, 1, glm::value_ptr(m.colour));
-        glUniform1f(p.ambientTerm, m.ambient * frame.ambient);
+        glUniform1f(p.ambientTerm, o.ambientTerm);
         glUniform1f(p.kd, m.diffuse);
         glUniform1f(p.ks, m.specular);
         glUniform1f(p.shininess, m.shininess);
