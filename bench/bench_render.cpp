@@ -38,7 +38,8 @@ static void BM_Sphere1600(benchmark::State& state) {
     o.keepDepth = state.range(2) != 0;
     o.interp = render::Interp::Affine;
     render::Renderer r(o);
-    const scene::TriangleMesh mesh = scene::makeUvSphere(21, 40);
+    scene::TriangleMesh mesh = scene::makeUvSphere(21, 40);
+    scene::assignMeshId(mesh);  // cached as the scenes' meshes are
     const app::BenchScene bs = app::makeBenchScene(1, 1, 1280, 720);
     const render::FrameDesc f = app::makeBenchFrame(bs, mesh, 0, mode);
     render::RenderTarget t;
@@ -92,7 +93,8 @@ static void BM_EmptyObjects(benchmark::State& state) {
     render::RenderOptions o;
     o.threads = 2;
     render::Renderer r(o);
-    const scene::TriangleMesh mesh = scene::makeUvSphere(21, 40);
+    scene::TriangleMesh mesh = scene::makeUvSphere(21, 40);
+    scene::assignMeshId(mesh);  // cached as the scenes' meshes are
     render::FrameDesc f;
     f.lights.push_back({glm::normalize(glm::vec3(-1.0f, 1.0f, 2.0f)), glm::vec3(1.0f), 1.0f});
     for (int i = 0; i < count; ++i) {

@@ -164,13 +164,14 @@ int runShadingBench(const ShadingBenchOptions& opt) {
                              ": expected one of 16, 160, 1600, 16000, 160000, 1600000 (docs/bench-scenes.md)");
         }
         const std::string key = "sphere-" + std::to_string(target);
-        if (!meshes.count(key)) meshes.emplace(key, scene::makeUvSphere(s, l));
+        if (!meshes.count(key)) scene::assignMeshId(meshes.emplace(key, scene::makeUvSphere(s, l)).first->second);
         return &meshes.at(key);
     };
     for (int t : opt.spheres) scenes.push_back({"sphere-" + std::to_string(t), sphere(t), 1, 1, true, t});
     for (const auto& file : opt.meshes) {
         scene::TriangleMesh m = scene::loadMesh(file);
         scene::normalizeToUnitRadius(m);
+        scene::assignMeshId(m);
         const std::string key = "mesh-" + std::filesystem::path(file).filename().string();
         meshes.emplace(key, std::move(m));
         scenes.push_back({key, &meshes.at(key), 1, 1, false, 0});

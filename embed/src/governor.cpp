@@ -69,20 +69,34 @@ render::ShadingMode Governor::tierMode(int tier) {
     return kTierModes[std::clamp(tier, 0, kGovernorTiers - 1)];
 }
 
-const Governor::MeshInfo& Governor::meshInfo(const scene::TriangleMesh* mesh) {
-    auto it = meshes_.find(mesh);
-    if (it != meshes_.end()) return *it->second;
+std::unique_ptr<Governor::MeshInfo> Governor::buildMeshInfo(const scene::TriangleMesh& mesh) {
     auto info = std::make_unique<MeshInfo>();
-    info->chain = scene::buildLodChain(*mesh);
+    info->chain = scene::buildLodChain(mesh);
     info->errors = info->chain.errors();
-    for (const glm::vec3& p : mesh->positions)
+    for (const glm::vec3& p : mesh.positions)
         info->radius = std::max(info->radius, double(glm::length(p)));
-    return *meshes_.emplace(mesh, std::move(info)).first->second;
+    return info;
+}
+
+const Governor::MeshInfo& Governor::meshInfo(const scene::TriangleMesh* mesh) {
+    if (mesh->id == 0) {
+        // Within one frame an address names one mesh, so items sharing it share the chain.
+        for (const auto& [m, info] : frameOnly_) {
+            if (m == mesh) return *info;
+        }
+        frameOnly_.emplace_back(mesh, buildMeshInfo(*mesh));
+        return *frameOnly_.back().second;
+    }
+    auto it = meshes_.find(mesh->id);
+    if (it == meshes_.end()) it = meshes_.emplace(mesh->id, buildMeshInfo(*mesh)).first;
+    it->second->lastUsed = applies_;
+    return *it->second;
 }
 
 void Governor::prepare(const render::FrameDesc& frame) {
     for (const auto& item : frame.items) {
-        if (item.id != render::kGroundObjectId && item.mesh != nullptr) meshInfo(item.mesh);
+        if (item.id != render::kGroundObjectId && item.mesh != nullptr && item.mesh->id != 0)
+            meshInfo(item.mesh);
     }
 }
 
@@ -102,6 +116,15 @@ void Governor::apply(render::FrameDesc& frame, std::int64_t frameIndex, double w
     const double fovYDeg = 2.0 * halfY * 180.0 / std::numbers::pi;
     const double nearM = frame.camera.nearM;
     const double viewportPx = double(options_.viewportWidth) * options_.viewportHeight;
+
+    // The last frame's id-0 chains go: that frame has been drawn.
+    frameOnly_.clear();
+    ++applies_;
+    if (meshes_.size() > kLodChainsKept && applies_ % kEvictAfterApplies == 0) {
+        std::erase_if(meshes_, [this](const auto& e) {
+            return applies_ - e.second->lastUsed > kEvictAfterApplies;
+        });
+    }
 
     std::vector<Candidate> cands;
     cands.reserve(frame.items.size());

@@ -291,10 +291,7 @@ class SKYLIT_API Scene {
 };
 
 /// Draws Scenes. Holds the framebuffer, the worker threads and the light textures (built
-/// on the first frame, a few tens of ms). Movable, not copyable. Give each Scene its own
-/// Viewer and let the Viewer go with it: a Viewer caches per-mesh data (bounding spheres;
-/// with the governor, LOD chains) by the mesh's address, so a Scene destroyed and another
-/// made in the same memory could be drawn from stale caches.
+/// on the first frame, a few tens of ms). Movable, not copyable.
 class SKYLIT_API Viewer {
   public:
     /// Throws Error for a size outside [1, 8192] or a budget outside (0, 10000] ms.

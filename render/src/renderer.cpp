@@ -147,22 +147,10 @@ struct Renderer::Impl {
     std::unique_ptr<ThreadPool> pool;
     LightTextureBank bank;
     FrameStats stats;
-    // Bounding spheres per mesh, cached across frames. The key holds the positions' data
-    // pointer and count as well as the mesh's address, so a mesh rebuilt or reallocated
-    // (or a new one at a freed address) is measured again; editing positions in place is
-    // not supported (renderer.h).
-    struct BoundsKey {
-        const scene::TriangleMesh* mesh;
-        const glm::vec3* data;
-        std::size_t count;
-        bool operator==(const BoundsKey&) const = default;
-    };
-    struct BoundsHash {
-        std::size_t operator()(const BoundsKey& k) const {
-            return std::hash<const void*>()(k.mesh) ^ (std::hash<const void*>()(k.data) << 1) ^ (k.count << 2);
-        }
-    };
-    std::unordered_map<BoundsKey, BoundingSphere, BoundsHash> bounds;
+    // Bounding spheres by mesh id, cached across frames. An id is never reused in the process
+    // and stands for one content (scene/mesh.h), so a mesh freed and another made at its
+    // address, even in the same positions buffer, is measured afresh. Id 0 is not cached.
+    std::unordered_map<std::uint64_t, BoundingSphere> bounds;
 
     std::vector<ObjectFrame> objects;
     std::vector<Scratch> scratch;          // per pool thread
@@ -321,13 +309,17 @@ void Renderer::Impl::setupObjects(const FrameDesc& frame) {
         o.renderFromObject = item.renderFromObject;
         o.clipFromObject = clipFromRender * item.renderFromObject;
 
-        const BoundsKey key{&mesh, mesh.positions.data(), mesh.positions.size()};
-        auto it = bounds.find(key);
-        if (it == bounds.end()) {
-            if (bounds.size() > 65536) bounds.clear();  // bounded: meshes come and go
-            it = bounds.emplace(key, boundingSphere(mesh)).first;
+        BoundingSphere bs;
+        if (mesh.id == 0) {
+            bs = boundingSphere(mesh);
+        } else {
+            auto it = bounds.find(mesh.id);
+            if (it == bounds.end()) {
+                if (bounds.size() > 65536) bounds.clear();  // bounded: meshes come and go
+                it = bounds.emplace(mesh.id, boundingSphere(mesh)).first;
+            }
+            bs = it->second;
         }
-        const BoundingSphere& bs = it->second;
         o.lighting = objectLighting(frame, item, bs.centre);
         const glm::vec3 centreRender = o.lighting.centreRender;
         const glm::mat3 lin(item.renderFromObject);

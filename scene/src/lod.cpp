@@ -258,6 +258,7 @@ LodChain buildLodChain(const TriangleMesh& full, const LodOptions& options) {
         MeshImportReport levelReport;
         l.mesh = detail::omToTriangleMesh(mesh, options.creaseAngleDeg, nullptr, levelReport);
         l.mesh.name = full.name + "-lod" + std::to_string(level);
+        assignMeshId(l.mesh);
         l.triangles = l.mesh.triangleCount();
         const SurfaceBvh levelSurface(l.mesh);
         const OneSided to = distances(

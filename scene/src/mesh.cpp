@@ -1,7 +1,9 @@
-// Procedural meshes that scene builds itself, and mesh normalisation for the bench.
+// Procedural meshes that scene builds itself, mesh normalisation for the bench, and the
+// process-wide source of mesh ids.
 #include "scene/mesh.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numbers>
 
@@ -10,6 +12,14 @@
 #include "sim/error.h"
 
 namespace skylit::scene {
+
+std::uint64_t assignMeshId(TriangleMesh& mesh) {
+    // Relaxed is enough: the ids need only be distinct, and fetch_add on one atomic gives
+    // every caller a different value whatever the ordering of other memory.
+    static std::atomic<std::uint64_t> next{1};
+    mesh.id = next.fetch_add(1, std::memory_order_relaxed);
+    return mesh.id;
+}
 
 TriangleMesh makeUvSphere(int stacks, int slices) {
     if (stacks < 2 || slices < 3) {

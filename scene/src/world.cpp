@@ -230,6 +230,7 @@ World::World(const SceneConfig& config)
             throw InputError(config_.source, 0, 0, "object \"" + o.name + "\": model: " + e.what());
         }
         meshes_->meshes.push_back(std::make_unique<TriangleMesh>(std::move(mesh)));
+        assignMeshId(*meshes_->meshes.back());
         return meshByPath[key] = meshes_->meshes.back().get();
     };
     auto add = [&](const std::string& name, const ObjectConfig& o, std::unique_ptr<Motion> motion) {
@@ -304,6 +305,7 @@ World::World(const SceneConfig& config)
 
     if (config_.ground.enabled) {
         meshes_->meshes.push_back(std::make_unique<TriangleMesh>(makeGroundGrid(config_.ground.halfSizeM, 32)));
+        assignMeshId(*meshes_->meshes.back());
         ground_.id = static_cast<std::uint32_t>(names_.size());
         ground_.mesh = meshes_->meshes.back().get();
         ground_.material.colour = glm::vec3(config_.ground.colour);
@@ -352,6 +354,7 @@ void World::setHidden(std::uint32_t id, bool hidden) {
 
 std::uint32_t World::addObject(const std::string& name, TriangleMesh mesh, const Material& material, double scale) {
     meshes_->meshes.push_back(std::make_unique<TriangleMesh>(std::move(mesh)));
+    assignMeshId(*meshes_->meshes.back());
     ObjectState s;
     s.id = static_cast<std::uint32_t>(names_.size());
     s.mesh = meshes_->meshes.back().get();

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "embed/governor.h"
 #include "scene/world.h"
@@ -35,6 +36,7 @@ scene::TriangleMesh bumpyMesh() {
 }
 
 struct TwoObjects {
+    TwoObjects() { scene::assignMeshId(mesh); }
     scene::TriangleMesh mesh = bumpyMesh();
     render::FrameDesc frame() const {
         render::FrameDesc f;
@@ -103,6 +105,63 @@ TEST(Governor, FarAndSmallObjectsLoseFirstAndReversalsWaitTheHold) {
     EXPECT_EQ(firstRestore, 32);
     EXPECT_EQ(events[degradeEvents].objectId, 0u) << "the near (large) object is restored first";
     EXPECT_EQ(events[degradeEvents].reason, "under budget");
+}
+
+// One object straight ahead, 10 m away: near enough that the governor keeps tier 0 and the
+// full mesh, whose level 0 is a copy of the mesh it was given.
+render::FrameDesc oneNearObject(const scene::TriangleMesh* mesh) {
+    render::FrameDesc f;
+    render::DrawItem item;
+    item.mesh = mesh;
+    item.renderFromObject[3] = glm::vec4(0.0f, 0.0f, -10.0f, 1.0f);
+    item.id = 0;
+    f.items.push_back(item);
+    return f;
+}
+
+// Two meshes made one after the other in the same storage (the second from the first's
+// positions buffer, moved up by 0.5 m): a LOD-chain cache keyed by address handed the second
+// the first's chain, so it was drawn with the first's vertices. Keyed by id it is not.
+TEST(Governor, AMeshMadeWhereAnotherWasFreedGetsItsOwnLodChain) {
+    std::optional<scene::TriangleMesh> slot(bumpyMesh());
+    scene::assignMeshId(*slot);
+    Governor g(options(1e6));
+    std::vector<GovernorEvent> events;
+    render::FrameDesc d = oneNearObject(&*slot);
+    g.apply(d, 0, 0.0, events);
+    ASSERT_EQ(d.items[0].mesh->positions, slot->positions);
+
+    const scene::TriangleMesh* const address = &*slot;
+    std::vector<glm::vec3> positions = std::move(slot->positions);
+    slot.reset();
+    for (auto& p : positions) p.z += 0.5f;
+    scene::TriangleMesh second = bumpyMesh();
+    second.positions = std::move(positions);
+    slot.emplace(std::move(second));
+    scene::assignMeshId(*slot);
+    ASSERT_EQ(&*slot, address) << "the premise: the second mesh lives where the first did";
+
+    d = oneNearObject(&*slot);
+    g.apply(d, 1, 0.0, events);
+    EXPECT_EQ(d.items[0].mesh->positions, slot->positions) << "drawn from the first mesh's LOD chain";
+}
+
+// A mesh without an id (0) is not cached: its chain is built for the frame, so an edit in
+// place between frames is seen, and the meshes the governor put into the frame stay valid
+// until the next apply().
+TEST(Governor, AMeshWithoutAnIdIsTakenAfreshEachFrame) {
+    scene::TriangleMesh mesh = bumpyMesh();
+    ASSERT_EQ(mesh.id, 0u);
+    Governor g(options(1e6));
+    std::vector<GovernorEvent> events;
+    render::FrameDesc d = oneNearObject(&mesh);
+    g.apply(d, 0, 0.0, events);
+    EXPECT_EQ(d.items[0].mesh->positions, mesh.positions);
+    for (auto& p : mesh.positions) p.z += 0.5f;
+    render::FrameDesc d2 = oneNearObject(&mesh);
+    g.apply(d2, 1, 0.0, events);
+    EXPECT_EQ(d2.items[0].mesh->positions, mesh.positions);
+    EXPECT_EQ(d2.items[0].mesh->triangleCount(), mesh.triangleCount());
 }
 
 }  // namespace

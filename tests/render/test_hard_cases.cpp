@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -286,6 +287,7 @@ TEST(HardCases, BadArgumentsThrow) {
 
 // Pins the stale-bounds bug: the cull cached bounding spheres by mesh address only, so a
 // mesh whose positions were replaced (moved from behind the eye to in front) stayed culled.
+// The mesh has no id (0), so its sphere is measured every frame.
 TEST(HardCases, ReplacedMeshPositionsAreCulledAfresh) {
     using namespace skylit;
     scene::TriangleMesh mesh = scene::makeUvSphere(6, 16);
@@ -305,4 +307,50 @@ TEST(HardCases, ReplacedMeshPositionsAreCulledAfresh) {
     for (auto& p : moved) p.z -= 20.0f;  // now 10 m in front
     mesh.positions = std::move(moved);
     EXPECT_EQ(r.render(f, 64, 48, t).objectsDrawn, 1u);
+    // Id 0 is not cached at all, so even an edit in place is seen.
+    for (auto& p : mesh.positions) p.z += 20.0f;
+    EXPECT_EQ(r.render(f, 64, 48, t).objectsCulled, 1u);
+}
+
+// Two meshes made one after the other in the same storage, the second from the first's
+// positions buffer: same address, same positions pointer, same count. A cache keyed by
+// those drew the second with the first's bounding sphere (here: behind the eye, so culled);
+// keyed by mesh id, the renderer measures the second afresh and draws it as a new renderer
+// would.
+TEST(HardCases, AMeshMadeWhereAnotherWasFreedIsDrawnAsItself) {
+    using namespace skylit;
+    std::optional<scene::TriangleMesh> slot(scene::makeUvSphere(6, 16));
+    for (auto& p : slot->positions) p.z += 10.0f;  // behind the eye (the camera looks down -Z)
+    scene::assignMeshId(*slot);
+    render::RenderOptions o;
+    o.threads = 1;
+    render::Renderer r(o);
+    render::FrameDesc f;
+    f.lights.push_back({glm::vec3(0.0f, 0.0f, 1.0f), glm::vec3(1.0f), 1.0f});
+    render::DrawItem item;
+    item.mesh = &*slot;
+    item.mode = render::ShadingMode::LightTexSplit;
+    f.items.push_back(item);
+    render::RenderTarget t;
+    ASSERT_EQ(r.render(f, 64, 48, t).objectsCulled, 1u);
+
+    const scene::TriangleMesh* const address = &*slot;
+    const std::uint64_t firstId = slot->id;
+    std::vector<glm::vec3> positions = std::move(slot->positions);
+    const glm::vec3* const buffer = positions.data();
+    slot.reset();
+    for (auto& p : positions) p.z -= 20.0f;  // 10 m in front
+    scene::TriangleMesh second = scene::makeUvSphere(6, 16);
+    second.positions = std::move(positions);
+    slot.emplace(std::move(second));
+    scene::assignMeshId(*slot);
+    ASSERT_EQ(&*slot, address) << "the premise: the second mesh lives where the first did";
+    ASSERT_EQ(slot->positions.data(), buffer) << "and its positions where the first's were";
+    ASSERT_NE(slot->id, firstId);
+
+    EXPECT_EQ(r.render(f, 64, 48, t).objectsDrawn, 1u);
+    render::Renderer fresh(o);
+    render::RenderTarget expected;
+    fresh.render(f, 64, 48, expected);
+    EXPECT_EQ(t.colour, expected.colour) << "drawn as a renderer that never saw the first mesh draws it";
 }

@@ -126,7 +126,8 @@ void expectTexCoordsFollowTheDefinition(const Case& c, const ObjectLighting& o, 
         const glm::dvec3 t = glm::normalize(glm::dvec3(o.texFromObject[l] * glm::vec3(n)));
         const glm::dvec3 nr = c.place.normalToRender(n);
         const double cosNH = glm::dot(nr, h);
-        EXPECT_NEAR(t.z, cosNH, 2 * kUnitTol) << "n'.z must be n.H for n = (" << n.x << ", " << n.y << ", " << n.z << ")";
+        EXPECT_NEAR(t.z, cosNH, 2 * kUnitTol)
+            << "n'.z must be n.H for n = (" << n.x << ", " << n.y << ", " << n.z << ")";
         const double p = kM / 2 * (1 + t.x), q = kM / 2 * (1 + t.y);
         const glm::dvec2 off(p - kM / 2, q - kM / 2);
         // Distance from the centre squared: (M/2)^2 (1 - (n.H)^2), texels^2.

@@ -1,8 +1,8 @@
 // The GL backend (app/gl_backend.h): one GLSL program per shading mode, built from one
 // source with the mode as a #define, per-object uniforms from render::objectLighting (the
 // function render's object stage calls, so the two cannot drift apart), meshes uploaded
-// once and cached by address, and the light textures of every lobe in one RG32F texture
-// behind one sampler.
+// once and cached by mesh id (scene/mesh.h; id 0 is uploaded for the frame and freed after
+// it), and the light textures of every lobe in one RG32F texture behind one sampler.
 #include "app/gl_backend.h"
 
 #include <epoxy/gl.h>
@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 #include "render/limits.h"
 #include "render/object_lighting.h"
@@ -287,20 +288,22 @@ struct GpuMesh {
     GLuint vao = 0, positions = 0, normals = 0, indices = 0;
     GLsizei indexCount = 0;
     glm::vec3 centre{0.0f};  // of render::boundingSphere, object frame: where V is taken from
+    std::uint64_t lastFrame = 0;  // the frame that last drew it, for eviction
 };
 
-struct MeshKey {
-    const scene::TriangleMesh* mesh;
-    const glm::vec3* data;
-    std::size_t count;
-    bool operator==(const MeshKey&) const = default;
-};
-struct MeshKeyHash {
-    std::size_t operator()(const MeshKey& k) const {
-        return std::hash<const void*>()(k.mesh) ^ (std::hash<const void*>()(k.data) << 1) ^
-               (k.count << 2);
-    }
-};
+void release(GpuMesh& g) {
+    glDeleteVertexArrays(1, &g.vao);
+    const GLuint buffers[3] = {g.positions, g.normals, g.indices};
+    glDeleteBuffers(3, buffers);
+    g = GpuMesh{};
+}
+
+// Ids are never reused, so meshes that come and go would hold GPU memory for good: beyond
+// kMeshesKept cached meshes, those no frame drew in the last kEvictAfterFrames give their
+// buffers back. Up to kMeshesKept stay however long unused (a hidden object's mesh is not
+// uploaded again when it shows).
+constexpr std::size_t kMeshesKept = 256;
+constexpr std::uint64_t kEvictAfterFrames = 600;
 
 }  // namespace
 
@@ -308,7 +311,11 @@ struct GlRenderer::Impl {
     render::Interp interp;
     render::LightTextureBank bank;
     Program programs[5];
-    std::unordered_map<MeshKey, GpuMesh, MeshKeyHash> meshes;
+    // Keyed by mesh id, never by address: a mesh freed and another made at its address
+    // would otherwise be drawn from the first one's buffers.
+    std::unordered_map<std::uint64_t, GpuMesh> meshes;
+    std::vector<GpuMesh> frameOnly;  // this frame's meshes with id 0, freed after it
+    std::uint64_t frameCount = 0;
     std::map<float, int> lobeRows;  // shininess -> row of the shared light texture
     GLuint lightTexture = 0;
     GLuint fbo = 0, colourRb = 0, depthRb = 0;
@@ -349,11 +356,8 @@ struct GlRenderer::Impl {
     }
 
     ~Impl() {
-        for (auto& [key, m] : meshes) {
-            glDeleteVertexArrays(1, &m.vao);
-            const GLuint buffers[3] = {m.positions, m.normals, m.indices};
-            glDeleteBuffers(3, buffers);
-        }
+        for (auto& [id, m] : meshes) release(m);
+        for (GpuMesh& g : frameOnly) release(g);
         for (Program& p : programs) glDeleteProgram(p.id);
         glDeleteTextures(1, &lightTexture);
         glDeleteFramebuffers(1, &fbo);
@@ -379,10 +383,16 @@ struct GlRenderer::Impl {
             throw std::runtime_error("GL backend: the offscreen framebuffer is incomplete");
     }
 
-    const GpuMesh& upload(const scene::TriangleMesh& mesh) {
-        const MeshKey key{&mesh, mesh.positions.data(), mesh.positions.size()};
-        auto it = meshes.find(key);
-        if (it != meshes.end()) return it->second;
+    // The mesh's buffers, uploaded now unless its id is cached. Returned by value: the
+    // containers may move their elements on the next upload.
+    GpuMesh upload(const scene::TriangleMesh& mesh) {
+        if (mesh.id != 0) {
+            auto it = meshes.find(mesh.id);
+            if (it != meshes.end()) {
+                it->second.lastFrame = frameCount;
+                return it->second;
+            }
+        }
         if (mesh.normals.size() != mesh.positions.size() || mesh.indices.size() % 3 != 0)
             throw std::invalid_argument("mesh '" + mesh.name + "' has inconsistent arrays");
         GpuMesh g;
@@ -406,7 +416,27 @@ struct GlRenderer::Impl {
                mesh.indices.size() * sizeof(std::uint32_t));
         g.indexCount = static_cast<GLsizei>(mesh.indices.size());
         glBindVertexArray(0);
-        return meshes.emplace(key, g).first->second;
+        g.lastFrame = frameCount;
+        if (mesh.id == 0) frameOnly.push_back(g);
+        else meshes.emplace(mesh.id, g);
+        return g;
+    }
+
+    // After a frame: free its id-0 meshes (GL keeps what queued draws still use) and, now
+    // and then, cached meshes no recent frame drew.
+    void endFrame() {
+        for (GpuMesh& g : frameOnly) release(g);
+        frameOnly.clear();
+        if (meshes.size() > kMeshesKept && frameCount % kEvictAfterFrames == 0) {
+            for (auto it = meshes.begin(); it != meshes.end();) {
+                if (frameCount - it->second.lastFrame <= kEvictAfterFrames) {
+                    ++it;
+                    continue;
+                }
+                release(it->second);
+                it = meshes.erase(it);
+            }
+        }
     }
 
     // The row of lobe `shininess`, re-uploading the shared texture when a lobe is new. The
@@ -442,6 +472,7 @@ struct GlRenderer::Impl {
 };
 
 void GlRenderer::Impl::draw(const render::FrameDesc& frame) {
+    ++frameCount;
     const render::Camera& cam = frame.camera;
     const float nearM = std::max(cam.nearM, 1e-6f);
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
@@ -470,7 +501,7 @@ void GlRenderer::Impl::draw(const render::FrameDesc& frame) {
     for (const render::DrawItem& item : frame.items) {
         if (!item.mesh) throw std::invalid_argument("draw item has no mesh");
         if (item.mesh->indices.empty()) continue;
-        const GpuMesh& g = upload(*item.mesh);
+        const GpuMesh g = upload(*item.mesh);
         const Program& p = programs[static_cast<int>(item.mode)];
         const scene::Material& m = item.material;
         const bool textured = item.mode == render::ShadingMode::LightTex ||
@@ -512,6 +543,7 @@ void GlRenderer::Impl::draw(const render::FrameDesc& frame) {
     glBindVertexArray(0);
     if (clipControl) glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
     glFinish();
+    endFrame();
 }
 
 GlRenderer::GlRenderer(render::Interp interp, const render::LightTextureDesc& texture)

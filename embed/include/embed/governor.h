@@ -4,8 +4,11 @@
 // Tiers, best first (a tier couples a mode with the screen error its LOD may show):
 //   0 lighttex-split, LOD at <= 0.5 px      2 gouraud, LOD at <= 2 px
 //   1 lighttex,       LOD at <= 1 px        3 flat,    LOD at <= 4 px
-// LOD levels come from scene::buildLodChain (built once per mesh, on first sight) and
-// scene::selectLod with its own 20 % distance hysteresis.
+// LOD levels come from scene::buildLodChain (built once per mesh id, on first sight; a mesh
+// with id 0 gets a chain for the frame only, rebuilt every apply(), which is slow but right)
+// and scene::selectLod with its own 20 % distance hysteresis. Ids are never reused, so the
+// chains of meshes that come and go would pile up: beyond kLodChainsKept chains, those that
+// no apply() took in the last kEvictAfterApplies calls are dropped.
 //
 // Cost model: predicted frame ms = fixed + msPerTriangle * sum(triangles of the chosen
 // levels of objects in view) + msPerPixel * sum(modeWeight * estimated pixels). The
@@ -34,6 +37,7 @@
 #include <memory>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "render/renderer.h"
@@ -43,6 +47,11 @@
 namespace skylit::embed {
 
 inline constexpr int kGovernorTiers = 4;
+// Up to this many LOD chains are kept however long unused: decimating a mesh again costs a
+// frame spike, so a scene's own meshes (a hidden object's included) are never dropped.
+inline constexpr std::size_t kLodChainsKept = 256;
+// Beyond that, a chain no apply() has taken for this many calls is dropped.
+inline constexpr std::int64_t kEvictAfterApplies = 600;
 
 struct GovernorEvent {
     std::int64_t frame = 0;
@@ -85,11 +94,15 @@ class Governor {
     ~Governor();
 
     // Chooses a tier for each object of `frame` (the ground is left alone) and rewrites its
-    // mesh and mode. Decisions are appended to `events`.
+    // mesh and mode. Decisions are appended to `events`. The meshes it puts into the frame
+    // belong to the governor: those of meshes with an id stay valid for at least
+    // kEvictAfterApplies further calls (longer while few), those of meshes with id 0 until
+    // the next call.
     void apply(render::FrameDesc& frame, std::int64_t frameIndex, double wallUs,
                std::vector<GovernorEvent>& events);
     // Builds the LOD chains of the frame's meshes now, so that apply() does not (untimed
-    // warm-up; apply() builds any mesh it has not seen).
+    // warm-up; apply() builds any mesh it has not seen). Meshes with id 0 are skipped: their
+    // chains are never kept.
     void prepare(const render::FrameDesc& frame);
     // Calibrates the cost model from the stats of the frame just rendered after apply();
     // nonRenderMs: the frame's sim, scene and governor time, part of the fixed cost.
@@ -113,11 +126,18 @@ class Governor {
         scene::LodChain chain;
         std::vector<double> errors;
         double radius = 0;  // bounding sphere about the object origin, mesh units
+        std::int64_t lastUsed = 0;  // applies_ when an apply() last took it
     };
+    static std::unique_ptr<MeshInfo> buildMeshInfo(const scene::TriangleMesh& mesh);
     const MeshInfo& meshInfo(const scene::TriangleMesh* mesh);
 
     GovernorOptions options_;
-    std::unordered_map<const scene::TriangleMesh*, std::unique_ptr<MeshInfo>> meshes_;
+    // Keyed by mesh id, never by address: a mesh freed and another made at its address
+    // would otherwise be drawn from the first one's chain.
+    std::unordered_map<std::uint64_t, std::unique_ptr<MeshInfo>> meshes_;
+    // This apply()'s chains of meshes with id 0, by address (valid for the one frame).
+    std::vector<std::pair<const scene::TriangleMesh*, std::unique_ptr<MeshInfo>>> frameOnly_;
+    std::int64_t applies_ = 0;
     std::unordered_map<std::uint32_t, ObjectState> objects_;
     OnlineLine geometry_{0.9, 3e-5};  // ms per triangle
     OnlineLine pixels_{0.9, 2e-6};    // ms per weighted pixel

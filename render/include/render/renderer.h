@@ -73,18 +73,19 @@ public:
     // Renders `frame` into `target` (resized as needed to width x height). Throws
     // std::invalid_argument if the size is outside [1, kMaxTargetPx], a mesh is null or
     // has inconsistent arrays, or more than kMaxLights lights are given.
-    // Meshes are read-only inputs: a mesh's bounding sphere is cached by its address and
-    // its positions' buffer, so replace a mesh (or its positions vector) to change it;
-    // editing positions in place between frames is not seen by the frustum cull.
+    // Meshes are read-only inputs: a mesh's bounding sphere is cached by its id
+    // (scene/mesh.h), so a mesh whose arrays change after it was drawn must take a new id
+    // (scene::assignMeshId) or the frustum cull uses its old sphere. A mesh with id 0 is
+    // measured afresh every frame (O(vertices)), edits in place included.
     const FrameStats& render(const FrameDesc& frame, int width, int height, RenderTarget& target);
 
-    // Builds the light textures and bounding spheres of every object of `frame`, sizes the
-    // workers' vertex scratch for its largest mesh (44 B per vertex per thread) and the
-    // target's arrays, so that later frames of the same scene allocate nothing for
-    // textures or transformed vertices however many objects come into view. The image of
-    // any later frame is unchanged. The geometry blocks' arenas and tile bins still grow
-    // with what is binned (bounded by the triangles in view) and keep their capacity.
-    // Throws as render() does for bad input.
+    // Builds the light textures and bounding spheres (of meshes with an id) of every object
+    // of `frame`, sizes the workers' vertex scratch for its largest mesh (44 B per vertex
+    // per thread) and the target's arrays, so that later frames of the same scene allocate
+    // nothing for textures or transformed vertices however many objects come into view.
+    // The image of any later frame is unchanged. The geometry blocks' arenas and tile bins
+    // still grow with what is binned (bounded by the triangles in view) and keep their
+    // capacity. Throws as render() does for bad input.
     void reserve(const FrameDesc& frame, int width, int height, RenderTarget& target);
 
     // Runs fn(i) for every i in [0, count) on the renderer's workers and the calling thread,

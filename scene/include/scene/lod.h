@@ -41,7 +41,9 @@ struct LodLevel {
 };
 
 struct LodChain {
-    std::vector<LodLevel> levels;  // levels[0] is the full mesh
+    // levels[0] is the full mesh, a copy with its id; every coarser level has an id of its
+    // own (assignMeshId), so the caches of render and the GL backend keep each one.
+    std::vector<LodLevel> levels;
     // For selectLod: the running maximum of errorM() over levels 0..i, so non-decreasing
     // even where sampling makes a coarser level measure a hair better than a finer one.
     std::vector<double> errors() const;

@@ -2,7 +2,9 @@
 // Positions are in the object frame in metres (or model units for bench meshes); normals
 // are unit vectors per vertex; indices are three per triangle, counter-clockwise seen
 // from the front. Vertices are split wherever a normal is discontinuous (crease edges),
-// so every vertex has exactly one normal.
+// so every vertex has exactly one normal. A mesh's id names its contents for the caches
+// that outlive a frame (render's bounding spheres, the GL backend's buffers, the governor's
+// LOD chains): unlike its address, an id is never reused in the process.
 #pragma once
 
 #include <cstdint>
@@ -18,10 +20,21 @@ struct TriangleMesh {
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;
     std::vector<std::uint32_t> indices;
+    // 0: none, and then every cache takes the mesh afresh each frame (right, only slower).
+    // Otherwise from assignMeshId, unique in the process, and a promise that the arrays
+    // above stay as they are while the id does: a copy keeps the id (its arrays are equal),
+    // and whoever changes a mesh's arrays after drawing it must assign it a new id.
+    std::uint64_t id = 0;
 
     std::size_t triangleCount() const { return indices.size() / 3; }
     std::size_t vertexCount() const { return positions.size(); }
 };
+
+// Gives `mesh` the next id of one process-wide atomic counter and returns it: never 0, never
+// handed out twice in the process (across Scenes, Worlds and threads; 2^64 ids do not run
+// out). Safe to call from any thread. Call it where a mesh is made for drawing, and again
+// after changing a mesh that has been drawn.
+std::uint64_t assignMeshId(TriangleMesh& mesh);
 
 // The UV sphere of docs/bench-scenes.md, radius 1, exactly as specified there: a north pole
 // vertex (0,1,0), rings i = 1..S-1 at theta = pi*i/S with L vertices at phi = 2*pi*j/L,
