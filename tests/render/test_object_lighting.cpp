@@ -30,7 +30,7 @@
 namespace skylit::render {
 namespace {
 
-constexpr double kUnitTol = 1e-6;  // float unit vectors, per component
+constexpr double kUnitTol = 1e-6;  // unitless: float unit vectors and matrix entries, per component
 constexpr double kM = 256.0;       // texture side for the (p, q) checks, texels
 
 double maxAbs(const glm::dvec3& v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
@@ -131,11 +131,12 @@ void expectTexCoordsFollowTheDefinition(const Case& c, const ObjectLighting& o, 
         const double p = kM / 2 * (1 + t.x), q = kM / 2 * (1 + t.y);
         const glm::dvec2 off(p - kM / 2, q - kM / 2);
         // Distance from the centre squared: (M/2)^2 (1 - (n.H)^2), texels^2.
+        // texels^2
         EXPECT_NEAR(glm::dot(off, off), kM * kM / 4 * (1 - cosNH * cosNH), kM * kM / 4 * 4 * kUnitTol);
         texels.push_back({off, nr - cosNH * h});
     }
     // A rotation about H keeps the angles between the normals' parts across H, and their
-    // sense (right-handed about H).
+    // sense (right-handed about H). Tolerances in texels^2.
     for (std::size_t a = 0; a < texels.size(); a += 7) {
         for (std::size_t b = a + 1; b < texels.size(); b += 13) {
             const double scale = kM * kM / 4;
@@ -151,17 +152,18 @@ void expectTexCoordsFollowTheDefinition(const Case& c, const ObjectLighting& o, 
 void expectMatchesTheReference(const Case& c) {
     const ObjectLighting o = run(c);
     const Reference r = reference(c);
-    EXPECT_LT(maxAbs(glm::dvec3(o.centreRender) - r.centre), 1e-6 * std::max(1.0, glm::length(r.centre)))
-        << "centre, metres";
+    // metres: float rounding of a position of |centre| metres
+    EXPECT_LT(maxAbs(glm::dvec3(o.centreRender) - r.centre), 1e-6 * std::max(1.0, glm::length(r.centre)));
     EXPECT_LT(maxAbs(glm::dvec3(o.towardEye) - r.towardEye), kUnitTol);
-    EXPECT_NEAR(o.ambientTerm, c.material.ambient * 0.75, 1e-7);
+    EXPECT_NEAR(o.ambientTerm, c.material.ambient * 0.75, 1e-7);  // unitless reflectance
     ASSERT_EQ(o.lightCount, static_cast<int>(c.lights.size()));
     for (int l = 0; l < o.lightCount; ++l) {
         const DirectionalLight& light = c.lights[static_cast<std::size_t>(l)];
         EXPECT_EQ(o.towardLight[l], light.towardLight);
+        // linear RGB, per channel
         EXPECT_LT(maxAbs(glm::dvec3(o.lightColour[l]) - glm::dvec3(light.colour) * double(light.intensity)), 1e-6);
         const double sumLen = glm::length(glm::dvec3(light.towardLight) + r.towardEye);
-        ASSERT_GT(sumLen, 1e-2) << "cases with L near -V have their own test";
+        ASSERT_GT(sumLen, 1e-2) << "cases with L near -V have their own test";  // unitless length
         EXPECT_LT(maxAbs(glm::dvec3(o.halfVector[l]) - r.h[l]), kUnitTol / sumLen) << "light " << l;
         EXPECT_NEAR(glm::length(glm::dvec3(o.halfVector[l])), 1.0, kUnitTol);
         EXPECT_FLOAT_EQ(o.specWeight[l], c.material.specular) << "no fade away from L = -V";
@@ -251,7 +253,7 @@ TEST(ObjectLighting, SpecularWeightFadesLinearlyAsLNearsMinusV) {
         c.lights = {light({std::sin(a), 0.0, -std::cos(a)})};
         const ObjectLighting o = run(c);
         // Float L + V is exact to about 6e-8 absolute, so the weight to 6e-8 / 1e-3.
-        EXPECT_NEAR(o.specWeight[0], 0.5 * d / kHalfVectorFade, 0.5 * 1e-4) << "d = " << d;
+        EXPECT_NEAR(o.specWeight[0], 0.5 * d / kHalfVectorFade, 0.5 * 1e-4) << "d = " << d;  // unitless weight
         EXPECT_NEAR(glm::length(glm::dvec3(o.halfVector[0])), 1.0, kUnitTol);
         expectFrameTakesHToPlusZ(o.texFromRender[0], glm::dvec3(o.halfVector[0]), "near L = -V");
     }
@@ -307,7 +309,7 @@ TEST(ObjectLighting, BoundingSphereIsTheBoxCentreAndTheFarthestVertex) {
     const BoundingSphere s = boundingSphere(m);
     // Box x [-3, 1], y [-4, 2], z [3, 5]: centre (-1, -1, 4); farthest vertices at sqrt(14) m.
     EXPECT_EQ(s.centre, glm::vec3(-1, -1, 4));
-    EXPECT_NEAR(s.radius, std::sqrt(14.0), 1e-6);
+    EXPECT_NEAR(s.radius, std::sqrt(14.0), 1e-6);  // mesh units
     EXPECT_EQ(boundingSphere(scene::TriangleMesh{}).radius, 0.0f);
 }
 
