@@ -285,6 +285,24 @@ TEST(HardCases, BadArgumentsThrow) {
 }  // namespace
 }  // namespace skylit::test
 
+namespace {
+skylit::render::RenderOptions oneThread() {
+    skylit::render::RenderOptions o;
+    o.threads = 1;
+    return o;
+}
+// One object at the render origin, lit from +Z, no ground.
+skylit::render::FrameDesc oneItemFrame(const skylit::scene::TriangleMesh& mesh, skylit::render::ShadingMode mode) {
+    skylit::render::FrameDesc f;
+    f.lights.push_back({glm::vec3(0.0f, 0.0f, 1.0f), glm::vec3(1.0f), 1.0f});
+    skylit::render::DrawItem item;
+    item.mesh = &mesh;
+    item.mode = mode;
+    f.items.push_back(item);
+    return f;
+}
+}  // namespace
+
 // Pins the stale-bounds bug: the cull cached bounding spheres by mesh address only, so a
 // mesh whose positions were replaced (moved from behind the eye to in front) stayed culled.
 // The mesh has no id (0), so its sphere is measured every frame.
@@ -292,15 +310,8 @@ TEST(HardCases, ReplacedMeshPositionsAreCulledAfresh) {
     using namespace skylit;
     scene::TriangleMesh mesh = scene::makeUvSphere(6, 16);
     for (auto& p : mesh.positions) p.z += 10.0f;  // behind the eye (the camera looks down -Z)
-    render::RenderOptions o;
-    o.threads = 1;
-    render::Renderer r(o);
-    render::FrameDesc f;
-    f.lights.push_back({glm::vec3(0.0f, 0.0f, 1.0f), glm::vec3(1.0f), 1.0f});
-    render::DrawItem item;
-    item.mesh = &mesh;
-    item.mode = render::ShadingMode::Gouraud;
-    f.items.push_back(item);
+    render::Renderer r(oneThread());
+    render::FrameDesc f = oneItemFrame(mesh, render::ShadingMode::Gouraud);
     render::RenderTarget t;
     EXPECT_EQ(r.render(f, 64, 48, t).objectsCulled, 1u);
     std::vector<glm::vec3> moved = mesh.positions;
@@ -322,15 +333,8 @@ TEST(HardCases, AMeshMadeWhereAnotherWasFreedIsDrawnAsItself) {
     std::optional<scene::TriangleMesh> slot(scene::makeUvSphere(6, 16));
     for (auto& p : slot->positions) p.z += 10.0f;  // behind the eye (the camera looks down -Z)
     scene::assignMeshId(*slot);
-    render::RenderOptions o;
-    o.threads = 1;
-    render::Renderer r(o);
-    render::FrameDesc f;
-    f.lights.push_back({glm::vec3(0.0f, 0.0f, 1.0f), glm::vec3(1.0f), 1.0f});
-    render::DrawItem item;
-    item.mesh = &*slot;
-    item.mode = render::ShadingMode::LightTexSplit;
-    f.items.push_back(item);
+    render::Renderer r(oneThread());
+    render::FrameDesc f = oneItemFrame(*slot, render::ShadingMode::LightTexSplit);
     render::RenderTarget t;
     ASSERT_EQ(r.render(f, 64, 48, t).objectsCulled, 1u);
 
@@ -349,7 +353,7 @@ TEST(HardCases, AMeshMadeWhereAnotherWasFreedIsDrawnAsItself) {
     ASSERT_NE(slot->id, firstId);
 
     EXPECT_EQ(r.render(f, 64, 48, t).objectsDrawn, 1u);
-    render::Renderer fresh(o);
+    render::Renderer fresh(oneThread());
     render::RenderTarget expected;
     fresh.render(f, 64, 48, expected);
     EXPECT_EQ(t.colour, expected.colour) << "drawn as a renderer that never saw the first mesh draws it";
