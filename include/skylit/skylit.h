@@ -1,3 +1,4 @@
+// clang-format off
 /// \file skylit/skylit.h
 /// skylit's library API: what a simulator links to draw its world with skylit from its own
 /// frame loop. A Scene holds what exists (objects with meshes and materials, the time, the
@@ -6,14 +7,14 @@
 ///
 /// A frame loop:
 ///
-///     skylit::Scene scene = skylit::Scene::fromFile("scene.toml");   // or Scene(settings)
+///     skylit::Scene scene = skylit::Scene::fromFile("scene.toml");      // or Scene(settings)
 ///     skylit::ObjectId jet = scene.addObject("jet", "airliner.obj");
-///     skylit::Viewer viewer(scene.viewerOptions());                  // size from the file
+///     skylit::Viewer viewer(scene.viewerOptions());                     // size from the file
 ///     for (;;) {
-///         scene.setTimeUtc(utcNow);                                  // moves the sun
-///         scene.setPose(jet, {{47.3, 8.5, 1500.0}, {0.0, 0.05, 1.2}}); // lat, lon, h; roll,
-///         pitch, yaw scene.setCamera(eyePose, 50.0);                            // vertical fov,
-///         degrees const skylit::FrameStats& s = viewer.render(scene, myRgba, myStrideBytes);
+///         scene.setTimeUtc(utcNow);                                     // moves the sun
+///         scene.setPose(jet, {{47.3, 8.5, 1500.0}, {0.0, 0.05, 1.2}});  // lat, lon, h; roll, pitch, yaw
+///         scene.setCamera(eyePose, 50.0);                               // vertical fov, degrees
+///         const skylit::FrameStats& s = viewer.render(scene, myRgba, myStrideBytes);
 ///     }
 ///
 /// Units and frames. Positions are WGS84: geodetic (latitude, longitude in degrees, height
@@ -50,6 +51,7 @@
 /// unknown object id, a buffer too small for its stated size) throws skylit::Error, whose
 /// what() names the input and what was expected; the call then has changed nothing. The
 /// library never aborts on user input; it aborts only on a broken internal invariant (a bug).
+// clang-format on
 #pragma once
 
 #include <cstddef>
