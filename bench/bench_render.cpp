@@ -49,10 +49,7 @@ static void BM_Sphere1600(benchmark::State& state) {
     }
     state.SetLabel(std::string(render::toString(mode)));
 }
-BENCHMARK(BM_Sphere1600)
-    ->ArgsProduct({{0, 1, 2, 3, 4}, {1, 2}, {1, 0}})
-    ->Unit(benchmark::kMicrosecond)
-    ->UseRealTime();
+BENCHMARK(BM_Sphere1600)->ArgsProduct({{0, 1, 2, 3, 4}, {1, 2}, {1, 0}})->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 static void BM_BisectorFrame(benchmark::State& state) {
     glm::vec3 h = glm::normalize(glm::vec3(0.3f, -0.2f, 0.9f));
@@ -103,7 +100,8 @@ static void BM_EmptyObjects(benchmark::State& state) {
         item.mode = render::ShadingMode::LightTexSplit;
         const float x = static_cast<float>(i % 40) * 3.0f - 60.0f;
         item.renderFromObject = glm::mat4(1.0f);
-        item.renderFromObject[3] = far ? glm::vec4(x * 100.0f, 0.0f, -100000.0f, 1.0f) : glm::vec4(x, 0.0f, 50.0f, 1.0f);
+        item.renderFromObject[3] = far ? glm::vec4(x * 100.0f, 0.0f, -100000.0f, 1.0f)
+                                       : glm::vec4(x, 0.0f, 50.0f, 1.0f);
         if (scattered) item.renderFromObject[3] += glm::vec4(jitter(rng), jitter(rng), 0.0f, 0.0f);
         f.items.push_back(item);
     }
@@ -115,7 +113,8 @@ static void BM_EmptyObjects(benchmark::State& state) {
     }
     state.counters["drawn"] = static_cast<double>(drawn);
     state.SetLabel(scattered ? "far, scattered sub-pixel (100 km)"
-                             : far ? "far, between pixel centres (100 km)" : "culled (behind the eye)");
+                   : far     ? "far, between pixel centres (100 km)"
+                             : "culled (behind the eye)");
 }
 BENCHMARK(BM_EmptyObjects)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
 

@@ -39,7 +39,8 @@ BENCHMARK(BM_SunTrackerFrames)->Arg(0)->Arg(1);
 
 void BM_SunCirsTable(benchmark::State& state) {
     std::int64_t k = 0;
-    for (auto _ : state) benchmark::DoNotOptimize(sunCirsAu(kT0.plusNanoseconds(++k * 86'400'000'000'000 % 2'000'000'000'000'000)));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(sunCirsAu(kT0.plusNanoseconds(++k * 86'400'000'000'000 % 2'000'000'000'000'000)));
 }
 BENCHMARK(BM_SunCirsTable);
 

@@ -50,7 +50,8 @@ void report(const std::string& label, const Result& r) {
 }
 
 void runHoldOut() {
-    std::printf("| file, hold-out, objects | method | n | pos RMS (m) | along RMS (m) | across RMS (m) | pos ratio | n att | att RMS (deg) | att p95 (deg) | att ratio |\n");
+    std::printf(
+        "| file, hold-out, objects | method | n | pos RMS (m) | along RMS (m) | across RMS (m) | pos ratio | n att | att RMS (deg) | att p95 (deg) | att ratio |\n");
     std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     for (const char* name : {"simple-acmi.txt.acmi", "sample.zip.acmi"}) {
         Trajectory t = loadTrajectory(dataDir() + name);

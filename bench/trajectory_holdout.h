@@ -23,7 +23,9 @@ namespace skylit::holdout {
 
 using namespace skylit::sim;
 
-inline double lerpAngleDeg(double a, double b, double u) { return a + std::remainder(b - a, 360.0) * u; }
+inline double lerpAngleDeg(double a, double b, double u) {
+    return a + std::remainder(b - a, 360.0) * u;
+}
 
 inline double rotationAngleDeg(const glm::dquat& a, const glm::dquat& b) {
     return 2.0 * std::acos(std::min(1.0, std::fabs(glm::dot(a, b)))) * 180.0 / M_PI;

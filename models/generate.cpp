@@ -19,8 +19,8 @@
 
 namespace {
 
-using skylit::scene::TriangleMesh;
 using glm::dvec3;
+using skylit::scene::TriangleMesh;
 
 #include "teapot_data.inc"
 
@@ -31,9 +31,8 @@ constexpr double kPi = std::numbers::pi;
 TriangleMesh finish(const TriangleMesh& raw) {
     skylit::scene::MeshImportReport r;
     TriangleMesh m = skylit::scene::weldAndComputeNormals(raw, 35.0, &r);
-    std::printf("%-16s dropped %zu zero-area, %zu non-manifold triangles, %zu crease edges\n",
-                raw.name.c_str(), r.degenerateZeroArea + r.degenerateRepeated,
-                r.nonManifoldTriangles, r.creaseEdges);
+    std::printf("%-16s dropped %zu zero-area, %zu non-manifold triangles, %zu crease edges\n", raw.name.c_str(),
+                r.degenerateZeroArea + r.degenerateRepeated, r.nonManifoldTriangles, r.creaseEdges);
     return m;
 }
 
@@ -54,13 +53,10 @@ void addLoft(TriangleMesh& mesh, const std::vector<std::vector<dvec3>>& sections
     pts.push_back(centroid(sections.front()));
     pts.push_back(centroid(sections.back()));
     std::vector<std::uint32_t> tri;
-    auto at = [n](std::size_t r, std::size_t j) {
-        return static_cast<std::uint32_t>(r * n + j % n);
-    };
+    auto at = [n](std::size_t r, std::size_t j) { return static_cast<std::uint32_t>(r * n + j % n); };
     for (std::size_t r = 0; r + 1 < rings; ++r) {
         for (std::size_t j = 0; j < n; ++j) {
-            tri.insert(tri.end(), {at(r, j), at(r + 1, j), at(r + 1, j + 1),
-                                   at(r, j), at(r + 1, j + 1), at(r, j + 1)});
+            tri.insert(tri.end(), {at(r, j), at(r + 1, j), at(r + 1, j + 1), at(r, j), at(r + 1, j + 1), at(r, j + 1)});
         }
     }
     for (std::size_t j = 0; j < n; ++j) {
@@ -84,8 +80,7 @@ void addLoft(TriangleMesh& mesh, const std::vector<std::vector<dvec3>>& sections
 // edge coefficient (-0.1036) so upper and lower meet in one sharp edge.
 double nacaHalfThickness(double x, double thickness) {
     return 5.0 * thickness *
-           (0.2969 * std::sqrt(x) - 0.1260 * x - 0.3516 * x * x + 0.2843 * x * x * x -
-            0.1036 * x * x * x * x);
+           (0.2969 * std::sqrt(x) - 0.1260 * x - 0.3516 * x * x + 0.2843 * x * x * x - 0.1036 * x * x * x * x);
 }
 
 // A lifting surface (wing, tailplane or fin) in its own span frame: chord runs along -X
@@ -149,7 +144,7 @@ TriangleMesh makeAirliner() {
         const double a = (1.0 - t) * kPi / 2;  // tip at t = 0
         xs.push_back(14.0 + 6.0 * std::sin(a));
         rs.push_back(k == 0 ? 0.0 : 2.0 * std::cos(a));  // exactly 0 so the tip welds
-        zs.push_back(0.3 * std::sin(a));  // the nose droops slightly
+        zs.push_back(0.3 * std::sin(a));                 // the nose droops slightly
     }
     for (int k = 1; k <= 10; ++k) {  // cabin, x 14 -> -8
         xs.push_back(14.0 - 22.0 * k / 10.0);
@@ -165,24 +160,20 @@ TriangleMesh makeAirliner() {
     addBody(m, xs, rs, zs, 0.0, 24);
     // Wings: 25 deg sweep, 5 deg dihedral, 12 % thick, root chord 7 m, tip 1.6 m, set low.
     for (const double side : {1.0, -1.0}) {
-        addSurface(m,
-                   {dvec3(4.0, side * 1.5, 1.0), dvec3(0, side, 0), dvec3(0, 0, -1), 15.5, 7.0,
-                    1.6, 25.0, 5.0 * side, 0.12},
-                   12, 20);
+        addSurface(
+            m,
+            {dvec3(4.0, side * 1.5, 1.0), dvec3(0, side, 0), dvec3(0, 0, -1), 15.5, 7.0, 1.6, 25.0, 5.0 * side, 0.12},
+            12, 20);
         // Tailplane: 30 deg sweep, root chord 3.5 m.
-        addSurface(m,
-                   {dvec3(-14.5, side * 0.5, -0.6), dvec3(0, side, 0), dvec3(0, 0, -1), 6.0,
-                    3.5, 1.2, 30.0, 6.0 * side, 0.10},
-                   6, 16);
+        addSurface(
+            m,
+            {dvec3(-14.5, side * 0.5, -0.6), dvec3(0, side, 0), dvec3(0, 0, -1), 6.0, 3.5, 1.2, 30.0, 6.0 * side, 0.10},
+            6, 16);
         // Engine nacelles slung under the wings, 1 m radius, 4.8 m long, intakes closed.
-        addBody(m, {4.0, 3.5, 0.5, -0.8}, {0.55, 1.0, 1.0, 0.6}, {1.75, 1.75, 1.75, 1.75},
-                side * 6.0, 16);
+        addBody(m, {4.0, 3.5, 0.5, -0.8}, {0.55, 1.0, 1.0, 0.6}, {1.75, 1.75, 1.75, 1.75}, side * 6.0, 16);
     }
     // Fin: span upward (-Z), 35 deg sweep, root chord 5 m.
-    addSurface(m,
-               {dvec3(-13.5, 0, -1.0), dvec3(0, 0, -1), dvec3(0, 1, 0), 6.5, 5.0, 1.8, 35.0,
-                0.0, 0.10},
-               7, 16);
+    addSurface(m, {dvec3(-13.5, 0, -1.0), dvec3(0, 0, -1), dvec3(0, 1, 0), 6.5, 5.0, 1.8, 35.0, 0.0, 0.10}, 7, 16);
     return finish(m);
 }
 
@@ -217,14 +208,12 @@ TriangleMesh makeTeapot(int n) {
                 m.positions.emplace_back(p);
             }
         }
-        auto at = [&](int iu, int iv) {
-            return base + static_cast<std::uint32_t>(iu * (n + 1) + iv);
-        };
+        auto at = [&](int iu, int iv) { return base + static_cast<std::uint32_t>(iu * (n + 1) + iv); };
         for (int iu = 0; iu < n; ++iu) {
             for (int iv = 0; iv < n; ++iv) {
                 // Winding chosen so the normal, d/dv x d/du of the data, points outward.
-                m.indices.insert(m.indices.end(), {at(iu, iv), at(iu, iv + 1), at(iu + 1, iv + 1),
-                                                   at(iu, iv), at(iu + 1, iv + 1), at(iu + 1, iv)});
+                m.indices.insert(m.indices.end(), {at(iu, iv), at(iu, iv + 1), at(iu + 1, iv + 1), at(iu, iv),
+                                                   at(iu + 1, iv + 1), at(iu + 1, iv)});
             }
         }
     }
@@ -273,12 +262,10 @@ TriangleMesh makeGear() {
 
 void report(const TriangleMesh& mesh) {
     const auto chain = skylit::scene::buildLodChain(mesh);
-    std::printf("%s\n  level  triangles  maxToFull  rmsToFull  maxFromFull  (mesh units)\n",
-                mesh.name.c_str());
+    std::printf("%s\n  level  triangles  maxToFull  rmsToFull  maxFromFull  (mesh units)\n", mesh.name.c_str());
     for (std::size_t i = 0; i < chain.levels.size(); ++i) {
         const auto& l = chain.levels[i];
-        std::printf("  %5zu  %9zu  %9.3g  %9.3g  %11.3g\n", i, l.triangles, l.maxToFull,
-                    l.rmsToFull, l.maxFromFull);
+        std::printf("  %5zu  %9zu  %9.3g  %9.3g  %11.3g\n", i, l.triangles, l.maxToFull, l.rmsToFull, l.maxFromFull);
     }
 }
 
@@ -293,19 +280,15 @@ int main(int argc, char** argv) {
     const bool lod = argc > 2 && std::string(argv[2]) == "--lod-report";
     std::filesystem::create_directories(out);
     std::vector<std::pair<std::string, TriangleMesh>> models = {
-        {"airliner.obj", makeAirliner()},
-        {"teapot-240.obj", makeTeapot(2)},
-        {"teapot-992.obj", makeTeapot(4)},
-        {"teapot-4032.obj", makeTeapot(8)},
-        {"gear.obj", makeGear()},
-        {"sphere-1600.obj", skylit::scene::makeUvSphere(21, 40)},
+        {"airliner.obj", makeAirliner()},  {"teapot-240.obj", makeTeapot(2)},
+        {"teapot-992.obj", makeTeapot(4)}, {"teapot-4032.obj", makeTeapot(8)},
+        {"gear.obj", makeGear()},          {"sphere-1600.obj", skylit::scene::makeUvSphere(21, 40)},
     };
     for (auto& [file, mesh] : models) {
         if (mesh.name.empty()) mesh.name = file;
         skylit::scene::saveMesh(mesh, out / file);
-        std::printf("%-16s %6zu triangles %6zu vertices  volume %.6g\n", file.c_str(),
-                    mesh.triangleCount(), mesh.vertexCount(),
-                    skylit::scene::signedVolume(mesh));
+        std::printf("%-16s %6zu triangles %6zu vertices  volume %.6g\n", file.c_str(), mesh.triangleCount(),
+                    mesh.vertexCount(), skylit::scene::signedVolume(mesh));
         if (lod) report(mesh);
     }
     return 0;

@@ -25,6 +25,8 @@ glm::vec3 hsvToRgb(double h, double s, double v) {
     const double f = hh - std::floor(hh);
     const double p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
     double r = v, g = t, b = p;
+    // Kept from the formatter: one row per sector.
+    // clang-format off
     switch (sector) {
         case 0: r = v; g = t; b = p; break;
         case 1: r = q; g = v; b = p; break;
@@ -33,12 +35,15 @@ glm::vec3 hsvToRgb(double h, double s, double v) {
         case 4: r = t; g = p; b = v; break;
         default: r = v; g = p; b = q; break;
     }
+    // clang-format on
     return {static_cast<float>(r), static_cast<float>(g), static_cast<float>(b)};
 }
 
 bool sphereForTarget(int target, int& stacks, int& slices) {
-    struct Row { int target, s, l; };
-    static constexpr Row rows[] = {{16, 3, 4}, {160, 6, 16}, {1600, 21, 40},
+    struct Row {
+        int target, s, l;
+    };
+    static constexpr Row rows[] = {{16, 3, 4},       {160, 6, 16},       {1600, 21, 40},
                                    {16000, 64, 127}, {160000, 201, 400}, {1600000, 633, 1266}};
     for (const Row& r : rows) {
         if (r.target == target) {

@@ -37,11 +37,11 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 struct SceneSpec {
-    std::string label;        // e.g. "sphere-1600", "grid-10x10", "mesh-teapot.obj"
+    std::string label;  // e.g. "sphere-1600", "grid-10x10", "mesh-teapot.obj"
     const scene::TriangleMesh* mesh;
     int columns, rows;
-    bool analyticSphere;      // the mesh is the unit sphere: compare against it exactly
-    int targetTriangles;      // for the Table 1 layout
+    bool analyticSphere;  // the mesh is the unit sphere: compare against it exactly
+    int targetTriangles;  // for the Table 1 layout
 };
 
 struct Row {
@@ -52,8 +52,8 @@ struct Row {
     ImageError err, errHighlight, errAnalytic;
     bool hasAnalytic = false;
     std::array<double, 3> stages{};  // median ms: objects, geometry, tiles
-    double glMsMedian = 0;            // --backend gl: the GL backend's median, glFinish included
-    ImageError glErr;                 // the GL image against the software one, covered pixels
+    double glMsMedian = 0;           // --backend gl: the GL backend's median, glFinish included
+    ImageError glErr;                // the GL image against the software one, covered pixels
 };
 
 double percentile(std::vector<double> v, double p) {
@@ -81,8 +81,8 @@ std::vector<std::uint32_t> analyticSphereImage(const BenchScene& bs, const rende
             const std::size_t i = static_cast<std::size_t>(y) * w + x;
             const std::uint32_t id = objectId[i];
             if (id == render::RenderTarget::kNoObject) continue;
-            const glm::dvec3 dir = glm::normalize(glm::dvec3(((x + 0.5) / w * 2.0 - 1.0) * t * aspect,
-                                                             (1.0 - (y + 0.5) / h * 2.0) * t, -1.0));
+            const glm::dvec3 dir = glm::normalize(
+                glm::dvec3(((x + 0.5) / w * 2.0 - 1.0) * t * aspect, (1.0 - (y + 0.5) / h * 2.0) * t, -1.0));
             const glm::dvec3 c = bs.instances[id].centre - glm::dvec3(0.0, 0.0, bs.eyeDistance);
             const double b = glm::dot(dir, c);
             const double disc = b * b - (glm::dot(c, c) - 1.0);
@@ -92,7 +92,8 @@ std::vector<std::uint32_t> analyticSphereImage(const BenchScene& bs, const rende
             const glm::vec3 n(glm::normalize(p - c));
             const render::DrawItem& item = frame.items[id];
             const glm::vec3 col = render::blinnPhong(n, glm::vec3(-dir), frame.lights.data(),
-                                                     static_cast<int>(frame.lights.size()), item.material, frame.ambient);
+                                                     static_cast<int>(frame.lights.size()), item.material,
+                                                     frame.ambient);
             img[i] = render::packRgba8(col);
             mask[i] = 1;
         }
@@ -211,7 +212,8 @@ int runShadingBench(const ShadingBenchOptions& opt) {
     // The PNGs a person looks at: the 1600-triangle sphere (or the first scene) at the
     // first size.
     std::string pngScene = scenes.empty() ? "" : scenes.front().label;
-    for (const auto& s : scenes) if (s.label == "sphere-1600") pngScene = s.label;
+    for (const auto& s : scenes)
+        if (s.label == "sphere-1600") pngScene = s.label;
 
     for (const SceneSpec& sc : scenes) {
         for (const auto& [w, h] : opt.sizes) {
@@ -237,16 +239,21 @@ int runShadingBench(const ShadingBenchOptions& opt) {
                 r.height = h;
                 r.threads = threads;
                 r.interp = mode == render::ShadingMode::Phong || opt.interp == render::Interp::Perspective
-                               ? "perspective" : "affine";
+                               ? "perspective"
+                               : "affine";
                 r.textureSize = opt.texture.size;
                 debug.render(makeBenchFrame(bs, *sc.mesh, 0, mode), w, h, img);
                 if (img.objectId != ref.objectId) {
                     std::size_t diff = 0, first = 0;
                     for (std::size_t i = img.objectId.size(); i-- > 0;)
-                        if (img.objectId[i] != ref.objectId[i]) { ++diff; first = i; }
-                    throw std::logic_error("coverage of " + r.mode + " differs from phong on " + sc.label + " at " +
-                                           std::to_string(diff) + " pixels, first (" + std::to_string(first % w) +
-                                           ", " + std::to_string(first / w) + ") ids " + std::to_string(img.objectId[first]) + " vs " + std::to_string(ref.objectId[first]));
+                        if (img.objectId[i] != ref.objectId[i]) {
+                            ++diff;
+                            first = i;
+                        }
+                    throw std::logic_error(
+                        "coverage of " + r.mode + " differs from phong on " + sc.label + " at " + std::to_string(diff) +
+                        " pixels, first (" + std::to_string(first % w) + ", " + std::to_string(first / w) + ") ids " +
+                        std::to_string(img.objectId[first]) + " vs " + std::to_string(ref.objectId[first]));
                 }
                 r.coverage = static_cast<double>(coveredCount) / (static_cast<double>(w) * h);
                 r.err = compareImages(ref.colour, img.colour, covered);
@@ -274,8 +281,7 @@ int runShadingBench(const ShadingBenchOptions& opt) {
                         stageTiles.push_back(st.tilesMs);
                     }
                 }
-                r.stages = {percentile(stageObjects, 0.5), percentile(stageGeometry, 0.5),
-                            percentile(stageTiles, 0.5)};
+                r.stages = {percentile(stageObjects, 0.5), percentile(stageGeometry, 0.5), percentile(stageTiles, 0.5)};
                 r.msMedian = percentile(ms, 0.5);
                 r.msP95 = percentile(ms, 0.95);
                 r.fps = r.msMedian > 0 ? 1000.0 / r.msMedian : 0;
@@ -294,11 +300,12 @@ int runShadingBench(const ShadingBenchOptions& opt) {
                 }
                 rows.push_back(r);
                 ++done;
-                std::fprintf(stderr,
-                             "[%3zu/%zu] %-14s %4dx%-4d %-15s %9.3f ms  %6s dB  max %3d   (objects %.3f, geometry %.3f, "
-                             "tiles %.3f ms)\n",
-                             done, total, sc.label.c_str(), w, h, r.mode.c_str(), r.msMedian,
-                             fmt(r.err.psnrDb, 1).c_str(), r.err.maxAbs, r.stages[0], r.stages[1], r.stages[2]);
+                std::fprintf(
+                    stderr,
+                    "[%3zu/%zu] %-14s %4dx%-4d %-15s %9.3f ms  %6s dB  max %3d   (objects %.3f, geometry %.3f, "
+                    "tiles %.3f ms)\n",
+                    done, total, sc.label.c_str(), w, h, r.mode.c_str(), r.msMedian, fmt(r.err.psnrDb, 1).c_str(),
+                    r.err.maxAbs, r.stages[0], r.stages[1], r.stages[2]);
             }
         }
     }
@@ -311,10 +318,9 @@ int runShadingBench(const ShadingBenchOptions& opt) {
         for (const Row& r : rows) {
             csv << r.mode << ',' << r.triangles << ',' << r.objects << ',' << r.width << ',' << r.height << ','
                 << r.threads << ',' << r.interp << ',' << r.textureSize << ',' << fmt(r.msMedian, 4) << ','
-                << fmt(r.msP95, 4) << ',' << fmt(r.fps, 2) << ',' << fmt(r.coverage, 5) << ','
-                << fmt(r.err.psnrDb, 2) << ',' << r.err.maxAbs << ',' << fmt(r.err.meanAbs, 4) << ','
-                << fmt(r.errHighlight.psnrDb, 2) << ',' << (r.hasAnalytic ? fmt(r.errAnalytic.psnrDb, 2) : "")
-                << '\n';
+                << fmt(r.msP95, 4) << ',' << fmt(r.fps, 2) << ',' << fmt(r.coverage, 5) << ',' << fmt(r.err.psnrDb, 2)
+                << ',' << r.err.maxAbs << ',' << fmt(r.err.meanAbs, 4) << ',' << fmt(r.errHighlight.psnrDb, 2) << ','
+                << (r.hasAnalytic ? fmt(r.errAnalytic.psnrDb, 2) : "") << '\n';
         }
     }
 
@@ -323,19 +329,18 @@ int runShadingBench(const ShadingBenchOptions& opt) {
     md << "# skylit bench shading\n\n"
        << threads << " threads, " << (opt.interp == render::Interp::Affine ? "affine" : "perspective")
        << " interpolation (phong is always perspective-correct), light texture " << opt.texture.size << " ("
-       << render::toString(opt.texture.layout) << ", " << render::toString(opt.texture.format) << "), "
-       << opt.frames << " timed frames after " << opt.warmup << " warm-up; times are medians of the render call.\n"
+       << render::toString(opt.texture.layout) << ", " << render::toString(opt.texture.format) << "), " << opt.frames
+       << " timed frames after " << opt.warmup << " warm-up; times are medians of the render call.\n"
        << "Errors are against `phong` on the same geometry over covered pixels (0-255 units); the highlight PSNR "
           "is over pixels where the reference's ks*(n.H)^s >= 0.02; the analytic PSNR is against the exact "
           "sphere normal per pixel.\n\n"
        << "| scene | size | mode | triangles | ms median | ms p95 | fps | coverage | PSNR dB | max err | mean err "
           "| highlight dB | analytic dB |\n|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const Row& r : rows) {
-        md << "| " << r.scene << " | " << r.width << "x" << r.height << " | " << r.mode << " | " << r.triangles
-           << " | " << fmt(r.msMedian, 3) << " | " << fmt(r.msP95, 3) << " | " << fmt(r.fps, 1) << " | "
-           << fmt(r.coverage, 3) << " | " << fmt(r.err.psnrDb, 1) << " | " << r.err.maxAbs << " | "
-           << fmt(r.err.meanAbs, 2) << " | " << fmt(r.errHighlight.psnrDb, 1) << " | "
-           << (r.hasAnalytic ? fmt(r.errAnalytic.psnrDb, 1) : "") << " |\n";
+        md << "| " << r.scene << " | " << r.width << "x" << r.height << " | " << r.mode << " | " << r.triangles << " | "
+           << fmt(r.msMedian, 3) << " | " << fmt(r.msP95, 3) << " | " << fmt(r.fps, 1) << " | " << fmt(r.coverage, 3)
+           << " | " << fmt(r.err.psnrDb, 1) << " | " << r.err.maxAbs << " | " << fmt(r.err.meanAbs, 2) << " | "
+           << fmt(r.errHighlight.psnrDb, 1) << " | " << (r.hasAnalytic ? fmt(r.errAnalytic.psnrDb, 1) : "") << " |\n";
     }
     md << "\n## Reading the figures\n\n"
           "- `phong` is the reference (per-pixel normal, per-pixel V), so its own error is zero.\n"
@@ -358,9 +363,9 @@ int runShadingBench(const ShadingBenchOptions& opt) {
           "| scene | size | phong | gouraud | lighttex | lighttex-split | lighttex/gouraud | lighttex/phong | "
           "split/gouraud | split/phong | paper lighttex/gouraud | paper lighttex/phong |\n"
           "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-    const std::map<std::string, std::pair<double, double>> paper = {
-        {"sphere-16", {113.5 / 142.6, 113.5 / 48}}, {"sphere-160", {20.6 / 30.2, 20.6 / 5.8}},
-        {"sphere-1600", {4.4 / 6.4, 4.4 / 0.73}}};
+    const std::map<std::string, std::pair<double, double>> paper = {{"sphere-16", {113.5 / 142.6, 113.5 / 48}},
+                                                                    {"sphere-160", {20.6 / 30.2, 20.6 / 5.8}},
+                                                                    {"sphere-1600", {4.4 / 6.4, 4.4 / 0.73}}};
     for (const SceneSpec& sc : scenes) {
         for (const auto& [w, h] : opt.sizes) {
             const Row* p = find(sc.label, w, "phong");
@@ -388,8 +393,7 @@ int runShadingBench(const ShadingBenchOptions& opt) {
         for (const Row& r : rows) {
             md << "| " << r.scene << " | " << r.width << "x" << r.height << " | " << r.mode << " | "
                << fmt(r.msMedian, 3) << " | " << fmt(r.glMsMedian, 3) << " | "
-               << fmt(r.msMedian > 0 ? r.glMsMedian / r.msMedian : 0.0, 2) << " | " << fmt(r.glErr.psnrDb, 1)
-               << " |\n";
+               << fmt(r.msMedian > 0 ? r.glMsMedian / r.msMedian : 0.0, 2) << " | " << fmt(r.glErr.psnrDb, 1) << " |\n";
         }
     }
 
@@ -397,7 +401,8 @@ int runShadingBench(const ShadingBenchOptions& opt) {
     // texture layouts and formats, then the view direction of lighttex-split.
     if (opt.textureStudy && !scenes.empty()) {
         const SceneSpec* sc = &scenes.front();
-        for (const auto& s : scenes) if (s.label == "sphere-1600") sc = &s;
+        for (const auto& s : scenes)
+            if (s.label == "sphere-1600") sc = &s;
         const auto [w, h] = opt.sizes.back();
         const BenchScene bs = makeBenchScene(sc->columns, sc->rows, w, h);
         render::RenderTarget ref, img;
@@ -409,7 +414,8 @@ int runShadingBench(const ShadingBenchOptions& opt) {
         md << "\n## Light-texture layouts (" << sc->label << ", " << w << "x" << h << ", " << opt.texture.size
            << ")\n\n| mode | layout | format | bytes | ms median | PSNR dB | max err |\n|---|---|---|---:|---:|---:|---:|\n";
         for (render::ShadingMode mode : {render::ShadingMode::LightTexSplit, render::ShadingMode::LightTex}) {
-            for (auto layout : {render::TextureLayout::Full, render::TextureLayout::Quadrant, render::TextureLayout::Radial}) {
+            for (auto layout :
+                 {render::TextureLayout::Full, render::TextureLayout::Quadrant, render::TextureLayout::Radial}) {
                 for (auto format : {render::TextureFormat::U8, render::TextureFormat::F32}) {
                     render::RenderOptions o2 = ro;
                     o2.texture.layout = layout;
@@ -439,11 +445,11 @@ int runShadingBench(const ShadingBenchOptions& opt) {
             r2.render(makeBenchFrame(bs, *sc->mesh, 0, render::ShadingMode::LightTexSplit), w, h, img);
             const ImageError e = compareImages(ref.colour, img.colour, covered);
             const ImageError eh = compareImages(ref.colour, img.colour, highlight);
-            const double med =
-                medianFrameMs(r2, bs, *sc->mesh, render::ShadingMode::LightTexSplit, w, h, opt.warmup, opt.frames);
+            const double med = medianFrameMs(r2, bs, *sc->mesh, render::ShadingMode::LightTexSplit, w, h, opt.warmup,
+                                             opt.frames);
             md << "| " << (view == render::RenderOptions::View::PerObject ? "per object (paper)" : "per vertex")
-               << " | " << fmt(med, 3) << " | " << fmt(e.psnrDb, 1) << " | " << fmt(eh.psnrDb, 1)
-               << " | " << e.maxAbs << " |\n";
+               << " | " << fmt(med, 3) << " | " << fmt(e.psnrDb, 1) << " | " << fmt(eh.psnrDb, 1) << " | " << e.maxAbs
+               << " |\n";
         }
     }
     {

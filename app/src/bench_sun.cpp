@@ -28,7 +28,8 @@ struct Vector {
 
 std::vector<Vector> readVectors(const std::string& path) {
     std::ifstream in(path);
-    if (!in) throw InputError(path, 0, 0, "cannot open the sun vectors (run from the repository root or pass --vectors)");
+    if (!in)
+        throw InputError(path, 0, 0, "cannot open the sun vectors (run from the repository root or pass --vectors)");
     std::vector<Vector> out;
     std::string line;
     long n = 0;
@@ -112,7 +113,9 @@ void addBenchSunSubcommand(CLI::App& bench, int& exitCode) {
         "Sun tiers: max and rms angular error against the ERFA IAU 2006/2000A vectors, and ns per evaluation,\n"
         "cold (isolated calls) and warm (a tracker over consecutive 120 Hz frames of a moving observer).");
     sub->add_option("--vectors", args->vectors, "ERFA reference vectors CSV")->capture_default_str();
-    sub->add_option("--frames", args->frames, "Frames in the warm run")->check(CLI::Range(1, 100000000))->capture_default_str();
+    sub->add_option("--frames", args->frames, "Frames in the warm run")
+        ->check(CLI::Range(1, 100000000))
+        ->capture_default_str();
     sub->callback([args, &exitCode] { exitCode = runBenchSun(args->vectors, args->frames); });
 }
 

@@ -55,31 +55,45 @@ void registerBenchCommand(CLI::App& root, int& exitCode) {
         "against per-pixel Phong (PSNR, max and mean absolute error, highlight PSNR, analytic-sphere PSNR).\n"
         "Writes DIR/shading.csv, DIR/shading.md, DIR/textures.csv and a PNG per mode.\n"
         "Defaults: spheres of 16..1.6M triangles, grids 5x2, 10x10, 40x25, sizes 640x480 and 1280x720, all modes.");
-    sh->add_option("--sphere", args->spheres, "Sphere of N triangles: 16, 160, 1600, 16000, 160000 or 1600000 (repeatable)")
+    sh->add_option("--sphere", args->spheres,
+                   "Sphere of N triangles: 16, 160, 1600, 16000, 160000 or 1600000 (repeatable)")
         ->check(CLI::IsMember({16, 160, 1600, 16000, 160000, 1600000}));
-    sh->add_option("--mesh", args->meshes, "A mesh file (OBJ, OFF, PLY, STL), centred and scaled to radius 1 (repeatable)");
+    sh->add_option("--mesh", args->meshes,
+                   "A mesh file (OBJ, OFF, PLY, STL), centred and scaled to radius 1 (repeatable)");
     sh->add_option("--grid", args->grids, "A grid of AxB instances of the 1600-triangle sphere (repeatable)");
     sh->add_option("--size", args->sizes, "Output size WxH, each side 1..8192 (repeatable)");
     sh->add_option("--mode", args->modes, "Shading mode: flat, gouraud, phong, lighttex, lighttex-split (repeatable)")
         ->check(CLI::IsMember({"flat", "gouraud", "phong", "lighttex", "lighttex-split"}));
-    sh->add_option("--frames", args->frames, "Timed frames per row, after warm-up")->check(CLI::Range(1, 100000))->capture_default_str();
-    sh->add_option("--warmup", args->warmup, "Warm-up frames per row")->check(CLI::Range(0, 100000))->capture_default_str();
-    sh->add_option("--threads", args->threads, "Render threads (0: all cores)")->check(CLI::Range(0, 256))->capture_default_str();
+    sh->add_option("--frames", args->frames, "Timed frames per row, after warm-up")
+        ->check(CLI::Range(1, 100000))
+        ->capture_default_str();
+    sh->add_option("--warmup", args->warmup, "Warm-up frames per row")
+        ->check(CLI::Range(0, 100000))
+        ->capture_default_str();
+    sh->add_option("--threads", args->threads, "Render threads (0: all cores)")
+        ->check(CLI::Range(0, 256))
+        ->capture_default_str();
     sh->add_option("--interp", args->interp, "Attribute interpolation for the non-phong modes")
-        ->check(CLI::IsMember({"affine", "perspective"}))->capture_default_str();
-    sh->add_option("--texture-size", args->textureSize, "Light texture side M (>= 2)")->check(CLI::Range(2, 8192))
+        ->check(CLI::IsMember({"affine", "perspective"}))
+        ->capture_default_str();
+    sh->add_option("--texture-size", args->textureSize, "Light texture side M (>= 2)")
+        ->check(CLI::Range(2, 8192))
         ->capture_default_str();
     sh->add_option("--texture-layout", args->layout, "Light texture layout: full, quadrant, radial")
-        ->check(CLI::IsMember({"full", "quadrant", "radial"}))->capture_default_str();
+        ->check(CLI::IsMember({"full", "quadrant", "radial"}))
+        ->capture_default_str();
     sh->add_option("--texture-format", args->format, "Light texture format: u8 or f32")
-        ->check(CLI::IsMember({"u8", "f32"}))->capture_default_str();
+        ->check(CLI::IsMember({"u8", "f32"}))
+        ->capture_default_str();
     sh->add_option("--out", args->out, "Output directory")->capture_default_str();
-    sh->add_flag("--quick", args->quick, "A subset that finishes within a minute (spheres to 16000, grid 10x10, 10 frames)");
+    sh->add_flag("--quick", args->quick,
+                 "A subset that finishes within a minute (spheres to 16000, grid 10x10, 10 frames)");
     sh->add_flag("--no-texture-study", args->noTextureStudy, "Skip the layout x format comparison");
     sh->add_option("--backend", args->backend,
                    "soft, or gl: also time each row with the GL backend (needs a display: xvfb-run) and put "
                    "GL beside software in shading.md")
-        ->check(CLI::IsMember({"soft", "gl"}))->capture_default_str();
+        ->check(CLI::IsMember({"soft", "gl"}))
+        ->capture_default_str();
     sh->footer(
         "\nExamples:\n"
         "  skylit bench shading --quick                       # the subset, under a minute\n"

@@ -59,9 +59,8 @@ void registerListenCommand(CLI::App& root, int& exitCode) {
                          static_cast<unsigned>(port), o.out.c_str());
         };
         const ListenResult r = runListen(o);
-        std::printf("%s: %ld rows written to %s\n%s; sender %s\n", o.spec.c_str(), r.rows,
-                    o.out.c_str(), sim::describe(r.counters).c_str(),
-                    r.sender.empty() ? "none" : r.sender.c_str());
+        std::printf("%s: %ld rows written to %s\n%s; sender %s\n", o.spec.c_str(), r.rows, o.out.c_str(),
+                    sim::describe(r.counters).c_str(), r.sender.empty() ? "none" : r.sender.c_str());
         exitCode = 0;
     });
 }

@@ -32,39 +32,31 @@ struct Args {
 
 // The options `run` and `profile` share; `profile` has no --every (it writes no frames).
 CLI::Option* addSharedOptions(CLI::App* sub, Args& a, bool frames) {
-    auto* cfgOpt =
-        sub->add_option("CONFIG", a.config,
-                        "Scene file (config/README.md); when absent, the embedded default")
-            ->capture_default_str();
-    sub->add_flag("--embedded", a.embedded,
-                  "Run the built-in default scene (scene::embeddedDefaultScene)");
+    auto* cfgOpt = sub->add_option("CONFIG", a.config,
+                                   "Scene file (config/README.md); when absent, the embedded default")
+                       ->capture_default_str();
+    sub->add_flag("--embedded", a.embedded, "Run the built-in default scene (scene::embeddedDefaultScene)");
     sub->add_option("--out", a.out, "Output folder")->capture_default_str();
-    sub->add_option("--frames", a.frames,
-                    "N: frames to run (overrides output.frames); A:B: exactly frames A..B");
-    sub->add_option("--frames-range", a.range,
-                    "A:B: exactly frames A..B (both included), as in a full run");
+    sub->add_option("--frames", a.frames, "N: frames to run (overrides output.frames); A:B: exactly frames A..B");
+    sub->add_option("--frames-range", a.range, "A:B: exactly frames A..B (both included), as in a full run");
     if (frames) {
-        sub->add_flag(
-            "--video", a.video,
-            "Also write DIR/run.mp4 through ffmpeg, which must be on PATH (exit 2 at start-up when not)");
+        sub->add_flag("--video", a.video,
+                      "Also write DIR/run.mp4 through ffmpeg, which must be on PATH (exit 2 at start-up when not)");
         sub->add_option("--every", a.every, "Write every K-th frame's PNG to DIR/frames (0: none)")
             ->check(CLI::Range(0, 10000000))
             ->capture_default_str();
     }
-    sub->add_option("--threads", a.threads,
-                    "Render threads (0: all cores); frames do not depend on it")
+    sub->add_option("--threads", a.threads, "Render threads (0: all cores); frames do not depend on it")
         ->check(CLI::Range(0, 256))
         ->capture_default_str();
-    sub->add_option("--set", a.sets,
-                    "Override a scene key: section.key=value (repeatable), e.g. output.width=640");
+    sub->add_option("--set", a.sets, "Override a scene key: section.key=value (repeatable), e.g. output.width=640");
     sub->add_flag("--realtime", a.realtime,
                   "Pace frames to the wall clock (default: virtual clock, as fast as possible)");
     sub->add_flag("--governor", a.governor,
                   "Hold the frame budget by degrading objects' LOD and shading (frames then depend "
                   "on measured times)");
-    sub->add_option(
-           "--psnr-every", a.psnrEvery,
-           "With --governor: every K-th frame also rendered ungoverned, PSNR in summary (0: none)")
+    sub->add_option("--psnr-every", a.psnrEvery,
+                    "With --governor: every K-th frame also rendered ungoverned, PSNR in summary (0: none)")
         ->check(CLI::Range(0, 10000000))
         ->capture_default_str();
     sub->add_option("--listen", a.listen,
@@ -73,7 +65,6 @@ CLI::Option* addSharedOptions(CLI::App* sub, Args& a, bool frames) {
                     "docs/live-input.md)");
     return cfgOpt;
 }
-
 
 RunOptions toRunOptions(const Args& a, const CLI::Option* cfgOpt) {
     RunOptions o;
@@ -93,8 +84,7 @@ RunOptions toRunOptions(const Args& a, const CLI::Option* cfgOpt) {
                 if (used != a.frames.size() || n < 1) throw std::invalid_argument("n");
                 o.frames = n;
             } catch (const std::exception&) {
-                throw InputError("--frames '" + a.frames +
-                                 "': expected a frame count N >= 1 or a range A:B");
+                throw InputError("--frames '" + a.frames + "': expected a frame count N >= 1 or a range A:B");
             }
         }
     }
@@ -109,12 +99,10 @@ RunOptions toRunOptions(const Args& a, const CLI::Option* cfgOpt) {
     if (isatty(STDERR_FILENO)) {
         o.progress = [](std::int64_t done, std::int64_t total) {
             const int width = 40;
-            const int filled =
-                static_cast<int>(static_cast<double>(width) * static_cast<double>(done) /
-                                 static_cast<double>(total));
-            std::fprintf(stderr, "\r[%.*s%*s] %lld/%lld", filled,
-                         "########################################", width - filled, "",
-                         static_cast<long long>(done), static_cast<long long>(total));
+            const int filled = static_cast<int>(static_cast<double>(width) * static_cast<double>(done) /
+                                                static_cast<double>(total));
+            std::fprintf(stderr, "\r[%.*s%*s] %lld/%lld", filled, "########################################",
+                         width - filled, "", static_cast<long long>(done), static_cast<long long>(total));
             if (done == total) std::fputc('\n', stderr);
             std::fflush(stderr);
         };
@@ -124,12 +112,9 @@ RunOptions toRunOptions(const Args& a, const CLI::Option* cfgOpt) {
 
 void printSummary(const RunOptions& o, const RunResult& r) {
     std::cout << r.source << ": " << r.width << "x" << r.height << ", " << r.threads << " threads"
-              << (o.governor
-                      ? ", governor on (" + std::to_string(r.governorDecisions) + " tier changes)"
-                      : "")
+              << (o.governor ? ", governor on (" + std::to_string(r.governorDecisions) + " tier changes)" : "")
               << "\n\n"
-              << summaryTable(r) << "\nProfile: " << (o.out / "profile").string()
-              << "/summary.md\n";
+              << summaryTable(r) << "\nProfile: " << (o.out / "profile").string() << "/summary.md\n";
     for (const auto& note : r.notes) std::cout << "Note: " << note << "\n";
 }
 
@@ -141,7 +126,6 @@ std::unique_ptr<LiveInputs> attachLiveInputs(const Args& a, RunOptions& o) {
     live->attach(o);
     return live;
 }
-
 
 }  // namespace
 

@@ -80,8 +80,8 @@ void printOne(const SunArgs& a) {
         throw CLI::ValidationError("sun", "give --lat, --lon and --utc, or --csv IN --out OUT");
     checkLatitude(a.lat, "--lat", 0, 0);
     const sim::Instant t = sim::Instant::parseIso8601(a.utc);
-    const sim::SunDirection d =
-        sim::sunDirection({a.lat, a.lon, a.height}, t, parseTier(a.tier), {a.pressureHpa, a.temperatureC});
+    const sim::SunDirection d = sim::sunDirection({a.lat, a.lon, a.height}, t, parseTier(a.tier),
+                                                  {a.pressureHpa, a.temperatureC});
     std::printf("utc                     %s\n", t.toIso8601Utc(9).c_str());
     std::printf("tier                    %s\n", a.tier.c_str());
     std::printf("azimuth_deg             %.17g\n", d.azimuthDeg);
@@ -103,7 +103,8 @@ void runCsv(const SunArgs& a) {
         if (!line.empty() && line.back() == '\r') line.pop_back();
         if (!trim(line).empty()) header = splitCsv(line);
     }
-    if (header.empty()) throw InputError(a.csvIn, lineNo, 0, "empty file: expected a header with utc_iso,lat_deg,lon_deg,height_m");
+    if (header.empty())
+        throw InputError(a.csvIn, lineNo, 0, "empty file: expected a header with utc_iso,lat_deg,lon_deg,height_m");
     const char* names[4] = {"utc_iso", "lat_deg", "lon_deg", "height_m"};
     std::size_t col[4];
     for (int k = 0; k < 4; ++k) {
@@ -111,12 +112,14 @@ void runCsv(const SunArgs& a) {
         for (std::size_t i = 0; i < header.size(); ++i)
             if (trim(header[i]) == names[k]) col[k] = i;
         if (col[k] == header.size())
-            throw InputError(a.csvIn, lineNo, 0, std::string("the header has no column ") + names[k] +
-                                                     " (needs utc_iso,lat_deg,lon_deg,height_m in any order)");
+            throw InputError(a.csvIn, lineNo, 0,
+                             std::string("the header has no column ") + names[k] +
+                                 " (needs utc_iso,lat_deg,lon_deg,height_m in any order)");
     }
     const sim::SunTier tier = parseTier(a.tier);
     const sim::Atmosphere air{a.pressureHpa, a.temperatureC};
-    std::string out = "utc_iso,lat_deg,lon_deg,height_m,az_deg,el_deg,el_apparent_deg,enu_x,enu_y,enu_z,ecef_x,ecef_y,ecef_z\n";
+    std::string out =
+        "utc_iso,lat_deg,lon_deg,height_m,az_deg,el_deg,el_apparent_deg,enu_x,enu_y,enu_z,ecef_x,ecef_y,ecef_z\n";
     char buf[512];
     while (std::getline(in, line)) {
         ++lineNo;

@@ -101,7 +101,8 @@ void runInfo(const CommonOptions& o) {
     j["warnings"] = warns;
     j["dropped"] = tr.dropped();
     nlohmann::ordered_json rep;
-    for (std::size_t i = 0; i < kRepairKinds; ++i) rep[std::string(toString(static_cast<RepairKind>(i)))] = tr.repairs[i];
+    for (std::size_t i = 0; i < kRepairKinds; ++i)
+        rep[std::string(toString(static_cast<RepairKind>(i)))] = tr.repairs[i];
     j["repairs"] = rep;
     std::string out = j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
     std::fwrite(out.data(), 1, out.size(), stdout);
@@ -128,7 +129,9 @@ std::vector<Instant> readTimes(const std::string& path) {
         while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
         if (line.empty() || line[0] == '#') continue;
         auto t = parseTrajectoryInstant(line);
-        if (!t) throw InputError(path, n, 1, "expected an ISO 8601 UTC instant (e.g. 2020-12-26T21:04:15.365Z), found '" + line + "'");
+        if (!t)
+            throw InputError(path, n, 1,
+                             "expected an ISO 8601 UTC instant (e.g. 2020-12-26T21:04:15.365Z), found '" + line + "'");
         times.push_back(*t);
     }
     return times;
@@ -145,7 +148,9 @@ void runSample(const SampleOptions& o) {
     } else {
         for (const auto& x : tr.objects)
             if (x.id == o.object) obj = &x;
-        if (!obj) throw InputError(o.common.file, 0, 0, "no object with id '" + o.object + "' (see 'skylit trajectory info')");
+        if (!obj)
+            throw InputError(o.common.file, 0, 0,
+                             "no object with id '" + o.object + "' (see 'skylit trajectory info')");
     }
     GapPolicy gp = o.gaps == "hold" ? GapPolicy::Hold : GapPolicy::Hide;
     if (o.gaps != "hold" && o.gaps != "hide") throw InputError("--gaps " + o.gaps + ": expected hide or hold");

@@ -55,8 +55,7 @@ constexpr scene::CameraMode kCameraCycle[] = {scene::CameraMode::Chase, scene::C
 // What the keys and the mouse change; the callbacks only record, the loop acts.
 struct ViewState {
     render::ShadingMode mode = render::ShadingMode::LightTexSplit;
-    std::optional<scene::CameraConfig>
-        camera;  // set once the user picks a camera; else the scene's
+    std::optional<scene::CameraConfig> camera;  // set once the user picks a camera; else the scene's
     bool cameraChanged = false;
     bool paused = false, hud = true, screenshotRequested = false;
     double seekS = 0.0;      // virtual seconds to add at the next frame
@@ -92,44 +91,24 @@ void applyKey(GLFWwindow* w, ViewState& s, int key, bool shift) {
             s.camera.reset();
             s.cameraChanged = true;
             break;
-        case GLFW_KEY_SPACE:
-            s.paused = !s.paused;
-            break;
-        case GLFW_KEY_RIGHT:
-            s.seekS += shift ? 60.0 : 5.0;
-            break;
-        case GLFW_KEY_LEFT:
-            s.seekS -= shift ? 60.0 : 5.0;
-            break;
-        case GLFW_KEY_UP:
-            s.speed = std::min(s.speed * 2.0, 64.0);
-            break;
-        case GLFW_KEY_DOWN:
-            s.speed = std::max(s.speed / 2.0, 1.0 / 64.0);
-            break;
-        case GLFW_KEY_T:
-            s.timeOfDayStepH += shift ? -1 : 1;
-            break;
-        case GLFW_KEY_H:
-            s.hud = !s.hud;
-            break;
+        case GLFW_KEY_SPACE: s.paused = !s.paused; break;
+        case GLFW_KEY_RIGHT: s.seekS += shift ? 60.0 : 5.0; break;
+        case GLFW_KEY_LEFT: s.seekS -= shift ? 60.0 : 5.0; break;
+        case GLFW_KEY_UP: s.speed = std::min(s.speed * 2.0, 64.0); break;
+        case GLFW_KEY_DOWN: s.speed = std::max(s.speed / 2.0, 1.0 / 64.0); break;
+        case GLFW_KEY_T: s.timeOfDayStepH += shift ? -1 : 1; break;
+        case GLFW_KEY_H: s.hud = !s.hud; break;
         case GLFW_KEY_P:
-        case GLFW_KEY_F12:
-            s.screenshotRequested = true;
-            break;
+        case GLFW_KEY_F12: s.screenshotRequested = true; break;
         case GLFW_KEY_ESCAPE:
-        case GLFW_KEY_Q:
-            glfwSetWindowShouldClose(w, GLFW_TRUE);
-            break;
-        default:
-            break;
+        case GLFW_KEY_Q: glfwSetWindowShouldClose(w, GLFW_TRUE); break;
+        default: break;
     }
 }
 
 void onKey(GLFWwindow* w, int key, int, int action, int mods) {
     if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
-    applyKey(w, *static_cast<ViewState*>(glfwGetWindowUserPointer(w)), key,
-             (mods & GLFW_MOD_SHIFT) != 0);
+    applyKey(w, *static_cast<ViewState*>(glfwGetWindowUserPointer(w)), key, (mods & GLFW_MOD_SHIFT) != 0);
 }
 
 // --keys (letters only, checked before the window opens): pressed before the first frame, upper
@@ -187,16 +166,13 @@ void runView(const ViewArgs& a, bool configGiven) {
     const bool gl = a.backend == "gl";
     ViewState state;
     if (!render::parseShadingMode(a.mode, state.mode))
-        throw InputError("--mode '" + a.mode +
-                         "': expected flat, gouraud, phong, lighttex or lighttex-split");
+        throw InputError("--mode '" + a.mode + "': expected flat, gouraud, phong, lighttex or lighttex-split");
     if (!a.screenshot.empty() && a.frames == 0)
-        std::fprintf(stderr, "skylit view: --screenshot without --frames: P writes %s\n",
-                     a.screenshot.c_str());
+        std::fprintf(stderr, "skylit view: --screenshot without --frames: P writes %s\n", a.screenshot.c_str());
 
     for (const char ch : a.keys) {
         if (!std::isalpha(static_cast<unsigned char>(ch)))
-            throw InputError("--keys '" + a.keys +
-                             "': expected letters only (upper case: with Shift)");
+            throw InputError("--keys '" + a.keys + "': expected letters only (upper case: with Shift)");
     }
     // --governor (software backend): the frame-budget governor of `skylit run`, calibrated
     // on this window's measured frames; the HUD's tiers are its tiers.
@@ -333,17 +309,13 @@ void runView(const ViewArgs& a, bool configGiven) {
                 std::string tiers;
                 for (const std::uint32_t n : out.objectsPerTier)
                     tiers += (tiers.empty() ? "" : "/") + std::to_string(n);
-                std::snprintf(
-                    title, sizeof title,
-                    "skylit view | %s %s | %.1f ms (max %.1f) / budget %.1f ms%s | tiers %s | "
-                    "%s | %s x%g%s",
-                    gl ? "gl" : "soft", std::string(render::toString(state.mode)).c_str(), mean,
-                    frameMsMax, cfg.frameBudgetMs, frameMsMax > cfg.frameBudgetMs ? " MISS" : "",
-                    tiers.c_str(),
-                    std::string(
-                        scene::toString(state.camera ? state.camera->mode : cfg.camera.mode))
-                        .c_str(),
-                    t.toIso8601Utc(1).c_str(), state.speed, state.paused ? " paused" : "");
+                std::snprintf(title, sizeof title,
+                              "skylit view | %s %s | %.1f ms (max %.1f) / budget %.1f ms%s | tiers %s | "
+                              "%s | %s x%g%s",
+                              gl ? "gl" : "soft", std::string(render::toString(state.mode)).c_str(), mean, frameMsMax,
+                              cfg.frameBudgetMs, frameMsMax > cfg.frameBudgetMs ? " MISS" : "", tiers.c_str(),
+                              std::string(scene::toString(state.camera ? state.camera->mode : cfg.camera.mode)).c_str(),
+                              t.toIso8601Utc(1).c_str(), state.speed, state.paused ? " paused" : "");
             } else {
                 std::snprintf(title, sizeof title, "skylit view");
             }
@@ -357,8 +329,8 @@ void runView(const ViewArgs& a, bool configGiven) {
         std::fprintf(stderr,
                      "skylit view: %lld frames, mean %.2f ms (sim, scene, render, present; budget "
                      "%.1f ms)\n",
-                     static_cast<long long>(totalFrames),
-                     totalMs / static_cast<double>(totalFrames), cfg.frameBudgetMs);
+                     static_cast<long long>(totalFrames), totalMs / static_cast<double>(totalFrames),
+                     cfg.frameBudgetMs);
     }
     if (live) printLiveInputs(live->report(world.get()));
 }
@@ -379,34 +351,27 @@ void registerViewCommand(CLI::App& root, int& exitCode) {
         "Needs a display: use `skylit run` headless, or xvfb-run -a skylit view ... See "
         "docs/view.md.");
     auto* cfgOpt =
-        view->add_option("CONFIG", a->config, "Scene file; when absent, the embedded default")
-            ->capture_default_str();
+        view->add_option("CONFIG", a->config, "Scene file; when absent, the embedded default")->capture_default_str();
     view->add_flag("--embedded", a->embedded, "View the built-in default scene");
     view->add_option("--set", a->sets, "Override a scene key: section.key=value (repeatable)");
     view->add_option("--backend", a->backend, "soft (the CPU renderer) or gl (GLSL 3.30)")
         ->check(CLI::IsMember({"soft", "gl"}))
         ->capture_default_str();
-    view->add_option("--mode", a->mode, "Shading mode of the objects at start (M cycles it)")
-        ->capture_default_str();
+    view->add_option("--mode", a->mode, "Shading mode of the objects at start (M cycles it)")->capture_default_str();
     view->add_option("--frames", a->frames,
                      "Render frames 0..N-1 on the virtual clock of `skylit run`, then exit (0: "
                      "until closed)")
         ->check(CLI::Range(0, 100000000));
-    view->add_option(
-        "--screenshot", a->screenshot,
-        "With --frames: save the last frame, read back from the window, as this PNG; else "
-        "where P saves");
-    view->add_option("--shots", a->shots, "Folder for screenshots taken with P")
-        ->capture_default_str();
-    view->add_option(
-        "--keys", a->keys,
-        "Letters pressed before the first frame, upper case with Shift (e.g. mmT: M, M, Shift+T)");
-    view->add_flag(
-        "--governor", a->governor,
-        "Software backend: hold the frame budget with run's governor (the HUD shows its tiers)");
+    view->add_option("--screenshot", a->screenshot,
+                     "With --frames: save the last frame, read back from the window, as this PNG; else "
+                     "where P saves");
+    view->add_option("--shots", a->shots, "Folder for screenshots taken with P")->capture_default_str();
+    view->add_option("--keys", a->keys,
+                     "Letters pressed before the first frame, upper case with Shift (e.g. mmT: M, M, Shift+T)");
+    view->add_flag("--governor", a->governor,
+                   "Software backend: hold the frame budget with run's governor (the HUD shows its tiers)");
     view->add_flag("--no-vsync", a->noVsync, "Swap without waiting for the vertical blank");
-    view->add_option("--threads", a->threads, "Software render threads (0: all cores)")
-        ->check(CLI::Range(0, 256));
+    view->add_option("--threads", a->threads, "Software render threads (0: all cores)")->check(CLI::Range(0, 256));
     view->add_option("--listen", a->listen,
                      "native-fdm:udp:[HOST:]PORT[,from=ADDR[:PORT]]: drive the scene's k-th object "
                      "from the k-th FlightGear native-FDM stream (repeatable; docs/live-input.md)");

@@ -11,12 +11,12 @@
 
 namespace skylit::app {
 
-void registerBenchCommand(CLI::App& root, int& exitCode);  // cmd_bench.cpp
-void registerSunCommand(CLI::App& root, int& exitCode);    // cmd_sun.cpp
+void registerBenchCommand(CLI::App& root, int& exitCode);       // cmd_bench.cpp
+void registerSunCommand(CLI::App& root, int& exitCode);         // cmd_sun.cpp
 void registerTrajectoryCommand(CLI::App& root, int& exitCode);  // cmd_trajectory.cpp
-void registerRunCommand(CLI::App& root, int& exitCode);  // cmd_run.cpp: run and profile
-void registerListenCommand(CLI::App& root, int& exitCode);  // cmd_listen.cpp
-void registerViewCommand(CLI::App& root, int& exitCode);  // cmd_view.cpp: the GLFW window
+void registerRunCommand(CLI::App& root, int& exitCode);         // cmd_run.cpp: run and profile
+void registerListenCommand(CLI::App& root, int& exitCode);      // cmd_listen.cpp
+void registerViewCommand(CLI::App& root, int& exitCode);        // cmd_view.cpp: the GLFW window
 
 // Where the embedded scene's models/ paths are resolved (cmd_run.cpp; `view` shares it).
 std::filesystem::path embeddedBaseDir();

@@ -27,8 +27,9 @@ double fpsOfMean(double sumMs, std::size_t n) {
 }
 
 const double kLogRatio = std::log(FrameTimeRecorder::kBinRatio);
-const std::size_t kBins =
-    static_cast<std::size_t>(std::ceil(std::log(FrameTimeRecorder::kMaxMs / FrameTimeRecorder::kMinMs) / kLogRatio)) + 2;
+const std::size_t kBins = static_cast<std::size_t>(
+                              std::ceil(std::log(FrameTimeRecorder::kMaxMs / FrameTimeRecorder::kMinMs) / kLogRatio)) +
+                          2;
 
 }  // namespace
 
@@ -50,7 +51,8 @@ FrameTimeSummary summarizeFrameTimes(const std::vector<double>& frameMs, double 
         const double tail = std::accumulate(sorted.end() - static_cast<std::ptrdiff_t>(n), sorted.end(), 0.0);
         (share == 0.01 ? s.low1Fps : s.low01Fps) = fpsOfMean(tail, n);
     }
-    s.misses = static_cast<std::size_t>(std::count_if(sorted.begin(), sorted.end(), [&](double v) { return v > budgetMs; }));
+    s.misses = static_cast<std::size_t>(
+        std::count_if(sorted.begin(), sorted.end(), [&](double v) { return v > budgetMs; }));
     return s;
 }
 

@@ -20,7 +20,9 @@ namespace {
 constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 
 volatile std::sig_atomic_t gInterrupted = 0;
-extern "C" void onInterrupt(int) { gInterrupted = 1; }
+extern "C" void onInterrupt(int) {
+    gInterrupted = 1;
+}
 
 }  // namespace
 
@@ -167,16 +169,14 @@ void printLiveInputs(const std::vector<LiveInputReport>& reports) {
             dropped += n;
             if (n > 0) why += (why.empty() ? "" : ", ") + reason + " " + std::to_string(n);
         }
-        std::fprintf(
-            stderr,
-            "skylit: live %s -> %s: received %ld, accepted %ld, dropped %ld%s%s%s, restarts %ld, "
-            "sender %s; render delay %.1f ms, added latency mean %.1f ms, max %.1f ms; frames "
-            "interpolated %ld, extrapolated %ld, held %ld, before data %ld\n",
-            x.spec.c_str(), x.object.c_str(), x.received, x.accepted, dropped,
-            why.empty() ? "" : " (", why.c_str(), why.empty() ? "" : ")", x.restarts,
-            x.sender.empty() ? "none" : x.sender.c_str(), x.renderDelayMs, x.latencyMeanMs,
-            x.latencyMaxMs, x.framesInterpolated, x.framesExtrapolated, x.framesHeld,
-            x.framesEarly + x.framesEmpty);
+        std::fprintf(stderr,
+                     "skylit: live %s -> %s: received %ld, accepted %ld, dropped %ld%s%s%s, restarts %ld, "
+                     "sender %s; render delay %.1f ms, added latency mean %.1f ms, max %.1f ms; frames "
+                     "interpolated %ld, extrapolated %ld, held %ld, before data %ld\n",
+                     x.spec.c_str(), x.object.c_str(), x.received, x.accepted, dropped, why.empty() ? "" : " (",
+                     why.c_str(), why.empty() ? "" : ")", x.restarts, x.sender.empty() ? "none" : x.sender.c_str(),
+                     x.renderDelayMs, x.latencyMeanMs, x.latencyMaxMs, x.framesInterpolated, x.framesExtrapolated,
+                     x.framesHeld, x.framesEarly + x.framesEmpty);
     }
 }
 

@@ -19,7 +19,8 @@ void writePng(const std::filesystem::path& path, int w, int h, const std::uint32
     const std::filesystem::path tmp = path.string() + ".tmp";
     const std::size_t bytes = 4 * static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
     try {
-        skylit::writePng(tmp, w, h, {reinterpret_cast<const std::uint8_t*>(rgba), bytes}, 4 * static_cast<std::size_t>(w));
+        skylit::writePng(tmp, w, h, {reinterpret_cast<const std::uint8_t*>(rgba), bytes},
+                         4 * static_cast<std::size_t>(w));
     } catch (...) {
         std::error_code ec;
         std::filesystem::remove(tmp, ec);

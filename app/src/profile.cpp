@@ -21,8 +21,7 @@ namespace {
 
 // Writes `text` to dir/name through a temporary file renamed into place (atomic on POSIX
 // within one folder), so an interrupted or failed write leaves the old file or none.
-std::string writeAtomically(const std::filesystem::path& dir, const std::string& name,
-                            const std::string& text) {
+std::string writeAtomically(const std::filesystem::path& dir, const std::string& name, const std::string& text) {
     const auto path = dir / name;
     const auto tmp = dir / (name + ".tmp");
     {
@@ -32,15 +31,12 @@ std::string writeAtomically(const std::filesystem::path& dir, const std::string&
         if (!f) {
             std::error_code ec;
             std::filesystem::remove(tmp, ec);
-            throw std::runtime_error("cannot write " + path.string() +
-                                     " (disk full or not writable)");
+            throw std::runtime_error("cannot write " + path.string() + " (disk full or not writable)");
         }
     }
     std::error_code ec;
     std::filesystem::rename(tmp, path, ec);
-    if (ec)
-        throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " +
-                                 ec.message());
+    if (ec) throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " + ec.message());
     return path.string();
 }
 
@@ -88,22 +84,15 @@ std::string csvLine(const FrameRecord& x) {
     std::ostringstream o;
     char buf[512];
     const auto& s = x.render;
-    std::snprintf(
-        buf, sizeof buf,
-        "%lld,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%llu,%llu,%llu,%llu,%llu,%.4f",
-        static_cast<long long>(x.frame), x.simTimeIso.c_str(), x.simMs, x.sceneMs, x.governorMs,
-        s.objectsMs, s.geometryMs, s.tilesMs, s.totalMs, x.totalMs,
-        static_cast<unsigned long long>(s.trianglesIn),
-        static_cast<unsigned long long>(s.trianglesBinned),
-        static_cast<unsigned long long>(s.pixelsShaded),
-        static_cast<unsigned long long>(s.objectsDrawn),
-        static_cast<unsigned long long>(s.objectsCulled), x.predictedMs);
+    std::snprintf(buf, sizeof buf, "%lld,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%llu,%llu,%llu,%llu,%llu,%.4f",
+                  static_cast<long long>(x.frame), x.simTimeIso.c_str(), x.simMs, x.sceneMs, x.governorMs, s.objectsMs,
+                  s.geometryMs, s.tilesMs, s.totalMs, x.totalMs, static_cast<unsigned long long>(s.trianglesIn),
+                  static_cast<unsigned long long>(s.trianglesBinned), static_cast<unsigned long long>(s.pixelsShaded),
+                  static_cast<unsigned long long>(s.objectsDrawn), static_cast<unsigned long long>(s.objectsCulled),
+                  x.predictedMs);
     o << buf;
     for (int t = 0; t < kGovernorTiers; ++t) {
-        o << ','
-          << (static_cast<std::size_t>(t) < x.objectsPerTier.size()
-                  ? x.objectsPerTier[std::size_t(t)]
-                  : 0u);
+        o << ',' << (static_cast<std::size_t>(t) < x.objectsPerTier.size() ? x.objectsPerTier[std::size_t(t)] : 0u);
     }
     o << "\n";
     return o.str();
@@ -126,25 +115,21 @@ nlohmann::json summaryJson(const RunResult& r) {
     j["low_0_1pct_fps"] = s.low01Fps;
     j["budget_ms"] = s.budgetMs;
     j["warmup_ms"] = r.warmupMs;
-    j["rss_kib"] = {
-        {"after_warmup", r.rssAfterWarmupKiB},
-        {"after_1000_frames", r.rssSettledKiB},
-        {"end", r.rssEndKiB},
-        {"growth_after_1000_frames", r.rssSettledKiB > 0 ? r.rssEndKiB - r.rssSettledKiB : 0.0}};
+    j["rss_kib"] = {{"after_warmup", r.rssAfterWarmupKiB},
+                    {"after_1000_frames", r.rssSettledKiB},
+                    {"end", r.rssEndKiB},
+                    {"growth_after_1000_frames", r.rssSettledKiB > 0 ? r.rssEndKiB - r.rssSettledKiB : 0.0}};
     j["misses"] = s.misses;
-    j["governor"] = {{"decisions", r.governorDecisions},
-                     {"reversals", r.governorReversals},
-                     {"tiers", r.tierNames}};
+    j["governor"] = {{"decisions", r.governorDecisions}, {"reversals", r.governorReversals}, {"tiers", r.tierNames}};
     if (!r.psnr.empty()) {
         const PsnrStats p = psnrStats(r);
         nlohmann::json samples = nlohmann::json::array();
         for (const auto& x : r.psnr) {
             // JSON has no infinity: an identical frame is written as null.
-            samples.push_back(
-                {{"frame", x.frame},
-                 {"psnr_db", std::isfinite(x.psnrDb) ? nlohmann::json(x.psnrDb) : nlohmann::json()},
-                 {"mean_abs", x.meanAbs},
-                 {"max_abs", x.maxAbs}});
+            samples.push_back({{"frame", x.frame},
+                               {"psnr_db", std::isfinite(x.psnrDb) ? nlohmann::json(x.psnrDb) : nlohmann::json()},
+                               {"mean_abs", x.meanAbs},
+                               {"max_abs", x.maxAbs}});
         }
         j["governor"]["error_cost"] = {
             {"samples", samples},
@@ -167,10 +152,11 @@ nlohmann::json summaryJson(const RunResult& r) {
                             {"sender", x.sender},
                             {"render_delay_ms", x.renderDelayMs},
                             {"added_latency_ms", {{"mean", x.latencyMeanMs}, {"max", x.latencyMaxMs}}},
-                            {"frames", {{"interpolated", x.framesInterpolated},
-                                        {"extrapolated", x.framesExtrapolated},
-                                        {"held", x.framesHeld},
-                                        {"before_data", x.framesEarly + x.framesEmpty}}}});
+                            {"frames",
+                             {{"interpolated", x.framesInterpolated},
+                              {"extrapolated", x.framesExtrapolated},
+                              {"held", x.framesHeld},
+                              {"before_data", x.framesEarly + x.framesEmpty}}}});
         }
         j["live_input"] = live;
     }
@@ -208,8 +194,8 @@ std::string summaryMd(const RunResult& r) {
           << fmt("%.2f", p.minDb) << " dB, mean " << fmt("%.2f", p.meanDb) << " dB (" << p.identical
           << " identical).\n\n| frame | PSNR dB | mean abs | max abs |\n|---:|---:|---:|---:|\n";
         for (const auto& x : r.psnr) {
-            o << "| " << x.frame << " | " << fmt("%.2f", x.psnrDb) << " | "
-              << fmt("%.3f", x.meanAbs) << " | " << x.maxAbs << " |\n";
+            o << "| " << x.frame << " | " << fmt("%.2f", x.psnrDb) << " | " << fmt("%.3f", x.meanAbs) << " | "
+              << x.maxAbs << " |\n";
         }
         o << "\n";
     }
@@ -225,18 +211,16 @@ std::string summaryMd(const RunResult& r) {
                 dropped += n;
                 if (n > 0) why += (why.empty() ? "" : ", ") + reason + " " + std::to_string(n);
             }
-            o << "| " << x.spec << " | " << x.object << " | " << x.received << " | " << x.accepted
-              << " | " << dropped << (why.empty() ? "" : " (" + why + ")") << " | " << x.restarts
-              << " | " << fmt("%.1f", x.renderDelayMs) << " | " << fmt("%.1f", x.latencyMeanMs)
-              << " / " << fmt("%.1f", x.latencyMaxMs) << " | " << x.framesInterpolated << " / "
-              << x.framesExtrapolated << " / " << x.framesHeld << " / "
+            o << "| " << x.spec << " | " << x.object << " | " << x.received << " | " << x.accepted << " | " << dropped
+              << (why.empty() ? "" : " (" + why + ")") << " | " << x.restarts << " | " << fmt("%.1f", x.renderDelayMs)
+              << " | " << fmt("%.1f", x.latencyMeanMs) << " / " << fmt("%.1f", x.latencyMaxMs) << " | "
+              << x.framesInterpolated << " / " << x.framesExtrapolated << " / " << x.framesHeld << " / "
               << x.framesEarly + x.framesEmpty << " |\n";
         }
         o << "\n";
     }
-    o << "## Machine\n\n- CPU: " << m.cpuModel << " (" << m.cores
-      << " hardware threads)\n- Compiler: " << m.compiler << "\n- Build: " << m.buildType
-      << "\n- Raster kernel: " << m.rasterKernel << "\n";
+    o << "## Machine\n\n- CPU: " << m.cpuModel << " (" << m.cores << " hardware threads)\n- Compiler: " << m.compiler
+      << "\n- Build: " << m.buildType << "\n- Raster kernel: " << m.rasterKernel << "\n";
     return o.str();
 }
 
@@ -262,12 +246,7 @@ std::string traceFrame(const FrameRecord& x) {
                                                      {"tiles", x.render.tilesMs}};
     for (const auto& [name, ms] : stages) {
         out += ",\n";
-        out += nlohmann::json({{"name", name},
-                               {"ph", "X"},
-                               {"pid", 1},
-                               {"tid", 1},
-                               {"ts", ts},
-                               {"dur", ms * 1000.0}})
+        out += nlohmann::json({{"name", name}, {"ph", "X"}, {"pid", 1}, {"tid", 1}, {"ts", ts}, {"dur", ms * 1000.0}})
                    .dump();
         ts += ms * 1000.0;
     }
@@ -275,21 +254,20 @@ std::string traceFrame(const FrameRecord& x) {
 }
 
 std::string traceEvent(const GovernorEvent& e) {
-    return nlohmann::json(
-               {{"name", "tier " + std::to_string(e.fromTier) + "->" + std::to_string(e.toTier)},
-                {"ph", "i"},
-                {"s", "t"},
-                {"pid", 1},
-                {"tid", 1},
-                {"ts", e.wallUs},
-                {"args",
-                 {{"frame", e.frame},
-                  {"object", e.objectId},
-                  {"from", e.fromTier},
-                  {"to", e.toTier},
-                  {"projected_px", e.projectedPx},
-                  {"predicted_ms", e.predictedMs},
-                  {"reason", e.reason}}}})
+    return nlohmann::json({{"name", "tier " + std::to_string(e.fromTier) + "->" + std::to_string(e.toTier)},
+                           {"ph", "i"},
+                           {"s", "t"},
+                           {"pid", 1},
+                           {"tid", 1},
+                           {"ts", e.wallUs},
+                           {"args",
+                            {{"frame", e.frame},
+                             {"object", e.objectId},
+                             {"from", e.fromTier},
+                             {"to", e.toTier},
+                             {"projected_px", e.projectedPx},
+                             {"predicted_ms", e.predictedMs},
+                             {"reason", e.reason}}}})
         .dump();
 }
 
@@ -326,9 +304,8 @@ std::string svg(const RunResult& r) {
     o << "</text>\n";
     for (int k = 0; k <= 4; ++k) {
         const double v = maxMs * k / 4.0;
-        o << "<line x1=\"" << left << "\" x2=\"" << w - right << "\" y1=\"" << y(v) << "\" y2=\""
-          << y(v) << "\" stroke=\"#ddd\"/><text x=\"4\" y=\"" << y(v) + 4 << "\">" << fmt("%.1f", v)
-          << "</text>\n";
+        o << "<line x1=\"" << left << "\" x2=\"" << w - right << "\" y1=\"" << y(v) << "\" y2=\"" << y(v)
+          << "\" stroke=\"#ddd\"/><text x=\"4\" y=\"" << y(v) + 4 << "\">" << fmt("%.1f", v) << "</text>\n";
     }
     if (r.frameTimes.framesPerColumn() > 1) {
         // The band keeps the spikes that a mean alone would hide.
@@ -344,14 +321,12 @@ std::string svg(const RunResult& r) {
         o << fmt("%.1f", x(static_cast<double>(i))) << ','
           << fmt("%.1f", y(cols[i].sumMs / std::max<std::uint32_t>(cols[i].frames, 1))) << ' ';
     o << "\"/>\n";
-    o << "<line x1=\"" << left << "\" x2=\"" << w - right << "\" y1=\"" << y(r.budgetMs)
-      << "\" y2=\"" << y(r.budgetMs) << "\" stroke=\"#d62728\" stroke-dasharray=\"6,3\"/><text x=\""
-      << w - right - 120 << "\" y=\"" << y(r.budgetMs) - 4 << "\" fill=\"#d62728\">budget "
-      << fmt("%.1f", r.budgetMs) << " ms</text>\n";
+    o << "<line x1=\"" << left << "\" x2=\"" << w - right << "\" y1=\"" << y(r.budgetMs) << "\" y2=\"" << y(r.budgetMs)
+      << "\" stroke=\"#d62728\" stroke-dasharray=\"6,3\"/><text x=\"" << w - right - 120 << "\" y=\""
+      << y(r.budgetMs) - 4 << "\" fill=\"#d62728\">budget " << fmt("%.1f", r.budgetMs) << " ms</text>\n";
     if (r.frameTimes.frames() > 0) {
-        o << "<text x=\"" << left << "\" y=\"" << h - 8 << "\">frame " << r.firstFrame
-          << "</text><text x=\"" << w - right - 80 << "\" y=\"" << h - 8 << "\">frame "
-          << r.lastFrame << "</text>\n";
+        o << "<text x=\"" << left << "\" y=\"" << h - 8 << "\">frame " << r.firstFrame << "</text><text x=\""
+          << w - right - 80 << "\" y=\"" << h - 8 << "\">frame " << r.lastFrame << "</text>\n";
     }
     o << "</svg>\n";
     return o.str();
@@ -366,8 +341,7 @@ MachineInfo machineInfo() {
     for (std::string line; std::getline(cpu, line);) {
         if (line.rfind("model name", 0) == 0) {
             const auto colon = line.find(':');
-            if (colon != std::string::npos)
-                m.cpuModel = line.substr(line.find_first_not_of(' ', colon + 1));
+            if (colon != std::string::npos) m.cpuModel = line.substr(line.find_first_not_of(' ', colon + 1));
             break;
         }
     }
@@ -388,10 +362,8 @@ MachineInfo machineInfo() {
     // AVX2, FMA and BMI2 and SKYLIT_RASTER is not "baseline". Render does not export its
     // choice, so this repeats the rule; it assumes the build includes the AVX2 kernels.
     const char* force = std::getenv("SKYLIT_RASTER");
-    const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
-                      __builtin_cpu_supports("bmi2");
-    m.rasterKernel =
-        (avx2 && !(force && std::strcmp(force, "baseline") == 0)) ? "avx2" : "baseline (SSE2)";
+    const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi2");
+    m.rasterKernel = (avx2 && !(force && std::strcmp(force, "baseline") == 0)) ? "avx2" : "baseline (SSE2)";
     return m;
 }
 
@@ -422,11 +394,9 @@ ProfileWriter::~ProfileWriter() {
 
 void ProfileWriter::check() {
     if (!csv_)
-        throw std::runtime_error("cannot write " + (dir_ / "frames.csv").string() +
-                                 " (disk full or not writable)");
+        throw std::runtime_error("cannot write " + (dir_ / "frames.csv").string() + " (disk full or not writable)");
     if (!trace_)
-        throw std::runtime_error("cannot write " + (dir_ / "trace.json").string() +
-                                 " (disk full or not writable)");
+        throw std::runtime_error("cannot write " + (dir_ / "trace.json").string() + " (disk full or not writable)");
 }
 
 void ProfileWriter::frame(const FrameRecord& record) {
@@ -451,9 +421,7 @@ std::vector<std::string> ProfileWriter::finish(const RunResult& result) {
     for (const char* name : {"frames.csv", "trace.json"}) {
         std::error_code ec;
         std::filesystem::rename(dir_ / (std::string(name) + ".tmp"), dir_ / name, ec);
-        if (ec)
-            throw std::runtime_error("cannot rename " + (dir_ / name).string() +
-                                     ".tmp: " + ec.message());
+        if (ec) throw std::runtime_error("cannot rename " + (dir_ / name).string() + ".tmp: " + ec.message());
         paths.push_back((dir_ / name).string());
     }
     paths.push_back(writeAtomically(dir_, "summary.json", summaryJson(result).dump(2) + "\n"));
@@ -473,10 +441,10 @@ std::string summaryTable(const RunResult& r) {
     o << "| frames | p50 ms | p95 ms | p99 ms | p99.9 ms | max ms | mean ms | 1% low fps | 0.1% "
          "low fps | budget ms | misses |\n"
       << "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n"
-      << "| " << s.frames << " | " << fmt("%.2f", s.p50) << " | " << fmt("%.2f", s.p95) << " | "
-      << fmt("%.2f", s.p99) << " | " << fmt("%.2f", s.p999) << " | " << fmt("%.2f", s.maxMs)
-      << " | " << fmt("%.2f", s.meanMs) << " | " << fmt("%.1f", s.low1Fps) << " | "
-      << fmt("%.1f", s.low01Fps) << " | " << fmt("%.1f", s.budgetMs) << " | " << s.misses << " |\n";
+      << "| " << s.frames << " | " << fmt("%.2f", s.p50) << " | " << fmt("%.2f", s.p95) << " | " << fmt("%.2f", s.p99)
+      << " | " << fmt("%.2f", s.p999) << " | " << fmt("%.2f", s.maxMs) << " | " << fmt("%.2f", s.meanMs) << " | "
+      << fmt("%.1f", s.low1Fps) << " | " << fmt("%.1f", s.low01Fps) << " | " << fmt("%.1f", s.budgetMs) << " | "
+      << s.misses << " |\n";
     return o.str();
 }
 

@@ -14,12 +14,12 @@
 #include <thread>
 #include <unordered_map>
 
-#include "base/error.h"
-#include "embed/governor.h"
 #include "app/image_error.h"
 #include "app/png_io.h"
 #include "app/profile.h"
+#include "base/error.h"
 #include "embed/frame_loop.h"
+#include "embed/governor.h"
 #include "scene/scene_file.h"
 #include "scene/world.h"
 #include "sim/input_limits.h"
@@ -48,8 +48,7 @@ double residentKiB() {
 void checkWritable(const std::filesystem::path& dir) {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
-    if (ec)
-        throw InputError("--out " + dir.string() + ": cannot create the folder: " + ec.message());
+    if (ec) throw InputError("--out " + dir.string() + ": cannot create the folder: " + ec.message());
     const auto probe = dir / ".skylit-write-probe";
     {
         std::ofstream f(probe);
@@ -63,12 +62,10 @@ void checkWritable(const std::filesystem::path& dir) {
 // Raw RGBA frames piped into ffmpeg. pclose's status is checked at the end: an encoder
 // that failed is an error, not a silently missing file.
 class VideoPipe {
-  public:
-    VideoPipe(const std::filesystem::path& ffmpeg, const std::filesystem::path& mp4, int w, int h,
-              double fps) {
+public:
+    VideoPipe(const std::filesystem::path& ffmpeg, const std::filesystem::path& mp4, int w, int h, double fps) {
         for (const auto& p : {ffmpeg.string(), mp4.string()}) {
-            if (p.find('\'') != std::string::npos)
-                throw InputError("--video: the path " + p + " contains a quote");
+            if (p.find('\'') != std::string::npos) throw InputError("--video: the path " + p + " contains a quote");
         }
         char size[64], rate[64];
         std::snprintf(size, sizeof size, "%dx%d", w, h);
@@ -102,11 +99,10 @@ class VideoPipe {
     void finish() {
         const int status = pclose(pipe_);
         pipe_ = nullptr;
-        if (status != 0)
-            throw std::runtime_error("--video: ffmpeg failed writing " + path_.string());
+        if (status != 0) throw std::runtime_error("--video: ffmpeg failed writing " + path_.string());
     }
 
-  private:
+private:
     std::FILE* pipe_ = nullptr;
     std::filesystem::path path_;
 };
@@ -115,13 +111,10 @@ class VideoPipe {
 
 scene::SceneConfig loadRunConfig(const RunOptions& o) {
     if (o.embedded || o.config.empty()) {
-        const auto base =
-            o.embeddedBaseDir.empty() ? std::filesystem::current_path() : o.embeddedBaseDir;
-        return scene::parseSceneText(scene::embeddedDefaultScene(), "<embedded>", base,
-                                     o.overrides);
+        const auto base = o.embeddedBaseDir.empty() ? std::filesystem::current_path() : o.embeddedBaseDir;
+        return scene::parseSceneText(scene::embeddedDefaultScene(), "<embedded>", base, o.overrides);
     }
-    if (!std::filesystem::exists(o.config))
-        throw InputError(o.config.string() + ": no such scene file");
+    if (!std::filesystem::exists(o.config)) throw InputError(o.config.string() + ": no such scene file");
     return scene::loadSceneFile(o.config, o.overrides);
 }
 
@@ -132,30 +125,26 @@ std::optional<std::filesystem::path> findOnPath(const std::string& name) {
     std::size_t start = 0;
     while (start <= dirs.size()) {
         const std::size_t end = std::min(dirs.find(':', start), dirs.size());
-        const std::filesystem::path candidate =
-            std::filesystem::path(dirs.substr(start, end - start)) / name;
+        const std::filesystem::path candidate = std::filesystem::path(dirs.substr(start, end - start)) / name;
         if (end > start && access(candidate.c_str(), X_OK) == 0) return candidate;
         start = end + 1;
     }
     return std::nullopt;
 }
 
-std::pair<std::int64_t, std::int64_t> parseFrameRange(const std::string& flag,
-                                                      const std::string& text) {
+std::pair<std::int64_t, std::int64_t> parseFrameRange(const std::string& flag, const std::string& text) {
     const auto colon = text.find(':');
     try {
         if (colon == std::string::npos) throw std::invalid_argument("no colon");
         std::size_t usedA = 0, usedB = 0;
         const std::string a = text.substr(0, colon), b = text.substr(colon + 1);
         const long long first = std::stoll(a, &usedA), last = std::stoll(b, &usedB);
-        if (usedA != a.size() || usedB != b.size() || first < 0 || last < first)
-            throw std::invalid_argument("range");
+        if (usedA != a.size() || usedB != b.size() || first < 0 || last < first) throw std::invalid_argument("range");
         return {first, last};
     } catch (const std::invalid_argument&) {
     } catch (const std::out_of_range&) {
     }
-    throw InputError(flag + " '" + text +
-                     "': expected A:B, integers with 0 <= A <= B (both frames included)");
+    throw InputError(flag + " '" + text + "': expected A:B, integers with 0 <= A <= B (both frames included)");
 }
 
 RunResult runScene(const RunOptions& o) {
@@ -165,13 +154,13 @@ RunResult runScene(const RunOptions& o) {
     if (o.video) {
         ffmpeg = findOnPath("ffmpeg");
         if (!ffmpeg)
-            throw InputError("--video needs ffmpeg on PATH (scripts/install-deps.sh installs it); "
-                             "none found, so nothing was rendered");
+            throw InputError(
+                "--video needs ffmpeg on PATH (scripts/install-deps.sh installs it); "
+                "none found, so nothing was rendered");
     }
     scene::SceneConfig cfg = loadRunConfig(o);
     if (o.frames) {
-        if (*o.frames < 1)
-            throw InputError("--frames " + std::to_string(*o.frames) + ": expected at least 1");
+        if (*o.frames < 1) throw InputError("--frames " + std::to_string(*o.frames) + ": expected at least 1");
         cfg.output.frames = *o.frames;
     }
     const std::int64_t first = o.range ? o.range->first : 0;
@@ -183,8 +172,8 @@ RunResult runScene(const RunOptions& o) {
     const auto lastT = cfg.time.startUtc.tryPlusSeconds(lastOffsetS);
     if (!lastT || lastT->utc().year > limits::kLastYear || lastT->utc().year < limits::kFirstYear)
         throw InputError("--frames: frame " + std::to_string(last) + " would be " + std::to_string(lastOffsetS) +
-                         " s of sim time from the scene's start, outside " + std::to_string(limits::kFirstYear) + ".." + std::to_string(limits::kLastYear) +
-                         "; expected fewer frames");
+                         " s of sim time from the scene's start, outside " + std::to_string(limits::kFirstYear) + ".." +
+                         std::to_string(limits::kLastYear) + "; expected fewer frames");
     if (o.writeProfile) checkWritable(o.out / "profile");
     if (o.every > 0) checkWritable(o.out / "frames");
 
@@ -206,8 +195,8 @@ RunResult runScene(const RunOptions& o) {
     std::unique_ptr<VideoPipe> video;
     if (ffmpeg) {
         checkWritable(o.out);
-        video = std::make_unique<VideoPipe>(*ffmpeg, o.out / "run.mp4", cfg.output.width,
-                                            cfg.output.height, cfg.output.frameRateHz);
+        video = std::make_unique<VideoPipe>(*ffmpeg, o.out / "run.mp4", cfg.output.width, cfg.output.height,
+                                            cfg.output.frameRateHz);
     }
 
     scene::World world(cfg);
@@ -292,10 +281,9 @@ RunResult runScene(const RunOptions& o) {
         if (o.realtime) {
             // Each frame starts no earlier than its wall-clock time; a late frame is not
             // skipped, so sim time stays frame / fps and the frames are those of a virtual run.
-            std::this_thread::sleep_until(
-                *pacingStart +
-                std::chrono::duration_cast<Clock::duration>(
-                    std::chrono::duration<double>(static_cast<double>(f - first + 1) / fps)));
+            std::this_thread::sleep_until(*pacingStart +
+                                          std::chrono::duration_cast<Clock::duration>(
+                                              std::chrono::duration<double>(static_cast<double>(f - first + 1) / fps)));
         }
     }
     result.rssEndKiB = residentKiB();

@@ -6,20 +6,18 @@
 
 namespace skylit::app {
 
-void writeTrajectoryCsvRow(std::FILE* out, const sim::Instant& t,
-                           const std::optional<sim::TrajectoryState>& st) {
+void writeTrajectoryCsvRow(std::FILE* out, const sim::Instant& t, const std::optional<sim::TrajectoryState>& st) {
     const std::string ts = t.toIso8601Utc(6);
     if (!st) {
         std::fprintf(out, "%s,,,,,,,,,,,,,\n", ts.c_str());
         return;
     }
-    std::fprintf(out, "%s,%.9f,%.9f,%.3f,", ts.c_str(), st->position.latDeg, st->position.lonDeg,
-                 st->position.heightM);
+    std::fprintf(out, "%s,%.9f,%.9f,%.3f,", ts.c_str(), st->position.latDeg, st->position.lonDeg, st->position.heightM);
     if (st->hasAttitude) {
         const auto& a = st->nedFromBodyHpr;
         const auto& q = st->ecefFromBody;
-        std::fprintf(out, "%.6f,%.6f,%.6f,%.9f,%.9f,%.9f,%.9f,", a.headingDeg, a.pitchDeg, a.rollDeg,
-                     q.w, q.x, q.y, q.z);
+        std::fprintf(out, "%.6f,%.6f,%.6f,%.9f,%.9f,%.9f,%.9f,", a.headingDeg, a.pitchDeg, a.rollDeg, q.w, q.x, q.y,
+                     q.z);
     } else {
         std::fputs(",,,,,,,", out);
     }

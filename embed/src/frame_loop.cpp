@@ -42,7 +42,8 @@ const FrameOutcome& FrameLoop::frame(scene::World& world, const FrameRequest& rq
     const scene::World::ParallelFor poseInParallel = [this](int n, const std::function<void(int)>& fn) {
         renderer_.parallelFor(n, fn);
     };
-    const scene::Snapshot snap = world.snapshot(rq.t, options_.poseInParallel ? poseInParallel : scene::World::ParallelFor{});
+    const scene::Snapshot snap = world.snapshot(rq.t,
+                                                options_.poseInParallel ? poseInParallel : scene::World::ParallelFor{});
     if (observer_) observer_(snap);
     desc_ = render::frameFromSnapshot(snap, rq.shading);
     out.sceneMs = msSince(t2);

@@ -18,9 +18,9 @@ namespace {
 // (assumed relative costs; see governor.h).
 constexpr double kTierThresholdPx[kGovernorTiers] = {0.5, 1.0, 2.0, 4.0};
 constexpr double kTierPixelWeight[kGovernorTiers] = {1.0, 0.85, 0.65, 0.55};
-constexpr render::ShadingMode kTierModes[kGovernorTiers] = {
-    render::ShadingMode::LightTexSplit, render::ShadingMode::LightTex, render::ShadingMode::Gouraud,
-    render::ShadingMode::Flat};
+constexpr render::ShadingMode kTierModes[kGovernorTiers] = {render::ShadingMode::LightTexSplit,
+                                                            render::ShadingMode::LightTex, render::ShadingMode::Gouraud,
+                                                            render::ShadingMode::Flat};
 // An aircraft covers about a quarter of its bounding circle on screen.
 constexpr double kCoverage = 0.25;
 
@@ -53,15 +53,14 @@ double OnlineLine::intercept() const {
     return std::max(0.0, (sy_ - slope() * sx_) / sw_);
 }
 
-Governor::Governor(const GovernorOptions& options)
-    : options_(options), perTier_(kGovernorTiers, 0) {}
+Governor::Governor(const GovernorOptions& options) : options_(options), perTier_(kGovernorTiers, 0) {}
 Governor::~Governor() = default;
 
 std::string Governor::tierName(int tier) {
     const int t = std::clamp(tier, 0, kGovernorTiers - 1);
     char buf[64];
-    std::snprintf(buf, sizeof buf, "%s, LOD <= %.1f px",
-                  std::string(render::toString(kTierModes[t])).c_str(), kTierThresholdPx[t]);
+    std::snprintf(buf, sizeof buf, "%s, LOD <= %.1f px", std::string(render::toString(kTierModes[t])).c_str(),
+                  kTierThresholdPx[t]);
     return buf;
 }
 
@@ -73,8 +72,7 @@ std::unique_ptr<Governor::MeshInfo> Governor::buildMeshInfo(const scene::Triangl
     auto info = std::make_unique<MeshInfo>();
     info->chain = scene::buildLodChain(mesh);
     info->errors = info->chain.errors();
-    for (const glm::vec3& p : mesh.positions)
-        info->radius = std::max(info->radius, double(glm::length(p)));
+    for (const glm::vec3& p : mesh.positions) info->radius = std::max(info->radius, double(glm::length(p)));
     return info;
 }
 
@@ -95,8 +93,7 @@ const Governor::MeshInfo& Governor::meshInfo(const scene::TriangleMesh* mesh) {
 
 void Governor::prepare(const render::FrameDesc& frame) {
     for (const auto& item : frame.items) {
-        if (item.id != render::kGroundObjectId && item.mesh != nullptr && item.mesh->id != 0)
-            meshInfo(item.mesh);
+        if (item.id != render::kGroundObjectId && item.mesh != nullptr && item.mesh->id != 0) meshInfo(item.mesh);
     }
 }
 
@@ -121,9 +118,7 @@ void Governor::apply(render::FrameDesc& frame, std::int64_t frameIndex, double w
     frameOnly_.clear();
     ++applies_;
     if (meshes_.size() > kLodChainsKept && applies_ % kEvictAfterApplies == 0) {
-        std::erase_if(meshes_, [this](const auto& e) {
-            return applies_ - e.second->lastUsed > kEvictAfterApplies;
-        });
+        std::erase_if(meshes_, [this](const auto& e) { return applies_ - e.second->lastUsed > kEvictAfterApplies; });
     }
 
     std::vector<Candidate> cands;
@@ -140,16 +135,15 @@ void Governor::apply(render::FrameDesc& frame, std::int64_t frameIndex, double w
         const double r = c.info->radius * scale;
         const glm::dvec3 v = glm::dmat3(frame.camera.viewFromRender) * centre;
         // Sphere against the frustum's planes through the eye and the near plane.
-        const double cy = std::cos(halfY), sy = std::sin(halfY), cx = std::cos(halfX),
-                     sx = std::sin(halfX);
+        const double cy = std::cos(halfY), sy = std::sin(halfY), cx = std::cos(halfX), sx = std::sin(halfX);
         c.inView = -v.z + r >= nearM && v.y * cy + v.z * sy <= r && -v.y * cy + v.z * sy <= r &&
                    v.x * cx + v.z * sx <= r && -v.x * cx + v.z * sx <= r;
         const double d = std::max(glm::length(centre) - r, nearM);
         c.px = r / d * (0.5 * options_.viewportHeight) / tanHalfY;
         c.estPixels = std::min(kCoverage * std::numbers::pi * c.px * c.px, viewportPx);
         for (int t = 0; t < kGovernorTiers; ++t) {
-            c.lod[t] = scene::selectLod(c.info->errors, c.state->lod, d, fovYDeg,
-                                        options_.viewportHeight, kTierThresholdPx[t]);
+            c.lod[t] = scene::selectLod(c.info->errors, c.state->lod, d, fovYDeg, options_.viewportHeight,
+                                        kTierThresholdPx[t]);
         }
         cands.push_back(c);
     }
@@ -190,17 +184,14 @@ void Governor::apply(render::FrameDesc& frame, std::int64_t frameIndex, double w
         c.state->lastDir = to > from ? 1 : -1;
         c.state->changedAt = frameIndex;
         predictedMs_ = predict();
-        events.push_back(
-            {frameIndex, wallUs, frame.items[c.item].id, from, to, c.px, predictedMs_, reason});
+        events.push_back({frameIndex, wallUs, frame.items[c.item].id, from, to, c.px, predictedMs_, reason});
     };
-    const double high = options_.highWater * options_.budgetMs,
-                 low = options_.lowWater * options_.budgetMs;
+    const double high = options_.highWater * options_.budgetMs, low = options_.lowWater * options_.budgetMs;
     if (predictedMs_ > high) {
         for (std::size_t k : order) {
             if (predictedMs_ <= high) break;
             Candidate& c = cands[k];
-            if (c.state->tier < kGovernorTiers - 1 && allowed(c, 1))
-                change(c, c.state->tier + 1, "over budget");
+            if (c.state->tier < kGovernorTiers - 1 && allowed(c, 1)) change(c, c.state->tier + 1, "over budget");
         }
     } else if (predictedMs_ < low) {
         for (auto it = order.rbegin(); it != order.rend(); ++it) {
@@ -208,10 +199,8 @@ void Governor::apply(render::FrameDesc& frame, std::int64_t frameIndex, double w
             if (c.state->tier == 0 || !allowed(c, -1)) continue;
             const int to = c.state->tier - 1;
             const double dTri = triangles(c, to) - triangles(c, c.state->tier);
-            const double dPix =
-                (kTierPixelWeight[to] - kTierPixelWeight[c.state->tier]) * c.estPixels;
-            const double after =
-                otherMs_ + geometry_.predict(sumTri + dTri) + pixels_.predict(sumPix + dPix);
+            const double dPix = (kTierPixelWeight[to] - kTierPixelWeight[c.state->tier]) * c.estPixels;
+            const double after = otherMs_ + geometry_.predict(sumTri + dTri) + pixels_.predict(sumPix + dPix);
             if (after <= low) change(c, to, "under budget");
         }
     }

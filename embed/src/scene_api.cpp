@@ -33,8 +33,7 @@ void requireFinite(double v, const std::string& what) {
 void requireRange(double v, double lo, double hi, const std::string& what) {
     requireFinite(v, what);
     if (v < lo || v > hi)
-        throw Error(what + " = " + fmt(v) + ": expected a value in [" + fmt(lo) + ", " + fmt(hi) +
-                    "]");
+        throw Error(what + " = " + fmt(v) + ": expected a value in [" + fmt(lo) + ", " + fmt(hi) + "]");
 }
 
 sim::Geodetic checkedGeodetic(const GeodeticPosition& p, const std::string& what) {
@@ -49,8 +48,7 @@ glm::dquat ecefFromBodyOf(const sim::Geodetic& at, const NedAttitude& a, const s
     requireFinite(a.rollRad, what + ".rollRad");
     requireFinite(a.pitchRad, what + ".pitchRad");
     requireFinite(a.yawRad, what + ".yawRad");
-    const sim::HeadingPitchRoll hpr{a.yawRad * kDegPerRad, a.pitchRad * kDegPerRad,
-                                    a.rollRad * kDegPerRad};
+    const sim::HeadingPitchRoll hpr{a.yawRad * kDegPerRad, a.pitchRad * kDegPerRad, a.rollRad * kDegPerRad};
     return sim::ecefFromBodyQuat(at, hpr);
 }
 
@@ -60,13 +58,12 @@ glm::dquat checkedQuaternion(const Quaternion& q, const std::string& what) {
     requireFinite(q.y, what + ".y");
     requireFinite(q.z, what + ".z");
     const double n = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
-    if (!(n > 1e-9))
-        throw Error(what + " has length " + fmt(n) + ": expected a non-zero quaternion");
+    if (!(n > 1e-9)) throw Error(what + " has length " + fmt(n) + ": expected a non-zero quaternion");
     return glm::dquat(q.w / n, q.x / n, q.y / n, q.z / n);
 }
 
-scene::BodyPose bodyPose(const scene::SceneFrame& frame, const glm::dvec3& ecefM,
-                         const sim::Geodetic& at, const glm::dquat& ecefFromBody) {
+scene::BodyPose bodyPose(const scene::SceneFrame& frame, const glm::dvec3& ecefM, const sim::Geodetic& at,
+                         const glm::dquat& ecefFromBody) {
     scene::BodyPose p;
     p.ecefM = ecefM;
     p.geodetic = at;
@@ -74,15 +71,12 @@ scene::BodyPose bodyPose(const scene::SceneFrame& frame, const glm::dvec3& ecefM
     return p;
 }
 
-scene::BodyPose bodyPose(const scene::SceneFrame& frame, const GeodeticPose& pose,
-                         const std::string& what) {
+scene::BodyPose bodyPose(const scene::SceneFrame& frame, const GeodeticPose& pose, const std::string& what) {
     const sim::Geodetic at = checkedGeodetic(pose.position, what + ".position");
-    return bodyPose(frame, sim::ecefFromGeodetic(at), at,
-                    ecefFromBodyOf(at, pose.attitude, what + ".attitude"));
+    return bodyPose(frame, sim::ecefFromGeodetic(at), at, ecefFromBodyOf(at, pose.attitude, what + ".attitude"));
 }
 
-scene::BodyPose bodyPose(const scene::SceneFrame& frame, const EcefPose& pose,
-                         const std::string& what) {
+scene::BodyPose bodyPose(const scene::SceneFrame& frame, const EcefPose& pose, const std::string& what) {
     requireRange(pose.xM, -1e9, 1e9, what + ".xM");
     requireRange(pose.yM, -1e9, 1e9, what + ".yM");
     requireRange(pose.zM, -1e9, 1e9, what + ".zM");
@@ -118,9 +112,8 @@ scene::TriangleMesh checkedMesh(const Mesh& m, const std::string& what) {
         throw Error(what + ": indices has " + std::to_string(m.indices.size()) +
                     " entries: expected a non-zero multiple of 3 (one triangle per 3)");
     if (!m.normals.empty() && m.normals.size() != m.positions.size())
-        throw Error(what + ": normals has " + std::to_string(m.normals.size()) +
-                    " floats: expected none or " + std::to_string(m.positions.size()) +
-                    " (one per position)");
+        throw Error(what + ": normals has " + std::to_string(m.normals.size()) + " floats: expected none or " +
+                    std::to_string(m.positions.size()) + " (one per position)");
     const std::size_t vertices = m.positions.size() / 3;
     scene::TriangleMesh mesh;
     mesh.name = what;
@@ -139,9 +132,8 @@ scene::TriangleMesh checkedMesh(const Mesh& m, const std::string& what) {
     }
     for (std::size_t i = 0; i < m.indices.size(); ++i) {
         if (m.indices[i] >= vertices)
-            throw Error(what + ": index " + std::to_string(i) + " is " +
-                        std::to_string(m.indices[i]) + ": expected less than the vertex count " +
-                        std::to_string(vertices));
+            throw Error(what + ": index " + std::to_string(i) + " is " + std::to_string(m.indices[i]) +
+                        ": expected less than the vertex count " + std::to_string(vertices));
     }
     mesh.indices = m.indices;
     // Without normals, the same welded, crease-split normals as a mesh file gets.
@@ -168,13 +160,11 @@ void Scene::Impl::checkId(ObjectId id) const {
 void Scene::Impl::checkNewObject(const std::string& name, double scale) const {
     if (name.empty()) throw Error("addObject: expected a non-empty name");
     for (const std::string& n : world.names()) {
-        if (n == name)
-            throw Error("addObject \"" + name + "\": the scene already has an object of that name");
+        if (n == name) throw Error("addObject \"" + name + "\": the scene already has an object of that name");
     }
     requireFinite(scale, "addObject \"" + name + "\": scale");
     if (!(scale > 0.0) || scale > 1e6)
-        throw Error("addObject \"" + name + "\": scale = " + fmt(scale) +
-                    ": expected a value in (0, 1e6]");
+        throw Error("addObject \"" + name + "\": scale = " + fmt(scale) + ": expected a value in (0, 1e6]");
 }
 
 // --- Scene ---------------------------------------------------------------------------
@@ -203,26 +193,22 @@ Scene::Scene(const SceneSettings& st) {
     });
 }
 
-Scene Scene::fromFile(const std::filesystem::path& tomlFile,
-                      const std::vector<std::string>& overrides) {
-    return translateErrors(
-        [&] { return Scene(std::make_unique<Impl>(scene::loadSceneFile(tomlFile, overrides))); });
+Scene Scene::fromFile(const std::filesystem::path& tomlFile, const std::vector<std::string>& overrides) {
+    return translateErrors([&] { return Scene(std::make_unique<Impl>(scene::loadSceneFile(tomlFile, overrides))); });
 }
 
-Scene Scene::fromToml(std::string_view text, const std::string& name,
-                      const std::filesystem::path& baseDir,
+Scene Scene::fromToml(std::string_view text, const std::string& name, const std::filesystem::path& baseDir,
                       const std::vector<std::string>& overrides) {
-    return translateErrors([&] {
-        return Scene(std::make_unique<Impl>(scene::parseSceneText(text, name, baseDir, overrides)));
-    });
+    return translateErrors(
+        [&] { return Scene(std::make_unique<Impl>(scene::parseSceneText(text, name, baseDir, overrides))); });
 }
 
 Scene::~Scene() = default;
 Scene::Scene(Scene&&) noexcept = default;
 Scene& Scene::operator=(Scene&&) noexcept = default;
 
-ObjectId Scene::addObject(const std::string& name, const std::filesystem::path& meshFile,
-                          const Material& material, double scale) {
+ObjectId Scene::addObject(const std::string& name, const std::filesystem::path& meshFile, const Material& material,
+                          double scale) {
     return translateErrors([&] {
         impl_->checkNewObject(name, scale);
         const scene::Material m = checkedMaterial(material, "addObject \"" + name + "\": material");
@@ -230,13 +216,11 @@ ObjectId Scene::addObject(const std::string& name, const std::filesystem::path& 
     });
 }
 
-ObjectId Scene::addObject(const std::string& name, const Mesh& mesh, const Material& material,
-                          double scale) {
+ObjectId Scene::addObject(const std::string& name, const Mesh& mesh, const Material& material, double scale) {
     return translateErrors([&] {
         impl_->checkNewObject(name, scale);
         const scene::Material m = checkedMaterial(material, "addObject \"" + name + "\": material");
-        return impl_->world.addObject(name, checkedMesh(mesh, "addObject \"" + name + "\": mesh"), m,
-                                      scale);
+        return impl_->world.addObject(name, checkedMesh(mesh, "addObject \"" + name + "\": mesh"), m, scale);
     });
 }
 
@@ -291,12 +275,10 @@ void Scene::setVisible(ObjectId id, bool visible) {
 }
 
 namespace {
-scene::CameraPose cameraPose(const scene::SceneFrame& frame, const scene::BodyPose& body,
-                             double verticalFovDeg) {
+scene::CameraPose cameraPose(const scene::SceneFrame& frame, const scene::BodyPose& body, double verticalFovDeg) {
     requireFinite(verticalFovDeg, "setCamera: verticalFovDeg");
     if (!(verticalFovDeg > 1.0 && verticalFovDeg < 170.0))
-        throw Error("setCamera: verticalFovDeg = " + fmt(verticalFovDeg) +
-                    ": expected a value in (1, 170)");
+        throw Error("setCamera: verticalFovDeg = " + fmt(verticalFovDeg) + ": expected a value in (1, 170)");
     // A cockpit camera with no offset is exactly "looking along body x, roof up".
     scene::CameraPose c = scene::cockpitCamera(frame, body, glm::dvec3(0.0));
     c.verticalFovRad = verticalFovDeg / kDegPerRad;
@@ -308,8 +290,8 @@ scene::CameraPose cameraPose(const scene::SceneFrame& frame, const scene::BodyPo
 template <class Pose>
 void Scene::Impl::setCamera(const Pose& pose, double verticalFovDeg) {
     const scene::SceneFrame& frame = world.frame();
-    world.setFixedCamera(translateErrors(
-        [&] { return cameraPose(frame, bodyPose(frame, pose, "setCamera"), verticalFovDeg); }));
+    world.setFixedCamera(
+        translateErrors([&] { return cameraPose(frame, bodyPose(frame, pose, "setCamera"), verticalFovDeg); }));
 }
 
 void Scene::setCamera(const GeodeticPose& pose, double verticalFovDeg) {

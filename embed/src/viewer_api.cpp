@@ -24,35 +24,27 @@ double msSince(Clock::time_point t) {
 
 render::ShadingMode modeOf(Shading s) {
     switch (s) {
-        case Shading::Flat:
-            return render::ShadingMode::Flat;
-        case Shading::Gouraud:
-            return render::ShadingMode::Gouraud;
-        case Shading::Phong:
-            return render::ShadingMode::Phong;
-        case Shading::LightTex:
-            return render::ShadingMode::LightTex;
-        case Shading::LightTexSplit:
-            return render::ShadingMode::LightTexSplit;
+        case Shading::Flat: return render::ShadingMode::Flat;
+        case Shading::Gouraud: return render::ShadingMode::Gouraud;
+        case Shading::Phong: return render::ShadingMode::Phong;
+        case Shading::LightTex: return render::ShadingMode::LightTex;
+        case Shading::LightTexSplit: return render::ShadingMode::LightTexSplit;
     }
-    throw Error("ViewerOptions.shading = " + std::to_string(static_cast<int>(s)) +
-                ": expected a Shading value");
+    throw Error("ViewerOptions.shading = " + std::to_string(static_cast<int>(s)) + ": expected a Shading value");
 }
 
 ViewerOptions checkedOptions(const ViewerOptions& o) {
     const auto side = [](int v, const char* what) {
         if (v < 1 || v > scene::kMaxOutputPx)
-            throw Error(std::string("ViewerOptions.") + what + " = " + std::to_string(v) +
-                        ": expected [1, " + std::to_string(scene::kMaxOutputPx) + "] pixels");
+            throw Error(std::string("ViewerOptions.") + what + " = " + std::to_string(v) + ": expected [1, " +
+                        std::to_string(scene::kMaxOutputPx) + "] pixels");
     };
     side(o.width, "width");
     side(o.height, "height");
     if (o.threads < 0 || o.threads > 1024)
-        throw Error("ViewerOptions.threads = " + std::to_string(o.threads) +
-                    ": expected 0 (all cores) to 1024");
+        throw Error("ViewerOptions.threads = " + std::to_string(o.threads) + ": expected 0 (all cores) to 1024");
     if (!(o.budgetMs > 0.0 && o.budgetMs <= 10000.0))
-        throw Error("ViewerOptions.budgetMs = " + std::to_string(o.budgetMs) +
-                    ": expected a value in (0, 10000]");
+        throw Error("ViewerOptions.budgetMs = " + std::to_string(o.budgetMs) + ": expected a value in (0, 10000]");
     (void)modeOf(o.shading);
     return o;
 }
@@ -88,9 +80,8 @@ void Viewer::Impl::frame(Scene& scene) {
     rq.width = options.width;
     rq.height = options.height;
     rq.shading.mode = modeOf(options.shading);
-    const embed::FrameOutcome& out = translateErrors([&]() -> const embed::FrameOutcome& {
-        return loop.frame(si.world, rq);
-    });
+    const embed::FrameOutcome& out = translateErrors(
+        [&]() -> const embed::FrameOutcome& { return loop.frame(si.world, rq); });
     FrameStats s;
     s.frame = frameIndex;
     s.simMs = out.poseMs + out.simMs;
@@ -129,8 +120,7 @@ const FrameStats& Viewer::render(Scene& scene) {
     return impl_->stats;
 }
 
-const FrameStats& Viewer::render(Scene& scene, std::span<std::uint8_t> rgba,
-                                 std::size_t strideBytes) {
+const FrameStats& Viewer::render(Scene& scene, std::span<std::uint8_t> rgba, std::size_t strideBytes) {
     const std::size_t w = static_cast<std::size_t>(impl_->options.width);
     const std::size_t h = static_cast<std::size_t>(impl_->options.height);
     const std::size_t rowBytes = 4 * w;
@@ -139,15 +129,13 @@ const FrameStats& Viewer::render(Scene& scene, std::span<std::uint8_t> rgba,
                     ": expected at least 4 * width = " + std::to_string(rowBytes));
     const std::size_t need = (h - 1) * strideBytes + rowBytes;
     if (rgba.size() < need)
-        throw Error("render: the buffer has " + std::to_string(rgba.size()) +
-                    " bytes: expected at least " + std::to_string(need) + " for " +
-                    std::to_string(w) + "x" + std::to_string(h) + " at stride " +
+        throw Error("render: the buffer has " + std::to_string(rgba.size()) + " bytes: expected at least " +
+                    std::to_string(need) + " for " + std::to_string(w) + "x" + std::to_string(h) + " at stride " +
                     std::to_string(strideBytes));
     impl_->frame(scene);
     const auto tc = Clock::now();
     const std::span<const std::uint8_t> src = framebuffer();
-    for (std::size_t y = 0; y < h; ++y)
-        std::memcpy(rgba.data() + y * strideBytes, src.data() + y * rowBytes, rowBytes);
+    for (std::size_t y = 0; y < h; ++y) std::memcpy(rgba.data() + y * strideBytes, src.data() + y * rowBytes, rowBytes);
     impl_->stats.copyMs = msSince(tc);
     impl_->stats.totalMs += impl_->stats.copyMs;
     return impl_->stats;

@@ -39,8 +39,7 @@ int main(int argc, char** argv) {
             "%s: %llu triangles binned, %llu pixels shaded, %.2f ms (tiles %.2f ms); sun %.1f deg "
             "up\n",
             out.string().c_str(), static_cast<unsigned long long>(s.trianglesBinned),
-            static_cast<unsigned long long>(s.pixelsShaded), s.totalMs, s.tilesMs,
-            scene.sunElevationDeg());
+            static_cast<unsigned long long>(s.pixelsShaded), s.totalMs, s.tilesMs, scene.sunElevationDeg());
         return 0;
     } catch (const skylit::Error& e) {
         std::fprintf(stderr, "embed_example: %s\n", e.what());

@@ -79,7 +79,7 @@ namespace skylit {
 /// Bad input to the API. what() says what was given and what was expected, naming the file
 /// and line for scene files.
 class SKYLIT_API Error : public std::runtime_error {
-  public:
+public:
     using std::runtime_error::runtime_error;
 };
 
@@ -142,8 +142,8 @@ struct Material {
 /// gives metres) and body axes (x forward, y right, z down); triangles wind
 /// counter-clockwise seen from outside (back faces are culled).
 struct Mesh {
-    std::vector<float> positions;  ///< x, y, z per vertex
-    std::vector<float> normals;    ///< x, y, z per vertex; empty: computed (creases at 35 deg)
+    std::vector<float> positions;        ///< x, y, z per vertex
+    std::vector<float> normals;          ///< x, y, z per vertex; empty: computed (creases at 35 deg)
     std::vector<std::uint32_t> indices;  ///< three vertex indices per triangle
 };
 
@@ -165,8 +165,8 @@ struct SceneSettings {
 
 /// What a Viewer draws: size, threads, shading, and the frame-budget governor.
 struct ViewerOptions {
-    int width = 1280, height = 720;  ///< pixels, [1, 8192] each
-    int threads = 0;                 ///< render workers, [0, 1024]; 0: one per hardware thread
+    int width = 1280, height = 720;            ///< pixels, [1, 8192] each
+    int threads = 0;                           ///< render workers, [0, 1024]; 0: one per hardware thread
     Shading shading = Shading::LightTexSplit;  ///< every object's mode (the governor may lower it)
     /// The governor (docs/run.md) picks each object's shading and level of detail to keep
     /// the predicted frame time under budgetMs, from measured times; its frames therefore
@@ -202,17 +202,16 @@ struct FrameStats {
     double totalMs = 0.0;   ///< sim + scene + governor + render + copy
     std::uint64_t objectsDrawn = 0, objectsCulled = 0;
     std::uint64_t trianglesIn = 0, trianglesBinned = 0, pixelsShaded = 0;
-    double predictedMs = 0.0;  ///< the governor's prediction of renderMs and the rest (0 when off)
-    std::vector<std::uint32_t>
-        objectsPerTier;  ///< objects (not the ground) at each tier; all at 0 when off
-    std::vector<GovernorDecision> decisions;  ///< this frame's, empty when off
+    double predictedMs = 0.0;                   ///< the governor's prediction of renderMs and the rest (0 when off)
+    std::vector<std::uint32_t> objectsPerTier;  ///< objects (not the ground) at each tier; all at 0 when off
+    std::vector<GovernorDecision> decisions;    ///< this frame's, empty when off
 };
 
 class Viewer;
 
 /// What exists and where: objects, time, camera. Movable, not copyable.
 class SKYLIT_API Scene {
-  public:
+public:
     /// An empty scene built in code; add objects with addObject. Throws Error for settings
     /// out of range.
     explicit Scene(const SceneSettings& settings = {});
@@ -220,11 +219,9 @@ class SKYLIT_API Scene {
     /// applied first (as `skylit run --set`). Objects keep the motion the file gives them
     /// until setPose is called for them; the camera is the file's until setCamera. Throws
     /// Error naming file:line:col for a missing or bad file, model or recording.
-    static Scene fromFile(const std::filesystem::path& tomlFile,
-                          const std::vector<std::string>& overrides = {});
+    static Scene fromFile(const std::filesystem::path& tomlFile, const std::vector<std::string>& overrides = {});
     /// The same from text: `name` is used in messages, `baseDir` resolves relative paths.
-    static Scene fromToml(std::string_view text, const std::string& name,
-                          const std::filesystem::path& baseDir,
+    static Scene fromToml(std::string_view text, const std::string& name, const std::filesystem::path& baseDir,
                           const std::vector<std::string>& overrides = {});
     ~Scene();
     Scene(Scene&&) noexcept;
@@ -234,12 +231,11 @@ class SKYLIT_API Scene {
     /// models (skylit_MODELS_DIR in CMake). `scale`: model units to metres, (0, 1e6]. The
     /// object is hidden until its first setPose. Throws Error for a missing or bad file, a
     /// name already used, or an out-of-range material or scale.
-    ObjectId addObject(const std::string& name, const std::filesystem::path& meshFile,
-                       const Material& material = {}, double scale = 1.0);
+    ObjectId addObject(const std::string& name, const std::filesystem::path& meshFile, const Material& material = {},
+                       double scale = 1.0);
     /// Adds an object with a mesh given in code (copied). Throws Error for an empty mesh,
     /// an index out of range, a count not a multiple of 3, or a non-finite coordinate.
-    ObjectId addObject(const std::string& name, const Mesh& mesh, const Material& material = {},
-                       double scale = 1.0);
+    ObjectId addObject(const std::string& name, const Mesh& mesh, const Material& material = {}, double scale = 1.0);
 
     std::size_t objectCount() const;
     /// The object's id; throws Error when there is none of that name (scene-file copies
@@ -285,7 +281,7 @@ class SKYLIT_API Scene {
     double sunAzimuthDeg() const;
     double sunElevationDeg() const;
 
-  private:
+private:
     friend class Viewer;
     struct Impl;
     explicit Scene(std::unique_ptr<Impl> impl);
@@ -295,7 +291,7 @@ class SKYLIT_API Scene {
 /// Draws Scenes. Holds the framebuffer, the worker threads and the light textures (built
 /// on the first frame, a few tens of ms). Movable, not copyable.
 class SKYLIT_API Viewer {
-  public:
+public:
     /// Throws Error for a size outside [1, 8192] or a budget outside (0, 10000] ms.
     explicit Viewer(const ViewerOptions& options = {});
     ~Viewer();
@@ -321,7 +317,7 @@ class SKYLIT_API Viewer {
     /// down to "flat, LOD <= 4.0 px".
     static std::string tierName(int tier);
 
-  private:
+private:
     struct Impl;
     static Scene::Impl& sceneImpl(Scene& scene);  // Viewer is Scene's friend; Impl is not
     std::unique_ptr<Impl> impl_;
@@ -329,7 +325,7 @@ class SKYLIT_API Viewer {
 
 /// Writes an RGBA8 image (layout as Viewer::render's buffer) to a PNG file. Throws Error
 /// naming the path if it cannot be written.
-SKYLIT_API void writePng(const std::filesystem::path& path, int width, int height,
-              std::span<const std::uint8_t> rgba, std::size_t strideBytes);
+SKYLIT_API void writePng(const std::filesystem::path& path, int width, int height, std::span<const std::uint8_t> rgba,
+                         std::size_t strideBytes);
 
 }  // namespace skylit

@@ -22,8 +22,12 @@ glm::mat<3, 3, T> duffFrame(const glm::vec<3, T>& n) {
 }
 }  // namespace
 
-glm::mat3 frameFromDirection(const glm::vec3& dir) { return duffFrame(dir); }
-glm::dmat3 frameFromDirection(const glm::dvec3& dir) { return duffFrame(dir); }
+glm::mat3 frameFromDirection(const glm::vec3& dir) {
+    return duffFrame(dir);
+}
+glm::dmat3 frameFromDirection(const glm::dvec3& dir) {
+    return duffFrame(dir);
+}
 
 glm::dmat3 paperFormula1(const glm::dvec3& h) {
     // sin(phi) = x/sqrt(x^2+z^2), cos(phi) = z/sqrt(x^2+z^2),

@@ -18,21 +18,31 @@ std::string_view toString(TextureLayout l) {
     }
     return "?";
 }
-std::string_view toString(TextureFormat f) { return f == TextureFormat::U8 ? "u8" : "f32"; }
+std::string_view toString(TextureFormat f) {
+    return f == TextureFormat::U8 ? "u8" : "f32";
+}
 bool parseTextureLayout(std::string_view s, TextureLayout& out) {
     for (auto l : {TextureLayout::Full, TextureLayout::Quadrant, TextureLayout::Radial}) {
-        if (s == toString(l)) { out = l; return true; }
+        if (s == toString(l)) {
+            out = l;
+            return true;
+        }
     }
     return false;
 }
 bool parseTextureFormat(std::string_view s, TextureFormat& out) {
-    if (s == "u8") { out = TextureFormat::U8; return true; }
-    if (s == "f32") { out = TextureFormat::F32; return true; }
+    if (s == "u8") {
+        out = TextureFormat::U8;
+        return true;
+    }
+    if (s == "f32") {
+        out = TextureFormat::F32;
+        return true;
+    }
     return false;
 }
 
-LightTexture::LightTexture(float shininess, const LightTextureDesc& desc)
-    : shininess_(shininess), desc_(desc) {
+LightTexture::LightTexture(float shininess, const LightTextureDesc& desc) : shininess_(shininess), desc_(desc) {
     if (desc.size < 2) throw InputError("light texture size " + std::to_string(desc.size) + ": expected >= 2");
     if (!(shininess > 0.0f)) {
         char value[32];
@@ -95,8 +105,7 @@ LightTexture::LightTexture(float shininess, const LightTextureDesc& desc)
 }
 
 std::size_t LightTexture::bytes() const {
-    return diffF_.size() * sizeof(float) + specF_.size() * sizeof(float) + diffU8_.size() +
-           specU8_.size();
+    return diffF_.size() * sizeof(float) + specF_.size() * sizeof(float) + diffU8_.size() + specU8_.size();
 }
 
 int LightTexture::indexOf(float x, float y) const {

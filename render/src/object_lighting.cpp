@@ -34,7 +34,8 @@ BoundingSphere boundingSphere(const scene::TriangleMesh& m) {
 
 ObjectLighting objectLighting(const FrameDesc& frame, const DrawItem& item, const glm::vec3& centreObject) {
     if (frame.lights.size() > static_cast<std::size_t>(kMaxLights)) {
-        throw InputError("the frame has " + std::to_string(frame.lights.size()) + " lights: expected at most " + std::to_string(kMaxLights));
+        throw InputError("the frame has " + std::to_string(frame.lights.size()) + " lights: expected at most " +
+                         std::to_string(kMaxLights));
     }
     const scene::Material& m = item.material;
     ObjectLighting o;

@@ -24,7 +24,11 @@ inline constexpr int kMaxAttrs = 3 + 2 * kMaxLights;
 // Outcode bits against the view frustum (for trivial reject) and the guard band (for the
 // decision to clip).
 enum : std::uint8_t {
-    kOutLeft = 1, kOutRight = 2, kOutBottom = 4, kOutTop = 8, kOutNear = 16,
+    kOutLeft = 1,
+    kOutRight = 2,
+    kOutBottom = 4,
+    kOutTop = 8,
+    kOutNear = 16,
     kOutGuard = 32,  // beyond the guard band in x or y (only meaningful when not kOutNear)
 };
 
@@ -46,8 +50,8 @@ struct ObjectShading {
     ShadingMode mode;
     int lightCount;
     int attrCount;
-    glm::vec3 colour;     // material colour C
-    float ambientTerm;    // ka * ambient level
+    glm::vec3 colour;   // material colour C
+    float ambientTerm;  // ka * ambient level
     float kd, ks, shininess, highlightThreshold;
     glm::vec3 lightColour[kMaxLights];  // colour * intensity
     float specWeight[kMaxLights];       // ks * half-vector fade weight (light-texture modes)

@@ -16,13 +16,14 @@ namespace skylit::render::detail {
 
 #if defined(SKYLIT_HAVE_AVX2_KERNELS)
 namespace avx2 {
-std::uint64_t rasterTriangleKernel(const PostVertex* const v[3], const float* const a[3], const ObjectShading& sh, std::uint32_t flatColour,
-                                   Interp interp, const TileRect& rect, const RasterTarget& rt);
+std::uint64_t rasterTriangleKernel(const PostVertex* const v[3], const float* const a[3], const ObjectShading& sh,
+                                   std::uint32_t flatColour, Interp interp, const TileRect& rect,
+                                   const RasterTarget& rt);
 }
 #endif
 
-using Kernel = std::uint64_t (*)(const PostVertex* const[3], const float* const[3], const ObjectShading&, std::uint32_t, Interp,
-                                 const TileRect&, const RasterTarget&);
+using Kernel = std::uint64_t (*)(const PostVertex* const[3], const float* const[3], const ObjectShading&, std::uint32_t,
+                                 Interp, const TileRect&, const RasterTarget&);
 
 static Kernel chooseKernel() {
     const char* force = std::getenv("SKYLIT_RASTER");
@@ -49,8 +50,8 @@ std::string_view rasterKernelName() {
     return "baseline";
 }
 
-std::uint64_t rasterTriangle(const PostVertex* const v[3], const float* const a[3], const ObjectShading& sh, std::uint32_t flatColour,
-                             Interp interp, const TileRect& rect, const RasterTarget& rt) {
+std::uint64_t rasterTriangle(const PostVertex* const v[3], const float* const a[3], const ObjectShading& sh,
+                             std::uint32_t flatColour, Interp interp, const TileRect& rect, const RasterTarget& rt) {
     return activeKernel()(v, a, sh, flatColour, interp, rect, rt);
 }
 

@@ -20,15 +20,15 @@ struct TileRect {
 };
 
 struct RasterTarget {
-    int width;                   // the stride of colour and the debug planes
+    int width;  // the stride of colour and the debug planes
     std::uint32_t* colour;
     // Depth of pixel (x, y) is depth[(y - depthY0) * depthStride + (x - depthX0)]: the
     // frame's depth plane (origin 0, stride width) or a tile's own buffer.
     float* depth;
     int depthStride, depthX0, depthY0;
-    std::uint32_t* objectId;     // optional
-    std::uint8_t* coverage;      // optional
-    float* specular;             // optional (phong)
+    std::uint32_t* objectId;  // optional
+    std::uint8_t* coverage;   // optional
+    float* specular;          // optional (phong)
     float nearM;
     bool depthTest;
 };
@@ -39,7 +39,6 @@ std::string_view rasterKernelName();
 // Rasterizes one triangle (any orientation; zero area draws nothing) inside `rect`.
 // Returns the number of pixels that passed the depth test and were shaded.
 std::uint64_t rasterTriangle(const PostVertex* const v[3], const float* const a[3], const ObjectShading& sh,
-                             std::uint32_t flatColour, Interp interp, const TileRect& rect,
-                             const RasterTarget& rt);
+                             std::uint32_t flatColour, Interp interp, const TileRect& rect, const RasterTarget& rt);
 
 }  // namespace skylit::render::detail

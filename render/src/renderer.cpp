@@ -6,9 +6,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <limits>
-#include <cstring>
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <string>
 #include <unordered_map>
 
@@ -106,7 +106,7 @@ struct ClipVertex {
 struct alignas(64) Block {
     std::vector<std::vector<BinnedTri>> bins;  // per tile
     std::vector<PostVertex> verts;
-    std::vector<float> attrs;                  // kMaxAttrs per vertex of verts
+    std::vector<float> attrs;  // kMaxAttrs per vertex of verts
     std::uint64_t binned = 0, clippedTris = 0, backfacing = 0, shaded = 0;
 };
 
@@ -153,13 +153,13 @@ struct Renderer::Impl {
     std::unordered_map<std::uint64_t, BoundingSphere> bounds;
 
     std::vector<ObjectFrame> objects;
-    std::vector<Scratch> scratch;          // per pool thread
+    std::vector<Scratch> scratch;  // per pool thread
     std::vector<Block> blocks;
     std::vector<std::uint64_t> pixelsPerTile;
-    std::vector<int> rowSplit;             // each thread's share of the tile rows (pool boundaries)
-    std::vector<double> rowCost;           // predicted cost per tile row
-    std::vector<double> rowNs;             // measured time per tile row, last frame
-    int rowNsWidth = 0, rowNsHeight = 0;   // the target size rowNs was measured at
+    std::vector<int> rowSplit;            // each thread's share of the tile rows (pool boundaries)
+    std::vector<double> rowCost;          // predicted cost per tile row
+    std::vector<double> rowNs;            // measured time per tile row, last frame
+    int rowNsWidth = 0, rowNsHeight = 0;  // the target size rowNs was measured at
 
     // Frame constants.
     int width = 0, height = 0, tilesX = 0, tilesY = 0;
@@ -211,13 +211,21 @@ struct Renderer::Impl {
 
 Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(options)) {}
 Renderer::~Renderer() = default;
-const RenderOptions& Renderer::options() const { return impl_->options; }
-int Renderer::threadCount() const { return impl_->pool->size(); }
+const RenderOptions& Renderer::options() const {
+    return impl_->options;
+}
+int Renderer::threadCount() const {
+    return impl_->pool->size();
+}
 void Renderer::parallelFor(int count, const std::function<void(int)>& fn) {
     impl_->pool->parallelFor(count, [&fn](int i, int) { fn(i); });
 }
-LightTextureBank& Renderer::textures() { return impl_->bank; }
-const FrameStats& Renderer::lastStats() const { return impl_->stats; }
+LightTextureBank& Renderer::textures() {
+    return impl_->bank;
+}
+const FrameStats& Renderer::lastStats() const {
+    return impl_->stats;
+}
 
 namespace {
 // Interpolated floats per vertex for a mode.
@@ -235,8 +243,8 @@ int attributeCount(ShadingMode mode, int lightCount) {
 
 const std::uint32_t* Renderer::Impl::paletteFor(const ObjectShading& sh) {
     const glm::vec3 c = sh.colour, lc = sh.lightColour[0];
-    const PaletteKey key{sh.texture,
-                         {c.r, c.g, c.b, sh.ambientTerm, sh.kd, sh.specWeight[0], sh.highlightThreshold, lc.r, lc.g, lc.b}};
+    const PaletteKey key{
+        sh.texture, {c.r, c.g, c.b, sh.ambientTerm, sh.kd, sh.specWeight[0], sh.highlightThreshold, lc.r, lc.g, lc.b}};
     auto it = palettes.find(key);
     if (it != palettes.end()) return it->second.data();
     if (palettes.size() >= kMaxPalettes) palettes.clear();
@@ -289,9 +297,8 @@ void Renderer::Impl::setupObjects(const FrameDesc& frame) {
     const glm::mat4 clipFromRender = clipFromView(cam.verticalFovRad, nearM, aspect) * glm::mat4(cam.viewFromRender);
     // Frustum side planes in view space through the origin, for sphere culling.
     const float tx = aspect / f, ty = 1.0f / f;  // tan of the half angles
-    const glm::vec3 planeN[4] = {
-        glm::normalize(glm::vec3(1.0f, 0.0f, tx)), glm::normalize(glm::vec3(-1.0f, 0.0f, tx)),
-        glm::normalize(glm::vec3(0.0f, 1.0f, ty)), glm::normalize(glm::vec3(0.0f, -1.0f, ty))};
+    const glm::vec3 planeN[4] = {glm::normalize(glm::vec3(1.0f, 0.0f, tx)), glm::normalize(glm::vec3(-1.0f, 0.0f, tx)),
+                                 glm::normalize(glm::vec3(0.0f, 1.0f, ty)), glm::normalize(glm::vec3(0.0f, -1.0f, ty))};
 
     objects.clear();
     objects.reserve(frame.items.size());
@@ -304,8 +311,7 @@ void Renderer::Impl::setupObjects(const FrameDesc& frame) {
         if (mesh.normals.size() != mesh.positions.size() || mesh.indices.size() % 3 != 0) {
             throw InputError("mesh '" + mesh.name + "' has inconsistent arrays (" +
                              std::to_string(mesh.positions.size()) + " positions, " +
-                             std::to_string(mesh.normals.size()) + " normals, " +
-                             std::to_string(mesh.indices.size()) +
+                             std::to_string(mesh.normals.size()) + " normals, " + std::to_string(mesh.indices.size()) +
                              " indices); expected a normal per position and three indices per triangle");
         }
         ObjectFrame o{};
@@ -424,8 +430,11 @@ void Renderer::Impl::computeAttributes(const ObjectFrame& o, std::uint32_t i, fl
     if (tex) {
         const float m = static_cast<float>(tex->desc().size);
         switch (tex->desc().layout) {
+            // Kept from the formatter: one row per layout.
+            // clang-format off
             case TextureLayout::Full: texScale = 0.5f * m; texOffset = 0.5f * m; break;
             case TextureLayout::Quadrant: texScale = 0.5f * m; texOffset = 0.0f; break;
+            // clang-format on
             case TextureLayout::Radial:
                 texScale = std::sqrt(static_cast<float>(tex->side()));
                 texOffset = 0.0f;
@@ -456,14 +465,22 @@ void Renderer::Impl::computeAttributes(const ObjectFrame& o, std::uint32_t i, fl
             const glm::vec3 pr(o.renderFromObject * p);
             const glm::vec3 n = glm::normalize(o.lighting.normalRenderFromObject * nObj);
             const glm::vec3 c = blinnPhong(n, glm::normalize(-pr), lights, sh.lightCount, mat, 1.0f);
+            // Kept from the formatter: three channels to a line.
+            // clang-format off
             attr[0] = c.r; attr[1] = c.g; attr[2] = c.b;
+            // clang-format on
             break;
         }
         case ShadingMode::Phong: {
             const glm::vec3 pr(o.renderFromObject * p);
             const glm::vec3 n = glm::normalize(o.lighting.normalRenderFromObject * nObj);
+            // Kept from the formatter: three channels to a line.
+            // clang-format off
             attr[0] = n.x; attr[1] = n.y; attr[2] = n.z;
-            attr[3] = pr.x; attr[4] = pr.y; attr[5] = pr.z;
+            // clang-format on
+            attr[3] = pr.x;
+            attr[4] = pr.y;
+            attr[5] = pr.z;
             break;
         }
         case ShadingMode::LightTex:
@@ -482,13 +499,17 @@ void Renderer::Impl::computeAttributes(const ObjectFrame& o, std::uint32_t i, fl
                     d += sh.kd * std::max(glm::dot(n, sh.towardLight[l]), 0.0f) * sh.lightColour[l];
                 }
                 d *= sh.colour;
+                // Kept from the formatter: three channels to a line.
+                // clang-format off
                 attr[0] = d.r; attr[1] = d.g; attr[2] = d.b;
+                // clang-format on
                 a = 3;
             }
             for (int l = 0; l < sh.lightCount; ++l) {
                 glm::vec3 t;
                 if (o.perVertexView) {
-                    t = o.lighting.texFromRender[l] * rotateOnto(n, halfVector(sh.towardLight[l], towardEye).h, sh.halfVector[l]);
+                    t = o.lighting.texFromRender[l] *
+                        rotateOnto(n, halfVector(sh.towardLight[l], towardEye).h, sh.halfVector[l]);
                 } else {
                     t = o.lighting.texFromObject[l] * nObj;
                 }
@@ -498,7 +519,10 @@ void Renderer::Impl::computeAttributes(const ObjectFrame& o, std::uint32_t i, fl
                     // Back side: clamp to the rim, where the texture is dark, so that
                     // interpolation toward a front vertex never crosses bright texels.
                     const float r = std::sqrt(t.x * t.x + t.y * t.y);
+                    // Kept from the formatter: the two cases side by side.
+                    // clang-format off
                     if (r > 0.0f) { t.x /= r; t.y /= r; } else { t.x = 1.0f; t.y = 0.0f; }
+                    // clang-format on
                 }
                 attr[a + 2 * l] = t.x * texScale + texOffset;
                 attr[a + 2 * l + 1] = t.y * texScale + texOffset;
@@ -901,7 +925,8 @@ const FrameStats& Renderer::render(const FrameDesc& frame, int width, int height
         s.rowCost = s.rowNs;
     } else {
         for (const Block& b : s.blocks) {
-            for (std::size_t t = 0; t < nTiles; ++t) s.rowCost[t / static_cast<std::size_t>(s.tilesX)] += static_cast<double>(b.bins[t].size());
+            for (std::size_t t = 0; t < nTiles; ++t)
+                s.rowCost[t / static_cast<std::size_t>(s.tilesX)] += static_cast<double>(b.bins[t].size());
         }
     }
     const int threads = s.pool->size();
@@ -919,12 +944,15 @@ const FrameStats& Renderer::render(const FrameDesc& frame, int width, int height
         }
     }
     s.rowNs.assign(rows, 0.0);
-    s.pool->parallelFor(s.tilesY, [&](int ty, int thread) {
-        const auto tr = Clock::now();
-        Scratch& sc = s.scratch[static_cast<std::size_t>(thread)];
-        for (int tx = 0; tx < s.tilesX; ++tx) s.rasterTile(ty * s.tilesX + tx, target, sc);
-        s.rowNs[static_cast<std::size_t>(ty)] = std::chrono::duration<double, std::nano>(Clock::now() - tr).count();
-    }, s.rowSplit.data());
+    s.pool->parallelFor(
+        s.tilesY,
+        [&](int ty, int thread) {
+            const auto tr = Clock::now();
+            Scratch& sc = s.scratch[static_cast<std::size_t>(thread)];
+            for (int tx = 0; tx < s.tilesX; ++tx) s.rasterTile(ty * s.tilesX + tx, target, sc);
+            s.rowNs[static_cast<std::size_t>(ty)] = std::chrono::duration<double, std::nano>(Clock::now() - tr).count();
+        },
+        s.rowSplit.data());
     s.rowNsWidth = s.width;
     s.rowNsHeight = s.height;
     for (auto p : s.pixelsPerTile) s.stats.pixelsShaded += p;

@@ -19,7 +19,7 @@ namespace skylit::render {
 namespace {
 // About 50-100 microseconds of pause instructions before a worker blocks.
 constexpr int kSpinIterations = 20000;
-}
+}  // namespace
 
 ThreadPool::ThreadPool(int threads) : shares_(static_cast<std::size_t>(std::max(threads, 1))) {
     for (int i = 1; i < threads; ++i) workers_.emplace_back([this, i] { workerLoop(i); });

@@ -44,11 +44,11 @@ private:
     std::mutex mutex_;
     std::condition_variable wake_;
     const std::function<void(int, int)>* job_ = nullptr;  // published by generation_
-    struct alignas(64) Share {  // a line each: the cursors are bumped by different threads
+    struct alignas(64) Share {                            // a line each: the cursors are bumped by different threads
         std::atomic<int> next{0};
         int end = 0;
     };
-    std::vector<Share> shares_;  // per thread
+    std::vector<Share> shares_;   // per thread
     std::atomic<int> active_{0};  // workers inside the current generation's job
     std::atomic<int> sleepers_{0};
     std::atomic<std::uint64_t> generation_{0};

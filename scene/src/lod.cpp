@@ -59,8 +59,7 @@ public:
     explicit SurfaceBvh(const TriangleMesh& m) {
         tris_.reserve(m.triangleCount());
         for (std::size_t t = 0; t < m.triangleCount(); ++t) {
-            tris_.push_back({glm::dvec3(m.positions[m.indices[3 * t]]),
-                             glm::dvec3(m.positions[m.indices[3 * t + 1]]),
+            tris_.push_back({glm::dvec3(m.positions[m.indices[3 * t]]), glm::dvec3(m.positions[m.indices[3 * t + 1]]),
                              glm::dvec3(m.positions[m.indices[3 * t + 2]])});
         }
         SKYLIT_CHECK(!tris_.empty());
@@ -128,9 +127,7 @@ private:
         const glm::dvec3 size = hi - lo;
         const int axis = size.x >= size.y && size.x >= size.z ? 0 : (size.y >= size.z ? 1 : 2);
         const std::size_t mid = begin + (end - begin) / 2;
-        auto centroid = [&](std::uint32_t t) {
-            return tris_[t].a[axis] + tris_[t].b[axis] + tris_[t].c[axis];
-        };
+        auto centroid = [&](std::uint32_t t) { return tris_[t].a[axis] + tris_[t].b[axis] + tris_[t].c[axis]; };
         std::nth_element(order_.begin() + static_cast<std::ptrdiff_t>(begin),
                          order_.begin() + static_cast<std::ptrdiff_t>(mid),
                          order_.begin() + static_cast<std::ptrdiff_t>(end),
@@ -150,8 +147,7 @@ private:
 };
 
 // The mesh's vertices, then `count` points uniform by area over its triangles.
-std::vector<glm::dvec3> surfaceSamples(const TriangleMesh& m, std::size_t count,
-                                       std::uint64_t seed) {
+std::vector<glm::dvec3> surfaceSamples(const TriangleMesh& m, std::size_t count, std::uint64_t seed) {
     std::vector<glm::dvec3> out;
     out.reserve(m.vertexCount() + count);
     for (const auto& p : m.positions) out.emplace_back(p);
@@ -206,8 +202,9 @@ std::vector<double> LodChain::errors() const {
 LodChain buildLodChain(const TriangleMesh& full, const LodOptions& options) {
     if (options.levels < 1 || !(options.keepFraction > 0.0 && options.keepFraction < 1.0) ||
         !(options.creaseAngleDeg >= 0.0 && options.creaseAngleDeg <= 180.0)) {
-        throw InputError("LOD options out of range: expected levels >= 1, keepFraction in (0, 1) "
-                         "and creaseAngleDeg in [0, 180]");
+        throw InputError(
+            "LOD options out of range: expected levels >= 1, keepFraction in (0, 1) "
+            "and creaseAngleDeg in [0, 180]");
     }
     if (full.triangleCount() == 0) throw InputError("LOD of an empty mesh: expected triangles");
 
@@ -219,8 +216,7 @@ LodChain buildLodChain(const TriangleMesh& full, const LodOptions& options) {
 
     MeshImportReport report;
     std::vector<std::uint32_t> sourceVertex;
-    detail::OmMesh mesh =
-        detail::buildOmMesh(detail::weldExactPositions(full), report, sourceVertex);
+    detail::OmMesh mesh = detail::buildOmMesh(detail::weldExactPositions(full), report, sourceVertex);
     mesh.update_face_normals();
 
     using Decimater = OpenMesh::Decimater::DecimaterT<detail::OmMesh>;
@@ -236,13 +232,11 @@ LodChain buildLodChain(const TriangleMesh& full, const LodOptions& options) {
     SKYLIT_CHECK(decimater.initialize());
 
     const SurfaceBvh fullSurface(full);
-    const std::vector<glm::dvec3> fullSamples =
-        surfaceSamples(full, options.errorSamples, options.seed);
+    const std::vector<glm::dvec3> fullSamples = surfaceSamples(full, options.errorSamples, options.seed);
 
     std::size_t faces = mesh.n_faces();
     for (int level = 1; level < options.levels; ++level) {
-        const auto target = static_cast<std::size_t>(
-            std::llround(static_cast<double>(faces) * options.keepFraction));
+        const auto target = static_cast<std::size_t>(std::llround(static_cast<double>(faces) * options.keepFraction));
         if (target < options.minTriangles) break;
         // OpenMesh counts from n_faces(), which still includes the faces the previous
         // level deleted (no garbage collection, so handles stay valid): offset by them.
@@ -273,23 +267,21 @@ LodChain buildLodChain(const TriangleMesh& full, const LodOptions& options) {
     return chain;
 }
 
-double projectedErrorPx(double errorM, double distanceM, double fovYDeg,
-                        double viewportHeightPx) {
+double projectedErrorPx(double errorM, double distanceM, double fovYDeg, double viewportHeightPx) {
     if (!(distanceM > 0.0)) return std::numeric_limits<double>::infinity();
     const double halfFov = 0.5 * fovYDeg * std::numbers::pi / 180.0;
     // Pixels per unit at distance d on the image centre: H / (2 d tan(fov/2)).
     return errorM * viewportHeightPx / (2.0 * distanceM * std::tan(halfFov));
 }
 
-int selectLod(std::span<const double> levelErrorsM, int current, double distanceM,
-              double fovYDeg, double viewportHeightPx, double thresholdPx, double hysteresis) {
+int selectLod(std::span<const double> levelErrorsM, int current, double distanceM, double fovYDeg,
+              double viewportHeightPx, double thresholdPx, double hysteresis) {
     SKYLIT_CHECK(!levelErrorsM.empty());
     SKYLIT_CHECK(thresholdPx > 0.0 && hysteresis >= 0.0 && hysteresis < 1.0);
     const int last = static_cast<int>(levelErrorsM.size()) - 1;
     current = std::clamp(current, 0, last);
     auto shown = [&](int level) {
-        return projectedErrorPx(levelErrorsM[static_cast<std::size_t>(level)], distanceM,
-                                fovYDeg, viewportHeightPx);
+        return projectedErrorPx(levelErrorsM[static_cast<std::size_t>(level)], distanceM, fovYDeg, viewportHeightPx);
     };
     auto coarsestWithin = [&](double limitPx) {
         int best = 0;

@@ -23,8 +23,8 @@ std::uint64_t assignMeshId(TriangleMesh& mesh) {
 
 TriangleMesh makeUvSphere(int stacks, int slices) {
     if (stacks < 2 || slices < 3) {
-        throw InputError("UV sphere needs stacks >= 2 and slices >= 3, got " +
-                         std::to_string(stacks) + "x" + std::to_string(slices));
+        throw InputError("UV sphere needs stacks >= 2 and slices >= 3, got " + std::to_string(stacks) + "x" +
+                         std::to_string(slices));
     }
     TriangleMesh m;
     m.name = "uvsphere-" + std::to_string(stacks) + "x" + std::to_string(slices);

@@ -26,10 +26,10 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
-#include <cstring>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -66,8 +66,7 @@ Format formatOf(const std::filesystem::path& file) {
     if (ext == ".off") return Format::Off;
     if (ext == ".ply") return Format::Ply;
     if (ext == ".stl") return Format::Stl;
-    throw InputError(file.string(), 0, 0,
-                     "unsupported extension '" + ext + "'; " + kExpected);
+    throw InputError(file.string(), 0, 0, "unsupported extension '" + ext + "'; " + kExpected);
 }
 
 // ---- Text pre-scan -------------------------------------------------------------------
@@ -76,8 +75,8 @@ Format formatOf(const std::filesystem::path& file) {
 // their alignment to vertices when a vn record does not parse.
 struct TextScan {
     bool text = false;
-    std::size_t vertexRecords = 0;  // 0 when the format's layout was not followed
-    std::vector<glm::dvec3> objNormals;        // vn records, NaN where unparsable
+    std::size_t vertexRecords = 0;                // 0 when the format's layout was not followed
+    std::vector<glm::dvec3> objNormals;           // vn records, NaN where unparsable
     std::vector<std::int64_t> objNormalOfVertex;  // -1 none, per v record
     bool objNormalsPerCorner = false;
     std::size_t objFaceRecords = 0;
@@ -119,8 +118,8 @@ public:
         if (fd < 0) {
             const int e = errno;
             throw InputError(name, 0, 0,
-                             "cannot make a private copy for the mesh reader in " + tmpl + ": " +
-                                 std::strerror(e) + "; set TMPDIR to a writable folder");
+                             "cannot make a private copy for the mesh reader in " + tmpl + ": " + std::strerror(e) +
+                                 "; set TMPDIR to a writable folder");
         }
         path_ = tmpl;
         std::size_t done = 0;
@@ -132,8 +131,7 @@ public:
                 ::close(fd);
                 ::unlink(path_.c_str());
                 throw InputError(name, 0, 0,
-                                 "cannot write a private copy for the mesh reader: " +
-                                     std::string(std::strerror(e)) +
+                                 "cannot write a private copy for the mesh reader: " + std::string(std::strerror(e)) +
                                      "; set TMPDIR to a writable folder");
             }
             done += static_cast<std::size_t>(n);
@@ -169,8 +167,7 @@ std::vector<Token> tokenize(std::string_view line) {
 
 // A coordinate as a float reader sees it: non-finite after rounding to float (so "1e39"
 // counts as infinite) or unparsable is an error at that line and column.
-double finiteCoordinate(const std::filesystem::path& file, long line, const Token& t,
-                        const char* what) {
+double finiteCoordinate(const std::filesystem::path& file, long line, const Token& t, const char* what) {
     std::string_view s = t.text;
     if (!s.empty() && s.front() == '+') s.remove_prefix(1);
     double v = 0.0;
@@ -239,8 +236,7 @@ void scanObj(const std::filesystem::path& file, std::string_view all, TextScan& 
             if (scan.vertexRecords > limits::kMaxMeshVertices) {
                 throw InputError(file.string(), line, 1,
                                  "more vertices than the " +
-                                     limits::limitMessage("kMaxMeshVertices",
-                                                          limits::kMaxMeshVertices));
+                                     limits::limitMessage("kMaxMeshVertices", limits::kMaxMeshVertices));
             }
             scan.objNormalOfVertex.push_back(-1);
         } else if (tok[0].text == "vn") {
@@ -253,15 +249,12 @@ void scanObj(const std::filesystem::path& file, std::string_view all, TextScan& 
             ++scan.objFaceRecords;
             if (scan.objFaceRecords > limits::kMaxMeshFaces) {
                 throw InputError(file.string(), line, 1,
-                                 "more faces than the " +
-                                     limits::limitMessage("kMaxMeshFaces", limits::kMaxMeshFaces));
+                                 "more faces than the " + limits::limitMessage("kMaxMeshFaces", limits::kMaxMeshFaces));
             }
             if (tok.size() - 1 > limits::kMaxPolygonCorners) {
                 throw InputError(file.string(), line, 1,
-                                 "a face of " + std::to_string(tok.size() - 1) +
-                                     " corners is over the " +
-                                     limits::limitMessage("kMaxPolygonCorners",
-                                                          limits::kMaxPolygonCorners));
+                                 "a face of " + std::to_string(tok.size() - 1) + " corners is over the " +
+                                     limits::limitMessage("kMaxPolygonCorners", limits::kMaxPolygonCorners));
             }
             // The corners as OpenMesh's OBJ reader takes them (the index before the first
             // '/', negative counting back from the last vertex record, 1-based), repeats
@@ -275,14 +268,13 @@ void scanObj(const std::filesystem::path& file, std::string_view all, TextScan& 
                 const std::string_view v = tok[i].text.substr(0, tok[i].text.find('/'));
                 std::int64_t value = 0;
                 const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), value);
-                if (ec != std::errc() || end != v.data() + v.size() || value == 0 ||
-                    value > verticesSoFar || value < -verticesSoFar) {
+                if (ec != std::errc() || end != v.data() + v.size() || value == 0 || value > verticesSoFar ||
+                    value < -verticesSoFar) {
                     throw InputError(file.string(), line, tok[i].column,
                                      "face corner '" + std::string(tok[i].text) +
                                          "' does not name a vertex record before it; expected "
                                          "v, v/t, v/t/n or v//n with v in 1.." +
-                                         std::to_string(verticesSoFar) + " or -1..-" +
-                                         std::to_string(verticesSoFar));
+                                         std::to_string(verticesSoFar) + " or -1..-" + std::to_string(verticesSoFar));
                 }
                 if (value < 0) value += verticesSoFar + 1;
                 corners.emplace_back(value - 1, i);
@@ -300,8 +292,7 @@ void scanObj(const std::filesystem::path& file, std::string_view all, TextScan& 
                 std::sort(firsts.begin(), firsts.end());
                 scan.objFaceStart.push_back(scan.objFaceCorners.size());
                 for (const std::size_t position : firsts) {
-                    const std::string_view v =
-                        tok[position].text.substr(0, tok[position].text.find('/'));
+                    const std::string_view v = tok[position].text.substr(0, tok[position].text.find('/'));
                     std::int64_t value = 0;
                     std::from_chars(v.data(), v.data() + v.size(), value);
                     if (value < 0) value += verticesSoFar + 1;
@@ -374,8 +365,7 @@ void scanStl(const std::filesystem::path& file, std::string_view all, TextScan& 
                 std::memcpy(&x, all.data() + 84 + 50 * f + 12 + 4 * k, 4);
                 if (!std::isfinite(x)) {
                     throw InputError(file.string(), 0, 0,
-                                     "facet " + std::to_string(f + 1) + " vertex " +
-                                         std::to_string(k / 3 + 1) +
+                                     "facet " + std::to_string(f + 1) + " vertex " + std::to_string(k / 3 + 1) +
                                          " has a non-finite coordinate; expected finite "
                                          "float32 values");
                 }
@@ -389,8 +379,7 @@ void scanStl(const std::filesystem::path& file, std::string_view all, TextScan& 
     std::size_t facets = 0;
     forEachLine(all, [&](long line, std::string_view text) {
         const auto tok = tokenize(text);
-        if (text.find("outer") != std::string_view::npos ||
-            text.find("OUTER") != std::string_view::npos) {
+        if (text.find("outer") != std::string_view::npos || text.find("OUTER") != std::string_view::npos) {
             if (++facets > limits::kMaxMeshFaces) {
                 throw InputError(file.string(), line, 1,
                                  "more facets than the " +
@@ -399,8 +388,7 @@ void scanStl(const std::filesystem::path& file, std::string_view all, TextScan& 
         }
         if (!tok.empty() && tok[0].text == "vertex") {
             if (tok.size() != 4) {
-                throw InputError(file.string(), line, tok[0].column,
-                                 "expected 'vertex x y z'");
+                throw InputError(file.string(), line, tok[0].column, "expected 'vertex x y z'");
             }
             for (std::size_t i = 1; i < 4; ++i) {
                 finiteCoordinate(file, line, tok[i], "vertex coordinate");
@@ -434,12 +422,8 @@ public:
     explicit RecordingImporter(OmPolyMesh& mesh) : Base(mesh) {}
 
     // Readers add vertices through all three; record indices.
-    OpenMesh::VertexHandle add_vertex(const OpenMesh::Vec3f& p) override {
-        return record(Base::add_vertex(p));
-    }
-    OpenMesh::VertexHandle add_vertex(const OpenMesh::Vec3d& p) override {
-        return record(Base::add_vertex(p));
-    }
+    OpenMesh::VertexHandle add_vertex(const OpenMesh::Vec3f& p) override { return record(Base::add_vertex(p)); }
+    OpenMesh::VertexHandle add_vertex(const OpenMesh::Vec3d& p) override { return record(Base::add_vertex(p)); }
     OpenMesh::VertexHandle add_vertex() override { return record(Base::add_vertex()); }
     OpenMesh::FaceHandle add_face(const VHandles& corners) override {
         faceStart.push_back(faceCorners.size());
@@ -464,9 +448,8 @@ namespace {
 
 // loadMesh and loadMeshFromMemory after the bytes are in hand: checks, then OpenMesh on a
 // private copy of exactly these bytes, then repair and normals.
-TriangleMesh loadCheckedBytes(const std::string& all, const std::filesystem::path& file,
-                              Format format, const MeshImportOptions& options,
-                              MeshImportReport* reportOut) {
+TriangleMesh loadCheckedBytes(const std::string& all, const std::filesystem::path& file, Format format,
+                              const MeshImportOptions& options, MeshImportReport* reportOut) {
     const std::string name = file.string();
     if (all.find_first_not_of(" \t\r\n") == std::string::npos) {
         throw InputError(name, 0, 0, std::string("is empty; ") + kExpected);
@@ -502,8 +485,7 @@ TriangleMesh loadCheckedBytes(const std::string& all, const std::filesystem::pat
     }
     if (!ok) {
         throw InputError(name, 0, 0,
-                         std::string("OpenMesh could not parse it; ") + kExpected +
-                             " in a layout its readers accept");
+                         std::string("OpenMesh could not parse it; ") + kExpected + " in a layout its readers accept");
     }
 
     if (format == Format::Obj) {
@@ -538,8 +520,7 @@ TriangleMesh loadCheckedBytes(const std::string& all, const std::filesystem::pat
         const glm::dvec3 q(p[0], p[1], p[2]);
         if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z)) {
             throw InputError(name, 0, 0,
-                             "vertex " + std::to_string(i) +
-                                 " has a non-finite coordinate; expected finite numbers");
+                             "vertex " + std::to_string(i) + " has a non-finite coordinate; expected finite numbers");
         }
         // Positions are float in TriangleMesh; rounding here makes the degenerate test
         // and the welding see what the renderer will see.
@@ -554,14 +535,11 @@ TriangleMesh loadCheckedBytes(const std::string& all, const std::filesystem::pat
                                                                   : importer.faceCorners.size();
         for (std::size_t c = begin; c < end; ++c) {
             int& v = importer.faceCorners[c];
-            v = v >= 0 && v < static_cast<int>(recordOfOm.size())
-                    ? recordOfOm[static_cast<std::size_t>(v)]
-                    : -1;
+            v = v >= 0 && v < static_cast<int>(recordOfOm.size()) ? recordOfOm[static_cast<std::size_t>(v)] : -1;
             if (v < 0) {
                 throw InputError(name, 0, 0,
                                  "face " + std::to_string(f + 1) +
-                                     " refers to a vertex that does not exist (the file has " +
-                                     std::to_string(nv) +
+                                     " refers to a vertex that does not exist (the file has " + std::to_string(nv) +
                                      "); expected indices of vertex records");
             }
         }
@@ -609,8 +587,8 @@ TriangleMesh loadCheckedBytes(const std::string& all, const std::filesystem::pat
         }
     }
 
-    TriangleMesh out = detail::omToTriangleMesh(
-        mesh, options.creaseAngleDeg, fileNormals ? &*fileNormals : nullptr, report);
+    TriangleMesh out = detail::omToTriangleMesh(mesh, options.creaseAngleDeg, fileNormals ? &*fileNormals : nullptr,
+                                                report);
     out.name = file.stem().string();
     if (reportOut) *reportOut = report;
     return out;
@@ -627,25 +605,22 @@ TriangleMesh loadMesh(const std::filesystem::path& file, const MeshImportOptions
         throw InputError(name, 0, 0, std::string("does not exist; ") + kExpected);
     }
     // Refuses a directory, a device (/dev/zero) or a FIFO before a byte is read.
-    const std::string all =
-        sim::readInputFile(file, limits::kMaxInputFileBytes, "kMaxInputFileBytes", kExpected);
+    const std::string all = sim::readInputFile(file, limits::kMaxInputFileBytes, "kMaxInputFileBytes", kExpected);
     return loadCheckedBytes(all, file, format, options, reportOut);
 }
 
-TriangleMesh loadMeshFromMemory(std::string_view bytes, const std::string& name,
-                                const MeshImportOptions& options, MeshImportReport* reportOut) {
+TriangleMesh loadMeshFromMemory(std::string_view bytes, const std::string& name, const MeshImportOptions& options,
+                                MeshImportReport* reportOut) {
     const Format format = formatOf(name);
     if (bytes.size() > limits::kMaxInputFileBytes) {
         throw InputError(name, 0, 0,
                          "is " + std::to_string(bytes.size()) + " bytes, over the " +
-                             limits::limitMessage("kMaxInputFileBytes",
-                                                  limits::kMaxInputFileBytes));
+                             limits::limitMessage("kMaxInputFileBytes", limits::kMaxInputFileBytes));
     }
     return loadCheckedBytes(std::string(bytes), name, format, options, reportOut);
 }
 
-TriangleMesh weldAndComputeNormals(const TriangleMesh& mesh, double creaseAngleDeg,
-                                   MeshImportReport* reportOut) {
+TriangleMesh weldAndComputeNormals(const TriangleMesh& mesh, double creaseAngleDeg, MeshImportReport* reportOut) {
     SKYLIT_CHECK(creaseAngleDeg >= 0.0 && creaseAngleDeg <= 180.0);
     MeshImportReport report;
     const TriangleSoup soup = detail::weldExactPositions(mesh);
@@ -667,16 +642,16 @@ void writeObj(const TriangleMesh& mesh, const std::filesystem::path& file) {
     // Positions welded so that topology survives; the f records say which split vertex
     // (normal) each corner uses.
     const TriangleSoup welded = detail::weldExactPositions(mesh);
-    std::fprintf(f, "# %s: %zu vertices, %zu triangles, written by skylit\n",
-                 mesh.name.c_str(), mesh.vertexCount(), mesh.triangleCount());
+    std::fprintf(f, "# %s: %zu vertices, %zu triangles, written by skylit\n", mesh.name.c_str(), mesh.vertexCount(),
+                 mesh.triangleCount());
     for (const auto& p : welded.positions) {
         std::fprintf(f, "v %.9g %.9g %.9g\n", p.x, p.y, p.z);
     }
     const bool hasNormals = mesh.normals.size() == mesh.positions.size();
     if (hasNormals) {
         for (const auto& n : mesh.normals) {
-            std::fprintf(f, "vn %.9g %.9g %.9g\n", static_cast<double>(n.x),
-                         static_cast<double>(n.y), static_cast<double>(n.z));
+            std::fprintf(f, "vn %.9g %.9g %.9g\n", static_cast<double>(n.x), static_cast<double>(n.y),
+                         static_cast<double>(n.z));
         }
     }
     for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
@@ -766,14 +741,13 @@ TriangleSoup weldExactPositions(const TriangleMesh& mesh) {
     }
     soup.triangles.reserve(mesh.triangleCount());
     for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
-        soup.triangles.push_back({welded[mesh.indices[3 * t]], welded[mesh.indices[3 * t + 1]],
-                                  welded[mesh.indices[3 * t + 2]]});
+        soup.triangles.push_back(
+            {welded[mesh.indices[3 * t]], welded[mesh.indices[3 * t + 1]], welded[mesh.indices[3 * t + 2]]});
     }
     return soup;
 }
 
-OmMesh buildOmMesh(const TriangleSoup& soup, MeshImportReport& report,
-                   std::vector<std::uint32_t>& sourceVertex) {
+OmMesh buildOmMesh(const TriangleSoup& soup, MeshImportReport& report, std::vector<std::uint32_t>& sourceVertex) {
     // Height below 2^-23 of the longest edge: the triangle is flat at float precision,
     // its normal is noise, and it covers no pixel.
     constexpr double kFlatRatio = 1.0 / 8388608.0;
@@ -794,17 +768,14 @@ OmMesh buildOmMesh(const TriangleSoup& soup, MeshImportReport& report,
             ++report.degenerateRepeated;
             continue;
         }
-        const glm::dvec3 a = soup.positions[t[0]], b = soup.positions[t[1]],
-                         c = soup.positions[t[2]];
-        const double longest2 = std::max({glm::dot(b - a, b - a), glm::dot(c - b, c - b),
-                                          glm::dot(a - c, a - c)});
+        const glm::dvec3 a = soup.positions[t[0]], b = soup.positions[t[1]], c = soup.positions[t[2]];
+        const double longest2 = std::max({glm::dot(b - a, b - a), glm::dot(c - b, c - b), glm::dot(a - c, a - c)});
         const double twiceArea = glm::length(glm::cross(b - a, c - a));
         if (!(twiceArea > kFlatRatio * longest2)) {
             ++report.degenerateZeroArea;
             continue;
         }
-        const OpenMesh::VertexHandle h0 = vertexFor(t[0]), h1 = vertexFor(t[1]),
-                                     h2 = vertexFor(t[2]);
+        const OpenMesh::VertexHandle h0 = vertexFor(t[0]), h1 = vertexFor(t[1]), h2 = vertexFor(t[2]);
         if (mesh.add_face(h0, h1, h2).is_valid()) continue;
         // OpenMesh refused it (complex edge or vertex, or opposite winding across an
         // edge). Give it its own vertices: it still renders, just without sharing normals.
@@ -819,20 +790,20 @@ OmMesh buildOmMesh(const TriangleSoup& soup, MeshImportReport& report,
         const auto fh = mesh.add_face(copies[0], copies[1], copies[2]);
         SKYLIT_CHECK(fh.is_valid());
     }
-    report.unreferencedVertices += static_cast<std::size_t>(
-        std::count(omOfSource.begin(), omOfSource.end(), -1));
+    report.unreferencedVertices += static_cast<std::size_t>(std::count(omOfSource.begin(), omOfSource.end(), -1));
     return mesh;
 }
 
 namespace {
 
-glm::dvec3 toGlm(const OmMesh::Point& p) { return {p[0], p[1], p[2]}; }
+glm::dvec3 toGlm(const OmMesh::Point& p) {
+    return {p[0], p[1], p[2]};
+}
 
 // Union-find over the few faces around one vertex.
 int findRoot(std::vector<int>& parent, int i) {
     while (parent[static_cast<std::size_t>(i)] != i) {
-        parent[static_cast<std::size_t>(i)] =
-            parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
+        parent[static_cast<std::size_t>(i)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
         i = parent[static_cast<std::size_t>(i)];
     }
     return i;
@@ -840,8 +811,7 @@ int findRoot(std::vector<int>& parent, int i) {
 
 }  // namespace
 
-TriangleMesh omToTriangleMesh(const OmMesh& mesh, double creaseAngleDeg,
-                              const std::vector<glm::dvec3>* vertexNormals,
+TriangleMesh omToTriangleMesh(const OmMesh& mesh, double creaseAngleDeg, const std::vector<glm::dvec3>* vertexNormals,
                               MeshImportReport& report) {
     if (vertexNormals) SKYLIT_CHECK_EQ(vertexNormals->size(), mesh.n_vertices());
     std::vector<glm::dvec3> faceNormal(mesh.n_faces(), glm::dvec3(0.0));
@@ -902,11 +872,10 @@ TriangleMesh omToTriangleMesh(const OmMesh& mesh, double creaseAngleDeg,
                 const auto e = mesh.edge_handle(around[i]);
                 if (mesh.is_boundary(e) || crease[static_cast<std::size_t>(e.idx())]) continue;
                 const int other = mesh.face_handle(mesh.opposite_halfedge_handle(around[i])).idx();
-                for (auto it = std::lower_bound(faceSlot.begin(), faceSlot.end(),
-                                                std::make_pair(other, -1));
+                for (auto it = std::lower_bound(faceSlot.begin(), faceSlot.end(), std::make_pair(other, -1));
                      it != faceSlot.end() && it->first == other; ++it) {
-                    parent[static_cast<std::size_t>(findRoot(parent, static_cast<int>(i)))] =
-                        findRoot(parent, it->second);
+                    parent[static_cast<std::size_t>(findRoot(parent, static_cast<int>(i)))] = findRoot(parent,
+                                                                                                       it->second);
                 }
             }
         }
@@ -944,9 +913,7 @@ TriangleMesh omToTriangleMesh(const OmMesh& mesh, double creaseAngleDeg,
                 const double len = glm::length(nrm);
                 // Cannot be zero for non-degenerate faces unless they cancel exactly
                 // (a fold); fall back to the first face's normal then.
-                nrm = len > 0.0 ? nrm / len
-                                : faceNormal[static_cast<std::size_t>(
-                                      mesh.face_handle(around[i]).idx())];
+                nrm = len > 0.0 ? nrm / len : faceNormal[static_cast<std::size_t>(mesh.face_handle(around[i]).idx())];
                 out.positions.emplace_back(glm::vec3(p));
                 out.normals.emplace_back(glm::vec3(nrm));
             }

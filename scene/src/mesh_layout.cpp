@@ -64,22 +64,16 @@ public:
     const std::string& file() const { return file_; }
 
     // Messages at the last token (text) or without a line (binary).
-    [[noreturn]] void fail(const std::string& message) const {
-        throw InputError(file_, tokLine_, tokCol_, message);
-    }
-    [[noreturn]] void failAtLine(const std::string& message) const {
-        throw InputError(file_, line_, 0, message);
-    }
+    [[noreturn]] void fail(const std::string& message) const { throw InputError(file_, tokLine_, tokCol_, message); }
+    [[noreturn]] void failAtLine(const std::string& message) const { throw InputError(file_, line_, 0, message); }
 
     // Unsigned decimal integer token (digits only), at most `max`.
     std::uint64_t unsignedToken(const std::string& what, std::uint64_t max) {
         const std::string_view t = need(what);
         std::uint64_t v = 0;
         const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-        if (ec == std::errc::result_out_of_range ||
-            (ec == std::errc() && end == t.data() + t.size() && v > max)) {
-            fail(what + " '" + std::string(t) + "' is too large; expected at most " +
-                 std::to_string(max));
+        if (ec == std::errc::result_out_of_range || (ec == std::errc() && end == t.data() + t.size() && v > max)) {
+            fail(what + " '" + std::string(t) + "' is too large; expected at most " + std::to_string(max));
         }
         if (ec != std::errc() || end != t.data() + t.size()) {
             fail(what + " '" + std::string(t) + "' is not an unsigned integer; expected " + what);
@@ -104,12 +98,10 @@ public:
         double v = 0.0;
         const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
         if (ec != std::errc() || end != s.data() + s.size()) {
-            fail(what + " '" + std::string(t) +
-                 "' is not a number; expected a finite decimal number");
+            fail(what + " '" + std::string(t) + "' is not a number; expected a finite decimal number");
         }
         if (!std::isfinite(v) || std::fabs(v) > std::numeric_limits<float>::max()) {
-            fail(what + " '" + std::string(t) +
-                 "' is not a finite float; expected a finite number");
+            fail(what + " '" + std::string(t) + "' is not a finite float; expected a finite number");
         }
         return v;
     }
@@ -118,9 +110,8 @@ public:
     void requireBytes(std::uint64_t n, const std::string& what) const {
         if (n > left()) {
             throw InputError(file_, 0, 0,
-                             what + " needs " + std::to_string(n) + " bytes at byte offset " +
-                                 std::to_string(pos_) + ", but only " + std::to_string(left()) +
-                                 " are left in the file");
+                             what + " needs " + std::to_string(n) + " bytes at byte offset " + std::to_string(pos_) +
+                                 ", but only " + std::to_string(left()) + " are left in the file");
         }
     }
     template <class T>
@@ -157,17 +148,15 @@ private:
 
 // A header's count against its limit and against the bytes left: each record takes at
 // least minBytes, so no honest file claims more than left / minBytes of them.
-void checkCount(const Cursor& c, std::uint64_t count, const char* what, std::string_view limitName,
-                std::uint64_t limit, std::uint64_t minBytes) {
+void checkCount(const Cursor& c, std::uint64_t count, const char* what, std::string_view limitName, std::uint64_t limit,
+                std::uint64_t minBytes) {
     if (count > limit) {
-        c.fail(std::to_string(count) + " " + what + " is over the " +
-               limitMessage(limitName, limit));
+        c.fail(std::to_string(count) + " " + what + " is over the " + limitMessage(limitName, limit));
     }
     if (minBytes == 0) minBytes = 1;
     if (count > c.left() / minBytes) {
-        c.fail("claims " + std::to_string(count) + " " + what + ", more than the " +
-               std::to_string(c.left()) + " bytes left in the file can hold (at least " +
-               std::to_string(minBytes) +
+        c.fail("claims " + std::to_string(count) + " " + what + ", more than the " + std::to_string(c.left()) +
+               " bytes left in the file can hold (at least " + std::to_string(minBytes) +
                " bytes each); expected the counts of the records that follow");
     }
 }
@@ -178,14 +167,12 @@ void checkCorners(const Cursor& c, std::uint64_t n, std::uint64_t bytesEach) {
                limitMessage("kMaxPolygonCorners", limits::kMaxPolygonCorners));
     }
     if (n > c.left() / bytesEach) {
-        c.fail("a face claims " + std::to_string(n) + " corners, more than the " +
-               std::to_string(c.left()) +
+        c.fail("a face claims " + std::to_string(n) + " corners, more than the " + std::to_string(c.left()) +
                " bytes left in the file can hold; expected its vertex indices to follow");
     }
 }
 
-[[noreturn]] void badIndex(const Cursor& c, std::uint64_t face, std::uint64_t index,
-                           std::uint64_t vertices) {
+[[noreturn]] void badIndex(const Cursor& c, std::uint64_t face, std::uint64_t index, std::uint64_t vertices) {
     c.fail("face " + std::to_string(face + 1) + " refers to a vertex that does not exist (index " +
            std::to_string(index) + "; the file has " + std::to_string(vertices) +
            "); expected indices of vertex records, from 0");
@@ -201,20 +188,17 @@ MeshLayout checkOffBinary(Cursor& c, bool normals, bool colours, bool texcoords)
     const auto nV = c.read<std::uint32_t>(false, "the vertex count");
     const auto nF = c.read<std::uint32_t>(false, "the face count");
     c.read<std::uint32_t>(false, "the edge count");
-    const std::uint64_t vertexBytes =
-        4u * (3u + (normals ? 3u : 0u) + (colours ? 3u : 0u) + (texcoords ? 2u : 0u));
+    const std::uint64_t vertexBytes = 4u * (3u + (normals ? 3u : 0u) + (colours ? 3u : 0u) + (texcoords ? 2u : 0u));
     checkCount(c, nV, "vertices", "kMaxMeshVertices", limits::kMaxMeshVertices, vertexBytes);
     checkCount(c, nF, "faces", "kMaxMeshFaces", limits::kMaxMeshFaces, 4);
-    c.requireBytes(vertexBytes * nV + 4ull * nF,
-                   std::to_string(nV) + " vertices and " + std::to_string(nF) + " faces");
+    c.requireBytes(vertexBytes * nV + 4ull * nF, std::to_string(nV) + " vertices and " + std::to_string(nF) + " faces");
     for (std::uint32_t i = 0; i < nV; ++i) {
         for (int k = 0; k < 3; ++k) {
             const float x = c.read<float>(false, "a vertex coordinate");
             if (!std::isfinite(x)) {
-                throw InputError(
-                    c.file(), 0, 0,
-                    "vertex " + std::to_string(i) +
-                        " has a non-finite coordinate; expected finite float32 values");
+                throw InputError(c.file(), 0, 0,
+                                 "vertex " + std::to_string(i) +
+                                     " has a non-finite coordinate; expected finite float32 values");
             }
         }
         c.skip(vertexBytes - 12, "a vertex record");
@@ -223,18 +207,15 @@ MeshLayout checkOffBinary(Cursor& c, bool normals, bool colours, bool texcoords)
         const auto n = c.read<std::uint32_t>(false, "a face's corner count");
         if (n > limits::kMaxPolygonCorners) {
             throw InputError(c.file(), 0, 0,
-                             "face " + std::to_string(f + 1) + " has " + std::to_string(n) +
-                                 " corners, over the " +
+                             "face " + std::to_string(f + 1) + " has " + std::to_string(n) + " corners, over the " +
                                  limitMessage("kMaxPolygonCorners", limits::kMaxPolygonCorners));
         }
-        c.requireBytes(4ull * n,
-                       "face " + std::to_string(f + 1) + "'s " + std::to_string(n) + " corners");
+        c.requireBytes(4ull * n, "face " + std::to_string(f + 1) + "'s " + std::to_string(n) + " corners");
         for (std::uint32_t k = 0; k < n; ++k) {
             const auto idx = c.read<std::uint32_t>(false, "a vertex index");
             if (idx >= nV) {
                 throw InputError(c.file(), 0, 0,
-                                 "face " + std::to_string(f + 1) +
-                                     " refers to a vertex that does not exist (index " +
+                                 "face " + std::to_string(f + 1) + " refers to a vertex that does not exist (index " +
                                      std::to_string(idx) + "; the file has " + std::to_string(nV) +
                                      "); expected indices of vertex records, from 0");
             }
@@ -279,12 +260,9 @@ MeshLayout checkOffLayout(const std::string& file, std::string_view all) {
     // OFFReader::read_ascii: the counts, then per vertex x y z [nx ny nz] and the rest of
     // its line (colour, texcoord), then per face its corner count and indices, and (COFF)
     // the rest of its line. A comment or a blank line is not skipped there.
-    const std::uint64_t nV =
-        c.unsignedToken("the vertex count", std::numeric_limits<std::uint64_t>::max());
-    checkCount(c, nV, "vertices", "kMaxMeshVertices", limits::kMaxMeshVertices,
-               2 * (normals ? 6 : 3));
-    const std::uint64_t nF =
-        c.unsignedToken("the face count", std::numeric_limits<std::uint64_t>::max());
+    const std::uint64_t nV = c.unsignedToken("the vertex count", std::numeric_limits<std::uint64_t>::max());
+    checkCount(c, nV, "vertices", "kMaxMeshVertices", limits::kMaxMeshVertices, 2 * (normals ? 6 : 3));
+    const std::uint64_t nF = c.unsignedToken("the face count", std::numeric_limits<std::uint64_t>::max());
     checkCount(c, nF, "faces", "kMaxMeshFaces", limits::kMaxMeshFaces, 2);
     c.unsignedToken("the edge count", std::numeric_limits<std::uint32_t>::max());
     for (std::uint64_t i = 0; i < nV; ++i) {
@@ -299,8 +277,7 @@ MeshLayout checkOffLayout(const std::string& file, std::string_view all) {
                                                 std::numeric_limits<std::uint64_t>::max());
         checkCorners(c, n, 2);
         for (std::uint64_t k = 0; k < n; ++k) {
-            const std::uint64_t idx =
-                c.unsignedToken("a vertex index", std::numeric_limits<std::uint32_t>::max());
+            const std::uint64_t idx = c.unsignedToken("a vertex index", std::numeric_limits<std::uint32_t>::max());
             if (idx >= nV) badIndex(c, f, idx, nV);
         }
         if (colours) c.restOfLine();
@@ -313,25 +290,7 @@ MeshLayout checkOffLayout(const std::string& file, std::string_view all) {
 namespace {
 
 // PLYReader's value types, in the order its get_property_type tries them.
-enum class PlyType {
-    F32,
-    F64,
-    Float,
-    Double,
-    I8,
-    U8,
-    Char,
-    UChar,
-    I32,
-    U32,
-    Int,
-    UInt,
-    I16,
-    U16,
-    Short,
-    UShort,
-    None
-};
+enum class PlyType { F32, F64, Float, Double, I8, U8, Char, UChar, I32, U32, Int, UInt, I16, U16, Short, UShort, None };
 constexpr std::array<std::pair<std::string_view, PlyType>, 16> kPlyTypes = {{
     {"float32", PlyType::F32},
     {"float64", PlyType::F64},
@@ -368,20 +327,15 @@ std::uint64_t sizeOf(PlyType t) {
         case PlyType::I8:
         case PlyType::U8:
         case PlyType::Char:
-        case PlyType::UChar:
-            return 1;
+        case PlyType::UChar: return 1;
         case PlyType::I16:
         case PlyType::U16:
         case PlyType::Short:
-        case PlyType::UShort:
-            return 2;
+        case PlyType::UShort: return 2;
         case PlyType::F64:
-        case PlyType::Double:
-            return 8;
-        case PlyType::None:
-            return 0;
-        default:
-            return 4;
+        case PlyType::Double: return 8;
+        case PlyType::None: return 0;
+        default: return 4;
     }
 }
 
@@ -407,17 +361,15 @@ struct PlyElement {
 PlyRole roleOf(PlyElement::Kind kind, std::string_view name) {
     if (kind == PlyElement::Vertex) {
         if (name == "x" || name == "y" || name == "z") return PlyRole::Coordinate;
-        if (name == "nx" || name == "ny" || name == "nz" || name == "u" || name == "s" ||
-            name == "v" || name == "t") {
+        if (name == "nx" || name == "ny" || name == "nz" || name == "u" || name == "s" || name == "v" || name == "t") {
             return PlyRole::Float;
         }
-        if (name == "red" || name == "green" || name == "blue" || name == "alpha" ||
-            name == "diffuse_red" || name == "diffuse_green" || name == "diffuse_blue") {
+        if (name == "red" || name == "green" || name == "blue" || name == "alpha" || name == "diffuse_red" ||
+            name == "diffuse_green" || name == "diffuse_blue") {
             return PlyRole::Colour;
         }
     } else if (kind == PlyElement::Face) {
-        if (name == "red" || name == "green" || name == "blue" || name == "alpha")
-            return PlyRole::Colour;
+        if (name == "red" || name == "green" || name == "blue" || name == "alpha") return PlyRole::Colour;
         if (name == "texnumber") return PlyRole::TexNumber;
     }
     return PlyRole::Skipped;
@@ -427,22 +379,16 @@ PlyRole roleOf(PlyElement::Kind kind, std::string_view name) {
 std::int64_t readBinaryInteger(Cursor& c, PlyType t, bool big, const std::string& what) {
     switch (t) {
         case PlyType::I8:
-        case PlyType::Char:
-            return c.read<std::int8_t>(big, what);
+        case PlyType::Char: return c.read<std::int8_t>(big, what);
         case PlyType::U8:
-        case PlyType::UChar:
-            return c.read<std::uint8_t>(big, what);
+        case PlyType::UChar: return c.read<std::uint8_t>(big, what);
         case PlyType::I16:
-        case PlyType::Short:
-            return c.read<std::int16_t>(big, what);
+        case PlyType::Short: return c.read<std::int16_t>(big, what);
         case PlyType::U16:
-        case PlyType::UShort:
-            return c.read<std::uint16_t>(big, what);
+        case PlyType::UShort: return c.read<std::uint16_t>(big, what);
         case PlyType::I32:
-        case PlyType::Int:
-            return c.read<std::int32_t>(big, what);
-        default:
-            return c.read<std::uint32_t>(big, what);
+        case PlyType::Int: return c.read<std::int32_t>(big, what);
+        default: return c.read<std::uint32_t>(big, what);
     }
 }
 double readBinaryFloat(Cursor& c, PlyType t, bool big, const std::string& what) {
@@ -457,17 +403,14 @@ MeshLayout checkPlyLayout(const std::string& file, std::string_view all) {
     std::string_view first = c.restOfLine();
     while (!first.empty() && isSpace(first.back())) first.remove_suffix(1);
     while (!first.empty() && isSpace(first.front())) first.remove_prefix(1);
-    if (first != "ply" && first != "PLY")
-        throw InputError(file, 1, 1, "expected 'ply' on the first line");
+    if (first != "ply" && first != "PLY") throw InputError(file, 1, 1, "expected 'ply' on the first line");
     c.need("'format'");
-    const std::string fileType(
-        c.need("the format (ascii, binary_little_endian or binary_big_endian)"));
+    const std::string fileType(c.need("the format (ascii, binary_little_endian or binary_big_endian)"));
     c.floatToken("the format version");
     const bool binary = fileType != "ascii";
     const bool big = fileType == "binary_big_endian";
     if (binary && !big && fileType != "binary_little_endian") {
-        c.fail("unknown PLY format '" + fileType +
-               "'; expected ascii, binary_little_endian or binary_big_endian");
+        c.fail("unknown PLY format '" + fileType + "'; expected ascii, binary_little_endian or binary_big_endian");
     }
 
     // The header, keyword by keyword as PLYReader::can_u_read reads it. Binary data starts
@@ -490,9 +433,7 @@ MeshLayout checkPlyLayout(const std::string& file, std::string_view all) {
             e.line = c.line();
             e.count = c.unsignedToken("the count of element '" + e.name + "'",
                                       std::numeric_limits<std::uint32_t>::max());
-            e.kind = e.name == "vertex" ? PlyElement::Vertex
-                     : e.name == "face" ? PlyElement::Face
-                                        : PlyElement::Other;
+            e.kind = e.name == "vertex" ? PlyElement::Vertex : e.name == "face" ? PlyElement::Face : PlyElement::Other;
             for (const auto& other : elements) {
                 if (e.kind != PlyElement::Other && other.name == e.name) {
                     c.fail("a second '" + e.name + "' element; expected one");
@@ -500,8 +441,7 @@ MeshLayout checkPlyLayout(const std::string& file, std::string_view all) {
             }
             elements.push_back(std::move(e));
         } else if (kw == "property") {
-            if (elements.empty())
-                c.fail("a property before any element; expected 'element <name> <count>' first");
+            if (elements.empty()) c.fail("a property before any element; expected 'element <name> <count>' first");
             PlyElement& e = elements.back();
             PlyProperty p;
             const std::string_view t1 = c.need("a property type");
@@ -514,8 +454,7 @@ MeshLayout checkPlyLayout(const std::string& file, std::string_view all) {
                            "' is not one OpenMesh reads; expected uchar, uint8, uint16 or int");
                 }
                 p.type = typeNamed(c.need("a list entry type"));
-                if (p.type == PlyType::None)
-                    c.fail("unknown list entry type; expected a PLY scalar type");
+                if (p.type == PlyType::None) c.fail("unknown list entry type; expected a PLY scalar type");
                 p.name = std::string(c.need("a property name"));
                 const bool indices = p.name == "vertex_indices" || p.name == "vertex_index";
                 if (e.kind != PlyElement::Face || !(indices || p.name == "texcoord")) {
@@ -557,14 +496,11 @@ MeshLayout checkPlyLayout(const std::string& file, std::string_view all) {
                            "' before vertex_indices is dropped by the reader; expected "
                            "vertex_indices first");
                 }
-                if (binary && (p.role == PlyRole::Coordinate || p.role == PlyRole::Float) &&
-                    !isFloatType(p.type)) {
-                    c.fail(
-                        "binary vertex property '" + p.name +
-                        "' of an integer type is not read by OpenMesh; expected float or double");
+                if (binary && (p.role == PlyRole::Coordinate || p.role == PlyRole::Float) && !isFloatType(p.type)) {
+                    c.fail("binary vertex property '" + p.name +
+                           "' of an integer type is not read by OpenMesh; expected float or double");
                 }
-                if (binary && p.role == PlyRole::Colour && isFloatType(p.type) &&
-                    !isFloat32(p.type)) {
+                if (binary && p.role == PlyRole::Colour && isFloatType(p.type) && !isFloat32(p.type)) {
                     c.fail("binary colour '" + p.name +
                            "' of type double is not read by OpenMesh; expected float or an integer "
                            "type");
@@ -599,67 +535,55 @@ MeshLayout checkPlyLayout(const std::string& file, std::string_view all) {
 
     if (binary) {
         std::size_t start = beforeEnd + 12;
-        if (beforeEnd + 1 < all.size() && all[beforeEnd] == '\r' && all[beforeEnd + 1] == '\n')
-            start = beforeEnd + 14;
+        if (beforeEnd + 1 < all.size() && all[beforeEnd] == '\r' && all[beforeEnd + 1] == '\n') start = beforeEnd + 14;
         if (start > all.size())
-            throw InputError(file, c.line(), 0,
-                             "the file ends after its header; expected binary data");
+            throw InputError(file, c.line(), 0, "the file ends after its header; expected binary data");
         c.seek(start);
     }
     // The body, element by element up to and including the faces (the reader stops there).
     for (const auto& e : elements) {
         std::uint64_t minBytes = 0;
-        for (const auto& p : e.properties)
-            minBytes += binary ? sizeOf(p.list ? p.countType : p.type) : 2;
+        for (const auto& p : e.properties) minBytes += binary ? sizeOf(p.list ? p.countType : p.type) : 2;
         if (e.count > c.left() / std::max<std::uint64_t>(minBytes, 1)) {
-            throw InputError(
-                file, e.line, 0,
-                "element '" + e.name + "' claims " + std::to_string(e.count) +
-                    " records, more than the " + std::to_string(c.left()) +
-                    " bytes left in the file can hold; expected the records that follow");
+            throw InputError(file, e.line, 0,
+                             "element '" + e.name + "' claims " + std::to_string(e.count) + " records, more than the " +
+                                 std::to_string(c.left()) +
+                                 " bytes left in the file can hold; expected the records that follow");
         }
         for (std::uint64_t r = 0; r < e.count; ++r) {
             for (const auto& p : e.properties) {
                 if (!binary) {
                     switch (p.role) {
-                        case PlyRole::Coordinate:
-                            c.floatToken("vertex coordinate");
-                            break;
-                        case PlyRole::Float:
-                            c.floatToken("vertex property '" + p.name + "'");
-                            break;
+                        case PlyRole::Coordinate: c.floatToken("vertex coordinate"); break;
+                        case PlyRole::Float: c.floatToken("vertex property '" + p.name + "'"); break;
                         case PlyRole::Colour:
-                            if (isFloat32(p.type))
-                                c.floatToken("colour '" + p.name + "'");
-                            else
-                                c.intToken("colour '" + p.name + "'");
+                            if (isFloat32(p.type)) c.floatToken("colour '" + p.name + "'");
+                            else c.intToken("colour '" + p.name + "'");
                             break;
                         case PlyRole::TexNumber:
                             c.unsignedToken("texnumber", std::numeric_limits<std::uint32_t>::max());
                             break;
                         case PlyRole::Indices: {
-                            const std::uint64_t n = c.unsignedToken(
-                                "a face's corner count", std::numeric_limits<std::uint32_t>::max());
+                            const std::uint64_t n = c.unsignedToken("a face's corner count",
+                                                                    std::numeric_limits<std::uint32_t>::max());
                             checkCorners(c, n, 2);
                             for (std::uint64_t k = 0; k < n; ++k) {
-                                const std::uint64_t idx = c.unsignedToken(
-                                    "a vertex index", std::numeric_limits<std::uint32_t>::max());
+                                const std::uint64_t idx = c.unsignedToken("a vertex index",
+                                                                          std::numeric_limits<std::uint32_t>::max());
                                 if (idx >= nVertices) badIndex(c, r, idx, nVertices);
                             }
                             break;
                         }
                         case PlyRole::TexCoords: {
-                            const std::uint64_t n = c.unsignedToken(
-                                "a texcoord count", std::numeric_limits<std::uint32_t>::max());
+                            const std::uint64_t n = c.unsignedToken("a texcoord count",
+                                                                    std::numeric_limits<std::uint32_t>::max());
                             if (n > c.left() / 2)
                                 c.fail("a texcoord list claims " + std::to_string(n) +
                                        " values, more than the bytes left in the file can hold");
                             for (std::uint64_t k = 0; k < n; ++k) c.need("a texcoord value");
                             break;
                         }
-                        case PlyRole::Skipped:
-                            c.need("a value of '" + p.name + "'");
-                            break;
+                        case PlyRole::Skipped: c.need("a value of '" + p.name + "'"); break;
                     }
                     continue;
                 }
@@ -667,10 +591,9 @@ MeshLayout checkPlyLayout(const std::string& file, std::string_view all) {
                     case PlyRole::Coordinate: {
                         const double v = readBinaryFloat(c, p.type, big, "a vertex coordinate");
                         if (!std::isfinite(v) || std::fabs(v) > std::numeric_limits<float>::max()) {
-                            throw InputError(
-                                file, 0, 0,
-                                "vertex " + std::to_string(r) +
-                                    " has a non-finite coordinate; expected finite float values");
+                            throw InputError(file, 0, 0,
+                                             "vertex " + std::to_string(r) +
+                                                 " has a non-finite coordinate; expected finite float values");
                         }
                         break;
                     }
@@ -680,55 +603,46 @@ MeshLayout checkPlyLayout(const std::string& file, std::string_view all) {
                             const double v = readBinaryFloat(c, p.type, big, "a vertex property");
                             if (std::fabs(v) > std::numeric_limits<float>::max()) {
                                 throw InputError(file, 0, 0,
-                                                 "vertex " + std::to_string(r) + " property '" +
-                                                     p.name + "' is out of float range");
+                                                 "vertex " + std::to_string(r) + " property '" + p.name +
+                                                     "' is out of float range");
                             }
                         } else {
                             c.skip(4, "a vertex property");
                         }
                         break;
                     case PlyRole::Indices: {
-                        const std::int64_t n =
-                            readBinaryInteger(c, p.countType, big, "a face's corner count");
+                        const std::int64_t n = readBinaryInteger(c, p.countType, big, "a face's corner count");
                         if (n < 0)
-                            throw InputError(
-                                file, 0, 0,
-                                "face " + std::to_string(r + 1) + " has a negative corner count");
+                            throw InputError(file, 0, 0,
+                                             "face " + std::to_string(r + 1) + " has a negative corner count");
                         if (static_cast<std::uint64_t>(n) > limits::kMaxPolygonCorners) {
-                            throw InputError(
-                                file, 0, 0,
-                                "face " + std::to_string(r + 1) + " has " + std::to_string(n) +
-                                    " corners, over the " +
-                                    limitMessage("kMaxPolygonCorners", limits::kMaxPolygonCorners));
+                            throw InputError(file, 0, 0,
+                                             "face " + std::to_string(r + 1) + " has " + std::to_string(n) +
+                                                 " corners, over the " +
+                                                 limitMessage("kMaxPolygonCorners", limits::kMaxPolygonCorners));
                         }
                         c.requireBytes(sizeOf(p.type) * static_cast<std::uint64_t>(n),
-                                       "face " + std::to_string(r + 1) + "'s " + std::to_string(n) +
-                                           " corners");
+                                       "face " + std::to_string(r + 1) + "'s " + std::to_string(n) + " corners");
                         for (std::int64_t k = 0; k < n; ++k) {
-                            const std::int64_t idx =
-                                readBinaryInteger(c, p.type, big, "a vertex index");
+                            const std::int64_t idx = readBinaryInteger(c, p.type, big, "a vertex index");
                             if (idx < 0 || static_cast<std::uint64_t>(idx) >= nVertices) {
-                                throw InputError(
-                                    file, 0, 0,
-                                    "face " + std::to_string(r + 1) +
-                                        " refers to a vertex that does not exist (index " +
-                                        std::to_string(idx) + "; the file has " +
-                                        std::to_string(nVertices) +
-                                        "); expected indices of vertex records, from 0");
+                                throw InputError(file, 0, 0,
+                                                 "face " + std::to_string(r + 1) +
+                                                     " refers to a vertex that does not exist (index " +
+                                                     std::to_string(idx) + "; the file has " +
+                                                     std::to_string(nVertices) +
+                                                     "); expected indices of vertex records, from 0");
                             }
                         }
                         break;
                     }
                     case PlyRole::TexCoords: {
-                        const std::int64_t n =
-                            readBinaryInteger(c, p.countType, big, "a texcoord count");
+                        const std::int64_t n = readBinaryInteger(c, p.countType, big, "a texcoord count");
                         if (n < 0) throw InputError(file, 0, 0, "a negative texcoord count");
                         c.skip(sizeOf(p.type) * static_cast<std::uint64_t>(n), "a texcoord list");
                         break;
                     }
-                    default:
-                        c.skip(sizeOf(p.type), "a value of '" + p.name + "'");
-                        break;
+                    default: c.skip(sizeOf(p.type), "a value of '" + p.name + "'"); break;
                 }
             }
         }

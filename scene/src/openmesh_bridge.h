@@ -45,8 +45,7 @@ TriangleSoup weldExactPositions(const TriangleMesh& mesh);
 // sharing the edge) is added on fresh copies of its three vertices. sourceVertex[i] is the
 // soup index of OpenMesh vertex i. Counts go to report's degenerate*, nonManifold*,
 // duplicatedVertices and unreferencedVertices fields (added to, not reset).
-OmMesh buildOmMesh(const TriangleSoup& soup, MeshImportReport& report,
-                   std::vector<std::uint32_t>& sourceVertex);
+OmMesh buildOmMesh(const TriangleSoup& soup, MeshImportReport& report, std::vector<std::uint32_t>& sourceVertex);
 
 // Converts to a TriangleMesh with angle-weighted normals, vertices split per fan of faces
 // between crease edges (dihedral angle > creaseAngleDeg) or boundary edges. If
@@ -54,8 +53,7 @@ OmMesh buildOmMesh(const TriangleSoup& soup, MeshImportReport& report,
 // done: finite non-zero ones are normalised and used, the rest recomputed over all
 // incident faces and counted in report.normalsRepaired. Sets creaseEdges, verticesOut and
 // trianglesOut. Deleted elements are skipped.
-TriangleMesh omToTriangleMesh(const OmMesh& mesh, double creaseAngleDeg,
-                              const std::vector<glm::dvec3>* vertexNormals,
+TriangleMesh omToTriangleMesh(const OmMesh& mesh, double creaseAngleDeg, const std::vector<glm::dvec3>* vertexNormals,
                               MeshImportReport& report);
 
 }  // namespace skylit::scene::detail

@@ -87,12 +87,13 @@ void checkNesting(std::string_view text, const std::string& name) {
     int outerDots = 0;           // their sum
     int headerDepth = 0;         // levels of the last [table] header
     int keyDots = 0;
-    bool expectKey = true;   // at a statement's start, or after '{' or ',' in an inline table
+    bool expectKey = true;  // at a statement's start, or after '{' or ',' in an inline table
     bool inKey = false;
     auto fail = [&](std::size_t at, int depth) {
         const bool isOverride = name.rfind(kOverridePrefix, 0) == 0;
         throw InputError(name, isOverride ? 0 : line, isOverride ? 0 : static_cast<long>(at - lineStart + 1),
-                         "nesting " + std::to_string(depth) + " deep (tables, arrays, inline tables and dotted keys) is over the " +
+                         "nesting " + std::to_string(depth) +
+                             " deep (tables, arrays, inline tables and dotted keys) is over the " +
                              limits::limitMessage("kMaxTomlDepth", static_cast<std::uint64_t>(limit)));
     };
     auto depthNow = [&] { return headerDepth + outerDots + static_cast<int>(open.size()) + keyDots + 1; };
@@ -275,9 +276,7 @@ struct Range {
     double hi = std::numeric_limits<double>::infinity();
     bool loOpen = false, hiOpen = false;
     const char* unit = "";
-    bool contains(double v) const {
-        return (loOpen ? v > lo : v >= lo) && (hiOpen ? v < hi : v <= hi);
-    }
+    bool contains(double v) const { return (loOpen ? v > lo : v >= lo) && (hiOpen ? v < hi : v <= hi); }
     std::string describe() const {
         std::string s = loOpen ? "(" : "[";
         s += std::isinf(lo) ? "-inf" : formatNumber(lo);
@@ -288,8 +287,12 @@ struct Range {
         return s;
     }
 };
-Range closed(double lo, double hi, const char* unit = "") { return {lo, hi, false, false, unit}; }
-Range openLo(double lo, double hi, const char* unit = "") { return {lo, hi, true, false, unit}; }
+Range closed(double lo, double hi, const char* unit = "") {
+    return {lo, hi, false, false, unit};
+}
+Range openLo(double lo, double hi, const char* unit = "") {
+    return {lo, hi, true, false, unit};
+}
 
 // Reads one table. Every key asked for (found or not) becomes a known key; finish()
 // reports the first key present but never asked for, with a suggestion among the known.
@@ -322,8 +325,8 @@ public:
     const toml::node& required(std::string_view key, const std::string& form) {
         const toml::node* n = find(key);
         if (!n) {
-            failHere(std::string(path_.empty() ? "the file" : "[" + path_ + "]") + " has no key '" +
-                     std::string(key) + "'; expected " + form);
+            failHere(std::string(path_.empty() ? "the file" : "[" + path_ + "]") + " has no key '" + std::string(key) +
+                     "'; expected " + form);
         }
         return *n;
     }
@@ -335,8 +338,7 @@ public:
         else wrongType(n, key, std::string("a number in ") + r.describe());
         if (!std::isfinite(v)) fail(n, keyPath(key) + ": expected a finite number in " + r.describe());
         if (!r.contains(v)) {
-            fail(n, keyPath(key) + ": " + formatNumber(v) + " is out of range; expected a number in " +
-                        r.describe());
+            fail(n, keyPath(key) + ": " + formatNumber(v) + " is out of range; expected a number in " + r.describe());
         }
         return v;
     }
@@ -397,14 +399,14 @@ public:
         const std::string form = "an array of 3 numbers, each in " + r.describe();
         auto* a = n->as_array();
         if (!a) wrongType(*n, key, form);
-        if (a->size() != 3) fail(*n, keyPath(key) + ": expected " + form + ", got " + std::to_string(a->size()) + " elements");
+        if (a->size() != 3)
+            fail(*n, keyPath(key) + ": expected " + form + ", got " + std::to_string(a->size()) + " elements");
         glm::dvec3 v;
-        for (int i = 0; i < 3; ++i) v[i] = numberOf(*a->get(static_cast<std::size_t>(i)), std::string(key) + "[" + std::to_string(i) + "]", r);
+        for (int i = 0; i < 3; ++i)
+            v[i] = numberOf(*a->get(static_cast<std::size_t>(i)), std::string(key) + "[" + std::to_string(i) + "]", r);
         return v;
     }
-    glm::dvec3 colour(std::string_view key, const glm::dvec3& def) {
-        return vec3(key, def, closed(0.0, 1.0));
-    }
+    glm::dvec3 colour(std::string_view key, const glm::dvec3& def) { return vec3(key, def, closed(0.0, 1.0)); }
 
     const toml::table* table(std::string_view key) {
         const toml::node* n = find(key);
@@ -447,8 +449,8 @@ sim::Instant readInstant(TableReader& r, std::string_view key, sim::Instant def)
         if (auto* dt = n->as_date_time()) {
             const toml::date_time& v = dt->get();
             const double sec = v.time.second + v.time.nanosecond * 1e-9;
-            sim::Instant t = sim::Instant::fromUtc(v.date.year, v.date.month, v.date.day, v.time.hour,
-                                                   v.time.minute, sec);
+            sim::Instant t = sim::Instant::fromUtc(v.date.year, v.date.month, v.date.day, v.time.hour, v.time.minute,
+                                                   sec);
             if (v.offset) t = t.plusSeconds(-60.0 * v.offset->minutes);
             return t;
         }
@@ -481,7 +483,8 @@ std::filesystem::path resolve(const std::filesystem::path& baseDir, const std::s
 MotionConfig readMotion(TableReader& r, const std::filesystem::path& baseDir) {
     MotionConfig m;
     static const std::vector<std::string> kinds = {"static", "circle", "line", "figure-eight", "trajectory"};
-    m.kind = static_cast<MotionKind>(r.choiceOf(r.required("type", "type = one of " + joinQuoted(kinds)), "type", kinds));
+    m.kind = static_cast<MotionKind>(
+        r.choiceOf(r.required("type", "type = one of " + joinQuoted(kinds)), "type", kinds));
     switch (m.kind) {
         case MotionKind::Static:
             m.position.latDeg = r.numberOf(r.required("lat_deg", "lat_deg = <degrees>"), "lat_deg", kLat);
@@ -494,8 +497,10 @@ MotionConfig readMotion(TableReader& r, const std::filesystem::path& baseDir) {
         case MotionKind::Circle:
         case MotionKind::Line:
         case MotionKind::FigureEight:
-            m.centreLatDeg = r.numberOf(r.required("centre_lat_deg", "centre_lat_deg = <degrees>"), "centre_lat_deg", kLat);
-            m.centreLonDeg = r.numberOf(r.required("centre_lon_deg", "centre_lon_deg = <degrees>"), "centre_lon_deg", kLon);
+            m.centreLatDeg = r.numberOf(r.required("centre_lat_deg", "centre_lat_deg = <degrees>"), "centre_lat_deg",
+                                        kLat);
+            m.centreLonDeg = r.numberOf(r.required("centre_lon_deg", "centre_lon_deg = <degrees>"), "centre_lon_deg",
+                                        kLon);
             m.altitudeM = r.number("altitude_m", m.altitudeM, kHeight);
             m.speedMps = r.number("speed_mps", m.speedMps, closed(0.0, 3000.0, "m/s"));
             m.phaseDeg = r.number("phase_deg", 0.0, kAngle);
@@ -512,7 +517,9 @@ MotionConfig readMotion(TableReader& r, const std::filesystem::path& baseDir) {
                                                  "a path to a recording (ACMI, IGC, GPX, CSV)"));
             m.objectId = r.stringOf(r.required("object", "object = \"<id in the file>\" or \"*\""), "object",
                                     "the recording's object id, or \"*\" for all");
-            if (m.objectId.empty()) r.fail(*r.find("object"), r.keyPath("object") + ": expected an object id or \"*\", got an empty string");
+            if (m.objectId.empty())
+                r.fail(*r.find("object"),
+                       r.keyPath("object") + ": expected an object id or \"*\", got an empty string");
             m.alignToSceneStart = r.boolean("align_to_scene_start", true);
             m.holdInGaps = r.boolean("hold_in_gaps", false);
             break;
@@ -554,7 +561,8 @@ void readCamera(TableReader& r, CameraConfig& c) {
         c.orbitAzimuthDeg = s.number("azimuth_deg", c.orbitAzimuthDeg, kAngle);
         c.orbitElevationDeg = s.number("elevation_deg", c.orbitElevationDeg, closed(-90.0, 90.0, "degrees"));
         c.orbitDistanceM = s.number("distance_m", c.orbitDistanceM, openLo(0.0, 1e7, "metres"));
-        c.orbitRateDegPerS = s.number("rate_deg_per_s", c.orbitRateDegPerS, closed(-3600.0, 3600.0, "degrees per second"));
+        c.orbitRateDegPerS = s.number("rate_deg_per_s", c.orbitRateDegPerS,
+                                      closed(-3600.0, 3600.0, "degrees per second"));
         s.finish();
     }
     r.finish();
@@ -585,9 +593,10 @@ void mergeNode(toml::table& parent, const toml::key& k, toml::node& v, const std
             const bool digits = !idx.empty() && idx[0] != '-' && idx[0] != '+' && ec == std::errc() &&
                                 end == idx.data() + idx.size();
             if (!digits || pos >= arr.size()) {
-                throw InputError(name, 0, 0, "'" + std::string(k.str()) + "' is an array of " + std::to_string(arr.size()) +
-                                                 "; expected an index in [0, " + std::to_string(arr.size()) +
-                                                 "), got '" + idx + "'");
+                throw InputError(name, 0, 0,
+                                 "'" + std::string(k.str()) + "' is an array of " + std::to_string(arr.size()) +
+                                     "; expected an index in [0, " + std::to_string(arr.size()) + "), got '" + idx +
+                                     "'");
             }
             toml::node* elem = arr.get(pos);
             if (elem->is_table() && iv.is_table()) {
@@ -670,7 +679,8 @@ SceneConfig check(const toml::table& root, const std::string& file, const std::f
             TableReader r(*arr->get(i)->as_table(), "lights[" + std::to_string(i) + "]", file);
             LightConfig l;
             const glm::dvec3 d = r.vec3("toward_enu", l.towardLightEnu, closed(-1e6, 1e6));
-            if (glm::length(d) < 1e-9) r.fail(*r.find("toward_enu"), r.keyPath("toward_enu") + ": expected a non-zero direction");
+            if (glm::length(d) < 1e-9)
+                r.fail(*r.find("toward_enu"), r.keyPath("toward_enu") + ": expected a non-zero direction");
             l.towardLightEnu = glm::normalize(d);
             l.colour = r.colour("colour", l.colour);
             l.intensity = r.number("intensity", l.intensity, closed(0.0, 100.0));
@@ -692,7 +702,8 @@ SceneConfig check(const toml::table& root, const std::string& file, const std::f
         cfg.sky.twilight = r.colour("twilight", cfg.sky.twilight);
         cfg.sky.night = r.colour("night", cfg.sky.night);
         cfg.sky.dayElevationDeg = r.number("day_elevation_deg", cfg.sky.dayElevationDeg, openLo(0.0, 90.0, "degrees"));
-        cfg.sky.nightElevationDeg = r.number("night_elevation_deg", cfg.sky.nightElevationDeg, Range{-90.0, 0.0, false, true, "degrees"});
+        cfg.sky.nightElevationDeg = r.number("night_elevation_deg", cfg.sky.nightElevationDeg,
+                                             Range{-90.0, 0.0, false, true, "degrees"});
         cfg.sky.ambientDay = r.number("ambient_day", cfg.sky.ambientDay, closed(0.0, 10.0));
         cfg.sky.ambientNight = r.number("ambient_night", cfg.sky.ambientNight, closed(0.0, 10.0));
         r.finish();
@@ -715,7 +726,8 @@ SceneConfig check(const toml::table& root, const std::string& file, const std::f
         cfg.output.width = r.integer("width", cfg.output.width, 1, kMaxOutputPx);
         cfg.output.height = r.integer("height", cfg.output.height, 1, kMaxOutputPx);
         cfg.output.frames = r.integer("frames", cfg.output.frames, 1, 10000000);
-        cfg.output.frameRateHz = r.number("frame_rate_hz", cfg.output.frameRateHz, closed(limits::kMinFrameRateHz, limits::kMaxFrameRateHz, "Hz"));
+        cfg.output.frameRateHz = r.number("frame_rate_hz", cfg.output.frameRateHz,
+                                          closed(limits::kMinFrameRateHz, limits::kMaxFrameRateHz, "Hz"));
         r.finish();
     }
     if (const toml::table* t = top.table("budget")) {
@@ -726,7 +738,8 @@ SceneConfig check(const toml::table& root, const std::string& file, const std::f
 
     const toml::node& objs = top.required("objects", "one or more [[objects]] tables");
     auto* arr = objs.as_array();
-    if (!arr || !arr->is_array_of_tables() || arr->empty()) top.wrongType(objs, "objects", "one or more [[objects]] tables");
+    if (!arr || !arr->is_array_of_tables() || arr->empty())
+        top.wrongType(objs, "objects", "one or more [[objects]] tables");
     if (arr->size() > limits::kMaxSceneObjectGroups) {
         top.fail(objs, "objects: " + std::to_string(arr->size()) + " [[objects]] groups is over the " +
                            limits::limitMessage("kMaxSceneObjectGroups", limits::kMaxSceneObjectGroups));
@@ -739,9 +752,11 @@ SceneConfig check(const toml::table& root, const std::string& file, const std::f
         ObjectConfig o;
         o.name = r.string("name", "object" + std::to_string(i), "a name (unique)");
         if (o.name.empty() || o.name.find('#') != std::string::npos) {
-            r.fail(*r.find("name"), r.keyPath("name") + ": expected a non-empty name without '#' (copies are named name#k)");
+            r.fail(*r.find("name"),
+                   r.keyPath("name") + ": expected a non-empty name without '#' (copies are named name#k)");
         }
-        if (!names.insert(o.name).second) r.fail(*r.find("name"), r.keyPath("name") + ": \"" + o.name + "\" is already used; expected a unique name");
+        if (!names.insert(o.name).second)
+            r.fail(*r.find("name"), r.keyPath("name") + ": \"" + o.name + "\" is already used; expected a unique name");
         o.model = resolve(baseDir, r.stringOf(r.required("model", "model = \"path/to/mesh.obj\""), "model",
                                               "a mesh path (.obj, .off, .ply, .stl)"));
         o.scale = r.number("scale", 1.0, openLo(0.0, 1e6));
@@ -753,7 +768,9 @@ SceneConfig check(const toml::table& root, const std::string& file, const std::f
                     for (auto& [k, v] : materials) known.push_back(k);
                     std::string msg = r.keyPath("material") + ": no material \"" + ms->get() + "\" in [materials]";
                     if (auto s = suggestion(ms->get(), known); !s.empty()) msg += " (did you mean \"" + s + "\"?)";
-                    else msg += "; expected one of " + (known.empty() ? std::string("(none defined)") : joinQuoted(known));
+                    else
+                        msg += "; expected one of " +
+                               (known.empty() ? std::string("(none defined)") : joinQuoted(known));
                     r.fail(*mn, msg);
                 }
                 o.material = it->second;
@@ -775,11 +792,15 @@ SceneConfig check(const toml::table& root, const std::string& file, const std::f
         o.offsetEnuM = r.vec3("offset_enu_m", glm::dvec3(0.0), closed(-1e6, 1e6, "metres"));
         o.offsetStepEnuM = r.vec3("offset_step_enu_m", glm::dvec3(0.0), closed(-1e6, 1e6, "metres"));
         const toml::table* mt = r.table("motion");
-        if (!mt) r.failHere("[" + r.path() + "] has no [objects.motion] table; expected motion = { type = \"static\" | \"circle\" | \"line\" | \"figure-eight\" | \"trajectory\", ... }");
+        if (!mt)
+            r.failHere(
+                "[" + r.path() +
+                "] has no [objects.motion] table; expected motion = { type = \"static\" | \"circle\" | \"line\" | \"figure-eight\" | \"trajectory\", ... }");
         TableReader mr(*mt, r.keyPath("motion"), file);
         o.motion = readMotion(mr, baseDir);
         if (o.motion.kind == MotionKind::Trajectory && o.count != 1) {
-            r.fail(*r.find("count"), r.keyPath("count") + ": expected 1 for a trajectory (use object = \"*\" for every recorded object)");
+            r.fail(*r.find("count"),
+                   r.keyPath("count") + ": expected 1 for a trajectory (use object = \"*\" for every recorded object)");
         }
         const bool closedPath = o.motion.kind == MotionKind::Circle || o.motion.kind == MotionKind::FigureEight;
         o.phaseStepDeg = r.number("phase_step_deg", closedPath ? 360.0 / o.count : 0.0, kAngle);
@@ -857,8 +878,8 @@ SceneConfig parseSceneText(std::string_view text, const std::string& name, const
 }
 
 SceneConfig loadSceneFile(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
-    const std::string text =
-        sim::readInputFile(path, limits::kMaxSceneFileBytes, "kMaxSceneFileBytes", "a readable TOML scene file");
+    const std::string text = sim::readInputFile(path, limits::kMaxSceneFileBytes, "kMaxSceneFileBytes",
+                                                "a readable TOML scene file");
     return parseSceneText(text, path.string(), path.parent_path(), overrides);
 }
 

@@ -21,7 +21,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegToRad = kPi / 180.0;
 
-double lerp(double a, double b, double u) { return a + (b - a) * u; }
+double lerp(double a, double b, double u) {
+    return a + (b - a) * u;
+}
 
 // The pose of a body at ecefM whose attitude is `hpr` in its own NED frame.
 BodyPose poseFromOwnNed(const SceneFrame& frame, const glm::dvec3& ecefM, const sim::Geodetic& at,
@@ -48,7 +50,9 @@ double ambientAt(const SkyConfig& sky, double e) {
     return sky.ambientNight;
 }
 
-double sunLightFraction(double e) { return std::clamp(e / 2.0, 0.0, 1.0); }
+double sunLightFraction(double e) {
+    return std::clamp(e / 2.0, 0.0, 1.0);
+}
 
 TriangleMesh makeGroundGrid(double halfSizeM, int cells) {
     SKYLIT_CHECK(cells >= 1 && halfSizeM > 0.0);
@@ -151,14 +155,14 @@ public:
         // Lay the point out on the centre's tangent plane, then put it back at the path's
         // altitude above the ellipsoid along its own normal: a plane 5 km out is 2 m high.
         const double heightM = m_.altitudeM + offset_.z;
-        const glm::dvec3 onPlane =
-            centreGround_ + ecefFromCentreEnu_ * glm::dvec3(p.e + offset_.x, p.n + offset_.y, 0.0);
+        const glm::dvec3 onPlane = centreGround_ +
+                                   ecefFromCentreEnu_ * glm::dvec3(p.e + offset_.x, p.n + offset_.y, 0.0);
         sim::Geodetic g = sim::geodeticFromEcef(onPlane);
         g.heightM = heightM;
         const glm::dvec3 ecef = sim::ecefFromGeodetic(g);
         // Heading in the object's own NED frame, from the path's tangent.
-        const glm::dvec3 tangentNed =
-            sim::nedFromEcef(g.latDeg, g.lonDeg) * (ecefFromCentreEnu_ * glm::dvec3(p.te, p.tn, 0.0));
+        const glm::dvec3 tangentNed = sim::nedFromEcef(g.latDeg, g.lonDeg) *
+                                      (ecefFromCentreEnu_ * glm::dvec3(p.te, p.tn, 0.0));
         sim::HeadingPitchRoll hpr;
         hpr.headingDeg = std::atan2(tangentNed.y, tangentNed.x) / kDegToRad;
         hpr.pitchDeg = 0.0;
@@ -271,9 +275,11 @@ World::World(const SceneConfig& config)
             }
             if (!found) {
                 std::string ids;
-                for (std::size_t i = 0; i < rec->objects.size() && i < 20; ++i) ids += (i ? ", " : "") + rec->objects[i].id;
-                throw InputError(config_.source, 0, 0, "object \"" + o.name + "\": the recording " + m.file.string() +
-                                                           " has no object \"" + m.objectId + "\"; expected one of " + ids);
+                for (std::size_t i = 0; i < rec->objects.size() && i < 20; ++i)
+                    ids += (i ? ", " : "") + rec->objects[i].id;
+                throw InputError(config_.source, 0, 0,
+                                 "object \"" + o.name + "\": the recording " + m.file.string() + " has no object \"" +
+                                     m.objectId + "\"; expected one of " + ids);
             }
             continue;
         }
@@ -299,8 +305,8 @@ World::World(const SceneConfig& config)
         }
     }
     if (!found) {
-        throw InputError(config_.source, 0, 0, "camera.target: no object \"" + target +
-                                                   "\" (a recorded id must be one of the recording's)");
+        throw InputError(config_.source, 0, 0,
+                         "camera.target: no object \"" + target + "\" (a recorded id must be one of the recording's)");
     }
     camera_ = CameraRig(config_.camera);
 
@@ -325,7 +331,8 @@ World::World(const SceneConfig& config)
 World::~World() = default;
 
 sim::Instant World::instantOfFrame(std::int64_t frame) const {
-    return config_.time.startUtc.plusSeconds(static_cast<double>(frame) / config_.output.frameRateHz * config_.time.rate);
+    return config_.time.startUtc.plusSeconds(static_cast<double>(frame) / config_.output.frameRateHz *
+                                             config_.time.rate);
 }
 
 sim::Instant World::instantOfStep(std::int64_t k) const {
@@ -369,9 +376,13 @@ std::uint32_t World::addObject(const std::string& name, TriangleMesh mesh, const
     return s.id;
 }
 
-void World::setCameraConfig(const CameraConfig& camera) { camera_ = CameraRig(camera); }
+void World::setCameraConfig(const CameraConfig& camera) {
+    camera_ = CameraRig(camera);
+}
 
-void World::setFixedCamera(const std::optional<CameraPose>& pose) { fixedCamera_ = pose; }
+void World::setFixedCamera(const std::optional<CameraPose>& pose) {
+    fixedCamera_ = pose;
+}
 
 CameraPose World::advanceCamera(double sceneSeconds, const ObjectState* target) {
     // While the target is hidden (a recorded gap) the camera stays on its last pose; before
@@ -446,7 +457,8 @@ Snapshot World::snapshot(sim::Instant t, const ParallelFor& parallel) {
         s.objects.resize(n);
         parallel(static_cast<int>((n + kChunk - 1) / kChunk), [&](int c) {
             const std::size_t begin = static_cast<std::size_t>(c) * kChunk;
-            for (std::size_t i = begin; i < std::min(n, begin + kChunk); ++i) s.objects[i] = objectAt(i, t, s.sceneSeconds);
+            for (std::size_t i = begin; i < std::min(n, begin + kChunk); ++i)
+                s.objects[i] = objectAt(i, t, s.sceneSeconds);
         });
     } else {
         s.objects.reserve(n);

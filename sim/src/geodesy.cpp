@@ -86,12 +86,16 @@ glm::dmat3 ecefFromEnu(double latDeg, double lonDeg) {
     const LocalAxes a = localAxes(latDeg, lonDeg);
     return glm::dmat3(a.east, a.north, a.up);
 }
-glm::dmat3 enuFromEcef(double latDeg, double lonDeg) { return glm::transpose(ecefFromEnu(latDeg, lonDeg)); }
+glm::dmat3 enuFromEcef(double latDeg, double lonDeg) {
+    return glm::transpose(ecefFromEnu(latDeg, lonDeg));
+}
 glm::dmat3 ecefFromNed(double latDeg, double lonDeg) {
     const LocalAxes a = localAxes(latDeg, lonDeg);
     return glm::dmat3(a.north, a.east, -a.up);
 }
-glm::dmat3 nedFromEcef(double latDeg, double lonDeg) { return glm::transpose(ecefFromNed(latDeg, lonDeg)); }
+glm::dmat3 nedFromEcef(double latDeg, double lonDeg) {
+    return glm::transpose(ecefFromNed(latDeg, lonDeg));
+}
 glm::dmat3 enuFromNed() {
     return glm::dmat3(glm::dvec3(0, 1, 0), glm::dvec3(1, 0, 0), glm::dvec3(0, 0, -1));
 }
@@ -113,8 +117,8 @@ glm::dquat nedFromBodyQuat(const HeadingPitchRoll& hpr) {
     Math::sincosd(0.5 * hpr.pitchDeg, sp, cp);
     Math::sincosd(0.5 * hpr.rollDeg, sr, cr);
     // q = qz(heading) * qy(pitch) * qx(roll), expanded.
-    return glm::dquat(ch * cp * cr + sh * sp * sr, ch * cp * sr - sh * sp * cr,
-                      ch * sp * cr + sh * cp * sr, sh * cp * cr - ch * sp * sr);
+    return glm::dquat(ch * cp * cr + sh * sp * sr, ch * cp * sr - sh * sp * cr, ch * sp * cr + sh * cp * sr,
+                      sh * cp * cr - ch * sp * sr);
 }
 
 glm::dmat3 nedFromBody(const HeadingPitchRoll& hpr) {
@@ -141,8 +145,8 @@ glm::dquat ecefFromBodyQuat(const Geodetic& at, const HeadingPitchRoll& hpr) {
     return glm::normalize(glm::quat_cast(ecefFromNed(at.latDeg, at.lonDeg)) * nedFromBodyQuat(hpr));
 }
 glm::dquat enuFromBodyQuat(const Geodetic& sceneOrigin, const Geodetic& at, const HeadingPitchRoll& hpr) {
-    const glm::dmat3 enuFromNedAt =
-        enuFromEcef(sceneOrigin.latDeg, sceneOrigin.lonDeg) * ecefFromNed(at.latDeg, at.lonDeg);
+    const glm::dmat3 enuFromNedAt = enuFromEcef(sceneOrigin.latDeg, sceneOrigin.lonDeg) *
+                                    ecefFromNed(at.latDeg, at.lonDeg);
     return glm::normalize(glm::quat_cast(enuFromNedAt) * nedFromBodyQuat(hpr));
 }
 HeadingPitchRoll headingPitchRollFromEcefFromBody(const Geodetic& at, const glm::dquat& ecefFromBodyQ) {

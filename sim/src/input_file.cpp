@@ -20,8 +20,7 @@ struct stat statOrThrow(const std::filesystem::path& path, std::string_view what
     if (::stat(path.c_str(), &st) != 0) {
         const int e = errno;
         throw InputError(path.string(), 0, 0,
-                         std::string("cannot open: ") + std::strerror(e) + "; expected " +
-                             std::string(what));
+                         std::string("cannot open: ") + std::strerror(e) + "; expected " + std::string(what));
     }
     if (!S_ISREG(st.st_mode)) {
         const char* kind = S_ISDIR(st.st_mode)    ? "a directory"
@@ -31,8 +30,7 @@ struct stat statOrThrow(const std::filesystem::path& path, std::string_view what
                            : S_ISSOCK(st.st_mode) ? "a socket"
                                                   : "not a regular file";
         throw InputError(path.string(), 0, 0,
-                         std::string("is ") + kind + ", not a regular file; expected " +
-                             std::string(what));
+                         std::string("is ") + kind + ", not a regular file; expected " + std::string(what));
     }
     return st;
 }
@@ -43,8 +41,8 @@ void requireRegularFile(const std::filesystem::path& path, std::string_view what
     statOrThrow(path, what);
 }
 
-std::string readInputFile(const std::filesystem::path& path, std::uint64_t maxBytes,
-                          std::string_view limitName, std::string_view what) {
+std::string readInputFile(const std::filesystem::path& path, std::uint64_t maxBytes, std::string_view limitName,
+                          std::string_view what) {
     const struct stat st = statOrThrow(path, what);
     const auto size = static_cast<std::uint64_t>(st.st_size);
     if (size > maxBytes) {

@@ -18,7 +18,9 @@ namespace {
 
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
-double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
+double seconds(std::int64_t ns) {
+    return static_cast<double>(ns) * 1e-9;
+}
 
 // Whether `next` cannot follow `from` in one stream: farther than the fastest plausible body
 // flies in the receive interval (plus the burst slack), or sim time rewound. cur_time is
@@ -57,14 +59,12 @@ std::optional<NetFdmDrop> LivePoseBuffer::push(const NetFdm& p, std::int64_t rec
         if (std::memcmp(&k.packet, &p, sizeof(NetFdm)) == 0) return NetFdmDrop::Duplicate;
     }
     // A stray packet sent twice must not confirm itself as a new track.
-    if (jumpCandidate_ && std::memcmp(&jumpCandidate_->packet, &p, sizeof(NetFdm)) == 0)
-        return NetFdmDrop::Duplicate;
+    if (jumpCandidate_ && std::memcmp(&jumpCandidate_->packet, &p, sizeof(NetFdm)) == 0) return NetFdmDrop::Duplicate;
     LivePacket next = livePacketFromNetFdm(p, receiveNs);
     next.senderNs = receiveNs;  // moved below when the motion says the packet was held up
     if (!ring_.empty() && isJump(ring_.back(), next)) {
         lateRun_ = 0;
-        if (!jumpCandidate_ || isJump(*jumpCandidate_, next) ||
-            receiveNs < jumpCandidate_->receiveNs) {
+        if (!jumpCandidate_ || isJump(*jumpCandidate_, next) || receiveNs < jumpCandidate_->receiveNs) {
             jumpCandidate_ = next;
             return NetFdmDrop::Jump;
         }
@@ -165,7 +165,7 @@ std::optional<LivePose> LivePoseBuffer::peek(std::int64_t renderNs) const {
         out.ecefM = newest.ecefM + newest.ecefVelocityMps * seconds(used);
         out.ecefVelocityMps = ahead > used ? glm::dvec3(0.0) : newest.ecefVelocityMps;
         out.ecefFromBody = newest.ecefFromBody;
-        out.mode = ahead == 0 ? LivePoseMode::Interpolated
+        out.mode = ahead == 0     ? LivePoseMode::Interpolated
                    : ahead > used ? LivePoseMode::Held
                                   : LivePoseMode::Extrapolated;
     } else if (target < oldest.senderNs) {

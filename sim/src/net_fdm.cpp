@@ -29,7 +29,9 @@ void swapFieldsInPlace(std::uint8_t* bytes) {
     }
 }
 
-bool finite(double x) { return std::isfinite(x); }
+bool finite(double x) {
+    return std::isfinite(x);
+}
 
 }  // namespace
 
@@ -42,10 +44,8 @@ std::string_view toString(NetFdmDrop d) {
         case NetFdmDrop::Late: return "late";
         case NetFdmDrop::Duplicate: return "duplicate";
         case NetFdmDrop::QueueFull: return "queue_full";
-        case NetFdmDrop::Jump:
-            return "jump";
-        case NetFdmDrop::ForeignSender:
-            return "foreign_sender";
+        case NetFdmDrop::Jump: return "jump";
+        case NetFdmDrop::ForeignSender: return "foreign_sender";
         case NetFdmDrop::Count_: break;
     }
     return "?";
@@ -66,8 +66,7 @@ NetFdmParse parseNetFdm(std::span<const std::uint8_t> bytes) {
         out.reason = NetFdmDrop::UnknownVersion;
         return out;
     }
-    const double pose[] = {p.latitude, p.longitude, p.altitude, p.phi, p.theta, p.psi,
-                           p.v_north, p.v_east, p.v_down};
+    const double pose[] = {p.latitude, p.longitude, p.altitude, p.phi, p.theta, p.psi, p.v_north, p.v_east, p.v_down};
     for (double x : pose) {
         if (!finite(x)) {
             out.reason = NetFdmDrop::NonFinite;
@@ -78,10 +77,8 @@ NetFdmParse parseNetFdm(std::span<const std::uint8_t> bytes) {
     const bool inRange = std::abs(p.latitude) <= pi / 2 && std::abs(p.longitude) <= pi &&
                          p.altitude >= kNetFdmMinAltitudeM && p.altitude <= kNetFdmMaxAltitudeM &&
                          std::abs(p.phi) <= kNetFdmMaxAngleRad && std::abs(p.psi) <= kNetFdmMaxAngleRad &&
-                         std::abs(p.theta) <= kNetFdmMaxPitchRad &&
-                         std::abs(p.v_north) <= kNetFdmMaxSpeedFps &&
-                         std::abs(p.v_east) <= kNetFdmMaxSpeedFps &&
-                         std::abs(p.v_down) <= kNetFdmMaxSpeedFps;
+                         std::abs(p.theta) <= kNetFdmMaxPitchRad && std::abs(p.v_north) <= kNetFdmMaxSpeedFps &&
+                         std::abs(p.v_east) <= kNetFdmMaxSpeedFps && std::abs(p.v_down) <= kNetFdmMaxSpeedFps;
     if (!inRange) {
         out.reason = NetFdmDrop::OutOfRange;
         return out;

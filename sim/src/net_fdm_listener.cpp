@@ -45,8 +45,7 @@ std::uint16_t parsePort(std::string_view spec, std::string_view text) {
 
 std::uint32_t parseAddress(std::string_view spec, const std::string& text) {
     in_addr addr{};
-    if (inet_pton(AF_INET, text.c_str(), &addr) != 1)
-        badSpec(spec, "'" + text + "' is not an IPv4 address");
+    if (inet_pton(AF_INET, text.c_str(), &addr) != 1) badSpec(spec, "'" + text + "' is not an IPv4 address");
     return ntohl(addr.s_addr);
 }
 
@@ -66,8 +65,7 @@ NetFdmEndpoint parseNetFdmSpec(std::string_view spec) {
     NetFdmEndpoint ep;
     ep.spec = std::string(spec);
     const auto comma = rest.find(',');
-    std::string_view options =
-        comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
+    std::string_view options = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
     rest = rest.substr(0, comma);
     const auto colon = rest.rfind(':');
     std::string_view portText = rest;
@@ -84,8 +82,7 @@ NetFdmEndpoint parseNetFdmSpec(std::string_view spec) {
         if (more) options = options.substr(end + 1);
         constexpr std::string_view kFrom = "from=";
         if (option.substr(0, kFrom.size()) != kFrom)
-            badSpec(spec,
-                    "unknown option '" + std::string(option) + "' (the only option is from=)");
+            badSpec(spec, "unknown option '" + std::string(option) + "' (the only option is from=)");
         if (ep.from) badSpec(spec, "from= is given twice");
         const std::string_view value = option.substr(kFrom.size());
         const auto at = value.find(':');
@@ -93,8 +90,7 @@ NetFdmEndpoint parseNetFdmSpec(std::string_view spec) {
         from.address = parseAddress(spec, std::string(value.substr(0, at)));
         if (at != std::string_view::npos) {
             from.port = parsePort(spec, value.substr(at + 1));
-            if (from.port == 0)
-                badSpec(spec, "from= port 0 is no sender's port (leave the port out for any)");
+            if (from.port == 0) badSpec(spec, "from= port 0 is no sender's port (leave the port out for any)");
         }
         ep.from = from;
     }
@@ -150,8 +146,7 @@ NetFdmListener::NetFdmListener(const NetFdmEndpoint& endpoint, LivePoseOptions o
         if (err == EADDRINUSE)
             throw InputError(where + ": UDP port " + std::to_string(endpoint.port) +
                              " is already in use (another listener or fgfs instance?); expected a free port");
-        if (err == EADDRNOTAVAIL)
-            throw InputError(where + ": " + endpoint.host + " is not an address of this machine");
+        if (err == EADDRNOTAVAIL) throw InputError(where + ": " + endpoint.host + " is not an address of this machine");
         throw InputError(where + ": cannot bind: " + std::strerror(err));
     }
     sockaddr_in bound{};
@@ -210,9 +205,8 @@ std::size_t NetFdmListener::poll(std::size_t maxPackets) {
         if (msg.msg_namelen >= sizeof(sockaddr_in) && from.sin_family == AF_INET)
             sender = {ntohl(from.sin_addr.s_addr), ntohs(from.sin_port)};
         // A datagram longer than a packet was cut to one byte more: WrongSize either way.
-        ingest(std::span<const std::uint8_t>(data,
-                                             std::min(static_cast<std::size_t>(got), sizeof data)),
-               sender, stampNs);
+        ingest(std::span<const std::uint8_t>(data, std::min(static_cast<std::size_t>(got), sizeof data)), sender,
+               stampNs);
     }
     return n;
 }
@@ -229,12 +223,10 @@ void NetFdmListener::ingest(std::span<const std::uint8_t> datagram, const NetFdm
     const bool locked = sender_ && *sender_ == sender;
     const bool pinned = from && from->port != 0;
     if (sender_ && !locked &&
-        (pinned ||
-         static_cast<double>(receiveNs - senderLastNs_) * 1e-9 < limits::kLiveSenderSilenceS))
+        (pinned || static_cast<double>(receiveNs - senderLastNs_) * 1e-9 < limits::kLiveSenderSilenceS))
         return drop(NetFdmDrop::ForeignSender);
     if (locked) senderLastNs_ = std::max(senderLastNs_, receiveNs);
-    const NetFdmParse parsed =
-        datagram.size() > kNetFdmPacketBytes ? NetFdmParse{} : parseNetFdm(datagram);
+    const NetFdmParse parsed = datagram.size() > kNetFdmPacketBytes ? NetFdmParse{} : parseNetFdm(datagram);
     if (!parsed.packet) return drop(parsed.reason);
     if (!locked) {
         // The first valid packet locks the stream; a valid one from a new sender, once the

@@ -135,7 +135,9 @@ double eraFromUt1Ns(std::int64_t ut1Ns) {
 
 }  // namespace
 
-const char* sunTierName(SunTier tier) { return tier == SunTier::Precise ? "precise" : "almanac"; }
+const char* sunTierName(SunTier tier) {
+    return tier == SunTier::Precise ? "precise" : "almanac";
+}
 
 double refractionDeg(double geometricElevationDeg, const Atmosphere& air) {
     const double h = geometricElevationDeg;
@@ -155,12 +157,15 @@ double earthRotationAngleRad(Instant t) {
     return era;
 }
 
-glm::dvec3 sunCirsAu(Instant t) { return chebyshevCirsAu(t); }
+glm::dvec3 sunCirsAu(Instant t) {
+    return chebyshevCirsAu(t);
+}
 
 SunDirection sunDirection(const Geodetic& observer, Instant t, SunTier tier, const Atmosphere& air) {
     const glm::dvec3 celestial = celestialAu(tier, t);
     if (!std::isfinite(celestial.x) || !(std::fabs(observer.latDeg) <= 90.0)) return nanDirection();
-    const glm::dvec3 sunItrsM = itrsFromCelestial(celestial, rotationAngleRad(tier, t, earthRotationAngleRad(t))) * kAuM;
+    const glm::dvec3 sunItrsM = itrsFromCelestial(celestial, rotationAngleRad(tier, t, earthRotationAngleRad(t))) *
+                                kAuM;
     const glm::dmat3 ecefFromEnuM = ecefFromEnu(observer.latDeg, observer.lonDeg);
     return finish(sunItrsM, ecefFromGeodetic(observer), ecefFromEnuM[0], ecefFromEnuM[1], ecefFromEnuM[2], air);
 }
@@ -175,7 +180,8 @@ void SunTracker::refresh(Instant t) {
     constexpr double kHalfStepS = 300.0;
     cachedAt_ = t;
     celestialAu_ = celestialAu(tier_, t);
-    celestialRateAuPerS_ = (celestialAu(tier_, t.plusSeconds(kHalfStepS)) - celestialAu(tier_, t.plusSeconds(-kHalfStepS))) /
+    celestialRateAuPerS_ = (celestialAu(tier_, t.plusSeconds(kHalfStepS)) -
+                            celestialAu(tier_, t.plusSeconds(-kHalfStepS))) /
                            (2.0 * kHalfStepS);
     valid_ = std::isfinite(celestialAu_.x) && std::isfinite(celestialRateAuPerS_.x);
     // UT1 - TAI steps only at a leap second; keep it when none falls inside the window.
@@ -202,7 +208,8 @@ SunDirection SunTracker::direction(const Geodetic& observer, Instant t, const At
         if (!valid_) return nanDirection();
     }
     if (!(std::fabs(observer.latDeg) <= 90.0)) return nanDirection();
-    const glm::dvec3 celestial = celestialAu_ + celestialRateAuPerS_ * (static_cast<double>(t.nanosecondsSince(cachedAt_)) * 1e-9);
+    const glm::dvec3 celestial = celestialAu_ +
+                                 celestialRateAuPerS_ * (static_cast<double>(t.nanosecondsSince(cachedAt_)) * 1e-9);
     const double era = ut1OffsetKnown_ ? eraFromUt1Ns(t.taiNanoseconds() + ut1MinusTaiNs_) : earthRotationAngleRad(t);
     const double angle = rotationAngleRad(tier_, t, era);
     const glm::dvec3 sunItrsM = itrsFromCelestial(celestial, angle) * kAuM;

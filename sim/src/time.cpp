@@ -84,7 +84,9 @@ constexpr std::array<OffsetRow, 42> kOffsets{{
 }};
 constexpr std::size_t kFirstLeapRow = 15;  // 1972-07: rows from here are whole leap seconds
 
-std::int64_t mjdFromCivil(int y, int m, int d) { return daysFromCivil(y, m, d) + kUnixEpochMjd; }
+std::int64_t mjdFromCivil(int y, int m, int d) {
+    return daysFromCivil(y, m, d) + kUnixEpochMjd;
+}
 
 // The MJD on which each row takes effect, computed once (every conversion looks rows up).
 const std::array<std::int64_t, kOffsets.size()>& rowStartMjds() {
@@ -116,7 +118,9 @@ double driftRate(std::int64_t mjd) {
     const int i = rowAt(mjd);
     return i < 0 ? 0.0 : kOffsets[static_cast<std::size_t>(i)].rateSPerDay;
 }
-std::int64_t toNs(double seconds) { return std::llround(seconds * 1e9); }
+std::int64_t toNs(double seconds) {
+    return std::llround(seconds * 1e9);
+}
 
 // TAI nanoseconds (since the epoch) at 0h UTC of day `mjd`.
 std::int64_t taiAtUtcMidnight(std::int64_t mjd) {
@@ -159,10 +163,11 @@ std::int64_t floorDiv(std::int64_t a, std::int64_t b) {
 SplitDate splitMjd(std::int64_t nsSinceEpoch) {
     const std::int64_t days = floorDiv(nsSinceEpoch, kNsPerDay);
     const std::int64_t rem = nsSinceEpoch - days * kNsPerDay;
-    return {static_cast<double>(kEpochMjd + days),
-            static_cast<double>(rem) / static_cast<double>(kNsPerDay)};
+    return {static_cast<double>(kEpochMjd + days), static_cast<double>(rem) / static_cast<double>(kNsPerDay)};
 }
-SplitDate jdFromMjd(SplitDate m) { return {m.day + kMjdZeroJd, m.fraction}; }
+SplitDate jdFromMjd(SplitDate m) {
+    return {m.day + kMjdZeroJd, m.fraction};
+}
 
 constexpr std::int64_t kTtMinusTaiNs = 32'184'000'000;
 
@@ -178,10 +183,10 @@ std::int64_t daysFromCivil(int year, int month, int day) {
     // Shift the year to start in March so that the leap day is the last day of the year.
     const std::int64_t y = static_cast<std::int64_t>(year) - (month <= 2 ? 1 : 0);
     const std::int64_t era = floorDiv(y, 400);
-    const std::int64_t yoe = y - era * 400;                                   // [0, 399]
-    const std::int64_t mp = (month + 9) % 12;                                 // March = 0
-    const std::int64_t doy = (153 * mp + 2) / 5 + day - 1;                    // [0, 365]
-    const std::int64_t doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;           // [0, 146096]
+    const std::int64_t yoe = y - era * 400;                          // [0, 399]
+    const std::int64_t mp = (month + 9) % 12;                        // March = 0
+    const std::int64_t doy = (153 * mp + 2) / 5 + day - 1;           // [0, 365]
+    const std::int64_t doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;  // [0, 146096]
     return era * 146097 + doe - 719468;
 }
 
@@ -207,8 +212,7 @@ int daysInMonth(int year, int month) {
 double taiMinusUtcSeconds(int year, int month, int day, double fractionOfDay) {
     if (month < 1 || month > 12) throw InputError("month " + std::to_string(month) + " is not in 1..12");
     if (day < 1 || day > daysInMonth(year, month))
-        throw InputError("day " + std::to_string(day) + " is not in 1.." +
-                         std::to_string(daysInMonth(year, month)));
+        throw InputError("day " + std::to_string(day) + " is not in 1.." + std::to_string(daysInMonth(year, month)));
     return offsetSeconds(mjdFromCivil(year, month, day), fractionOfDay);
 }
 
@@ -224,12 +228,10 @@ Instant Instant::fromUtc(int year, int month, int day, int hour, int minute, dou
     checkYear(year, "UTC");
     if (month < 1 || month > 12) throw InputError("month " + std::to_string(month) + " is not in 1..12");
     if (day < 1 || day > daysInMonth(year, month))
-        throw InputError("day " + std::to_string(day) + " is not in 1.." +
-                         std::to_string(daysInMonth(year, month)) + " for " +
-                         std::to_string(year) + "-" + std::to_string(month));
+        throw InputError("day " + std::to_string(day) + " is not in 1.." + std::to_string(daysInMonth(year, month)) +
+                         " for " + std::to_string(year) + "-" + std::to_string(month));
     if (hour < 0 || hour > 23) throw InputError("hour " + std::to_string(hour) + " is not in 0..23");
-    if (minute < 0 || minute > 59)
-        throw InputError("minute " + std::to_string(minute) + " is not in 0..59");
+    if (minute < 0 || minute > 59) throw InputError("minute " + std::to_string(minute) + " is not in 0..59");
     if (!std::isfinite(second) || second < 0.0 || second >= 61.0)
         throw InputError("second " + std::to_string(second) + " is not in [0, 60)");
     if (second >= 60.0) {
@@ -255,8 +257,7 @@ struct Cursor {
     std::size_t pos = 0;
 
     [[noreturn]] void fail(const std::string& why) const {
-        throw InputError("", 0, static_cast<long>(pos + 1),
-                         "bad ISO 8601 time '" + std::string(text) + "': " + why);
+        throw InputError("", 0, static_cast<long>(pos + 1), "bad ISO 8601 time '" + std::string(text) + "': " + why);
     }
     bool atEnd() const { return pos >= text.size(); }
     char peek() const { return atEnd() ? '\0' : text[pos]; }
@@ -264,8 +265,7 @@ struct Cursor {
         int v = 0;
         for (int i = 0; i < count; ++i) {
             const char c = peek();
-            if (c < '0' || c > '9')
-                fail(std::string("expected ") + std::to_string(count) + " digits for the " + field);
+            if (c < '0' || c > '9') fail(std::string("expected ") + std::to_string(count) + " digits for the " + field);
             v = v * 10 + (c - '0');
             ++pos;
         }
@@ -350,29 +350,30 @@ Instant Instant::parseIso8601(std::string_view text) {
         failAt(yearPos, "year " + std::to_string(year) + " is outside the validated range 1950..2100");
     if (month < 1 || month > 12) failAt(monthPos, "month " + std::to_string(month) + " is not in 01..12");
     if (day < 1 || day > daysInMonth(year, month))
-        failAt(dayPos, "day " + std::to_string(day) + " is not in 01.." +
-                           std::to_string(daysInMonth(year, month)) + " for this month");
+        failAt(dayPos, "day " + std::to_string(day) + " is not in 01.." + std::to_string(daysInMonth(year, month)) +
+                           " for this month");
     if (hour > 23) failAt(hourPos, "hour " + std::to_string(hour) + " is not in 00..23");
     if (minute > 59) failAt(minutePos, "minute " + std::to_string(minute) + " is not in 00..59");
     if (wholeSecond > 60) failAt(secondPos, "second " + std::to_string(wholeSecond) + " is not in 00..60");
 
     // Move to UTC by whole minutes; the seconds field is unchanged by an offset.
-    const std::int64_t localMinutes =
-        mjdFromCivil(year, month, day) * 1440 + hour * 60 + minute - offsetMinutes;
+    const std::int64_t localMinutes = mjdFromCivil(year, month, day) * 1440 + hour * 60 + minute - offsetMinutes;
     const std::int64_t mjd = floorDiv(localMinutes, 1440);
     const int minuteOfDay = static_cast<int>(localMinutes - mjd * 1440);
     int uy = 0, um = 0, ud = 0;
     civilFromDays(mjd - kUnixEpochMjd, uy, um, ud);
     if (wholeSecond == 60 && !(minuteOfDay == 1439 && isLeapSecondDay(uy, um, ud))) {
         char buf[160];
-        std::snprintf(buf, sizeof buf, "second 60 is only valid at 23:59:60 UTC of a leap-second day, "
-                      "and %04d-%02d-%02d is not one", uy, um, ud);
+        std::snprintf(buf, sizeof buf,
+                      "second 60 is only valid at 23:59:60 UTC of a leap-second day, "
+                      "and %04d-%02d-%02d is not one",
+                      uy, um, ud);
         failAt(secondPos, buf);
     }
     if (uy < kFirstValidYear || uy > kLastValidYear)
         failAt(yearPos, "the UTC year " + std::to_string(uy) + " is outside the validated range 1950..2100");
-    const std::int64_t utcNs = static_cast<std::int64_t>(minuteOfDay) * 60 * kNsPerSecond +
-                               wholeSecond * kNsPerSecond + fracNs;
+    const std::int64_t utcNs = static_cast<std::int64_t>(minuteOfDay) * 60 * kNsPerSecond + wholeSecond * kNsPerSecond +
+                               fracNs;
     return Instant(taiFromUtc(mjd, utcNs));
 }
 
@@ -476,15 +477,25 @@ double Instant::taiMinusUtcSeconds() const {
     return offsetSeconds(u.mjd, static_cast<double>(u.ns) / static_cast<double>(kNsPerDay));
 }
 
-SplitDate Instant::mjdTai() const { return splitMjd(taiNs_); }
-SplitDate Instant::mjdTt() const { return splitMjd(taiNs_ + kTtMinusTaiNs); }
+SplitDate Instant::mjdTai() const {
+    return splitMjd(taiNs_);
+}
+SplitDate Instant::mjdTt() const {
+    return splitMjd(taiNs_ + kTtMinusTaiNs);
+}
 SplitDate Instant::mjdUtc() const {
     const UtcDayTime u = utcFromTai(taiNs_);
     return {static_cast<double>(u.mjd), static_cast<double>(u.ns) * 1e-9 / utcDayLengthSeconds(u.mjd)};
 }
-SplitDate Instant::jdTai() const { return jdFromMjd(mjdTai()); }
-SplitDate Instant::jdTt() const { return jdFromMjd(mjdTt()); }
-SplitDate Instant::jdUtc() const { return jdFromMjd(mjdUtc()); }
+SplitDate Instant::jdTai() const {
+    return jdFromMjd(mjdTai());
+}
+SplitDate Instant::jdTt() const {
+    return jdFromMjd(mjdTt());
+}
+SplitDate Instant::jdUtc() const {
+    return jdFromMjd(mjdUtc());
+}
 SplitDate Instant::jdUt1() const {
     // eraUtcut1 with dut1 = 0: UT1 = TAI - (TAI - UTC at 0h of the UTC day).
     const UtcDayTime u = utcFromTai(taiNs_);

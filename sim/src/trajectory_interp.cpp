@@ -27,13 +27,12 @@ glm::dquat slerpShortest(const glm::dquat& a, const glm::dquat& bIn, double u) {
     return a * (std::sin((1.0 - u) * theta) / s) + b * (std::sin(u * theta) / s);
 }
 
-HermitePoint hermite(const glm::dvec3& p0, const glm::dvec3& v0, const glm::dvec3& p1, const glm::dvec3& v1,
-                     double hS, double u) {
+HermitePoint hermite(const glm::dvec3& p0, const glm::dvec3& v0, const glm::dvec3& p1, const glm::dvec3& v1, double hS,
+                     double u) {
     const double u2 = u * u, u3 = u2 * u;
     const double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
     const double d00 = 6 * u2 - 6 * u, d10 = 3 * u2 - 4 * u + 1, d01 = -6 * u2 + 6 * u, d11 = 3 * u2 - 2 * u;
-    return {p0 * h00 + v0 * (hS * h10) + p1 * h01 + v1 * (hS * h11),
-            (p0 * d00 + p1 * d01) / hS + v0 * d10 + v1 * d11};
+    return {p0 * h00 + v0 * (hS * h10) + p1 * h01 + v1 * (hS * h11), (p0 * d00 + p1 * d01) / hS + v0 * d10 + v1 * d11};
 }
 
 glm::dvec3 rotationVectorFromQuat(const glm::dquat& qIn) {
@@ -63,7 +62,7 @@ namespace {
 glm::dvec3 inverseRightJacobian(const glm::dvec3& phi, const glm::dvec3& x) {
     const double theta = glm::length(phi);
     const double c = theta < 1e-4 ? 1.0 / 12.0 + theta * theta / 720.0
-                                   : 1.0 / (theta * theta) - (1.0 + std::cos(theta)) / (2.0 * theta * std::sin(theta));
+                                  : 1.0 / (theta * theta) - (1.0 + std::cos(theta)) / (2.0 * theta * std::sin(theta));
     const glm::dvec3 px = glm::cross(phi, x);
     return x + 0.5 * px + c * glm::cross(phi, px);
 }
@@ -166,7 +165,8 @@ TrajectoryInterpolator::TrajectoryInterpolator(const TrajectoryObject& object, c
     : samples_(object.samples), gaps_(options.gaps), attitude_(options.attitude) {
     if (options.slopePoints != 3 && options.slopePoints != 5)
         // Built with append: GCC 12's -Wrestrict misfires on chains of operator+ (see base/error.h).
-        throw InputError(std::string("slopePoints ").append(std::to_string(options.slopePoints)).append(": expected 3 or 5"));
+        throw InputError(
+            std::string("slopePoints ").append(std::to_string(options.slopePoints)).append(": expected 3 or 5"));
     SKYLIT_CHECK(!samples_.empty());
     const std::size_t n = samples_.size();
     nodes_.resize(n);
@@ -177,8 +177,7 @@ TrajectoryInterpolator::TrajectoryInterpolator(const TrajectoryObject& object, c
         nd.t = s.t;
         nd.p = ecefFromGeodetic({s.latDeg, s.lonDeg, s.heightM});
         nd.hasAttitude = s.attitude != AttitudeSource::None;
-        nd.q = nd.hasAttitude ? ecefFromBodyQuat({s.latDeg, s.lonDeg, s.heightM},
-                                                 {s.headingDeg, s.pitchDeg, s.rollDeg})
+        nd.q = nd.hasAttitude ? ecefFromBodyQuat({s.latDeg, s.lonDeg, s.heightM}, {s.headingDeg, s.pitchDeg, s.rollDeg})
                               : glm::dquat(1, 0, 0, 0);
         nd.breakBefore = i > 0 && s.segmentBreakBefore;
         nd.altRef = s.altRef;
@@ -248,8 +247,7 @@ TrajectoryState TrajectoryInterpolator::stateAtNode(std::size_t i) const {
 std::optional<TrajectoryState> TrajectoryInterpolator::at(Instant t) const {
     if (t < nodes_.front().t || t > nodes_.back().t) return std::nullopt;
     // First node with time > t; the interval is [k-1, k].
-    auto it = std::upper_bound(nodes_.begin(), nodes_.end(), t,
-                               [](Instant a, const Node& nd) { return a < nd.t; });
+    auto it = std::upper_bound(nodes_.begin(), nodes_.end(), t, [](Instant a, const Node& nd) { return a < nd.t; });
     std::size_t k = static_cast<std::size_t>(it - nodes_.begin());
     if (k == nodes_.size() || nodes_[k - 1].t == t) return stateAtNode(k - 1);
     const Node& a = nodes_[k - 1];

@@ -116,20 +116,15 @@ Counted counting(Fn&& fn) {
 
 // A scene of `count` spheres of two meshes and two lobes in a row across the view, turned
 // by `phase` so that an animation moves them; the first `lights` of three lights.
-skylit::render::FrameDesc scene(const skylit::scene::TriangleMesh& a,
-                                const skylit::scene::TriangleMesh& b, ShadingMode mode, int lights,
-                                float phase) {
+skylit::render::FrameDesc scene(const skylit::scene::TriangleMesh& a, const skylit::scene::TriangleMesh& b,
+                                ShadingMode mode, int lights, float phase) {
     skylit::render::FrameDesc f;
     const glm::vec3 dirs[3] = {{-1, 1, 2}, {1, 0.5f, 1}, {0, -1, 0.3f}};
-    for (int l = 0; l < lights; ++l)
-        f.lights.push_back({glm::normalize(dirs[l]), glm::vec3(1.0f, 0.9f, 0.8f), 0.7f});
+    for (int l = 0; l < lights; ++l) f.lights.push_back({glm::normalize(dirs[l]), glm::vec3(1.0f, 0.9f, 0.8f), 0.7f});
     for (int i = 0; i < 12; ++i) {
-        const float x =
-            (static_cast<float>(i) - 5.5f) * 0.9f + 0.2f * std::sin(phase + static_cast<float>(i));
-        glm::mat4 m =
-            glm::translate(glm::mat4(1.0f), glm::vec3(x, 0.3f * std::cos(phase * 0.7f), -6.0f));
-        m = glm::rotate(m, phase + 0.5f * static_cast<float>(i),
-                        glm::normalize(glm::vec3(1.0f, 2.0f, 0.5f)));
+        const float x = (static_cast<float>(i) - 5.5f) * 0.9f + 0.2f * std::sin(phase + static_cast<float>(i));
+        glm::mat4 m = glm::translate(glm::mat4(1.0f), glm::vec3(x, 0.3f * std::cos(phase * 0.7f), -6.0f));
+        m = glm::rotate(m, phase + 0.5f * static_cast<float>(i), glm::normalize(glm::vec3(1.0f, 2.0f, 0.5f)));
         skylit::render::DrawItem item;
         item.mesh = i % 2 ? &a : &b;
         item.renderFromObject = m;
@@ -156,8 +151,7 @@ TEST_P(FrameAllocations, LaterFramesOfTheSameSceneAllocateNothing) {
     const skylit::scene::TriangleMesh b = skylit::scene::makeUvSphere(8, 12);
     constexpr int kW = 320, kH = 180, kFrames = 24;
     std::vector<skylit::render::FrameDesc> frames;
-    for (int k = 0; k < kFrames; ++k)
-        frames.push_back(scene(a, b, c.mode, c.lights, 0.05f * static_cast<float>(k)));
+    for (int k = 0; k < kFrames; ++k) frames.push_back(scene(a, b, c.mode, c.lights, 0.05f * static_cast<float>(k)));
 
     skylit::render::RenderOptions opt;
     opt.threads = c.threads;
@@ -174,25 +168,22 @@ TEST_P(FrameAllocations, LaterFramesOfTheSameSceneAllocateNothing) {
         for (int pass = 0; pass < 2; ++pass)
             for (const auto& f : frames) r.render(f, kW, kH, target);
     });
-    EXPECT_EQ(again.allocations, 0)
-        << again.bytes << " bytes in " << 2 * kFrames << " frames after the warm-up";
+    EXPECT_EQ(again.allocations, 0) << again.bytes << " bytes in " << 2 * kFrames << " frames after the warm-up";
 }
 
 std::string caseName(const ::testing::TestParamInfo<Case>& info) {
     const char* modes[] = {"flat", "gouraud", "phong", "lighttex", "lighttex_split"};
-    return std::string(modes[static_cast<int>(info.param.mode)]) + "_" +
-           std::to_string(info.param.lights) + "lights_" + std::to_string(info.param.threads) +
-           "threads";
+    return std::string(modes[static_cast<int>(info.param.mode)]) + "_" + std::to_string(info.param.lights) + "lights_" +
+           std::to_string(info.param.threads) + "threads";
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    ModesLightsThreads, FrameAllocations,
-    ::testing::Values(Case{ShadingMode::Flat, 1, 1}, Case{ShadingMode::Gouraud, 1, 1},
-                      Case{ShadingMode::Phong, 1, 1}, Case{ShadingMode::LightTex, 1, 1},
-                      Case{ShadingMode::LightTexSplit, 1, 1}, Case{ShadingMode::Phong, 3, 2},
-                      Case{ShadingMode::LightTex, 1, 2}, Case{ShadingMode::LightTex, 3, 2},
-                      Case{ShadingMode::LightTexSplit, 2, 2}),
-    caseName);
+INSTANTIATE_TEST_SUITE_P(ModesLightsThreads, FrameAllocations,
+                         ::testing::Values(Case{ShadingMode::Flat, 1, 1}, Case{ShadingMode::Gouraud, 1, 1},
+                                           Case{ShadingMode::Phong, 1, 1}, Case{ShadingMode::LightTex, 1, 1},
+                                           Case{ShadingMode::LightTexSplit, 1, 1}, Case{ShadingMode::Phong, 3, 2},
+                                           Case{ShadingMode::LightTex, 1, 2}, Case{ShadingMode::LightTex, 3, 2},
+                                           Case{ShadingMode::LightTexSplit, 2, 2}),
+                         caseName);
 
 // The counter itself: a test that fails if the replacement were not in effect.
 TEST(FrameAllocationsCounter, CountsAnAllocationOnAnyThread) {

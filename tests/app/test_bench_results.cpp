@@ -51,8 +51,7 @@ std::vector<std::string> split(const std::string& line) {
 }
 
 TEST(BenchResults, ShadingErrorTableIsReproducedAsPublished) {
-    const fs::path out =
-        fs::temp_directory_path() / ("skylit-bench-results-" + std::to_string(::getpid()));
+    const fs::path out = fs::temp_directory_path() / ("skylit-bench-results-" + std::to_string(::getpid()));
     fs::remove_all(out);
     const skylit::testing::ShellResult r = skylit::testing::shell(
         std::string(SKYLIT_BIN) +
@@ -68,8 +67,8 @@ TEST(BenchResults, ShadingErrorTableIsReproducedAsPublished) {
     const std::vector<std::string> header = split(line);
     std::map<std::string, std::size_t> col;
     for (std::size_t i = 0; i < header.size(); ++i) col[header[i]] = i;
-    for (const char* c : {"mode", "triangles", "objects", "interp", "texture_size", "psnr_db",
-                          "max_abs_err", "psnr_highlight_db", "psnr_analytic_db"})
+    for (const char* c : {"mode", "triangles", "objects", "interp", "texture_size", "psnr_db", "max_abs_err",
+                          "psnr_highlight_db", "psnr_analytic_db"})
         ASSERT_TRUE(col.count(c)) << "shading.csv has no column " << c << ": " << line;
     int matched = 0;
     while (std::getline(in, line)) {
@@ -79,12 +78,10 @@ TEST(BenchResults, ShadingErrorTableIsReproducedAsPublished) {
         for (const Published& p : kPublished) {
             if (f[col["mode"]] != p.mode || std::stoi(f[col["triangles"]]) != p.triangles) continue;
             ++matched;
-            const std::string what =
-                std::string(p.mode) + " at " + std::to_string(p.triangles) + " triangles";
+            const std::string what = std::string(p.mode) + " at " + std::to_string(p.triangles) + " triangles";
             EXPECT_EQ(f[col["interp"]], "affine") << what;
             EXPECT_EQ(f[col["texture_size"]], "256") << what;
-            EXPECT_NEAR(std::stod(f[col["psnr_db"]]), p.psnrDb, kPsnrMarginDb)
-                << what << ": PSNR, dB";
+            EXPECT_NEAR(std::stod(f[col["psnr_db"]]), p.psnrDb, kPsnrMarginDb) << what << ": PSNR, dB";
             EXPECT_NEAR(std::stoi(f[col["max_abs_err"]]), p.maxErr, kMaxErrMarginLevels)
                 << what << ": max error, levels";
             EXPECT_NEAR(std::stod(f[col["psnr_highlight_db"]]), p.highlightPsnrDb, kPsnrMarginDb)
@@ -93,8 +90,7 @@ TEST(BenchResults, ShadingErrorTableIsReproducedAsPublished) {
                 << what << ": analytic-sphere PSNR, dB";
         }
     }
-    EXPECT_EQ(matched, static_cast<int>(std::size(kPublished)))
-        << "rows of the published table found";
+    EXPECT_EQ(matched, static_cast<int>(std::size(kPublished))) << "rows of the published table found";
     fs::remove_all(out);
 }
 

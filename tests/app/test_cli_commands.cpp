@@ -27,7 +27,7 @@ Outcome run(const std::string& args) {
 
 // A fresh folder per test, removed at the end.
 class CliCommands : public ::testing::Test {
-  protected:
+protected:
     void SetUp() override {
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
         dir_ = fs::temp_directory_path() /
@@ -75,12 +75,10 @@ bool has(const Outcome& o, const std::string& text) {
 
 TEST_F(CliCommands, SunOnePointPrintsTheSpaWorkedExample) {
     // Reda & Andreas (2008), Table A4.1: azimuth 194.34024 deg; refraction leaves it alone.
-    const Outcome o =
-        run("sun --lat 39.742476 --lon -105.1786 --height 1830.14 --utc 2003-10-17T12:30:30-07:00");
+    const Outcome o = run("sun --lat 39.742476 --lon -105.1786 --height 1830.14 --utc 2003-10-17T12:30:30-07:00");
     ASSERT_EQ(o.exitCode, 0) << o.output;
-    EXPECT_NEAR(field(o.output, "azimuth_deg"), 194.34024, 0.0003) << o.output;  // degrees
-    EXPECT_NEAR(90.0 - field(o.output, "elevation_deg"), 50.11, 0.05)
-        << o.output;  // degrees, unrefracted
+    EXPECT_NEAR(field(o.output, "azimuth_deg"), 194.34024, 0.0003) << o.output;     // degrees
+    EXPECT_NEAR(90.0 - field(o.output, "elevation_deg"), 50.11, 0.05) << o.output;  // degrees, unrefracted
     EXPECT_TRUE(has(o, "utc                     2003-10-17T19:30:30.000000000Z")) << o.output;
     EXPECT_TRUE(has(o, "tier                    precise")) << o.output;
     EXPECT_TRUE(has(o, "enu ")) << o.output;
@@ -124,8 +122,7 @@ TEST_F(CliCommands, SunCsvWritesOneRowPerInputRowMatchingTheOnePointCommand) {
     EXPECT_EQ(rows[1].rfind("2003-10-17T19:30:30Z,39.742476,-105.1786,1830.14,", 0), 0u) << rows[1];
     EXPECT_EQ(rows[2].rfind("2020-06-21T12:00:00Z,90,0,0,", 0), 0u) << rows[2];
     // The CSV's azimuth is the one-point command's, to all 17 digits.
-    const Outcome one =
-        run("sun --lat 39.742476 --lon -105.1786 --height 1830.14 --utc 2003-10-17T19:30:30Z");
+    const Outcome one = run("sun --lat 39.742476 --lon -105.1786 --height 1830.14 --utc 2003-10-17T19:30:30Z");
     ASSERT_EQ(one.exitCode, 0) << one.output;
     std::vector<std::string> cells;
     std::stringstream ss(rows[1]);
@@ -147,16 +144,14 @@ TEST_F(CliCommands, SunCsvBadLineIsExit2NamingFileLineAndColumnAndWritesNothing)
     EXPECT_TRUE(has(o, "'ten'")) << o.output;
     EXPECT_FALSE(fs::exists(out)) << "a bad row must leave no partial output";
 
-    const Outcome lat =
-        run("sun --csv " +
-            write("lat.csv", "utc_iso,lat_deg,lon_deg,height_m\n2020-01-01T00:00:00Z,95,0,0\n") +
-            " --out " + out);
+    const Outcome lat = run("sun --csv " +
+                            write("lat.csv", "utc_iso,lat_deg,lon_deg,height_m\n2020-01-01T00:00:00Z,95,0,0\n") +
+                            " --out " + out);
     EXPECT_EQ(lat.exitCode, 2) << lat.output;
     EXPECT_TRUE(has(lat, "lat.csv:2")) << lat.output;
     EXPECT_TRUE(has(lat, "-90..90")) << lat.output;
 
-    const Outcome header =
-        run("sun --csv " + write("hdr.csv", "utc_iso,lat_deg,height_m\n") + " --out " + out);
+    const Outcome header = run("sun --csv " + write("hdr.csv", "utc_iso,lat_deg,height_m\n") + " --out " + out);
     EXPECT_EQ(header.exitCode, 2) << header.output;
     EXPECT_TRUE(has(header, "hdr.csv:1")) << header.output;
     EXPECT_TRUE(has(header, "lon_deg")) << header.output;
@@ -182,9 +177,8 @@ TEST_F(CliCommands, TrajectoryInfoPrintsTheJsonSummary) {
     const Outcome o = run("trajectory info " + write("track.csv", kTrack));
     ASSERT_EQ(o.exitCode, 0) << o.output;
     for (const char* want :
-         {"\"samples\": 4", "\"t_start\": \"2020-01-01T00:00:00.000Z\"",
-          "\"t_end\": \"2020-01-01T00:00:03.000Z\"", "\"dropped\": 1", "\"malformed\": 1",
-          "\"line\": 4", "\"alt_max\": 503", "\"segments\": 1"}) {
+         {"\"samples\": 4", "\"t_start\": \"2020-01-01T00:00:00.000Z\"", "\"t_end\": \"2020-01-01T00:00:03.000Z\"",
+          "\"dropped\": 1", "\"malformed\": 1", "\"line\": 4", "\"alt_max\": 503", "\"segments\": 1"}) {
         EXPECT_TRUE(has(o, want)) << want << "\n" << o.output;
     }
 }
@@ -193,8 +187,7 @@ TEST_F(CliCommands, TrajectoryInfoBadFilesAreExit2NamingThem) {
     const Outcome missing = run("trajectory info " + path("absent.igc"));
     EXPECT_EQ(missing.exitCode, 2) << missing.output;
     EXPECT_TRUE(has(missing, "absent.igc")) << missing.output;
-    const Outcome empty =
-        run("trajectory info " + write("nothing.csv", "t_utc,lat_deg,lon_deg,h_m\n"));
+    const Outcome empty = run("trajectory info " + write("nothing.csv", "t_utc,lat_deg,lon_deg,h_m\n"));
     EXPECT_EQ(empty.exitCode, 2) << empty.output;
     EXPECT_TRUE(has(empty, "nothing.csv")) << empty.output;
     const Outcome noFile = run("trajectory info");
@@ -218,8 +211,7 @@ TEST_F(CliCommands, TrajectorySampleAtARateGivesOneRowPerTick) {
 }
 
 TEST_F(CliCommands, TrajectorySampleAtGivenTimes) {
-    const std::string times =
-        write("times.txt", "# instants\n2020-01-01T00:00:01.5Z\n\n2020-01-01T00:00:02Z\n");
+    const std::string times = write("times.txt", "# instants\n2020-01-01T00:00:01.5Z\n\n2020-01-01T00:00:02Z\n");
     const Outcome o = run("trajectory sample " + write("track.csv", kTrack) + " --times " + times);
     ASSERT_EQ(o.exitCode, 0) << o.output;
     const std::vector<std::string> rows = lines(o.output);
@@ -247,9 +239,8 @@ TEST_F(CliCommands, TrajectorySampleBadOptionsAreExit2) {
         const Outcome o = run("trajectory sample " + track + " " + c[0]);
         EXPECT_EQ(o.exitCode, 2) << c[0] << "\n" << o.output;
         EXPECT_TRUE(has(o, c[1])) << c[0] << "\n" << o.output;
-        EXPECT_EQ(o.output.find("t_utc,"), std::string::npos)
-            << "no CSV before the error: " << c[0] << "\n"
-            << o.output;
+        EXPECT_EQ(o.output.find("t_utc,"), std::string::npos) << "no CSV before the error: " << c[0] << "\n"
+                                                              << o.output;
     }
 }
 
@@ -304,8 +295,7 @@ TEST_F(CliCommands, BenchBadOptionsAreExit2NamingThem) {
         EXPECT_EQ(o.exitCode, 2) << c[0] << "\n" << o.output;
         EXPECT_TRUE(has(o, c[1])) << c[0] << "\n" << o.output;
     }
-    EXPECT_FALSE(fs::exists(fs::path(out) / "shading.csv"))
-        << "a bad option must stop the run before any work";
+    EXPECT_FALSE(fs::exists(fs::path(out) / "shading.csv")) << "a bad option must stop the run before any work";
 }
 
 }  // namespace

@@ -122,14 +122,15 @@ TEST(HostileCorpus, EveryCaseExitsCleanlyWithItsLocation) {
         EXPECT_FALSE(o.timedOut) << "ran past " << kTimeoutS << " s";
         EXPECT_EQ(o.signal, 0) << "killed by signal " << o.signal << "\n" << o.output.substr(0, 2000);
         EXPECT_NE(expect.find(std::to_string(o.exitCode)), std::string::npos)
-            << "exit " << o.exitCode << ", expected " << expect << "\n" << o.output.substr(0, 2000);
+            << "exit " << o.exitCode << ", expected " << expect << "\n"
+            << o.output.substr(0, 2000);
         if (o.exitCode == 2) {
             EXPECT_NE(o.output.find("skylit: error: "), std::string::npos) << o.output.substr(0, 2000);
             EXPECT_EQ(o.output.find("internal error"), std::string::npos) << o.output.substr(0, 2000);
         }
         if (!token.empty()) {
-            EXPECT_NE(o.output.find(token), std::string::npos)
-                << "no '" << token << "' in:\n" << o.output.substr(0, 2000);
+            EXPECT_NE(o.output.find(token), std::string::npos) << "no '" << token << "' in:\n"
+                                                               << o.output.substr(0, 2000);
         }
         // No raw escape byte from a file reaches the terminal.
         EXPECT_EQ(o.output.find('\x1b'), std::string::npos) << name;

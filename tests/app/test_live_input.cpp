@@ -218,12 +218,10 @@ TEST(RunListen, TwoStreamsDriveTwoObjectsWithTheirOwnCounters) {
     const long sends[2] = {4, 6};
     std::uint16_t bPort = 0;
     {
-        LoopbackSender a(live.listener(0).port()), b(live.listener(1).port()),
-            stranger(live.listener(1).port());
+        LoopbackSender a(live.listener(0).port()), b(live.listener(1).port()), stranger(live.listener(1).port());
         bPort = b.port();
         for (std::uint32_t k = 0; k < 6; ++k) {
-            parked[0].visibility = parked[1].visibility =
-                static_cast<float>(k);  // distinct bytes, the same pose
+            parked[0].visibility = parked[1].visibility = static_cast<float>(k);  // distinct bytes, the same pose
             if (k < 4) {
                 ASSERT_TRUE(a.send(parked[0]));
             }
@@ -238,8 +236,7 @@ TEST(RunListen, TwoStreamsDriveTwoObjectsWithTheirOwnCounters) {
             }
         }
     }
-    for (int i = 0; i < 500 && (live.listener(0).counters().received < 4 ||
-                                live.listener(1).counters().received < 7);
+    for (int i = 0; i < 500 && (live.listener(0).counters().received < 4 || live.listener(1).counters().received < 7);
          ++i) {
         live.listener(0).poll();
         live.listener(1).poll();
@@ -252,9 +249,8 @@ TEST(RunListen, TwoStreamsDriveTwoObjectsWithTheirOwnCounters) {
     o.snapshotObserver = [&](const scene::Snapshot& snap) {
         for (int i = 0; i < 2; ++i) {
             const LivePacket want = skylit::testing::truthOf(parked[i]);
-            maxPosM[i] = std::max(
-                maxPosM[i],
-                glm::length(snap.objects[static_cast<std::size_t>(i)].pose.ecefM - want.ecefM));
+            maxPosM[i] = std::max(maxPosM[i],
+                                  glm::length(snap.objects[static_cast<std::size_t>(i)].pose.ecefM - want.ecefM));
         }
     };
     const app::RunResult r = app::runScene(o);
@@ -291,19 +287,15 @@ TEST(ListenCli, ABadSpecIsExit2NamingItAndTheExpectedForm) {
     const std::string out = " --out " + (dir / "x.csv").string();
     const char* cases[][2] = {
         {"native-fdm:udp:99999", "native-fdm:udp:99999: '99999' is not a port"},
-        {"native-fdm:udp:5500,from=nobody",
-         "native-fdm:udp:5500,from=nobody: 'nobody' is not an IPv4 address"},
-        {"native-fdm:udp:5500,bind=0.0.0.0",
-         "native-fdm:udp:5500,bind=0.0.0.0: unknown option 'bind=0.0.0.0'"},
+        {"native-fdm:udp:5500,from=nobody", "native-fdm:udp:5500,from=nobody: 'nobody' is not an IPv4 address"},
+        {"native-fdm:udp:5500,bind=0.0.0.0", "native-fdm:udp:5500,bind=0.0.0.0: unknown option 'bind=0.0.0.0'"},
         {"udp:5500", "udp:5500: unknown protocol"},
     };
     for (const auto& c : cases) {
         const auto o = skylitCli(std::string("listen ") + c[0] + out + " --duration 1");
         EXPECT_EQ(o.exitCode, 2) << c[0] << "\n" << o.output;
-        EXPECT_NE(o.output.find(std::string("skylit: error: ") + c[1]), std::string::npos)
-            << o.output;
-        EXPECT_NE(o.output.find("expected native-fdm:udp:[HOST:]PORT[,from=ADDR[:PORT]]"),
-                  std::string::npos)
+        EXPECT_NE(o.output.find(std::string("skylit: error: ") + c[1]), std::string::npos) << o.output;
+        EXPECT_NE(o.output.find("expected native-fdm:udp:[HOST:]PORT[,from=ADDR[:PORT]]"), std::string::npos)
             << o.output;
     }
     const auto neg = skylitCli("listen native-fdm:udp:0" + out + " --duration -1");
@@ -316,9 +308,8 @@ TEST(ListenCli, ABadSpecIsExit2NamingItAndTheExpectedForm) {
 TEST(ListenCli, HelpExplainsTheSpec) {
     const auto o = skylitCli("listen --help");
     EXPECT_EQ(o.exitCode, 0) << o.output;
-    for (const char* want :
-         {"native-fdm:udp:[HOST:]PORT[,from=ADDR[:PORT]]", "127.0.0.1 by default", "--duration",
-          "foreign sender", "fgfs --native-fdm=socket,out,60,127.0.0.1,PORT,udp"})
+    for (const char* want : {"native-fdm:udp:[HOST:]PORT[,from=ADDR[:PORT]]", "127.0.0.1 by default", "--duration",
+                             "foreign sender", "fgfs --native-fdm=socket,out,60,127.0.0.1,PORT,udp"})
         EXPECT_NE(o.output.find(want), std::string::npos) << want << "\n" << o.output;
 }
 
@@ -328,9 +319,7 @@ TEST(ListenCli, AShortRunPrintsTheCountersAndExits0) {
     const auto dir = tempDir("cli_run");
     const std::string csv = (dir / "flight.csv").string();
     std::FILE* p = popen(
-        (std::string(SKYLIT_BIN) + " listen native-fdm:udp:0 --out " + csv + " --duration 2 2>&1")
-            .c_str(),
-        "r");
+        (std::string(SKYLIT_BIN) + " listen native-fdm:udp:0 --out " + csv + " --duration 2 2>&1").c_str(), "r");
     ASSERT_TRUE(p);
     std::string output;
     char line[1024];
@@ -347,13 +336,12 @@ TEST(ListenCli, AShortRunPrintsTheCountersAndExits0) {
         LoopbackSender real(port), stranger(port);
         realPort = real.port();
         for (std::uint32_t k = 0; k < 30; ++k) {
-            EXPECT_TRUE(real.send(skylit::testing::netFdmFromState(
-                *interp.at(interp.start().plusSeconds(30.0 + k / 60.0)), k)));
+            EXPECT_TRUE(real.send(
+                skylit::testing::netFdmFromState(*interp.at(interp.start().plusSeconds(30.0 + k / 60.0)), k)));
             // The first packet locks the stream before the stranger's comes (2 s of run left).
             std::this_thread::sleep_for(std::chrono::milliseconds(k == 0 ? 50 : 1));
             if (k % 6 == 3) {
-                EXPECT_TRUE(stranger.send(
-                    skylit::testing::netFdmFromState(*interp.at(interp.start()), 1000 + k)));
+                EXPECT_TRUE(stranger.send(skylit::testing::netFdmFromState(*interp.at(interp.start()), 1000 + k)));
             }
         }
     }

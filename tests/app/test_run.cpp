@@ -61,8 +61,7 @@ TEST(Run, ARangeGivesTheSameFramesAsTheFullRun) {
     const RunResult part = runScene(o);
     ASSERT_EQ(part.frames.size(), 3u);
     ASSERT_EQ(part.records.front().frame, 3);
-    for (std::size_t i = 0; i < 3; ++i)
-        EXPECT_EQ(part.frames[i], full.frames[3 + i]) << "frame " << 3 + i;
+    for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(part.frames[i], full.frames[3 + i]) << "frame " << 3 + i;
 }
 
 TEST(Run, WritesTheProfileFilesAndFrames) {
@@ -75,8 +74,7 @@ TEST(Run, WritesTheProfileFilesAndFrames) {
     o.writeProfile = true;
     o.out = dir;
     const RunResult r = runScene(o);
-    for (const char* name :
-         {"frames.csv", "summary.json", "trace.json", "frametimes.svg", "summary.md"}) {
+    for (const char* name : {"frames.csv", "summary.json", "trace.json", "frametimes.svg", "summary.md"}) {
         EXPECT_TRUE(std::filesystem::exists(dir / "profile" / name)) << name;
     }
     EXPECT_TRUE(std::filesystem::exists(dir / "frames" / "frame_000000.png"));
@@ -92,8 +90,7 @@ TEST(Run, WritesTheProfileFilesAndFrames) {
     EXPECT_EQ(trace.at("traceEvents").size(), 2u + 4u * 7u);
     const auto summary = nlohmann::json::parse(slurp(dir / "profile" / "summary.json"));
     EXPECT_EQ(summary.at("frames"), 4);
-    EXPECT_LE(summary.at("frame_ms").at("p50").get<double>(),
-              summary.at("frame_ms").at("max").get<double>());
+    EXPECT_LE(summary.at("frame_ms").at("p50").get<double>(), summary.at("frame_ms").at("max").get<double>());
     EXPECT_FALSE(std::filesystem::exists(dir / "profile" / "trace.json.tmp"));
     EXPECT_EQ(r.records.size(), 4u);
     // The embedded scene is named "<embedded>": the plot must escape it to stay valid XML.
@@ -149,8 +146,7 @@ TEST(Run, VideoPipesRawFramesToFfmpegOrRefusesToStartWithoutIt) {
     EXPECT_EQ(std::filesystem::file_size(dir / "out" / "run.mp4"), 3u * 16u * 9u * 4u);
     const std::string raw = slurp(dir / "out" / "run.mp4");
     ASSERT_EQ(raw.size(), 3u * 16u * 9u * 4u);
-    EXPECT_EQ(std::memcmp(raw.data() + 2 * 16 * 9 * 4, r.frames[2].data(), 16 * 9 * 4), 0)
-        << "frame 2's bytes";
+    EXPECT_EQ(std::memcmp(raw.data() + 2 * 16 * 9 * 4, r.frames[2].data(), 16 * 9 * 4), 0) << "frame 2's bytes";
     // Without ffmpeg: an input error before the first frame, and nothing written.
     std::filesystem::remove_all(dir / "out");
     setenv("PATH", (dir / "empty").c_str(), 1);

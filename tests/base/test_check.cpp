@@ -29,7 +29,9 @@ struct Knot {
     int index;
     bool operator==(const Knot&) const = default;
 };
-std::ostream& operator<<(std::ostream& os, const Knot& k) { return os << "knot #" << k.index; }
+std::ostream& operator<<(std::ostream& os, const Knot& k) {
+    return os << "knot #" << k.index;
+}
 
 struct Opaque {
     int v;

@@ -29,7 +29,9 @@ TEST(InputError, ControlBytesAreEscaped) {
     EXPECT_STREQ(e.what(), "esc\\x1B[31m.acmi:1: field \"\\x1B]0;owned\\x07\"");
     // C1 controls as UTF-8 (U+009B is a CSI on many terminals) too; other UTF-8 passes, as
     // do newline and tab.
-    EXPECT_EQ(skylit::escapeControlBytes("a\xC2\x9B" "b \xC3\xA9\n\t\x7F"), "a\\xC2\\x9Bb \xC3\xA9\n\t\\x7F");
+    EXPECT_EQ(skylit::escapeControlBytes("a\xC2\x9B"
+                                         "b \xC3\xA9\n\t\x7F"),
+              "a\\xC2\\x9Bb \xC3\xA9\n\t\\x7F");
 }
 
 // A message quoting a huge input is cut in the middle (an 8 MB unknown name once made an

@@ -31,8 +31,7 @@ inline std::string testTrajectory(const std::string& rel) {
 
 // The DCS recording's fighter "d01" (recorded attitude, about 250 m/s, 220 s), loaded once.
 inline const sim::TrajectoryObject& recordedFighter() {
-    static const sim::Trajectory tr =
-        sim::loadTrajectory(testTrajectory("acmi/simple-acmi.txt.acmi"));
+    static const sim::Trajectory tr = sim::loadTrajectory(testTrajectory("acmi/simple-acmi.txt.acmi"));
     for (const auto& o : tr.objects)
         if (o.id == "d01") return o;
     throw std::runtime_error("acmi/simple-acmi.txt.acmi: no object d01");
@@ -62,7 +61,9 @@ inline sim::NetFdm netFdmFromState(const sim::TrajectoryState& st, std::uint32_t
 
 // The truth a packet stands for: its own fields read back exactly as the receiver reads
 // them (float angles included), so comparisons measure the receiver, not float rounding.
-inline sim::LivePacket truthOf(const sim::NetFdm& p) { return sim::livePacketFromNetFdm(p, 0); }
+inline sim::LivePacket truthOf(const sim::NetFdm& p) {
+    return sim::livePacketFromNetFdm(p, 0);
+}
 
 // A UDP socket that sends datagrams to 127.0.0.1:port, from 127.0.0.1 and a port of its
 // own (port()), as an fgfs process does: two senders are two ports.

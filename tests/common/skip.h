@@ -24,10 +24,9 @@ inline bool skipsFail() {
 // GTEST_SKIP() is `return GTEST_MESSAGE_("", kSkip)`; this is the same statement with the
 // result type chosen at run time, so the streamed reason reaches the failure as well, and
 // it is one statement (safe after an unbraced if).
-#define SKYLIT_SKIP()                                                                            \
-    return ::testing::internal::AssertHelper(                                                    \
-               ::skylit::testing::skipsFail() ? ::testing::TestPartResult::kFatalFailure         \
-                                              : ::testing::TestPartResult::kSkip,                \
-               __FILE__, __LINE__,                                                               \
-               ::skylit::testing::skipsFail() ? "skipped, and CI=true makes a skip fail" : "") = \
-               ::testing::Message()
+#define SKYLIT_SKIP()                                                                                                  \
+    return ::testing::internal::AssertHelper(::skylit::testing::skipsFail() ? ::testing::TestPartResult::kFatalFailure \
+                                                                            : ::testing::TestPartResult::kSkip,        \
+                                             __FILE__, __LINE__,                                                       \
+                                             ::skylit::testing::skipsFail() ? "skipped, and CI=true makes a skip fail" \
+                                                                            : "") = ::testing::Message()

@@ -19,8 +19,7 @@ namespace skylit {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-const std::filesystem::path kAirliner =
-    std::filesystem::path(SKYLIT_SOURCE_DIR) / "models/airliner.obj";
+const std::filesystem::path kAirliner = std::filesystem::path(SKYLIT_SOURCE_DIR) / "models/airliner.obj";
 
 // WGS84 by hand (not through sim/geodesy.h, which the API itself uses): ECEF of a geodetic
 // point, and the ECEF axes of the local north, east and down directions there.
@@ -36,11 +35,9 @@ Local localFrame(double latDeg, double lonDeg, double heightM) {
     l.ecef[0] = (n + heightM) * std::cos(lat) * std::cos(lon);
     l.ecef[1] = (n + heightM) * std::cos(lat) * std::sin(lon);
     l.ecef[2] = (n * (1.0 - e2) + heightM) * std::sin(lat);
-    const double north[3] = {-std::sin(lat) * std::cos(lon), -std::sin(lat) * std::sin(lon),
-                             std::cos(lat)};
+    const double north[3] = {-std::sin(lat) * std::cos(lon), -std::sin(lat) * std::sin(lon), std::cos(lat)};
     const double east[3] = {-std::sin(lon), std::cos(lon), 0.0};
-    const double down[3] = {-std::cos(lat) * std::cos(lon), -std::cos(lat) * std::sin(lon),
-                            -std::sin(lat)};
+    const double down[3] = {-std::cos(lat) * std::cos(lon), -std::cos(lat) * std::sin(lon), -std::sin(lat)};
     for (int r = 0; r < 3; ++r) {
         l.ecefFromNed[r][0] = north[r];
         l.ecefFromNed[r][1] = east[r];
@@ -108,8 +105,7 @@ std::vector<std::uint8_t> frameOf(Scene& scene, const ViewerOptions& o) {
 }
 
 // Pixels (of 4 bytes) whose largest channel difference exceeds `levels`.
-std::size_t pixelsDiffering(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b,
-                            int levels) {
+std::size_t pixelsDiffering(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b, int levels) {
     std::size_t n = 0;
     for (std::size_t p = 0; p + 3 < a.size(); p += 4) {
         int d = 0;
@@ -151,9 +147,8 @@ TEST(EmbedApi, GeodeticAndEcefPosesDrawTheSameImage) {
     control.setPose(control.addObject("jet", kAirliner), ecefPoseOf(turned));
     control.setCamera(ecefPoseOf(kEye), 40.0);
     EXPECT_GT(pixelsDiffering(imageGeo, frameOf(control, small()), 1), 320u * 180u / 1000);
-    std::printf(
-        "geodetic vs ECEF: %zu of %u pixels differ by more than 1 level (%zu cover the jet)\n",
-        differing, 320u * 180u, jetPixels);
+    std::printf("geodetic vs ECEF: %zu of %u pixels differ by more than 1 level (%zu cover the jet)\n", differing,
+                320u * 180u, jetPixels);
 }
 
 // The library draws through the same frame loop as `skylit run` (embed/frame_loop.h): with
@@ -179,10 +174,9 @@ TEST(EmbedApi, SmoothedChaseFramesEqualThoseOfSkylitRunByteForByte) {
     const app::RunResult run = runFrames(overrides, kFrames);
     ASSERT_EQ(run.frames.size(), static_cast<std::size_t>(kFrames));
 
-    Scene scene =
-        Scene::fromToml(scene::embeddedDefaultScene(), "<embedded>", SKYLIT_SOURCE_DIR, overrides);
-    const scene::SceneConfig cfg = scene::parseSceneText(scene::embeddedDefaultScene(), "<embedded>",
-                                                         SKYLIT_SOURCE_DIR, overrides);
+    Scene scene = Scene::fromToml(scene::embeddedDefaultScene(), "<embedded>", SKYLIT_SOURCE_DIR, overrides);
+    const scene::SceneConfig cfg = scene::parseSceneText(scene::embeddedDefaultScene(), "<embedded>", SKYLIT_SOURCE_DIR,
+                                                         overrides);
     ASSERT_EQ(cfg.camera.mode, scene::CameraMode::Chase);
     ASSERT_GT(cfg.camera.chaseTimeConstantS, 0.0) << "the camera must be smoothed for this test";
     ViewerOptions vo = scene.viewerOptions();
@@ -200,7 +194,8 @@ TEST(EmbedApi, SmoothedChaseFramesEqualThoseOfSkylitRunByteForByte) {
             << "frame " << f;
     }
     // The equality is not that of a rigid camera: without the lag the frames differ.
-    const app::RunResult rigid = runFrames({"output.width=160", "output.height=90", "camera.chase.time_constant_s=0"}, kFrames);
+    const app::RunResult rigid = runFrames({"output.width=160", "output.height=90", "camera.chase.time_constant_s=0"},
+                                           kFrames);
     EXPECT_NE(rigid.frames.back(), run.frames.back()) << "the chase camera's lag shows in the frame";
     EXPECT_NE(run.frames.front(), run.frames.back()) << "the scene moves over the sequence";
 }
@@ -209,9 +204,8 @@ TEST(EmbedApi, APosedFileObjectLeavesItsMotionAndTheFileCameraFollowsIt) {
     // The default scene with every object hidden but the chase camera's target, which is
     // posed at one fixed point: half a second apart (the file would have flown it 40 m
     // on), the frames are the same, so the camera follows the pose, not the file's motion.
-    Scene scene =
-        Scene::fromToml(scene::embeddedDefaultScene(), "<embedded>", SKYLIT_SOURCE_DIR,
-                        {"output.width=160", "output.height=90", "camera.chase.time_constant_s=0"});
+    Scene scene = Scene::fromToml(scene::embeddedDefaultScene(), "<embedded>", SKYLIT_SOURCE_DIR,
+                                  {"output.width=160", "output.height=90", "camera.chase.time_constant_s=0"});
     const ObjectId lead = scene.findObject("lead");
     for (ObjectId id = 0; id < scene.objectCount(); ++id) scene.setVisible(id, id == lead);
     Viewer viewer(scene.viewerOptions());
@@ -225,11 +219,9 @@ TEST(EmbedApi, APosedFileObjectLeavesItsMotionAndTheFileCameraFollowsIt) {
     scene.setPose(lead, GeodeticPose{{46.8, 7.2, 1200.0}, {0.2, 0.0, 2.0}});
     const std::vector<std::uint8_t> posed0 = frameAt(0.0), posed1 = frameAt(0.5);
     EXPECT_LE(pixelsDiffering(posed0, posed1, 1), posed0.size() / 4 / 1000);
-    EXPECT_GT(pixelsDiffering(posed0, flown0, 1), posed0.size() / 4 / 100)
-        << "the pose changed nothing";
+    EXPECT_GT(pixelsDiffering(posed0, flown0, 1), posed0.size() / 4 / 100) << "the pose changed nothing";
     scene.setVisible(lead, false);
-    EXPECT_GT(pixelsDiffering(posed0, frameAt(0.0), 0), posed0.size() / 4 / 100)
-        << "the target is not in view";
+    EXPECT_GT(pixelsDiffering(posed0, frameAt(0.0), 0), posed0.size() / 4 / 100) << "the target is not in view";
 }
 
 TEST(EmbedApi, RendersIntoTheCallersBufferAtItsStride) {
@@ -244,10 +236,8 @@ TEST(EmbedApi, RendersIntoTheCallersBufferAtItsStride) {
     EXPECT_GE(s.totalMs, s.renderMs);
     const auto fb = v.framebuffer();
     for (std::size_t y = 0; y < 180; ++y) {
-        ASSERT_EQ(std::memcmp(buffer.data() + y * stride, fb.data() + y * 4 * 320, 4 * 320), 0)
-            << "row " << y;
-        for (std::size_t x = 4 * 320; x < stride; ++x)
-            ASSERT_EQ(buffer[y * stride + x], 0xAB) << "padding written";
+        ASSERT_EQ(std::memcmp(buffer.data() + y * stride, fb.data() + y * 4 * 320, 4 * 320), 0) << "row " << y;
+        for (std::size_t x = 4 * 320; x < stride; ++x) ASSERT_EQ(buffer[y * stride + x], 0xAB) << "padding written";
     }
 }
 
@@ -335,28 +325,15 @@ TEST(EmbedApi, BadInputThrowsErrorWithAMessage) {
     Scene scene(zurich());
     const ObjectId jet = scene.addObject("jet", kAirliner);
     const double nan = std::nan("");
-    expectError(
-        [&] {
-            scene.setPose(jet, GeodeticPose{{nan, 8.0, 0.0}, {}});
-        },
-        "latitudeDeg is nan");
+    expectError([&] { scene.setPose(jet, GeodeticPose{{nan, 8.0, 0.0}, {}}); }, "latitudeDeg is nan");
     expectError([&] { scene.setPose(jet, GeodeticPose{{91.0, 8.0, 0.0}, {}}); }, "[-90, 90]");
-    expectError(
-        [&] {
-            scene.setPose(jet, GeodeticPose{{47.0, 8.0, 0.0}, {0.0, INFINITY, 0.0}});
-        },
-        "pitchRad");
-    expectError(
-        [&] {
-            scene.setPose(jet, EcefPose{4e6, 6e5, 4.7e6, {0, 0, 0, 0}});
-        },
-        "non-zero quaternion");
+    expectError([&] { scene.setPose(jet, GeodeticPose{{47.0, 8.0, 0.0}, {0.0, INFINITY, 0.0}}); }, "pitchRad");
+    expectError([&] { scene.setPose(jet, EcefPose{4e6, 6e5, 4.7e6, {0, 0, 0, 0}}); }, "non-zero quaternion");
     expectError([&] { scene.setPose(7, kJet); }, "object id 7: no such object");
     expectError([&] { scene.setVisible(99, true); }, "object id 99");
     expectError([&] { scene.findObject("nobody"); }, "nobody");
     expectError([&] { scene.addObject("jet", kAirliner); }, "already has an object");
-    expectError([&] { scene.addObject("ghost", std::filesystem::path("/nonexistent/ghost.obj")); },
-                "ghost.obj");
+    expectError([&] { scene.addObject("ghost", std::filesystem::path("/nonexistent/ghost.obj")); }, "ghost.obj");
     expectError([&] { scene.addObject("big", kAirliner, {}, 0.0); }, "scale");
     Mesh bad;
     bad.positions = {0, 0, 0, 1, 0, 0, 0, 1, 0};
@@ -366,8 +343,7 @@ TEST(EmbedApi, BadInputThrowsErrorWithAMessage) {
     expectError([&] { scene.setTimeUtc("2024-13-01T00:00:00Z"); }, "month");
     expectError([&] { scene.setTimeUtc(UtcTime{1900, 1, 1, 0, 0, 0.0}); }, "1950");
     expectError([] { Scene::fromFile("/nonexistent/scene.toml"); }, "/nonexistent/scene.toml");
-    expectError([] { Scene::fromToml("[origin]\nlat_deg = 'north'\n", "bad.toml", "."); },
-                "bad.toml:");
+    expectError([] { Scene::fromToml("[origin]\nlat_deg = 'north'\n", "bad.toml", "."); }, "bad.toml:");
     expectError([] { Viewer v(ViewerOptions{0, 100}); }, "width = 0");
     // The failed calls changed nothing: the scene still has its one hidden object.
     EXPECT_EQ(scene.objectCount(), 1u);

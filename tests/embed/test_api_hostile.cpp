@@ -60,8 +60,7 @@ TEST(EmbedHostile, SceneTextAndOverrides) {
     const auto cfg = kSource / "config/default.toml";
     EXPECT_NE(errorOf([&] { Scene::fromFile(cfg, {"objects.99999999999999999999.count=2"}); }).find("--set"),
               std::string::npos);
-    EXPECT_NE(errorOf([&] { Scene::fromFile(cfg, {"output.frame_rate_hz=1e-10"}); }).find("--set"),
-              std::string::npos);
+    EXPECT_NE(errorOf([&] { Scene::fromFile(cfg, {"output.frame_rate_hz=1e-10"}); }).find("--set"), std::string::npos);
     EXPECT_NE(errorOf([&] { Scene::fromFile(cfg, {"objects.0.count=100000000000"}); }).find("--set"),
               std::string::npos);
     EXPECT_NE(errorOf([&] { Scene::fromFile("/dev/zero"); }).find("/dev/zero"), std::string::npos);
@@ -89,7 +88,8 @@ TEST(EmbedHostile, RecordingsInAScene) {
                               "Time,Latitude Geodetic (deg),Longitude (deg),Altitude ASL (ft)\n"
                               "0,47,8,3000\n1,47,8.00001,3000\n9.99e9,47,8.00002,3000\n2,47,8.00003,3000\n");
     const std::string text = kMinimalScene + "[[objects]]\nname = \"r\"\nmodel = \"" + kAirliner.string() +
-                             "\"\nmotion = { type = \"trajectory\", file = \"" + csv.string() + "\", object = \"*\" }\n";
+                             "\"\nmotion = { type = \"trajectory\", file = \"" + csv.string() +
+                             "\", object = \"*\" }\n";
     // The row at 1e10 s is dropped and counted by the loader; the scene loads.
     EXPECT_NO_THROW(Scene::fromToml(text, "rec.toml", kSource));
     const std::string zero = kMinimalScene + "[[objects]]\nname = \"r\"\nmodel = \"" + kAirliner.string() +

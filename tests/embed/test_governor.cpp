@@ -69,8 +69,7 @@ TEST(Governor, NothingChangesWhileTheFrameFits) {
         render::FrameDesc d = s.frame();
         g.apply(d, f, 0.0, events);
         EXPECT_EQ(d.items[0].mode, render::ShadingMode::LightTexSplit);
-        EXPECT_EQ(d.items[0].mesh->triangleCount(), s.mesh.triangleCount())
-            << "the near object keeps its full mesh";
+        EXPECT_EQ(d.items[0].mesh->triangleCount(), s.mesh.triangleCount()) << "the near object keeps its full mesh";
     }
     EXPECT_TRUE(events.empty());
 }

@@ -17,8 +17,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view bytes(reinterpret_cast<const char*>(data), size);
     try {
-        const skylit::scene::TriangleMesh m =
-            skylit::scene::loadMeshFromMemory(bytes, "fuzz" SKYLIT_FUZZ_MESH_EXT);
+        const skylit::scene::TriangleMesh m = skylit::scene::loadMeshFromMemory(bytes, "fuzz" SKYLIT_FUZZ_MESH_EXT);
         SKYLIT_CHECK_EQ(m.normals.size(), m.positions.size());
         SKYLIT_CHECK_EQ(m.indices.size() % 3, 0u);
         for (const auto i : m.indices) SKYLIT_CHECK_LT(i, m.positions.size());

@@ -19,9 +19,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     constexpr std::string_view kSet = "--set ";
     while (rest.substr(0, kSet.size()) == kSet) {
         const std::size_t eol = rest.find('\n');
-        const std::string_view line = rest.substr(kSet.size(), eol == std::string_view::npos
-                                                                   ? std::string_view::npos
-                                                                   : eol - kSet.size());
+        const std::string_view line = rest.substr(kSet.size(), eol == std::string_view::npos ? std::string_view::npos
+                                                                                             : eol - kSet.size());
         overrides.emplace_back(line);
         rest = eol == std::string_view::npos ? std::string_view() : rest.substr(eol + 1);
     }

@@ -12,10 +12,10 @@
 #include <cstdint>
 #include <string_view>
 
+#include "../common/zip_util.h"
 #include "base/error.h"
 #include "sim/trajectory.h"
 #include "sim/trajectory_interp.h"
-#include "../common/zip_util.h"
 
 using namespace skylit::sim;
 

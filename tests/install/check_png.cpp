@@ -22,8 +22,7 @@ int main(int argc, char** argv) {
         }
         const std::unordered_set<std::uint32_t> colours(pixels.begin(), pixels.end());
         const auto minColours = static_cast<std::size_t>(std::atol(argv[4]));
-        std::printf("%s: %dx%d, %zu distinct colours (need %zu)\n", argv[1], w, h, colours.size(),
-                    minColours);
+        std::printf("%s: %dx%d, %zu distinct colours (need %zu)\n", argv[1], w, h, colours.size(), minColours);
         return colours.size() >= minColours ? 0 : 1;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "%s\n", e.what());

@@ -217,10 +217,10 @@ RefImage referenceRasterize(const render::Camera& camera, int width, int height,
                     img.owner[idx] = static_cast<int>(t);
                     img.depth[idx] = z;
                     for (int q = 0; q < kRefAttrs; ++q) {
-                        img.attr[idx][q] = options.perspective
-                                               ? (l0 * v[0].a[q] / v[0].w + l1 * v[1].a[q] / v[1].w +
-                                                  l2 * v[2].a[q] / v[2].w) / invW
-                                               : l0 * v[0].a[q] + l1 * v[1].a[q] + l2 * v[2].a[q];
+                        img.attr[idx][q] =
+                            options.perspective
+                                ? (l0 * v[0].a[q] / v[0].w + l1 * v[1].a[q] / v[1].w + l2 * v[2].a[q] / v[2].w) / invW
+                                : l0 * v[0].a[q] + l1 * v[1].a[q] + l2 * v[2].a[q];
                     }
                 }
             }
@@ -233,7 +233,8 @@ glm::dvec3 blinnPhongRef(const glm::dvec3& n, const glm::dvec3& towardEye, const
                          const glm::dvec3& lightColour, const scene::Material& m, double ambient) {
     const glm::dvec3 c(m.colour);
     const double diffuse = m.ambient * ambient;
-    const glm::dvec3 d = glm::dvec3(diffuse) + double(m.diffuse) * std::max(glm::dot(n, towardLight), 0.0) * lightColour;
+    const glm::dvec3 d = glm::dvec3(diffuse) +
+                         double(m.diffuse) * std::max(glm::dot(n, towardLight), 0.0) * lightColour;
     const glm::dvec3 sum = towardLight + towardEye;
     const double len = glm::length(sum);
     glm::dvec3 spec(0.0);

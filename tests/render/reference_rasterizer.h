@@ -42,7 +42,7 @@ using RefAttrs = std::array<double, kRefAttrs>;
 inline constexpr double kClipBandPx = 1.0 / 16.0;
 
 struct RefTriangle {
-    glm::vec3 p[3];   // render frame (the fast path gets them with renderFromObject = I)
+    glm::vec3 p[3];  // render frame (the fast path gets them with renderFromObject = I)
     RefAttrs attr[3]{};
 };
 
@@ -54,10 +54,10 @@ struct RefOptions {
 
 struct RefImage {
     int width = 0, height = 0;
-    std::vector<int> owner;          // index of the triangle that wrote the pixel, -1 if none
-    std::vector<int> count;          // fragments written (every covering front/allowed face)
-    std::vector<double> depth;       // near/w of the owner's fragment, 0 if none
-    std::vector<RefAttrs> attr;      // the owner's interpolated attributes
+    std::vector<int> owner;                  // index of the triangle that wrote the pixel, -1 if none
+    std::vector<int> count;                  // fragments written (every covering front/allowed face)
+    std::vector<double> depth;               // near/w of the owner's fragment, 0 if none
+    std::vector<RefAttrs> attr;              // the owner's interpolated attributes
     std::vector<std::uint8_t> clipBoundary;  // 1: within kClipBandPx of a clipped polygon's edge
     int clippedTriangles = 0;
 };
@@ -67,7 +67,7 @@ struct RefImage {
 glm::mat4 clipFromRenderF(const render::Camera& camera, int width, int height);
 
 struct SnappedVertex {
-    glm::vec4 clip;          // float clip coordinates, as the fast path computes them
+    glm::vec4 clip;             // float clip coordinates, as the fast path computes them
     std::int64_t X = 0, Y = 0;  // 24.8 fixed point (valid when w >= near)
 };
 SnappedVertex vertexSnap(const glm::mat4& clipFromRender, const glm::vec3& p, int width, int height);

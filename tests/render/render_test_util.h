@@ -29,7 +29,9 @@ inline glm::mat3 viewLookingAlong(const glm::vec3& forward, const glm::vec3& upH
     return glm::transpose(glm::mat3(right, up, back));  // rows right, up, back
 }
 
-inline int channel(std::uint32_t c, int k) { return static_cast<int>((c >> (8 * k)) & 0xFFu); }
+inline int channel(std::uint32_t c, int k) {
+    return static_cast<int>((c >> (8 * k)) & 0xFFu);
+}
 
 // Largest R, G or B difference in 0-255 units over pixels where mask is nonzero (or all).
 inline int maxChannelDiff(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b,

@@ -120,7 +120,8 @@ std::uint64_t allModesHash() {
     }
     for (auto layout : {render::TextureLayout::Full, render::TextureLayout::Quadrant, render::TextureLayout::Radial}) {
         h = frameHash(renderScene(mesh, ShadingMode::LightTexSplit, render::Interp::Perspective, 2, layout,
-                                  render::TextureFormat::U8), h);
+                                  render::TextureFormat::U8),
+                      h);
     }
     return h;
 }

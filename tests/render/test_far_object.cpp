@@ -36,8 +36,8 @@ render::FrameDesc farSpheres(const scene::TriangleMesh& mesh, int count, float r
         render::DrawItem item;
         item.mesh = &mesh;
         const float d = distanceM * (1.0f + 0.2f * u(rng));
-        item.renderFromObject = glm::scale(glm::translate(glm::mat4(1.0f), glm::vec3(u(rng) * halfW, u(rng) * halfH, -d)),
-                                           glm::vec3(radiusM));
+        item.renderFromObject = glm::scale(
+            glm::translate(glm::mat4(1.0f), glm::vec3(u(rng) * halfW, u(rng) * halfH, -d)), glm::vec3(radiusM));
         item.material = benchMaterial();
         item.mode = ShadingMode::LightTexSplit;
         item.id = static_cast<std::uint32_t>(i);
@@ -81,7 +81,8 @@ TEST(FarObjects, ObjectsCoveringAPixelCentreAreNeverSkipped) {
     // Pixel (80, 48)'s centre in NDC, at depth 1000 m.
     const float ndcX = (80.5f / kW) * 2.0f - 1.0f, ndcY = 1.0f - (48.5f / kH) * 2.0f;
     f.items[0].renderFromObject = glm::scale(
-        glm::translate(glm::mat4(1.0f), glm::vec3(ndcX / fx * 1000.0f, ndcY / fy * 1000.0f, -1000.0f)), glm::vec3(0.05f));
+        glm::translate(glm::mat4(1.0f), glm::vec3(ndcX / fx * 1000.0f, ndcY / fy * 1000.0f, -1000.0f)),
+        glm::vec3(0.05f));
     render::Renderer r;
     RenderTarget t;
     const render::FrameStats s = r.render(f, kW, kH, t);

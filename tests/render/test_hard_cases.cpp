@@ -70,11 +70,18 @@ std::vector<std::uint8_t> coveredMask(const RenderTarget& t) {
 // far more (the highlight peaks at ~150 above the body colour).
 TEST(HardCases, HalfVectorAlongEachAxisAndNearMinusZ) {
     const scene::TriangleMesh mesh = scene::makeUvSphere(21, 40);
-    const glm::vec3 hs[] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1},
-                            glm::normalize(glm::vec3(1e-7f, 0, -1)), glm::normalize(glm::vec3(0, -1e-7f, -1))};
+    const glm::vec3 hs[] = {{1, 0, 0},
+                            {-1, 0, 0},
+                            {0, 1, 0},
+                            {0, -1, 0},
+                            {0, 0, 1},
+                            {0, 0, -1},
+                            glm::normalize(glm::vec3(1e-7f, 0, -1)),
+                            glm::normalize(glm::vec3(0, -1e-7f, -1))};
     const float theta = 0.6981317f;
     for (const glm::vec3& hh : hs) {
-        const glm::vec3 perp = glm::normalize(glm::cross(hh, std::abs(hh.x) < 0.5f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)));
+        const glm::vec3 perp = glm::normalize(
+            glm::cross(hh, std::abs(hh.x) < 0.5f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)));
         const glm::vec3 v = std::cos(theta) * hh + std::sin(theta) * perp;
         const glm::vec3 l = std::cos(theta) * hh - std::sin(theta) * perp;
         const glm::vec3 centre = -4.0f * v;
@@ -219,7 +226,8 @@ TEST(HardCases, HugeTrianglesAndTrianglesThroughTheNearPlane) {
             int wrong = 0;
             for (std::size_t i = 0; i < t.depth.size(); ++i) {
                 wrong += t.coverageCount[i] != 1;
-                ASSERT_TRUE(std::isfinite(t.depth[i]) && t.depth[i] > 0.0f && t.depth[i] <= 1.0f) << t.depth[i] << " pixel " << i << " " << render::toString(mode) << " zTop " << zTop;
+                ASSERT_TRUE(std::isfinite(t.depth[i]) && t.depth[i] > 0.0f && t.depth[i] <= 1.0f)
+                    << t.depth[i] << " pixel " << i << " " << render::toString(mode) << " zTop " << zTop;
             }
             EXPECT_EQ(wrong, 0) << render::toString(mode) << " zTop " << zTop;
             EXPECT_GT(r.lastStats().trianglesClipped, 0u);
@@ -265,7 +273,8 @@ TEST(HardCases, BadArgumentsThrow) {
     render::Renderer r;
     RenderTarget t;
     const render::FrameDesc f = rowOfMeshes(mesh, 1, ShadingMode::Flat);
-    for (auto [w, h] : {std::pair{0, 10}, {10, 0}, {-1, 10}, {render::kMaxTargetPx + 1, 10}, {10, render::kMaxTargetPx + 1}}) {
+    for (auto [w, h] :
+         {std::pair{0, 10}, {10, 0}, {-1, 10}, {render::kMaxTargetPx + 1, 10}, {10, render::kMaxTargetPx + 1}}) {
         EXPECT_THROW(r.render(f, w, h, t), skylit::InputError) << w << "x" << h;
     }
     EXPECT_NO_THROW(r.render(f, render::kMaxTargetPx, 1, t));

@@ -137,7 +137,8 @@ TEST(LightTexture, ZeroOutsideTheDisc) {
             for (int k = 0; k < 360; ++k) {
                 const float a = static_cast<float>(k) * 0.0174533f;
                 for (float r : {1.0f + margin, 1.3f + margin, 1.5f + margin}) {
-                    const float x = std::clamp(r * std::cos(a), -1.0f, 1.0f), y = std::clamp(r * std::sin(a), -1.0f, 1.0f);
+                    const float x = std::clamp(r * std::cos(a), -1.0f, 1.0f),
+                                y = std::clamp(r * std::sin(a), -1.0f, 1.0f);
                     if (x * x + y * y < (1.0f + margin) * (1.0f + margin)) continue;
                     EXPECT_EQ(tex.sampleDiffuse(x, y), 0.0f) << toString(lay) << " " << m << " " << x << " " << y;
                     EXPECT_EQ(tex.sampleSpecular(x, y), 0.0f);

@@ -39,8 +39,7 @@ constexpr int kRadialEntries = render::kRadialPerSide * kTextureM;  // texels in
 // frame (so both rasterizers start from the same float vertices with renderFromObject = I).
 scene::TriangleMesh placedSphere() {
     scene::TriangleMesh m = scene::makeUvSphere(18, 28);
-    const glm::dmat3 turn =
-        glm::dmat3(glm::rotate(glm::dmat4(1.0), 0.6, glm::dvec3(0.3, 1.0, 0.2)));
+    const glm::dmat3 turn = glm::dmat3(glm::rotate(glm::dmat4(1.0), 0.6, glm::dvec3(0.3, 1.0, 0.2)));
     const glm::dvec3 at(0.35, -0.2, -3.5);
     for (std::size_t i = 0; i < m.positions.size(); ++i) {
         m.positions[i] = glm::vec3(turn * glm::dvec3(m.positions[i]) + at);
@@ -50,9 +49,7 @@ scene::TriangleMesh placedSphere() {
 }
 
 std::uint32_t pack8(const glm::dvec3& c) {
-    auto q = [](double v) {
-        return static_cast<std::uint32_t>(std::floor(std::clamp(v, 0.0, 1.0) * 255.0 + 0.5));
-    };
+    auto q = [](double v) { return static_cast<std::uint32_t>(std::floor(std::clamp(v, 0.0, 1.0) * 255.0 + 0.5)); };
     return q(c.r) | (q(c.g) << 8) | (q(c.b) << 16) | 0xFF000000u;
 }
 
@@ -69,8 +66,7 @@ struct Rendered {
 
 // Both rasterizers on the mesh, with per-vertex reference attributes from `attrsOf`.
 template <class AttrsOf>
-Rendered renderBoth(const scene::TriangleMesh& mesh, const render::FrameDesc& frame,
-                    AttrsOf attrsOf) {
+Rendered renderBoth(const scene::TriangleMesh& mesh, const render::FrameDesc& frame, AttrsOf attrsOf) {
     std::vector<RefTriangle> tris;
     for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
         RefTriangle tri;
@@ -94,8 +90,7 @@ Rendered renderBoth(const scene::TriangleMesh& mesh, const render::FrameDesc& fr
     return out;
 }
 
-render::FrameDesc sphereFrame(const scene::TriangleMesh& mesh, ShadingMode mode,
-                              const scene::Material& mat) {
+render::FrameDesc sphereFrame(const scene::TriangleMesh& mesh, ShadingMode mode, const scene::Material& mat) {
     render::FrameDesc f;
     render::DrawItem item;
     item.mesh = &mesh;
@@ -121,8 +116,8 @@ void expectSameCoverage(const Rendered& r, std::uint32_t id) {
 // --- phong, three lights ----------------------------------------------------------------
 
 glm::dvec3 blinnPhongLights(const glm::dvec3& n, const glm::dvec3& towardEye,
-                            const std::vector<render::DirectionalLight>& lights,
-                            const scene::Material& m, double ambientLevel) {
+                            const std::vector<render::DirectionalLight>& lights, const scene::Material& m,
+                            double ambientLevel) {
     const glm::dvec3 c(m.colour);
     glm::dvec3 diffuse(m.ambient * ambientLevel), spec(0.0);
     for (const render::DirectionalLight& l : lights) {
@@ -161,15 +156,12 @@ TEST(LightingReference, PhongWithThreeColouredLightsMatchesThePerPixelSum) {
         const RefAttrs& a = r.ref.attr[i];
         const glm::dvec3 n = glm::normalize(glm::dvec3(a[0], a[1], a[2]));
         const glm::dvec3 towardEye = -glm::normalize(glm::dvec3(a[3], a[4], a[5]));
-        const std::uint32_t want =
-            pack8(blinnPhongLights(n, towardEye, frame.lights, mat, frame.ambient));
+        const std::uint32_t want = pack8(blinnPhongLights(n, towardEye, frame.lights, mat, frame.ambient));
         worst = std::max(worst, maxLevelDiff(want, r.fast.colour[i]));
         ++compared;
         // The test's power: the first light alone is far off on most of the sphere.
-        const std::vector<render::DirectionalLight> first(frame.lights.begin(),
-                                                          frame.lights.begin() + 1);
-        if (maxLevelDiff(pack8(blinnPhongLights(n, towardEye, first, mat, frame.ambient)),
-                         r.fast.colour[i]) > 10)
+        const std::vector<render::DirectionalLight> first(frame.lights.begin(), frame.lights.begin() + 1);
+        if (maxLevelDiff(pack8(blinnPhongLights(n, towardEye, first, mat, frame.ambient)), r.fast.colour[i]) > 10)
             ++firstLightOnlyOff;
     }
     EXPECT_GT(compared, 4000);
@@ -200,9 +192,8 @@ struct LightTerms {
 
 // The rules of docs/rendering.md for the texels `k` (one per light).
 enum class Kind { Highlight, Body, Floor };
-glm::dvec3 faithfulColour(const std::vector<LightTerms>& lights, const int* k,
-                          const scene::Material& m, double ambientLevel,
-                          Kind* kindOfFirst = nullptr) {
+glm::dvec3 faithfulColour(const std::vector<LightTerms>& lights, const int* k, const scene::Material& m,
+                          double ambientLevel, Kind* kindOfFirst = nullptr) {
     const glm::dvec3 c(m.colour);
     const double ka = m.ambient * ambientLevel;
     glm::dvec3 out = c * ka;
@@ -215,8 +206,7 @@ glm::dvec3 faithfulColour(const std::vector<LightTerms>& lights, const int* k,
             out += c * lights[l].colour * std::max(t - ka, 0.0);
         }
         if (l == 0 && kindOfFirst)
-            *kindOfFirst =
-                t >= m.highlightThreshold ? Kind::Highlight : (t > ka ? Kind::Body : Kind::Floor);
+            *kindOfFirst = t >= m.highlightThreshold ? Kind::Highlight : (t > ka ? Kind::Body : Kind::Floor);
     }
     return out;
 }
@@ -242,8 +232,8 @@ FaithfulResult faithfulAgainstReference(const std::vector<render::DirectionalLig
     std::vector<LightTerms> terms;
     for (const render::DirectionalLight& l : lights) {
         const glm::dvec3 sum = glm::normalize(glm::dvec3(l.towardLight)) + towardEye;
-        terms.push_back({glm::normalize(sum), std::min(glm::length(sum) / 1e-3, 1.0),
-                         glm::dvec3(l.colour) * double(l.intensity)});
+        terms.push_back(
+            {glm::normalize(sum), std::min(glm::length(sum) / 1e-3, 1.0), glm::dvec3(l.colour) * double(l.intensity)});
     }
     // Per vertex and light: the normal's part across H (its (x, y) in any frame of H), on
     // the rim (unit) for normals facing away from H.
@@ -266,15 +256,12 @@ FaithfulResult faithfulAgainstReference(const std::vector<render::DirectionalLig
         int own[2] = {0, 0};
         for (int l = 0; l < nl; ++l) {
             const RefAttrs& a = r.ref.attr[i];
-            const double r2 =
-                a[3 * l] * a[3 * l] + a[3 * l + 1] * a[3 * l + 1] + a[3 * l + 2] * a[3 * l + 2];
-            own[l] =
-                std::clamp(static_cast<int>(std::floor(r2 * kRadialEntries)), 0, kRadialEntries);
+            const double r2 = a[3 * l] * a[3 * l] + a[3 * l + 1] * a[3 * l + 1] + a[3 * l + 2] * a[3 * l + 2];
+            own[l] = std::clamp(static_cast<int>(std::floor(r2 * kRadialEntries)), 0, kRadialEntries);
         }
         Kind kind = Kind::Floor;
         const std::uint32_t got = r.fast.colour[i];
-        const int d0 =
-            maxLevelDiff(pack8(faithfulColour(terms, own, mat, frame.ambient, &kind)), got);
+        const int d0 = maxLevelDiff(pack8(faithfulColour(terms, own, mat, frame.ambient, &kind)), got);
         ++res.compared;
         ++res.kinds[static_cast<int>(kind)];
         if (d0 <= kLevelTolerance) {
@@ -287,14 +274,12 @@ FaithfulResult faithfulAgainstReference(const std::vector<render::DirectionalLig
         for (int d = 0; d < (nl == 1 ? 3 : 9) && !near; ++d) {
             int k[2] = {std::clamp(own[0] + d % 3 - 1, 0, kRadialEntries),
                         nl > 1 ? std::clamp(own[1] + d / 3 - 1, 0, kRadialEntries) : 0};
-            near = maxLevelDiff(pack8(faithfulColour(terms, k, mat, frame.ambient)), got) <=
-                   kLevelTolerance;
+            near = maxLevelDiff(pack8(faithfulColour(terms, k, mat, frame.ambient)), got) <= kLevelTolerance;
         }
         if (!near) {
             if (res.mismatched < 5)
-                ADD_FAILURE() << "pixel " << i % kW << "," << i / kW << ": got 0x" << std::hex
-                              << got << ", rules give 0x"
-                              << pack8(faithfulColour(terms, own, mat, frame.ambient)) << std::dec
+                ADD_FAILURE() << "pixel " << i % kW << "," << i / kW << ": got 0x" << std::hex << got
+                              << ", rules give 0x" << pack8(faithfulColour(terms, own, mat, frame.ambient)) << std::dec
                               << " (texel " << own[0] << ")";
             ++res.mismatched;
         }
@@ -304,20 +289,17 @@ FaithfulResult faithfulAgainstReference(const std::vector<render::DirectionalLig
 
 void expectFaithful(const FaithfulResult& r, const char* what) {
     EXPECT_GT(r.compared, 4000) << what;
-    EXPECT_EQ(r.mismatched, 0) << what << ": pixels off the rules by more than " << kLevelTolerance
-                               << " level";
+    EXPECT_EQ(r.mismatched, 0) << what << ": pixels off the rules by more than " << kLevelTolerance << " level";
     EXPECT_GE(r.atOwnTexel, r.compared * 99 / 100) << what << ": at the reference's own texel";
     EXPECT_LE(r.worstAtOwnTexel, kLevelTolerance) << what;
     // Every branch of the rules is exercised (for the first light).
     EXPECT_GT(r.kinds[static_cast<int>(Kind::Highlight)], 50) << what << ": highlight pixels";
     EXPECT_GT(r.kinds[static_cast<int>(Kind::Body)], 1000) << what << ": body pixels";
-    EXPECT_GT(r.kinds[static_cast<int>(Kind::Floor)], 10)
-        << what << ": pixels at the ambient floor";
+    EXPECT_GT(r.kinds[static_cast<int>(Kind::Floor)], 10) << what << ": pixels at the ambient floor";
     std::printf(
         "%s: %ld pixels, %ld at the reference's texel, %ld at a neighbour; highlight %ld body %ld "
         "floor %ld\n",
-        what, r.compared, r.atOwnTexel, r.compared - r.atOwnTexel - r.mismatched, r.kinds[0],
-        r.kinds[1], r.kinds[2]);
+        what, r.compared, r.atOwnTexel, r.compared - r.atOwnTexel - r.mismatched, r.kinds[0], r.kinds[1], r.kinds[2]);
 }
 
 TEST(LightingReference, FaithfulLightTexOneLightFollowsThePapersColourRules) {

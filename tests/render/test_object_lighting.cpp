@@ -34,7 +34,9 @@ namespace {
 constexpr double kUnitTol = 1e-6;  // unitless: float unit vectors and matrix entries, per component
 constexpr double kM = 256.0;       // texture side for the (p, q) checks, texels
 
-double maxAbs(const glm::dvec3& v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
+double maxAbs(const glm::dvec3& v) {
+    return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+}
 
 // An object placed T(t) R(angle about axis) S(scale), kept apart in double for the reference.
 struct Placement {
@@ -119,8 +121,8 @@ void expectFrameTakesHToPlusZ(const glm::mat3& texFromRender, const glm::dvec3& 
 // Texture coordinates of every normal of someNormals() under light l, against the definition.
 void expectTexCoordsFollowTheDefinition(const Case& c, const ObjectLighting& o, int l, const glm::dvec3& h) {
     struct Texel {
-        glm::dvec2 offset;   // (p, q) - (M/2, M/2), texels
-        glm::dvec3 across;   // the reference normal's part across H, render frame
+        glm::dvec2 offset;  // (p, q) - (M/2, M/2), texels
+        glm::dvec3 across;  // the reference normal's part across H, render frame
     };
     std::vector<Texel> texels;
     for (const glm::dvec3& n : someNormals()) {
@@ -263,9 +265,9 @@ TEST(ObjectLighting, SpecularWeightFadesLinearlyAsLNearsMinusV) {
 TEST(ObjectLighting, HAlongTheAxesAndAcrossTheBranchOfTheBasis) {
     // Duff's basis branches on the sign of H.z: H = +Z, H = -Z exactly and within 1e-7 of it,
     // and H in the plane z = 0 (z = +0 and -0 take different branches). L = V puts H on V.
-    const std::vector<glm::dvec3> directions = {
-        {0, 0, 1}, {0, 0, -1}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0},
-        {1e-7, 0, -1}, {0, -1e-7, -1}, {0.6, 0.8, 0.0}, {0.6, 0.8, -0.0}, {-0.8, 0.6, 1e-7}};
+    const std::vector<glm::dvec3> directions = {{0, 0, 1},       {0, 0, -1},       {1, 0, 0},        {-1, 0, 0},
+                                                {0, 1, 0},       {0, -1, 0},       {1e-7, 0, -1},    {0, -1e-7, -1},
+                                                {0.6, 0.8, 0.0}, {0.6, 0.8, -0.0}, {-0.8, 0.6, 1e-7}};
     for (const glm::dvec3& d : directions) {
         Case c;
         c.place.translation = -10.0 * glm::normalize(d);  // V = d

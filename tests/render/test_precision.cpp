@@ -74,7 +74,8 @@ glm::dvec2 screenFromClip(const glm::vec4& c) {
 // The reference: the same point projected entirely in double.
 glm::dvec2 screenDouble(const scene::Snapshot& s, const glm::dvec3& objectPoint) {
     const scene::ObjectState& o = s.objects[0];
-    const glm::dvec3 pointEcef = o.pose.ecefM + s.frame.ecefFromEnu * (glm::mat3_cast(o.pose.enuFromBody) * objectPoint);
+    const glm::dvec3 pointEcef = o.pose.ecefM +
+                                 s.frame.ecefFromEnu * (glm::mat3_cast(o.pose.enuFromBody) * objectPoint);
     const glm::dvec3 v = glm::transpose(s.camera.enuFromView) * (s.frame.enuFromEcef * (pointEcef - s.camera.ecefM));
     const double f = 1.0 / std::tan(0.5 * s.camera.verticalFovRad);
     const double aspect = static_cast<double>(kWidth) / kHeight;
@@ -84,8 +85,8 @@ glm::dvec2 screenDouble(const scene::Snapshot& s, const glm::dvec3& objectPoint)
 // The pipeline under test: frameFromSnapshot, then render's float projection.
 glm::dvec2 screenCameraRelative(const scene::Snapshot& s, const glm::vec3& objectPoint) {
     const FrameDesc f = render::frameFromSnapshot(s);
-    const glm::mat4 clipFromRender =
-        render::clipFromView(f.camera.verticalFovRad, f.camera.nearM, kAspect) * glm::mat4(f.camera.viewFromRender);
+    const glm::mat4 clipFromRender = render::clipFromView(f.camera.verticalFovRad, f.camera.nearM, kAspect) *
+                                     glm::mat4(f.camera.viewFromRender);
     return screenFromClip(clipFromRender * f.items.at(0).renderFromObject * glm::vec4(objectPoint, 1.0f));
 }
 
@@ -98,14 +99,14 @@ glm::dvec2 screenNaive(const scene::Snapshot& s, const glm::vec3& objectPoint) {
     const glm::mat3 viewFromEcef(glm::transpose(s.camera.enuFromView) * s.frame.enuFromEcef);
     glm::mat4 viewFromEcef4(viewFromEcef);
     viewFromEcef4[3] = glm::vec4(-(viewFromEcef * glm::vec3(s.camera.ecefM)), 1.0f);
-    const glm::mat4 clip =
-        render::clipFromView(static_cast<float>(s.camera.verticalFovRad), static_cast<float>(s.camera.nearM), kAspect);
+    const glm::mat4 clip = render::clipFromView(static_cast<float>(s.camera.verticalFovRad),
+                                                static_cast<float>(s.camera.nearM), kAspect);
     return screenFromClip(clip * viewFromEcef4 * glm::vec4(pointEcef, 1.0f));
 }
 
 struct MotionError {
-    double maxErrorPx = 0.0;      // largest |motion - reference motion| over frames and points
-    double minMotionPx = 1e300;   // the reference motion per frame, smallest and largest
+    double maxErrorPx = 0.0;     // largest |motion - reference motion| over frames and points
+    double minMotionPx = 1e300;  // the reference motion per frame, smallest and largest
     double maxMotionPx = 0.0;
 };
 

@@ -51,6 +51,8 @@ Generated randomTriangles(std::uint32_t seed, int count, const render::Camera& c
             return centre + glm::vec3(uni(-s, s), uni(-s, s), uni(-0.3f * s, 0.3f * s));
         };
         glm::vec3 v[3];
+        // Kept from the formatter: one row per kind.
+        // clang-format off
         switch (kind) {
             case Kind::Tiny: for (auto& p : v) p = around(uni(0.05f, 2.0f)); break;
             case Kind::Small: for (auto& p : v) p = around(uni(2.0f, 20.0f)); break;
@@ -70,6 +72,7 @@ Generated randomTriangles(std::uint32_t seed, int count, const render::Camera& c
                 v[2] = (rng() & 1u) ? v[0] : v[1];  // a repeated vertex: zero area exactly
                 break;
             case Kind::Huge: for (auto& p : v) p = around(uni(2e4f, 2e5f)); break;
+                // clang-format on
             case Kind::ThroughNear:
                 for (auto& p : v) p = glm::vec3(uni(-3.0f, 3.0f), uni(-3.0f, 3.0f), uni(-6.0f, 1.0f));
                 v[0].z = uni(-6.0f, -0.5f);  // at least one in front
@@ -84,7 +87,8 @@ Generated randomTriangles(std::uint32_t seed, int count, const render::Camera& c
         for (int k = 0; k < 3; ++k) {
             tri.p[k] = renderFromView * v[k];
             // Normals roughly toward the eye, so the highlight lands on many triangles.
-            const glm::vec3 nView = glm::normalize(-glm::normalize(v[k]) + 0.6f * glm::vec3(uni(-1, 1), uni(-1, 1), uni(-1, 1)));
+            const glm::vec3 nView = glm::normalize(-glm::normalize(v[k]) +
+                                                   0.6f * glm::vec3(uni(-1, 1), uni(-1, 1), uni(-1, 1)));
             nrm[static_cast<std::size_t>(k)] = renderFromView * nView;
             const glm::dvec3 nd(nrm[static_cast<std::size_t>(k)]);
             const glm::dvec3 pd(tri.p[k]);
@@ -140,7 +144,7 @@ TEST(RasterReference, CoverageMatchesReferenceExactlyOnRandomTriangles) {
                 for (int x = 0; x < sz.w; ++x) {
                     const std::size_t i = static_cast<std::size_t>(y) * sz.w + x;
                     const std::uint32_t want = ref.owner[i] < 0 ? RenderTarget::kNoObject
-                                                                 : static_cast<std::uint32_t>(ref.owner[i]);
+                                                                : static_cast<std::uint32_t>(ref.owner[i]);
                     const bool same = target.objectId[i] == want && target.coverageCount[i] == ref.count[i];
                     if (ref.clipBoundary[i]) {
                         ++boundaryPixels;
@@ -149,8 +153,9 @@ TEST(RasterReference, CoverageMatchesReferenceExactlyOnRandomTriangles) {
                     ++comparedPixels;
                     if (!same && ++mismatches <= 5) {
                         ADD_FAILURE() << "seed " << seed << " cull " << cull << " pixel (" << x << ", " << y
-                                      << "): fast id " << target.objectId[i] << " count " << int(target.coverageCount[i])
-                                      << ", reference id " << want << " count " << ref.count[i];
+                                      << "): fast id " << target.objectId[i] << " count "
+                                      << int(target.coverageCount[i]) << ", reference id " << want << " count "
+                                      << ref.count[i];
                     }
                 }
             }

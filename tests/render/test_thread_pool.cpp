@@ -19,11 +19,15 @@ using skylit::render::ThreadPool;
 void expectEachOnce(ThreadPool& pool, int count, const int* split) {
     std::vector<std::atomic<int>> hits(static_cast<std::size_t>(count));
     std::atomic<bool> badThread{false};
-    pool.parallelFor(count, [&](int i, int t) {
-        hits[static_cast<std::size_t>(i)].fetch_add(1);
-        if (t < 0 || t >= pool.size()) badThread = true;
-    }, split);
-    for (int i = 0; i < count; ++i) ASSERT_EQ(hits[static_cast<std::size_t>(i)].load(), 1) << "index " << i << " of " << count;
+    pool.parallelFor(
+        count,
+        [&](int i, int t) {
+            hits[static_cast<std::size_t>(i)].fetch_add(1);
+            if (t < 0 || t >= pool.size()) badThread = true;
+        },
+        split);
+    for (int i = 0; i < count; ++i)
+        ASSERT_EQ(hits[static_cast<std::size_t>(i)].load(), 1) << "index " << i << " of " << count;
     EXPECT_FALSE(badThread.load());
 }
 
@@ -51,10 +55,13 @@ TEST(ThreadPool, AThreadKeepsItsOwnShareWhenNobodySteals) {
     int kept = 0;
     for (int rep = 0; rep < 5; ++rep) {
         std::vector<int> ranOn(8, -1);
-        pool.parallelFor(8, [&](int i, int t) {
-            ranOn[static_cast<std::size_t>(i)] = t;
-            std::this_thread::sleep_for(std::chrono::milliseconds(5));
-        }, split);
+        pool.parallelFor(
+            8,
+            [&](int i, int t) {
+                ranOn[static_cast<std::size_t>(i)] = t;
+                std::this_thread::sleep_for(std::chrono::milliseconds(5));
+            },
+            split);
         bool own = true;
         for (int i = 0; i < 8; ++i) own = own && ranOn[static_cast<std::size_t>(i)] == (i < 4 ? 0 : 1);
         kept += own ? 1 : 0;

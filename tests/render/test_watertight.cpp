@@ -25,8 +25,8 @@ using render::RenderTarget;
 
 std::uint64_t gLastClipped = 0;  // triangles the last counts() call clipped
 
-std::vector<std::uint8_t> counts(const scene::TriangleMesh& mesh, const glm::mat4& renderFromObject, bool cull,
-                                 int w, int h, const render::Camera& cam = {}) {
+std::vector<std::uint8_t> counts(const scene::TriangleMesh& mesh, const glm::mat4& renderFromObject, bool cull, int w,
+                                 int h, const render::Camera& cam = {}) {
     RenderOptions opt;
     opt.threads = 2;
     opt.cullBackFaces = cull;
@@ -166,7 +166,9 @@ TEST(Watertight, SphereThroughNearPlaneMatchesReference) {
     std::vector<RefTriangle> tris;
     for (std::size_t t = 0; t < sphere.triangleCount(); ++t) {
         RefTriangle tri;
-        for (int k = 0; k < 3; ++k) tri.p[k] = glm::vec3(m * glm::vec4(sphere.positions[sphere.indices[3 * t + static_cast<std::size_t>(k)]], 1.0f));
+        for (int k = 0; k < 3; ++k)
+            tri.p[k] = glm::vec3(
+                m * glm::vec4(sphere.positions[sphere.indices[3 * t + static_cast<std::size_t>(k)]], 1.0f));
         tris.push_back(tri);
     }
     const int w = 120, h = 90;

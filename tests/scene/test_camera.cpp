@@ -91,7 +91,7 @@ TEST(Camera, OrbitPlacesTheEyeByAzimuthElevationDistance) {
     const CameraPose se = orbitCamera(frame, t, 135.0, 30.0, 100.0);
     EXPECT_NEAR(glm::length(se.ecefM - t.ecefM), 100.0, 1e-6);
     const glm::dvec3 off = frame.enuFromEcef * (se.ecefM - t.ecefM);
-    EXPECT_NEAR(off.z, 50.0, 1e-6);                      // sin 30 * 100
+    EXPECT_NEAR(off.z, 50.0, 1e-6);  // sin 30 * 100
     EXPECT_NEAR(std::atan2(off.x, off.y) / kDeg, 135.0, 1e-9);
     const CameraPose top = orbitCamera(frame, t, 0.0, 90.0, 50.0);
     expectRotation(top.enuFromView);  // straight down: defined by the fallback

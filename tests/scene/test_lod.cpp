@@ -31,8 +31,7 @@ TEST(LodChain, TrianglesFallAndErrorsRise) {
         EXPECT_LE(l.rmsToFull, l.maxToFull);
         // About a quarter each time (the decimater stops at the face target exactly or one
         // or two below it, since a collapse removes two faces).
-        EXPECT_NEAR(static_cast<double>(l.triangles),
-                    0.25 * static_cast<double>(chain.levels[i - 1].triangles), 3.0);
+        EXPECT_NEAR(static_cast<double>(l.triangles), 0.25 * static_cast<double>(chain.levels[i - 1].triangles), 3.0);
         // Still a closed, outward surface.
         EXPECT_EQ(countBoundaryEdges(l.mesh), 0u);
         EXPECT_GT(signedVolume(l.mesh), 0.0);
@@ -110,8 +109,7 @@ TEST(SelectLod, ShownErrorNeverExceedsThreshold) {
     for (int i = 0; i < 10000; ++i) {
         const double d = std::exp(logD(rng));
         level = selectLod(kErrors, level, d, kFovDeg, kHeightPx, kThresholdPx);
-        ASSERT_LE(projectedErrorPx(kErrors[static_cast<std::size_t>(level)], d, kFovDeg, kHeightPx),
-                  kThresholdPx)
+        ASSERT_LE(projectedErrorPx(kErrors[static_cast<std::size_t>(level)], d, kFovDeg, kHeightPx), kThresholdPx)
             << "distance " << d << " m, level " << level;
     }
 }

@@ -30,10 +30,8 @@ TEST_P(UvSphereCounts, MatchesBenchScenesTable) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BenchScenes, UvSphereCounts,
-                         ::testing::Values(SphereCase{3, 4, 16}, SphereCase{6, 16, 160},
-                                           SphereCase{21, 40, 1600},
-                                           SphereCase{64, 127, 16002},
-                                           SphereCase{201, 400, 160000},
+                         ::testing::Values(SphereCase{3, 4, 16}, SphereCase{6, 16, 160}, SphereCase{21, 40, 1600},
+                                           SphereCase{64, 127, 16002}, SphereCase{201, 400, 160000},
                                            SphereCase{633, 1266, 1600224}),
                          // Stable names: ctest discovers tests by name at build time.
                          [](const ::testing::TestParamInfo<SphereCase>& p) {
@@ -48,8 +46,7 @@ TEST(UvSphere, EveryTriangleFacesOutward) {
             const glm::vec3 b = m.positions[m.indices[3 * t + 1]];
             const glm::vec3 c = m.positions[m.indices[3 * t + 2]];
             // The face normal must point away from the centre: its dot with the centroid.
-            EXPECT_GT(glm::dot(glm::cross(b - a, c - a), a + b + c), 0.0f)
-                << s << "x" << l << " triangle " << t;
+            EXPECT_GT(glm::dot(glm::cross(b - a, c - a), a + b + c), 0.0f) << s << "x" << l << " triangle " << t;
         }
         EXPECT_GT(signedVolume(m), 0.0);
         EXPECT_EQ(countBoundaryEdges(m), 0u);

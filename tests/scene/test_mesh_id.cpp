@@ -48,10 +48,11 @@ TEST(MeshId, AMeshHasNoneUntilGivenOneAndACopyKeepsIt) {
 }
 
 TEST(MeshId, TwoWorldsOfOneSceneGiveTheirMeshesDistinctIds) {
-    const std::string text = "[origin]\nlat_deg = 47.0\nlon_deg = 8.0\n"
-                             "[[objects]]\nmodel = \"models/sphere-1600.obj\"\n"
-                             "motion = { type = \"static\", lat_deg = 47.0, lon_deg = 8.0 }\n"
-                             "[ground]\nenabled = true\n";
+    const std::string text =
+        "[origin]\nlat_deg = 47.0\nlon_deg = 8.0\n"
+        "[[objects]]\nmodel = \"models/sphere-1600.obj\"\n"
+        "motion = { type = \"static\", lat_deg = 47.0, lon_deg = 8.0 }\n"
+        "[ground]\nenabled = true\n";
     const SceneConfig config = parseSceneText(text, "test.toml", std::filesystem::path(SKYLIT_SOURCE_DIR));
     std::set<std::uint64_t> ids;
     for (int k = 0; k < 2; ++k) {
@@ -68,9 +69,10 @@ TEST(MeshId, TwoWorldsOfOneSceneGiveTheirMeshesDistinctIds) {
 }
 
 TEST(MeshId, AnObjectAddedInCodeGetsAnIdForItsMesh) {
-    const std::string text = "[origin]\nlat_deg = 47.0\nlon_deg = 8.0\n"
-                             "[[objects]]\nmodel = \"models/sphere-1600.obj\"\n"
-                             "motion = { type = \"static\", lat_deg = 47.0, lon_deg = 8.0 }\n";
+    const std::string text =
+        "[origin]\nlat_deg = 47.0\nlon_deg = 8.0\n"
+        "[[objects]]\nmodel = \"models/sphere-1600.obj\"\n"
+        "motion = { type = \"static\", lat_deg = 47.0, lon_deg = 8.0 }\n";
     World w(parseSceneText(text, "test.toml", std::filesystem::path(SKYLIT_SOURCE_DIR)));
     const std::uint32_t added = w.addObject("added", makeUvSphere(3, 4), Material{}, 1.0);
     const Snapshot s = w.snapshot(w.instantOfFrame(0));

@@ -2,8 +2,8 @@
 // creases split where they should and nowhere else, and each kind of bad input is either
 // repaired and counted (degenerate faces, complex edges, bad file normals) or refused with
 // an InputError that names the file (and line, for text) and what was expected.
-#include <gtest/gtest.h>
 #include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
@@ -26,8 +26,7 @@ const fs::path kData = fs::path(SKYLIT_TEST_DATA) / "meshes";
 
 fs::path tempDir() {
     const fs::path d = fs::temp_directory_path() /
-                       ("skylit_mesh_io_" + std::to_string(::testing::UnitTest::GetInstance()
-                                                               ->random_seed()));
+                       ("skylit_mesh_io_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
     fs::create_directories(d);
     return d;
 }
@@ -102,8 +101,7 @@ TEST(SaveMesh, EveryFormatRoundTrips) {
                 const glm::vec3 n = back.normals[back.indices[t]];
                 bool found = false;
                 for (std::size_t i = 0; i < original->vertexCount() && !found; ++i) {
-                    found = original->positions[i] == p &&
-                            glm::length(original->normals[i] - n) < 1e-5f;
+                    found = original->positions[i] == p && glm::length(original->normals[i] - n) < 1e-5f;
                 }
                 EXPECT_TRUE(found) << "corner " << t;
             }
@@ -121,8 +119,7 @@ TEST(Creases, SphereWithFortyDegreeCreaseStaysSmooth) {
     EXPECT_EQ(m.triangleCount(), raw.triangleCount());
     // Angle-weighted normals of a sphere are close to radial: within 1 deg here.
     for (std::size_t i = 0; i < m.vertexCount(); ++i) {
-        EXPECT_GT(glm::dot(m.normals[i], glm::normalize(m.positions[i])),
-                  std::cos(1.0 * M_PI / 180.0))
+        EXPECT_GT(glm::dot(m.normals[i], glm::normalize(m.positions[i])), std::cos(1.0 * M_PI / 180.0))
             << "vertex " << i;
     }
 }
@@ -245,8 +242,7 @@ TEST(LoadMesh, MissingEmptyOrFacelessFilesSayWhatWasExpected) {
 TEST(LoadMesh, VerticesOpenMeshSkipsSilentlyAreAnError) {
     // OpenMesh 9's OFF reader returns success with no vertices when a comment follows the
     // header; the layout check refuses the comment where the counts should be, with its line.
-    expectInputError(kData / "off_comment.off", 2,
-                     "the vertex count '#' is not an unsigned integer");
+    expectInputError(kData / "off_comment.off", 2, "the vertex count '#' is not an unsigned integer");
 }
 
 TEST(LoadMesh, FaceIndexOutOfRangeIsAnError) {

@@ -28,8 +28,7 @@ namespace fs = std::filesystem;
 const fs::path kData = fs::path(SKYLIT_TEST_DATA) / "meshes";
 
 fs::path tempDir() {
-    const fs::path d =
-        fs::temp_directory_path() / ("skylit_mesh_limits_" + std::to_string(::getpid()));
+    const fs::path d = fs::temp_directory_path() / ("skylit_mesh_limits_" + std::to_string(::getpid()));
     fs::create_directories(d);
     return d;
 }
@@ -70,26 +69,22 @@ TEST(MeshLimits, OffFaceClaimingBillionsOfCornersIsALimitError) {
 
 TEST(MeshLimits, OffFaceClaimingMoreCornersThanTheFileHoldsIsAnError) {
     // Below the limit, but 45 bytes cannot hold 900 000 indices.
-    const std::string msg =
-        errorOf(writeFile("corners2.off", "OFF\n3 1 0\n" + kTriangleVertices + "900000 0 1 2\n"));
+    const std::string msg = errorOf(writeFile("corners2.off", "OFF\n3 1 0\n" + kTriangleVertices + "900000 0 1 2\n"));
     EXPECT_NE(msg.find("900000"), std::string::npos) << msg;
     EXPECT_NE(msg.find("left in the file"), std::string::npos) << msg;
 }
 
 TEST(MeshLimits, OffHeaderClaimingMoreFacesThanBytesIsAnError) {
     // Was: std::bad_alloc from OpenMesh's reserve of 2e9 faces.
-    const std::string msg =
-        errorOf(writeFile("faces.off", "OFF\n3 2000000000 0\n" + kTriangleVertices + "3 0 1 2\n"));
+    const std::string msg = errorOf(writeFile("faces.off", "OFF\n3 2000000000 0\n" + kTriangleVertices + "3 0 1 2\n"));
     EXPECT_NE(msg.find("kMaxMeshFaces"), std::string::npos) << msg;
-    const std::string msg2 =
-        errorOf(writeFile("faces2.off", "OFF\n3 1000 0\n" + kTriangleVertices + "3 0 1 2\n"));
+    const std::string msg2 = errorOf(writeFile("faces2.off", "OFF\n3 1000 0\n" + kTriangleVertices + "3 0 1 2\n"));
     EXPECT_NE(msg2.find("left in the file"), std::string::npos) << msg2;
 }
 
 TEST(MeshLimits, OffBadTokenInAFaceIsALocatedError) {
     // OpenMesh's stream would fail here and repeat the last count for every later face.
-    const std::string msg =
-        errorOf(writeFile("badtok.off", "OFF\n3 2 0\n" + kTriangleVertices + "3 0 x 2\n3 0 1 2\n"));
+    const std::string msg = errorOf(writeFile("badtok.off", "OFF\n3 2 0\n" + kTriangleVertices + "3 0 x 2\n3 0 1 2\n"));
     EXPECT_NE(msg.find(":6:"), std::string::npos) << msg;
 }
 
@@ -107,11 +102,11 @@ TEST(MeshLimits, BinaryOffHeaderClaimingHugeCountsIsAnError) {
 
 TEST(MeshLimits, PlyDeclaringFourBillionVerticesIsALimitError) {
     // Was: "internal error", exit 1.
-    const std::string msg = errorOf(writeFile(
-        "verts.ply",
-        "ply\nformat ascii 1.0\nelement vertex 4000000000\nproperty float x\nproperty float y\n"
-        "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n" +
-            kTriangleVertices + "3 0 1 2\n"));
+    const std::string msg = errorOf(
+        writeFile("verts.ply",
+                  "ply\nformat ascii 1.0\nelement vertex 4000000000\nproperty float x\nproperty float y\n"
+                  "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n" +
+                      kTriangleVertices + "3 0 1 2\n"));
     EXPECT_NE(msg.find("kMaxMeshVertices"), std::string::npos) << msg;
     EXPECT_NE(msg.find(":3:"), std::string::npos) << msg;
 }
@@ -120,8 +115,8 @@ TEST(MeshLimits, PlyFaceListClaimingMoreCornersThanTheFileHoldsIsAnError) {
     const std::string head =
         "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
         "element face 1\nproperty list int int vertex_indices\nend_header\n";
-    const std::string msg = errorOf(writeFile(
-        "list.ply", "ply\nformat ascii 1.0\n" + head + kTriangleVertices + "4000000000 0 1 2\n"));
+    const std::string msg = errorOf(
+        writeFile("list.ply", "ply\nformat ascii 1.0\n" + head + kTriangleVertices + "4000000000 0 1 2\n"));
     EXPECT_NE(msg.find("kMaxPolygonCorners"), std::string::npos) << msg;
 
     std::string bin = "ply\nformat binary_little_endian 1.0\n" + head;
@@ -161,8 +156,7 @@ TEST(MeshLimits, ValidBinaryAndNormalLayoutsStillLoad) {
     EXPECT_EQ(loadMesh(writeFile("tetra.noff.off", noff)).triangleCount(), 4u);
 
     for (const bool big : {false, true}) {
-        std::string ply = big ? "ply\nformat binary_big_endian 1.0\n"
-                              : "ply\nformat binary_little_endian 1.0\n";
+        std::string ply = big ? "ply\nformat binary_big_endian 1.0\n" : "ply\nformat binary_little_endian 1.0\n";
         ply.append(
             "comment a tetrahedron\nelement vertex 4\nproperty float x\nproperty float y\n"
             "property float z\nelement face 4\nproperty list uchar int vertex_indices\n"
@@ -238,10 +232,9 @@ TEST(MeshLimits, PathsThatAreNotRegularFilesAreRefused) {
 // its header check and its read; two loads at once could read one file with the other's
 // layout. Each thread loads both kinds many times and must always get what a lone load gets.
 TEST(MeshLimits, LoadsOnSeveralThreadsAtOnceGiveTheSameMeshes) {
-    const fs::path noff =
-        writeFile("tri.noff.off", "NOFF\n3 1 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2\n");
-    const std::vector<fs::path> files = {kData / "cube.off", noff, kData / "cube.ply",
-                                         kData / "cube.obj", kData / "cube.stl"};
+    const fs::path noff = writeFile("tri.noff.off", "NOFF\n3 1 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2\n");
+    const std::vector<fs::path> files = {kData / "cube.off", noff, kData / "cube.ply", kData / "cube.obj",
+                                         kData / "cube.stl"};
     std::vector<TriangleMesh> expected;
     for (const auto& f : files) expected.push_back(loadMesh(f));
     std::vector<int> mismatches(8, 0);
@@ -262,8 +255,7 @@ TEST(MeshLimits, LoadsOnSeveralThreadsAtOnceGiveTheSameMeshes) {
         });
     }
     for (auto& th : threads) th.join();
-    for (std::size_t t = 0; t < mismatches.size(); ++t)
-        EXPECT_EQ(mismatches[t], 0) << "thread " << t;
+    for (std::size_t t = 0; t < mismatches.size(); ++t) EXPECT_EQ(mismatches[t], 0) << "thread " << t;
 }
 
 }  // namespace

@@ -41,19 +41,19 @@ TEST_P(ShippedModel, LoadsWithStatedCountAndOrientation) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Models, ShippedModel,
-    ::testing::Values(ModelCase{"airliner.obj", 3456, true}, ModelCase{"teapot-240.obj", 240, false},
-                      ModelCase{"teapot-992.obj", 992, false},
-                      ModelCase{"teapot-4032.obj", 4032, false}, ModelCase{"gear.obj", 768, true},
-                      ModelCase{"sphere-1600.obj", 1600, true}),
-    // Stable names: ctest discovers tests by name at build time.
-    [](const ::testing::TestParamInfo<ModelCase>& p) {
-        std::string name = p.param.file;
-        for (char& c : name)
-            if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-        return name;
-    });
+INSTANTIATE_TEST_SUITE_P(Models, ShippedModel,
+                         ::testing::Values(ModelCase{"airliner.obj", 3456, true},
+                                           ModelCase{"teapot-240.obj", 240, false},
+                                           ModelCase{"teapot-992.obj", 992, false},
+                                           ModelCase{"teapot-4032.obj", 4032, false}, ModelCase{"gear.obj", 768, true},
+                                           ModelCase{"sphere-1600.obj", 1600, true}),
+                         // Stable names: ctest discovers tests by name at build time.
+                         [](const ::testing::TestParamInfo<ModelCase>& p) {
+                             std::string name = p.param.file;
+                             for (char& c : name)
+                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                             return name;
+                         });
 
 TEST(ShippedModel, AirlinerIsInMetresWithBodyAxes) {
     // +X forward (nose at x = +20 m), +Y right, +Z down: span 34 m, the fin reaches up

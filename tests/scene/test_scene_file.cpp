@@ -98,10 +98,10 @@ TEST(SceneFile, MinimalSceneTakesDefaultsAndResolvesPaths) {
 }
 
 TEST(SceneFile, OverridesApplyAsTomlValuesOrBareWords) {
-    const SceneConfig c = parseSceneText(
-        kMinimal, "scene.toml", "/base",
-        {"output.width=640", "camera.mode=orbit", "objects.0.count=5", "time.start_utc=2020-01-01T00:00:00Z",
-         "sky.day=[0.1, 0.2, 0.3]", "objects.0.motion.heading_deg=90"});
+    const SceneConfig c = parseSceneText(kMinimal, "scene.toml", "/base",
+                                         {"output.width=640", "camera.mode=orbit", "objects.0.count=5",
+                                          "time.start_utc=2020-01-01T00:00:00Z", "sky.day=[0.1, 0.2, 0.3]",
+                                          "objects.0.motion.heading_deg=90"});
     EXPECT_EQ(c.output.width, 640);
     EXPECT_EQ(c.camera.mode, CameraMode::Orbit);
     EXPECT_EQ(c.objects[0].count, 5);
@@ -126,7 +126,8 @@ TEST(SceneFileErrors, UnknownKeyGetsSuggestion) {
     EXPECT_EQ(e.line(), 4);
     EXPECT_EQ(e.column(), 1);
     const std::string msg = e.what();
-    EXPECT_NE(msg.find("scene.toml:4:1: unknown key 'origin.heigth_m'; did you mean 'height_m'?"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("scene.toml:4:1: unknown key 'origin.heigth_m'; did you mean 'height_m'?"), std::string::npos)
+        << msg;
 }
 
 TEST(SceneFileErrors, UnknownKeyInInlineMotionTableGetsSuggestion) {
@@ -179,16 +180,18 @@ TEST(SceneFileErrors, MissingRequiredKeyNamesTable) {
     const InputError e = errorOf(text);
     EXPECT_EQ(e.line(), 5);  // the [[objects]] header
     const std::string msg = e.what();
-    EXPECT_NE(msg.find("[objects[0]] has no key 'model'; expected model = \"path/to/mesh.obj\""), std::string::npos) << msg;
+    EXPECT_NE(msg.find("[objects[0]] has no key 'model'; expected model = \"path/to/mesh.obj\""), std::string::npos)
+        << msg;
 }
 
 TEST(SceneFileErrors, UnknownEnumValueGetsSuggestion) {
     const InputError e = errorOf(kMinimal + "[camera]\nmode = \"chace\"\n");
     EXPECT_EQ(e.line(), 9);
     const std::string msg = e.what();
-    EXPECT_NE(msg.find("camera.mode: unknown value \"chace\"; expected one of \"chase\", \"tower\", \"cockpit\" or \"orbit\" "
-                       "(did you mean \"chase\"?)"),
-              std::string::npos)
+    EXPECT_NE(
+        msg.find("camera.mode: unknown value \"chace\"; expected one of \"chase\", \"tower\", \"cockpit\" or \"orbit\" "
+                 "(did you mean \"chase\"?)"),
+        std::string::npos)
         << msg;
 }
 
@@ -215,13 +218,15 @@ TEST(SceneFileErrors, OverrideErrorsNameTheOverride) {
     {
         const InputError e = errorOf(kMinimal, {"output.width=0"});
         EXPECT_EQ(e.file(), "--set output.width=0");
-        EXPECT_NE(std::string(e.what()).find("--set output.width=0: output.width: 0 is out of range"), std::string::npos)
+        EXPECT_NE(std::string(e.what()).find("--set output.width=0: output.width: 0 is out of range"),
+                  std::string::npos)
             << e.what();
     }
     {
         const InputError e = errorOf(kMinimal, {"camera.mdoe=orbit"});
-        EXPECT_NE(std::string(e.what()).find("--set camera.mdoe=orbit: unknown key 'camera.mdoe'; did you mean 'mode'?"),
-                  std::string::npos)
+        EXPECT_NE(
+            std::string(e.what()).find("--set camera.mdoe=orbit: unknown key 'camera.mdoe'; did you mean 'mode'?"),
+            std::string::npos)
             << e.what();
     }
     {

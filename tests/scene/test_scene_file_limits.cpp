@@ -46,15 +46,13 @@ TEST(SceneLimits, DeepDottedKeyIsRefusedBeforeParsing) {
 
 TEST(SceneLimits, DeepArraysAndInlineTablesAreRefusedBeforeParsing) {
     {
-        const std::string text =
-            cat({kMinimal, "x = ", repeat("[", 200'000), repeat("]", 200'000), "\n"});
+        const std::string text = cat({kMinimal, "x = ", repeat("[", 200'000), repeat("]", 200'000), "\n"});
         const InputError e = errorOf(text);
         EXPECT_NE(std::string(e.what()).find("kMaxTomlDepth"), std::string::npos) << e.what();
         EXPECT_EQ(e.line(), 8);
     }
     {
-        const std::string text =
-            cat({kMinimal, "x = ", repeat("{a=", 200'000), "1", repeat("}", 200'000), "\n"});
+        const std::string text = cat({kMinimal, "x = ", repeat("{a=", 200'000), "1", repeat("}", 200'000), "\n"});
         const InputError e = errorOf(text);
         EXPECT_NE(std::string(e.what()).find("kMaxTomlDepth"), std::string::npos) << e.what();
     }
@@ -68,8 +66,8 @@ TEST(SceneLimits, DeepArraysAndInlineTablesAreRefusedBeforeParsing) {
 
 TEST(SceneLimits, BracketsInStringsAndCommentsAreNotNesting) {
     const std::string deep = repeat("[{.", 200);
-    const std::string text = cat({kMinimal, "# ", deep, "\n[camera]\ntarget = \"", deep,
-                                  "\"\n'quoted.key", deep, "' = 1\n"});
+    const std::string text = cat(
+        {kMinimal, "# ", deep, "\n[camera]\ntarget = \"", deep, "\"\n'quoted.key", deep, "' = 1\n"});
     const InputError e = errorOf(text);  // the target and key do not exist, but it parsed
     EXPECT_EQ(std::string(e.what()).find("kMaxTomlDepth"), std::string::npos) << e.what();
     // Multi-line strings too.
@@ -97,8 +95,7 @@ TEST(SceneLimits, OverrideIndexTooLargeForAnIntegerIsALocatedError) {
     // Was: "internal error" (std::stoul threw out_of_range), exit 1.
     const InputError e = errorOf(kMinimal, {"objects.99999999999999999999.count=2"});
     EXPECT_EQ(e.file(), "--set objects.99999999999999999999.count=2");
-    EXPECT_NE(std::string(e.what()).find("expected an index in [0, 1)"), std::string::npos)
-        << e.what();
+    EXPECT_NE(std::string(e.what()).find("expected an index in [0, 1)"), std::string::npos) << e.what();
 }
 
 TEST(SceneLimits, AbsurdFrameRateIsRefused) {
@@ -110,8 +107,7 @@ TEST(SceneLimits, AbsurdFrameRateIsRefused) {
 
 TEST(SceneLimits, RunThatWouldEndAfter2100IsRefused) {
     // 10^7 frames at 1 Hz at 10^4 simulated seconds per second is 3 000 years.
-    const InputError e =
-        errorOf(kMinimal, {"output.frames=10000000", "output.frame_rate_hz=1", "time.rate=10000"});
+    const InputError e = errorOf(kMinimal, {"output.frames=10000000", "output.frame_rate_hz=1", "time.rate=10000"});
     EXPECT_NE(std::string(e.what()).find("2100"), std::string::npos) << e.what();
 }
 
@@ -133,15 +129,13 @@ TEST(SceneLimits, HugeUnknownNamesAreReportedWithoutASuggestion) {
     // length): a 100 000-character material name against another took about 10^10 steps
     // (60 s). The hostile corpus holds the time (20 s limit); this test, the messages.
     const std::string defined(100'000, 'a'), asked(100'000, 'b');
-    const std::string text =
-        cat({"[origin]\nlat_deg = 0\nlon_deg = 0\n[materials.", defined,
-             "]\ndiffuse = 0.5\n[[objects]]\nmodel = \"m.obj\"\nmaterial = \"", asked,
-             "\"\nmotion = { type = \"static\", lat_deg = 0, lon_deg = 0 }\n"});
+    const std::string text = cat({"[origin]\nlat_deg = 0\nlon_deg = 0\n[materials.", defined,
+                                  "]\ndiffuse = 0.5\n[[objects]]\nmodel = \"m.obj\"\nmaterial = \"", asked,
+                                  "\"\nmotion = { type = \"static\", lat_deg = 0, lon_deg = 0 }\n"});
     const InputError e = errorOf(text);
     EXPECT_NE(std::string(e.what()).find("no material"), std::string::npos);
     // A long unknown key and value: no suggestion, and quick.
-    const InputError k =
-        errorOf(cat({kMinimal, "[camera]\n", std::string(4'000'000, 'k'), " = 1\n"}));
+    const InputError k = errorOf(cat({kMinimal, "[camera]\n", std::string(4'000'000, 'k'), " = 1\n"}));
     EXPECT_NE(std::string(k.what()).find("unknown key"), std::string::npos);
     const InputError v = errorOf(kMinimal, {"camera.mode=" + std::string(4'000'000, 'o')});
     EXPECT_NE(std::string(v.what()).find("unknown value"), std::string::npos);

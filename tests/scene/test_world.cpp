@@ -112,7 +112,7 @@ TEST(World, HeldPosesReplaceTheMotionAndTheCameraFollowsThem) {
     // 30 s of steps behind a target that stands still: the chase lag has converged, so the
     // eye is the chase offset from the held pose (within 1 mm).
     const glm::dvec3 want = p.ecefM + s.frame.ecefFromEnu * chaseOffsetEnu(s.frame, p, w.config().camera.chaseDistanceM,
-                                                                            w.config().camera.chaseHeightM);
+                                                                           w.config().camera.chaseHeightM);
     EXPECT_LT(glm::length(s.camera.ecefM - want), 1e-3);  // m
     w.setHidden(target, true);
     EXPECT_FALSE(w.snapshot(t0.plusSeconds(31.0)).objects[target].visible);
@@ -144,7 +144,8 @@ TEST(World, ASnapshotPosedInParallelEqualsTheSerialOneBitForBit) {
             ASSERT_EQ(x.visible, y.visible);
             ASSERT_EQ(x.mesh == nullptr, y.mesh == nullptr);
             ASSERT_EQ(std::memcmp(&x.pose.ecefM, &y.pose.ecefM, sizeof x.pose.ecefM), 0) << "object " << i;
-            ASSERT_EQ(std::memcmp(&x.pose.enuFromBody, &y.pose.enuFromBody, sizeof x.pose.enuFromBody), 0) << "object " << i;
+            ASSERT_EQ(std::memcmp(&x.pose.enuFromBody, &y.pose.enuFromBody, sizeof x.pose.enuFromBody), 0)
+                << "object " << i;
         }
         EXPECT_EQ(sa.camera.ecefM, sb.camera.ecefM);
     }
@@ -205,9 +206,9 @@ TEST(World, AttitudeUsesTheObjectsOwnNedFrame300kmOut) {
     // Level, heading north, 300 km east of the origin: its body z must be the local down
     // there, which is 2.7 degrees from the origin's down.
     const Geodetic far = skylit::sim::geodeticFromEnu({47.0, 8.0, 0.0}, {300000.0, 0.0, 0.0});
-    const std::string obj = "[[objects]]\nmodel = \"models/sphere-1600.obj\"\nmotion = { type = \"static\", lat_deg = " +
-                            std::to_string(far.latDeg) + ", lon_deg = " + std::to_string(far.lonDeg) +
-                            ", height_m = 1000.0 }\n";
+    const std::string obj =
+        "[[objects]]\nmodel = \"models/sphere-1600.obj\"\nmotion = { type = \"static\", lat_deg = " +
+        std::to_string(far.latDeg) + ", lon_deg = " + std::to_string(far.lonDeg) + ", height_m = 1000.0 }\n";
     World w(sceneWith(obj));
     const Snapshot s = w.snapshot(w.config().time.startUtc);
     const glm::dmat3 enuFromBody = glm::mat3_cast(s.objects[0].pose.enuFromBody);
@@ -226,7 +227,8 @@ TEST(World, TrajectoryObjectsMatchTheInterpolator) {
     EXPECT_EQ(w.names()[w.cameraTarget()], "acmi#d01");
     const Instant t = Instant::parseIso8601("1990-05-01T06:01:00.25Z");
     const Snapshot s = w.snapshot(t);
-    const auto rec = skylit::sim::loadTrajectory((kRoot / "tests/data/trajectories/acmi/simple-acmi.txt.acmi").string());
+    const auto rec = skylit::sim::loadTrajectory(
+        (kRoot / "tests/data/trajectories/acmi/simple-acmi.txt.acmi").string());
     for (const auto& o : rec.objects) {
         if (o.id != "d01") continue;
         const auto state = skylit::sim::TrajectoryInterpolator(o).at(t);
@@ -244,9 +246,10 @@ TEST(World, TrajectoryObjectsMatchTheInterpolator) {
 
 TEST(World, NightIsAmbientOnly) {
     // Midnight in June over Switzerland: the sun is about 19 degrees down.
-    World w(sceneWith("[[objects]]\nmodel = \"models/sphere-1600.obj\"\nmotion = { type = \"static\", lat_deg = 47.0, "
-                      "lon_deg = 8.0 }\n",
-                      {"time.start_utc=2024-06-21T23:30:00Z"}));
+    World w(
+        sceneWith("[[objects]]\nmodel = \"models/sphere-1600.obj\"\nmotion = { type = \"static\", lat_deg = 47.0, "
+                  "lon_deg = 8.0 }\n",
+                  {"time.start_utc=2024-06-21T23:30:00Z"}));
     const Snapshot s = w.snapshot(w.config().time.startUtc);
     EXPECT_LT(s.sun.elevationDeg, -6.0);
     EXPECT_TRUE(s.lights.empty());
@@ -269,8 +272,9 @@ TEST(World, SkyAndSunFollowElevationContinuously) {
 
 TEST(World, MissingModelNamesTheObject) {
     try {
-        World w(sceneWith("[[objects]]\nname = \"jet\"\nmodel = \"models/nope.obj\"\nmotion = { type = \"static\", "
-                          "lat_deg = 47.0, lon_deg = 8.0 }\n"));
+        World w(
+            sceneWith("[[objects]]\nname = \"jet\"\nmodel = \"models/nope.obj\"\nmotion = { type = \"static\", "
+                      "lat_deg = 47.0, lon_deg = 8.0 }\n"));
         FAIL() << "no error";
     } catch (const InputError& e) {
         const std::string msg = e.what();
@@ -281,8 +285,9 @@ TEST(World, MissingModelNamesTheObject) {
 
 TEST(World, UnknownRecordedObjectListsTheIds) {
     try {
-        World w(sceneWith("[[objects]]\nmodel = \"models/sphere-1600.obj\"\nmotion = { type = \"trajectory\", file = "
-                          "\"tests/data/trajectories/acmi/simple-acmi.txt.acmi\", object = \"zz9\" }\n"));
+        World w(
+            sceneWith("[[objects]]\nmodel = \"models/sphere-1600.obj\"\nmotion = { type = \"trajectory\", file = "
+                      "\"tests/data/trajectories/acmi/simple-acmi.txt.acmi\", object = \"zz9\" }\n"));
         FAIL() << "no error";
     } catch (const InputError& e) {
         const std::string msg = e.what();

@@ -31,13 +31,12 @@ double angleBetweenDeg(const glm::dmat3& a, const glm::dmat3& b) {
 }
 
 std::vector<Geodetic> testPoints() {
-    std::vector<Geodetic> pts = {{90, 0, 0},       {-90, 0, 0},      {90, 137, 100000}, {-90, -45, -500},
-                                 {0, 180, 0},      {0, -180, 0},     {12, 179.9999, 0}, {12, -179.9999, 0},
-                                 {45, 0, -500},    {45, 0, 100000},  {89.999999, 10, 0}, {0, 0, 0}};
+    std::vector<Geodetic> pts = {{90, 0, 0},    {-90, 0, 0},     {90, 137, 100000},  {-90, -45, -500},
+                                 {0, 180, 0},   {0, -180, 0},    {12, 179.9999, 0},  {12, -179.9999, 0},
+                                 {45, 0, -500}, {45, 0, 100000}, {89.999999, 10, 0}, {0, 0, 0}};
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> u(-1, 1);
-    for (int i = 0; i < 500; ++i)
-        pts.push_back({std::asin(u(rng)) / kDeg, 180 * u(rng), 50250 + 50250 * u(rng)});
+    for (int i = 0; i < 500; ++i) pts.push_back({std::asin(u(rng)) / kDeg, 180 * u(rng), 50250 + 50250 * u(rng)});
     return pts;
 }
 
@@ -99,8 +98,8 @@ TEST(Geodesy, FramesAreContinuousAtThePolesAlongTheGivenMeridian) {
 TEST(Geodesy, AntimeridianFramesAgree) {
     EXPECT_LT(maxAbsDiff(ecefFromNed(33.0, 180.0), ecefFromNed(33.0, -180.0)), 1e-16);
     // 0.0002 degrees of longitude apart across the antimeridian.
-    EXPECT_NEAR(angleBetweenDeg(ecefFromNed(12.0, 179.9999), ecefFromNed(12.0, -179.9999)),
-                0.0002, 2e-6);  // a turn of the frame by the longitude step about the axis
+    EXPECT_NEAR(angleBetweenDeg(ecefFromNed(12.0, 179.9999), ecefFromNed(12.0, -179.9999)), 0.0002,
+                2e-6);  // a turn of the frame by the longitude step about the axis
 }
 
 TEST(Geodesy, FramesOfTwoPointsDifferByTheAngleBetweenTheirNormals) {
@@ -124,7 +123,8 @@ TEST(Geodesy, FramesOfTwoPointsDifferByTheAngleBetweenTheirNormals) {
 }
 
 glm::dquat referenceQuat(const HeadingPitchRoll& a) {
-    return glm::angleAxis(a.headingDeg * kDeg, glm::dvec3(0, 0, 1)) * glm::angleAxis(a.pitchDeg * kDeg, glm::dvec3(0, 1, 0)) *
+    return glm::angleAxis(a.headingDeg * kDeg, glm::dvec3(0, 0, 1)) *
+           glm::angleAxis(a.pitchDeg * kDeg, glm::dvec3(0, 1, 0)) *
            glm::angleAxis(a.rollDeg * kDeg, glm::dvec3(1, 0, 0));
 }
 
@@ -172,7 +172,8 @@ TEST(Geodesy, GimbalLockIsDefinedAndKeepsTheRotation) {
     }
     // Just off the lock the angles may trade heading for roll, but the rotation survives.
     const HeadingPitchRoll near{40, 89.9999999, 25};
-    EXPECT_LT(maxAbsDiff(nedFromBody(headingPitchRollFromNedFromBody(nedFromBodyQuat(near))), nedFromBody(near)), 1e-12);
+    EXPECT_LT(maxAbsDiff(nedFromBody(headingPitchRollFromNedFromBody(nedFromBodyQuat(near))), nedFromBody(near)),
+              1e-12);
 }
 
 TEST(Geodesy, BodyAxesInEcefAndScene) {

@@ -92,7 +92,8 @@ TEST(TrajectoryHardening, JsbsimTimeNear1e10IsDroppedWithItsLine) {
     EXPECT_EQ(t.objects[0].samples.size(), 3u);
     EXPECT_EQ(t.count(RepairKind::InvalidFix), 1);
     bool located = false;
-    for (const auto& w : t.warnings) located |= w.line == 4 && w.message.find("outside 1800..2100") != std::string::npos;
+    for (const auto& w : t.warnings)
+        located |= w.line == 4 && w.message.find("outside 1800..2100") != std::string::npos;
     EXPECT_TRUE(located);
 }
 
@@ -219,7 +220,8 @@ TEST(TrajectoryHardening, ObjectsPastTheLimitFailNamingIt) {
     const std::string e = errorOf(text, "many.acmi");
     EXPECT_NE(e.find("kMaxTrajectoryObjects = 100000"), std::string::npos) << e;
     // Line: the header's 4 lines, then object k on line 4 + k.
-    EXPECT_NE(e.find("many.acmi:" + std::to_string(4 + limits::kMaxTrajectoryObjects + 1) + ":"), std::string::npos) << e;
+    EXPECT_NE(e.find("many.acmi:" + std::to_string(4 + limits::kMaxTrajectoryObjects + 1) + ":"), std::string::npos)
+        << e;
 }
 
 // A zipped ACMI that inflates past the cap fails naming the limit and how to get round it;

@@ -27,7 +27,9 @@ namespace limits = skylit::limits;
 constexpr std::int64_t kStepNs = 16'666'667;  // 60 Hz, as fgfs --native-fdm=...,60,...
 constexpr std::int64_t kLinkNs = 3'000'000;
 
-double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }   // a constant network delay; it adds to the latency
+double seconds(std::int64_t ns) {
+    return static_cast<double>(ns) * 1e-9;
+}  // a constant network delay; it adds to the latency
 
 struct Replay {
     std::unique_ptr<TrajectoryInterpolator> interp;
@@ -74,7 +76,8 @@ TEST(LivePose, ReplayWithLossReorderAndDuplicatesMatchesTheRecording) {
             arrivals.push_back({k, onTime + 500'000});
         }
     }
-    std::stable_sort(arrivals.begin(), arrivals.end(), [](const Arrival& a, const Arrival& b) { return a.atNs < b.atNs; });
+    std::stable_sort(arrivals.begin(), arrivals.end(),
+                     [](const Arrival& a, const Arrival& b) { return a.atNs < b.atNs; });
 
     double maxPosM = 0, maxAttDeg = 0;
     long counted[kNetFdmDropKinds] = {};
@@ -195,7 +198,7 @@ TEST(LivePose, StampsGoingBackAndSameBytesAreRejected) {
     const Replay& r = replay();
     LivePoseBuffer buf;
     ASSERT_FALSE(buf.push(r.packets[10], 100));
-    EXPECT_EQ(buf.push(r.packets[11], 99), NetFdmDrop::Late);       // receive clock went back
+    EXPECT_EQ(buf.push(r.packets[11], 99), NetFdmDrop::Late);        // receive clock went back
     EXPECT_EQ(buf.push(r.packets[10], 200), NetFdmDrop::Duplicate);  // same bytes
     EXPECT_EQ(buf.push(r.packets[9], 300), NetFdmDrop::Late);        // behind along the track
     EXPECT_FALSE(buf.push(r.packets[11], 400));
@@ -207,7 +210,8 @@ TEST(LivePose, MemoryIsBoundedWhateverTheSenderDoes) {
     LivePoseOptions opt;
     opt.capacity = 16;
     LivePoseBuffer buf(opt);
-    for (std::size_t k = 0; k < r.packets.size(); ++k) (void)buf.push(r.packets[k], static_cast<std::int64_t>(k) * 1000);
+    for (std::size_t k = 0; k < r.packets.size(); ++k)
+        (void)buf.push(r.packets[k], static_cast<std::int64_t>(k) * 1000);
     EXPECT_EQ(buf.size(), 16u);
     EXPECT_EQ(buf.packets().front().receiveNs, static_cast<std::int64_t>(r.packets.size() - 16) * 1000);
 }
@@ -242,9 +246,7 @@ struct StreamOutcome {
     long drops[kNetFdmDropKinds] = {};
     long restarts = 0;
     double endErrorM = 0;
-    double acceptedShare() const {
-        return static_cast<double>(accepted) / static_cast<double>(sent);
-    }
+    double acceptedShare() const { return static_cast<double>(accepted) / static_cast<double>(sent); }
 };
 
 // Pushes the real stream (step(k) for k in [0, kLongPackets)), packet k at k 60 Hz steps
@@ -259,8 +261,7 @@ StreamOutcome pushRealStream(LivePoseBuffer& buf, std::int64_t startNs, StepOf s
         ++out.sent;
         if (const auto d = buf.push(last, startNs + static_cast<std::int64_t>(k) * kStepNs))
             ++out.drops[static_cast<int>(*d)];
-        else
-            ++out.accepted;
+        else ++out.accepted;
     }
     out.restarts = buf.restarts();
     const auto pose = buf.peek(buf.packets().back().senderNs + kLiveRenderDelayNs);
@@ -269,10 +270,9 @@ StreamOutcome pushRealStream(LivePoseBuffer& buf, std::int64_t startNs, StepOf s
 }
 
 void printOutcome(const char* what, const StreamOutcome& o) {
-    std::printf(
-        "%s: %ld of %ld real packets accepted (%.2f %%), late %ld, jump %ld, restarts %ld\n", what,
-        o.accepted, o.sent, 100.0 * o.acceptedShare(), o.drops[static_cast<int>(NetFdmDrop::Late)],
-        o.drops[static_cast<int>(NetFdmDrop::Jump)], o.restarts);
+    std::printf("%s: %ld of %ld real packets accepted (%.2f %%), late %ld, jump %ld, restarts %ld\n", what, o.accepted,
+                o.sent, 100.0 * o.acceptedShare(), o.drops[static_cast<int>(NetFdmDrop::Late)],
+                o.drops[static_cast<int>(NetFdmDrop::Jump)], o.restarts);
 }
 
 // The bug as reported: one forged packet 200 km up, climbing fast, before the real stream
@@ -300,8 +300,7 @@ TEST(LivePose, ASpoofedPacketJustAheadEndsInALateRunRestart) {
     // 1.6 s ahead (about 400 m), its sim clock too (a cur_time far ahead would be a jump).
     NetFdm spoof = r.packet(96, 96);
     spoof.visibility = -1.0f;  // not the bytes of real packet 96
-    ASSERT_LT(glm::length(skylit::testing::truthOf(spoof).ecefM -
-                          skylit::testing::truthOf(r.packet(0, 0)).ecefM),
+    ASSERT_LT(glm::length(skylit::testing::truthOf(spoof).ecefM - skylit::testing::truthOf(r.packet(0, 0)).ecefM),
               limits::kLiveJumpSlackM);
     ASSERT_FALSE(buf.push(spoof, 0));
     const StreamOutcome o = pushRealStream(buf, kStepNs, [](std::int64_t k) { return k; });
@@ -322,8 +321,7 @@ TEST(LivePose, AResetToTheStartRestartsTheStream) {
     ASSERT_GT(glm::length(skylit::testing::truthOf(r.packet(0, 0)).ecefM -
                           skylit::testing::truthOf(r.packet(resetAt, 0)).ecefM),
               limits::kLiveJumpSlackM + limits::kMaxPlausibleSpeedMps * 1.0 / 60);
-    const StreamOutcome o =
-        pushRealStream(buf, 0, [&](std::int64_t k) { return k < resetAt ? k : k - resetAt; });
+    const StreamOutcome o = pushRealStream(buf, 0, [&](std::int64_t k) { return k < resetAt ? k : k - resetAt; });
     printOutcome("reset to the start", o);
     EXPECT_GE(o.acceptedShare(), 0.95);
     EXPECT_EQ(o.restarts, 1);
@@ -336,8 +334,7 @@ TEST(LivePose, AResetToTheStartRestartsTheStream) {
 TEST(LivePose, ARepositionJustBehindRestartsAfterTheLateRun) {
     LivePoseBuffer buf;
     const std::int64_t at = 1500;
-    const StreamOutcome o =
-        pushRealStream(buf, 0, [&](std::int64_t k) { return k < at ? k : k - 120; });
+    const StreamOutcome o = pushRealStream(buf, 0, [&](std::int64_t k) { return k < at ? k : k - 120; });
     printOutcome("reposition 2 s behind", o);
     EXPECT_GE(o.acceptedShare(), 0.95);
     EXPECT_EQ(o.restarts, 1);
@@ -356,10 +353,8 @@ TEST(LivePose, ARewindOfSimTimeRestartsAtOnce) {
         const bool rewound = k >= 1500;
         last = r.packet(rewound ? k - 60 : k, rewound ? k - 600 : k);
         ++o.sent;
-        if (const auto d = buf.push(last, static_cast<std::int64_t>(k) * kStepNs))
-            ++o.drops[static_cast<int>(*d)];
-        else
-            ++o.accepted;
+        if (const auto d = buf.push(last, static_cast<std::int64_t>(k) * kStepNs)) ++o.drops[static_cast<int>(*d)];
+        else ++o.accepted;
     }
     o.restarts = buf.restarts();
     printOutcome("sim time rewound", o);

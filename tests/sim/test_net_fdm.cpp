@@ -57,17 +57,17 @@ TEST(NetFdm, LayoutIs408BytesWithTheHeaderOffsets) {
 TEST(NetFdm, HandBuiltBigEndianPacketParses) {
     std::vector<std::uint8_t> b(408, 0);
     putU32(b, 0, 24);
-    putF64(b, 8, -2.0);     // longitude
-    putF64(b, 16, 0.75);    // latitude
-    putF64(b, 24, 1234.5);  // altitude
-    putF32(b, 36, 0.25f);   // phi
-    putF32(b, 40, -0.125f); // theta
-    putF32(b, 44, 3.0f);    // psi
-    putF32(b, 76, 100.0f);  // v_north
-    putF32(b, 84, -8.0f);   // v_down
+    putF64(b, 8, -2.0);      // longitude
+    putF64(b, 16, 0.75);     // latitude
+    putF64(b, 24, 1234.5);   // altitude
+    putF32(b, 36, 0.25f);    // phi
+    putF32(b, 40, -0.125f);  // theta
+    putF32(b, 44, 3.0f);     // psi
+    putF32(b, 76, 100.0f);   // v_north
+    putF32(b, 84, -8.0f);    // v_down
     putU32(b, 356, 1700000000u);
     putU32(b, 360, static_cast<std::uint32_t>(-3600));
-    putF32(b, 404, 0.5f);   // spoilers, the last field
+    putF32(b, 404, 0.5f);  // spoilers, the last field
     // Spot-check the writer itself against literal bytes: 1234.5 is 0x40934A0000000000.
     EXPECT_EQ(b[24], 0x40);
     EXPECT_EQ(b[25], 0x93);

@@ -19,7 +19,6 @@
 
 #include "base/error.h"
 #include "net_fdm_test_util.h"
-#include "skip.h"
 #include "sim/net_fdm_listener.h"
 #include "skip.h"
 
@@ -42,14 +41,12 @@ TEST(NetFdmSpec, ParsesPortAndHost) {
     EXPECT_EQ(b.port, 0);
     EXPECT_EQ(b.host, "127.0.0.1");
     for (const char* bad :
-         {"native-fdm:tcp:5500", "native-fdm:udp:", "native-fdm:udp:65536", "native-fdm:udp:55x",
-          "native-fdm:udp:-1", "native-fdm:udp:localhost:5500", "fdm:udp:5500",
-          "native-fdm:udp:1.2.3:5500", "native-fdm:udp:5500,",
+         {"native-fdm:tcp:5500", "native-fdm:udp:", "native-fdm:udp:65536", "native-fdm:udp:55x", "native-fdm:udp:-1",
+          "native-fdm:udp:localhost:5500", "fdm:udp:5500", "native-fdm:udp:1.2.3:5500", "native-fdm:udp:5500,",
           "native-fdm:udp:5500,from=", "native-fdm:udp:5500,from=host",
           "native-fdm:udp:5500,from=10.0.0.1:", "native-fdm:udp:5500,from=10.0.0.1:0",
           "native-fdm:udp:5500,from=10.0.0.1:70000", "native-fdm:udp:5500,bind=10.0.0.1",
-          "native-fdm:udp:5500,from=10.0.0.1,from=10.0.0.2",
-          "native-fdm:udp:5500 ,from=10.0.0.1"}) {
+          "native-fdm:udp:5500,from=10.0.0.1,from=10.0.0.2", "native-fdm:udp:5500 ,from=10.0.0.1"}) {
         EXPECT_THROW(parseNetFdmSpec(bad), InputError) << bad;
     }
     try {
@@ -65,8 +62,7 @@ TEST(NetFdmSpec, ParsesPortAndHost) {
         parseNetFdmSpec("native-fdm:udp:5500,via=1.2.3.4");
         FAIL();
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("unknown option 'via=1.2.3.4'"), std::string::npos)
-            << e.what();
+        EXPECT_NE(std::string(e.what()).find("unknown option 'via=1.2.3.4'"), std::string::npos) << e.what();
     }
 }
 
@@ -153,6 +149,8 @@ TEST(NetFdmListener, LoopbackReplayWithLossReorderDuplicatesAndMalformedPackets)
             if (k % 20 == 10) {  // one malformed datagram of each kind, in turn
                 const auto w = encodeNetFdm(sent[k]);
                 NetFdm bad = sent[k];
+                // Kept from the formatter: one row per malformed kind.
+                // clang-format off
                 switch ((k / 20) % 8) {
                     case 0: sendOne(std::span<const std::uint8_t>(w.data(), 100)); ++shortOrLong; break;
                     case 1: {
@@ -169,6 +167,7 @@ TEST(NetFdmListener, LoopbackReplayWithLossReorderDuplicatesAndMalformedPackets)
                     case 6: bad.latitude = 2.0; sendPacket(bad); ++outOfRange; break;
                     case 7: bad.altitude = -1e6; sendPacket(bad); ++outOfRange; break;
                 }
+                // clang-format on
             }
         }
         sentSoFar.store(-datagrams);  // done
@@ -219,9 +218,10 @@ TEST(NetFdmListener, LoopbackReplayWithLossReorderDuplicatesAndMalformedPackets)
     listener.poll();
 
     const NetFdmCounters& c = listener.counters();
-    std::printf("loopback: %s; max error at packets %.2e m %.2e deg, half-way %.4f m (beyond the tangent term, "
-                "at most %.4f m) %.4f deg\n",
-                describe(c).c_str(), maxAtPacketM, maxAtPacketDeg, maxMidM, maxTangentM, maxMidDeg);
+    std::printf(
+        "loopback: %s; max error at packets %.2e m %.2e deg, half-way %.4f m (beyond the tangent term, "
+        "at most %.4f m) %.4f deg\n",
+        describe(c).c_str(), maxAtPacketM, maxAtPacketDeg, maxMidM, maxTangentM, maxMidDeg);
     EXPECT_EQ(c.received, datagrams);
     EXPECT_EQ(c.count(NetFdmDrop::QueueFull), 0);
     EXPECT_EQ(c.count(NetFdmDrop::WrongSize), shortOrLong);
@@ -247,16 +247,14 @@ TEST(NetFdmListener, LoopbackReplayWithLossReorderDuplicatesAndMalformedPackets)
 // timing of real sockets (the socket path is checked over loopback below).
 constexpr std::int64_t kStepNs = 16'666'667;  // 60 Hz
 constexpr std::size_t kStreamPackets = 3322;  // 55 s, as in the report of the bug
-const NetFdmSender kReal{0x7f000001u, 40001}, kOtherPort{0x7f000001u, 40002},
-    kOtherHost{0x0a000001u, 40001};
+const NetFdmSender kReal{0x7f000001u, 40001}, kOtherPort{0x7f000001u, 40002}, kOtherHost{0x0a000001u, 40001};
 
 std::vector<NetFdm> realStream() {
     const TrajectoryInterpolator interp(skylit::testing::recordedFighter());
     const Instant t0 = interp.start().plusSeconds(60.0);
     std::vector<NetFdm> out;
     for (std::uint32_t k = 0; k < kStreamPackets; ++k)
-        out.push_back(
-            netFdmFromState(*interp.at(t0.plusNanoseconds(std::int64_t{k} * kStepNs)), k));
+        out.push_back(netFdmFromState(*interp.at(t0.plusNanoseconds(std::int64_t{k} * kStepNs)), k));
     return out;
 }
 
@@ -292,9 +290,8 @@ TEST(NetFdmListener, ASpoofedPacketFromAnotherPortBeforeTheStream) {
     ingestPacket(l, spoofOf(stream()[0]), kOtherPort, 0);
     const long accepted = feedRealStream(l, kStepNs);
     const NetFdmCounters& c = l.counters();
-    std::printf("spoof from another port first: %ld of %zu real packets accepted (%.2f %%); %s\n",
-                accepted, kStreamPackets, 100.0 * static_cast<double>(accepted) / kStreamPackets,
-                describe(c).c_str());
+    std::printf("spoof from another port first: %ld of %zu real packets accepted (%.2f %%); %s\n", accepted,
+                kStreamPackets, 100.0 * static_cast<double>(accepted) / kStreamPackets, describe(c).c_str());
     EXPECT_GE(static_cast<double>(accepted), 0.95 * kStreamPackets);
     // The spoofer held the lock until it had been silent for kLiveSenderSilenceS (0.5 s: 30
     // real packets, the 30th at 30 steps = 0.5 s after the spoof), then the real sender took over.
@@ -311,10 +308,8 @@ TEST(NetFdmListener, ASpoofedPacketFromTheSameSenderBeforeTheStream) {
     NetFdmListener l(parseNetFdmSpec("native-fdm:udp:127.0.0.1:0"));
     ingestPacket(l, spoofOf(stream()[0]), kReal, 0);
     const long accepted = feedRealStream(l, kStepNs);
-    std::printf(
-        "spoof from the same sender first: %ld of %zu real packets accepted (%.2f %%); %s\n",
-        accepted, kStreamPackets, 100.0 * static_cast<double>(accepted) / kStreamPackets,
-        describe(l.counters()).c_str());
+    std::printf("spoof from the same sender first: %ld of %zu real packets accepted (%.2f %%); %s\n", accepted,
+                kStreamPackets, 100.0 * static_cast<double>(accepted) / kStreamPackets, describe(l.counters()).c_str());
     EXPECT_GE(static_cast<double>(accepted), 0.95 * kStreamPackets);
     EXPECT_EQ(l.counters().count(NetFdmDrop::Jump), 1);
     EXPECT_EQ(l.counters().restarts, 1);
@@ -340,15 +335,13 @@ TEST(NetFdmListener, AStrangerCannotMoveALiveStream) {
 TEST(NetFdmListener, ANewSenderTakesOverASilentStream) {
     // fgfs restarted: the old port falls silent, the new one streams.
     NetFdmListener l(parseNetFdmSpec("native-fdm:udp:127.0.0.1:0"));
-    for (std::size_t k = 0; k < 120; ++k)
-        ingestPacket(l, stream()[k], kReal, static_cast<std::int64_t>(k) * kStepNs);
+    for (std::size_t k = 0; k < 120; ++k) ingestPacket(l, stream()[k], kReal, static_cast<std::int64_t>(k) * kStepNs);
     const std::int64_t silentFrom = 119 * kStepNs;
     // Within the silence threshold the newcomer is a stranger; past it, the stream's sender.
     ingestPacket(l, stream()[200], kOtherPort, silentFrom + 400'000'000);
     EXPECT_EQ(l.counters().count(NetFdmDrop::ForeignSender), 1);
     for (std::size_t k = 201; k < 400; ++k)
-        ingestPacket(l, stream()[k], kOtherPort,
-                     silentFrom + 600'000'000 + static_cast<std::int64_t>(k) * kStepNs);
+        ingestPacket(l, stream()[k], kOtherPort, silentFrom + 600'000'000 + static_cast<std::int64_t>(k) * kStepNs);
     EXPECT_EQ(l.counters().accepted, 120 + 199);
     EXPECT_EQ(l.counters().restarts, 1);
     EXPECT_EQ(*l.sender(), kOtherPort);
@@ -417,8 +410,7 @@ std::uint32_t nonLoopbackAddress() {
     std::uint32_t found = 0;
     for (ifaddrs* i = list; i && !found; i = i->ifa_next) {
         if (!i->ifa_addr || i->ifa_addr->sa_family != AF_INET) continue;
-        const std::uint32_t a =
-            ntohl(reinterpret_cast<const sockaddr_in*>(i->ifa_addr)->sin_addr.s_addr);
+        const std::uint32_t a = ntohl(reinterpret_cast<const sockaddr_in*>(i->ifa_addr)->sin_addr.s_addr);
         if ((a >> 24) != 127) found = a;
     }
     freeifaddrs(list);
@@ -433,8 +425,8 @@ bool sendTo(std::uint32_t address, std::uint16_t port, const NetFdm& p) {
     to.sin_port = htons(port);
     to.sin_addr.s_addr = htonl(address);
     const auto w = encodeNetFdm(p);
-    const bool ok = sendto(fd, w.data(), w.size(), 0, reinterpret_cast<const sockaddr*>(&to),
-                           sizeof to) == static_cast<ssize_t>(w.size());
+    const bool ok = sendto(fd, w.data(), w.size(), 0, reinterpret_cast<const sockaddr*>(&to), sizeof to) ==
+                    static_cast<ssize_t>(w.size());
     close(fd);
     return ok;
 }

@@ -18,22 +18,18 @@ void skipWithAReason() {
 
 // Sets CI for the scope, restores it after.
 class ScopedCi {
-  public:
+public:
     explicit ScopedCi(const char* value) {
         if (const char* old = std::getenv("CI")) saved_ = old;
-        if (value)
-            ::setenv("CI", value, 1);
-        else
-            ::unsetenv("CI");
+        if (value) ::setenv("CI", value, 1);
+        else ::unsetenv("CI");
     }
     ~ScopedCi() {
-        if (saved_)
-            ::setenv("CI", saved_->c_str(), 1);
-        else
-            ::unsetenv("CI");
+        if (saved_) ::setenv("CI", saved_->c_str(), 1);
+        else ::unsetenv("CI");
     }
 
-  private:
+private:
     std::optional<std::string> saved_;
 };
 
@@ -49,8 +45,7 @@ TEST(SkipHelper, FailsWithTheReasonUnderCiTrue) {
     runInto(skipWithAReason, r);
     ASSERT_EQ(r.size(), 1);
     EXPECT_TRUE(r.GetTestPartResult(0).fatally_failed());
-    EXPECT_NE(std::string(r.GetTestPartResult(0).message()).find("the reason given"),
-              std::string::npos)
+    EXPECT_NE(std::string(r.GetTestPartResult(0).message()).find("the reason given"), std::string::npos)
         << r.GetTestPartResult(0).message();
 }
 

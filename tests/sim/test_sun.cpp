@@ -196,7 +196,8 @@ TEST(Sun, AntimeridianIsContinuous) {
     const SunDirection p = sunDirection({-17.5, 180.0, 10}, t), m = sunDirection({-17.5, -180.0, 10}, t);
     EXPECT_LE(arcsecBetween(p.enu, m.enu), 1e-9);
     // 0.0002 degree of longitude (21 m) moves the sun's hour angle by 0.72 arcseconds.
-    const double step = arcsecBetween(sunDirection({-17.5, 179.9999, 10}, t).ecef, sunDirection({-17.5, -179.9999, 10}, t).ecef);
+    const double step = arcsecBetween(sunDirection({-17.5, 179.9999, 10}, t).ecef,
+                                      sunDirection({-17.5, -179.9999, 10}, t).ecef);
     EXPECT_LE(step, 0.01);
     for (const char* n : {"antimeridian_p180", "antimeridian_m180", "antimeridian_p179", "antimeridian_m179"}) {
         const Row& r = row(n);
@@ -275,7 +276,8 @@ TEST(Sun, HeightsFromBelowSeaLevelTo100Km) {
 }
 
 TEST(Sun, OutsideTheTableOrTheLatitudeRangeIsNaN) {
-    EXPECT_TRUE(std::isnan(sunDirection({0, 0, 0}, Instant::fromTaiNanoseconds(-1'600'000'000'000'000'000)).azimuthDeg));
+    EXPECT_TRUE(
+        std::isnan(sunDirection({0, 0, 0}, Instant::fromTaiNanoseconds(-1'600'000'000'000'000'000)).azimuthDeg));
     EXPECT_TRUE(std::isnan(sunDirection({91, 0, 0}, Instant::parseIso8601("2020-01-01T00:00:00Z")).elevationDeg));
 }
 

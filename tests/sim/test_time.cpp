@@ -97,8 +97,7 @@ TEST(Time, AcceptsTheLeapSecondOnlyOnLeapSecondDays) {
     EXPECT_THROW(Instant::fromUtc(2016, 12, 31, 22, 59, 60.0), InputError);
     // The UTC time, not the local one, must be 23:59:60.
     EXPECT_EQ(Instant::parseIso8601("2016-12-31T18:59:60-05:00"), Instant::parseIso8601("2016-12-31T23:59:60Z"));
-    EXPECT_EQ(Instant::parseIso8601("2017-01-01T05:29:60.25+05:30"),
-              Instant::parseIso8601("2016-12-31T23:59:60.25Z"));
+    EXPECT_EQ(Instant::parseIso8601("2017-01-01T05:29:60.25+05:30"), Instant::parseIso8601("2016-12-31T23:59:60.25Z"));
     EXPECT_THROW(Instant::parseIso8601("2016-12-31T23:59:60+01:00"), InputError);
 }
 

@@ -24,7 +24,9 @@ using namespace skylit::sim;
 
 namespace {
 
-std::string mitFile(const std::string& rel) { return std::string(SKYLIT_TEST_DATA) + "/trajectories/" + rel; }
+std::string mitFile(const std::string& rel) {
+    return std::string(SKYLIT_TEST_DATA) + "/trajectories/" + rel;
+}
 std::string syntheticFile(const std::string& rel) {
     return std::string(SKYLIT_TEST_DATA) + "/trajectories/synthetic/" + rel;
 }
@@ -249,11 +251,11 @@ struct G1000Facts {
     std::string file;
     std::size_t rows;
     std::string firstUtc, lastUtc;
-    double utcOffsetS;                   // UTCOfst: local = UTC + offset
+    double utcOffsetS;  // UTCOfst: local = UTC + offset
     double pitchMin, pitchMax, rollMin, rollMax;
-    long headingLine;                    // a row with this HDG (magnetic) ...
-    double headingMagDeg, magVarDeg;     // ... and this MagVar (east)
-    double firstAltBFt, firstAltMslFt;   // AltB and AltMSL of the first row
+    long headingLine;                   // a row with this HDG (magnetic) ...
+    double headingMagDeg, magVarDeg;    // ... and this MagVar (east)
+    double firstAltBFt, firstAltMslFt;  // AltB and AltMSL of the first row
 };
 
 void checkG1000(const G1000Facts& f) {
@@ -350,6 +352,8 @@ void checkJsbsimOrbit(const std::string& file) {
 
 // make_synthetic.py: 16:50:22-16:57:46 local at UTCOfst -06:00, three seconds missing,
 // HDG 359.2 magnetic while taxiing, AltB 13.9 ft above AltMSL.
+// Kept from the formatter: the values grouped as G1000Facts groups them.
+// clang-format off
 const G1000Facts kSyntheticG1000{syntheticFile("g1000_synthetic.csv"),
                                  442,
                                  "2014-03-29T22:50:22Z",
@@ -358,10 +362,13 @@ const G1000Facts kSyntheticG1000{syntheticFile("g1000_synthetic.csv"),
                                  0.51, 10.07, -26.15, 2.15,
                                  101, 359.2, 11.7,
                                  4517.8, 4503.9};
+// clang-format on
 
 }  // namespace
 
-TEST(TrajectoryFiles, G1000LocalTimeAttitudeAndEllipsoidAltitude) { checkG1000(kSyntheticG1000); }
+TEST(TrajectoryFiles, G1000LocalTimeAttitudeAndEllipsoidAltitude) {
+    checkG1000(kSyntheticG1000);
+}
 
 TEST(TrajectoryFiles, G1000MissingSecondsAreStepsNotGaps) {
     const Trajectory t = loadTrajectory(kSyntheticG1000.file);
@@ -376,7 +383,9 @@ TEST(TrajectoryFiles, GpxIsTheSameFlightWithBaroElevation) {
     checkGpxOfG1000(syntheticFile("g1000_synthetic_gpx.gpx"), kSyntheticG1000);
 }
 
-TEST(TrajectoryFiles, JsbsimC172GeocentricLatitudeConverted) { checkJsbsimC172(syntheticFile("jsbsim_c172_synthetic.csv")); }
+TEST(TrajectoryFiles, JsbsimC172GeocentricLatitudeConverted) {
+    checkJsbsimC172(syntheticFile("jsbsim_c172_synthetic.csv"));
+}
 
 TEST(TrajectoryFiles, JsbsimOrbitCrossesTheAntimeridianAndAgreesWithGeodeticColumn) {
     checkJsbsimOrbit(syntheticFile("jsbsim_orbit_synthetic.csv"));
@@ -386,6 +395,8 @@ TEST(TrajectoryFiles, JsbsimOrbitCrossesTheAntimeridianAndAgreesWithGeodeticColu
 // The real files these synthetic ones stand in for, from the optional extra-data folder.
 // The G1000 log: Cessna T182T at Provo, Utah, 2014-03-29, UTCOfst +00:00; row 100 is
 // taxiing north with HDG 359.2 and MagVar 11.7° E.
+// Kept from the formatter: the values grouped as G1000Facts groups them.
+// clang-format off
 const G1000Facts kRealG1000{extraFile("g1000-csv/garmin_g1000.csv"),
                             442,
                             "2014-03-29T22:50:22Z",
@@ -394,14 +405,19 @@ const G1000Facts kRealG1000{extraFile("g1000-csv/garmin_g1000.csv"),
                             0.4, 10.0, -26.0, 2.0,
                             100, 359.2, 11.7,
                             4517.8, 4503.9};
+// clang-format on
 
-TEST(TrajectoryFilesExtra, G1000LocalTimeAttitudeAndEllipsoidAltitude) { checkG1000(kRealG1000); }
+TEST(TrajectoryFilesExtra, G1000LocalTimeAttitudeAndEllipsoidAltitude) {
+    checkG1000(kRealG1000);
+}
 
 TEST(TrajectoryFilesExtra, GpxIsTheSameFlightWithBaroElevation) {
     checkGpxOfG1000(extraFile("gpx/garmin_g1000_gpsbabel.gpx"), kRealG1000);
 }
 
-TEST(TrajectoryFilesExtra, JsbsimC172GeocentricLatitudeConverted) { checkJsbsimC172(extraFile("jsbsim-csv/JSBout172B.csv")); }
+TEST(TrajectoryFilesExtra, JsbsimC172GeocentricLatitudeConverted) {
+    checkJsbsimC172(extraFile("jsbsim-csv/JSBout172B.csv"));
+}
 
 TEST(TrajectoryFilesExtra, JsbsimOrbitCrossesTheAntimeridianAndAgreesWithGeodeticColumn) {
     checkJsbsimOrbit(extraFile("jsbsim-csv/BallOut.csv"));

@@ -37,11 +37,7 @@ struct Row {
 
 // bench/RESULTS.md and bench/HISTORY.md ("Trajectories"), the "1 in 2" rows.
 constexpr Row kPublished[] = {
-    {"simple-acmi.txt.acmi",
-     false,
-     3550,
-     {0.367, 0.364, 0.368, 0.434},
-     {0.1724, 0.1723, 0.1000, 0.1013}},
+    {"simple-acmi.txt.acmi", false, 3550, {0.367, 0.364, 0.368, 0.434}, {0.1724, 0.1723, 0.1000, 0.1013}},
     {"sample.zip.acmi", false, 45762, {6.788, 2.434, 0.980, 0.999}, {0.838, 0.837, 0.744, 0.744}},
     {"sample.zip.acmi", true, 33388, {0.768, 0.667, 0.682, 0.572}, {0.843, 0.842, 0.748, 0.747}},
 };
@@ -59,8 +55,7 @@ Result holdOutEveryOther(const Trajectory& t, bool airOnly) {
 
 TEST(TrajectoryHoldout, EveryOtherSampleHeldOutGivesThePublishedErrors) {
     for (const Row& p : kPublished) {
-        const Trajectory t =
-            loadTrajectory(std::string(SKYLIT_TEST_DATA) + "/trajectories/acmi/" + p.file);
+        const Trajectory t = loadTrajectory(std::string(SKYLIT_TEST_DATA) + "/trajectories/acmi/" + p.file);
         const Result r = holdOutEveryOther(t, p.airOnly);
         const std::string what = std::string(p.file) + (p.airOnly ? ", Air" : ", all");
         EXPECT_EQ(r.e[0].pos.size(), p.n) << what << ": held-out samples";
@@ -74,10 +69,8 @@ TEST(TrajectoryHoldout, EveryOtherSampleHeldOutGivesThePublishedErrors) {
 }
 
 TEST(TrajectoryHoldout, PublishedRatiosAgainstTheBaseline) {
-    const Trajectory f14 =
-        loadTrajectory(std::string(SKYLIT_TEST_DATA) + "/trajectories/acmi/simple-acmi.txt.acmi");
-    const Trajectory normandy =
-        loadTrajectory(std::string(SKYLIT_TEST_DATA) + "/trajectories/acmi/sample.zip.acmi");
+    const Trajectory f14 = loadTrajectory(std::string(SKYLIT_TEST_DATA) + "/trajectories/acmi/simple-acmi.txt.acmi");
+    const Trajectory normandy = loadTrajectory(std::string(SKYLIT_TEST_DATA) + "/trajectories/acmi/sample.zip.acmi");
     const Result a = holdOutEveryOther(f14, false), b = holdOutEveryOther(normandy, false);
     // "met for Normandy position over all objects (0.14)"; "F-14 attitude (0.58)".
     EXPECT_NEAR(stats(b.e[2].pos).rms / stats(b.e[0].pos).rms, 0.14, 0.005);

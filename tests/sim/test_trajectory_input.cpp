@@ -63,16 +63,16 @@ TEST(TrajectoryInput, AcmiHeaderErrors) {
 TEST(TrajectoryInput, AcmiBadRecordsAreSkippedWithTheirLines) {
     std::string text = kAcmiHead +
                        "#0\n"
-                       "1,T=1|2|100,Type=Air\n"       // line 5
-                       "#1.2.3\n"                      // line 6: bad frame
-                       "1,T=1.1|2|100\n"               // line 7: under the bad frame
+                       "1,T=1|2|100,Type=Air\n"  // line 5
+                       "#1.2.3\n"                // line 6: bad frame
+                       "1,T=1.1|2|100\n"         // line 7: under the bad frame
                        "#2\n"
-                       "1,T=1|2|3|4\n"                 // line 9: 4 fields
-                       "zz9,T=1|2|3\n"                 // line 10: bad id
-                       "1,T=1.2|abc|100\n"             // line 11: bad number
-                       "1,T=1.003|2.001|100\r\n"       // line 12: CRLF is fine
+                       "1,T=1|2|3|4\n"            // line 9: 4 fields
+                       "zz9,T=1|2|3\n"            // line 10: bad id
+                       "1,T=1.2|abc|100\n"        // line 11: bad number
+                       "1,T=1.003|2.001|100\r\n"  // line 12: CRLF is fine
                        "// a comment\n"
-                       "-77\n";                        // removal of an unknown id
+                       "-77\n";  // removal of an unknown id
     Trajectory t = parseTrajectory(text, "c.acmi");
     ASSERT_EQ(t.objects.size(), 1u);
     EXPECT_EQ(t.objects[0].samples.size(), 2u);
@@ -85,7 +85,8 @@ TEST(TrajectoryInput, AcmiBadRecordsAreSkippedWithTheirLines) {
 }
 
 TEST(TrajectoryInput, AcmiRemovedObjectThatReturnsIsNotBridged) {
-    std::string text = kAcmiHead + "#0\n5,T=1|2|100\n#1\n5,T=1.01|2|100\n#2\n-5\n#50\n5,T=3|4|100\n#51\n5,T=3.01|4|100\n";
+    std::string text = kAcmiHead +
+                       "#0\n5,T=1|2|100\n#1\n5,T=1.01|2|100\n#2\n-5\n#50\n5,T=3|4|100\n#51\n5,T=3.01|4|100\n";
     Trajectory t = parseTrajectory(text, "d.acmi");
     ASSERT_EQ(t.objects.size(), 1u);
     const auto& s = t.objects[0].samples;
@@ -95,7 +96,8 @@ TEST(TrajectoryInput, AcmiRemovedObjectThatReturnsIsNotBridged) {
 }
 
 TEST(TrajectoryInput, AcmiWithoutReferenceTimeIsRelative) {
-    Trajectory t = parseTrajectory("FileType=text/acmi/tacview\nFileVersion=2.1\n#0\n1,T=1|2|3\n#1\n1,T=1|2|4\n", "e.acmi");
+    Trajectory t = parseTrajectory("FileType=text/acmi/tacview\nFileVersion=2.1\n#0\n1,T=1|2|3\n#1\n1,T=1|2|4\n",
+                                   "e.acmi");
     EXPECT_TRUE(t.timeIsRelative);
     EXPECT_TRUE(hasWarning(t, 0, "no ReferenceTime"));
     EXPECT_TRUE(hasWarning(t, 0, "offsets may be missing"));
@@ -142,7 +144,8 @@ TEST(TrajectoryInput, GpxErrorsNameLineAndColumn) {
     } catch (const skylit::InputError& err) {
         EXPECT_NE(std::string(err.what()).find("root element is <kml>, not <gpx>"), std::string::npos);
     }
-    std::string untimed = "<gpx version=\"1.1\"><trk><trkseg><trkpt lat=\"1\" lon=\"2\"><ele>3</ele></trkpt></trkseg></trk></gpx>";
+    std::string untimed =
+        "<gpx version=\"1.1\"><trk><trkseg><trkpt lat=\"1\" lon=\"2\"><ele>3</ele></trkpt></trkseg></trk></gpx>";
     EXPECT_NE(errorOf(untimed, "u.gpx").find("1 of 1 track points have no <time>"), std::string::npos);
     std::string routes = "<gpx version=\"1.1\"><rte><rtept lat=\"1\" lon=\"2\"/></rte></gpx>";
     EXPECT_NE(errorOf(routes, "r.gpx").find("routes/waypoints only"), std::string::npos);
@@ -171,10 +174,10 @@ TEST(TrajectoryInput, CsvMissingColumnAndBadCells) {
     std::string csv =
         "t_utc,lat_deg,lon_deg,h_m\n"
         "2020-01-01T00:00:00Z,1,2,3\n"
-        "2020-01-01T00:00:01Z,1.2.3,2,3\n"   // line 3
-        "2020-01-01T00:00:02Z,1,2\n"         // line 4
-        "yesterday,1,2,3\n"                  // line 5
-        "2020-01-01T00:00:03Z,,2,3\n"        // line 6: empty required cell
+        "2020-01-01T00:00:01Z,1.2.3,2,3\n"  // line 3
+        "2020-01-01T00:00:02Z,1,2\n"        // line 4
+        "yesterday,1,2,3\n"                 // line 5
+        "2020-01-01T00:00:03Z,,2,3\n"       // line 6: empty required cell
         "2020-01-01T00:00:04Z,1,2,3\n";
     Trajectory t = parseTrajectory(csv, "p.csv");
     EXPECT_EQ(t.objects[0].samples.size(), 2u);
@@ -186,7 +189,8 @@ TEST(TrajectoryInput, CsvMissingColumnAndBadCells) {
 }
 
 TEST(TrajectoryInput, OpenSkySyntheticFixture) {
-    Trajectory t = loadTrajectory(std::string(SKYLIT_TEST_DATA) + "/trajectories/synthetic/opensky_states_synthetic.csv");
+    Trajectory t = loadTrajectory(std::string(SKYLIT_TEST_DATA) +
+                                  "/trajectories/synthetic/opensky_states_synthetic.csv");
     EXPECT_EQ(t.format, TrajectoryFormat::CsvOpenSky);
     ASSERT_EQ(t.objects.size(), 2u);  // split by icao24, case-folded
     const TrajectoryObject& a = t.objects[0];
@@ -200,7 +204,7 @@ TEST(TrajectoryInput, OpenSkySyntheticFixture) {
     // Derived heading from the track: due east.
     EXPECT_NEAR(a.samples[1].headingDeg, 90.0, 0.01);
     const TrajectoryObject& b = t.objects[1];
-    ASSERT_EQ(b.samples.size(), 2u);  // null position and a stale vector dropped
+    ASSERT_EQ(b.samples.size(), 2u);                           // null position and a stale vector dropped
     EXPECT_EQ(b.samples[0].altRef, AltitudeRef::PressureIsa);  // no geoaltitude
     EXPECT_TRUE(b.samples[0].onGround);
     EXPECT_EQ(b.samples[0].pitchDeg, 0.0);

@@ -91,9 +91,9 @@ TEST(TrajectoryInterp, PoleCrossingWithRecordedAttitude) {
         // Between two samples the true attitude turns uniformly about the east axis; the
         // slerp must match it, whatever side of the pole the samples sit on.
         int k = static_cast<int>(t / 10.0);
-        glm::dquat qa = ecefFromBodyQuat({obj.samples[static_cast<std::size_t>(k)].latDeg,
-                                          obj.samples[static_cast<std::size_t>(k)].lonDeg, 0},
-                                         {obj.samples[static_cast<std::size_t>(k)].headingDeg, 0, 0});
+        glm::dquat qa = ecefFromBodyQuat(
+            {obj.samples[static_cast<std::size_t>(k)].latDeg, obj.samples[static_cast<std::size_t>(k)].lonDeg, 0},
+            {obj.samples[static_cast<std::size_t>(k)].headingDeg, 0, 0});
         glm::dquat qb = ecefFromBodyQuat({obj.samples[static_cast<std::size_t>(k + 1)].latDeg,
                                           obj.samples[static_cast<std::size_t>(k + 1)].lonDeg, 0},
                                          {obj.samples[static_cast<std::size_t>(k + 1)].headingDeg, 0, 0});

@@ -27,9 +27,8 @@ std::string csvWith(int malformed, int duplicates) {
 }
 
 long countContaining(const Trajectory& t, const std::string& text) {
-    return std::count_if(t.warnings.begin(), t.warnings.end(), [&](const TrajectoryWarning& w) {
-        return w.message.find(text) != std::string::npos;
-    });
+    return std::count_if(t.warnings.begin(), t.warnings.end(),
+                         [&](const TrajectoryWarning& w) { return w.message.find(text) != std::string::npos; });
 }
 
 std::vector<std::string> moreLines(const Trajectory& t) {

@@ -31,8 +31,8 @@
 #include "app/run.h"
 #include "render/types.h"
 #include "shell.h"
-#include "skip.h"
 #include "sim/net_fdm.h"
+#include "skip.h"
 
 namespace skylit::app {
 namespace {
@@ -49,8 +49,7 @@ const std::string kSize = " --set output.width=320 --set output.height=180";
 constexpr int kFrames = 3;
 
 std::filesystem::path tempDir() {
-    const auto d =
-        std::filesystem::temp_directory_path() / ("skylit-test-view-" + std::to_string(::getpid()));
+    const auto d = std::filesystem::temp_directory_path() / ("skylit-test-view-" + std::to_string(::getpid()));
     std::filesystem::create_directories(d);
     return d;
 }
@@ -66,18 +65,18 @@ std::filesystem::path tempDir() {
 // Without ASan these variables are ignored.
 std::string childEnv() {
     const char* asan = std::getenv("ASAN_OPTIONS");
-    return std::string("ASAN_OPTIONS='") + (asan ? asan : "") + ":detect_leaks=0' LSAN_OPTIONS=suppressions=" +
-           SKYLIT_LSAN_SUPP + ":print_suppressions=0 ";
+    return std::string("ASAN_OPTIONS='") + (asan ? asan : "") +
+           ":detect_leaks=0' LSAN_OPTIONS=suppressions=" + SKYLIT_LSAN_SUPP + ":print_suppressions=0 ";
 }
 
 // Runs `skylit view --frames kFrames --screenshot PNG` under a fresh Xvfb and reads the PNG.
-std::vector<std::uint32_t> viewScreenshot(const std::string& args, const std::string& name, int& w,
-                                          int& h, const std::string& size = kSize) {
+std::vector<std::uint32_t> viewScreenshot(const std::string& args, const std::string& name, int& w, int& h,
+                                          const std::string& size = kSize) {
     const auto png = tempDir() / name;
     std::filesystem::remove(png);
     const Result r = shell(childEnv() + "xvfb-run -a -s '-screen 0 1024x768x24' " + kSkylit +
-                           " view --embedded --no-vsync --frames " + std::to_string(kFrames) +
-                           size + " " + args + " --screenshot " + png.string());
+                           " view --embedded --no-vsync --frames " + std::to_string(kFrames) + size + " " + args +
+                           " --screenshot " + png.string());
     EXPECT_EQ(r.exitCode, 0) << r.output;
     if (r.exitCode != 0) return {};
     return readPng(png, w, h);
@@ -96,8 +95,7 @@ RunOptions headless() {
 }
 
 TEST(ViewXvfb, SoftwareScreenshotEqualsTheHeadlessFramePixelForPixel) {
-    if (!haveXvfbRun())
-        SKYLIT_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
+    if (!haveXvfbRun()) SKYLIT_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
     int w = 0, h = 0;
     const auto shot = viewScreenshot("--backend soft", "soft.png", w, h);
     ASSERT_EQ(w, 320);
@@ -109,13 +107,11 @@ TEST(ViewXvfb, SoftwareScreenshotEqualsTheHeadlessFramePixelForPixel) {
     ASSERT_NE(run.frames.front(), frame);
     std::size_t differing = 0;
     for (std::size_t i = 0; i < frame.size(); ++i) differing += shot[i] != frame[i];
-    EXPECT_EQ(differing, 0u) << "pixels of the window that differ from runScene's frame "
-                             << kFrames - 1;
+    EXPECT_EQ(differing, 0u) << "pixels of the window that differ from runScene's frame " << kFrames - 1;
 }
 
 // Pixels that differ between two images of the same size (all of them if the sizes differ).
-std::size_t differingPixels(const std::vector<std::uint32_t>& a,
-                            const std::vector<std::uint32_t>& b) {
+std::size_t differingPixels(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b) {
     if (a.size() != b.size()) return std::max(a.size(), b.size());
     std::size_t n = 0;
     for (std::size_t i = 0; i < a.size(); ++i) n += a[i] != b[i];
@@ -126,8 +122,7 @@ std::size_t differingPixels(const std::vector<std::uint32_t>& a,
 // or options do: M twice from lighttex-split is gouraud; C from chase is the cockpit
 // camera; T moves the start an hour on (the sun moves, the aircraft keep their scene time).
 TEST(ViewXvfb, KeysReachTheSameFramesAsTheEquivalentOptions) {
-    if (!haveXvfbRun())
-        SKYLIT_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
+    if (!haveXvfbRun()) SKYLIT_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
     int w = 0, h = 0;
     const auto base = viewScreenshot("", "k0.png", w, h);
     const auto mm = viewScreenshot("--keys mm", "k1.png", w, h);
@@ -139,16 +134,13 @@ TEST(ViewXvfb, KeysReachTheSameFramesAsTheEquivalentOptions) {
     RunOptions cockpit = headless();
     cockpit.overrides.push_back("camera.mode=cockpit");
     const auto c = viewScreenshot("--keys c", "k3.png", w, h);
-    EXPECT_EQ(differingPixels(c, runScene(cockpit).frames.back()), 0u)
-        << "--keys c against camera.mode=cockpit";
+    EXPECT_EQ(differingPixels(c, runScene(cockpit).frames.back()), 0u) << "--keys c against camera.mode=cockpit";
     EXPECT_GT(differingPixels(c, base), 0u) << "C changed nothing";
 
     RunOptions later = headless();
-    later.overrides.push_back(
-        "time.start_utc=2024-06-21T09:00:00Z");  // the embedded scene starts at 08:00
+    later.overrides.push_back("time.start_utc=2024-06-21T09:00:00Z");  // the embedded scene starts at 08:00
     const auto t = viewScreenshot("--keys t", "k4.png", w, h);
-    EXPECT_EQ(differingPixels(t, runScene(later).frames.back()), 0u)
-        << "--keys t against a start one hour later";
+    EXPECT_EQ(differingPixels(t, runScene(later).frames.back()), 0u) << "--keys t against a start one hour later";
     EXPECT_GT(differingPixels(t, base), 0u) << "T changed nothing";
 }
 
@@ -175,8 +167,7 @@ TEST(ViewXvfb, BenchShadingWithTheGlBackendWritesBothColumns) {
 }
 
 TEST(ViewNoDisplay, BadKeysAreAnInputErrorBeforeAnyWindow) {
-    const Result r = shell("env -u DISPLAY -u WAYLAND_DISPLAY " + kSkylit +
-                           " view --embedded --keys 'm1'" + kSize);
+    const Result r = shell("env -u DISPLAY -u WAYLAND_DISPLAY " + kSkylit + " view --embedded --keys 'm1'" + kSize);
     EXPECT_EQ(r.exitCode, 2) << r.output;
     EXPECT_NE(r.output.find("--keys"), std::string::npos) << r.output;
 }
@@ -218,9 +209,9 @@ TEST(ViewXvfb, ListenTakesALiveStreamAndReportsIt) {
         }
         close(fd);
     });
-    const Result r = shell(childEnv() + "xvfb-run -a -s '-screen 0 1024x768x24' " + kSkylit +
-                           " view --embedded --no-vsync --frames 120 --listen native-fdm:udp:127.0.0.1:" +
-                           std::to_string(port) + kSize);
+    const Result r = shell(
+        childEnv() + "xvfb-run -a -s '-screen 0 1024x768x24' " + kSkylit +
+        " view --embedded --no-vsync --frames 120 --listen native-fdm:udp:127.0.0.1:" + std::to_string(port) + kSize);
     stop = true;
     sender.join();
     ASSERT_EQ(r.exitCode, 0) << r.output;
@@ -249,8 +240,7 @@ std::vector<std::uint32_t> closeUp(const std::string& backend, const std::string
         " --set output.width=640 --set output.height=360 --set camera.mode=orbit"
         " --set camera.orbit.distance_m=35 --set camera.orbit.elevation_deg=25";
     int w = 0, h = 0;
-    auto img = viewScreenshot("--backend " + backend + " --mode " + mode,
-                              backend + "-" + mode + ".png", w, h, size);
+    auto img = viewScreenshot("--backend " + backend + " --mode " + mode, backend + "-" + mode + ".png", w, h, size);
     EXPECT_EQ(w * h, 640 * 360);
     return cache.emplace(key, std::move(img)).first->second;
 }
@@ -258,8 +248,7 @@ std::vector<std::uint32_t> closeUp(const std::string& backend, const std::string
 class ViewGl : public ::testing::TestWithParam<int> {};
 
 TEST_P(ViewGl, MatchesTheSoftwareImageWithinAStatedPsnr) {
-    if (!haveXvfbRun())
-        SKYLIT_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
+    if (!haveXvfbRun()) SKYLIT_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
     const int m = GetParam();
     const char* mode = kModes[m];
     const char* other = kModes[(m + 1) % 5];
@@ -271,24 +260,21 @@ TEST_P(ViewGl, MatchesTheSoftwareImageWithinAStatedPsnr) {
     ASSERT_EQ(gl.size(), softOther.size());
     const ImageError e = compareImages(soft, gl, {});
     const ImageError eOther = compareImages(softOther, gl, {});
-    std::printf(
-        "[ GL vs soft ] %s: PSNR %.2f dB, mean |d| %.4f, max |d| %d; against soft %s: %.2f dB\n",
-        mode, e.psnrDb, e.meanAbs, e.maxAbs, other, eOther.psnrDb);
+    std::printf("[ GL vs soft ] %s: PSNR %.2f dB, mean |d| %.4f, max |d| %d; against soft %s: %.2f dB\n", mode,
+                e.psnrDb, e.meanAbs, e.maxAbs, other, eOther.psnrDb);
     EXPECT_GE(e.psnrDb, kGlMinPsnrDb) << mode;
     EXPECT_LT(eOther.psnrDb, kGlMinPsnrDb) << mode << " against " << other;
 }
 
-INSTANTIATE_TEST_SUITE_P(Modes, ViewGl, ::testing::Range(0, 5),
-                         [](const ::testing::TestParamInfo<int>& param) {
-                             std::string n = kModes[param.param];
-                             for (char& ch : n) ch = ch == '-' ? '_' : ch;
-                             return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(Modes, ViewGl, ::testing::Range(0, 5), [](const ::testing::TestParamInfo<int>& param) {
+    std::string n = kModes[param.param];
+    for (char& ch : n) ch = ch == '-' ? '_' : ch;
+    return n;
+});
 
 TEST(ViewNoDisplay, FailsWithExit2AndSuggestsRunOrXvfb) {
     // No display at all, and a display that does not answer (GLFW's own failure).
-    for (const char* env :
-         {"env -u DISPLAY -u WAYLAND_DISPLAY ", "env -u WAYLAND_DISPLAY DISPLAY=:8765 "}) {
+    for (const char* env : {"env -u DISPLAY -u WAYLAND_DISPLAY ", "env -u WAYLAND_DISPLAY DISPLAY=:8765 "}) {
         const Result r = shell(std::string(env) + kSkylit + " view --embedded --frames 1" + kSize);
         EXPECT_EQ(r.exitCode, 2) << env << r.output;
         EXPECT_NE(r.output.find("skylit run"), std::string::npos) << r.output;
@@ -301,15 +287,13 @@ TEST(ViewNoDisplay, FailsWithExit2AndSuggestsRunOrXvfb) {
 TEST(ViewNoDisplay, RunAndProfileWorkWithoutADisplay) {
     const auto out = tempDir() / "headless";
     for (const char* display : {"env -u DISPLAY -u WAYLAND_DISPLAY ", "env DISPLAY=:8765 "}) {
-        const Result run =
-            shell(std::string(display) + kSkylit + " run --embedded --frames 2 --every 1" + kSize +
-                  " --out " + out.string());
+        const Result run = shell(std::string(display) + kSkylit + " run --embedded --frames 2 --every 1" + kSize +
+                                 " --out " + out.string());
         EXPECT_EQ(run.exitCode, 0) << run.output;
         EXPECT_TRUE(std::filesystem::exists(out / "frames" / "frame_000001.png"));
         // profile exits 3 when p99 is over the budget, which depends on the machine's load.
-        const Result prof =
-            shell(std::string(display) + kSkylit + " profile --embedded --frames 2" + kSize +
-                  " --out " + out.string());
+        const Result prof = shell(std::string(display) + kSkylit + " profile --embedded --frames 2" + kSize +
+                                  " --out " + out.string());
         EXPECT_TRUE(prof.exitCode == 0 || prof.exitCode == 3) << prof.output;
         EXPECT_TRUE(std::filesystem::exists(out / "profile" / "summary.json"));
         std::filesystem::remove_all(out);
@@ -318,7 +302,7 @@ TEST(ViewNoDisplay, RunAndProfileWorkWithoutADisplay) {
 
 // Removes this process's temporary folder (screenshots, bench output) after the tests.
 class TempCleanup : public ::testing::Environment {
-  public:
+public:
     void TearDown() override {
         std::error_code ec;
         std::filesystem::remove_all(tempDir(), ec);

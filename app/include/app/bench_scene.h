@@ -26,7 +26,7 @@ bool sphereForTarget(int target, int& stacks, int& slices);
 
 struct BenchInstance {
     glm::dvec3 centre;
-    glm::dvec3 axis;      // unit
+    glm::dvec3 axis;  // unit
     double startAngleRad;
     glm::vec3 colour;
 };

@@ -13,10 +13,10 @@
 namespace skylit::app {
 
 struct ShadingBenchOptions {
-    std::vector<int> spheres;                  // target triangle counts (docs/bench-scenes.md)
-    std::vector<std::string> meshes;           // --mesh files, each normalised to radius 1
-    std::vector<std::pair<int, int>> grids;    // A x B grids of the 1600-triangle sphere
-    std::vector<std::pair<int, int>> sizes;    // W x H
+    std::vector<int> spheres;                // target triangle counts (docs/bench-scenes.md)
+    std::vector<std::string> meshes;         // --mesh files, each normalised to radius 1
+    std::vector<std::pair<int, int>> grids;  // A x B grids of the 1600-triangle sphere
+    std::vector<std::pair<int, int>> sizes;  // W x H
     std::vector<render::ShadingMode> modes;
     int frames = 20;
     int warmup = 3;

@@ -30,7 +30,7 @@ struct FrameTimeSummary {
 FrameTimeSummary summarizeFrameTimes(const std::vector<double>& frameMs, double budgetMs);
 
 class FrameTimeRecorder {
-  public:
+public:
     // Bins: from kMinMs to kMaxMs, each kBinRatio times wider than the one below; values
     // below or above go to the end bins (the exact maximum is kept apart).
     static constexpr double kMinMs = 1e-3;      // 1 us
@@ -64,7 +64,7 @@ class FrameTimeRecorder {
     const std::vector<Column>& columns() const { return columns_; }
     std::uint64_t framesPerColumn() const { return perColumn_; }
 
-  private:
+private:
     std::size_t binOf(double ms) const;
     double budgetMs_;
     std::vector<std::uint64_t> count_;

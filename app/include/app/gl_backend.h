@@ -39,7 +39,7 @@ namespace skylit::app {
 // size outside [1, kMaxTargetPx], a null mesh or one with inconsistent arrays, too many
 // lights).
 class GlRenderer {
-  public:
+public:
     explicit GlRenderer(render::Interp interp = render::Interp::Perspective,
                         const render::LightTextureDesc& texture = {});
     ~GlRenderer();
@@ -60,7 +60,7 @@ class GlRenderer {
     // "GL 4.5 (Core Profile) Mesa 22.3.6, llvmpipe (LLVM 15.0.6, 256 bits)"
     static std::string driverDescription();
 
-  private:
+private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
@@ -69,14 +69,14 @@ class GlRenderer {
 // triangle that fetches texel (x, H-1-y) for window pixel (x, y), so the window shows the
 // frame 1:1 with row 0 at the top and no filtering. Needs a current GL 3.3 core context.
 class FramePresenter {
-  public:
+public:
     FramePresenter();
     ~FramePresenter();
     FramePresenter(const FramePresenter&) = delete;
     FramePresenter& operator=(const FramePresenter&) = delete;
     void present(const std::uint32_t* rgba, int width, int height);
 
-  private:
+private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

@@ -10,7 +10,7 @@
 namespace skylit::app {
 
 struct ImageError {
-    std::uint64_t pixels = 0;  // masked pixels compared
+    std::uint64_t pixels = 0;                                 // masked pixels compared
     double psnrDb = std::numeric_limits<double>::infinity();  // inf when identical
     int maxAbs = 0;
     double meanAbs = 0.0;

@@ -60,10 +60,10 @@ private:
 void printLiveInputs(const std::vector<LiveInputReport>& reports);
 
 struct ListenOptions {
-    std::string spec;                // native-fdm:udp:[HOST:]PORT[,from=ADDR[:PORT]]
-    std::filesystem::path out;       // the CSV to write (written to OUT.tmp, renamed at the end)
-    std::optional<double> durationS; // stop after this many seconds; none: until stop() or SIGINT
-    std::function<bool()> stop;      // polled about every 50 ms; true ends the recording
+    std::string spec;                                 // native-fdm:udp:[HOST:]PORT[,from=ADDR[:PORT]]
+    std::filesystem::path out;                        // the CSV to write (written to OUT.tmp, renamed at the end)
+    std::optional<double> durationS;                  // stop after this many seconds; none: until stop() or SIGINT
+    std::function<bool()> stop;                       // polled about every 50 ms; true ends the recording
     std::function<void(std::uint16_t port)> onBound;  // the bound port (tests bind port 0)
 };
 

@@ -17,7 +17,6 @@
 
 namespace skylit::app {
 
-
 struct MachineInfo {
     std::string cpuModel;   // /proc/cpuinfo "model name", or "unknown"
     unsigned cores = 0;     // std::thread::hardware_concurrency
@@ -34,7 +33,7 @@ MachineInfo machineInfo();
 // before finish() removes its temporary files. Write errors throw std::runtime_error
 // naming the file.
 class ProfileWriter {
-  public:
+public:
     explicit ProfileWriter(const std::filesystem::path& dir);
     ~ProfileWriter();
     ProfileWriter(const ProfileWriter&) = delete;
@@ -43,7 +42,7 @@ class ProfileWriter {
     void event(const GovernorEvent& event);
     std::vector<std::string> finish(const RunResult& result);  // the paths written
 
-  private:
+private:
     void check();
     std::filesystem::path dir_;
     std::ofstream csv_, trace_;

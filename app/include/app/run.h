@@ -50,8 +50,8 @@ struct RunOptions {
     std::filesystem::path out = "out/run";
     std::optional<int> frames;                                   // overrides output.frames
     std::optional<std::pair<std::int64_t, std::int64_t>> range;  // inclusive A:B
-    int every = 60;   // write every K-th frame's PNG to out/frames (0: none)
-    int threads = 0;  // render workers, 0: all cores
+    int every = 60;                                              // write every K-th frame's PNG to out/frames (0: none)
+    int threads = 0;                                             // render workers, 0: all cores
     bool realtime = false;
     bool governor = false;
     // Also encode the rendered frames to DIR/run.mp4 through ffmpeg (raw RGBA on a pipe,
@@ -122,8 +122,8 @@ struct RunResult {
     FrameTimeRecorder frameTimes;
     std::int64_t firstFrame = 0, lastFrame = -1;
     std::size_t governorDecisions = 0;
-    std::size_t governorReversals = 0;  // changes undoing the same object's previous one (flicker)
-    std::vector<FrameRecord> records;   // keepRecords
+    std::size_t governorReversals = 0;          // changes undoing the same object's previous one (flicker)
+    std::vector<FrameRecord> records;           // keepRecords
     std::vector<GovernorEvent> governorEvents;  // keepRecords
     std::vector<PsnrSample> psnr;
     std::vector<std::string> tierNames;
@@ -146,7 +146,6 @@ scene::SceneConfig loadRunConfig(const RunOptions& options);
 std::optional<std::filesystem::path> findOnPath(const std::string& name);
 
 // Parses "A:B" (inclusive, 0 <= A <= B); throws InputError naming `flag` otherwise.
-std::pair<std::int64_t, std::int64_t> parseFrameRange(const std::string& flag,
-                                                      const std::string& text);
+std::pair<std::int64_t, std::int64_t> parseFrameRange(const std::string& flag, const std::string& text);
 
 }  // namespace skylit::app

@@ -18,7 +18,6 @@ namespace skylit::app {
 inline constexpr const char* kTrajectoryCsvHeader =
     "t_utc,lat_deg,lon_deg,h_m,heading_deg,pitch_deg,roll_deg,qw,qx,qy,qz,ecef_x,ecef_y,ecef_z\n";
 
-void writeTrajectoryCsvRow(std::FILE* out, const sim::Instant& t,
-                           const std::optional<sim::TrajectoryState>& state);
+void writeTrajectoryCsvRow(std::FILE* out, const sim::Instant& t, const std::optional<sim::TrajectoryState>& state);
 
 }  // namespace skylit::app

@@ -214,8 +214,7 @@ GLuint compile(GLenum type, const std::string& source, const char* what) {
         char log[4096];
         glGetShaderInfoLog(s, sizeof log, nullptr, log);
         glDeleteShader(s);
-        throw std::runtime_error(std::string("GL backend: the ") + what +
-                                 " shader does not compile: " + log);
+        throw std::runtime_error(std::string("GL backend: the ") + what + " shader does not compile: " + log);
     }
     return s;
 }
@@ -231,24 +230,18 @@ GLuint link(std::initializer_list<GLuint> shaders, const char* what) {
         char log[4096];
         glGetProgramInfoLog(p, sizeof log, nullptr, log);
         glDeleteProgram(p);
-        throw std::runtime_error(std::string("GL backend: the ") + what +
-                                 " program does not link: " + log);
+        throw std::runtime_error(std::string("GL backend: the ") + what + " program does not link: " + log);
     }
     return p;
 }
 
 const char* modeDefine(render::ShadingMode m) {
     switch (m) {
-        case render::ShadingMode::Flat:
-            return "MODE_FLAT";
-        case render::ShadingMode::Gouraud:
-            return "MODE_GOURAUD";
-        case render::ShadingMode::Phong:
-            return "MODE_PHONG";
-        case render::ShadingMode::LightTex:
-            return "MODE_LIGHTTEX";
-        case render::ShadingMode::LightTexSplit:
-            return "MODE_LIGHTTEX_SPLIT";
+        case render::ShadingMode::Flat: return "MODE_FLAT";
+        case render::ShadingMode::Gouraud: return "MODE_GOURAUD";
+        case render::ShadingMode::Phong: return "MODE_PHONG";
+        case render::ShadingMode::LightTex: return "MODE_LIGHTTEX";
+        case render::ShadingMode::LightTexSplit: return "MODE_LIGHTTEX_SPLIT";
     }
     return "MODE_GOURAUD";
 }
@@ -256,9 +249,9 @@ const char* modeDefine(render::ShadingMode m) {
 // Uniform locations of one program, looked up once.
 struct Program {
     GLuint id = 0;
-    GLint clipFromObject, renderFromObject, normalRenderFromObject, texFromObject, texFromRender,
-        objectHalfVector, towardLight, lightColour, specWeight, lightCount, colour, ambientTerm, kd,
-        ks, shininess, highlightThreshold, texScale, lobeRow, textureSide, lightTexture;
+    GLint clipFromObject, renderFromObject, normalRenderFromObject, texFromObject, texFromRender, objectHalfVector,
+        towardLight, lightColour, specWeight, lightCount, colour, ambientTerm, kd, ks, shininess, highlightThreshold,
+        texScale, lobeRow, textureSide, lightTexture;
     void locate() {
         auto at = [this](const char* n) { return glGetUniformLocation(id, n); };
         clipFromObject = at("clipFromObject");
@@ -287,7 +280,7 @@ struct Program {
 struct GpuMesh {
     GLuint vao = 0, positions = 0, normals = 0, indices = 0;
     GLsizei indexCount = 0;
-    glm::vec3 centre{0.0f};  // of render::boundingSphere, object frame: where V is taken from
+    glm::vec3 centre{0.0f};       // of render::boundingSphere, object frame: where V is taken from
     std::uint64_t lastFrame = 0;  // the frame that last drew it, for eviction
 };
 
@@ -328,21 +321,17 @@ struct GlRenderer::Impl {
                              std::string(render::toString(t.layout)) + ")");
         }
         clipControl = epoxy_gl_version() >= 45 || epoxy_has_gl_extension("GL_ARB_clip_control");
-        const std::string interpQualifier = interp == render::Interp::Affine
-                                                ? "#define INTERP noperspective\n"
-                                                : "#define INTERP smooth\n";
+        const std::string interpQualifier = interp == render::Interp::Affine ? "#define INTERP noperspective\n"
+                                                                             : "#define INTERP smooth\n";
         for (render::ShadingMode m : render::kAllModes) {
-            const std::string head =
-                std::string("#version 330 core\n#define ") + modeDefine(m) + "\n" + interpQualifier;
+            const std::string head = std::string("#version 330 core\n#define ") + modeDefine(m) + "\n" +
+                                     interpQualifier;
             const std::string name(render::toString(m));
             Program& p = programs[static_cast<int>(m)];
-            const GLuint vs =
-                compile(GL_VERTEX_SHADER, head + kCommon + kVertex, (name + " vertex").c_str());
-            const GLuint fs = compile(GL_FRAGMENT_SHADER, head + kCommon + kFragment,
-                                      (name + " fragment").c_str());
+            const GLuint vs = compile(GL_VERTEX_SHADER, head + kCommon + kVertex, (name + " vertex").c_str());
+            const GLuint fs = compile(GL_FRAGMENT_SHADER, head + kCommon + kFragment, (name + " fragment").c_str());
             if (m == render::ShadingMode::Flat) {
-                const GLuint gs =
-                    compile(GL_GEOMETRY_SHADER, head + kGeometryFlat, "flat geometry");
+                const GLuint gs = compile(GL_GEOMETRY_SHADER, head + kGeometryFlat, "flat geometry");
                 p.id = link({vs, gs, fs}, name.c_str());
             } else {
                 p.id = link({vs, fs}, name.c_str());
@@ -396,8 +385,7 @@ struct GlRenderer::Impl {
         if (mesh.normals.size() != mesh.positions.size() || mesh.indices.size() % 3 != 0)
             throw InputError("mesh '" + mesh.name + "' has inconsistent arrays (" +
                              std::to_string(mesh.positions.size()) + " positions, " +
-                             std::to_string(mesh.normals.size()) + " normals, " +
-                             std::to_string(mesh.indices.size()) +
+                             std::to_string(mesh.normals.size()) + " normals, " + std::to_string(mesh.indices.size()) +
                              " indices); expected a normal per position and three indices per triangle");
         GpuMesh g;
         g.centre = render::boundingSphere(mesh).centre;
@@ -408,16 +396,13 @@ struct GlRenderer::Impl {
             glBindBuffer(target, id);
             glBufferData(target, static_cast<GLsizeiptr>(bytes), data, GL_STATIC_DRAW);
         };
-        buffer(GL_ARRAY_BUFFER, g.positions, mesh.positions.data(),
-               mesh.positions.size() * sizeof(glm::vec3));
+        buffer(GL_ARRAY_BUFFER, g.positions, mesh.positions.data(), mesh.positions.size() * sizeof(glm::vec3));
         glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
         glEnableVertexAttribArray(0);
-        buffer(GL_ARRAY_BUFFER, g.normals, mesh.normals.data(),
-               mesh.normals.size() * sizeof(glm::vec3));
+        buffer(GL_ARRAY_BUFFER, g.normals, mesh.normals.data(), mesh.normals.size() * sizeof(glm::vec3));
         glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
         glEnableVertexAttribArray(1);
-        buffer(GL_ELEMENT_ARRAY_BUFFER, g.indices, mesh.indices.data(),
-               mesh.indices.size() * sizeof(std::uint32_t));
+        buffer(GL_ELEMENT_ARRAY_BUFFER, g.indices, mesh.indices.data(), mesh.indices.size() * sizeof(std::uint32_t));
         g.indexCount = static_cast<GLsizei>(mesh.indices.size());
         glBindVertexArray(0);
         g.lastFrame = frameCount;
@@ -457,15 +442,13 @@ struct GlRenderer::Impl {
             for (int k = 0; k < cols; ++k) {
                 const std::size_t at = (static_cast<std::size_t>(r) * cols + k) * 2;
                 const bool f32 = t.desc().format == render::TextureFormat::F32;
-                rg[at] = f32 ? t.diffuseF32()[k]
-                             : static_cast<float>(t.diffuseU8()[k]) * (1.0f / 255.0f);
-                rg[at + 1] = f32 ? t.specularF32()[k]
-                                 : static_cast<float>(t.specularU8()[k]) * (1.0f / 255.0f);
+                rg[at] = f32 ? t.diffuseF32()[k] : static_cast<float>(t.diffuseU8()[k]) * (1.0f / 255.0f);
+                rg[at + 1] = f32 ? t.specularF32()[k] : static_cast<float>(t.specularU8()[k]) * (1.0f / 255.0f);
             }
         }
         glBindTexture(GL_TEXTURE_2D, lightTexture);
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RG32F, cols, static_cast<GLsizei>(lobeRows.size()), 0,
-                     GL_RG, GL_FLOAT, rg.data());
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RG32F, cols, static_cast<GLsizei>(lobeRows.size()), 0, GL_RG, GL_FLOAT,
+                     rg.data());
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
@@ -480,8 +463,8 @@ void GlRenderer::Impl::draw(const render::FrameDesc& frame) {
     const render::Camera& cam = frame.camera;
     const float nearM = std::max(cam.nearM, 1e-6f);
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
-    const glm::mat4 clipFromRender =
-        render::clipFromView(cam.verticalFovRad, nearM, aspect) * glm::mat4(cam.viewFromRender);
+    const glm::mat4 clipFromRender = render::clipFromView(cam.verticalFovRad, nearM, aspect) *
+                                     glm::mat4(cam.viewFromRender);
     const int lightCount = static_cast<int>(frame.lights.size());
     if (lightCount > render::kMaxLights)
         throw InputError(std::to_string(lightCount) + " lights in the frame; expected at most " +
@@ -516,8 +499,7 @@ void GlRenderer::Impl::draw(const render::FrameDesc& frame) {
         const render::ObjectLighting o = render::objectLighting(frame, item, g.centre);
         glUniformMatrix4fv(p.clipFromObject, 1, GL_FALSE, glm::value_ptr(clipFromObject));
         glUniformMatrix4fv(p.renderFromObject, 1, GL_FALSE, glm::value_ptr(item.renderFromObject));
-        glUniformMatrix3fv(p.normalRenderFromObject, 1, GL_FALSE,
-                           glm::value_ptr(o.normalRenderFromObject));
+        glUniformMatrix3fv(p.normalRenderFromObject, 1, GL_FALSE, glm::value_ptr(o.normalRenderFromObject));
         // Arrays of at least one: a frame without lights still sets a defined uniform.
         const GLsizei n = std::max(lightCount, 1);
         glUniformMatrix3fv(p.texFromObject, n, GL_FALSE, glm::value_ptr(o.texFromObject[0]));
@@ -562,8 +544,8 @@ void GlRenderer::render(const render::FrameDesc& frame, int width, int height) {
 void GlRenderer::blitToWindow() const {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, impl_->fbo);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    glBlitFramebuffer(0, 0, impl_->width, impl_->height, 0, 0, impl_->width, impl_->height,
-                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBlitFramebuffer(0, 0, impl_->width, impl_->height, 0, 0, impl_->width, impl_->height, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
@@ -576,8 +558,7 @@ std::vector<std::uint32_t> readBoundFramebuffer(int w, int h) {
     const auto row = static_cast<std::size_t>(w);
     for (int y = 0; y < h; ++y) {
         std::memcpy(out.data() + static_cast<std::size_t>(y) * row,
-                    bottomUp.data() + static_cast<std::size_t>(h - 1 - y) * row,
-                    row * sizeof(std::uint32_t));
+                    bottomUp.data() + static_cast<std::size_t>(h - 1 - y) * row, row * sizeof(std::uint32_t));
     }
     // A default framebuffer without alpha reads back 1.0; an RGBA8 one holds the 1.0 we wrote.
     return out;
@@ -639,9 +620,9 @@ void main() {
     ivec2 p = ivec2(gl_FragCoord.xy);
     colour = texelFetch(frame, ivec2(p.x, frameHeight - 1 - p.y), 0);
 })";
-    impl_->program = link({compile(GL_VERTEX_SHADER, vs, "present vertex"),
-                           compile(GL_FRAGMENT_SHADER, fs, "present fragment")},
-                          "present");
+    impl_->program = link(
+        {compile(GL_VERTEX_SHADER, vs, "present vertex"), compile(GL_FRAGMENT_SHADER, fs, "present fragment")},
+        "present");
     impl_->heightLoc = glGetUniformLocation(impl_->program, "frameHeight");
     glGenTextures(1, &impl_->texture);
     glGenVertexArrays(1, &impl_->vao);

@@ -31,8 +31,7 @@ GlWindow::GlWindow(const std::string& title, int width, int height, bool visible
     const char* display = std::getenv("DISPLAY");
     const char* wayland = std::getenv("WAYLAND_DISPLAY");
     if ((!display || !*display) && (!wayland || !*wayland)) {
-        throw InputError(std::string("no display: DISPLAY is not set, so no window can open") +
-                         kNoDisplayHint);
+        throw InputError(std::string("no display: DISPLAY is not set, so no window can open") + kNoDisplayHint);
     }
     if (glfwInit() != GLFW_TRUE) {
         throw InputError("cannot open the display (" + lastGlfwError() + ")" + kNoDisplayHint);
@@ -48,8 +47,7 @@ GlWindow::GlWindow(const std::string& title, int width, int height, bool visible
     if (!window_) {
         const std::string why = lastGlfwError();
         glfwTerminate();
-        throw InputError("cannot create a window with an OpenGL 3.3 core context (" + why + ")" +
-                         kNoDisplayHint);
+        throw InputError("cannot create a window with an OpenGL 3.3 core context (" + why + ")" + kNoDisplayHint);
     }
     glfwMakeContextCurrent(window_);
     glfwSwapInterval(vsync ? 1 : 0);

@@ -11,7 +11,7 @@ struct GLFWwindow;
 namespace skylit::app {
 
 class GlWindow {
-  public:
+public:
     // width x height in screen coordinates; `vsync` sets the swap interval (1 or 0).
     GlWindow(const std::string& title, int width, int height, bool visible, bool vsync);
     ~GlWindow();
@@ -22,7 +22,7 @@ class GlWindow {
     // The framebuffer's size in pixels (equal to the window's size unless the screen scales).
     void framebufferSize(int& width, int& height) const;
 
-  private:
+private:
     GLFWwindow* window_ = nullptr;
 };
 

@@ -82,7 +82,7 @@ std::string operandText(const T& v) {
         std::string out = "\"";
         out.append(cutLongMessage(escapeControlBytes(std::string_view(v)), 256, 128)).append("\"");
         return out;
-    } else if constexpr (requires(std::ostream& os) { os << v; }) {
+    } else if constexpr (requires(std::ostream & os) { os << v; }) {
         return streamed(v);
     } else {
         return "(no operator<<)";
@@ -118,14 +118,16 @@ constexpr bool holds(const A& a, const B& b) {
 // A function, not a macro body: the operands are bound once, as arguments.
 template <Op op, class A, class B>
 constexpr void checkOp(const A& a, const B& b, const char* file, int line, const char* expr) {
-    if (!holds<op>(a, b)) [[unlikely]] failOp(file, line, expr, operandText(a), operandText(b));
+    if (!holds<op>(a, b)) [[unlikely]]
+        failOp(file, line, expr, operandText(a), operandText(b));
 }
 
 }  // namespace skylit::check_detail
 
-#define SKYLIT_CHECK(cond)                                                             \
-    do {                                                                               \
-        if (!(cond)) [[unlikely]] ::skylit::check_detail::fail(__FILE__, __LINE__, #cond); \
+#define SKYLIT_CHECK(cond)                                           \
+    do {                                                             \
+        if (!(cond)) [[unlikely]]                                    \
+            ::skylit::check_detail::fail(__FILE__, __LINE__, #cond); \
     } while (0)
 
 #define SKYLIT_CHECK_OP_(op, sym, a, b) \
@@ -139,11 +141,11 @@ constexpr void checkOp(const A& a, const B& b, const char* file, int line, const
 
 #ifdef NDEBUG
 // Discarded, not preprocessed away: the operands must still compile.
-#define SKYLIT_DCHECK_OFF_(check)  \
-    do {                           \
-        if constexpr (false) {     \
-            check;                 \
-        }                          \
+#define SKYLIT_DCHECK_OFF_(check) \
+    do {                          \
+        if constexpr (false) {    \
+            check;                \
+        }                         \
     } while (0)
 #define SKYLIT_DCHECK(cond) SKYLIT_DCHECK_OFF_(SKYLIT_CHECK(cond))
 #define SKYLIT_DCHECK_EQ(a, b) SKYLIT_DCHECK_OFF_(SKYLIT_CHECK_EQ(a, b))

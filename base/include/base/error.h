@@ -24,8 +24,7 @@ inline std::string escapeControlBytes(std::string_view s) {
     out.reserve(s.size());
     for (std::size_t i = 0; i < s.size(); ++i) {
         const auto u = static_cast<unsigned char>(s[i]);
-        const bool c1 = u == 0xC2 && i + 1 < s.size() &&
-                        static_cast<unsigned char>(s[i + 1]) >= 0x80 &&
+        const bool c1 = u == 0xC2 && i + 1 < s.size() && static_cast<unsigned char>(s[i + 1]) >= 0x80 &&
                         static_cast<unsigned char>(s[i + 1]) <= 0x9F;
         if ((u < 0x20 && u != '\n' && u != '\t') || u == 0x7F || c1) {
             const int n = c1 ? 2 : 1;
@@ -48,12 +47,9 @@ inline std::string escapeControlBytes(std::string_view s) {
 // middle, by default to its first 2 KiB and last 1 KiB, at UTF-8 character boundaries,
 // with the count of what was left out. InputError cuts its location and its message
 // separately, so the reason after a huge location, and the end of a message, both stay.
-inline std::string cutLongMessage(const std::string& s, std::size_t headBytes = 2048,
-                                  std::size_t tailBytes = 1024) {
+inline std::string cutLongMessage(const std::string& s, std::size_t headBytes = 2048, std::size_t tailBytes = 1024) {
     if (s.size() <= headBytes + tailBytes + 64) return s;
-    const auto continuation = [&](std::size_t k) {
-        return (static_cast<unsigned char>(s[k]) & 0xC0) == 0x80;
-    };
+    const auto continuation = [&](std::size_t k) { return (static_cast<unsigned char>(s[k]) & 0xC0) == 0x80; };
     std::size_t head = headBytes, tail = s.size() - tailBytes;
     while (head > 0 && continuation(head)) --head;
     while (tail < s.size() && continuation(tail)) ++tail;
@@ -77,8 +73,7 @@ public:
     long column() const { return column_; }
 
 private:
-    static std::string format(const std::string& file, long line, long column,
-                              const std::string& message) {
+    static std::string format(const std::string& file, long line, long column, const std::string& message) {
         // Built with append: GCC 12's -Wrestrict misfires on chains of operator+ here.
         std::string out = cutLongMessage(escapeControlBytes(file), 512, 256);
         if (line > 0) out.append(":").append(std::to_string(line));

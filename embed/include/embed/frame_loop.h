@@ -67,9 +67,9 @@ struct FrameOutcome {
     std::int64_t frame = 0;
     double wallStartUs = 0;  // the frame's start, from the FrameLoop's creation
     double poseMs = 0, simMs = 0, sceneMs = 0, governorMs = 0;
-    render::FrameStats render;  // the CPU renderer's stages; with `draw`, only totalMs
-    double totalMs = 0;         // pose + sim + scene + governor + render
-    double predictedMs = 0;     // the governor's prediction of totalMs (0 when off)
+    render::FrameStats render;                  // the CPU renderer's stages; with `draw`, only totalMs
+    double totalMs = 0;                         // pose + sim + scene + governor + render
+    double predictedMs = 0;                     // the governor's prediction of totalMs (0 when off)
     std::vector<std::uint32_t> objectsPerTier;  // objects (not the ground) per tier; all at 0 when off
     std::vector<GovernorEvent> decisions;       // this frame's, empty when off
 };
@@ -85,9 +85,7 @@ public:
     void setPoseSource(std::function<void(scene::World&)> source) { poseSource_ = std::move(source); }
     // Sees each drawn frame's Snapshot before it is converted (tests, the live input's
     // checks); may be empty.
-    void setSnapshotObserver(std::function<void(const scene::Snapshot&)> observer) {
-        observer_ = std::move(observer);
-    }
+    void setSnapshotObserver(std::function<void(const scene::Snapshot&)> observer) { observer_ = std::move(observer); }
 
     // Draws `world` at request.t through the steps above. Throws InputError for a bad
     // size or a frame render refuses (render/renderer.h); World's own input was checked

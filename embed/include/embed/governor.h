@@ -75,21 +75,20 @@ struct GovernorOptions {
 // per sample); falls back to the ratio through the origin while x has (almost) no spread.
 // a and b are clamped to >= 0: a cost is never negative.
 class OnlineLine {
-  public:
-    explicit OnlineLine(double forget, double priorSlope)
-        : forget_(forget), priorSlope_(priorSlope) {}
+public:
+    explicit OnlineLine(double forget, double priorSlope) : forget_(forget), priorSlope_(priorSlope) {}
     void add(double x, double y);
     double slope() const;
     double intercept() const;
     double predict(double x) const { return intercept() + slope() * x; }
 
-  private:
+private:
     double forget_, priorSlope_;
     double sw_ = 0, sx_ = 0, sy_ = 0, sxx_ = 0, sxy_ = 0;
 };
 
 class Governor {
-  public:
+public:
     explicit Governor(const GovernorOptions& options);
     ~Governor();
 
@@ -98,8 +97,7 @@ class Governor {
     // belong to the governor: those of meshes with an id stay valid for at least
     // kEvictAfterApplies further calls (longer while few), those of meshes with id 0 until
     // the next call.
-    void apply(render::FrameDesc& frame, std::int64_t frameIndex, double wallUs,
-               std::vector<GovernorEvent>& events);
+    void apply(render::FrameDesc& frame, std::int64_t frameIndex, double wallUs, std::vector<GovernorEvent>& events);
     // Builds the LOD chains of the frame's meshes now, so that apply() does not (untimed
     // warm-up; apply() builds any mesh it has not seen). Meshes with id 0 are skipped: their
     // chains are never kept.
@@ -115,7 +113,7 @@ class Governor {
     static std::string tierName(int tier);
     static render::ShadingMode tierMode(int tier);
 
-  private:
+private:
     struct ObjectState {
         int tier = 0;
         int lod = 0;
@@ -125,7 +123,7 @@ class Governor {
     struct MeshInfo {
         scene::LodChain chain;
         std::vector<double> errors;
-        double radius = 0;  // bounding sphere about the object origin, mesh units
+        double radius = 0;          // bounding sphere about the object origin, mesh units
         std::int64_t lastUsed = 0;  // applies_ when an apply() last took it
     };
     static std::unique_ptr<MeshInfo> buildMeshInfo(const scene::TriangleMesh& mesh);

@@ -47,8 +47,8 @@ public:
 
     float shininess() const { return shininess_; }
     const LightTextureDesc& desc() const { return desc_; }
-    int side() const { return side_; }          // texels per row of the stored table
-    int entries() const { return entries_; }    // texels stored per channel
+    int side() const { return side_; }        // texels per row of the stored table
+    int entries() const { return entries_; }  // texels stored per channel
     std::size_t bytes() const;
 
     // Channel tables (one of the two formats is filled), row-major, `entries()` long.

@@ -40,10 +40,10 @@ BoundingSphere boundingSphere(const scene::TriangleMesh& mesh);
 //                    object-frame vertex normal n; after normalising n', the texel is
 //                    p = M/2 (1 + n'.x), q = M/2 (1 + n'.y) of an M x M texture
 struct ObjectLighting {
-    glm::vec3 centreRender{0.0f};  // the bounding sphere's centre, render frame, metres
-    glm::vec3 towardEye{0.0f, 0.0f, 1.0f};  // V, unit, from centreRender toward the eye
+    glm::vec3 centreRender{0.0f};            // the bounding sphere's centre, render frame, metres
+    glm::vec3 towardEye{0.0f, 0.0f, 1.0f};   // V, unit, from centreRender toward the eye
     glm::mat3 normalRenderFromObject{1.0f};  // inverse-transpose of renderFromObject, not normalised
-    float ambientTerm = 0.0f;  // material ka times the frame's ambient level
+    float ambientTerm = 0.0f;                // material ka times the frame's ambient level
     int lightCount = 0;
     glm::vec3 towardLight[kMaxLights]{};  // L per light, as the frame gives it
     glm::vec3 lightColour[kMaxLights]{};  // colour times intensity, linear RGB

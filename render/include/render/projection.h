@@ -29,8 +29,7 @@ inline glm::mat4 clipFromView(float verticalFovRad, float nearM, float aspect) {
 // Screen position in pixels of normalised device coordinates (clip x / w, clip y / w) on a
 // width x height target. Exact to float rounding (two roundings per axis); total domain.
 inline glm::vec2 screenFromNdc(float ndcX, float ndcY, int width, int height) {
-    return {(ndcX + 1.0f) * 0.5f * static_cast<float>(width),
-            (1.0f - ndcY) * 0.5f * static_cast<float>(height)};
+    return {(ndcX + 1.0f) * 0.5f * static_cast<float>(width), (1.0f - ndcY) * 0.5f * static_cast<float>(height)};
 }
 
 }  // namespace skylit::render

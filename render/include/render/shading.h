@@ -48,9 +48,8 @@ inline HalfVector halfVector(const glm::vec3& towardLight, const glm::vec3& towa
 }
 
 // Blinn-Phong radiance (unclamped linear RGB) at unit normal n seen along unit towardEye.
-inline glm::vec3 blinnPhong(const glm::vec3& n, const glm::vec3& towardEye,
-                            const DirectionalLight* lights, int lightCount,
-                            const scene::Material& m, float ambient) {
+inline glm::vec3 blinnPhong(const glm::vec3& n, const glm::vec3& towardEye, const DirectionalLight* lights,
+                            int lightCount, const scene::Material& m, float ambient) {
     glm::vec3 diffuse(m.ambient * ambient);
     glm::vec3 spec(0.0f);
     for (int i = 0; i < lightCount; ++i) {

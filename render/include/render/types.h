@@ -18,9 +18,8 @@
 namespace skylit::render {
 
 enum class ShadingMode : std::uint8_t { Flat, Gouraud, Phong, LightTex, LightTexSplit };
-inline constexpr ShadingMode kAllModes[] = {ShadingMode::Flat, ShadingMode::Gouraud,
-                                            ShadingMode::Phong, ShadingMode::LightTex,
-                                            ShadingMode::LightTexSplit};
+inline constexpr ShadingMode kAllModes[] = {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong,
+                                            ShadingMode::LightTex, ShadingMode::LightTexSplit};
 std::string_view toString(ShadingMode m);
 // Parses "flat", "gouraud", "phong", "lighttex", "lighttex-split"; false if unknown.
 bool parseShadingMode(std::string_view s, ShadingMode& out);
@@ -68,9 +67,9 @@ struct RenderTarget {
     int height = 0;
     std::vector<std::uint32_t> colour;  // 0xAABBGGRR little-endian: bytes R,G,B,A
     std::vector<float> depth;
-    std::vector<std::uint32_t> objectId;  // kNoObject where uncovered
+    std::vector<std::uint32_t> objectId;      // kNoObject where uncovered
     std::vector<std::uint8_t> coverageCount;  // fragments written per pixel (saturating)
-    std::vector<float> specular;  // phong only: ks*max(n.H,0)^s of the first light
+    std::vector<float> specular;              // phong only: ks*max(n.H,0)^s of the first light
 
     static constexpr std::uint32_t kNoObject = 0xFFFFFFFFu;
     void resize(int w, int h);

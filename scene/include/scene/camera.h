@@ -41,15 +41,15 @@ struct SceneFrame {
 
 // An object's pose as the cameras (and Snapshot) need it.
 struct BodyPose {
-    glm::dvec3 ecefM{0.0};          // WGS84 ECEF, metres
-    sim::Geodetic geodetic;         // the same point
+    glm::dvec3 ecefM{0.0};               // WGS84 ECEF, metres
+    sim::Geodetic geodetic;              // the same point
     glm::dquat enuFromBody{1, 0, 0, 0};  // body axes (x forward, y right, z down) in scene ENU,
                                          // built from the object's own local NED frame
 };
 
 struct CameraPose {
-    glm::dvec3 ecefM{0.0};           // the eye, WGS84 ECEF, metres
-    glm::dmat3 enuFromView{1.0};     // columns: view x (right), y (up), z (backward) in scene ENU
+    glm::dvec3 ecefM{0.0};        // the eye, WGS84 ECEF, metres
+    glm::dmat3 enuFromView{1.0};  // columns: view x (right), y (up), z (backward) in scene ENU
     double verticalFovRad = 0.6981317007977318;
     double nearM = 0.5;
 };
@@ -70,8 +70,8 @@ CameraPose cockpitCamera(const SceneFrame& frame, const BodyPose& target, const 
 
 // Orbit: the eye distanceM from the target at azimuthDeg (from north, clockwise) and
 // elevationDeg above the target's local horizon, looking at the target, local up at it.
-CameraPose orbitCamera(const SceneFrame& frame, const BodyPose& target, double azimuthDeg,
-                       double elevationDeg, double distanceM);
+CameraPose orbitCamera(const SceneFrame& frame, const BodyPose& target, double azimuthDeg, double elevationDeg,
+                       double distanceM);
 
 // The desired chase offset, eye minus target in scene ENU axes: distanceM behind along the
 // target's heading (its body x projected on its local horizontal plane; where the nose

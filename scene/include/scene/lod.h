@@ -16,12 +16,12 @@
 namespace skylit::scene {
 
 struct LodOptions {
-    int levels = 4;                // including the full mesh; >= 1
-    double keepFraction = 0.25;    // each level aims at this share of the previous one's triangles, in (0, 1)
-    std::size_t minTriangles = 8;  // no level is made below this
-    double creaseAngleDeg = 35.0;  // normals of every level are split as loadMesh does
+    int levels = 4;                    // including the full mesh; >= 1
+    double keepFraction = 0.25;        // each level aims at this share of the previous one's triangles, in (0, 1)
+    std::size_t minTriangles = 8;      // no level is made below this
+    double creaseAngleDeg = 35.0;      // normals of every level are split as loadMesh does
     std::size_t errorSamples = 20000;  // area-uniform surface samples per direction, plus all vertices
-    std::uint64_t seed = 1;        // for the samples, so figures are reproducible
+    std::uint64_t seed = 1;            // for the samples, so figures are reproducible
 };
 
 struct LodLevel {
@@ -63,8 +63,7 @@ LodChain buildLodChain(const TriangleMesh& full, const LodOptions& options = {})
 // Exact for an error perpendicular to the view ray at the image centre; toward the edge
 // of the image it underestimates by up to 1/cos^2 of the off-axis angle. Domain:
 // distanceM > 0, 0 < fovYDeg < 180; returns +inf for distanceM <= 0 (the eye is inside).
-double projectedErrorPx(double errorM, double distanceM, double fovYDeg,
-                        double viewportHeightPx);
+double projectedErrorPx(double errorM, double distanceM, double fovYDeg, double viewportHeightPx);
 
 // Chooses the level for the next frame. levelErrorsM: LodChain::errors() (non-decreasing,
 // errors[0] usually 0). distanceM: from the eye to the nearest point of the object's
@@ -77,8 +76,7 @@ double projectedErrorPx(double errorM, double distanceM, double fovYDeg,
 // 1/(1 - hysteresis) in distance: a 0.2 hysteresis lets an object sway 25 % in distance
 // at a boundary without a change. Domain: hysteresis in [0, 1), thresholdPx > 0; current
 // is clamped into range.
-int selectLod(std::span<const double> levelErrorsM, int current, double distanceM,
-              double fovYDeg, double viewportHeightPx, double thresholdPx,
-              double hysteresis = 0.2);
+int selectLod(std::span<const double> levelErrorsM, int current, double distanceM, double fovYDeg,
+              double viewportHeightPx, double thresholdPx, double hysteresis = 0.2);
 
 }  // namespace skylit::scene

@@ -37,21 +37,21 @@ struct MeshImportOptions {
 // What loadMesh read and what it had to change. Counts are of triangles after polygon
 // triangulation unless the name says faces.
 struct MeshImportReport {
-    std::size_t verticesRead = 0;       // vertex records in the file
-    std::size_t facesRead = 0;          // face records (polygons) in the file
-    std::size_t trianglesIn = 0;        // after fan triangulation, before any removal
-    std::size_t degenerateRepeated = 0; // removed: a vertex index repeated
-    std::size_t degenerateZeroArea = 0; // removed: area zero to float precision
+    std::size_t verticesRead = 0;          // vertex records in the file
+    std::size_t facesRead = 0;             // face records (polygons) in the file
+    std::size_t trianglesIn = 0;           // after fan triangulation, before any removal
+    std::size_t degenerateRepeated = 0;    // removed: a vertex index repeated
+    std::size_t degenerateZeroArea = 0;    // removed: area zero to float precision
     std::size_t nonManifoldTriangles = 0;  // OpenMesh refused them; re-added on copies
     std::size_t duplicatedVertices = 0;    // copies made for those triangles
     std::size_t unreferencedVertices = 0;  // read but used by no face; dropped
-    bool fileNormalsUsed = false;       // per-vertex file normals were taken
+    bool fileNormalsUsed = false;          // per-vertex file normals were taken
     // File normals were present but per corner (OBJ f v//vn giving one vertex several
     // normals), which OpenMesh folds into one; they were dropped and all recomputed.
     bool fileNormalsPerCornerIgnored = false;
-    std::size_t normalsRepaired = 0;    // file normals zero-length or NaN, recomputed
-    std::size_t creaseEdges = 0;        // edges sharper than creaseAngleDeg
-    std::size_t verticesOut = 0;        // after crease splitting
+    std::size_t normalsRepaired = 0;  // file normals zero-length or NaN, recomputed
+    std::size_t creaseEdges = 0;      // edges sharper than creaseAngleDeg
+    std::size_t verticesOut = 0;      // after crease splitting
     std::size_t trianglesOut = 0;
 };
 
@@ -70,8 +70,7 @@ TriangleMesh loadMesh(const std::filesystem::path& file, const MeshImportOptions
 // The same for a file's bytes in memory: `name` gives the format by its extension and names
 // the input in messages. (OpenMesh reads from a path, so the bytes go through a private
 // temporary file.)
-TriangleMesh loadMeshFromMemory(std::string_view bytes, const std::string& name,
-                                const MeshImportOptions& options = {},
+TriangleMesh loadMeshFromMemory(std::string_view bytes, const std::string& name, const MeshImportOptions& options = {},
                                 MeshImportReport* report = nullptr);
 
 // Writes a mesh; the format is chosen by extension. OBJ carries the split normals exactly

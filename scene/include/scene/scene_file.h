@@ -36,8 +36,8 @@ inline constexpr int kMaxOutputPx = 8192;
 
 struct TimeConfig {
     sim::Instant startUtc = sim::Instant::fromUtc(2024, 6, 21, 12, 0, 0.0);
-    double rate = 1.0;     // simulated seconds per wall (or virtual) second, [0, 1e4]
-    double stepHz = 120.0; // fixed simulation step (docs/architecture.md), [1, 10000]
+    double rate = 1.0;      // simulated seconds per wall (or virtual) second, [0, 1e4]
+    double stepHz = 120.0;  // fixed simulation step (docs/architecture.md), [1, 10000]
 };
 
 struct LightConfig {
@@ -57,8 +57,8 @@ struct SunConfig {
 struct GroundConfig {
     bool enabled = true;
     glm::dvec3 colour{0.30, 0.36, 0.24};
-    double heightM = 0.0;          // [-500, 9000]
-    double halfSizeM = 100000.0;   // [1, 1e6]
+    double heightM = 0.0;         // [-500, 9000]
+    double halfSizeM = 100000.0;  // [1, 1e6]
 };
 
 // Sky (clear) colour and ambient level by the sun's geometric elevation: `day` at or above
@@ -93,20 +93,20 @@ std::string_view toString(MotionKind k);  // "static", "circle", "line", "figure
 //   first instant at the scene's start, else it plays at its own UTC time.
 struct MotionConfig {
     MotionKind kind = MotionKind::Static;
-    sim::Geodetic position;            // static
-    sim::HeadingPitchRoll attitude;    // static
+    sim::Geodetic position;                         // static
+    sim::HeadingPitchRoll attitude;                 // static
     double centreLatDeg = 0.0, centreLonDeg = 0.0;  // scripted
-    double altitudeM = 1000.0;         // scripted, above the ellipsoid, [-500, 100000]
-    double radiusM = 2000.0;           // circle, figure-eight, (0, 1e6]
-    double lengthM = 10000.0;          // line, (0, 1e7]
-    double headingDeg = 0.0;           // line
-    double speedMps = 100.0;           // scripted, [0, 3000]
-    double phaseDeg = 0.0;             // scripted
-    bool clockwise = false;            // circle
-    std::filesystem::path file;        // trajectory, resolved against the scene file's folder
-    std::string objectId;              // trajectory
-    bool alignToSceneStart = true;     // trajectory
-    bool holdInGaps = false;           // trajectory: GapPolicy::Hold instead of Hide
+    double altitudeM = 1000.0;                      // scripted, above the ellipsoid, [-500, 100000]
+    double radiusM = 2000.0;                        // circle, figure-eight, (0, 1e6]
+    double lengthM = 10000.0;                       // line, (0, 1e7]
+    double headingDeg = 0.0;                        // line
+    double speedMps = 100.0;                        // scripted, [0, 3000]
+    double phaseDeg = 0.0;                          // scripted
+    bool clockwise = false;                         // circle
+    std::filesystem::path file;                     // trajectory, resolved against the scene file's folder
+    std::string objectId;                           // trajectory
+    bool alignToSceneStart = true;                  // trajectory
+    bool holdInGaps = false;                        // trajectory: GapPolicy::Hold instead of Hide
 };
 
 // One [[objects]] entry. `count` copies are made; copy k (0-based) is the pattern moved by
@@ -115,15 +115,15 @@ struct MotionConfig {
 // closed paths). For a trajectory with object "*" every recorded object becomes one
 // object named name#<recorded id>; offsets and count do not apply to trajectories.
 struct ObjectConfig {
-    std::string name;              // unique; copies are name#k when count > 1
-    std::filesystem::path model;   // resolved against the scene file's folder
-    double scale = 1.0;            // model units to metres, (0, 1e6]
+    std::string name;             // unique; copies are name#k when count > 1
+    std::filesystem::path model;  // resolved against the scene file's folder
+    double scale = 1.0;           // model units to metres, (0, 1e6]
     Material material;
     MotionConfig motion;
-    int count = 1;                 // [1, limits::kMaxObjectsPerGroup]
+    int count = 1;  // [1, limits::kMaxObjectsPerGroup]
     glm::dvec3 offsetEnuM{0.0};
     glm::dvec3 offsetStepEnuM{0.0};
-    double phaseStepDeg = 0.0;     // set to 360 / count by the loader when not given
+    double phaseStepDeg = 0.0;  // set to 360 / count by the loader when not given
 };
 
 enum class CameraMode : std::uint8_t { Chase, Tower, Cockpit, Orbit };
@@ -150,15 +150,15 @@ struct CameraConfig {
 };
 
 struct OutputConfig {
-    int width = 1280;      // [1, kMaxOutputPx]
-    int height = 720;      // [1, kMaxOutputPx]
-    int frames = 600;      // [1, 10^7]
+    int width = 1280;           // [1, kMaxOutputPx]
+    int height = 720;           // [1, kMaxOutputPx]
+    int frames = 600;           // [1, 10^7]
     double frameRateHz = 60.0;  // virtual clock rate of the headless run, [1, 1000] (limits::kMin/kMaxFrameRateHz)
 };
 
 struct SceneConfig {
-    std::string source;          // the file name (or "<embedded>") used in messages
-    sim::Geodetic origin;        // the scene ENU frame's origin
+    std::string source;    // the file name (or "<embedded>") used in messages
+    sim::Geodetic origin;  // the scene ENU frame's origin
     TimeConfig time;
     SunConfig sun;
     std::vector<LightConfig> lights;  // at most kMaxExtraLights
@@ -175,13 +175,11 @@ struct SceneConfig {
 // tables is indexed by number: objects.0.count=5). Relative model and trajectory paths are
 // resolved against the file's folder. Throws InputError (file:line:col and the expected
 // form) for anything it cannot accept; an error in an override names "--set <override>".
-SceneConfig loadSceneFile(const std::filesystem::path& path,
-                          const std::vector<std::string>& overrides = {});
+SceneConfig loadSceneFile(const std::filesystem::path& path, const std::vector<std::string>& overrides = {});
 
 // The same from text in memory: `name` is used in messages, `baseDir` resolves relative
 // paths.
-SceneConfig parseSceneText(std::string_view text, const std::string& name,
-                           const std::filesystem::path& baseDir,
+SceneConfig parseSceneText(std::string_view text, const std::string& name, const std::filesystem::path& baseDir,
                            const std::vector<std::string>& overrides = {});
 
 // The built-in scene the main job runs when no file is given: the same as

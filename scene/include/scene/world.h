@@ -50,9 +50,9 @@ struct ObjectState {
     std::uint32_t id = 0;  // index in World::names(); stable over the run
     const TriangleMesh* mesh = nullptr;
     Material material;
-    double scale = 1.0;    // model units to metres
+    double scale = 1.0;  // model units to metres
     BodyPose pose;
-    bool visible = true;   // false: a trajectory has no state at this instant (gap, before, after)
+    bool visible = true;  // false: a trajectory has no state at this instant (gap, before, after)
 };
 
 struct LightState {
@@ -73,7 +73,7 @@ struct Snapshot {
     double ambient = 1.0;            // scales each material's ambient
     glm::dvec3 skyColour{0.0};
     bool groundVisible = false;
-    ObjectState ground;              // the tangent plane: its mesh is in ENU axes (x east, y north, z up)
+    ObjectState ground;  // the tangent plane: its mesh is in ENU axes (x east, y north, z up)
 };
 
 // The sky's colour and the ambient level at a geometric sun elevation (degrees), by the
@@ -138,8 +138,7 @@ public:
     // An object added in code: its mesh (owned from here on), material and scale. It has
     // no motion but a held pose, so it is hidden until its first setPose. Returns its id
     // (the next one after the scene file's objects and the earlier additions).
-    std::uint32_t addObject(const std::string& name, TriangleMesh mesh, const Material& material,
-                            double scale);
+    std::uint32_t addObject(const std::string& name, TriangleMesh mesh, const Material& material, double scale);
 
     // The camera. setCameraConfig replaces the rig (the view's keys and mouse; the lag
     // starts afresh); setFixedCamera overrides the rig's pose with a pose given from

@@ -44,7 +44,9 @@ glm::dmat3 nedFromEcef(double latDeg, double lonDeg);
 glm::dmat3 ecefFromNed(double latDeg, double lonDeg);
 // NED <-> ENU is a fixed swap (north, east, down) <-> (east, north, up).
 glm::dmat3 enuFromNed();
-inline glm::dmat3 nedFromEnu() { return enuFromNed(); }  // its own inverse
+inline glm::dmat3 nedFromEnu() {
+    return enuFromNed();
+}  // its own inverse
 
 // Points in the ENU frame whose origin is `origin` (a local tangent plane, exact: no
 // flat-earth approximation; the points are ECEF points expressed in the origin's axes).

@@ -16,8 +16,8 @@ namespace skylit::sim {
 // `limitName` the limit in skylit::limits that maxBytes comes from (for the message).
 // Throws InputError(path) when the path does not exist, is not a regular file, is larger
 // than maxBytes, or cannot be read.
-std::string readInputFile(const std::filesystem::path& path, std::uint64_t maxBytes,
-                          std::string_view limitName, std::string_view what);
+std::string readInputFile(const std::filesystem::path& path, std::uint64_t maxBytes, std::string_view limitName,
+                          std::string_view what);
 
 // Throws InputError(path) unless the path names an existing regular file (symlinks are
 // followed). For readers that open the file themselves (OpenMesh).

@@ -36,11 +36,11 @@ inline constexpr std::uint32_t kNetFdmVersion24 = 24;
 inline constexpr std::uint32_t kNetFdmVersion25 = 25;
 
 // Range limits applied to the pose fields (out-of-range: NetFdmDrop::OutOfRange).
-inline constexpr double kNetFdmMinAltitudeM = -2000.0;    // below the Dead Sea shore (-430 m), with margin
-inline constexpr double kNetFdmMaxAltitudeM = 200000.0;   // above any aircraft; spacecraft are out of scope
-inline constexpr double kNetFdmMaxAngleRad = 7.0;         // |phi|, |psi| (> 2 pi: any wrapped sender)
-inline constexpr double kNetFdmMaxPitchRad = 3.2;         // |theta| (> pi: pitch is not clamped to 90 deg)
-inline constexpr double kNetFdmMaxSpeedFps = 30000.0;     // |v_north|, |v_east|, |v_down| (about 9 km/s)
+inline constexpr double kNetFdmMinAltitudeM = -2000.0;   // below the Dead Sea shore (-430 m), with margin
+inline constexpr double kNetFdmMaxAltitudeM = 200000.0;  // above any aircraft; spacecraft are out of scope
+inline constexpr double kNetFdmMaxAngleRad = 7.0;        // |phi|, |psi| (> 2 pi: any wrapped sender)
+inline constexpr double kNetFdmMaxPitchRad = 3.2;        // |theta| (> pi: pitch is not clamped to 90 deg)
+inline constexpr double kNetFdmMaxSpeedFps = 30000.0;    // |v_north|, |v_east|, |v_down| (about 9 km/s)
 
 // The packet in host byte order, field for field as FGNetFDM v24 (names as net_fdm.hxx).
 // Natural alignment puts every field at its wire offset, so the struct is the wire image
@@ -57,18 +57,18 @@ struct NetFdm {
     float theta = 0;       // pitch, radians
     float psi = 0;         // true heading, radians
     float alpha = 0, beta = 0;
-    float phidot = 0, thetadot = 0, psidot = 0;  // rad/s
-    float vcas = 0;        // knots
-    float climb_rate = 0;  // ft/s
-    float v_north = 0, v_east = 0, v_down = 0;   // local NED, ft/s
-    float v_body_1 = 0, v_body_2 = 0, v_body_3 = 0;  // v24: wind-relative body, v25: body u/v/w
+    float phidot = 0, thetadot = 0, psidot = 0;         // rad/s
+    float vcas = 0;                                     // knots
+    float climb_rate = 0;                               // ft/s
+    float v_north = 0, v_east = 0, v_down = 0;          // local NED, ft/s
+    float v_body_1 = 0, v_body_2 = 0, v_body_3 = 0;     // v24: wind-relative body, v25: body u/v/w
     float A_X_pilot = 0, A_Y_pilot = 0, A_Z_pilot = 0;  // ft/s^2
     float stall_warning = 0, slip_deg = 0;
     std::uint32_t num_engines = 0;
     std::uint32_t eng_state[kMaxEngines] = {};
-    float rpm[kMaxEngines] = {}, fuel_flow[kMaxEngines] = {}, fuel_px[kMaxEngines] = {},
-          egt[kMaxEngines] = {}, cht[kMaxEngines] = {}, mp_osi[kMaxEngines] = {},
-          tit[kMaxEngines] = {}, oil_temp[kMaxEngines] = {}, oil_px[kMaxEngines] = {};
+    float rpm[kMaxEngines] = {}, fuel_flow[kMaxEngines] = {}, fuel_px[kMaxEngines] = {}, egt[kMaxEngines] = {},
+          cht[kMaxEngines] = {}, mp_osi[kMaxEngines] = {}, tit[kMaxEngines] = {}, oil_temp[kMaxEngines] = {},
+          oil_px[kMaxEngines] = {};
     std::uint32_t num_tanks = 0;
     float fuel_quantity[kMaxTanks] = {};
     std::uint32_t num_wheels = 0;
@@ -77,8 +77,8 @@ struct NetFdm {
     std::uint32_t cur_time = 0;  // Unix seconds (whole), as FlightGear's SGTime holds it
     std::int32_t warp = 0;       // seconds added to real time by the sim's time warp
     float visibility = 0;        // metres
-    float elevator = 0, elevator_trim_tab = 0, left_flap = 0, right_flap = 0, left_aileron = 0,
-          right_aileron = 0, rudder = 0, nose_wheel = 0, speedbrake = 0, spoilers = 0;
+    float elevator = 0, elevator_trim_tab = 0, left_flap = 0, right_flap = 0, left_aileron = 0, right_aileron = 0,
+          rudder = 0, nose_wheel = 0, speedbrake = 0, spoilers = 0;
 };
 static_assert(sizeof(NetFdm) == kNetFdmPacketBytes, "FGNetFDM v24 is 408 bytes");
 static_assert(offsetof(NetFdm, longitude) == 8 && offsetof(NetFdm, altitude) == 24);
@@ -99,16 +99,16 @@ enum class NetFdmDrop : std::uint8_t {
     Late,            // older than the newest accepted packet (out of order)
     Duplicate,       // the same bytes as an accepted packet still in the buffer
     QueueFull,       // dropped by the kernel: its receive buffer was full
-    Jump,  // a step no aircraft could fly, or sim time rewound, not (yet) confirmed by the next
-           // packet
-    ForeignSender,  // from another address or port than the stream is locked to
+    Jump,            // a step no aircraft could fly, or sim time rewound, not (yet) confirmed by the next
+                     // packet
+    ForeignSender,   // from another address or port than the stream is locked to
     Count_
 };
 inline constexpr std::size_t kNetFdmDropKinds = static_cast<std::size_t>(NetFdmDrop::Count_);
 std::string_view toString(NetFdmDrop d);  // "wrong_size", "unknown_version", "non_finite", ...
 
 struct NetFdmParse {
-    std::optional<NetFdm> packet;          // set when valid
+    std::optional<NetFdm> packet;               // set when valid
     NetFdmDrop reason = NetFdmDrop::WrongSize;  // when not
 };
 

@@ -84,8 +84,7 @@ public:
     bool waitReadable(int timeoutMs) const;
     // What poll() does with one datagram: the sender check, parse, counters and buffer.
     // Public so that tests can drive the stream with chosen senders and receive times.
-    void ingest(std::span<const std::uint8_t> datagram, const NetFdmSender& sender,
-                std::int64_t receiveNs);
+    void ingest(std::span<const std::uint8_t> datagram, const NetFdmSender& sender, std::int64_t receiveNs);
     // The sender the stream is locked to (none before the first valid packet).
     const std::optional<NetFdmSender>& sender() const { return sender_; }
 

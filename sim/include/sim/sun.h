@@ -42,12 +42,12 @@ struct Atmosphere {
 };
 
 struct SunDirection {
-    glm::dvec3 enu{0.0};        // unit vector, observer's ENU axes, geometric (no refraction)
-    glm::dvec3 ecef{0.0};       // the same direction in ECEF (WGS84 / ITRS) axes
-    double azimuthDeg = 0.0;    // from north, clockwise (east = 90), [0, 360)
-    double elevationDeg = 0.0;  // geometric, [-90, 90]
+    glm::dvec3 enu{0.0};                // unit vector, observer's ENU axes, geometric (no refraction)
+    glm::dvec3 ecef{0.0};               // the same direction in ECEF (WGS84 / ITRS) axes
+    double azimuthDeg = 0.0;            // from north, clockwise (east = 90), [0, 360)
+    double elevationDeg = 0.0;          // geometric, [-90, 90]
     double apparentElevationDeg = 0.0;  // with refraction (see refractionDeg)
-    double distanceM = 0.0;     // observer to the sun's centre
+    double distanceM = 0.0;             // observer to the sun's centre
 };
 
 // Atmospheric refraction (apparent minus geometric elevation) in degrees for a geometric
@@ -91,7 +91,7 @@ private:
     std::int64_t refreshNs_;
     bool valid_ = false;
     Instant cachedAt_;
-    glm::dvec3 celestialAu_{0.0};     // CIRS (Precise) or true equator of date (Almanac)
+    glm::dvec3 celestialAu_{0.0};  // CIRS (Precise) or true equator of date (Almanac)
     glm::dvec3 celestialRateAuPerS_{0.0};
     bool ut1OffsetKnown_ = false;  // no leap second within the window: UT1 - TAI is fixed
     std::int64_t ut1MinusTaiNs_ = 0;

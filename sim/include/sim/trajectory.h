@@ -55,12 +55,12 @@ std::optional<TrajectoryFormat> parseTrajectoryFormat(std::string_view name);
 // positive); pitch is not clamped to ±90° (real DCS files reach 104°).
 struct TrajectorySample {
     Instant t;
-    double latDeg = 0;       // geodetic latitude, [-90, 90]
-    double lonDeg = 0;       // longitude, normalised to [-180, 180)
-    double heightM = 0;      // see altRef
+    double latDeg = 0;   // geodetic latitude, [-90, 90]
+    double lonDeg = 0;   // longitude, normalised to [-180, 180)
+    double heightM = 0;  // see altRef
     AltitudeRef altRef = AltitudeRef::Msl;
     AttitudeSource attitude = AttitudeSource::None;
-    double headingDeg = 0;   // valid when attitude != None
+    double headingDeg = 0;  // valid when attitude != None
     double pitchDeg = 0;
     double rollDeg = 0;
     bool valid = true;                // false: the recorder flagged the fix (IGC 'V'); kept
@@ -70,9 +70,9 @@ struct TrajectorySample {
 };
 
 struct TrajectoryObject {
-    std::string id;    // the file's own id (ACMI hex id, OpenSky icao24), or "1", "2", ...
-    std::string name;  // ACMI Name, IGC glider id, GPX track name, OpenSky callsign
-    std::string type;  // ACMI Type tags ("Air+FixedWing"), or "" when the format has none
+    std::string id;                         // the file's own id (ACMI hex id, OpenSky icao24), or "1", "2", ...
+    std::string name;                       // ACMI Name, IGC glider id, GPX track name, OpenSky callsign
+    std::string type;                       // ACMI Type tags ("Air+FixedWing"), or "" when the format has none
     std::vector<TrajectorySample> samples;  // strictly increasing in time
     bool hasAttitude() const;               // any sample with a recorded or derived attitude
     bool hasRecordedAttitude() const;
@@ -80,21 +80,21 @@ struct TrajectoryObject {
 
 // Kinds of repair, each counted. "Dropped" kinds remove a record; the others keep it.
 enum class RepairKind : std::uint8_t {
-    Duplicate,     // same timestamp as the sample before it: dropped, the first one kept
-    StepBack,      // time earlier than the sample before it: dropped
-    InvalidFix,    // position impossible (0°N 0°E 'V' fix, out-of-range, jump above the
-                   // speed limit, no time, empty required cell): dropped
-    Malformed,     // the record could not be parsed: dropped
-    Gap,           // a gap above the threshold: the track is split there, nothing dropped
-    Flagged,       // kept but flagged (IGC 'V' fix, stale OpenSky vector kept as invalid)
+    Duplicate,       // same timestamp as the sample before it: dropped, the first one kept
+    StepBack,        // time earlier than the sample before it: dropped
+    InvalidFix,      // position impossible (0°N 0°E 'V' fix, out-of-range, jump above the
+                     // speed limit, no time, empty required cell): dropped
+    Malformed,       // the record could not be parsed: dropped
+    Gap,             // a gap above the threshold: the track is split there, nothing dropped
+    Flagged,         // kept but flagged (IGC 'V' fix, stale OpenSky vector kept as invalid)
     AttitudeFilled,  // attitude missing on this sample of an attitude-bearing track: derived
     Count_
 };
 constexpr std::size_t kRepairKinds = static_cast<std::size_t>(RepairKind::Count_);
 std::string_view toString(RepairKind k);  // "duplicate", "step_back", "invalid_fix", ...
 constexpr bool isDrop(RepairKind k) {
-    return k == RepairKind::Duplicate || k == RepairKind::StepBack ||
-           k == RepairKind::InvalidFix || k == RepairKind::Malformed;
+    return k == RepairKind::Duplicate || k == RepairKind::StepBack || k == RepairKind::InvalidFix ||
+           k == RepairKind::Malformed;
 }
 
 struct TrajectoryWarning {
@@ -106,10 +106,10 @@ struct Trajectory {
     TrajectoryFormat format = TrajectoryFormat::AcmiText;
     std::string file;  // the name used in messages
     std::vector<TrajectoryObject> objects;
-    std::vector<TrajectoryWarning> warnings;  // capped per kind; counts stay exact
+    std::vector<TrajectoryWarning> warnings;   // capped per kind; counts stay exact
     std::array<long, kRepairKinds> repairs{};  // per RepairKind
-    bool timeIsRelative = false;  // the file has no absolute time; t counts from 2000-01-01
-    long dropped() const;         // sum over the drop kinds
+    bool timeIsRelative = false;               // the file has no absolute time; t counts from 2000-01-01
+    long dropped() const;                      // sum over the drop kinds
     long count(RepairKind k) const { return repairs[static_cast<std::size_t>(k)]; }
 };
 
@@ -145,7 +145,6 @@ TrajectoryFormat detectTrajectoryFormat(std::string_view bytes, const std::strin
 // Loads a file; throws InputError when it cannot be read or holds nothing usable.
 Trajectory loadTrajectory(const std::string& path, const TrajectoryLoadOptions& options = {});
 // Same, from bytes already in memory (the fuzz targets and tests use this).
-Trajectory parseTrajectory(std::string_view bytes, const std::string& file,
-                           const TrajectoryLoadOptions& options = {});
+Trajectory parseTrajectory(std::string_view bytes, const std::string& file, const TrajectoryLoadOptions& options = {});
 
 }  // namespace skylit::sim

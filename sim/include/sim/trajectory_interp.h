@@ -69,14 +69,14 @@ struct TrajectoryInterpOptions {
 
 struct TrajectoryState {
     Instant t;
-    Geodetic position;                 // heightM in altRef (see the file comment)
+    Geodetic position;  // heightM in altRef (see the file comment)
     AltitudeRef altRef = AltitudeRef::Msl;
-    glm::dvec3 ecefM{0.0};             // WGS84 ECEF, metres
-    glm::dvec3 ecefVelocityMps{0.0};   // d(ecefM)/dt of the Hermite curve
+    glm::dvec3 ecefM{0.0};            // WGS84 ECEF, metres
+    glm::dvec3 ecefVelocityMps{0.0};  // d(ecefM)/dt of the Hermite curve
     bool hasAttitude = false;
     glm::dquat ecefFromBody{1, 0, 0, 0};
-    HeadingPitchRoll nedFromBodyHpr;   // in the NED frame at `position`
-    bool held = false;                 // GapPolicy::Hold returned the state before a gap
+    HeadingPitchRoll nedFromBodyHpr;  // in the NED frame at `position`
+    bool held = false;                // GapPolicy::Hold returned the state before a gap
 };
 
 class TrajectoryInterpolator {
@@ -91,7 +91,7 @@ public:
 
 private:
     struct Node {
-        Instant t;        // the sample's instant, or its estimate with dequantiseTimes
+        Instant t;  // the sample's instant, or its estimate with dequantiseTimes
         glm::dvec3 p, v;
         glm::dquat q;
         glm::dvec3 w{0.0};  // body angular velocity, rad/s (TangentHermite only)
@@ -140,8 +140,8 @@ glm::dquat quatFromRotationVector(const glm::dvec3& r);
 struct HermitePoint {
     glm::dvec3 position, velocity;
 };
-HermitePoint hermite(const glm::dvec3& p0, const glm::dvec3& v0, const glm::dvec3& p1, const glm::dvec3& v1,
-                     double hS, double u);
+HermitePoint hermite(const glm::dvec3& p0, const glm::dvec3& v0, const glm::dvec3& p1, const glm::dvec3& v1, double hS,
+                     double u);
 
 // Shortest-arc spherical interpolation from a to b (a and b unit), u in [0, 1]; falls back
 // to normalised lerp when the angle is below 1e-6 rad, where both agree to 1e-12.

@@ -24,7 +24,7 @@ struct RawSample {
 };
 
 struct ObjectState {
-    std::size_t index = 0;  // into objects
+    std::size_t index = 0;         // into objects
     std::array<double, 6> last{};  // lon, lat, alt, roll, pitch, yaw
     std::array<bool, 6> known{};
     bool removed = false;
@@ -85,7 +85,9 @@ void loadAcmiText(std::string_view text, LoadContext& ctx) {
     std::string_view raw;
     long headerLines = 0;
     while (headerLines < 2) {
-        if (!reader.next(raw)) ctx.fail(reader.lineNumber(), 0, "expected 'FileType=text/acmi/tacview' and 'FileVersion=2.x' header lines");
+        if (!reader.next(raw))
+            ctx.fail(reader.lineNumber(), 0,
+                     "expected 'FileType=text/acmi/tacview' and 'FileVersion=2.x' header lines");
         std::string_view l = trim(raw);
         if (headerLines == 0) {
             if (l != "FileType=text/acmi/tacview")
@@ -99,7 +101,8 @@ void loadAcmiText(std::string_view text, LoadContext& ctx) {
             if (*ver < 2.0 || *ver >= 3.0)
                 ctx.fail(reader.lineNumber(), 13, "FileVersion " + std::string(v) + " not supported (ACMI 2.x only)");
             if (*ver > 2.2 + 1e-9)
-                ctx.warn(reader.lineNumber(), "FileVersion " + std::string(v) + " is newer than 2.2; unknown features ignored");
+                ctx.warn(reader.lineNumber(),
+                         "FileVersion " + std::string(v) + " is newer than 2.2; unknown features ignored");
         }
         ++headerLines;
     }
@@ -199,7 +202,8 @@ void loadAcmiText(std::string_view text, LoadContext& ctx) {
                 } else if (key == "ReferenceLongitude" || key == "ReferenceLatitude") {
                     auto v = parseDouble(val);
                     if (!v) {
-                        ctx.repair(RepairKind::Malformed, lineNo, std::string(key) + " " + quoted(val) + " is not a number");
+                        ctx.repair(RepairKind::Malformed, lineNo,
+                                   std::string(key) + " " + quoted(val) + " is not a number");
                     } else if (key == "ReferenceLongitude") {
                         refLon = *v;
                         haveRefLon = true;
@@ -246,8 +250,7 @@ void loadAcmiText(std::string_view text, LoadContext& ctx) {
             ++formCount[n];
             // Field slots in `last`: 0 lon, 1 lat, 2 alt, 3 roll, 4 pitch, 5 yaw. In the
             // 5-field form fields 4-5 are U/V, not attitude.
-            static constexpr const char* kNames[6] = {"longitude", "latitude", "altitude",
-                                                      "roll", "pitch", "yaw"};
+            static constexpr const char* kNames[6] = {"longitude", "latitude", "altitude", "roll", "pitch", "yaw"};
             std::size_t used = (n == 3 || n == 5) ? 3 : 6;
             bool bad = false;
             std::array<double, 6> next = os.last;
@@ -257,8 +260,8 @@ void loadAcmiText(std::string_view text, LoadContext& ctx) {
                 auto v = parseDouble(fields[f]);
                 if (!v) {
                     ctx.repair(RepairKind::Malformed, lineNo,
-                               "T field " + std::to_string(f + 1) + " (" + kNames[f] + ") " +
-                                   quoted(fields[f]) + " is not a number");
+                               "T field " + std::to_string(f + 1) + " (" + kNames[f] + ") " + quoted(fields[f]) +
+                                   " is not a number");
                     bad = true;
                     break;
                 }
@@ -281,8 +284,8 @@ void loadAcmiText(std::string_view text, LoadContext& ctx) {
             // Tacview reads an angle never given as 0 (ships send only yaw).
             bool att = os.known[3] || os.known[4] || os.known[5];
             ctx.countSample(lineNo);
-            obj.samples.push_back({frameT, os.last[0], os.last[1], os.last[2], att, os.last[3],
-                                   os.last[4], os.last[5], os.pendingBreak, lineNo});
+            obj.samples.push_back({frameT, os.last[0], os.last[1], os.last[2], att, os.last[3], os.last[4], os.last[5],
+                                   os.pendingBreak, lineNo});
             if (os.pendingBreak) {
                 ctx.repair(RepairKind::Gap, lineNo, "object " + obj.id + " reappears after removal; not bridged");
                 os.pendingBreak = false;
@@ -294,9 +297,8 @@ void loadAcmiText(std::string_view text, LoadContext& ctx) {
     int forms = (formCount[3] > 0) + (formCount[5] > 0) + (formCount[6] > 0) + (formCount[9] > 0);
     if (forms > 1 && !warnedMixedForms) {
         warnedMixedForms = true;
-        ctx.warn(0, "T lines mix forms (3:" + std::to_string(formCount[3]) + ", 5:" +
-                        std::to_string(formCount[5]) + ", 6:" + std::to_string(formCount[6]) +
-                        ", 9:" + std::to_string(formCount[9]) +
+        ctx.warn(0, "T lines mix forms (3:" + std::to_string(formCount[3]) + ", 5:" + std::to_string(formCount[5]) +
+                        ", 6:" + std::to_string(formCount[6]) + ", 9:" + std::to_string(formCount[9]) +
                         "); each decoded by its own field count");
     }
     Instant origin = refTime ? *refTime : relativeTimeOrigin();
@@ -322,8 +324,8 @@ void loadAcmiText(std::string_view text, LoadContext& ctx) {
             if (std::fabs(r.lat) > 10 || std::fabs(r.lon) > 10) allSmall = false;
             if (!(s.latDeg >= -90.0 && s.latDeg <= 90.0) || std::fabs(lon) > 720.0) {
                 ctx.repair(RepairKind::InvalidFix, r.line,
-                           "position lat " + std::to_string(s.latDeg) + "°, lon " +
-                               std::to_string(lon) + "° out of range (after reference offsets)");
+                           "position lat " + std::to_string(s.latDeg) + "°, lon " + std::to_string(lon) +
+                               "° out of range (after reference offsets)");
                 continue;
             }
             s.lonDeg = normaliseLonDeg(lon);
@@ -342,7 +344,9 @@ void loadAcmiText(std::string_view text, LoadContext& ctx) {
         ctx.out().objects.push_back(std::move(out));
     }
     if (!haveRefLon && !haveRefLat && allSmall && !objects.empty())
-        ctx.warn(0, "no ReferenceLongitude/ReferenceLatitude and all coordinates are within ±10°; offsets may be missing (real-time stream?)");
+        ctx.warn(
+            0,
+            "no ReferenceLongitude/ReferenceLatitude and all coordinates are within ±10°; offsets may be missing (real-time stream?)");
 }
 
 }  // namespace skylit::sim::traj

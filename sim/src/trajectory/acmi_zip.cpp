@@ -58,10 +58,10 @@ void loadAcmiZip(std::string_view bytes, LoadContext& ctx) {
     zip_stat_init(&st);
     if (zip_stat_index(za, static_cast<zip_uint64_t>(chosen), 0, &st) != 0)
         ctx.fail(0, 0, "cannot read entry " + quoted(chosenName));
-    if ((st.valid & ZIP_STAT_COMP_METHOD) && st.comp_method != ZIP_CM_STORE &&
-        st.comp_method != ZIP_CM_DEFLATE)
-        ctx.fail(0, 0, "entry " + quoted(chosenName) + " uses compression method " +
-                           std::to_string(st.comp_method) + "; expected stored (0) or deflate (8)");
+    if ((st.valid & ZIP_STAT_COMP_METHOD) && st.comp_method != ZIP_CM_STORE && st.comp_method != ZIP_CM_DEFLATE)
+        ctx.fail(0, 0,
+                 "entry " + quoted(chosenName) + " uses compression method " + std::to_string(st.comp_method) +
+                     "; expected stored (0) or deflate (8)");
     if ((st.valid & ZIP_STAT_ENCRYPTION_METHOD) && st.encryption_method != ZIP_EM_NONE)
         ctx.fail(0, 0, "entry " + quoted(chosenName) + " is encrypted; expected a plain entry");
 
@@ -75,16 +75,14 @@ void loadAcmiZip(std::string_view bytes, LoadContext& ctx) {
     char buf[1 << 16];
     while (true) {
         zip_int64_t got = zip_fread(zf, buf, sizeof buf);
-        if (got < 0)
-            ctx.fail(0, 0, "entry " + quoted(chosenName) + " is damaged (" +
-                               zip_file_strerror(zf) + ")");
+        if (got < 0) ctx.fail(0, 0, "entry " + quoted(chosenName) + " is damaged (" + zip_file_strerror(zf) + ")");
         if (got == 0) break;
         if (text.size() + static_cast<std::size_t>(got) > cap)
-            ctx.fail(0, 0, "entry " + quoted(chosenName) + " inflates past " + std::to_string(cap) +
-                               " bytes, the " +
-                               limits::limitMessage("kMaxAcmiInflatedBytes", cap,
-                                                    "unzip the archive and load the .txt.acmi, "
-                                                    "which only kMaxInputFileBytes bounds"));
+            ctx.fail(0, 0,
+                     "entry " + quoted(chosenName) + " inflates past " + std::to_string(cap) + " bytes, the " +
+                         limits::limitMessage("kMaxAcmiInflatedBytes", cap,
+                                              "unzip the archive and load the .txt.acmi, "
+                                              "which only kMaxInputFileBytes bounds"));
         text.append(buf, static_cast<std::size_t>(got));
     }
     fguard.reset();

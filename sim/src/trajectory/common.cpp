@@ -33,14 +33,12 @@ void LoadContext::flushSuppressed() {
     for (std::size_t i = 0; i < kRepairKinds; ++i) {
         long more = out_.repairs[i] - shown_[i];
         if (more > 0) {
-            out_.warnings.push_back(
-                {0, "... and " + std::to_string(more) + " more " +
-                        std::string(toString(static_cast<RepairKind>(i))) + " like these"});
+            out_.warnings.push_back({0, "... and " + std::to_string(more) + " more " +
+                                            std::string(toString(static_cast<RepairKind>(i))) + " like these"});
         }
     }
     if (otherSuppressed_ > 0) {
-        out_.warnings.push_back(
-            {0, "... and " + std::to_string(otherSuppressed_) + " more warnings"});
+        out_.warnings.push_back({0, "... and " + std::to_string(otherSuppressed_) + " more warnings"});
     }
 }
 
@@ -63,16 +61,16 @@ bool LineReader::next(std::string_view& line) {
 
 void LoadContext::countObject(long line) {
     if (++objects_ > limits::kMaxTrajectoryObjects)
-        fail(line, 0, "more objects than the " +
-                          limits::limitMessage("kMaxTrajectoryObjects", limits::kMaxTrajectoryObjects,
-                                               "split the recording into files with fewer objects"));
+        fail(line, 0,
+             "more objects than the " + limits::limitMessage("kMaxTrajectoryObjects", limits::kMaxTrajectoryObjects,
+                                                             "split the recording into files with fewer objects"));
 }
 
 void LoadContext::countSample(long line) {
     if (++samples_ > limits::kMaxTrajectorySamples)
-        fail(line, 0, "more samples than the " +
-                          limits::limitMessage("kMaxTrajectorySamples", limits::kMaxTrajectorySamples,
-                                               "split the recording into shorter files"));
+        fail(line, 0,
+             "more samples than the " + limits::limitMessage("kMaxTrajectorySamples", limits::kMaxTrajectorySamples,
+                                                             "split the recording into shorter files"));
 }
 
 std::optional<Instant> LoadContext::sampleTime(Instant base, double seconds, long line) {
@@ -87,14 +85,13 @@ std::optional<Instant> LoadContext::sampleTime(Instant base, double seconds, lon
 
 std::string_view trim(std::string_view s) {
     while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-    while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
-        s.remove_suffix(1);
+    while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
     return s;
 }
 
 std::string_view stripBom(std::string_view s) {
-    if (s.size() >= 3 && static_cast<unsigned char>(s[0]) == 0xEF &&
-        static_cast<unsigned char>(s[1]) == 0xBB && static_cast<unsigned char>(s[2]) == 0xBF) {
+    if (s.size() >= 3 && static_cast<unsigned char>(s[0]) == 0xEF && static_cast<unsigned char>(s[1]) == 0xBB &&
+        static_cast<unsigned char>(s[2]) == 0xBF) {
         s.remove_prefix(3);
     }
     return s;
@@ -107,8 +104,7 @@ bool startsWith(std::string_view s, std::string_view prefix) {
 bool iequals(std::string_view a, std::string_view b) {
     if (a.size() != b.size()) return false;
     for (std::size_t i = 0; i < a.size(); ++i) {
-        if (std::tolower(static_cast<unsigned char>(a[i])) !=
-            std::tolower(static_cast<unsigned char>(b[i])))
+        if (std::tolower(static_cast<unsigned char>(a[i])) != std::tolower(static_cast<unsigned char>(b[i])))
             return false;
     }
     return true;
@@ -192,10 +188,9 @@ double normaliseLonDeg(double lonDeg) {
     return r - 180.0;
 }
 
-std::optional<Instant> utcInstant(int year, int month, int day, int hour, int minute,
-                                  double second) {
-    if (month < 1 || month > 12 || day < 1 || day > daysInMonth(year, month) || hour < 0 ||
-        hour > 23 || minute < 0 || minute > 59 || !(second >= 0.0 && second < 61.0))
+std::optional<Instant> utcInstant(int year, int month, int day, int hour, int minute, double second) {
+    if (month < 1 || month > 12 || day < 1 || day > daysInMonth(year, month) || hour < 0 || hour > 23 || minute < 0 ||
+        minute > 59 || !(second >= 0.0 && second < 61.0))
         return std::nullopt;
     try {
         if (year >= Instant::kFirstValidYear) return Instant::fromUtc(year, month, day, hour, minute, second);
@@ -218,17 +213,18 @@ std::optional<Instant> parseIsoInstant(std::string_view s) {
     } catch (const InputError&) {
     }
     // Only the plain 'YYYY-MM-DDTHH:MM:SS[.fff]Z' form is retried, for years before 1950.
-    auto y = parseDigits(s, 0, 4), mo = parseDigits(s, 5, 2), d = parseDigits(s, 8, 2),
-         h = parseDigits(s, 11, 2), mi = parseDigits(s, 14, 2);
-    if (!y || !mo || !d || !h || !mi || *y >= Instant::kFirstValidYear || s.size() < 20 ||
-        s[4] != '-' || s[7] != '-' || (s[10] != 'T' && s[10] != ' ') || s[13] != ':' ||
-        s[16] != ':' || s.back() != 'Z')
+    auto y = parseDigits(s, 0, 4), mo = parseDigits(s, 5, 2), d = parseDigits(s, 8, 2), h = parseDigits(s, 11, 2),
+         mi = parseDigits(s, 14, 2);
+    if (!y || !mo || !d || !h || !mi || *y >= Instant::kFirstValidYear || s.size() < 20 || s[4] != '-' || s[7] != '-' ||
+        (s[10] != 'T' && s[10] != ' ') || s[13] != ':' || s[16] != ':' || s.back() != 'Z')
         return std::nullopt;
     auto sec = parseDouble(s.substr(17, s.size() - 18));
     if (!sec || s[17] == '-' || s[17] == '+') return std::nullopt;
     return utcInstant(*y, *mo, *d, *h, *mi, *sec);
 }
 
-Instant relativeTimeOrigin() { return Instant::fromUtc(2000, 1, 1, 0, 0, 0.0); }
+Instant relativeTimeOrigin() {
+    return Instant::fromUtc(2000, 1, 1, 0, 0, 0.0);
+}
 
 }  // namespace skylit::sim::traj

@@ -101,8 +101,7 @@ private:
     bool reported_ = false;
 };
 
-[[noreturn]] void missing(LoadContext& ctx, const Table& t, std::string_view what,
-                          std::string_view lookedFor) {
+[[noreturn]] void missing(LoadContext& ctx, const Table& t, std::string_view what, std::string_view lookedFor) {
     ctx.fail(t.headerLine, 0, "no " + std::string(what) + " column (looked for: " + std::string(lookedFor) + ")");
 }
 
@@ -151,91 +150,93 @@ void loadCsv(std::string_view text, TrajectoryFormat format, LoadContext& ctx) {
     }
 
     // Column maps (see docs/trajectories.md).
-    std::optional<std::size_t> cTime, cDate, cOffset, cLat, cLatGc, cLon, cAlt, cAltRef, cHead,
-        cPitch, cRoll, cMagVar, cId, cName, cOnGround, cLastPos, cGeoAlt, cBaroAlt;
+    std::optional<std::size_t> cTime, cDate, cOffset, cLat, cLatGc, cLon, cAlt, cAltRef, cHead, cPitch, cRoll, cMagVar,
+        cId, cName, cOnGround, cLastPos, cGeoAlt, cBaroAlt;
     AltitudeRef altRef = AltitudeRef::Msl;
     double altScale = 1.0;
     bool relative = false;
     switch (format) {
-    case TrajectoryFormat::CsvProject:
-        cTime = table.find({"t_utc"});
-        cLat = table.find({"lat_deg"});
-        cLon = table.find({"lon_deg"});
-        cAlt = table.find({"h_m"});
-        cAltRef = table.find({"alt_ref"});
-        cHead = table.find({"heading_deg"});
-        cPitch = table.find({"pitch_deg"});
-        cRoll = table.find({"roll_deg"});
-        cId = table.find({"object"});
-        altRef = AltitudeRef::Ellipsoid;
-        if (!cTime) missing(ctx, table, "time", "t_utc");
-        if (!cLat) missing(ctx, table, "latitude", "lat_deg");
-        if (!cLon) missing(ctx, table, "longitude", "lon_deg");
-        if (!cAlt) missing(ctx, table, "height", "h_m");
-        break;
-    case TrajectoryFormat::CsvJsbsim:
-        cTime = table.find({"Time"});
-        cLat = table.find({"Latitude Geodetic (deg)", "position/lat-geod-deg"});
-        cLatGc = table.find({"Latitude (deg)", "position/lat-gc-deg"});
-        cLon = table.find({"Longitude (deg)", "position/long-gc-deg"});
-        cAlt = table.find({"Altitude ASL (ft)", "position/h-sl-ft"});
-        cRoll = table.find({"Phi (deg)", "attitude/phi-deg"});
-        cPitch = table.find({"Theta (deg)", "attitude/theta-deg"});
-        cHead = table.find({"Psi (deg)", "attitude/psi-deg"});
-        altRef = AltitudeRef::Ellipsoid;
-        altScale = kFtToM;
-        relative = true;
-        if (!cTime) missing(ctx, table, "time", "Time");
-        if (!cLat && !cLatGc)
-            missing(ctx, table, "latitude", "Latitude Geodetic (deg), position/lat-geod-deg, Latitude (deg), position/lat-gc-deg");
-        if (!cLon) missing(ctx, table, "longitude", "Longitude (deg), position/long-gc-deg");
-        if (!cAlt) missing(ctx, table, "altitude", "Altitude ASL (ft), position/h-sl-ft");
-        if (cLatGc)
-            ctx.warn(table.headerLine, std::string("position from geocentric '") + table.names[*cLatGc] +
-                                           "' and the radius-based 'Altitude ASL', converted to geodetic" +
-                                           (cLat ? "; 'Latitude Geodetic' kept as a cross-check" : ""));
-        ctx.warn(0, "JSBSim time is sim seconds with no date; counted from 2000-01-01T00:00:00Z");
-        break;
-    case TrajectoryFormat::CsvG1000:
-        cDate = table.find({"Lcl Date"});
-        cTime = table.find({"Lcl Time"});
-        cOffset = table.find({"UTCOfst"});
-        cLat = table.find({"Latitude"});
-        cLon = table.find({"Longitude"});
-        if ((cAlt = table.find({"AltGPS"}))) altRef = AltitudeRef::Ellipsoid;
-        else if ((cAlt = table.find({"AltMSL"}))) altRef = AltitudeRef::Msl;
-        else if ((cAlt = table.find({"AltB"}))) altRef = AltitudeRef::BaroCorrected;
-        altScale = kFtToM;
-        cPitch = table.find({"Pitch"});
-        cRoll = table.find({"Roll"});
-        cHead = table.find({"HDG"});
-        cMagVar = table.find({"MagVar"});
-        if (!cDate || !cTime) missing(ctx, table, "date/time", "Lcl Date, Lcl Time");
-        if (!cLat) missing(ctx, table, "latitude", "Latitude");
-        if (!cLon) missing(ctx, table, "longitude", "Longitude");
-        if (!cAlt) missing(ctx, table, "altitude", "AltGPS, AltMSL, AltB");
-        if (!cOffset) ctx.warn(table.headerLine, "times are local without a UTCOfst column; treated as UTC");
-        if (cHead && !cMagVar) ctx.warn(table.headerLine, "HDG is magnetic and there is no MagVar column; used as true");
-        break;
-    case TrajectoryFormat::CsvOpenSky:
-        cTime = table.find({"time"});
-        cId = table.find({"icao24"});
-        cLat = table.find({"lat"});
-        cLon = table.find({"lon"});
-        cName = table.find({"callsign"});
-        cOnGround = table.find({"onground"});
-        cLastPos = table.find({"lastposupdate"});
-        cGeoAlt = table.find({"geoaltitude"});
-        cBaroAlt = table.find({"baroaltitude"});
-        if (!cTime) missing(ctx, table, "time", "time");
-        if (!cId) missing(ctx, table, "aircraft", "icao24");
-        if (!cLat) missing(ctx, table, "latitude", "lat");
-        if (!cLon) missing(ctx, table, "longitude", "lon");
-        if (!cGeoAlt && !cBaroAlt) missing(ctx, table, "altitude", "geoaltitude, baroaltitude");
-        if (cGeoAlt) ctx.warn(0, "OpenSky geoaltitude tagged as ellipsoid height; its datum depends on the transponder");
-        break;
-    default:
-        ctx.fail(0, 0, "not a CSV format");
+        case TrajectoryFormat::CsvProject:
+            cTime = table.find({"t_utc"});
+            cLat = table.find({"lat_deg"});
+            cLon = table.find({"lon_deg"});
+            cAlt = table.find({"h_m"});
+            cAltRef = table.find({"alt_ref"});
+            cHead = table.find({"heading_deg"});
+            cPitch = table.find({"pitch_deg"});
+            cRoll = table.find({"roll_deg"});
+            cId = table.find({"object"});
+            altRef = AltitudeRef::Ellipsoid;
+            if (!cTime) missing(ctx, table, "time", "t_utc");
+            if (!cLat) missing(ctx, table, "latitude", "lat_deg");
+            if (!cLon) missing(ctx, table, "longitude", "lon_deg");
+            if (!cAlt) missing(ctx, table, "height", "h_m");
+            break;
+        case TrajectoryFormat::CsvJsbsim:
+            cTime = table.find({"Time"});
+            cLat = table.find({"Latitude Geodetic (deg)", "position/lat-geod-deg"});
+            cLatGc = table.find({"Latitude (deg)", "position/lat-gc-deg"});
+            cLon = table.find({"Longitude (deg)", "position/long-gc-deg"});
+            cAlt = table.find({"Altitude ASL (ft)", "position/h-sl-ft"});
+            cRoll = table.find({"Phi (deg)", "attitude/phi-deg"});
+            cPitch = table.find({"Theta (deg)", "attitude/theta-deg"});
+            cHead = table.find({"Psi (deg)", "attitude/psi-deg"});
+            altRef = AltitudeRef::Ellipsoid;
+            altScale = kFtToM;
+            relative = true;
+            if (!cTime) missing(ctx, table, "time", "Time");
+            if (!cLat && !cLatGc)
+                missing(ctx, table, "latitude",
+                        "Latitude Geodetic (deg), position/lat-geod-deg, Latitude (deg), position/lat-gc-deg");
+            if (!cLon) missing(ctx, table, "longitude", "Longitude (deg), position/long-gc-deg");
+            if (!cAlt) missing(ctx, table, "altitude", "Altitude ASL (ft), position/h-sl-ft");
+            if (cLatGc)
+                ctx.warn(table.headerLine, std::string("position from geocentric '") + table.names[*cLatGc] +
+                                               "' and the radius-based 'Altitude ASL', converted to geodetic" +
+                                               (cLat ? "; 'Latitude Geodetic' kept as a cross-check" : ""));
+            ctx.warn(0, "JSBSim time is sim seconds with no date; counted from 2000-01-01T00:00:00Z");
+            break;
+        case TrajectoryFormat::CsvG1000:
+            cDate = table.find({"Lcl Date"});
+            cTime = table.find({"Lcl Time"});
+            cOffset = table.find({"UTCOfst"});
+            cLat = table.find({"Latitude"});
+            cLon = table.find({"Longitude"});
+            if ((cAlt = table.find({"AltGPS"}))) altRef = AltitudeRef::Ellipsoid;
+            else if ((cAlt = table.find({"AltMSL"}))) altRef = AltitudeRef::Msl;
+            else if ((cAlt = table.find({"AltB"}))) altRef = AltitudeRef::BaroCorrected;
+            altScale = kFtToM;
+            cPitch = table.find({"Pitch"});
+            cRoll = table.find({"Roll"});
+            cHead = table.find({"HDG"});
+            cMagVar = table.find({"MagVar"});
+            if (!cDate || !cTime) missing(ctx, table, "date/time", "Lcl Date, Lcl Time");
+            if (!cLat) missing(ctx, table, "latitude", "Latitude");
+            if (!cLon) missing(ctx, table, "longitude", "Longitude");
+            if (!cAlt) missing(ctx, table, "altitude", "AltGPS, AltMSL, AltB");
+            if (!cOffset) ctx.warn(table.headerLine, "times are local without a UTCOfst column; treated as UTC");
+            if (cHead && !cMagVar)
+                ctx.warn(table.headerLine, "HDG is magnetic and there is no MagVar column; used as true");
+            break;
+        case TrajectoryFormat::CsvOpenSky:
+            cTime = table.find({"time"});
+            cId = table.find({"icao24"});
+            cLat = table.find({"lat"});
+            cLon = table.find({"lon"});
+            cName = table.find({"callsign"});
+            cOnGround = table.find({"onground"});
+            cLastPos = table.find({"lastposupdate"});
+            cGeoAlt = table.find({"geoaltitude"});
+            cBaroAlt = table.find({"baroaltitude"});
+            if (!cTime) missing(ctx, table, "time", "time");
+            if (!cId) missing(ctx, table, "aircraft", "icao24");
+            if (!cLat) missing(ctx, table, "latitude", "lat");
+            if (!cLon) missing(ctx, table, "longitude", "lon");
+            if (!cGeoAlt && !cBaroAlt) missing(ctx, table, "altitude", "geoaltitude, baroaltitude");
+            if (cGeoAlt)
+                ctx.warn(0, "OpenSky geoaltitude tagged as ellipsoid height; its datum depends on the transponder");
+            break;
+        default: ctx.fail(0, 0, "not a CSV format");
     }
     if (relative) ctx.out().timeIsRelative = true;
 
@@ -277,7 +278,8 @@ void loadCsv(std::string_view text, TrajectoryFormat format, LoadContext& ctx) {
         if (format == TrajectoryFormat::CsvProject) {
             t = parseIsoInstant(row.text(cTime));
             if (!t) {
-                ctx.repair(RepairKind::Malformed, ln, "t_utc " + quoted(row.text(cTime)) + " is not ISO 8601 UTC; row skipped");
+                ctx.repair(RepairKind::Malformed, ln,
+                           "t_utc " + quoted(row.text(cTime)) + " is not ISO 8601 UTC; row skipped");
                 continue;
             }
         } else if (format == TrajectoryFormat::CsvJsbsim) {
@@ -308,8 +310,9 @@ void loadCsv(std::string_view text, TrajectoryFormat format, LoadContext& ctx) {
                 else offsetS = sign * (*hh * 3600.0 + *mm * 60.0);
             }
             if (!local || !offsetS) {
-                ctx.repair(RepairKind::Malformed, ln, "date/time " + quoted(iso) + " offset " + quoted(off) +
-                                                         ": expected YYYY-MM-DD, HH:MM:SS, +hh:mm; row skipped");
+                ctx.repair(RepairKind::Malformed, ln,
+                           "date/time " + quoted(iso) + " offset " + quoted(off) +
+                               ": expected YYYY-MM-DD, HH:MM:SS, +hh:mm; row skipped");
                 continue;
             }
             const std::optional<Instant> tt = ctx.sampleTime(*local, -*offsetS, ln);
@@ -347,8 +350,9 @@ void loadCsv(std::string_view text, TrajectoryFormat format, LoadContext& ctx) {
         if (cAltRef && !row.text(cAltRef).empty()) {
             auto r = altRefFromText(row.text(cAltRef));
             if (!r) {
-                ctx.repair(RepairKind::Malformed, ln, "alt_ref " + quoted(row.text(cAltRef)) +
-                                                         ": expected ellipsoid, msl, pressure-isa or baro; row skipped");
+                ctx.repair(RepairKind::Malformed, ln,
+                           "alt_ref " + quoted(row.text(cAltRef)) +
+                               ": expected ellipsoid, msl, pressure-isa or baro; row skipped");
                 continue;
             }
             s.altRef = *r;
@@ -358,7 +362,8 @@ void loadCsv(std::string_view text, TrajectoryFormat format, LoadContext& ctx) {
         if (row.bad()) continue;
         bool haveLat = format == TrajectoryFormat::CsvJsbsim ? (latGc || lat) : lat.has_value();
         if (!haveLat || !lon || !alt) {
-            ctx.repair(RepairKind::InvalidFix, ln, "row without a full position (empty latitude, longitude or altitude) skipped");
+            ctx.repair(RepairKind::InvalidFix, ln,
+                       "row without a full position (empty latitude, longitude or altitude) skipped");
             continue;
         }
         double latV = lat.value_or(0.0), lonV = *lon, altV = *alt * altScale;
@@ -376,8 +381,9 @@ void loadCsv(std::string_view text, TrajectoryFormat format, LoadContext& ctx) {
             altV = g.heightM;
         }
         if (!(std::fabs(latV) <= 90.0) || !(std::fabs(lonV) <= 720.0)) {
-            ctx.repair(RepairKind::InvalidFix, ln, "latitude " + std::to_string(latV) + "° or longitude " +
-                                                      std::to_string(lonV) + "° out of range; row skipped");
+            ctx.repair(RepairKind::InvalidFix, ln,
+                       "latitude " + std::to_string(latV) + "° or longitude " + std::to_string(lonV) +
+                           "° out of range; row skipped");
             continue;
         }
         s.latDeg = latV;
@@ -399,8 +405,9 @@ void loadCsv(std::string_view text, TrajectoryFormat format, LoadContext& ctx) {
             if (auto lp = row.number(cLastPos); lp && *lp < 1e11) {
                 double age = s.t.secondsSince(Instant::fromUnixSeconds(*lp));
                 if (age > 15.0) {
-                    ctx.repair(RepairKind::InvalidFix, ln, "stale position (" + std::to_string(static_cast<long>(age)) +
-                                                              " s after lastposupdate) dropped");
+                    ctx.repair(RepairKind::InvalidFix, ln,
+                               "stale position (" + std::to_string(static_cast<long>(age)) +
+                                   " s after lastposupdate) dropped");
                     continue;
                 }
             }

@@ -40,8 +40,7 @@ void deriveSegment(TrajectorySample* s, std::size_t n, bool onlyMissing, const D
         t[i] = s[i].t.secondsSince(s[0].t);
         p[i] = ecefFromGeodetic({s[i].latDeg, s[i].lonDeg, s[i].heightM});
     }
-    for (std::size_t i = 0; i < n; ++i)
-        vNed[i] = nedFromEcef(s[i].latDeg, s[i].lonDeg) * parabolaSlope(p, t, i);
+    for (std::size_t i = 0; i < n; ++i) vNed[i] = nedFromEcef(s[i].latDeg, s[i].lonDeg) * parabolaSlope(p, t, i);
     vNed = movingAverage(vNed, o.smoothHalfWindow);
 
     // Heading and pitch, holding through slow or vertical stretches.
@@ -73,8 +72,7 @@ void deriveSegment(TrajectorySample* s, std::size_t n, bool onlyMissing, const D
     double lastRoll = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
         double v = glm::length(vNed[i]), vh = std::hypot(vNed[i].x, vNed[i].y);
-        if (v >= o.minSpeedMps && vh >= o.minGroundSpeedMps)
-            lastRoll = std::atan(v * rate[i] / o.gravityMps2) * kDeg;
+        if (v >= o.minSpeedMps && vh >= o.minGroundSpeedMps) lastRoll = std::atan(v * rate[i] / o.gravityMps2) * kDeg;
         double roll = s[i].onGround ? 0.0 : lastRoll;
         if (onlyMissing && s[i].attitude != AttitudeSource::None) continue;
         s[i].attitude = AttitudeSource::Derived;

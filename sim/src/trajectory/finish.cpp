@@ -24,22 +24,22 @@ namespace skylit::sim {
 
 std::string_view toString(TrajectoryFormat f) {
     switch (f) {
-    case TrajectoryFormat::AcmiText: return "acmi";
-    case TrajectoryFormat::AcmiZip: return "acmi-zip";
-    case TrajectoryFormat::Igc: return "igc";
-    case TrajectoryFormat::Gpx: return "gpx";
-    case TrajectoryFormat::CsvProject: return "csv";
-    case TrajectoryFormat::CsvJsbsim: return "jsbsim-csv";
-    case TrajectoryFormat::CsvG1000: return "g1000-csv";
-    case TrajectoryFormat::CsvOpenSky: return "opensky-csv";
+        case TrajectoryFormat::AcmiText: return "acmi";
+        case TrajectoryFormat::AcmiZip: return "acmi-zip";
+        case TrajectoryFormat::Igc: return "igc";
+        case TrajectoryFormat::Gpx: return "gpx";
+        case TrajectoryFormat::CsvProject: return "csv";
+        case TrajectoryFormat::CsvJsbsim: return "jsbsim-csv";
+        case TrajectoryFormat::CsvG1000: return "g1000-csv";
+        case TrajectoryFormat::CsvOpenSky: return "opensky-csv";
     }
     return "?";
 }
 
 std::optional<TrajectoryFormat> parseTrajectoryFormat(std::string_view name) {
-    for (auto f : {TrajectoryFormat::AcmiText, TrajectoryFormat::AcmiZip, TrajectoryFormat::Igc,
-                   TrajectoryFormat::Gpx, TrajectoryFormat::CsvProject, TrajectoryFormat::CsvJsbsim,
-                   TrajectoryFormat::CsvG1000, TrajectoryFormat::CsvOpenSky}) {
+    for (auto f : {TrajectoryFormat::AcmiText, TrajectoryFormat::AcmiZip, TrajectoryFormat::Igc, TrajectoryFormat::Gpx,
+                   TrajectoryFormat::CsvProject, TrajectoryFormat::CsvJsbsim, TrajectoryFormat::CsvG1000,
+                   TrajectoryFormat::CsvOpenSky}) {
         if (toString(f) == name) return f;
     }
     return std::nullopt;
@@ -47,24 +47,24 @@ std::optional<TrajectoryFormat> parseTrajectoryFormat(std::string_view name) {
 
 std::string_view toString(AltitudeRef r) {
     switch (r) {
-    case AltitudeRef::Ellipsoid: return "ellipsoid";
-    case AltitudeRef::Msl: return "msl";
-    case AltitudeRef::PressureIsa: return "pressure-isa";
-    case AltitudeRef::BaroCorrected: return "baro";
+        case AltitudeRef::Ellipsoid: return "ellipsoid";
+        case AltitudeRef::Msl: return "msl";
+        case AltitudeRef::PressureIsa: return "pressure-isa";
+        case AltitudeRef::BaroCorrected: return "baro";
     }
     return "?";
 }
 
 std::string_view toString(RepairKind k) {
     switch (k) {
-    case RepairKind::Duplicate: return "duplicate";
-    case RepairKind::StepBack: return "step_back";
-    case RepairKind::InvalidFix: return "invalid_fix";
-    case RepairKind::Malformed: return "malformed";
-    case RepairKind::Gap: return "gap";
-    case RepairKind::Flagged: return "flagged";
-    case RepairKind::AttitudeFilled: return "attitude_filled";
-    case RepairKind::Count_: break;
+        case RepairKind::Duplicate: return "duplicate";
+        case RepairKind::StepBack: return "step_back";
+        case RepairKind::InvalidFix: return "invalid_fix";
+        case RepairKind::Malformed: return "malformed";
+        case RepairKind::Gap: return "gap";
+        case RepairKind::Flagged: return "flagged";
+        case RepairKind::AttitudeFilled: return "attitude_filled";
+        case RepairKind::Count_: break;
     }
     return "?";
 }
@@ -86,7 +86,9 @@ long Trajectory::dropped() const {
     return n;
 }
 
-std::optional<Instant> parseTrajectoryInstant(std::string_view text) { return traj::parseIsoInstant(text); }
+std::optional<Instant> parseTrajectoryInstant(std::string_view text) {
+    return traj::parseIsoInstant(text);
+}
 
 namespace {
 
@@ -165,8 +167,7 @@ void finishObject(TrajectoryObject& obj, TrajectoryFormat format, LoadContext& c
             std::snprintf(buf, sizeof buf,
                           "position %.6g deg, %.6g deg, %.6g m is outside the plausible range "
                           "(height %.0f..%.0f m, docs/limits.md); sample dropped",
-                          s.latDeg, s.lonDeg, s.heightM, limits::kMinPlausibleHeightM,
-                          limits::kMaxPlausibleHeightM);
+                          s.latDeg, s.lonDeg, s.heightM, limits::kMinPlausibleHeightM, limits::kMaxPlausibleHeightM);
             ctx.repair(RepairKind::InvalidFix, s.line, "object " + obj.id + ": " + buf);
             continue;
         }
@@ -174,15 +175,14 @@ void finishObject(TrajectoryObject& obj, TrajectoryFormat format, LoadContext& c
             const TrajectorySample& prev = kept.back();
             if (s.t == prev.t) {
                 ctx.repair(RepairKind::Duplicate, s.line,
-                           "object " + obj.id + ": timestamp " + s.t.toIso8601Utc(3) +
-                               " repeats the sample at line " + std::to_string(prev.line) + "; kept the first");
+                           "object " + obj.id + ": timestamp " + s.t.toIso8601Utc(3) + " repeats the sample at line " +
+                               std::to_string(prev.line) + "; kept the first");
                 continue;
             }
             if (s.t < prev.t) {
                 ctx.repair(RepairKind::StepBack, s.line,
-                           "object " + obj.id + ": time goes back " +
-                               std::to_string(prev.t.secondsSince(s.t)) + " s (" + prev.t.toIso8601Utc(3) +
-                               " -> " + s.t.toIso8601Utc(3) + "); sample dropped");
+                           "object " + obj.id + ": time goes back " + std::to_string(prev.t.secondsSince(s.t)) +
+                               " s (" + prev.t.toIso8601Utc(3) + " -> " + s.t.toIso8601Utc(3) + "); sample dropped");
                 continue;
             }
             // Speeds are judged from the last kept valid fix: a 'V' fix's position is
@@ -277,6 +277,8 @@ Trajectory parseTrajectory(std::string_view bytes, const std::string& file, cons
     Trajectory out;
     out.format = options.format ? *options.format : detectTrajectoryFormat(bytes, file);
     traj::LoadContext ctx(file, options, out);
+    // Kept from the formatter: one row per format.
+    // clang-format off
     switch (out.format) {
     case TrajectoryFormat::AcmiText: traj::loadAcmiText(bytes, ctx); break;
     case TrajectoryFormat::AcmiZip: traj::loadAcmiZip(bytes, ctx); break;
@@ -284,6 +286,7 @@ Trajectory parseTrajectory(std::string_view bytes, const std::string& file, cons
     case TrajectoryFormat::Gpx: traj::loadGpx(bytes, ctx); break;
     default: traj::loadCsv(bytes, out.format, ctx); break;
     }
+    // clang-format on
     traj::finishTrajectory(ctx);
     ctx.flushSuppressed();
     return out;

@@ -93,8 +93,8 @@ void loadGpx(std::string_view text, LoadContext& ctx) {
                 auto lon = parseDouble(pt.attribute("lon").value());
                 if (!lat || !lon || std::fabs(*lat) > 90.0 || std::fabs(*lon) > 360.0) {
                     ctx.repair(RepairKind::InvalidFix, ln,
-                               "trkpt lat=" + quoted(pt.attribute("lat").value()) + " lon=" +
-                                   quoted(pt.attribute("lon").value()) +
+                               "trkpt lat=" + quoted(pt.attribute("lat").value()) +
+                                   " lon=" + quoted(pt.attribute("lon").value()) +
                                    ": expected decimal degrees within ±90 and ±180");
                     continue;
                 }
@@ -118,7 +118,8 @@ void loadGpx(std::string_view text, LoadContext& ctx) {
                 if (pugi::xml_node ele = child(pt, "ele")) {
                     auto e = parseDouble(ele.child_value());
                     if (!e) {
-                        ctx.repair(RepairKind::Malformed, ln, "<ele> " + quoted(ele.child_value()) + " is not a number");
+                        ctx.repair(RepairKind::Malformed, ln,
+                                   "<ele> " + quoted(ele.child_value()) + " is not a number");
                         continue;
                     }
                     s.heightM = *e;
@@ -144,14 +145,18 @@ void loadGpx(std::string_view text, LoadContext& ctx) {
     }
     if (trkCount == 0) {
         bool other = child(root, "rte") || child(root, "wpt");
-        ctx.fail(0, 0, other ? "has routes/waypoints only; expected a recorded track (<trk>)"
-                             : "no <trk> element; expected a recorded track");
+        ctx.fail(0, 0,
+                 other ? "has routes/waypoints only; expected a recorded track (<trk>)"
+                       : "no <trk> element; expected a recorded track");
     }
     if (points > 0 && untimed == points)
-        ctx.fail(0, 0, std::to_string(untimed) + " of " + std::to_string(points) +
-                           " track points have no <time>; cannot replay");
+        ctx.fail(0, 0,
+                 std::to_string(untimed) + " of " + std::to_string(points) +
+                     " track points have no <time>; cannot replay");
     if (eleRef == AltitudeRef::Msl)
-        ctx.warn(0, "<ele> read as height above mean sea level (the GPX schema); converters such as GPSBabel may write barometric altitude there");
+        ctx.warn(
+            0,
+            "<ele> read as height above mean sea level (the GPX schema); converters such as GPSBabel may write barometric altitude there");
 }
 
 }  // namespace skylit::sim::traj

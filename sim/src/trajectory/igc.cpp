@@ -90,15 +90,16 @@ void loadIgc(std::string_view text, LoadContext& ctx) {
                 } else ctx.warn(ln, "unknown GNSS altitude datum " + quoted(v) + "; assuming MSL");
             } else if (h == "GTY") {
                 auto colon = line.find(':');
-                f.obj.type = std::string(trim(colon == std::string_view::npos ? line.substr(5) : line.substr(colon + 1)));
+                f.obj.type = std::string(
+                    trim(colon == std::string_view::npos ? line.substr(5) : line.substr(colon + 1)));
             }
             continue;
         }
         if (rec == 'I') {
             auto n = parseDigits(line, 1, 2);
             if (!n || line.size() < 3 + static_cast<std::size_t>(*n) * 7) {
-                ctx.repair(RepairKind::Malformed, ln, "I record " + quoted(line) +
-                                                         ": expected INN followed by NN x SSFFCCC; extensions ignored");
+                ctx.repair(RepairKind::Malformed, ln,
+                           "I record " + quoted(line) + ": expected INN followed by NN x SSFFCCC; extensions ignored");
                 continue;
             }
             f.recordLength = 35;
@@ -109,8 +110,9 @@ void loadIgc(std::string_view text, LoadContext& ctx) {
                 auto s = parseDigits(line, p, 2), e = parseDigits(line, p + 2, 2);
                 std::string_view code = line.substr(p + 4, 3);
                 if (!s || !e || *s < 36 || *e < *s) {
-                    ctx.repair(RepairKind::Malformed, ln, "I record extension " + quoted(line.substr(p, 7)) +
-                                                             ": expected start and finish columns from 36 on");
+                    ctx.repair(RepairKind::Malformed, ln,
+                               "I record extension " + quoted(line.substr(p, 7)) +
+                                   ": expected start and finish columns from 36 on");
                     continue;
                 }
                 f.recordLength = std::max(f.recordLength, static_cast<std::size_t>(*e));
@@ -135,13 +137,15 @@ void loadIgc(std::string_view text, LoadContext& ctx) {
         auto latD = parseDigits(line, 7, 2), latM = parseDigits(line, 9, 5);
         char ns = line[14];
         if (!latD || !latM || (ns != 'N' && ns != 'S') || *latM >= 60000 || *latD > 90) {
-            ctx.repair(RepairKind::Malformed, ln, "bad latitude " + quoted(line.substr(7, 8)) + " (expected DDMMmmm + N/S)");
+            ctx.repair(RepairKind::Malformed, ln,
+                       "bad latitude " + quoted(line.substr(7, 8)) + " (expected DDMMmmm + N/S)");
             continue;
         }
         auto lonD = parseDigits(line, 15, 3), lonM = parseDigits(line, 18, 5);
         char ew = line[23];
         if (!lonD || !lonM || (ew != 'E' && ew != 'W') || *lonM >= 60000 || *lonD > 180) {
-            ctx.repair(RepairKind::Malformed, ln, "bad longitude " + quoted(line.substr(15, 9)) + " (expected DDDMMmmm + E/W)");
+            ctx.repair(RepairKind::Malformed, ln,
+                       "bad longitude " + quoted(line.substr(15, 9)) + " (expected DDDMMmmm + E/W)");
             continue;
         }
         char validity = line[24];
@@ -151,8 +155,9 @@ void loadIgc(std::string_view text, LoadContext& ctx) {
         }
         auto pAlt = parseInt(line.substr(25, 5)), gAlt = parseInt(line.substr(30, 5));
         if (!pAlt || !gAlt) {
-            ctx.repair(RepairKind::Malformed, ln, "bad altitudes " + quoted(line.substr(25, 10)) +
-                                                     " (expected 5-digit pressure and GNSS altitudes in m)");
+            ctx.repair(RepairKind::Malformed, ln,
+                       "bad altitudes " + quoted(line.substr(25, 10)) +
+                           " (expected 5-digit pressure and GNSS altitudes in m)");
             continue;
         }
         double latMin = *latM / 1000.0, lonMin = *lonM / 1000.0;
@@ -180,8 +185,7 @@ void loadIgc(std::string_view text, LoadContext& ctx) {
         }
         // Time of day to an instant: the flight's date, plus any midnight rollovers.
         double secOfDay = *hh * 3600.0 + *mi * 60.0 + *ss;
-        if (f.lastSecOfDay >= 0 && secOfDay < f.lastSecOfDay && f.lastSecOfDay >= 23 * 3600.0 &&
-            secOfDay < 3600.0) {
+        if (f.lastSecOfDay >= 0 && secOfDay < f.lastSecOfDay && f.lastSecOfDay >= 23 * 3600.0 && secOfDay < 3600.0) {
             ++f.dayOffset;
             ++rollovers;
             ctx.warn(ln, "UTC midnight rollover; date advanced by one day");
