@@ -1,5 +1,5 @@
 # embed: the library API that simulators link (include/skylit/, exported as skylit::skylit)
-# and the parts of the frame loop it shares with the command line (the governor). Sits
+# and the parts of the frame loop it shares with the command line (FrameLoop, the governor). Sits
 # between render and app: base <- sim <- scene <- render <- embed <- app.
 #
 # skylit_embed is the static libskylit.a that the tree itself links (app, tests). With
