@@ -306,9 +306,14 @@ void runView(const ViewArgs& a, bool configGiven) {
             char title[320];
             if (state.hud) {
                 const double mean = frameMsSum / framesSinceTitle;
-                std::string tiers;
-                for (const std::uint32_t n : out.objectsPerTier)
-                    tiers += (tiers.empty() ? "" : "/") + std::to_string(n);
+                // Without the governor: the objects drawn (the software renderer's count after
+                // culling; the GL backend draws every item).
+                std::string tiers = std::to_string(gl ? out.objectsPerTier[0] : out.render.objectsDrawn) + "/0/0/0";
+                if (a.governor) {
+                    tiers.clear();
+                    for (const std::uint32_t n : out.objectsPerTier)
+                        tiers += (tiers.empty() ? "" : "/") + std::to_string(n);
+                }
                 std::snprintf(title, sizeof title,
                               "skylit view | %s %s | %.1f ms (max %.1f) / budget %.1f ms%s | tiers %s | "
                               "%s | %s x%g%s",

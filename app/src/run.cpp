@@ -208,6 +208,11 @@ RunResult runScene(const RunOptions& o) {
     lo.governorOptions.budgetMs = cfg.frameBudgetMs;
     lo.governorOptions.viewportWidth = cfg.output.width;
     lo.governorOptions.viewportHeight = cfg.output.height;
+    std::optional<Clock::time_point> pacingStart;
+    lo.afterWarmUp = [&] {
+        result.rssAfterWarmupKiB = residentKiB();
+        pacingStart = Clock::now();  // --realtime paces from here, after the warm-up
+    };
     embed::FrameLoop loop(lo);
     if (o.poseSource) loop.setPoseSource(o.poseSource);
     if (o.snapshotObserver) loop.setSnapshotObserver(o.snapshotObserver);
@@ -216,7 +221,6 @@ RunResult runScene(const RunOptions& o) {
 
     const double fps = cfg.output.frameRateHz;
     const std::int64_t total = last - first + 1;
-    std::optional<Clock::time_point> pacingStart;
 
     for (std::int64_t f = 0; f <= last; ++f) {
         const sim::Instant tf = world.instantOfFrame(f);
@@ -245,11 +249,7 @@ RunResult runScene(const RunOptions& o) {
         rec.objectsPerTier = out.objectsPerTier;
         rec.render = out.render;
         rec.totalMs = out.totalMs;
-        if (f == first) {
-            result.warmupMs = loop.warmupMs();
-            result.rssAfterWarmupKiB = residentKiB();
-            pacingStart = Clock::now();  // --realtime paces from here, after the warm-up
-        }
+        if (f == first) result.warmupMs = loop.warmupMs();
         if (psnrFrame) {
             const ImageError e = compareImages(reference.colour, target.colour, {});
             result.psnr.push_back({f, e.psnrDb, e.meanAbs, e.maxAbs});

@@ -17,7 +17,6 @@ FrameLoop::FrameLoop(const FrameLoopOptions& options) : options_(options), rende
 FrameLoop::~FrameLoop() = default;
 
 void FrameLoop::skip(scene::World& world, sim::Instant t) {
-    if (poseSource_) poseSource_(world);
     world.advanceTo(t);
 }
 
@@ -56,6 +55,7 @@ const FrameOutcome& FrameLoop::frame(scene::World& world, const FrameRequest& rq
         }
         if (governor_) governor_->prepare(desc_);
         warmupMs_ = msSince(tw);
+        if (options_.afterWarmUp) options_.afterWarmUp();
     }
     if (rq.reference) renderer_.render(desc_, rq.width, rq.height, *rq.reference);
 

@@ -247,7 +247,8 @@ public:
     /// motion and recordings are evaluated at this instant too. A smoothed chase camera
     /// follows its target on the scene's fixed step (time.step_hz) from the last frame's
     /// instant to this one, exactly as `skylit run` steps it, so the frames are run's; a
-    /// step back in time, or one of more than 10 s of steps, restarts its lag. Throws Error
+    /// step back in time, or one of more than 10 s of steps (virtual seconds: 10 times the
+    /// scene's time.rate of sim time), restarts its lag. Throws Error
     /// outside the years 1950 to 2100 or for a malformed date.
     void setTimeUtc(const UtcTime& utc);
     /// The same from ISO 8601 text: "2024-06-21T12:00:00Z", fraction and offset allowed.
@@ -259,7 +260,9 @@ public:
     /// for an unknown id or a non-finite or out-of-range value.
     void setPose(ObjectId id, const GeodeticPose& pose);
     void setPose(ObjectId id, const EcefPose& pose);
-    /// Hides or shows an object without forgetting its pose.
+    /// Hides or shows an object without forgetting its pose. A hidden object is not drawn,
+    /// but the scene file's camera still follows it when it is the camera's target (a
+    /// cockpit view with the own aircraft hidden).
     void setVisible(ObjectId id, bool visible);
 
     /// Places the camera: its body x axis is the line of sight, body -z is up in the image.

@@ -1,7 +1,9 @@
-// World: loads what a SceneConfig names and evaluates every object's motion per instant.
-// Each motion kind is one small class with a single at(t) returning the object's pose;
-// the paths are closed-form functions of the distance flown, so no state is carried
-// between frames and a snapshot at t is the same whatever came before.
+// World: loads what a SceneConfig names, evaluates every object's motion per instant and
+// runs the fixed steps. Each motion kind is one small class with a single at(t) returning
+// the object's pose; the paths are closed-form functions of the distance flown, so an
+// object's pose at t is the same whatever came before. What World carries from call to
+// call is the chase camera's lag and its step counter, and what was set from outside
+// (held poses, hidden flags, added objects, a fixed camera).
 #include "scene/world.h"
 
 #include <algorithm>
@@ -339,13 +341,23 @@ sim::Instant World::instantOfStep(std::int64_t k) const {
     return config_.time.startUtc.plusSeconds(static_cast<double>(k) / config_.time.stepHz * config_.time.rate);
 }
 
-std::int64_t World::lastStepAtOrBefore(sim::Instant t) const {
-    // The estimate from the virtual seconds is off by one at most, and only where t lies
-    // within rounding of a step; the exact comparisons of instants settle it.
-    const double virtualS = t.secondsSince(config_.time.startUtc) / config_.time.rate;
-    auto k = static_cast<std::int64_t>(std::floor(virtualS * config_.time.stepHz));
-    for (int i = 0; i < 4 && instantOfStep(k + 1).nanosecondsSince(t) <= 0; ++i) ++k;
-    for (int i = 0; i < 4 && instantOfStep(k).nanosecondsSince(t) > 0; ++i) --k;
+std::optional<std::int64_t> World::lastStepAtOrBefore(sim::Instant t) const {
+    const double estimate = t.secondsSince(config_.time.startUtc) / config_.time.rate * config_.time.stepHz;
+    // Beyond 2^52 steps a double no longer tells neighbouring steps apart (and the cast
+    // below would overflow): such steps are well under a nanosecond of sim time apart, so
+    // none is taken and the camera moves on the frames' own updates.
+    if (!(std::fabs(estimate) < 0x1p52)) return std::nullopt;
+    // The estimate is off by one at most, and only where t lies within rounding of a step;
+    // the exact comparisons of instants settle it. A step past the end of the Instant
+    // range (a run ending in 2100) counts as after t.
+    const auto after = [&](std::int64_t k) {
+        const auto tk = config_.time.startUtc.tryPlusSeconds(static_cast<double>(k) / config_.time.stepHz *
+                                                             config_.time.rate);
+        return !tk || tk->nanosecondsSince(t) > 0;
+    };
+    auto k = static_cast<std::int64_t>(std::floor(estimate));
+    for (int i = 0; i < 4 && !after(k + 1); ++i) ++k;
+    for (int i = 0; i < 4 && after(k); ++i) --k;
     return k;
 }
 
@@ -400,13 +412,15 @@ CameraPose World::advanceCamera(double sceneSeconds, const ObjectState* target) 
     return camera_.update(frame_, sceneSeconds, *lastTargetPose_);
 }
 
-ObjectState World::objectAt(std::size_t i, sim::Instant t, double sceneSeconds) const {
+ObjectState World::objectAt(std::size_t i, sim::Instant t, double sceneSeconds, bool drawn) const {
     ObjectState o = base_[i];
     const Held& h = held_[i];
     if (h.posed) o.pose = h.pose;
     else if (auto p = motions_[i]->at(t, sceneSeconds)) o.pose = *p;
     else o.visible = false;
-    if (h.hidden) o.visible = false;
+    // Hiding stops the drawing, not the motion: a camera follows a hidden target (a
+    // cockpit view with the own aircraft hidden).
+    if (drawn && h.hidden) o.visible = false;
     return o;
 }
 
@@ -416,13 +430,15 @@ void World::stepCamera(sim::Instant t) {
         advanceCamera(sceneSeconds, nullptr);
         return;
     }
-    const ObjectState target = objectAt(cameraTarget_, t, sceneSeconds);
+    const ObjectState target = objectAt(cameraTarget_, t, sceneSeconds, false);
     advanceCamera(sceneSeconds, &target);
 }
 
 void World::runStepsBefore(sim::Instant t) {
     if (!(config_.time.rate > 0.0)) return;  // the clock stands still: every step is on t
-    const std::int64_t due = lastStepAtOrBefore(t);
+    const std::optional<std::int64_t> dueStep = lastStepAtOrBefore(t);
+    if (!dueStep) return;
+    const std::int64_t due = *dueStep;
     const auto maxSteps = static_cast<std::int64_t>(kMaxCatchUpVirtualS * config_.time.stepHz);
     // nextStep_ - 1 is the last step taken (-1 before any: the first call from the start
     // is no jump).
@@ -467,7 +483,12 @@ Snapshot World::snapshot(sim::Instant t, const ParallelFor& parallel) {
 
     // A World may have no objects (a scene built in code through the library API adds its
     // own): then the camera stays on the origin.
-    s.camera = advanceCamera(s.sceneSeconds, cameraTarget_ < s.objects.size() ? &s.objects[cameraTarget_] : nullptr);
+    if (cameraTarget_ < n && held_[cameraTarget_].hidden) {
+        const ObjectState target = objectAt(cameraTarget_, t, s.sceneSeconds, false);
+        s.camera = advanceCamera(s.sceneSeconds, &target);
+    } else {
+        s.camera = advanceCamera(s.sceneSeconds, cameraTarget_ < n ? &s.objects[cameraTarget_] : nullptr);
+    }
     if (fixedCamera_) s.camera = *fixedCamera_;
 
     s.sun = sun_.direction(config_.origin, t);

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "base/check.h"
 #include "sun_table.h"
@@ -177,12 +178,20 @@ SunTracker::SunTracker(SunTier tier, double refreshSeconds)
 
 void SunTracker::refresh(Instant t) {
     // A central difference over +-300 s: the rate's own error (curvature) is ~1e-13 au/s.
+    // Within 300 s of either end of the Instant range (the last minutes of 2100) it is
+    // one-sided, ~1e-11 au/s: over the refresh window that is under 1e-9 au (0.2 mas).
     constexpr double kHalfStepS = 300.0;
     cachedAt_ = t;
     celestialAu_ = celestialAu(tier_, t);
-    celestialRateAuPerS_ = (celestialAu(tier_, t.plusSeconds(kHalfStepS)) -
-                            celestialAu(tier_, t.plusSeconds(-kHalfStepS))) /
-                           (2.0 * kHalfStepS);
+    const std::optional<Instant> ahead = t.tryPlusSeconds(kHalfStepS), behind = t.tryPlusSeconds(-kHalfStepS);
+    if (ahead && behind) {
+        celestialRateAuPerS_ = (celestialAu(tier_, *ahead) - celestialAu(tier_, *behind)) / (2.0 * kHalfStepS);
+    } else if (behind) {
+        celestialRateAuPerS_ = (celestialAu_ - celestialAu(tier_, *behind)) / kHalfStepS;
+    } else {
+        SKYLIT_CHECK(ahead);  // the range is 301 years wide
+        celestialRateAuPerS_ = (celestialAu(tier_, *ahead) - celestialAu_) / kHalfStepS;
+    }
     valid_ = std::isfinite(celestialAu_.x) && std::isfinite(celestialRateAuPerS_.x);
     // UT1 - TAI steps only at a leap second; keep it when none falls inside the window.
     const std::int64_t off = ut1MinusTaiNs(t);

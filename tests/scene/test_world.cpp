@@ -118,6 +118,37 @@ TEST(World, HeldPosesReplaceTheMotionAndTheCameraFollowsThem) {
     EXPECT_FALSE(w.snapshot(t0.plusSeconds(31.0)).objects[target].visible);
 }
 
+TEST(World, AHiddenTargetIsNotDrawnButTheCameraStillFollowsIt) {
+    // A cockpit or chase view with the own aircraft hidden: hiding stops the drawing only.
+    World hidden(loadSceneFile(kRoot / "config/default.toml")), shown(loadSceneFile(kRoot / "config/default.toml"));
+    hidden.setHidden(hidden.cameraTarget(), true);
+    for (int f = 0; f < 120; f += 7) {
+        const Snapshot a = hidden.snapshot(hidden.instantOfFrame(f)), b = shown.snapshot(shown.instantOfFrame(f));
+        ASSERT_FALSE(a.objects[hidden.cameraTarget()].visible);
+        expectSameCamera(a.camera, b.camera, "hidden target");
+    }
+}
+
+TEST(World, StepsNearTheEndOfTimeAndAtAbsurdRatesNeitherThrowNorOverflow) {
+    // One step every 1000 s of sim time, starting a minute before the end of 2100: the step
+    // after the frame's instant lies past the Instant range and must count as "after t".
+    SceneConfig late = loadSceneFile(kRoot / "config/default.toml");
+    late.time.startUtc = Instant::fromUtc(2100, 12, 31, 23, 58, 0.0);
+    late.time.rate = 1000.0;
+    late.time.stepHz = 1.0;
+    World a(late);
+    EXPECT_NO_THROW((void)a.snapshot(late.time.startUtc.plusSeconds(80.0)));
+    // 10 000 steps a second at a rate of 1e-9: 75 years on is 2.4e22 steps, beyond what a
+    // step index holds; no step is taken (UBSan flags the overflowing cast this replaced).
+    SceneConfig slow = loadSceneFile(kRoot / "config/default.toml");
+    slow.time.rate = 1e-9;
+    slow.time.stepHz = 10000.0;
+    World b(slow);
+    const Snapshot s = b.snapshot(Instant::fromUtc(2099, 6, 21, 12, 0, 0.0));
+    EXPECT_TRUE(std::isfinite(s.camera.ecefM.x));
+    EXPECT_EQ(b.stepsTaken(), 0);
+}
+
 TEST(World, ASnapshotPosedInParallelEqualsTheSerialOneBitForBit) {
     // The lent parallel-for runs the chunks on three threads, in reverse order, so a chunk
     // that wrote outside its objects or a shared cursor would show.

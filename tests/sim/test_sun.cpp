@@ -136,6 +136,19 @@ TEST(Sun, TrackerMatchesTheIsolatedPathAcrossItsCacheWindow) {
     }
 }
 
+TEST(Sun, TrackerWorksInTheLastMinutesOfTheInstantRange) {
+    // 2101-01-01 TAI is 2100-12-31T23:59:23 UTC: within 300 s of it the tracker's rate is a
+    // one-sided difference. It must neither throw nor drift from the isolated path.
+    SunTracker tracker(SunTier::Precise, 60.0);
+    const Geodetic at{47.4, 8.5, 500};
+    double worst = 0;
+    for (double s = 0.0; s <= 22.0; s += 0.5) {
+        const Instant t = Instant::fromUtc(2100, 12, 31, 23, 59, s);
+        worst = std::max(worst, arcsecBetween(tracker.direction(at, t).enu, sunDirection(at, t).enu));
+    }
+    EXPECT_LE(worst, 1e-3);  // arcsec, as within the range
+}
+
 TEST(Sun, TrackerFollowsAMovingObserverFrameByFrame) {
     // 120 Hz for 10 minutes, flying east at 250 m/s from Zurich: the cache refreshes ten times.
     SunTracker tracker(SunTier::Precise, 60.0);

@@ -1,5 +1,5 @@
 // Live input in the app: FlightGear native-FDM streams (sim/net_fdm_listener.h) driving
-// scene objects in `skylit run --listen` (and, later, the viewer), and `skylit listen`,
+// scene objects in `skylit run --listen` and `skylit view --listen`, and `skylit listen`,
 // which records one stream as a trajectory CSV with the columns of `skylit trajectory
 // sample` (app/trajectory_csv.h). docs/live-input.md describes the protocol, the mapping
 // and the latency model.

@@ -13,12 +13,15 @@
 //
 // None of the callers assembles a frame itself, so a scene gives the same frame through
 // any of them: under the virtual clock with the governor off, frame f of `skylit run` is
-// the library's frame at the same instant, byte for byte (tests/embed/test_frame_loop.cpp),
+// the library's frame at the same instant, byte for byte
+// (EmbedApi.SmoothedChaseFramesEqualThoseOfSkylitRunByteForByte, tests/embed/test_api.cpp),
 // and `skylit view --frames N` shows run's frame N-1. The governor decides from measured
 // times, so with it on frames depend on the machine's speed.
 //
-// One FrameLoop may draw several Worlds (the stepping state is each World's own), but
-// not at once: not thread-safe, as the renderer it owns.
+// The stepping state is each World's own; the governor's per-object tiers, the warm-up and
+// the light textures are the FrameLoop's, so one FrameLoop per World is the rule (the view
+// keeps its FrameLoop when it rebuilds the World, whose object ids stay the same). Not
+// thread-safe, as the renderer it owns.
 #pragma once
 
 #include <chrono>
@@ -47,6 +50,9 @@ struct FrameLoopOptions {
     // Lend the renderer's workers to World::snapshot to pose the objects (the snapshot is
     // the same bit for bit).
     bool poseInParallel = true;
+    // Called right after the warm-up, before the first frame is timed (run samples its
+    // baseline memory and starts --realtime pacing there). May be empty.
+    std::function<void()> afterWarmUp;
 };
 
 struct FrameRequest {
@@ -55,7 +61,8 @@ struct FrameRequest {
     int width = 0, height = 0;
     render::SnapshotToFrameOptions shading;  // every object's mode (the governor may lower it)
     // Also render the frame before the governor changes it into this target, untimed
-    // (run's PSNR of the governor's frames against ungoverned ones). Needs the governor.
+    // (run's PSNR of the governor's frames against ungoverned ones; without the governor
+    // it is the frame itself).
     render::RenderTarget* reference = nullptr;
     // Draws the frame instead of the CPU renderer (the GL backend); its time is the render
     // stage's total. Empty: the CPU renderer draws into target().
@@ -91,14 +98,13 @@ public:
     // size or a frame render refuses (render/renderer.h); World's own input was checked
     // when it was built.
     const FrameOutcome& frame(scene::World& world, const FrameRequest& request);
-    // A frame nobody draws: the pose source, then the steps and the camera up to t
-    // (World::advanceTo), so that the frames drawn after it have the history of a run
-    // that drew it.
+    // A frame nobody draws: the steps and the camera up to t (World::advanceTo), so that
+    // the frames drawn after it have the history of a run that drew it. The pose source is
+    // not called (a live stream's counters count drawn frames).
     void skip(scene::World& world, sim::Instant t);
 
     const FrameOutcome& last() const { return outcome_; }
     const render::RenderTarget& target() const { return target_; }
-    const render::FrameDesc& lastFrameDesc() const { return desc_; }
     render::Renderer& renderer() { return renderer_; }
     const Governor* governor() const { return governor_.get(); }
     double warmupMs() const { return warmupMs_; }  // the untimed first render (warmUp)

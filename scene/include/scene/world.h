@@ -109,13 +109,15 @@ public:
     // outside), so nothing else needs stepping or interpolation between steps.
     //
     // runStepsBefore(t) takes, in order, every step not yet taken whose instant is at or
-    // before t; a step exactly on t is counted but left to the camera update at t that
-    // advanceTo and snapshot make. A t before the last step taken, or more than
-    // kMaxCatchUpVirtualS * step_hz steps after it, is a jump: the steps restart at the last
-    // one at or before t (the chase camera then restarts its lag, as on any jump), so a seek
-    // costs at most that many steps. With time.rate 0 the clock stands still and no step
-    // is taken. snapshot and advanceTo call it first; calling it yourself only splits its
-    // time from theirs.
+    // before t; a step exactly on t is not taken (nor counted in stepsTaken) but left to the
+    // camera update at t that advanceTo and snapshot make. A t before the last step taken,
+    // or more than kMaxCatchUpVirtualS * step_hz steps after it, is a jump: the steps
+    // restart at the last one at or before t (the chase camera then restarts its lag, as on
+    // any jump), so a seek costs at most that many steps. With time.rate 0 the clock stands
+    // still and no step is taken; so too where t is more than 2^52 steps from the start
+    // (steps far under a nanosecond apart), and a step past the end of the Instant range
+    // counts as after t. snapshot and advanceTo call it first; calling it yourself only
+    // splits its time from theirs.
     void runStepsBefore(sim::Instant t);
     // The steps up to t and the camera at t, without posing the other objects or the sun:
     // a frame nobody draws (a sub-range's earlier frames) costs the camera target's poses.
@@ -133,7 +135,9 @@ public:
     // scripted or recorded motion, and the camera's steps follow it like any other motion.
     // `id` must be an object of this World (checked: aborts otherwise, a caller's bug).
     void setPose(std::uint32_t id, const BodyPose& pose);
-    // Hides an object (or shows it again) without forgetting its motion or held pose.
+    // Hides an object (or shows it again) without forgetting its motion or held pose. A
+    // hidden object is not drawn, but a camera that follows it still does (a cockpit view
+    // with the own aircraft hidden).
     void setHidden(std::uint32_t id, bool hidden);
     // An object added in code: its mesh (owned from here on), material and scale. It has
     // no motion but a held pose, so it is hidden until its first setPose. Returns its id
@@ -187,8 +191,9 @@ private:
     std::int64_t stepsTaken_ = 0;
     CameraPose advanceCamera(double sceneSeconds, const ObjectState* target);  // null: none
     void stepCamera(sim::Instant t);
-    std::int64_t lastStepAtOrBefore(sim::Instant t) const;
-    ObjectState objectAt(std::size_t i, sim::Instant t, double sceneSeconds) const;  // posed at t, or hidden
+    std::optional<std::int64_t> lastStepAtOrBefore(sim::Instant t) const;  // none: steps not representable
+    // Posed at t, or not visible (no state at t; with `drawn`, also hidden from outside).
+    ObjectState objectAt(std::size_t i, sim::Instant t, double sceneSeconds, bool drawn = true) const;
     sim::SunTracker sun_;
     ObjectState ground_;
 };
