@@ -292,7 +292,9 @@ private:
 };
 
 /// Draws Scenes. Holds the framebuffer, the worker threads and the light textures (built
-/// on the first frame, a few tens of ms). Movable, not copyable.
+/// on the first frame, a few tens of ms). Movable, not copyable. With the governor on it
+/// also keeps each object's tier by object id from frame to frame, so give each Scene its
+/// own Viewer.
 class SKYLIT_API Viewer {
 public:
     /// Throws Error for a size outside [1, 8192] or a budget outside (0, 10000] ms.
