@@ -194,16 +194,11 @@ void runView(const ViewArgs& a, bool configGiven) {
     glfwSetScrollCallback(window.handle(), onScroll);
     applyScriptedKeys(window.handle(), state, a.keys);
 
-    embed::FrameLoopOptions lo;
-    lo.render.threads = a.threads;
-    lo.render.keepDepth = false;  // the window shows colour only
-    lo.governor = a.governor;
-    lo.governorOptions.budgetMs = cfg.frameBudgetMs;
-    lo.governorOptions.viewportWidth = cfg.output.width;
-    lo.governorOptions.viewportHeight = cfg.output.height;
+    const embed::FrameLoopOptions lo = embed::frameLoopOptions(a.threads, a.governor, cfg.frameBudgetMs,
+                                                               cfg.output.width, cfg.output.height);
     embed::FrameLoop loop(lo);
     // Live poses at the wall clock, polled without blocking (app/live_input.h).
-    if (live) loop.setPoseSource([&live](scene::World& w) { live->apply(w, sim::NetFdmListener::nowNs()); });
+    if (live) loop.setPoseSource(live->poseSource());
     std::unique_ptr<GlRenderer> glRenderer;
     std::unique_ptr<FramePresenter> presenter;
     if (gl) {

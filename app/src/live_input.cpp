@@ -113,9 +113,13 @@ std::vector<LiveInputReport> LiveInputs::report(const scene::World* world) const
     return out;
 }
 
+std::function<void(scene::World&)> LiveInputs::poseSource() {
+    return [this](scene::World& world) { apply(world, sim::NetFdmListener::nowNs()); };
+}
+
 void LiveInputs::attach(RunOptions& o) {
     o.realtime = true;  // live poses are on the wall clock; so must the frames be
-    o.poseSource = [this](scene::World& world) { apply(world, sim::NetFdmListener::nowNs()); };
+    o.poseSource = poseSource();
     o.finishHook = [this](RunResult& r) { r.liveInputs = report(nullptr); };
 }
 

@@ -200,14 +200,9 @@ RunResult runScene(const RunOptions& o) {
     }
 
     scene::World world(cfg);
-    embed::FrameLoopOptions lo;
-    lo.render.threads = o.threads;
-    lo.render.keepDepth = false;  // nothing here reads the depth plane
-    lo.warmUp = true;             // the profile's first frame is no outlier
-    lo.governor = o.governor;
-    lo.governorOptions.budgetMs = cfg.frameBudgetMs;
-    lo.governorOptions.viewportWidth = cfg.output.width;
-    lo.governorOptions.viewportHeight = cfg.output.height;
+    embed::FrameLoopOptions lo = embed::frameLoopOptions(o.threads, o.governor, cfg.frameBudgetMs, cfg.output.width,
+                                                         cfg.output.height);
+    lo.warmUp = true;  // the profile's first frame is no outlier
     std::optional<Clock::time_point> pacingStart;
     lo.afterWarmUp = [&] {
         result.rssAfterWarmupKiB = residentKiB();

@@ -10,6 +10,17 @@ double msSince(std::chrono::steady_clock::time_point t) {
 }
 }  // namespace
 
+FrameLoopOptions frameLoopOptions(int threads, bool governor, double budgetMs, int width, int height) {
+    FrameLoopOptions lo;
+    lo.render.threads = threads;
+    lo.render.keepDepth = false;
+    lo.governor = governor;
+    lo.governorOptions.budgetMs = budgetMs;
+    lo.governorOptions.viewportWidth = width;
+    lo.governorOptions.viewportHeight = height;
+    return lo;
+}
+
 FrameLoop::FrameLoop(const FrameLoopOptions& options) : options_(options), renderer_(options.render) {
     if (options_.governor) governor_ = std::make_unique<Governor>(options_.governorOptions);
 }

@@ -307,17 +307,17 @@ void Scene::useSceneCamera() {
 
 ViewerOptions Scene::viewerOptions() const {
     ViewerOptions o;
-    o.width = impl_->config.output.width;
-    o.height = impl_->config.output.height;
-    o.budgetMs = impl_->config.frameBudgetMs;
+    o.width = impl_->world.config().output.width;
+    o.height = impl_->world.config().output.height;
+    o.budgetMs = impl_->world.config().frameBudgetMs;
     return o;
 }
 
 double Scene::sunAzimuthDeg() const {
-    return sim::sunDirection(impl_->config.origin, impl_->t).azimuthDeg;
+    return sim::sunDirection(impl_->world.config().origin, impl_->t).azimuthDeg;
 }
 double Scene::sunElevationDeg() const {
-    return sim::sunDirection(impl_->config.origin, impl_->t).elevationDeg;
+    return sim::sunDirection(impl_->world.config().origin, impl_->t).elevationDeg;
 }
 
 }  // namespace skylit

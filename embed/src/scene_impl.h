@@ -29,7 +29,7 @@ auto translateErrors(F&& f) -> std::invoke_result_t<F&> {
 // objects added in code, the camera) goes into the World as held poses, added objects and
 // a fixed camera, so the Viewer draws it through the same embed::FrameLoop as `skylit run`.
 struct Scene::Impl {
-    explicit Impl(const scene::SceneConfig& cfg) : config(cfg), world(cfg), t(cfg.time.startUtc) {}
+    explicit Impl(const scene::SceneConfig& cfg) : world(cfg), t(cfg.time.startUtc) {}
 
     void checkId(ObjectId id) const;
     void checkNewObject(const std::string& name, double scale) const;
@@ -39,7 +39,6 @@ struct Scene::Impl {
     template <class Pose>
     void setCamera(const Pose& pose, double verticalFovDeg);
 
-    scene::SceneConfig config;
     scene::World world;  // the file's objects (none for a scene built in code) and the added ones
     sim::Instant t;
 };

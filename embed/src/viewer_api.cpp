@@ -52,17 +52,10 @@ ViewerOptions checkedOptions(const ViewerOptions& o) {
 }  // namespace
 
 struct Viewer::Impl {
-    explicit Impl(const ViewerOptions& o) : options(checkedOptions(o)), loop(loopOptions(options)) {}
-    static embed::FrameLoopOptions loopOptions(const ViewerOptions& o) {
-        embed::FrameLoopOptions lo;
-        lo.render.threads = o.threads;
-        lo.render.keepDepth = false;  // the API hands out colour only
-        lo.governor = o.governor;
-        lo.governorOptions.budgetMs = o.budgetMs;
-        lo.governorOptions.viewportWidth = o.width;
-        lo.governorOptions.viewportHeight = o.height;
-        return lo;
-    }
+    explicit Impl(const ViewerOptions& o)
+        : options(checkedOptions(o)),
+          loop(embed::frameLoopOptions(options.threads, options.governor, options.budgetMs, options.width,
+                                       options.height)) {}
 
     void frame(Scene& scene);
 

@@ -337,8 +337,12 @@ sim::Instant World::instantOfFrame(std::int64_t frame) const {
                                              config_.time.rate);
 }
 
+double World::stepOffsetS(std::int64_t k) const {
+    return static_cast<double>(k) / config_.time.stepHz * config_.time.rate;
+}
+
 sim::Instant World::instantOfStep(std::int64_t k) const {
-    return config_.time.startUtc.plusSeconds(static_cast<double>(k) / config_.time.stepHz * config_.time.rate);
+    return config_.time.startUtc.plusSeconds(stepOffsetS(k));
 }
 
 std::optional<std::int64_t> World::lastStepAtOrBefore(sim::Instant t) const {
@@ -351,8 +355,7 @@ std::optional<std::int64_t> World::lastStepAtOrBefore(sim::Instant t) const {
     // the exact comparisons of instants settle it. A step past the end of the Instant
     // range (a run ending in 2100) counts as after t.
     const auto after = [&](std::int64_t k) {
-        const auto tk = config_.time.startUtc.tryPlusSeconds(static_cast<double>(k) / config_.time.stepHz *
-                                                             config_.time.rate);
+        const auto tk = config_.time.startUtc.tryPlusSeconds(stepOffsetS(k));
         return !tk || tk->nanosecondsSince(t) > 0;
     };
     auto k = static_cast<std::int64_t>(std::floor(estimate));

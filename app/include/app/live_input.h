@@ -46,6 +46,9 @@ public:
     std::vector<LiveInputReport> report(const scene::World* world) const;
     std::size_t size() const { return listeners_.size(); }
     sim::NetFdmListener& listener(std::size_t i) { return *listeners_[i]; }
+    // apply at the wall clock, as embed::FrameLoop's pose source (`skylit view --listen`);
+    // the LiveInputs must outlive it.
+    std::function<void(scene::World&)> poseSource();
     // Hooks for RunOptions: apply at the wall clock as the pose source, and the report at
     // the end.
     void attach(RunOptions& o);

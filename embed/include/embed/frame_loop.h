@@ -55,6 +55,11 @@ struct FrameLoopOptions {
     std::function<void()> afterWarmUp;
 };
 
+// The options `skylit run`, `skylit view` and the Viewer share: `threads` render workers (0:
+// all cores), colour only (no caller reads the depth plane), and the governor on or off,
+// holding budgetMs for a width x height output.
+FrameLoopOptions frameLoopOptions(int threads, bool governor, double budgetMs, int width, int height);
+
 struct FrameRequest {
     std::int64_t frame = 0;  // the frame's number, for the governor's decisions and log
     sim::Instant t;          // the frame's sim instant

@@ -191,6 +191,7 @@ private:
     std::int64_t stepsTaken_ = 0;
     CameraPose advanceCamera(double sceneSeconds, const ObjectState* target);  // null: none
     void stepCamera(sim::Instant t);
+    double stepOffsetS(std::int64_t k) const;                              // sim seconds from the start to step k
     std::optional<std::int64_t> lastStepAtOrBefore(sim::Instant t) const;  // none: steps not representable
     // Posed at t, or not visible (no state at t; with `drawn`, also hidden from outside).
     ObjectState objectAt(std::size_t i, sim::Instant t, double sceneSeconds, bool drawn = true) const;
