@@ -19,6 +19,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "background.h"
 #include "base/error.h"
 #include "pipeline.h"
 #include "raster.h"
@@ -117,6 +118,8 @@ struct alignas(64) Scratch {
     // The depth of the tile being rasterized, when the frame's depth is not kept: it stays
     // in the worker's cache instead of streaming 4 B a pixel to memory and back.
     std::vector<float> tileDepth = std::vector<float>(static_cast<std::size_t>(kTileSizePx) * kTileSizePx);
+    // The tile's background depth, for the haze (background.h, hazeObjects).
+    std::vector<float> backgroundDepth = std::vector<float>(static_cast<std::size_t>(kTileSizePx) * kTileSizePx);
     std::vector<PostVertex> pv;
     std::vector<std::uint32_t> transformedGen, slotGen, slot;
     std::uint32_t gen = 0;
@@ -166,6 +169,8 @@ struct Renderer::Impl {
     float nearM = 0.1f;
     float gxLo = 0, gxHi = 0, gyLo = 0, gyHi = 0;  // guard band in NDC
     std::uint32_t clearColour = 0;
+    bool background = false;  // the environment's per-pixel background instead of clearColour
+    BackgroundFrame backgroundFrame;
 
     // Palettes of the faithful mode, keyed by everything they depend on. Bounded: cleared
     // when it grows past kMaxPalettes (a scene whose light colour changes every frame
@@ -780,11 +785,28 @@ void Renderer::Impl::rasterTile(int tile, RenderTarget& target, Scratch& sc) {
     rt.specular = options.writeSpecular ? target.specular.data() : nullptr;
     rt.nearM = nearM;
     rt.depthTest = options.depthTest;
+    const BackgroundTarget bt{rt.colour, width, rt.depth, rt.depthStride, rt.depthX0, rt.depthY0};
+    bool haze = false;
+    if (background) {
+        fillBackgroundTile(backgroundFrame, rect.x0, rect.x1, rect.y0, rect.y1, bt);
+        // The haze needs the background's depth to tell the objects' pixels from it; only
+        // tiles with triangles keep a copy.
+        if (backgroundFrame.extinctionPerM > 0.0f) {
+            for (const Block& block : blocks) haze = haze || !block.bins[static_cast<std::size_t>(tile)].empty();
+        }
+        if (haze) {
+            for (int y = rect.y0; y < rect.y1; ++y)
+                std::copy(bt.depthRow(y) + rect.x0, bt.depthRow(y) + rect.x1,
+                          sc.backgroundDepth.data() + static_cast<std::size_t>(y - rect.y0) * kTileSizePx);
+        }
+    }
     for (int y = rect.y0; y < rect.y1; ++y) {
         const std::size_t row = static_cast<std::size_t>(y) * width;
-        std::fill(rt.colour + row + rect.x0, rt.colour + row + rect.x1, clearColour);
-        float* const depthRow = rt.depth + static_cast<std::size_t>(y - rt.depthY0) * rt.depthStride - rt.depthX0;
-        std::fill(depthRow + rect.x0, depthRow + rect.x1, 0.0f);
+        if (!background) {
+            float* const depthRow = rt.depth + static_cast<std::size_t>(y - rt.depthY0) * rt.depthStride - rt.depthX0;
+            std::fill(rt.colour + row + rect.x0, rt.colour + row + rect.x1, clearColour);
+            std::fill(depthRow + rect.x0, depthRow + rect.x1, 0.0f);
+        }
         if (rt.objectId) std::fill(rt.objectId + row + rect.x0, rt.objectId + row + rect.x1, RenderTarget::kNoObject);
         if (rt.coverage) std::fill(rt.coverage + row + rect.x0, rt.coverage + row + rect.x1, std::uint8_t{0});
         if (rt.specular) std::fill(rt.specular + row + rect.x0, rt.specular + row + rect.x1, 0.0f);
@@ -811,6 +833,7 @@ void Renderer::Impl::rasterTile(int tile, RenderTarget& target, Scratch& sc) {
             pixels += rasterTriangle(pv, pa, o.shading, flat, options.interp, rect, rt);
         }
     }
+    if (haze) hazeObjects(backgroundFrame, rect.x0, rect.x1, rect.y0, rect.y1, bt, sc.backgroundDepth.data());
     pixelsPerTile[tile] = pixels;
 }
 
@@ -834,6 +857,8 @@ void Renderer::Impl::beginFrame(const FrameDesc& frame, int w, int h, RenderTarg
     gyLo = 1.0f - 2.0f * kGuardBandPx / static_cast<float>(height);
     gyHi = 1.0f + 2.0f * kGuardBandPx / static_cast<float>(height);
     clearColour = packRgba8(frame.clearColour);
+    background = frame.environment.enabled;
+    if (background) prepareBackground(frame, w, h, backgroundFrame);
     const std::size_t npx = static_cast<std::size_t>(width) * height;
     target.width = w;
     target.height = h;

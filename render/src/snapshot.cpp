@@ -1,9 +1,12 @@
 // Snapshot to FrameDesc: the double-to-float conversion at render's entry (snapshot.h).
 #include "render/snapshot.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+
+#include <glm/geometric.hpp>
 
 #include "render/limits.h"
 
@@ -23,6 +26,7 @@ FrameDesc frameFromSnapshot(const scene::Snapshot& s, const SnapshotToFrameOptio
                             FramePrecision* precision) {
     static_assert(scene::kMaxExtraLights + 1 == kMaxLights, "scene's light limit must follow render's");
     static_assert(scene::kMaxOutputPx == kMaxTargetPx, "scene's output limit must follow render's");
+    static_assert(scene::kGroundTexturePeriodM == kGroundTexturePeriodM, "the ground texture's period, said twice");
     FrameDesc f;
     f.camera.viewFromRender = glm::mat3(glm::transpose(s.camera.enuFromView));
     f.camera.verticalFovRad = static_cast<float>(s.camera.verticalFovRad);
@@ -53,7 +57,33 @@ FrameDesc frameFromSnapshot(const scene::Snapshot& s, const SnapshotToFrameOptio
     f.items.reserve(s.objects.size() + 1);
     for (const auto& o : s.objects)
         if (o.visible && o.mesh) add(o, o.id, options.mode);
-    if (s.groundVisible && s.ground.mesh) add(s.ground, kGroundObjectId, options.groundMode);
+    if (s.environment.enabled) {
+        // The ground is the background pass's sphere, not the square mesh.
+        const scene::EnvironmentState& e = s.environment;
+        Environment& env = f.environment;
+        env.enabled = true;
+        env.up = glm::vec3(e.upEnu);
+        env.towardSun = glm::vec3(s.sun.enu);
+        env.turbidity = static_cast<float>(e.turbidity);
+        env.visibilityM = static_cast<float>(e.visibilityM);
+        env.drawGround = s.groundVisible;
+        env.eyeHeightM = static_cast<float>(e.eyeHeightM);
+        env.groundRadiusM = static_cast<float>(e.groundRadiusM);
+        env.eyeTextureM = glm::vec2(e.eyeTextureM);
+        // The ground's colour lit as a level surface: ambient plus each light's diffuse.
+        const scene::Material& m = s.ground.material;
+        glm::vec3 light(m.ambient * f.ambient);
+        for (const DirectionalLight& l : f.lights)
+            light += m.diffuse * std::max(glm::dot(env.up, l.towardLight), 0.0f) * l.colour * l.intensity;
+        env.groundLitColour = m.colour * light;
+        // The disc takes the sun light's colour (reddened by the scene toward the horizon),
+        // brightened so that its brightest channel is 1.
+        const glm::vec3 sunColour = s.lights.empty() ? glm::vec3(1.0f) : glm::vec3(s.lights.front().colour);
+        env.sunDiscColour = sunColour / std::max({sunColour.r, sunColour.g, sunColour.b, 1e-6f});
+        env.drawSunDisc = s.sun.elevationDeg > -1.0;
+    } else if (s.groundVisible && s.ground.mesh) {
+        add(s.ground, kGroundObjectId, options.groundMode);
+    }
     p.spacingM = std::nextafter(p.maxMagnitudeM, std::numeric_limits<float>::infinity()) - p.maxMagnitudeM;
     if (precision) *precision = p;
     return f;

@@ -706,6 +706,20 @@ SceneConfig check(const toml::table& root, const std::string& file, const std::f
                                              Range{-90.0, 0.0, false, true, "degrees"});
         cfg.sky.ambientDay = r.number("ambient_day", cfg.sky.ambientDay, closed(0.0, 10.0));
         cfg.sky.ambientNight = r.number("ambient_night", cfg.sky.ambientNight, closed(0.0, 10.0));
+        if (const toml::node* n = r.find("model")) {
+            const std::string m = r.string("model", "");
+            if (m == "preetham") cfg.sky.model = SkyConfig::Model::Preetham;
+            else if (m == "flat") cfg.sky.model = SkyConfig::Model::Flat;
+            else r.fail(*n, r.keyPath("model") + ": expected \"preetham\" or \"flat\"");
+        }
+        r.finish();
+    }
+    if (const toml::table* t = top.table("atmosphere")) {
+        TableReader r(*t, "atmosphere", file);
+        cfg.atmosphere.visibilityM = r.number("visibility_m", cfg.atmosphere.visibilityM, closed(0.0, 1e6, "metres"));
+        if (cfg.atmosphere.visibilityM > 0.0 && cfg.atmosphere.visibilityM < 100.0)
+            r.fail(*r.find("visibility_m"), r.keyPath("visibility_m") + ": expected 0 (no haze) or 100 to 1e6 metres");
+        cfg.atmosphere.turbidity = r.number("turbidity", cfg.atmosphere.turbidity, closed(1.7, 10.0));
         r.finish();
     }
     std::map<std::string, Material> materials;

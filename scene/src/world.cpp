@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <optional>
 
 #include "base/check.h"
@@ -38,6 +39,32 @@ BodyPose poseFromOwnNed(const SceneFrame& frame, const glm::dvec3& ecefM, const 
     return p;
 }
 }  // namespace
+
+EnvironmentState environmentAt(const SceneConfig& config, const SceneFrame& frame, const glm::dvec3& eyeEcefM,
+                               double texturePeriodM) {
+    EnvironmentState e;
+    e.enabled = config.sky.model == SkyConfig::Model::Preetham;
+    if (!e.enabled) return e;
+    const sim::Geodetic eye = sim::geodeticFromEcef(eyeEcefM);
+    const double lat = eye.latDeg * std::numbers::pi / 180.0, lon = eye.lonDeg * std::numbers::pi / 180.0;
+    const glm::dvec3 upEcef{std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)};
+    e.upEnu = glm::normalize(frame.enuFromEcef * upEcef);
+    e.eyeHeightM = eye.heightM - config.ground.heightM;
+    const double e2 = sim::kWgs84F * (2.0 - sim::kWgs84F);
+    const double w = 1.0 - e2 * std::sin(lat) * std::sin(lat);
+    const double meridional = sim::kWgs84A * (1.0 - e2) / (w * std::sqrt(w));
+    const double normal = sim::kWgs84A / std::sqrt(w);
+    e.groundRadiusM = std::sqrt(meridional * normal) + config.ground.heightM;
+    const glm::dvec3 enu = frame.enuPointFromEcef(eyeEcefM);
+    auto wrap = [&](double v) {
+        const double r = std::fmod(v, texturePeriodM);
+        return r < 0.0 ? r + texturePeriodM : r;
+    };
+    e.eyeTextureM = {wrap(enu.x), wrap(enu.y)};
+    e.visibilityM = config.atmosphere.visibilityM;
+    e.turbidity = config.atmosphere.turbidity;
+    return e;
+}
 
 glm::dvec3 skyColourAt(const SkyConfig& sky, double e) {
     if (e >= sky.dayElevationDeg) return sky.day;
@@ -505,6 +532,7 @@ Snapshot World::snapshot(sim::Instant t, const ParallelFor& parallel) {
     for (const LightConfig& l : config_.lights) s.lights.push_back({l.towardLightEnu, l.colour, l.intensity});
     s.groundVisible = config_.ground.enabled;
     s.ground = ground_;
+    s.environment = environmentAt(config_, frame_, s.camera.ecefM, kGroundTexturePeriodM);
     return s;
 }
 

@@ -12,6 +12,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "render/environment.h"
 #include "scene/material.h"
 #include "scene/mesh.h"
 
@@ -55,9 +56,10 @@ struct DrawItem {
 struct FrameDesc {
     Camera camera;
     std::vector<DrawItem> items;
-    std::vector<DirectionalLight> lights;  // at most kMaxLights
-    float ambient = 1.0f;                  // scales each material's ka
-    glm::vec3 clearColour{0.05f, 0.06f, 0.09f};
+    std::vector<DirectionalLight> lights;        // at most kMaxLights
+    float ambient = 1.0f;                        // scales each material's ka
+    glm::vec3 clearColour{0.05f, 0.06f, 0.09f};  // behind the objects when the environment is off
+    Environment environment;                     // sky, ground and haze (render/environment.h)
 };
 
 // The output of a frame: W*H RGBA8 (row 0 at the top) and reversed-Z float depth.

@@ -72,6 +72,19 @@ struct SkyConfig {
     double nightElevationDeg = -6.0;  // [-90, 0)
     double ambientDay = 1.0;          // scales each material's ka; [0, 10]
     double ambientNight = 0.3;        // [0, 10]
+    // How the sky is drawn: Preetham's analytic daylight with the sun's disc, a textured
+    // ground sphere to the horizon and haze (render/environment.h), or Flat, one colour by
+    // elevation from day/twilight/night above and the ground square of GroundConfig.
+    enum class Model : std::uint8_t { Flat, Preetham };
+    Model model = Model::Preetham;
+};
+
+// The air between the eye and what it sees ([atmosphere] in a scene file).
+struct AtmosphereConfig {
+    // Meteorological visibility: contrast falls to 2 % at this distance (extinction
+    // 3.912 / visibility per metre). 0 turns the haze off. [0] or [100, 1e6] metres.
+    double visibilityM = 40000.0;
+    double turbidity = 3.0;  // Preetham's T: 2 very clear, 3 clear, 6 hazy; [1.7, 10]
 };
 
 enum class MotionKind : std::uint8_t { Static, Circle, Line, FigureEight, Trajectory };
@@ -164,6 +177,7 @@ struct SceneConfig {
     std::vector<LightConfig> lights;  // at most kMaxExtraLights
     GroundConfig ground;
     SkyConfig sky;
+    AtmosphereConfig atmosphere;
     std::vector<ObjectConfig> objects;  // at least one
     CameraConfig camera;
     OutputConfig output;

@@ -61,6 +61,22 @@ struct LightState {
     double intensity = 1.0;
 };
 
+// What the renderer needs to draw the sky, the ground sphere and the haze around the eye
+// (render/environment.h), worked out in double where the scene's geodesy is.
+struct EnvironmentState {
+    bool enabled = false;             // SkyConfig::Model::Preetham
+    glm::dvec3 upEnu{0.0, 0.0, 1.0};  // the ellipsoid normal at the eye, in scene ENU axes
+    double eyeHeightM = 0.0;          // above the ground (ellipsoid height less ground.height_m)
+    // The sphere that stands in for the ground near the eye: the ellipsoid's Gaussian mean
+    // radius at the eye's latitude, sqrt(M N), plus ground.height_m. It departs from the
+    // ellipsoid by under 10 m within 100 km of the eye.
+    double groundRadiusM = 6371000.0;
+    // The eye's scene-ENU east and north, reduced modulo `texturePeriodM` (non-negative).
+    glm::dvec2 eyeTextureM{0.0};
+    double visibilityM = 0.0;
+    double turbidity = 3.0;
+};
+
 struct Snapshot {
     sim::Instant t;
     double sceneSeconds = 0.0;  // simulated seconds since the scene's start
@@ -74,7 +90,17 @@ struct Snapshot {
     glm::dvec3 skyColour{0.0};
     bool groundVisible = false;
     ObjectState ground;  // the tangent plane: its mesh is in ENU axes (x east, y north, z up)
+    EnvironmentState environment;
 };
+
+// The ground texture's period in metres (render/environment.h holds the same figure; a
+// static_assert in render/src/snapshot.cpp keeps the two equal).
+inline constexpr double kGroundTexturePeriodM = 8192.0;
+
+// The environment around an eye at eyeEcefM (World::snapshot's, exposed for tests): the
+// ground texture's period is texturePeriodM.
+EnvironmentState environmentAt(const SceneConfig& config, const SceneFrame& frame, const glm::dvec3& eyeEcefM,
+                               double texturePeriodM);
 
 // The sky's colour and the ambient level at a geometric sun elevation (degrees), by the
 // rules of SkyConfig (scene_file.h): piecewise linear in elevation, continuous.

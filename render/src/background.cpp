@@ -1,0 +1,567 @@
+// The background pass (background.h): sky from the frame's table, the sun's disc, the
+// ground sphere with its textures and haze, and the ground's depth.
+#include "background.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+#include <glm/geometric.hpp>
+
+#include "base/check.h"
+#include "render/limits.h"
+#include "render/shading.h"
+
+namespace skylit::render::detail {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// A 32-bit integer hash (the "lowbias32" finalizer): the textures' only source of variety.
+std::uint32_t hash32(std::uint32_t x) {
+    x ^= x >> 16;
+    x *= 0x7feb352du;
+    x ^= x >> 15;
+    x *= 0x846ca68bu;
+    x ^= x >> 16;
+    return x;
+}
+float unitHash(std::uint32_t a, std::uint32_t b, std::uint32_t seed) {
+    return static_cast<float>(hash32(a * 0x9E3779B9u ^ hash32(b + seed)) >> 8) * (1.0f / 16777216.0f);
+}
+
+// Smooth value noise of period `cells` over a size x size grid, in [0, 1].
+float valueNoise(int x, int y, int size, int cells, std::uint32_t seed) {
+    const float cx = static_cast<float>(x) * static_cast<float>(cells) / static_cast<float>(size);
+    const float cy = static_cast<float>(y) * static_cast<float>(cells) / static_cast<float>(size);
+    const int ix = static_cast<int>(cx), iy = static_cast<int>(cy);
+    float fx = cx - static_cast<float>(ix), fy = cy - static_cast<float>(iy);
+    fx = fx * fx * (3.0f - 2.0f * fx);
+    fy = fy * fy * (3.0f - 2.0f * fy);
+    auto at = [&](int i, int j) {
+        return unitHash(static_cast<std::uint32_t>(i % cells), static_cast<std::uint32_t>(j % cells), seed);
+    };
+    const float a = at(ix, iy) + (at(ix + 1, iy) - at(ix, iy)) * fx;
+    const float b = at(ix, iy + 1) + (at(ix + 1, iy + 1) - at(ix, iy + 1)) * fx;
+    return a + (b - a) * fy;
+}
+
+void buildMips(MipTexture& t) {
+    for (int s = t.size; s > 1; s /= 2) {
+        const std::vector<float>& src = t.levels.back();
+        const int n = s / 2, c = t.channels;
+        std::vector<float> dst(static_cast<std::size_t>(n) * n * c);
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x)
+                for (int k = 0; k < c; ++k) {
+                    auto at = [&](int xx, int yy) {
+                        return src[(static_cast<std::size_t>(yy) * s + static_cast<std::size_t>(xx)) * c + k];
+                    };
+                    dst[(static_cast<std::size_t>(y) * n + x) * c + k] =
+                        0.25f * (at(2 * x, 2 * y) + at(2 * x + 1, 2 * y) + at(2 * x, 2 * y + 1) + at(2 * x + 1, 2 * y + 1));
+                }
+        t.levels.push_back(std::move(dst));
+    }
+}
+
+GroundTextures makeGroundTextures() {
+    GroundTextures g;
+    // Fields: 512 x 512 texels of 16 m. Each 32-texel cell (512 m) is split into 1-4 strips
+    // along x or y, each a field of its own brightness and crop (hue mix); low-frequency
+    // noise darkens some areas (woods) and a thin darker line marks each field's edge.
+    {
+        MipTexture& t = g.fields;
+        t.size = 512;
+        t.channels = 3;
+        t.texelM = 16.0f;
+        std::vector<float> l0(static_cast<std::size_t>(t.size) * t.size * 3);
+        const float crop[3] = {1.18f, 1.06f, 0.62f};  // ripe crops against the ground's own colour
+        constexpr int kCell = 32;
+        for (int y = 0; y < t.size; ++y)
+            for (int x = 0; x < t.size; ++x) {
+                const auto cx = static_cast<std::uint32_t>(x / kCell), cy = static_cast<std::uint32_t>(y / kCell);
+                const int strips = 1 + static_cast<int>(unitHash(cx, cy, 11u) * 4.0f);
+                const bool alongX = unitHash(cx, cy, 12u) < 0.5f;
+                const int local = alongX ? (x % kCell) : (y % kCell);
+                const int strip = local * strips / kCell;
+                const int edge = (local * strips) % kCell;
+                const auto s = static_cast<std::uint32_t>(strip);
+                float b = 0.78f + 0.40f * unitHash(cx * 7u + s, cy, 13u);
+                const float hue = unitHash(cx * 7u + s, cy, 14u) < 0.35f ? 1.0f : 0.0f;
+                const float woods = valueNoise(x, y, t.size, 16, 15u);
+                if (woods > 0.68f) b *= 0.62f;
+                if (edge < strips || (x % kCell) == 0 || (y % kCell) == 0) b *= 0.8f;
+                const std::size_t i = (static_cast<std::size_t>(y) * t.size + x) * 3;
+                const bool ripe = woods <= 0.68f && hue > 0.5f;
+                for (int k = 0; k < 3; ++k) l0[i + static_cast<std::size_t>(k)] = b * (ripe ? crop[k] : 1.0f);
+            }
+        t.levels.push_back(std::move(l0));
+        buildMips(t);
+        t.finish();
+    }
+    // Detail: 256 x 256 texels of 1 m, two octaves of value noise, brightness 0.8-1.2.
+    {
+        MipTexture& t = g.detail;
+        t.size = 256;
+        t.channels = 1;
+        t.texelM = 1.0f;
+        std::vector<float> l0(static_cast<std::size_t>(t.size) * t.size);
+        for (int y = 0; y < t.size; ++y)
+            for (int x = 0; x < t.size; ++x) {
+                const float n = 0.6f * valueNoise(x, y, t.size, 32, 21u) + 0.4f * valueNoise(x, y, t.size, 128, 22u);
+                l0[static_cast<std::size_t>(y) * t.size + x] = 0.8f + 0.4f * n;
+            }
+        t.levels.push_back(std::move(l0));
+        buildMips(t);
+        t.finish();
+    }
+    return g;
+}
+
+}  // namespace
+
+void MipTexture::sample(float xM, float yM, float footprintM, float* out) const {
+    sampleLog2(xM, yM, std::log2(std::max(footprintM, 1e-30f)), out);
+}
+
+namespace {
+// log2 for normal positive floats to within 0.0014 (a least-squares cubic in the mantissa): enough for a
+// mip level (the blend between two levels moves by that much), and the same bits on every
+// machine, which a library log2f is not bound to give.
+inline float fastLog2(float x) {
+    std::uint32_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    const auto e = static_cast<float>(static_cast<int>((bits >> 23) & 0xFFu) - 127);
+    bits = (bits & 0x007FFFFFu) | 0x3F800000u;
+    float m;
+    std::memcpy(&m, &bits, sizeof m);  // [1, 2)
+    const float p = -2.1338866f + m * (3.0108510f + m * (-1.0295584f + m * 0.15392465f));
+    return e + p;
+}
+
+// floor for |x| < 2^31, without the library call that std::floor is at baseline x86-64
+// (roundss needs SSE4.1).
+inline int floorToInt(float x) {
+    const int i = static_cast<int>(x);
+    return i - (x < static_cast<float>(i) ? 1 : 0);
+}
+
+// exp(x) for x in [-87, 0] to within 1e-6 relative (2^(x log2 e): the exponent's integer
+// part into the float's exponent bits, a degree-5 polynomial for the fraction), and the
+// same bits on every machine; the haze's transmittance.
+inline float fastExp(float x) {
+    x = std::max(x, -87.0f);
+    const float y = x * 1.44269504f;
+    const int fi = floorToInt(y);
+    const float f = y - static_cast<float>(fi);  // [0, 1)
+    // 2^f on [0, 1): a least-squares quintic in relative error (1.7e-7 in exact arithmetic).
+    const float p = 0.99999983f +
+                    f * (0.69315473f + f * (0.24014653f + f * (0.05583590f + f * (0.00898730f + f * 0.00187537f))));
+    const auto bits = static_cast<std::uint32_t>(fi + 127) << 23;
+    float scale;
+    std::memcpy(&scale, &bits, sizeof scale);
+    return p * scale;
+}
+
+template <int C>
+inline void bilinearAt(const MipTexture& t, int level, float xM, float yM, float* dst) {
+    const int s = t.size >> level;
+    const float scale = t.invTexelM / static_cast<float>(1 << level);
+    const float u = xM * scale - 0.5f, v = yM * scale - 0.5f;
+    const int fu = floorToInt(u), fv = floorToInt(v);
+    const float wu = u - static_cast<float>(fu), wv = v - static_cast<float>(fv);
+    // Wrap in integers: the period is a power of two in texels.
+    const int mask = s - 1;
+    const auto iu = static_cast<std::size_t>(fu & mask), iv = static_cast<std::size_t>(fv & mask);
+    const auto iu1 = static_cast<std::size_t>((fu + 1) & mask), iv1 = static_cast<std::size_t>((fv + 1) & mask);
+    const auto stride = static_cast<std::size_t>(s);
+    const float* p = t.levels[static_cast<std::size_t>(level)].data();
+    const float* p00 = p + (iv * stride + iu) * C;
+    const float* p10 = p + (iv * stride + iu1) * C;
+    const float* p01 = p + (iv1 * stride + iu) * C;
+    const float* p11 = p + (iv1 * stride + iu1) * C;
+    for (int k = 0; k < C; ++k) {
+        const float r0 = p00[k] + (p10[k] - p00[k]) * wu;
+        const float r1 = p01[k] + (p11[k] - p01[k]) * wu;
+        dst[k] = r0 + (r1 - r0) * wv;
+    }
+}
+
+template <int C>
+inline void trilinear(const MipTexture& t, float xM, float yM, float log2FootprintM, float* out) {
+    const int top = static_cast<int>(t.levels.size()) - 1;
+    const float lod = std::clamp(log2FootprintM - t.log2TexelM, 0.0f, static_cast<float>(top));
+    const int l0 = std::min(static_cast<int>(lod), top);
+    const float wl = lod - static_cast<float>(l0);
+    bilinearAt<C>(t, l0, xM, yM, out);
+    if (wl > 0.0f && l0 < top) {
+        float b[C];
+        bilinearAt<C>(t, l0 + 1, xM, yM, b);
+        for (int k = 0; k < C; ++k) out[k] = out[k] + (b[k] - out[k]) * wl;
+    }
+}
+}  // namespace
+
+void MipTexture::sampleLog2(float xM, float yM, float log2FootprintM, float* out) const {
+    switch (channels) {
+        case 1: trilinear<1>(*this, xM, yM, log2FootprintM, out); return;
+        case 3: trilinear<3>(*this, xM, yM, log2FootprintM, out); return;
+        default: SKYLIT_CHECK(channels == 1 || channels == 3);
+    }
+}
+
+const GroundTextures& groundTextures() {
+    static const GroundTextures textures = makeGroundTextures();
+    return textures;
+}
+
+void prepareBackground(const FrameDesc& frame, int width, int height, BackgroundFrame& bg) {
+    const Environment& env = frame.environment;
+    bg.env = env;
+    bg.env.up = glm::normalize(env.up);
+    bg.env.towardSun = glm::normalize(env.towardSun);
+    const double cosZenith = static_cast<double>(glm::dot(bg.env.up, bg.env.towardSun));
+    const double elevationDeg = std::asin(std::clamp(cosZenith, -1.0, 1.0)) * 180.0 / kPi;
+    const long key = std::lround(elevationDeg / kSkyElevationStepDeg);
+    if (key != bg.skyKey || env.turbidity != bg.skyTurbidity) {
+        const double e = static_cast<double>(key) * kSkyElevationStepDeg * kPi / 180.0;
+        bg.sky = SkyTable(SkyModel(std::sin(e), env.turbidity));
+        bg.skyKey = key;
+        bg.skyTurbidity = env.turbidity;
+    }
+    const Camera& cam = frame.camera;
+    const float f = 1.0f / std::tan(0.5f * cam.verticalFovRad);
+    const float aspect = static_cast<float>(width) / static_cast<float>(height);
+    const glm::mat3 renderFromView = glm::transpose(cam.viewFromRender);
+    const float w = static_cast<float>(width), h = static_cast<float>(height);
+    bg.rayOrigin = renderFromView * glm::vec3(aspect / f * (1.0f / w - 1.0f), (1.0f - 1.0f / h) / f, -1.0f);
+    bg.rayDx = renderFromView * glm::vec3(2.0f * aspect / (f * w), 0.0f, 0.0f);
+    bg.rayDy = renderFromView * glm::vec3(0.0f, -2.0f / (f * h), 0.0f);
+    bg.viewForward = renderFromView * glm::vec3(0.0f, 0.0f, -1.0f);
+    bg.nearM = std::max(cam.nearM, 1e-6f);
+    bg.pixelAngleRad = 2.0f / (f * h);
+    const float eyeH = std::max(env.eyeHeightM, 0.01f);
+    const float rh = env.groundRadiusM + eyeH;
+    bg.horizonMu = -std::sqrt(eyeH * (2.0f * env.groundRadiusM + eyeH)) / rh;
+    bg.extinctionPerM = env.visibilityM > 0.0f ? 3.912f / env.visibilityM : 0.0f;
+    const float halfPixel = 0.5f * bg.pixelAngleRad;
+    bg.cosSunOuter = std::cos(kSunAngularRadiusRad + halfPixel);
+    bg.cosSunInner = std::cos(std::max(kSunAngularRadiusRad - halfPixel, 0.0f));
+}
+
+namespace {
+
+// The ground's colour at (gx, gy) metres for a footprint of 2^log2Footprint metres.
+glm::vec3 groundColour(const Environment& env, float gx, float gy, float log2Footprint) {
+    const GroundTextures& tex = groundTextures();
+    float fields[3], detail[1];
+    tex.fields.sampleLog2(gx, gy, log2Footprint, fields);
+    tex.detail.sampleLog2(gx, gy, log2Footprint, detail);
+    return env.groundLitColour * glm::vec3(fields[0], fields[1], fields[2]) * detail[0];
+}
+
+// What a point of the background is, at pixel position (x, y) (pixel centres at integers).
+// Ground: the values that the fast path interpolates across a block.
+// The haze's colour for a view direction below the horizon: the sky at the horizon in the
+// same azimuth, whose angle to the sun has cosine (cg - mu us) / sqrt(1 - mu^2) (the
+// direction with its vertical part removed, normalized), us = up . sun.
+inline glm::vec3 horizonColour(const BackgroundFrame& bg, float mu, float cg) {
+    const float us = glm::dot(bg.env.up, bg.env.towardSun);
+    const float h2 = 1.0f - mu * mu;
+    const float cgh = h2 > 1e-12f ? (cg - mu * us) / std::sqrt(h2) : 0.0f;
+    return bg.sky.colour(0.0f, cgh);
+}
+
+struct Point {
+    bool ground = false;
+    bool nearSun = false;     // within the sun's disc and a block's diagonal of it
+    glm::vec3 sky{0.0f};      // sky: its colour (without the disc)
+    float invW = 0.0f;        // ground: 1 / w (the view depth)
+    float gxw = 0.0f, gyw = 0.0f;  // ground texture position times 1 / w
+    float log2Footprint = 0.0f;
+    float keep = 1.0f;            // the haze's transmittance
+    glm::vec3 horizon{0.0f};      // the haze's colour
+};
+
+Point evaluate(const BackgroundFrame& bg, float x, float y, float nearSunCos) {
+    const Environment& env = bg.env;
+    Point p;
+    const glm::vec3 d = glm::normalize(bg.rayOrigin + x * bg.rayDx + y * bg.rayDy);
+    const float mu = glm::dot(d, env.up);
+    const float cg = glm::dot(d, env.towardSun);
+    p.nearSun = cg > nearSunCos;
+    if (!env.drawGround || mu >= bg.horizonMu) {
+        p.sky = bg.sky.colour(std::max(mu, 0.0f), cg);
+        return p;
+    }
+    p.ground = true;
+    const float eyeH = std::max(env.eyeHeightM, 0.01f);
+    const float rg = env.groundRadiusM, rh = rg + eyeH;
+    // Ray against the ground sphere, in the form without cancellation (both terms of the
+    // denominator are positive below the horizon).
+    const float disc = std::max(rh * rh * (mu * mu - bg.horizonMu * bg.horizonMu), 0.0f);
+    const float t = eyeH * (2.0f * rg + eyeH) / (-rh * mu + std::sqrt(disc));
+    const float cosIncidence = std::max(-(rh * mu + t) / rg, 1e-4f);
+    p.invW = 1.0f / (t * glm::dot(d, bg.viewForward));
+    p.gxw = (env.eyeTextureM.x + t * d.x) * p.invW;
+    p.gyw = (env.eyeTextureM.y + t * d.y) * p.invW;
+    p.log2Footprint = fastLog2(std::max(t * bg.pixelAngleRad / cosIncidence, 1e-30f));
+    if (bg.extinctionPerM > 0.0f) {
+        p.horizon = horizonColour(bg, mu, cg);
+        p.keep = fastExp(-bg.extinctionPerM * t);
+    }
+    return p;
+}
+
+glm::vec3 shadeGround(const BackgroundFrame& bg, float invW, float gxw, float gyw, float log2Footprint, float keep,
+                      const glm::vec3& horizon) {
+    const float w = 1.0f / invW;
+    const glm::vec3 c = groundColour(bg.env, gxw * w, gyw * w, log2Footprint);
+    return bg.extinctionPerM > 0.0f ? horizon + (c - horizon) * keep : c;
+}
+
+glm::vec3 shadeSky(const BackgroundFrame& bg, const Point& p, float x, float y) {
+    glm::vec3 c = p.sky;
+    if (bg.env.drawSunDisc && p.nearSun) {
+        const glm::vec3 d = glm::normalize(bg.rayOrigin + x * bg.rayDx + y * bg.rayDy);
+        const float cg = glm::dot(d, bg.env.towardSun);
+        if (cg > bg.cosSunOuter) {
+            const float cover = std::min((cg - bg.cosSunOuter) / (bg.cosSunInner - bg.cosSunOuter), 1.0f);
+            c += (bg.env.sunDiscColour - c) * cover;
+        }
+    }
+    return c;
+}
+
+}  // namespace
+
+// packRgba8(left + step * k) for k = 0..3, four pixels at once: the same float operations
+// in the same order, so the same bytes.
+static_assert(kBackgroundCellPx % 4 == 0, "packCellRow writes four pixels");
+inline void packCellRow(const glm::vec3& left, const glm::vec3& step, std::uint32_t* out) {
+#if defined(__SSE2__)
+    const __m128 k = _mm_setr_ps(0.0f, 1.0f, 2.0f, 3.0f);
+    const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f), scale = _mm_set1_ps(255.0f),
+                 half = _mm_set1_ps(0.5f);
+    auto channel = [&](float l, float st) {
+        __m128 v = _mm_add_ps(_mm_set1_ps(l), _mm_mul_ps(_mm_set1_ps(st), k));
+        v = _mm_min_ps(_mm_max_ps(v, zero), one);
+        return _mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(v, scale), half));
+    };
+    const __m128i r = channel(left.r, step.r), g = channel(left.g, step.g), b = channel(left.b, step.b);
+    const __m128i rgba = _mm_or_si128(_mm_or_si128(r, _mm_slli_epi32(g, 8)),
+                                      _mm_or_si128(_mm_slli_epi32(b, 16), _mm_set1_epi32(static_cast<int>(0xFF000000u))));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out), rgba);
+#else
+    for (int i = 0; i < 4; ++i) out[i] = packRgba8(left + step * static_cast<float>(i));
+#endif
+}
+
+// The depth of the ground at pixel (x, y), which must see the ground: as evaluate's.
+float groundDepth(const BackgroundFrame& bg, int x, int y) {
+    const Environment& env = bg.env;
+    const glm::vec3 d =
+        glm::normalize(bg.rayOrigin + static_cast<float>(x) * bg.rayDx + static_cast<float>(y) * bg.rayDy);
+    const float mu = glm::dot(d, env.up);
+    const float eyeH = std::max(env.eyeHeightM, 0.01f);
+    const float rg = env.groundRadiusM, rh = rg + eyeH;
+    const float disc = std::max(rh * rh * (mu * mu - bg.horizonMu * bg.horizonMu), 0.0f);
+    const float t = eyeH * (2.0f * rg + eyeH) / std::max(-rh * mu + std::sqrt(disc), 1e-30f);
+    return bg.nearM / (t * glm::dot(d, bg.viewForward));
+}
+
+glm::vec3 backgroundPixel(const BackgroundFrame& bg, int x, int y, float& depth) {
+    const float fx = static_cast<float>(x), fy = static_cast<float>(y);
+    const Point p = evaluate(bg, fx, fy, bg.cosSunOuter);
+    if (!p.ground) {
+        depth = 0.0f;
+        return shadeSky(bg, p, fx, fy);
+    }
+    depth = bg.nearM * p.invW;
+    return shadeGround(bg, p.invW, p.gxw, p.gyw, p.log2Footprint, p.keep, p.horizon);
+}
+
+void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y1, const BackgroundTarget& target) {
+    constexpr int G = kBackgroundCellPx;
+    constexpr int kMaxCorners = kTileSizePx / G + 1;
+    SKYLIT_DCHECK(x0 % G == 0 && y0 % G == 0 && x1 - x0 <= kTileSizePx && y1 - y0 <= kTileSizePx);
+    // A cell with a corner within the disc and a cell's diagonal of the sun may hold the
+    // disc: the pixel angle is largest at the image centre, so the bound holds everywhere.
+    const float nearSunCos = std::cos(kSunAngularRadiusRad + 1.5f * static_cast<float>(G) * bg.pixelAngleRad);
+    const float log2Spacing = std::log2(static_cast<float>(G));
+    const int nx = (x1 - x0 + G - 1) / G + 1, ny = (y1 - y0 + G - 1) / G + 1;
+    struct Corner {
+        glm::vec3 colour;
+        float invW;
+        bool ground, nearSun, nearHorizon;
+    };
+    // Near the horizon the ground's 1/w curves too fast (the sphere's, not a plane's) for
+    // interpolation across a cell: there the depth is computed per pixel.
+    const float horizonBand = kHorizonBandCells * static_cast<float>(G) * bg.pixelAngleRad;
+    Corner corner[kMaxCorners][kMaxCorners];
+    // The corners' geometry a row at a time, without branches, so that the compiler can
+    // take several corners per instruction; then each corner's texture or sky lookup.
+    const Environment& env = bg.env;
+    const float eyeH = std::max(env.eyeHeightM, 0.01f);
+    const float rg = env.groundRadiusM, rh = rg + eyeH, k = eyeH * (2.0f * rg + eyeH);
+    const float mu2h = bg.horizonMu * bg.horizonMu;
+    for (int j = 0; j < ny; ++j) {
+        float mu[kMaxCorners], cg[kMaxCorners], t[kMaxCorners], gx[kMaxCorners], gy[kMaxCorners],
+            invW[kMaxCorners], lfp[kMaxCorners];
+        const glm::vec3 rowRay = bg.rayOrigin + static_cast<float>(y0 + j * G) * bg.rayDy;
+        for (int i = 0; i < kMaxCorners; ++i) {
+            const glm::vec3 r = rowRay + static_cast<float>(x0 + i * G) * bg.rayDx;
+            const float inv = 1.0f / std::sqrt(r.x * r.x + r.y * r.y + r.z * r.z);
+            const float dx = r.x * inv, dy = r.y * inv, dz = r.z * inv;
+            mu[i] = dx * env.up.x + dy * env.up.y + dz * env.up.z;
+            cg[i] = dx * env.towardSun.x + dy * env.towardSun.y + dz * env.towardSun.z;
+            const float disc = std::max(rh * rh * (mu[i] * mu[i] - mu2h), 0.0f);
+            // Above the horizon the denominator may be 0 or negative; those corners are sky
+            // and their t is not used.
+            const float den = std::max(-rh * mu[i] + std::sqrt(disc), 1e-30f);
+            t[i] = k / den;
+            const float cosIncidence = std::max(-(rh * mu[i] + t[i]) / rg, 1e-4f);
+            invW[i] = 1.0f / std::max(t[i] * (dx * bg.viewForward.x + dy * bg.viewForward.y + dz * bg.viewForward.z),
+                                      1e-30f);
+            gx[i] = env.eyeTextureM.x + t[i] * dx;
+            gy[i] = env.eyeTextureM.y + t[i] * dy;
+            lfp[i] = std::max(t[i] * bg.pixelAngleRad / cosIncidence, 1e-30f);
+        }
+        for (int i = 0; i < nx; ++i) {
+            Corner& c = corner[j][i];
+            c.ground = env.drawGround && mu[i] < bg.horizonMu;
+            c.nearSun = cg[i] > nearSunCos;
+            c.nearHorizon = mu[i] > bg.horizonMu - horizonBand;
+            if (!c.ground) {
+                c.invW = 0.0f;
+                c.colour = bg.sky.colour(std::max(mu[i], 0.0f), cg[i]);
+                continue;
+            }
+            c.invW = invW[i];
+            const glm::vec3 ground = groundColour(env, gx[i], gy[i], fastLog2(lfp[i]) + log2Spacing);
+            if (bg.extinctionPerM > 0.0f) {
+                const glm::vec3 horizon = horizonColour(bg, mu[i], cg[i]);
+                c.colour = horizon + (ground - horizon) * fastExp(-bg.extinctionPerM * t[i]);
+            } else {
+                c.colour = ground;
+            }
+        }
+    }
+    constexpr float kInv = 1.0f / static_cast<float>(G);
+    for (int j = 0; j + 1 < ny; ++j)
+        for (int i = 0; i + 1 < nx; ++i) {
+            const Corner& a = corner[j][i];
+            const Corner& b = corner[j][i + 1];
+            const Corner& c = corner[j + 1][i];
+            const Corner& d = corner[j + 1][i + 1];
+            const int cx0 = x0 + i * G, cy0 = y0 + j * G;
+            const int cx1 = std::min(cx0 + G, x1), cy1 = std::min(cy0 + G, y1);
+            const bool same = a.ground == b.ground && a.ground == c.ground && a.ground == d.ground;
+            const bool sun = bg.env.drawSunDisc && (a.nearSun || b.nearSun || c.nearSun || d.nearSun);
+            if (!same || sun) {
+                for (int y = cy0; y < cy1; ++y) {
+                    std::uint32_t* row = target.colour + static_cast<std::size_t>(y) * static_cast<std::size_t>(target.width);
+                    float* depthRow = target.depthRow(y);
+                    for (int x = cx0; x < cx1; ++x) row[x] = packRgba8(backgroundPixel(bg, x, y, depthRow[x]));
+                }
+                continue;
+            }
+            const bool exactDepth = a.ground && (a.nearHorizon || b.nearHorizon || c.nearHorizon || d.nearHorizon);
+            for (int y = cy0; y < cy1; ++y) {
+                const float v = static_cast<float>(y - cy0) * kInv;
+                const glm::vec3 left = a.colour + (c.colour - a.colour) * v;
+                const glm::vec3 right = b.colour + (d.colour - b.colour) * v;
+                const glm::vec3 step = (right - left) * kInv;
+                const float wl = a.invW + (c.invW - a.invW) * v, wr = b.invW + (d.invW - b.invW) * v;
+                const float wstep = (wr - wl) * kInv;
+                std::uint32_t* row = target.colour + static_cast<std::size_t>(y) * static_cast<std::size_t>(target.width);
+                float* depthRow = target.depthRow(y);
+                if (exactDepth) {
+                    for (int x = cx0; x < cx1; ++x) {
+                        row[x] = packRgba8(left + step * static_cast<float>(x - cx0));
+                        depthRow[x] = groundDepth(bg, x, y);
+                    }
+                    continue;
+                }
+                if (cx1 - cx0 == G) {
+                    for (int k = 0; k < G; k += 4)
+                        packCellRow(left + step * static_cast<float>(k), step, row + cx0 + k);
+                    for (int k = 0; k < G; ++k) depthRow[cx0 + k] = bg.nearM * (wl + wstep * static_cast<float>(k));
+                    continue;
+                }
+                for (int x = cx0; x < cx1; ++x) {
+                    const auto u = static_cast<float>(x - cx0);
+                    row[x] = packRgba8(left + step * u);
+                    depthRow[x] = bg.nearM * (wl + wstep * u);
+                }
+            }
+        }
+}
+
+void hazeObjects(const BackgroundFrame& bg, int x0, int x1, int y0, int y1, const BackgroundTarget& target,
+                 const float* backgroundDepth) {
+    if (!(bg.extinctionPerM > 0.0f)) return;
+    for (int y = y0; y < y1; ++y) {
+        std::uint32_t* row = target.colour + static_cast<std::size_t>(y) * static_cast<std::size_t>(target.width);
+        const float* depthRow = target.depthRow(y);
+        const float* before = backgroundDepth + static_cast<std::size_t>(y - y0) * kTileSizePx - x0;
+        const glm::vec3 rowRay = bg.rayOrigin + static_cast<float>(y) * bg.rayDy;
+        for (int x = x0; x < x1; ++x) {
+            const float depth = depthRow[x];
+            if (depth == before[x] || !(depth > 0.0f)) continue;
+            const glm::vec3 d = glm::normalize(rowRay + static_cast<float>(x) * bg.rayDx);
+            const float distance = bg.nearM / (depth * glm::dot(d, bg.viewForward));
+            const float keep = fastExp(-bg.extinctionPerM * distance);
+            const glm::vec3 horizon = horizonColour(bg, glm::dot(d, bg.env.up), glm::dot(d, bg.env.towardSun));
+            const std::uint32_t c = row[x];
+            const glm::vec3 rgb(static_cast<float>(c & 0xFFu), static_cast<float>((c >> 8) & 0xFFu),
+                                static_cast<float>((c >> 16) & 0xFFu));
+            row[x] = packRgba8(horizon + (rgb * (1.0f / 255.0f) - horizon) * keep);
+        }
+    }
+}
+
+glm::dvec3 backgroundReference(const BackgroundFrame& bg, const SkyModel& model, double x, double y, double* depth) {
+    const Environment& env = bg.env;
+    const glm::dvec3 up = glm::normalize(glm::dvec3(env.up)), sun = glm::normalize(glm::dvec3(env.towardSun));
+    const glm::dvec3 d =
+        glm::normalize(glm::dvec3(bg.rayOrigin) + x * glm::dvec3(bg.rayDx) + y * glm::dvec3(bg.rayDy));
+    const double mu = glm::dot(d, up), cg = glm::dot(d, sun);
+    const double eyeH = std::max(static_cast<double>(env.eyeHeightM), 0.01);
+    const double rg = env.groundRadiusM, rh = rg + eyeH;
+    const double horizonMu = -std::sqrt(eyeH * (2.0 * rg + eyeH)) / rh;
+    if (depth) *depth = 0.0;
+    if (!env.drawGround || mu >= horizonMu) {
+        glm::dvec3 c = model.displayRgb(std::max(mu, 0.0), cg);
+        const double gamma = std::acos(std::clamp(cg, -1.0, 1.0));
+        if (env.drawSunDisc && gamma < kSunAngularRadiusRad) c = glm::dvec3(env.sunDiscColour);
+        return c;
+    }
+    // |e + t d - c|^2 = rg^2 with e - c = rh up: the nearer root.
+    const double b = rh * mu;
+    const double t = -b - std::sqrt(b * b - eyeH * (2.0 * rg + eyeH));
+    const glm::dvec3 n = glm::normalize(rh * up + t * d);
+    const double footprint = t * bg.pixelAngleRad / std::max(-glm::dot(d, n), 1e-4);
+    const double gx = env.eyeTextureM.x + t * d.x, gy = env.eyeTextureM.y + t * d.y;
+    float fields[3], detail[1];
+    const GroundTextures& tex = groundTextures();
+    const auto fp = static_cast<float>(std::log2(footprint));
+    tex.fields.sampleLog2(static_cast<float>(gx), static_cast<float>(gy), fp, fields);
+    tex.detail.sampleLog2(static_cast<float>(gx), static_cast<float>(gy), fp, detail);
+    glm::dvec3 c = glm::dvec3(env.groundLitColour) * glm::dvec3(fields[0], fields[1], fields[2]) * double(detail[0]);
+    if (env.visibilityM > 0.0f) {
+        glm::dvec3 h = d - up * mu;
+        h = glm::normalize(h);
+        const glm::dvec3 horizon = model.displayRgb(0.0, glm::dot(h, sun));
+        c = horizon + (c - horizon) * std::exp(-3.912 / env.visibilityM * t);
+    }
+    if (depth) *depth = bg.nearM / (t * glm::dot(d, glm::dvec3(bg.viewForward)));
+    return c;
+}
+
+}  // namespace skylit::render::detail

@@ -1,0 +1,310 @@
+// The sky, the ground sphere and the haze (render/sky.h, render/environment.h,
+// render/src/background.h): the table against Preetham's model evaluated in double, the
+// fast tile fill against the per-pixel path and a double-precision reference, the ground's
+// depth and horizon against closed forms, the haze on an object against Koschmieder's law,
+// and the frame's bits against the thread count.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#include "background.h"
+#include "render/limits.h"
+#include "render/renderer.h"
+#include "render/shading.h"
+#include "render/sky.h"
+#include "render_test_util.h"
+#include "scene/mesh.h"
+
+namespace skylit::test {
+namespace {
+
+using render::SkyModel;
+using render::SkyTable;
+using render::detail::BackgroundFrame;
+using render::detail::BackgroundTarget;
+
+constexpr double kPi = 3.14159265358979323846;
+
+glm::vec3 towardSunAt(double elevationDeg, double azimuthDeg) {
+    const double e = elevationDeg * kPi / 180.0, a = azimuthDeg * kPi / 180.0;
+    return glm::vec3(glm::dvec3(std::cos(e) * std::sin(a), std::cos(e) * std::cos(a), std::sin(e)));
+}
+
+// A frame looking north (render +Y), pitched by pitchDeg, from heightM.
+render::FrameDesc frameLookingNorth(double pitchDeg, double heightM, double sunElevationDeg, double sunAzimuthDeg,
+                                    float visibilityM = 40000.0f) {
+    render::FrameDesc f;
+    const double p = pitchDeg * kPi / 180.0;
+    f.camera.viewFromRender = viewLookingAlong(glm::vec3(glm::dvec3(0.0, std::cos(p), std::sin(p))), {0, 0, 1});
+    f.camera.verticalFovRad = static_cast<float>(50.0 * kPi / 180.0);
+    f.camera.nearM = 0.5f;
+    render::Environment& e = f.environment;
+    e.enabled = true;
+    e.up = {0, 0, 1};
+    e.towardSun = towardSunAt(sunElevationDeg, sunAzimuthDeg);
+    e.eyeHeightM = static_cast<float>(heightM);
+    e.visibilityM = visibilityM;
+    e.groundLitColour = {0.3f, 0.36f, 0.24f};
+    e.eyeTextureM = {1234.5f, 6789.25f};
+    return f;
+}
+
+struct Image {
+    int w, h;
+    std::vector<std::uint32_t> colour;
+    std::vector<float> depth;
+};
+
+Image fillFast(const BackgroundFrame& bg, int w, int h) {
+    Image im{w, h, std::vector<std::uint32_t>(static_cast<std::size_t>(w) * h), std::vector<float>(static_cast<std::size_t>(w) * h)};
+    const BackgroundTarget t{im.colour.data(), w, im.depth.data(), w, 0, 0};
+    for (int y0 = 0; y0 < h; y0 += render::kTileSizePx)
+        for (int x0 = 0; x0 < w; x0 += render::kTileSizePx)
+            render::detail::fillBackgroundTile(bg, x0, std::min(x0 + render::kTileSizePx, w), y0,
+                                               std::min(y0 + render::kTileSizePx, h), t);
+    return im;
+}
+
+TEST(Sky, TableMatchesTheModel) {
+    // Over elevations of the sun from -8 to 85 degrees and a grid of view directions, the
+    // bilinear table against the model in double: at most 2/255 per channel.
+    for (double sunElevation : {-8.0, -2.0, 0.0, 3.0, 10.0, 30.0, 60.0, 85.0}) {
+        const SkyModel model(std::sin(sunElevation * kPi / 180.0), 3.0);
+        const SkyTable table(model);
+        double worst = 0.0;
+        glm::dvec2 worstAt{0.0};
+        for (int i = 0; i <= 90; ++i)
+            for (int j = 0; j <= 180; j += 3) {
+                const double ct = i / 90.0, cg = std::cos(j * kPi / 180.0);
+                // Only directions that can lie at that angle from the sun.
+                const double thetaSun = (90.0 - sunElevation) * kPi / 180.0;
+                if (j * kPi / 180.0 < std::fabs(std::acos(ct) - thetaSun)) continue;
+                const glm::dvec3 want = model.displayRgb(ct, cg);
+                const glm::vec3 got = table.colour(static_cast<float>(ct), static_cast<float>(cg));
+                for (int k = 0; k < 3; ++k) {
+                    const double e = std::fabs(want[k] - got[k]) * 255.0;
+                    if (e > worst) worst = e, worstAt = glm::dvec2(ct, j);
+                }
+            }
+        EXPECT_LE(worst, 2.0) << "sun elevation " << sunElevation << " deg: worst " << worst << "/255 at cos(theta) " << worstAt.x
+                              << ", gamma " << worstAt.y << " deg";
+    }
+}
+
+TEST(Sky, DaylightHasAGradientAndBrightensTowardTheSun) {
+    const SkyModel noon(std::sin(60.0 * kPi / 180.0), 3.0);
+    const glm::dvec3 zenith = noon.displayRgb(1.0, std::cos(30.0 * kPi / 180.0));
+    EXPECT_GT(zenith.b, zenith.r + 0.1) << "a clear zenith is blue";
+    // At 20 degrees of elevation: 10 degrees from the sun against 120 degrees from it.
+    const double ct = std::sin(20.0 * kPi / 180.0);
+    const glm::dvec3 nearSun = noon.displayRgb(ct, std::cos(10.0 * kPi / 180.0));
+    const glm::dvec3 away = noon.displayRgb(ct, std::cos(120.0 * kPi / 180.0));
+    EXPECT_GT(nearSun.r + nearSun.g + nearSun.b, away.r + away.g + away.b + 0.3);
+    // Toward the horizon the sky whitens: less blue than red-and-green at the same azimuth.
+    const double cgZenith = std::cos(30.0 * kPi / 180.0);  // the zenith's angle to the sun
+    const glm::dvec3 horizon = noon.displayRgb(0.02, std::cos(95.0 * kPi / 180.0));
+    EXPECT_LT(horizon.b - horizon.r, zenith.b - zenith.r - 0.05) << cgZenith;
+}
+
+TEST(Sky, TwilightDarkensToTheNightFloor) {
+    double last = 1e9;
+    for (double e : {5.0, 0.0, -3.0, -6.0, -12.0, -18.0}) {
+        const SkyModel m(std::sin(e * kPi / 180.0), 3.0);
+        const glm::dvec3 c = m.displayRgb(0.5, 0.5);
+        const double sum = c.r + c.g + c.b;
+        EXPECT_LT(sum, last) << "elevation " << e;
+        last = sum;
+    }
+    const SkyModel night(std::sin(-18.0 * kPi / 180.0), 3.0);
+    const glm::dvec3 c = night.displayRgb(1.0, 0.0);
+    for (int k = 0; k < 3; ++k)
+        EXPECT_NEAR(c[k], std::pow(SkyModel::kNightFloor[k], 1.0 / 2.2), 2.0 / 255.0) << "channel " << k;
+}
+
+TEST(Background, FastFillMatchesThePerPixelPath) {
+    // The cell interpolation against the per-pixel path. The sky is smooth; the ground's
+    // cells are textured at the cell's spacing, so they are softer than per-pixel: the
+    // bound is on the mean and on the 99th percentile, 0-255 units, and depth to 1e-3.
+    struct Case {
+        double pitch, height, sunE, sunA;
+    };
+    for (const Case c : {Case{5, 500, 40, 20}, Case{-20, 3000, 8, 0}, Case{10, 12000, -4, 30}, Case{-60, 150, 60, 180}}) {
+        const int w = 320, h = 200;
+        BackgroundFrame bg;
+        render::detail::prepareBackground(frameLookingNorth(c.pitch, c.height, c.sunE, c.sunA), w, h, bg);
+        const Image fast = fillFast(bg, w, h);
+        std::vector<int> diffs;
+        double sum = 0.0;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                float depth = 0.0f;
+                const std::uint32_t want = render::packRgba8(render::detail::backgroundPixel(bg, x, y, depth));
+                const std::size_t i = static_cast<std::size_t>(y) * w + x;
+                int d = 0;
+                for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(channel(want, k) - channel(fast.colour[i], k)));
+                diffs.push_back(d);
+                sum += d;
+                if (depth > 0.0f) {
+                    EXPECT_NEAR(fast.depth[i], depth, 1e-4 * depth) << "pixel " << x << "," << y;
+                } else {
+                    EXPECT_EQ(fast.depth[i], 0.0f) << "pixel " << x << "," << y;
+                }
+            }
+        std::sort(diffs.begin(), diffs.end());
+        const int p99 = diffs[diffs.size() * 99 / 100];
+        std::printf("pitch %g height %g: mean %.2f p99 %d max %d (0-255)\n", c.pitch, c.height,
+                    sum / static_cast<double>(diffs.size()), p99, diffs.back());
+        // Measured (2026-12-17): mean 0.02-2.66, 99th percentile 1-14.
+        EXPECT_LE(sum / static_cast<double>(diffs.size()), 3.0) << "pitch " << c.pitch << " height " << c.height;
+        EXPECT_LE(p99, 16) << "pitch " << c.pitch << " height " << c.height;
+    }
+}
+
+TEST(Background, PerPixelPathMatchesTheDoubleReference) {
+    // The float path (table, fast exp and log2) against double precision and the model.
+    for (double height : {2.0, 300.0, 12000.0}) {
+        const int w = 160, h = 100;
+        BackgroundFrame bg;
+        render::detail::prepareBackground(frameLookingNorth(-3, height, 20, 10), w, h, bg);
+        const SkyModel model(std::sin(static_cast<double>(render::detail::kSkyElevationStepDeg) *
+                                      static_cast<double>(bg.skyKey) * kPi / 180.0),
+                             3.0);
+        int worst = 0, worstX = -1, worstY = -1;
+        int horizonPixels = 0;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                float depth = 0.0f;
+                const std::uint32_t got = render::packRgba8(render::detail::backgroundPixel(bg, x, y, depth));
+                double refDepth = 0.0;
+                const glm::dvec3 ref = render::detail::backgroundReference(bg, model, x, y, &refDepth);
+                // The disc's edge is anti-aliased in the float path and hard in the reference.
+                const glm::dvec3 dir = glm::normalize(glm::dvec3(bg.rayOrigin) + double(x) * glm::dvec3(bg.rayDx) +
+                                                      double(y) * glm::dvec3(bg.rayDy));
+                const double gamma = std::acos(std::clamp(glm::dot(dir, glm::dvec3(bg.env.towardSun)), -1.0, 1.0));
+                if (std::fabs(gamma - double(render::kSunAngularRadiusRad)) < double(bg.pixelAngleRad)) continue;
+                if ((depth > 0.0f) != (refDepth > 0.0)) {
+                    ++horizonPixels;  // the float and double horizon may differ by a pixel
+                    continue;
+                }
+                const std::uint32_t want = render::packRgba8(glm::vec3(ref));
+                int e = 0;
+                for (int k = 0; k < 3; ++k) e = std::max(e, std::abs(channel(want, k) - channel(got, k)));
+                if (e > worst) worst = e, worstX = x, worstY = y;
+                if (refDepth > 0.0) EXPECT_NEAR(depth, refDepth, 1e-4 * refDepth) << x << "," << y;
+            }
+        EXPECT_LE(worst, 3) << "height " << height << " at " << worstX << "," << worstY;
+        EXPECT_LE(horizonPixels, w) << "height " << height;  // at most one row's worth
+    }
+}
+
+TEST(Background, GroundDepthStraightDownIsTheHeight) {
+    // Looking straight down from h, the centre pixel's ground lies h away: depth = near / h.
+    for (double h : {1.0, 100.0, 5000.0, 12000.0}) {
+        render::FrameDesc f = frameLookingNorth(-90, h, 30, 0);
+        BackgroundFrame bg;
+        render::detail::prepareBackground(f, 64, 64, bg);
+        float depth = 0.0f;
+        // Pixel centres at 31 and 32 straddle the image centre; the ground there is within
+        // h * (1 - cos(half a pixel)) of h.
+        render::detail::backgroundPixel(bg, 32, 32, depth);
+        const double distance = static_cast<double>(f.camera.nearM) / depth;
+        EXPECT_NEAR(distance, h, 2e-4 * h) << "height " << h;
+    }
+}
+
+TEST(Background, HorizonDipsWithHeight) {
+    // The sky/ground boundary in the image's centre column lies at the dip acos(R / (R + h))
+    // below the view's horizontal, within a pixel.
+    const int w = 64, h = 720;
+    for (double height : {10.0, 1000.0, 12000.0}) {
+        render::FrameDesc f = frameLookingNorth(0, height, 30, 90);
+        BackgroundFrame bg;
+        render::detail::prepareBackground(f, w, h, bg);
+        int firstGround = -1;
+        for (int y = 0; y < h && firstGround < 0; ++y) {
+            float depth = 0.0f;
+            render::detail::backgroundPixel(bg, w / 2, y, depth);
+            if (depth > 0.0f) firstGround = y;
+        }
+        const double r = bg.env.groundRadiusM;
+        const double dip = std::acos(r / (r + height));
+        const double fy = 1.0 / std::tan(0.5 * static_cast<double>(f.camera.verticalFovRad));
+        const double expectedRow = (1.0 + std::tan(dip) * fy) * 0.5 * h - 0.5;
+        EXPECT_NEAR(firstGround, expectedRow, 1.0) << "height " << height << " dip " << dip * 180 / kPi << " deg";
+    }
+}
+
+TEST(Background, HazeFadesAnObjectByKoschmiedersLaw) {
+    // A white flat-shaded square facing the camera at distance D: its pixels are the
+    // horizon's colour plus (white - horizon) * exp(-3.912 D / V), within 1/255 plus the
+    // 8-bit rounding of the shaded colour.
+    scene::TriangleMesh quad;
+    quad.positions = {{-50, -50, 0}, {50, -50, 0}, {50, 50, 0}, {-50, 50, 0}};
+    quad.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+    quad.indices = {0, 1, 2, 0, 2, 3};
+    for (double distance : {500.0, 5000.0, 20000.0}) {
+        render::FrameDesc f = frameLookingNorth(0, 2000, 50, 90, 10000.0f);
+        render::DrawItem item;
+        item.mesh = &quad;
+        // Facing the camera (its +Z toward -Y, the camera's back), straight ahead.
+        item.renderFromObject = glm::mat4(glm::vec4(1, 0, 0, 0), glm::vec4(0, 0, 1, 0), glm::vec4(0, -1, 0, 0),
+                                          glm::vec4(0, static_cast<float>(distance), 0, 1));
+        item.material.colour = {1, 1, 1};
+        item.material.ambient = 1.0f;
+        item.material.diffuse = 0.0f;
+        item.material.specular = 0.0f;
+        item.mode = render::ShadingMode::Flat;
+        f.items.push_back(item);
+        f.ambient = 1.0f;
+        render::RenderOptions opt;
+        opt.threads = 1;
+        render::Renderer r(opt);
+        render::RenderTarget target;
+        r.render(f, 64, 64, target);
+        BackgroundFrame bg;
+        render::detail::prepareBackground(f, 64, 64, bg);
+        const glm::vec3 d = glm::normalize(bg.rayOrigin + 32.0f * bg.rayDx + 32.0f * bg.rayDy);
+        const glm::vec3 horizon = bg.sky.colour(0.0f, glm::dot(d, bg.env.towardSun) /
+                                                          std::sqrt(1.0f - glm::dot(d, bg.env.up) * glm::dot(d, bg.env.up)));
+        // The pixel's own distance: the square is a plane at y = D, so along d it is D / d.y.
+        const double keep = std::exp(-3.912 / 10000.0 * distance / static_cast<double>(d.y));
+        const std::uint32_t got = target.colour[32 * 64 + 32];
+        for (int k = 0; k < 3; ++k) {
+            const double want = (horizon[k] + (1.0 - horizon[k]) * keep) * 255.0;
+            EXPECT_NEAR(channel(got, k), want, 1.5) << "distance " << distance << " channel " << k;
+        }
+    }
+}
+
+TEST(Background, FramesDoNotDependOnTheThreadCount) {
+    const scene::TriangleMesh sphere = scene::makeUvSphere(16, 24);
+    auto render = [&](int threads) {
+        render::FrameDesc f = frameLookingNorth(-5, 800, 25, 15, 20000.0f);
+        for (int i = 0; i < 6; ++i) {
+            render::DrawItem item;
+            item.mesh = &sphere;
+            item.renderFromObject = glm::mat4(30.0f);
+            item.renderFromObject[3] = glm::vec4(-200.0f + 80.0f * i, 400.0f + 300.0f * i, -60.0f, 1.0f);
+            item.mode = render::kAllModes[i % 5];
+            f.items.push_back(item);
+        }
+        f.lights.push_back({f.environment.towardSun, {1, 1, 1}, 1.0f});
+        render::RenderOptions opt;
+        opt.threads = threads;
+        opt.keepDepth = true;
+        render::Renderer r(opt);
+        render::RenderTarget t;
+        r.render(f, 333, 211, t);
+        return t;
+    };
+    const render::RenderTarget one = render(1), three = render(3);
+    EXPECT_EQ(one.colour, three.colour);
+    EXPECT_EQ(one.depth, three.depth);
+}
+
+}  // namespace
+}  // namespace skylit::test
