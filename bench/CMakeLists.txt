@@ -6,3 +6,6 @@ foreach(src ${_bench_srcs})
   target_link_libraries(${name} PRIVATE skylit::app benchmark::benchmark)
   skylit_target_defaults(${name})
 endforeach()
+# The stage benchmarks run render's internal stages alone: they see render/src, the
+# public API is unchanged.
+target_include_directories(bench_stages PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../render/src)

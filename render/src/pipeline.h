@@ -1,4 +1,6 @@
-// Plain data handed between the renderer's stages (see renderer.h for the stages).
+// Plain data handed between the renderer's stages (see renderer.h for the stages): the
+// frame's constants, the per-object frames that setup makes, and the geometry blocks that
+// the tiles read. Each stage takes these as arguments; none keeps a pointer to another's.
 // Layouts on the hot path are pinned with static_assert so that a change that grows them
 // shows up here rather than as a silent slowdown.
 #pragma once
@@ -16,6 +18,16 @@
 #include "render/types.h"
 
 namespace skylit::render::detail {
+
+// What every stage reads of the frame, fixed for its length (setup.h: frameConstants).
+struct FrameConstants {
+    int width = 0, height = 0;   // the target, pixels
+    int tilesX = 0, tilesY = 0;  // kTileSizePx tiles covering it (the last ones partial)
+    float nearM = 0.1f;          // the near plane, metres in front of the eye
+    // The guard band [-kGuardBandPx, kGuardBandPx] px in NDC x and y (clip x / w, y / w).
+    float gxLo = 0, gxHi = 0, gyLo = 0, gyHi = 0;
+    std::uint32_t clearColour = 0;  // RGBA8 (shading.h: packRgba8)
+};
 
 // Attributes per vertex: flat and gouraud rgb (3); phong normal + position (6); lighttex per light
 // (x, y) in texture units (2 each); lighttex-split rgb diffuse + (x, y) per light.
@@ -87,6 +99,20 @@ struct BinnedTri {
     std::uint32_t object;
 };
 static_assert(sizeof(BinnedTri) == 16, "BinnedTri layout");
+
+// One geometry block's output: its binned triangles per tile, and the vertices they use
+// (transformed, with attributes), each stored once per block. Vertices made by clipping
+// are stored here too. Only what is binned is kept: on scenes of many small objects most
+// triangles are back-facing or cover no pixel centre, so the frame's memory traffic is
+// the binned set, not every transformed vertex. Cache-line aligned: two workers fill
+// neighbouring blocks at once, and the counters and vector ends they bump per triangle
+// would otherwise share a line (measured: 1.8x slower geometry on 2 threads).
+struct alignas(64) Block {
+    std::vector<std::vector<BinnedTri>> bins;  // per tile, tile index ty * tilesX + tx
+    std::vector<PostVertex> verts;
+    std::vector<float> attrs;  // kMaxAttrs per vertex of verts
+    std::uint64_t binned = 0, clippedTris = 0, backfacing = 0, shaded = 0;
+};
 
 }  // namespace skylit::render::detail
 

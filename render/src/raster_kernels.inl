@@ -16,6 +16,7 @@
 
 #include <immintrin.h>
 
+#include "fill_rule.h"
 #include "render/shading.h"
 
 namespace skylit::render::detail::SKYLIT_RASTER_NS {
@@ -280,9 +281,6 @@ struct ShadeLightTexSplit {
     }
 };
 
-inline std::int64_t ceilDiv(std::int64_t a, std::int64_t b) { return a >= 0 ? (a + b - 1) / b : -((-a) / b); }
-inline std::int64_t floorDiv(std::int64_t a, std::int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
-
 // The shared geometry path: setup, span walk, depth test, attribute evaluation. kAttrs is
 // the mode's attribute count (for light-texture modes, with one light; more lights use
 // kAttrs = kMaxAttrs and the functor reads only what it needs).
@@ -311,17 +309,13 @@ std::uint64_t rasterWith(const PostVertex* const vin[3], const float* const ain[
         const std::int64_t dx = X[k1] - X[k], dy = Y[k1] - Y[k];
         A[k] = -dy;
         B[k] = dx;
-        C[k] = dy * X[k] - dx * Y[k];
-        // Top-left rule in y-down screen space: a left edge goes up (dy < 0), a top edge is
-        // horizontal going right. Other edges exclude centres exactly on them.
-        const bool topLeft = dy < 0 || (dy == 0 && dx > 0);
-        if (!topLeft) C[k] -= 1;
+        C[k] = edgeConstant(X[k], Y[k], dx, dy);  // with the top-left rule (fill_rule.h)
     }
 
-    const int minX = std::max<int>(rect.x0, static_cast<int>(ceilDiv(std::min({X[0], X[1], X[2]}) - half, one)));
-    const int maxX = std::min<int>(rect.x1 - 1, static_cast<int>(floorDiv(std::max({X[0], X[1], X[2]}) - half, one)));
-    const int minY = std::max<int>(rect.y0, static_cast<int>(ceilDiv(std::min({Y[0], Y[1], Y[2]}) - half, one)));
-    const int maxY = std::min<int>(rect.y1 - 1, static_cast<int>(floorDiv(std::max({Y[0], Y[1], Y[2]}) - half, one)));
+    const int minX = std::max<int>(rect.x0, static_cast<int>(firstCentreAtOrAfter(std::min({X[0], X[1], X[2]}))));
+    const int maxX = std::min<int>(rect.x1 - 1, static_cast<int>(lastCentreAtOrBefore(std::max({X[0], X[1], X[2]}))));
+    const int minY = std::max<int>(rect.y0, static_cast<int>(firstCentreAtOrAfter(std::min({Y[0], Y[1], Y[2]}))));
+    const int maxY = std::min<int>(rect.y1 - 1, static_cast<int>(lastCentreAtOrBefore(std::max({Y[0], Y[1], Y[2]}))));
     if (minX > maxX || minY > maxY) return 0;
 
     // Attribute planes in pixel units, from the snapped positions.

@@ -1,0 +1,148 @@
+// Google Benchmark cases for the renderer's stages one at a time, on one thread: setup
+// (render/src/setup.h), geometry over every block (geometry.h) and tiles over every tile
+// (tiles.h), with the whole frame beside them for scale. The scene is docs/bench-scenes.md's
+// grid of the 1600-triangle sphere at 640x480, with the options of `skylit run` and
+// `profile` (keepDepth off). Each stage is fed the previous stage's output of the same
+// frame, made once before timing; the stage headers are internal to render, reached
+// through this target's private include path (bench/CMakeLists.txt).
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "app/bench_scene.h"
+#include "geometry.h"
+#include "render/renderer.h"
+#include "schedule.h"
+#include "scene/mesh.h"
+#include "setup.h"
+#include "tiles.h"
+
+using namespace skylit;
+using namespace skylit::render::detail;
+
+namespace {
+
+constexpr int kWidth = 640, kHeight = 480;
+
+// One frame of a grid scene carried through every stage once, so that each can be run
+// again alone on its real inputs.
+struct StageFrame {
+    scene::TriangleMesh mesh;
+    app::BenchScene bench;
+    render::FrameDesc desc;
+    render::RenderOptions options;
+    render::LightTextureBank bank;
+    FrameConstants fc;
+    ObjectSetup setup;
+    std::vector<ObjectFrame> objects;
+    BlockPartition partition;
+    std::vector<Block> blocks;
+    GeometryScratch geometryScratch;
+    TileScratch tileScratch;
+    render::RenderTarget target;
+
+    StageFrame(int columns, int rows, render::ShadingMode mode)
+        : mesh(makeSphere()), bench(app::makeBenchScene(columns, rows, kWidth, kHeight)),
+          desc(app::makeBenchFrame(bench, mesh, 1, mode)), options(makeOptions()), bank(options.texture) {
+        fc = frameConstants(desc, kWidth, kHeight);
+        target.resize(kWidth, kHeight);
+        target.depth = {};
+        runSetup();
+        std::uint64_t tris = 0;
+        for (const ObjectFrame& o : objects) tris += o.culled ? 0 : o.mesh->triangleCount();
+        partition = partitionBlocks(tris);
+        prepareBlocks(partition, static_cast<std::size_t>(fc.tilesX) * fc.tilesY, blocks);
+        runGeometry();
+        runTiles();
+    }
+    static scene::TriangleMesh makeSphere() {
+        int stacks = 0, slices = 0;
+        app::sphereForTarget(1600, stacks, slices);
+        scene::TriangleMesh m = scene::makeUvSphere(stacks, slices);
+        scene::assignMeshId(m);  // cached as the scenes' meshes are
+        return m;
+    }
+    static render::RenderOptions makeOptions() {
+        render::RenderOptions o;
+        o.threads = 1;
+        o.keepDepth = false;
+        return o;
+    }
+    void runSetup() { setup.run(desc, fc, options, bank, objects); }
+    std::uint64_t runGeometry() {
+        std::uint64_t binned = 0;
+        for (std::size_t b = 0; b < partition.count; ++b) {
+            geometryBlock(fc, options.cullBackFaces, objects, partition.begin(b), partition.end(b), geometryScratch,
+                          blocks[b]);
+            binned += blocks[b].binned;
+        }
+        return binned;
+    }
+    std::uint64_t runTiles() {
+        std::uint64_t pixels = 0;
+        for (int t = 0; t < fc.tilesX * fc.tilesY; ++t)
+            pixels += rasterTile(fc, options, objects, blocks, t, target, tileScratch);
+        return pixels;
+    }
+};
+
+void label(benchmark::State& state, render::ShadingMode mode) {
+    state.SetLabel("grid-" + std::to_string(state.range(0)) + "x" + std::to_string(state.range(1)) + " " +
+                   std::string(render::toString(mode)));
+}
+
+render::ShadingMode modeArg(const benchmark::State& state) {
+    return static_cast<render::ShadingMode>(state.range(2));
+}
+
+}  // namespace
+
+// Args: grid columns, rows, shading mode (as render::ShadingMode).
+static void BM_StageSetup(benchmark::State& state) {
+    StageFrame f(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), modeArg(state));
+    for (auto _ : state) {
+        f.runSetup();
+        benchmark::DoNotOptimize(f.objects.data());
+    }
+    label(state, modeArg(state));
+}
+
+static void BM_StageGeometry(benchmark::State& state) {
+    StageFrame f(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), modeArg(state));
+    std::uint64_t binned = 0;
+    for (auto _ : state) binned = f.runGeometry();
+    state.counters["binned"] = static_cast<double>(binned);
+    label(state, modeArg(state));
+}
+
+static void BM_StageTiles(benchmark::State& state) {
+    StageFrame f(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), modeArg(state));
+    std::uint64_t pixels = 0;
+    for (auto _ : state) pixels = f.runTiles();
+    state.counters["pixels"] = static_cast<double>(pixels);
+    label(state, modeArg(state));
+}
+
+// The whole frame through the public API, same scene and options, for scale.
+static void BM_StageWholeFrame(benchmark::State& state) {
+    StageFrame f(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), modeArg(state));
+    render::Renderer r(f.options);
+    render::RenderTarget t;
+    for (auto _ : state) {
+        r.render(f.desc, kWidth, kHeight, t);
+        benchmark::DoNotOptimize(t.colour.data());
+    }
+    label(state, modeArg(state));
+}
+
+// grid-10x10 in lighttex and phong, grid-40x25 in lighttex.
+static void stageArgs(benchmark::internal::Benchmark* b) {
+    const auto lighttex = static_cast<std::int64_t>(render::ShadingMode::LightTex);
+    const auto phong = static_cast<std::int64_t>(render::ShadingMode::Phong);
+    b->Args({10, 10, lighttex})->Args({10, 10, phong})->Args({40, 25, lighttex})->Unit(benchmark::kMillisecond);
+}
+BENCHMARK(BM_StageSetup)->Apply(stageArgs);
+BENCHMARK(BM_StageGeometry)->Apply(stageArgs);
+BENCHMARK(BM_StageTiles)->Apply(stageArgs);
+BENCHMARK(BM_StageWholeFrame)->Apply(stageArgs);
+BENCHMARK_MAIN();

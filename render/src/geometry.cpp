@@ -1,0 +1,438 @@
+// Stage 2, geometry: one block of triangles transformed, clipped, binned and shaded
+// (geometry.h).
+#include "geometry.h"
+
+#include <cmath>
+#include <limits>
+
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
+
+#include <glm/geometric.hpp>
+
+#include "fill_rule.h"
+#include "render/projection.h"
+#include "render/shading.h"
+
+namespace skylit::render::detail {
+
+namespace {
+
+// float to the nearest int, ties to even (the default rounding mode), as std::lrint; the
+// library call it compiles to otherwise spills the whole vertex loop's state around it.
+// In range for every caller: snapped coordinates lie within the guard band.
+inline std::int32_t roundToInt(float x) {
+#if defined(__SSE__) || defined(__x86_64__)
+    return _mm_cvtss_si32(_mm_set_ss(x));
+#else
+    return static_cast<std::int32_t>(std::lrint(x));
+#endif
+}
+
+// A clip-space vertex with attributes, for the clipping path only.
+struct ClipVertex {
+    glm::vec4 clip;
+    float attr[kMaxAttrs];
+};
+
+// The pixel-centre box of a binned triangle, in tiles.
+struct TileSpan {
+    int tx0, tx1, ty0, ty1;
+};
+
+
+// The geometry of one block: the frame's inputs, read only; the block and the scratch it
+// writes are passed to each call.
+struct BlockBuilder {
+    const FrameConstants fc;  // a copy: read per vertex, kept beside the code that reads it
+    const bool cullBackFaces;
+    const std::vector<ObjectFrame>& objects;
+
+    void finishVertex(PostVertex& v) const;
+    void transformVertex(const glm::mat4& clipFromObject, const glm::vec3& p, PostVertex& v) const;
+    void computeAttributes(const ObjectFrame& o, std::uint32_t local, float* out) const;
+    void binTriangle(Block& block, std::uint32_t objectIndex, GeometryScratch& sc, const std::uint32_t idx[3]) const;
+    void clipAndBin(Block& block, std::uint32_t objectIndex, const PostVertex* src[3], const std::uint32_t idx[3]) const;
+    bool coverage(Block& block, const PostVertex* const pv[3], TileSpan& span) const;
+    void pushBins(Block& block, const TileSpan& span, const BinnedTri& bt) const;
+};
+
+void BlockBuilder::finishVertex(PostVertex& v) const {
+    const glm::vec4& c = v.clip;
+    std::uint8_t oc = 0;
+    if (c.x < -c.w) oc |= kOutLeft;
+    if (c.x > c.w) oc |= kOutRight;
+    if (c.y < -c.w) oc |= kOutBottom;
+    if (c.y > c.w) oc |= kOutTop;
+    if (c.w < fc.nearM) oc |= kOutNear;
+    if (!(oc & kOutNear)) {
+        if (c.x < fc.gxLo * c.w || c.x > fc.gxHi * c.w || c.y < fc.gyLo * c.w || c.y > fc.gyHi * c.w) {
+            oc |= kOutGuard;
+        }
+    }
+    // NaN positions (non-finite input) go to the clip path, which drops them.
+    if (!(c.w == c.w) || !(c.x == c.x) || !(c.y == c.y)) oc |= kOutNear;
+    v.outcode = oc;
+    if (!(oc & (kOutNear | kOutGuard))) {
+        v.invW = 1.0f / c.w;
+        const glm::vec2 s = screenFromNdc(c.x * v.invW, c.y * v.invW, fc.width, fc.height);
+        v.X = roundToInt(s.x * static_cast<float>(kSubpixelOne));
+        v.Y = roundToInt(s.y * static_cast<float>(kSubpixelOne));
+    } else {
+        v.invW = 0.0f;
+        v.X = v.Y = 0;
+    }
+}
+
+// x turned by the rotation that takes unit `from` onto unit `to` about from x to
+// (Rodrigues). Accurate to float rounding for angles up to ~170 degrees; beyond that (an
+// eye almost inside the object, where one frame cannot serve it) x is returned unturned.
+glm::vec3 rotateOnto(const glm::vec3& x, const glm::vec3& from, const glm::vec3& to) {
+    const float c = glm::dot(from, to);
+    if (c < -0.985f) return x;
+    const glm::vec3 k = glm::cross(from, to);
+    return x * c + glm::cross(k, x) + k * (glm::dot(k, x) / (1.0f + c));
+}
+
+void BlockBuilder::transformVertex(const glm::mat4& clipFromObject, const glm::vec3& p, PostVertex& v) const {
+    v.clip = clipFromObject * glm::vec4(p, 1.0f);
+    finishVertex(v);
+}
+
+// Per-vertex attributes of each mode (see pipeline.h for the layout).
+void BlockBuilder::computeAttributes(const ObjectFrame& o, std::uint32_t i, float* attr) const {
+    const ObjectShading& sh = o.shading;
+    const scene::TriangleMesh& mesh = *o.mesh;
+    const LightTexture* tex = sh.texture;
+    float texScale = 0.0f, texOffset = 0.0f;
+    if (tex) {
+        const float m = static_cast<float>(tex->desc().size);
+        switch (tex->desc().layout) {
+            // Kept from the formatter: one row per layout.
+            // clang-format off
+            case TextureLayout::Full: texScale = 0.5f * m; texOffset = 0.5f * m; break;
+            case TextureLayout::Quadrant: texScale = 0.5f * m; texOffset = 0.0f; break;
+            // clang-format on
+            case TextureLayout::Radial:
+                texScale = std::sqrt(static_cast<float>(tex->side()));
+                texOffset = 0.0f;
+                break;
+        }
+    }
+    const glm::vec4 p(mesh.positions[i], 1.0f);
+    glm::vec3 nObj = mesh.normals[i];
+    // A zero, NaN or infinite normal (scene's loaders repair them; other callers may not) is
+    // taken as facing the viewer, so no NaN reaches the attributes. transpose(linear part)
+    // maps a render-frame direction d to an object normal that the normal matrix maps to d.
+    if (const float n2 = glm::dot(nObj, nObj); !(n2 > 0.0f && n2 <= std::numeric_limits<float>::max())) {
+        const glm::vec3 pr(o.renderFromObject * p);
+        const float len = glm::length(pr);
+        nObj = glm::transpose(glm::mat3(o.renderFromObject)) * (len > 0.0f ? -pr / len : glm::vec3(0.0f, 0.0f, 1.0f));
+    }
+    switch (sh.mode) {
+        case ShadingMode::Flat:
+        case ShadingMode::Gouraud: {
+            DirectionalLight lights[kMaxLights];
+            for (int l = 0; l < sh.lightCount; ++l) lights[l] = {sh.towardLight[l], sh.lightColour[l], 1.0f};
+            scene::Material mat;
+            mat.colour = sh.colour;
+            mat.ambient = sh.ambientTerm;
+            mat.diffuse = sh.kd;
+            mat.specular = sh.ks;
+            mat.shininess = sh.shininess;
+            const glm::vec3 pr(o.renderFromObject * p);
+            const glm::vec3 n = glm::normalize(o.lighting.normalRenderFromObject * nObj);
+            const glm::vec3 c = blinnPhong(n, glm::normalize(-pr), lights, sh.lightCount, mat, 1.0f);
+            // Kept from the formatter: three channels to a line.
+            // clang-format off
+            attr[0] = c.r; attr[1] = c.g; attr[2] = c.b;
+            // clang-format on
+            break;
+        }
+        case ShadingMode::Phong: {
+            const glm::vec3 pr(o.renderFromObject * p);
+            const glm::vec3 n = glm::normalize(o.lighting.normalRenderFromObject * nObj);
+            // Kept from the formatter: three channels to a line.
+            // clang-format off
+            attr[0] = n.x; attr[1] = n.y; attr[2] = n.z;
+            // clang-format on
+            attr[3] = pr.x;
+            attr[4] = pr.y;
+            attr[5] = pr.z;
+            break;
+        }
+        case ShadingMode::LightTex:
+        case ShadingMode::LightTexSplit: {
+            int a = 0;
+            glm::vec3 n(0.0f), towardEye(0.0f);
+            if (sh.mode == ShadingMode::LightTexSplit) {
+                n = glm::normalize(o.lighting.normalRenderFromObject * nObj);
+                if (o.perVertexView) {
+                    const glm::vec3 pr(o.renderFromObject * p);
+                    const float len = glm::length(pr);
+                    towardEye = len > 0.0f ? -pr / len : glm::vec3(0.0f, 0.0f, 1.0f);
+                }
+                glm::vec3 d(sh.ambientTerm);
+                for (int l = 0; l < sh.lightCount; ++l) {
+                    d += sh.kd * std::max(glm::dot(n, sh.towardLight[l]), 0.0f) * sh.lightColour[l];
+                }
+                d *= sh.colour;
+                // Kept from the formatter: three channels to a line.
+                // clang-format off
+                attr[0] = d.r; attr[1] = d.g; attr[2] = d.b;
+                // clang-format on
+                a = 3;
+            }
+            for (int l = 0; l < sh.lightCount; ++l) {
+                glm::vec3 t;
+                if (o.perVertexView) {
+                    t = o.lighting.texFromRender[l] *
+                        rotateOnto(n, halfVector(sh.towardLight[l], towardEye).h, sh.halfVector[l]);
+                } else {
+                    t = o.lighting.texFromObject[l] * nObj;
+                }
+                const float len = glm::length(t);
+                t = len > 0.0f ? t / len : glm::vec3(0.0f, 0.0f, 1.0f);
+                if (t.z < 0.0f) {
+                    // Back side: clamp to the rim, where the texture is dark, so that
+                    // interpolation toward a front vertex never crosses bright texels.
+                    const float r = std::sqrt(t.x * t.x + t.y * t.y);
+                    // Kept from the formatter: the two cases side by side.
+                    // clang-format off
+                    if (r > 0.0f) { t.x /= r; t.y /= r; } else { t.x = 1.0f; t.y = 0.0f; }
+                    // clang-format on
+                }
+                attr[a + 2 * l] = t.x * texScale + texOffset;
+                attr[a + 2 * l + 1] = t.y * texScale + texOffset;
+            }
+            break;
+        }
+    }
+}
+
+// Whether a snapped triangle (no vertex behind the near plane or beyond the guard band)
+// covers a pixel centre, and if so the tiles its pixel-centre box touches. Counts
+// back faces in the block.
+bool BlockBuilder::coverage(Block& block, const PostVertex* const pv[3], TileSpan& span) const {
+    const std::int64_t X0 = pv[0]->X, Y0 = pv[0]->Y, X1 = pv[1]->X, Y1 = pv[1]->Y;
+    const std::int64_t X2 = pv[2]->X, Y2 = pv[2]->Y;
+    const std::int64_t area = (X1 - X0) * (Y2 - Y0) - (X2 - X0) * (Y1 - Y0);
+    if (area == 0) return false;
+    // Counter-clockwise in NDC (y up) is front; the y flip to screen rows makes a front
+    // face's area negative in this formula.
+    if (area > 0 && cullBackFaces) {
+        ++block.backfacing;
+        return false;
+    }
+    // Pixels whose centre (i + 1/2) lies in [min, max] of the snapped vertices.
+    const std::int64_t half = kSubpixelOne / 2;
+    const std::int64_t minX = std::max<std::int64_t>(0, firstCentreAtOrAfter(std::min({X0, X1, X2})));
+    const std::int64_t maxX = std::min<std::int64_t>(fc.width - 1, lastCentreAtOrBefore(std::max({X0, X1, X2})));
+    const std::int64_t minY = std::max<std::int64_t>(0, firstCentreAtOrAfter(std::min({Y0, Y1, Y2})));
+    const std::int64_t maxY = std::min<std::int64_t>(fc.height - 1, lastCentreAtOrBefore(std::max({Y0, Y1, Y2})));
+    if (minX > maxX || minY > maxY) return false;
+    // Small triangles (a box of at most 4 pixel centres) often cover none of them: test the
+    // centres with the rasterizer's exact edge functions and top-left rule (fill_rule.h), and drop the
+    // triangle here so that neither its vertices nor a tile ever see it. On the 1000-sphere
+    // bench scene most binned triangles are of this size.
+    if ((maxX - minX + 1) * (maxY - minY + 1) <= 4) {
+        std::int64_t X[3] = {X0, X1, X2}, Y[3] = {Y0, Y1, Y2};
+        if (area < 0) {  // the interior is where the edge functions are positive
+            std::swap(X[1], X[2]);
+            std::swap(Y[1], Y[2]);
+        }
+        bool any = false;
+        for (std::int64_t py = minY; py <= maxY && !any; ++py) {
+            for (std::int64_t px = minX; px <= maxX && !any; ++px) {
+                const std::int64_t cx = px * kSubpixelOne + half, cy = py * kSubpixelOne + half;
+                bool inside = true;
+                for (int k = 0; k < 3 && inside; ++k) {
+                    const int k1 = (k + 1) % 3;
+                    const std::int64_t dx = X[k1] - X[k], dy = Y[k1] - Y[k];
+                    const std::int64_t e = -dy * cx + dx * cy + edgeConstant(X[k], Y[k], dx, dy);
+                    inside = e >= 0;
+                }
+                any = inside;
+            }
+        }
+        if (!any) return false;
+    }
+    span = {static_cast<int>(minX) / kTileSizePx, static_cast<int>(maxX) / kTileSizePx,
+            static_cast<int>(minY) / kTileSizePx, static_cast<int>(maxY) / kTileSizePx};
+    return true;
+}
+
+void BlockBuilder::pushBins(Block& block, const TileSpan& span, const BinnedTri& bt) const {
+    for (int ty = span.ty0; ty <= span.ty1; ++ty)
+        for (int tx = span.tx0; tx <= span.tx1; ++tx) block.bins[ty * fc.tilesX + tx].push_back(bt);
+    ++block.binned;
+}
+
+// idx: the triangle's vertices, local to the object, all transformed in sc.pv.
+void BlockBuilder::binTriangle(Block& block, std::uint32_t objectIndex, GeometryScratch& sc,
+                               const std::uint32_t idx[3]) const {
+    const PostVertex* pv[3] = {&sc.pv[idx[0]], &sc.pv[idx[1]], &sc.pv[idx[2]]};
+    const std::uint8_t all = pv[0]->outcode & pv[1]->outcode & pv[2]->outcode;
+    if (all & (kOutLeft | kOutRight | kOutBottom | kOutTop | kOutNear)) return;
+    const std::uint8_t any = pv[0]->outcode | pv[1]->outcode | pv[2]->outcode;
+    if (any & (kOutNear | kOutGuard)) {
+        clipAndBin(block, objectIndex, pv, idx);
+        return;
+    }
+    TileSpan span;
+    if (!coverage(block, pv, span)) return;
+    // The block keeps each vertex it uses once, shaded when first used.
+    const ObjectFrame& o = objects[objectIndex];
+    BinnedTri bt{{0, 0, 0}, objectIndex};
+    for (int k = 0; k < 3; ++k) {
+        const std::uint32_t i = idx[k];
+        if (sc.slotGen[i] != sc.gen) {
+            sc.slotGen[i] = sc.gen;
+            sc.slot[i] = static_cast<std::uint32_t>(block.verts.size());
+            block.verts.push_back(*pv[k]);
+            block.attrs.resize(block.attrs.size() + kMaxAttrs);
+            if (o.shading.attrCount > 0) computeAttributes(o, i, block.attrs.data() + block.attrs.size() - kMaxAttrs);
+            ++block.shaded;
+        }
+        bt.v[k] = sc.slot[i];
+    }
+    pushBins(block, span, bt);
+}
+
+// Sutherland-Hodgman in homogeneous clip space against the near plane and the guard band.
+// An intersection is always computed from the inside vertex toward the outside one, so a
+// shared edge clipped by two triangles yields the same point: the mesh stays watertight.
+void BlockBuilder::clipAndBin(Block& block, std::uint32_t objectIndex, const PostVertex* src[3],
+                              const std::uint32_t idx[3]) const {
+    const ObjectFrame& obj = objects[objectIndex];
+    const int nAttr = obj.shading.attrCount;
+    constexpr int kMaxPoly = 3 + 5;
+    ClipVertex bufA[kMaxPoly + 1] = {}, bufB[kMaxPoly + 1] = {};
+    int n = 3;
+    for (int k = 0; k < 3; ++k) {
+        const PostVertex& v = *src[k];
+        bufA[k].clip = v.clip;
+        // The clip path is rare: it shades its source vertices itself.
+        if (nAttr > 0) computeAttributes(obj, idx[k], bufA[k].attr);
+        for (int a = 0; a < 4; ++a) {
+            if (!std::isfinite(v.clip[a])) return;  // non-finite input never reaches pixels
+        }
+    }
+    // Plane distances: inside when >= 0.
+    auto dist = [this](int plane, const glm::vec4& c) {
+        switch (plane) {
+            case 0: return c.w - fc.nearM;
+            case 1: return c.x - fc.gxLo * c.w;
+            case 2: return fc.gxHi * c.w - c.x;
+            case 3: return c.y - fc.gyLo * c.w;
+            default: return fc.gyHi * c.w - c.y;
+        }
+    };
+    if (obj.shading.mode == ShadingMode::Flat) {
+        // Sub-triangles of a clipped face keep the face's colour: every polygon vertex
+        // carries the mean of the three original ones.
+        for (int q = 0; q < nAttr; ++q) {
+            const float mean = (bufA[0].attr[q] + bufA[1].attr[q] + bufA[2].attr[q]) * (1.0f / 3.0f);
+            for (int k = 0; k < 3; ++k) bufA[k].attr[q] = mean;
+        }
+    }
+    ClipVertex* in = bufA;
+    ClipVertex* out = bufB;
+    for (int plane = 0; plane < 5; ++plane) {
+        int m = 0;
+        for (int k = 0; k < n; ++k) {
+            const ClipVertex& a = in[k];
+            const ClipVertex& b = in[(k + 1) % n];
+            const float da = dist(plane, a.clip), db = dist(plane, b.clip);
+            if (da >= 0.0f) out[m++] = a;
+            if ((da >= 0.0f) != (db >= 0.0f)) {
+                const ClipVertex& inside = da >= 0.0f ? a : b;
+                const ClipVertex& outside = da >= 0.0f ? b : a;
+                const float di = da >= 0.0f ? da : db, dout = da >= 0.0f ? db : da;
+                const float t = di / (di - dout);
+                ClipVertex& r = out[m++];
+                r.clip = inside.clip + t * (outside.clip - inside.clip);
+                for (int q = 0; q < nAttr; ++q) {
+                    r.attr[q] = inside.attr[q] + t * (outside.attr[q] - inside.attr[q]);
+                }
+            }
+            if (m > kMaxPoly) return;  // cannot happen for a triangle and 5 planes
+        }
+        std::swap(in, out);
+        n = m;
+        if (n < 3) return;
+    }
+    ++block.clippedTris;
+    const std::uint32_t base = static_cast<std::uint32_t>(block.verts.size());
+    for (int k = 0; k < n; ++k) {
+        PostVertex v{};
+        v.clip = in[k].clip;
+        block.attrs.insert(block.attrs.end(), in[k].attr, in[k].attr + kMaxAttrs);
+        finishVertex(v);
+        // On the guard band or near plane by construction; rounding may set the bit.
+        v.outcode &= static_cast<std::uint8_t>(~(kOutGuard | kOutNear));
+        if (!(v.invW > 0.0f)) {
+            v.invW = 1.0f / std::max(v.clip.w, fc.nearM);
+            const glm::vec2 s = screenFromNdc(v.clip.x * v.invW, v.clip.y * v.invW, fc.width, fc.height);
+            v.X = roundToInt(std::clamp(s.x, -1.0f * kGuardBandPx, 1.0f * kGuardBandPx) * kSubpixelOne);
+            v.Y = roundToInt(std::clamp(s.y, -1.0f * kGuardBandPx, 1.0f * kGuardBandPx) * kSubpixelOne);
+        }
+        block.verts.push_back(v);
+    }
+    for (int k = 1; k + 1 < n; ++k) {
+        const PostVertex* pv[3] = {&block.verts[base], &block.verts[base + k], &block.verts[base + k + 1]};
+        TileSpan span;
+        if (coverage(block, pv, span)) pushBins(block, span, BinnedTri{{base, base + k, base + k + 1}, objectIndex});
+    }
+}
+
+}  // namespace
+
+// Transforms, clips, bins and shades the vertices of the triangles [begin, end) of the
+// frame's numbering. An object wholly inside the block is transformed in one pass over its
+// vertices; one that spans blocks has only the vertices its triangles here use
+// transformed, so a large mesh costs each block its share and not the whole mesh.
+void geometryBlock(const FrameConstants& fc, bool cullBackFaces, const std::vector<ObjectFrame>& objects,
+                   std::uint64_t begin, std::uint64_t end, GeometryScratch& sc, Block& block) {
+    const BlockBuilder builder{fc, cullBackFaces, objects};
+    for (auto& b : block.bins) b.clear();
+    block.verts.clear();
+    block.attrs.clear();
+    block.binned = block.clippedTris = block.backfacing = block.shaded = 0;
+    // Find the first object whose triangles overlap [begin, end).
+    auto it = std::upper_bound(objects.begin(), objects.end(), begin,
+                               [](std::uint64_t t, const ObjectFrame& o) { return t < o.firstTriangle; });
+    std::size_t oi = static_cast<std::size_t>(it - objects.begin()) - 1;
+    for (std::uint64_t t = begin; t < end;) {
+        while (objects[oi].culled || t >= objects[oi].firstTriangle + objects[oi].mesh->triangleCount()) ++oi;
+        const ObjectFrame& o = objects[oi];
+        const std::uint64_t objTris = o.mesh->triangleCount();
+        const std::uint64_t objEnd = std::min(end, o.firstTriangle + objTris);
+        const bool whole = t == o.firstTriangle && objEnd == o.firstTriangle + objTris;
+        const auto& ind = o.mesh->indices;
+        const glm::vec3* positions = o.mesh->positions.data();
+        const std::size_t nv = o.mesh->positions.size();
+        const glm::mat4 clipFromObject = o.clipFromObject;
+        sc.begin(nv);
+        if (whole) {
+            PostVertex* out = sc.pv.data();
+            for (std::size_t i = 0; i < nv; ++i) builder.transformVertex(clipFromObject, positions[i], out[i]);
+        }
+        for (; t < objEnd; ++t) {
+            const std::size_t local = static_cast<std::size_t>(t - o.firstTriangle);
+            const std::uint32_t idx[3] = {ind[3 * local], ind[3 * local + 1], ind[3 * local + 2]};
+            if (!whole) {
+                for (std::uint32_t i : idx) {
+                    if (sc.transformedGen[i] != sc.gen) {
+                        sc.transformedGen[i] = sc.gen;
+                        builder.transformVertex(clipFromObject, positions[i], sc.pv[i]);
+                    }
+                }
+            }
+            builder.binTriangle(block, static_cast<std::uint32_t>(oi), sc, idx);
+        }
+    }
+}
+
+}  // namespace skylit::render::detail

@@ -1,0 +1,48 @@
+// Stage 2 of the renderer's frame, geometry: per block of triangles of the frame's global
+// numbering, fused so that a vertex is used while it is in the worker's cache: transform
+// to clip space and snap to fixed point, trivial reject, clipping (near plane, guard
+// band), back-face cull, the early reject of small triangles that cover no pixel centre
+// (fill_rule.h), binning into kTileSizePx tiles in submission order, and the mode's
+// per-vertex attributes for the vertices of binned triangles only. A block is written by
+// one worker, which reads the object frames and writes only that block and its own scratch.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "pipeline.h"
+
+namespace skylit::render::detail {
+
+// A worker's view of the object it is binning: the transformed vertices, and where each
+// already stands in the current block. Entries are valid where their generation stamp
+// equals `gen`, so nothing is cleared between objects.
+struct GeometryScratch {
+    std::vector<PostVertex> pv;
+    std::vector<std::uint32_t> transformedGen, slotGen, slot;
+    std::uint32_t gen = 0;
+    // Starts an object of vertexCount vertices (grows the arrays, never shrinks them).
+    void begin(std::size_t vertexCount) {
+        if (pv.size() < vertexCount) {
+            pv.resize(vertexCount);
+            transformedGen.resize(vertexCount, 0);
+            slotGen.resize(vertexCount, 0);
+            slot.resize(vertexCount, 0);
+        }
+        if (++gen == 0) {  // wrapped: stale stamps could match again
+            std::fill(transformedGen.begin(), transformedGen.end(), 0u);
+            std::fill(slotGen.begin(), slotGen.end(), 0u);
+            gen = 1;
+        }
+    }
+};
+
+// Transforms, clips, bins and shades the vertices of the triangles [begin, end) of the
+// frame's numbering (ObjectFrame::firstTriangle over the unculled objects) into `block`,
+// whose bins must number fc.tilesX * fc.tilesY; the block's previous contents are
+// dropped (capacity kept). cullBackFaces: RenderOptions::cullBackFaces.
+void geometryBlock(const FrameConstants& fc, bool cullBackFaces, const std::vector<ObjectFrame>& objects,
+                   std::uint64_t begin, std::uint64_t end, GeometryScratch& sc, Block& block);
+
+}  // namespace skylit::render::detail
