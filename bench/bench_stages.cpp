@@ -12,8 +12,8 @@
 #include "app/bench_scene.h"
 #include "geometry.h"
 #include "render/renderer.h"
-#include "schedule.h"
 #include "scene/mesh.h"
+#include "schedule.h"
 #include "setup.h"
 #include "tiles.h"
 
@@ -42,8 +42,11 @@ struct StageFrame {
     render::RenderTarget target;
 
     StageFrame(int columns, int rows, render::ShadingMode mode)
-        : mesh(makeSphere()), bench(app::makeBenchScene(columns, rows, kWidth, kHeight)),
-          desc(app::makeBenchFrame(bench, mesh, 1, mode)), options(makeOptions()), bank(options.texture) {
+        : mesh(makeSphere()),
+          bench(app::makeBenchScene(columns, rows, kWidth, kHeight)),
+          desc(app::makeBenchFrame(bench, mesh, 1, mode)),
+          options(makeOptions()),
+          bank(options.texture) {
         fc = frameConstants(desc, kWidth, kHeight);
         target.resize(kWidth, kHeight);
         target.depth = {};

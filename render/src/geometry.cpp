@@ -41,7 +41,6 @@ struct TileSpan {
     int tx0, tx1, ty0, ty1;
 };
 
-
 // The geometry of one block: the frame's inputs, read only; the block and the scratch it
 // writes are passed to each call.
 struct BlockBuilder {
@@ -53,7 +52,8 @@ struct BlockBuilder {
     void transformVertex(const glm::mat4& clipFromObject, const glm::vec3& p, PostVertex& v) const;
     void computeAttributes(const ObjectFrame& o, std::uint32_t local, float* out) const;
     void binTriangle(Block& block, std::uint32_t objectIndex, GeometryScratch& sc, const std::uint32_t idx[3]) const;
-    void clipAndBin(Block& block, std::uint32_t objectIndex, const PostVertex* src[3], const std::uint32_t idx[3]) const;
+    void clipAndBin(Block& block, std::uint32_t objectIndex, const PostVertex* src[3],
+                    const std::uint32_t idx[3]) const;
     bool coverage(Block& block, const PostVertex* const pv[3], TileSpan& span) const;
     void pushBins(Block& block, const TileSpan& span, const BinnedTri& bt) const;
 };

@@ -1,11 +1,13 @@
 // Triangle setup and the per-pixel loops, templated on shading mode, interpolation,
 // texture layout and format, so that each combination compiles to branch-free code.
 //
-// Coverage is exact: edge functions are evaluated in int64 at pixel centres from vertices
-// snapped to 1/256 px (limits.h), with the top-left rule (a pixel centre exactly on an edge
-// belongs to the triangle if the edge is a top edge or a left edge), so triangles sharing
-// an edge never both cover, nor both miss, a pixel centre on it. Attributes are planes in
-// float: affine (a), or perspective-correct (a/w and 1/w, divided per pixel).
+// Coverage is exact, by the rule of fill_rule.h (written there once, and read by the
+// geometry stage too): edge functions are evaluated in int64 at pixel centres from
+// vertices snapped to 1/256 px (limits.h), with the top-left rule (a pixel centre exactly
+// on an edge belongs to the triangle if the edge is a top edge or a left edge), so
+// triangles sharing an edge never both cover, nor both miss, a pixel centre on it.
+// Attributes are planes in float: affine (a), or perspective-correct (a/w and 1/w,
+// divided per pixel).
 #pragma once
 
 #include <cstdint>

@@ -99,8 +99,8 @@ const std::uint32_t* ObjectSetup::paletteFor(const ObjectShading& sh) {
     return palettes_.emplace(key, std::move(pal)).first->second.data();
 }
 
-void ObjectSetup::run(const FrameDesc& frame, const FrameConstants& fc, const RenderOptions& options, LightTextureBank& bank,
-                      std::vector<ObjectFrame>& objects) {
+void ObjectSetup::run(const FrameDesc& frame, const FrameConstants& fc, const RenderOptions& options,
+                      LightTextureBank& bank, std::vector<ObjectFrame>& objects) {
     const Camera& cam = frame.camera;
     const float f = 1.0f / std::tan(0.5f * cam.verticalFovRad);
     const float aspect = static_cast<float>(fc.width) / static_cast<float>(fc.height);

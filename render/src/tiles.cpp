@@ -8,8 +8,9 @@
 
 namespace skylit::render::detail {
 
-std::uint64_t rasterTile(const FrameConstants& fc, const RenderOptions& options, const std::vector<ObjectFrame>& objects,
-                         const std::vector<Block>& blocks, int tile, RenderTarget& target, TileScratch& sc) {
+std::uint64_t rasterTile(const FrameConstants& fc, const RenderOptions& options,
+                         const std::vector<ObjectFrame>& objects, const std::vector<Block>& blocks, int tile,
+                         RenderTarget& target, TileScratch& sc) {
     const int tx = tile % fc.tilesX, ty = tile / fc.tilesX;
     TileRect rect;
     rect.x0 = tx * kTileSizePx;

@@ -23,7 +23,8 @@ struct TileScratch {
 // Rasterizes tile `tile` (index ty * fc.tilesX + tx) of `target`, already sized to fc's
 // width and height with the planes `options` asks for. Returns the number of pixels that
 // passed the depth test and were shaded.
-std::uint64_t rasterTile(const FrameConstants& fc, const RenderOptions& options, const std::vector<ObjectFrame>& objects,
-                         const std::vector<Block>& blocks, int tile, RenderTarget& target, TileScratch& sc);
+std::uint64_t rasterTile(const FrameConstants& fc, const RenderOptions& options,
+                         const std::vector<ObjectFrame>& objects, const std::vector<Block>& blocks, int tile,
+                         RenderTarget& target, TileScratch& sc);
 
 }  // namespace skylit::render::detail

@@ -64,7 +64,7 @@ target = "marker"
 
 constexpr float kAspect = static_cast<float>(kWidth) / static_cast<float>(kHeight);
 
-// Render's own projection and viewport (render/projection.h), which renderer.cpp uses for
+// Render's own projection and viewport (render/projection.h), which setup.cpp and geometry.cpp use for
 // every vertex: clip = clipFromView * viewFromRender * renderFromObject * p, all float.
 glm::dvec2 screenFromClip(const glm::vec4& c) {
     const float invW = 1.0f / c.w;

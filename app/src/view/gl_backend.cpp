@@ -27,7 +27,7 @@ namespace {
 
 // The shading code shared by every mode; MODE_* and INTERP are defined in front of it.
 // Each formula is render's, in the same order of operations where it matters for rounding
-// (shading.h's blinnPhong, raster_kernels.inl's kernels, renderer.cpp's attributes).
+// (shading.h's blinnPhong, raster_kernels.inl's kernels, geometry.cpp's attributes).
 constexpr const char* kCommon = R"(
 const int kMaxLights = 4;
 const float kHalfVectorFade = 1e-3;
@@ -67,7 +67,7 @@ vec3 blinnPhong(vec3 n, vec3 v) {
     return colour * diffuse + spec;
 }
 
-// renderer.cpp's rotateOnto: x turned by the rotation taking unit `from` onto unit `to`.
+// render/src/geometry.cpp's rotateOnto: x turned by the rotation taking unit `from` onto unit `to`.
 vec3 rotateOnto(vec3 x, vec3 from, vec3 to) {
     float c = dot(from, to);
     if (c < -0.985) return x;

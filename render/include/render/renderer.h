@@ -1,15 +1,18 @@
 // The CPU renderer: one geometry path for every shading mode, in stages that hand plain
-// data to each other (as llvmpipe):
+// data to each other (as llvmpipe; render/src/pipeline.h), one file each in render/src:
 //   1. objects:  per object, frustum cull of its bounding sphere, shading setup (the
 //                light-texture frame texFromObject per light, once per object per frame,
-//                by render/object_lighting.h, which the GL backend calls too);
+//                by render/object_lighting.h, which the GL backend calls too) (setup.h);
 //   2. geometry: per block of triangles, fused so that a vertex is used while it is in the
 //                worker's cache: transform to clip space and snap to fixed point, clipping
 //                (near plane, guard band), back-face cull, binning into 64x64 tiles in
 //                submission order, and the mode's per-vertex attributes for the vertices
-//                of binned triangles only;
+//                of binned triangles only (geometry.h);
 //   3. tiles:    worker threads take rows of tiles; each clears a tile, then sets up and
-//                rasterizes its triangles in submission order and shades the pixels.
+//                rasterizes its triangles in submission order and shades the pixels
+//                (tiles.h, kernels in raster.h).
+// schedule.h partitions the blocks and splits the tile rows between threads; the fill rule
+// is fill_rule.h; renderer.cpp orchestrates the stages behind this class.
 // A pixel is written by one tile only, always in submission order, so the image is
 // identical bit for bit whatever the thread count.
 #pragma once
