@@ -100,30 +100,32 @@ render::ShadingMode modeArg(const benchmark::State& state) {
 
 }  // namespace
 
-// Args: grid columns, rows, shading mode (as render::ShadingMode).
-static void BM_StageSetup(benchmark::State& state) {
+// One stage run over and over on the frame's real inputs; run(f) returns the count that
+// `counter` reports (none when null). Args: grid columns, rows, shading mode (as
+// render::ShadingMode).
+template <class Run>
+void stageCase(benchmark::State& state, const char* counter, Run run) {
     StageFrame f(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), modeArg(state));
-    for (auto _ : state) {
+    std::uint64_t count = 0;
+    for (auto _ : state) count = run(f);
+    if (counter) state.counters[counter] = static_cast<double>(count);
+    label(state, modeArg(state));
+}
+
+static void BM_StageSetup(benchmark::State& state) {
+    stageCase(state, nullptr, [](StageFrame& f) {
         f.runSetup();
         benchmark::DoNotOptimize(f.objects.data());
-    }
-    label(state, modeArg(state));
+        return std::uint64_t{0};
+    });
 }
 
 static void BM_StageGeometry(benchmark::State& state) {
-    StageFrame f(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), modeArg(state));
-    std::uint64_t binned = 0;
-    for (auto _ : state) binned = f.runGeometry();
-    state.counters["binned"] = static_cast<double>(binned);
-    label(state, modeArg(state));
+    stageCase(state, "binned", [](StageFrame& f) { return f.runGeometry(); });
 }
 
 static void BM_StageTiles(benchmark::State& state) {
-    StageFrame f(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), modeArg(state));
-    std::uint64_t pixels = 0;
-    for (auto _ : state) pixels = f.runTiles();
-    state.counters["pixels"] = static_cast<double>(pixels);
-    label(state, modeArg(state));
+    stageCase(state, "pixels", [](StageFrame& f) { return f.runTiles(); });
 }
 
 // The whole frame through the public API, same scene and options, for scale.
