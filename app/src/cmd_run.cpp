@@ -24,7 +24,7 @@ namespace {
 struct Args {
     std::string config = "config/default.toml";
     bool embedded = false, realtime = false, governor = false, video = false;
-    std::string out = "out/run", frames, range;
+    std::string out = "out/run", frames, range, scaleCounts;
     int every = 60, threads = 0, psnrEvery = 100;
     std::vector<std::string> sets;
     std::vector<std::string> listen;  // native-fdm:udp:[HOST:]PORT[,from=...], one per aircraft
@@ -50,6 +50,9 @@ CLI::Option* addSharedOptions(CLI::App* sub, Args& a, bool frames) {
         ->check(CLI::Range(0, 256))
         ->capture_default_str();
     sub->add_option("--set", a.sets, "Override a scene key: section.key=value (repeatable), e.g. output.width=640");
+    sub->add_option("--scale-counts", a.scaleCounts,
+                    "F: multiply every object group's count by F (rounded, at least 1; trajectories "
+                    "keep theirs), e.g. 0.1 for a tenth of the scene (docs/run.md)");
     sub->add_flag("--realtime", a.realtime,
                   "Pace frames to the wall clock (default: virtual clock, as fast as possible)");
     sub->add_flag("--governor", a.governor,
@@ -73,6 +76,7 @@ RunOptions toRunOptions(const Args& a, const CLI::Option* cfgOpt) {
     o.embedded = a.embedded || (cfgOpt->count() == 0 && !std::filesystem::exists(o.config));
     if (o.embedded) o.embeddedBaseDir = embeddedBaseDir();
     o.overrides = a.sets;
+    if (!a.scaleCounts.empty()) o.countScale = parseCountScale(a.scaleCounts);
     o.out = a.out;
     if (!a.frames.empty()) {
         if (a.frames.find(':') != std::string::npos) {

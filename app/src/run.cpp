@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -112,10 +113,10 @@ private:
 scene::SceneConfig loadRunConfig(const RunOptions& o) {
     if (o.embedded || o.config.empty()) {
         const auto base = o.embeddedBaseDir.empty() ? std::filesystem::current_path() : o.embeddedBaseDir;
-        return scene::parseSceneText(scene::embeddedDefaultScene(), "<embedded>", base, o.overrides);
+        return scene::parseSceneText(scene::embeddedDefaultScene(), "<embedded>", base, o.overrides, o.countScale);
     }
     if (!std::filesystem::exists(o.config)) throw InputError(o.config.string() + ": no such scene file");
-    return scene::loadSceneFile(o.config, o.overrides);
+    return scene::loadSceneFile(o.config, o.overrides, o.countScale);
 }
 
 std::optional<std::filesystem::path> findOnPath(const std::string& name) {
@@ -145,6 +146,20 @@ std::pair<std::int64_t, std::int64_t> parseFrameRange(const std::string& flag, c
     } catch (const std::out_of_range&) {
     }
     throw InputError(flag + " '" + text + "': expected A:B, integers with 0 <= A <= B (both frames included)");
+}
+
+double parseCountScale(const std::string& text) {
+    // strtod alone would take "nan", "inf", hex floats and leading blanks: only plain
+    // decimals are a factor.
+    const bool plain = !text.empty() && text.size() < 64 &&
+                       text.find_first_not_of("0123456789.eE+-") == std::string::npos;
+    char* end = nullptr;
+    const double f = plain ? std::strtod(text.c_str(), &end) : 0.0;
+    if (!plain || end != text.c_str() + text.size() || !std::isfinite(f) || !(f > 0.0)) {
+        throw InputError("--scale-counts '" + text +
+                         "': expected a finite factor > 0 (e.g. 0.1 for a tenth of every group's count)");
+    }
+    return f;
 }
 
 RunResult runScene(const RunOptions& o) {

@@ -49,13 +49,17 @@ const FrameOutcome& FrameLoop::frame(scene::World& world, const FrameRequest& rq
 
     // 3. scene: the snapshot (the camera's update on t itself included) and its conversion.
     const auto t2 = Clock::now();
-    const scene::World::ParallelFor poseInParallel = [this](int n, const std::function<void(int)>& fn) {
+    // The renderer's workers, lent to the per-object stages before render() runs (posing,
+    // the conversion to float, the governor); each gives the same result bit for bit
+    // without them.
+    const scene::World::ParallelFor workers = [this](int n, const std::function<void(int)>& fn) {
         renderer_.parallelFor(n, fn);
     };
-    const scene::Snapshot snap = world.snapshot(rq.t,
-                                                options_.poseInParallel ? poseInParallel : scene::World::ParallelFor{});
+    const scene::World::ParallelFor none;
+    const scene::World::ParallelFor& perObject = options_.poseInParallel ? workers : none;
+    const scene::Snapshot snap = world.snapshot(rq.t, perObject);
     if (observer_) observer_(snap);
-    desc_ = render::frameFromSnapshot(snap, rq.shading);
+    desc_ = render::frameFromSnapshot(snap, rq.shading, nullptr, perObject);
     out.sceneMs = msSince(t2);
 
     if (framesDrawn_ == 0 && options_.warmUp) {
@@ -76,7 +80,7 @@ const FrameOutcome& FrameLoop::frame(scene::World& world, const FrameRequest& rq
         // Without the warm-up the first frame's governor time includes the LOD chains.
         if (framesDrawn_ == 0 && !options_.warmUp) governor_->prepare(desc_);
         const double wallUs = std::chrono::duration<double, std::micro>(tg - created_).count();
-        governor_->apply(desc_, rq.frame, wallUs, out.decisions);
+        governor_->apply(desc_, rq.frame, wallUs, out.decisions, perObject);
         out.governorMs = msSince(tg);
         out.objectsPerTier = governor_->objectsPerTier();
         out.predictedMs = governor_->predictedMs();

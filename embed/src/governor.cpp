@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 #include <numbers>
 
+#include "base/check.h"
 #include "render/snapshot.h"
 
 namespace skylit::embed {
@@ -97,22 +98,32 @@ void Governor::prepare(const render::FrameDesc& frame) {
     }
 }
 
+namespace {
+// Items per chunk of the per-object pass: tens of microseconds of work, far above the
+// cost of handing a chunk out, and fixed, so no result depends on the thread count.
+constexpr std::size_t kChunk = 512;
+// The sphere-against-frustum test is made on blocks of this many objects, laid out as
+// arrays, so that the compiler evaluates the planes for several objects at once.
+constexpr std::size_t kCullBlock = 8;
+// LOD levels a chain may have for the governor's per-object arrays (LodOptions::levels
+// is 4 for the chains the governor builds).
+constexpr std::size_t kMaxLevels = 16;
+}  // namespace
+
 void Governor::apply(render::FrameDesc& frame, std::int64_t frameIndex, double wallUs,
-                     std::vector<GovernorEvent>& events) {
-    struct Candidate {
-        std::size_t item;
-        ObjectState* state;
-        const MeshInfo* info;
-        double px, estPixels;
-        int lod[kGovernorTiers];
-        bool inView;
-    };
+                     std::vector<GovernorEvent>& events, const ParallelFor& parallel) {
     const double tanHalfY = std::tan(0.5 * double(frame.camera.verticalFovRad));
     const double aspect = double(options_.viewportWidth) / options_.viewportHeight;
     const double halfY = std::atan(tanHalfY), halfX = std::atan(tanHalfY * aspect);
     const double fovYDeg = 2.0 * halfY * 180.0 / std::numbers::pi;
+    // projectedErrorPx's own tangent (scene/lod.cpp), formed once: the shown errors below
+    // are then those selectLod would compute, bit for bit.
+    const double tanHalfLod = std::tan(0.5 * fovYDeg * std::numbers::pi / 180.0);
+    const double heightPx = double(options_.viewportHeight);
     const double nearM = frame.camera.nearM;
     const double viewportPx = double(options_.viewportWidth) * options_.viewportHeight;
+    const double cy = std::cos(halfY), sy = std::sin(halfY), cx = std::cos(halfX), sx = std::sin(halfX);
+    const glm::dmat3 viewFromRender(frame.camera.viewFromRender);
 
     // The last frame's id-0 chains go: that frame has been drawn.
     frameOnly_.clear();
@@ -121,96 +132,150 @@ void Governor::apply(render::FrameDesc& frame, std::int64_t frameIndex, double w
         std::erase_if(meshes_, [this](const auto& e) { return applies_ - e.second->lastUsed > kEvictAfterApplies; });
     }
 
-    std::vector<Candidate> cands;
-    cands.reserve(frame.items.size());
-    for (std::size_t i = 0; i < frame.items.size(); ++i) {
-        render::DrawItem& item = frame.items[i];
+    // 1. Serial: each item's chain (one lookup per run of items sharing a mesh) and the
+    //    state slots of its id, so that the pass below only reads shared structures.
+    const std::size_t n = frame.items.size();
+    Candidates& c = cands_;
+    c.info.assign(n, nullptr);
+    c.px.resize(n);
+    c.estPixels.resize(n);
+    c.lod.resize(n);
+    c.inView.resize(n);
+    const scene::TriangleMesh* lastMesh = nullptr;
+    const MeshInfo* lastInfo = nullptr;
+    for (std::size_t i = 0; i < n; ++i) {
+        const render::DrawItem& item = frame.items[i];
         if (item.id == render::kGroundObjectId || item.mesh == nullptr) continue;
-        Candidate c{};
-        c.item = i;
-        c.info = &meshInfo(item.mesh);
-        c.state = &objects_[item.id];
-        const glm::dvec3 centre(item.renderFromObject[3]);
-        const double scale = glm::length(glm::dvec3(item.renderFromObject[0]));
-        const double r = c.info->radius * scale;
-        const glm::dvec3 v = glm::dmat3(frame.camera.viewFromRender) * centre;
-        // Sphere against the frustum's planes through the eye and the near plane.
-        const double cy = std::cos(halfY), sy = std::sin(halfY), cx = std::cos(halfX), sx = std::sin(halfX);
-        c.inView = -v.z + r >= nearM && v.y * cy + v.z * sy <= r && -v.y * cy + v.z * sy <= r &&
-                   v.x * cx + v.z * sx <= r && -v.x * cx + v.z * sx <= r;
-        const double d = std::max(glm::length(centre) - r, nearM);
-        c.px = r / d * (0.5 * options_.viewportHeight) / tanHalfY;
-        c.estPixels = std::min(kCoverage * std::numbers::pi * c.px * c.px, viewportPx);
-        for (int t = 0; t < kGovernorTiers; ++t) {
-            c.lod[t] = scene::selectLod(c.info->errors, c.state->lod, d, fovYDeg, options_.viewportHeight,
-                                        kTierThresholdPx[t]);
+        if (item.mesh != lastMesh) {
+            lastMesh = item.mesh;
+            lastInfo = &meshInfo(item.mesh);
+            SKYLIT_CHECK_LE(lastInfo->errors.size(), kMaxLevels);
         }
-        cands.push_back(c);
+        c.info[i] = lastInfo;
+        if (item.id >= objects_.size()) objects_.resize(std::size_t(item.id) + 1);
     }
 
-    auto triangles = [](const Candidate& c, int tier) {
-        return double(c.info->chain.levels[std::size_t(c.lod[tier])].triangles);
+    // 2. Per object, on the workers: view test, size on screen, each tier's LOD. Every
+    //    object's result depends on its own item and state alone.
+    auto pass = [&](int chunk) {
+        const std::size_t begin = std::size_t(chunk) * kChunk, end = std::min(n, begin + kChunk);
+        for (std::size_t b = begin; b < end; b += kCullBlock) {
+            const std::size_t m = std::min(kCullBlock, end - b);
+            double vx[kCullBlock] = {}, vy[kCullBlock] = {}, vz[kCullBlock] = {}, r[kCullBlock] = {},
+                   len[kCullBlock] = {};
+            for (std::size_t l = 0; l < m; ++l) {
+                const render::DrawItem& item = frame.items[b + l];
+                if (!c.info[b + l]) continue;
+                const glm::dvec3 centre(item.renderFromObject[3]);
+                const double scale = glm::length(glm::dvec3(item.renderFromObject[0]));
+                r[l] = c.info[b + l]->radius * scale;
+                const glm::dvec3 v = viewFromRender * centre;
+                vx[l] = v.x, vy[l] = v.y, vz[l] = v.z;
+                len[l] = glm::length(centre);
+            }
+            // Sphere against the frustum's planes through the eye and the near plane.
+            bool in[kCullBlock];
+            for (std::size_t l = 0; l < kCullBlock; ++l) {
+                in[l] = (-vz[l] + r[l] >= nearM) & (vy[l] * cy + vz[l] * sy <= r[l]) &
+                        (-vy[l] * cy + vz[l] * sy <= r[l]) & (vx[l] * cx + vz[l] * sx <= r[l]) &
+                        (-vx[l] * cx + vz[l] * sx <= r[l]);
+            }
+            for (std::size_t l = 0; l < m; ++l) {
+                const std::size_t i = b + l;
+                const MeshInfo* info = c.info[i];
+                if (!info) continue;
+                c.inView[i] = in[l];
+                const double d = std::max(len[l] - r[l], nearM);
+                c.px[i] = r[l] / d * (0.5 * options_.viewportHeight) / tanHalfY;
+                c.estPixels[i] = std::min(kCoverage * std::numbers::pi * c.px[i] * c.px[i], viewportPx);
+                double shown[kMaxLevels];
+                const std::size_t levels = info->errors.size();
+                for (std::size_t k = 0; k < levels; ++k) shown[k] = info->errors[k] * heightPx / (2.0 * d * tanHalfLod);
+                const std::span<const double> shownPx(shown, levels);
+                const int current = objects_[frame.items[i].id].lod;
+                for (int t = 0; t < kGovernorTiers; ++t) {
+                    c.lod[i][std::size_t(t)] = std::int8_t(
+                        scene::selectLodFromShown(shownPx, current, kTierThresholdPx[t]));
+                }
+            }
+        }
     };
+    const int chunks = int((n + kChunk - 1) / kChunk);
+    if (parallel && chunks > 1) parallel(chunks, pass);
+    else
+        for (int k = 0; k < chunks; ++k) pass(k);
+
+    // 3. Serial, in item order: the prediction, then the decisions over the objects in
+    //    view (a few thousand at most on screen).
+    auto triangles = [&](std::size_t i, int tier) {
+        return double(c.info[i]->chain.levels[std::size_t(c.lod[i][std::size_t(tier)])].triangles);
+    };
+    auto state = [&](std::size_t i) -> ObjectState& { return objects_[frame.items[i].id]; };
     double sumTri = 0, sumPix = 0;
-    for (const Candidate& c : cands) {
-        if (!c.inView) continue;
-        sumTri += triangles(c, c.state->tier);
-        sumPix += kTierPixelWeight[c.state->tier] * c.estPixels;
+    std::vector<std::size_t>& order = c.order;
+    order.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!c.info[i] || !c.inView[i]) continue;
+        const int tier = state(i).tier;
+        sumTri += triangles(i, tier);
+        sumPix += kTierPixelWeight[tier] * c.estPixels[i];
+        order.push_back(i);
     }
     auto predict = [&] { return otherMs_ + geometry_.predict(sumTri) + pixels_.predict(sumPix); };
     predictedMs_ = predict();
 
     // Far/small first when degrading, large first when restoring; ties by id so the order
     // is a function of the frame alone.
-    std::vector<std::size_t> order;
-    for (std::size_t k = 0; k < cands.size(); ++k) {
-        if (cands[k].inView) order.push_back(k);
-    }
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-        if (cands[a].px != cands[b].px) return cands[a].px < cands[b].px;
-        return frame.items[cands[a].item].id < frame.items[cands[b].item].id;
+        if (c.px[a] != c.px[b]) return c.px[a] < c.px[b];
+        return frame.items[a].id < frame.items[b].id;
     });
     // A change against the object's last direction waits holdFrames: that is what stops a
     // tier from flickering where the prediction hovers at a threshold.
-    auto allowed = [&](const Candidate& c, int dir) {
-        return c.state->lastDir == dir || c.state->lastDir == 0 ||
-               frameIndex - c.state->changedAt >= options_.holdFrames;
+    auto allowed = [&](const ObjectState& st, int dir) {
+        return st.lastDir == dir || st.lastDir == 0 || frameIndex - st.changedAt >= options_.holdFrames;
     };
-    auto change = [&](Candidate& c, int to, const char* reason) {
-        const int from = c.state->tier;
-        sumTri += triangles(c, to) - triangles(c, from);
-        sumPix += (kTierPixelWeight[to] - kTierPixelWeight[from]) * c.estPixels;
-        c.state->tier = to;
-        c.state->lastDir = to > from ? 1 : -1;
-        c.state->changedAt = frameIndex;
+    auto change = [&](std::size_t i, int to, const char* reason) {
+        ObjectState& st = state(i);
+        const int from = st.tier;
+        sumTri += triangles(i, to) - triangles(i, from);
+        sumPix += (kTierPixelWeight[to] - kTierPixelWeight[from]) * c.estPixels[i];
+        st.tier = std::int8_t(to);
+        st.lastDir = std::int8_t(to > from ? 1 : -1);
+        st.changedAt = frameIndex;
         predictedMs_ = predict();
-        events.push_back({frameIndex, wallUs, frame.items[c.item].id, from, to, c.px, predictedMs_, reason});
+        events.push_back({frameIndex, wallUs, frame.items[i].id, from, to, c.px[i], predictedMs_, reason});
     };
     const double high = options_.highWater * options_.budgetMs, low = options_.lowWater * options_.budgetMs;
     if (predictedMs_ > high) {
-        for (std::size_t k : order) {
+        for (std::size_t i : order) {
             if (predictedMs_ <= high) break;
-            Candidate& c = cands[k];
-            if (c.state->tier < kGovernorTiers - 1 && allowed(c, 1)) change(c, c.state->tier + 1, "over budget");
+            const ObjectState& st = state(i);
+            if (st.tier < kGovernorTiers - 1 && allowed(st, 1)) change(i, st.tier + 1, "over budget");
         }
     } else if (predictedMs_ < low) {
         for (auto it = order.rbegin(); it != order.rend(); ++it) {
-            Candidate& c = cands[*it];
-            if (c.state->tier == 0 || !allowed(c, -1)) continue;
-            const int to = c.state->tier - 1;
-            const double dTri = triangles(c, to) - triangles(c, c.state->tier);
-            const double dPix = (kTierPixelWeight[to] - kTierPixelWeight[c.state->tier]) * c.estPixels;
+            const std::size_t i = *it;
+            const ObjectState& st = state(i);
+            if (st.tier == 0 || !allowed(st, -1)) continue;
+            const int to = st.tier - 1;
+            const double dTri = triangles(i, to) - triangles(i, st.tier);
+            const double dPix = (kTierPixelWeight[to] - kTierPixelWeight[st.tier]) * c.estPixels[i];
             const double after = otherMs_ + geometry_.predict(sumTri + dTri) + pixels_.predict(sumPix + dPix);
-            if (after <= low) change(c, to, "under budget");
+            if (after <= low) change(i, to, "under budget");
         }
     }
 
+    // 4. Each object's mesh and mode from its tier, and the tier counts.
     std::fill(perTier_.begin(), perTier_.end(), 0u);
-    for (Candidate& c : cands) {
-        const int tier = c.state->tier;
-        c.state->lod = c.lod[tier];
-        render::DrawItem& item = frame.items[c.item];
-        item.mesh = &c.info->chain.levels[std::size_t(c.state->lod)].mesh;
+    for (std::size_t i = 0; i < n; ++i) {
+        const MeshInfo* info = c.info[i];
+        if (!info) continue;
+        ObjectState& st = state(i);
+        const int tier = st.tier;
+        st.lod = c.lod[i][std::size_t(tier)];
+        render::DrawItem& item = frame.items[i];
+        item.mesh = &info->chain.levels[std::size_t(st.lod)].mesh;
         item.mode = kTierModes[tier];
         ++perTier_[std::size_t(tier)];
     }

@@ -1,9 +1,12 @@
 // Snapshot to FrameDesc: the double-to-float conversion at render's entry (snapshot.h).
 #include "render/snapshot.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
+#include <vector>
 
 #include "render/limits.h"
 
@@ -19,8 +22,8 @@ glm::mat4 renderFromObject(const scene::SceneFrame& frame, const glm::dvec3& eye
     return glm::mat4(m);
 }
 
-FrameDesc frameFromSnapshot(const scene::Snapshot& s, const SnapshotToFrameOptions& options,
-                            FramePrecision* precision) {
+FrameDesc frameFromSnapshot(const scene::Snapshot& s, const SnapshotToFrameOptions& options, FramePrecision* precision,
+                            const scene::World::ParallelFor& parallel) {
     static_assert(scene::kMaxExtraLights + 1 == kMaxLights, "scene's light limit must follow render's");
     static_assert(scene::kMaxOutputPx == kMaxTargetPx, "scene's output limit must follow render's");
     FrameDesc f;
@@ -36,8 +39,7 @@ FrameDesc frameFromSnapshot(const scene::Snapshot& s, const SnapshotToFrameOptio
         d.intensity = static_cast<float>(l.intensity);
         f.lights.push_back(d);
     }
-    FramePrecision p;
-    auto add = [&](const scene::ObjectState& o, std::uint32_t id, ShadingMode mode) {
+    auto makeItem = [&](const scene::ObjectState& o, std::uint32_t id, ShadingMode mode, FramePrecision& p) {
         DrawItem item;
         item.mesh = o.mesh;
         item.renderFromObject = renderFromObject(s.frame, s.camera.ecefM, o.pose, o.scale);
@@ -48,12 +50,48 @@ FrameDesc frameFromSnapshot(const scene::Snapshot& s, const SnapshotToFrameOptio
             const float m = std::fabs(item.renderFromObject[3][i]);
             if (m > p.maxMagnitudeM) p.maxMagnitudeM = m, p.itemId = id;
         }
-        f.items.push_back(item);
+        return item;
     };
-    f.items.reserve(s.objects.size() + 1);
-    for (const auto& o : s.objects)
-        if (o.visible && o.mesh) add(o, o.id, options.mode);
-    if (s.groundVisible && s.ground.mesh) add(s.ground, kGroundObjectId, options.groundMode);
+    auto drawn = [](const scene::ObjectState& o) { return o.visible && o.mesh; };
+
+    // The objects in fixed chunks: each chunk counts its drawn objects, the counts give
+    // each chunk its first item, then each chunk fills its items and its largest
+    // magnitude. The chunks' maxima are taken in order with the same strict comparison,
+    // so the first item of the largest magnitude wins, as in one pass; nothing depends on
+    // the thread count.
+    constexpr std::size_t kChunk = 1024;
+    const std::size_t n = s.objects.size();
+    const std::size_t chunks = (n + kChunk - 1) / kChunk;
+    auto run = [&](const std::function<void(int)>& fn) {
+        if (parallel && chunks > 1) parallel(static_cast<int>(chunks), fn);
+        else
+            for (std::size_t c = 0; c < chunks; ++c) fn(static_cast<int>(c));
+    };
+    std::vector<std::size_t> first(chunks + 1, 0);
+    run([&](int c) {
+        const std::size_t begin = static_cast<std::size_t>(c) * kChunk, end = std::min(n, begin + kChunk);
+        std::size_t k = 0;
+        for (std::size_t i = begin; i < end; ++i) k += drawn(s.objects[i]) ? 1 : 0;
+        first[static_cast<std::size_t>(c) + 1] = k;
+    });
+    for (std::size_t c = 0; c < chunks; ++c) first[c + 1] += first[c];
+    const bool ground = s.groundVisible && s.ground.mesh;
+    f.items.resize(first[chunks] + (ground ? 1 : 0));
+    std::vector<FramePrecision> chunkPrecision(chunks);
+    run([&](int c) {
+        const std::size_t begin = static_cast<std::size_t>(c) * kChunk, end = std::min(n, begin + kChunk);
+        std::size_t k = first[static_cast<std::size_t>(c)];
+        FramePrecision& p = chunkPrecision[static_cast<std::size_t>(c)];
+        for (std::size_t i = begin; i < end; ++i) {
+            const scene::ObjectState& o = s.objects[i];
+            if (drawn(o)) f.items[k++] = makeItem(o, o.id, options.mode, p);
+        }
+    });
+    FramePrecision p;
+    for (const FramePrecision& cp : chunkPrecision) {
+        if (cp.maxMagnitudeM > p.maxMagnitudeM) p.maxMagnitudeM = cp.maxMagnitudeM, p.itemId = cp.itemId;
+    }
+    if (ground) f.items.back() = makeItem(s.ground, kGroundObjectId, options.groundMode, p);
     p.spacingM = std::nextafter(p.maxMagnitudeM, std::numeric_limits<float>::infinity()) - p.maxMagnitudeM;
     if (precision) *precision = p;
     return f;

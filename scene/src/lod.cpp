@@ -274,15 +274,13 @@ double projectedErrorPx(double errorM, double distanceM, double fovYDeg, double 
     return errorM * viewportHeightPx / (2.0 * distanceM * std::tan(halfFov));
 }
 
-int selectLod(std::span<const double> levelErrorsM, int current, double distanceM, double fovYDeg,
-              double viewportHeightPx, double thresholdPx, double hysteresis) {
-    SKYLIT_CHECK(!levelErrorsM.empty());
+namespace {
+// The selector's rule over levels 0..last, whose shown errors in pixels shown(k) gives.
+template <typename Shown>
+int selectLodBy(int last, int current, const Shown& shown, double thresholdPx, double hysteresis) {
+    SKYLIT_CHECK(last >= 0);
     SKYLIT_CHECK(thresholdPx > 0.0 && hysteresis >= 0.0 && hysteresis < 1.0);
-    const int last = static_cast<int>(levelErrorsM.size()) - 1;
     current = std::clamp(current, 0, last);
-    auto shown = [&](int level) {
-        return projectedErrorPx(levelErrorsM[static_cast<std::size_t>(level)], distanceM, fovYDeg, viewportHeightPx);
-    };
     auto coarsestWithin = [&](double limitPx) {
         int best = 0;
         for (int k = 0; k <= last; ++k) {
@@ -292,6 +290,22 @@ int selectLod(std::span<const double> levelErrorsM, int current, double distance
     };
     if (shown(current) > thresholdPx) return coarsestWithin(thresholdPx);
     return std::max(current, coarsestWithin((1.0 - hysteresis) * thresholdPx));
+}
+}  // namespace
+
+int selectLod(std::span<const double> levelErrorsM, int current, double distanceM, double fovYDeg,
+              double viewportHeightPx, double thresholdPx, double hysteresis) {
+    SKYLIT_CHECK(!levelErrorsM.empty());
+    auto shown = [&](int level) {
+        return projectedErrorPx(levelErrorsM[static_cast<std::size_t>(level)], distanceM, fovYDeg, viewportHeightPx);
+    };
+    return selectLodBy(static_cast<int>(levelErrorsM.size()) - 1, current, shown, thresholdPx, hysteresis);
+}
+
+int selectLodFromShown(std::span<const double> shownPx, int current, double thresholdPx, double hysteresis) {
+    SKYLIT_CHECK(!shownPx.empty());
+    auto shown = [&](int level) { return shownPx[static_cast<std::size_t>(level)]; };
+    return selectLodBy(static_cast<int>(shownPx.size()) - 1, current, shown, thresholdPx, hysteresis);
 }
 
 }  // namespace skylit::scene

@@ -507,6 +507,15 @@ MotionConfig readMotion(TableReader& r, const std::filesystem::path& baseDir) {
             if (m.kind == MotionKind::Line) {
                 m.lengthM = r.number("length_m", m.lengthM, openLo(0.0, 1e7, "metres"));
                 m.headingDeg = r.number("heading_deg", 0.0, kAngle);
+                m.climbDeg = r.number("climb_deg", 0.0, closed(-30.0, 30.0, "degrees"));
+                // The leg's ends must stay within the heights a scene may hold.
+                const double rise = 0.5 * m.lengthM * std::tan(std::fabs(m.climbDeg) * 3.14159265358979323846 / 180.0);
+                if (m.climbDeg != 0.0 && (m.altitudeM - rise < kHeight.lo || m.altitudeM + rise > kHeight.hi)) {
+                    r.fail(*r.find("climb_deg"),
+                           r.keyPath("climb_deg") + ": the leg runs from " + formatNumber(m.altitudeM - rise) +
+                               " m to " + formatNumber(m.altitudeM + rise) +
+                               " m; expected both ends within [-500, 100000] m (a shorter leg or a shallower climb)");
+                }
             } else {
                 m.radiusM = r.number("radius_m", m.radiusM, openLo(0.0, 1e6, "metres"));
                 if (m.kind == MotionKind::Circle) m.clockwise = r.boolean("clockwise", false);
@@ -640,7 +649,9 @@ void applyOverride(toml::table& root, const std::string& text) {
     mergeTable(root, parsed);
 }
 
-SceneConfig check(const toml::table& root, const std::string& file, const std::filesystem::path& baseDir) {
+SceneConfig check(const toml::table& root, const std::string& file, const std::filesystem::path& baseDir,
+                  double countScale) {
+    checkCountScale(countScale);
     SceneConfig cfg;
     cfg.source = file;
     TableReader top(root, "", file);
@@ -782,13 +793,6 @@ SceneConfig check(const toml::table& root, const std::string& file, const std::f
             }
         }
         o.count = r.integer("count", 1, 1, static_cast<int>(limits::kMaxObjectsPerGroup));
-        totalObjects += static_cast<std::uint64_t>(o.count);
-        if (totalObjects > limits::kMaxSceneObjects) {
-            const toml::node* cn = r.find("count");
-            failAt(cn ? cn->source() : ot.source(), file,
-                   r.keyPath("count") + ": the groups so far place " + std::to_string(totalObjects) +
-                       " objects, over the " + limits::limitMessage("kMaxSceneObjects", limits::kMaxSceneObjects));
-        }
         o.offsetEnuM = r.vec3("offset_enu_m", glm::dvec3(0.0), closed(-1e6, 1e6, "metres"));
         o.offsetStepEnuM = r.vec3("offset_step_enu_m", glm::dvec3(0.0), closed(-1e6, 1e6, "metres"));
         const toml::table* mt = r.table("motion");
@@ -801,6 +805,25 @@ SceneConfig check(const toml::table& root, const std::string& file, const std::f
         if (o.motion.kind == MotionKind::Trajectory && o.count != 1) {
             r.fail(*r.find("count"),
                    r.keyPath("count") + ": expected 1 for a trajectory (use object = \"*\" for every recorded object)");
+        }
+        const toml::node* cn = r.find("count");
+        // The scaled count, formed in double and checked before it becomes an int: a huge
+        // factor is refused by the limit, never by an overflowing cast.
+        if (countScale != 1.0 && o.motion.kind != MotionKind::Trajectory) {
+            const double scaled = std::max(1.0, std::round(static_cast<double>(o.count) * countScale));
+            if (scaled > static_cast<double>(limits::kMaxObjectsPerGroup)) {
+                failAt(cn ? cn->source() : ot.source(), file,
+                       r.keyPath("count") + ": " + std::to_string(o.count) + " times --scale-counts " +
+                           formatNumber(countScale) + " is over the " +
+                           limits::limitMessage("kMaxObjectsPerGroup", limits::kMaxObjectsPerGroup));
+            }
+            o.count = static_cast<int>(scaled);
+        }
+        totalObjects += static_cast<std::uint64_t>(o.count);
+        if (totalObjects > limits::kMaxSceneObjects) {
+            failAt(cn ? cn->source() : ot.source(), file,
+                   r.keyPath("count") + ": the groups so far place " + std::to_string(totalObjects) +
+                       " objects, over the " + limits::limitMessage("kMaxSceneObjects", limits::kMaxSceneObjects));
         }
         const bool closedPath = o.motion.kind == MotionKind::Circle || o.motion.kind == MotionKind::FigureEight;
         o.phaseStepDeg = r.number("phase_step_deg", closedPath ? 360.0 / o.count : 0.0, kAngle);
@@ -864,8 +887,15 @@ SceneConfig check(const toml::table& root, const std::string& file, const std::f
 
 }  // namespace
 
+void checkCountScale(double countScale) {
+    if (!(std::isfinite(countScale) && countScale > 0.0)) {
+        throw InputError("--scale-counts " + formatNumber(countScale) +
+                         ": expected a finite factor > 0 (e.g. 0.1 for a tenth of every group's count)");
+    }
+}
+
 SceneConfig parseSceneText(std::string_view text, const std::string& name, const std::filesystem::path& baseDir,
-                           const std::vector<std::string>& overrides) {
+                           const std::vector<std::string>& overrides, double countScale) {
     checkNesting(text, name);
     toml::table root;
     try {
@@ -874,13 +904,14 @@ SceneConfig parseSceneText(std::string_view text, const std::string& name, const
         failAt(e.source(), name, std::string(e.description()) + " (the file is not valid TOML)");
     }
     for (const auto& o : overrides) applyOverride(root, o);
-    return check(root, name, baseDir);
+    return check(root, name, baseDir, countScale);
 }
 
-SceneConfig loadSceneFile(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
+SceneConfig loadSceneFile(const std::filesystem::path& path, const std::vector<std::string>& overrides,
+                          double countScale) {
     const std::string text = sim::readInputFile(path, limits::kMaxSceneFileBytes, "kMaxSceneFileBytes",
                                                 "a readable TOML scene file");
-    return parseSceneText(text, path.string(), path.parent_path(), overrides);
+    return parseSceneText(text, path.string(), path.parent_path(), overrides, countScale);
 }
 
 }  // namespace skylit::scene

@@ -104,26 +104,64 @@ struct PathPoint {
     double e, n, te, tn, curvature;
 };
 
-class ScriptedMotion final : public World::Motion {
-public:
-    ScriptedMotion(const SceneFrame& frame, const MotionConfig& m, const glm::dvec3& offsetEnuM, double phaseDeg)
-        : frame_(frame), m_(m), offset_(offsetEnuM) {
+// What every copy of one scripted group shares, formed once when the World is built: the
+// path's shape and speed, its centre and ENU frame there (the circle's frame), the scene's
+// enuFromEcef as a quaternion, and the half angles of the attitude that do not change
+// along the path (the pitch of a leg, the bank of each turn direction). Each is the value
+// the per-instant formulas would form, so caching them changes no bit of a pose.
+}  // namespace
+
+struct World::ScriptedPath {
+    MotionKind kind = MotionKind::Line;
+    double radiusM = 1.0, speedMps = 0.0, altitudeM = 0.0, climbDeg = 0.0;
+    double lineSin = 0.0, lineCos = 1.0;  // line: sin, cos of its heading
+    double length = 1.0;                  // m, the path's length (its period in s)
+    double tanClimb = 0.0;                // line: height gained per metre flown
+    bool clockwise = false;
+    glm::dvec3 centreGround{0.0};
+    glm::dmat3 ecefFromCentreEnu{1.0};
+    glm::dquat enuFromEcef{1.0, 0.0, 0.0, 0.0};  // the scene frame's, as a quaternion
+    sim::HalfAngle pitch, rollLeft, rollRight, rollLevel;
+
+    ScriptedPath(const SceneFrame& frame, const MotionConfig& m)
+        : kind(m.kind),
+          radiusM(m.radiusM),
+          speedMps(m.speedMps),
+          altitudeM(m.altitudeM),
+          climbDeg(m.climbDeg),
+          clockwise(m.clockwise) {
         const sim::Geodetic centre{m.centreLatDeg, m.centreLonDeg, 0.0};
-        centreGround_ = sim::ecefFromGeodetic(centre);
-        ecefFromCentreEnu_ = sim::ecefFromEnu(m.centreLatDeg, m.centreLonDeg);
+        centreGround = sim::ecefFromGeodetic(centre);
+        ecefFromCentreEnu = sim::ecefFromEnu(m.centreLatDeg, m.centreLonDeg);
+        enuFromEcef = glm::quat_cast(frame.enuFromEcef);
         switch (m.kind) {
-            case MotionKind::Circle: length_ = 2.0 * kPi * m.radiusM; break;
-            case MotionKind::FigureEight: length_ = 4.0 * kPi * m.radiusM; break;
-            default: length_ = m.lengthM; break;
+            case MotionKind::Circle: length = 2.0 * kPi * m.radiusM; break;
+            case MotionKind::FigureEight: length = 4.0 * kPi * m.radiusM; break;
+            default: length = m.lengthM; break;
         }
-        startS_ = (m.phaseDeg + phaseDeg) / 360.0 * length_;
+        if (m.kind == MotionKind::Line) {
+            const double h = m.headingDeg * kDegToRad;
+            lineSin = std::sin(h);
+            lineCos = std::cos(h);
+            tanClimb = std::tan(m.climbDeg * kDegToRad);
+        }
+        pitch = sim::halfAngle(m.climbDeg);
+        rollLeft = sim::halfAngle(rollDegAt(1.0 / m.radiusM));
+        rollRight = sim::halfAngle(rollDegAt(-1.0 / m.radiusM));
+        rollLevel = sim::halfAngle(rollDegAt(0.0));
     }
 
-    PathPoint pathAt(double s) const {
-        const double r = m_.radiusM;
-        switch (m_.kind) {
+    // Coordinated turn: bank so that lift balances gravity and the centripetal force; a
+    // left turn (positive curvature) is a left wing down, negative roll.
+    double rollDegAt(double curvature) const {
+        return -std::atan(speedMps * speedMps * curvature / kStandardGravity) / kDegToRad;
+    }
+
+    PathPoint at(double s) const {
+        const double r = radiusM;
+        switch (kind) {
             case MotionKind::Circle: {
-                if (!m_.clockwise) {
+                if (!clockwise) {
                     const double a = s / r;
                     return {r * std::cos(a), r * std::sin(a), -std::sin(a), std::cos(a), 1.0 / r};
                 }
@@ -143,44 +181,56 @@ public:
                 return {-r + r * std::cos(a), r * std::sin(a), std::sin(a), -std::cos(a), -1.0 / r};
             }
             default: {
-                const double h = m_.headingDeg * kDegToRad;
-                const double d = s - 0.5 * m_.lengthM;
-                return {d * std::sin(h), d * std::cos(h), std::sin(h), std::cos(h), 0.0};
+                const double d = s - 0.5 * length;
+                return {d * lineSin, d * lineCos, lineSin, lineCos, 0.0};
             }
         }
     }
+};
+
+namespace {
+
+// One copy on a scripted path: its offset and where on the path it starts.
+class ScriptedMotion final : public World::Motion {
+public:
+    ScriptedMotion(const World::ScriptedPath& path, const MotionConfig& m, const glm::dvec3& offsetEnuM,
+                   double phaseDeg)
+        : path_(&path), offset_(offsetEnuM), startS_((m.phaseDeg + phaseDeg) / 360.0 * path.length) {}
 
     std::optional<BodyPose> at(sim::Instant, double sceneSeconds) const override {
-        double s = std::fmod(startS_ + m_.speedMps * sceneSeconds, length_);
-        if (s < 0.0) s += length_;
-        const PathPoint p = pathAt(s);
+        const World::ScriptedPath& path = *path_;
+        double s = std::fmod(startS_ + path.speedMps * sceneSeconds, path.length);
+        if (s < 0.0) s += path.length;
+        const PathPoint p = path.at(s);
         // Lay the point out on the centre's tangent plane, then put it back at the path's
         // altitude above the ellipsoid along its own normal: a plane 5 km out is 2 m high.
-        const double heightM = m_.altitudeM + offset_.z;
-        const glm::dvec3 onPlane = centreGround_ +
-                                   ecefFromCentreEnu_ * glm::dvec3(p.e + offset_.x, p.n + offset_.y, 0.0);
+        double heightM = path.altitudeM + offset_.z;
+        // A climbing leg passes its altitude at the centre (s = length / 2).
+        if (path.tanClimb != 0.0) heightM += (s - 0.5 * path.length) * path.tanClimb;
+        const glm::dvec3 onPlane = path.centreGround +
+                                   path.ecefFromCentreEnu * glm::dvec3(p.e + offset_.x, p.n + offset_.y, 0.0);
         sim::Geodetic g = sim::geodeticFromEcef(onPlane);
         g.heightM = heightM;
-        const glm::dvec3 ecef = sim::ecefFromGeodetic(g);
+        glm::dmat3 ecefFromNed;
+        const glm::dvec3 ecef = sim::ecefFromGeodetic(g, ecefFromNed);
         // Heading in the object's own NED frame, from the path's tangent.
-        const glm::dvec3 tangentNed = sim::nedFromEcef(g.latDeg, g.lonDeg) *
-                                      (ecefFromCentreEnu_ * glm::dvec3(p.te, p.tn, 0.0));
-        sim::HeadingPitchRoll hpr;
-        hpr.headingDeg = std::atan2(tangentNed.y, tangentNed.x) / kDegToRad;
-        hpr.pitchDeg = 0.0;
-        // Coordinated turn: bank so that lift balances gravity and the centripetal force;
-        // a left turn (positive curvature) is a left wing down, negative roll.
-        hpr.rollDeg = -std::atan(m_.speedMps * m_.speedMps * p.curvature / kStandardGravity) / kDegToRad;
-        return poseFromOwnNed(frame_, ecef, g, hpr);
+        const glm::dvec3 tangentNed = glm::transpose(ecefFromNed) *
+                                      (path.ecefFromCentreEnu * glm::dvec3(p.te, p.tn, 0.0));
+        const double headingDeg = std::atan2(tangentNed.y, tangentNed.x) / kDegToRad;
+        const sim::HalfAngle roll = p.curvature > 0.0   ? path.rollLeft
+                                    : p.curvature < 0.0 ? path.rollRight
+                                                        : path.rollLevel;
+        const glm::dquat nedFromBody = sim::nedFromBodyQuat(sim::halfAngle(headingDeg), path.pitch, roll);
+        BodyPose pose;
+        pose.ecefM = ecef;
+        pose.geodetic = g;
+        pose.enuFromBody = glm::normalize(path.enuFromEcef * sim::ecefFromBodyQuat(ecefFromNed, nedFromBody));
+        return pose;
     }
 
 private:
-    SceneFrame frame_;
-    MotionConfig m_;
+    const World::ScriptedPath* path_;  // owned by the World
     glm::dvec3 offset_;
-    glm::dvec3 centreGround_{0.0};
-    glm::dmat3 ecefFromCentreEnu_{1.0};
-    double length_ = 1.0;
     double startS_ = 0.0;
 };
 
@@ -288,8 +338,12 @@ World::World(const SceneConfig& config)
         for (int k = 0; k < o.count; ++k) {
             const glm::dvec3 offset = o.offsetEnuM + static_cast<double>(k) * o.offsetStepEnuM;
             std::unique_ptr<Motion> motion;
-            if (m.kind == MotionKind::Static) motion = std::make_unique<StaticMotion>(frame_, m, offset);
-            else motion = std::make_unique<ScriptedMotion>(frame_, m, offset, k * o.phaseStepDeg);
+            if (m.kind == MotionKind::Static) {
+                motion = std::make_unique<StaticMotion>(frame_, m, offset);
+            } else {
+                if (k == 0) paths_.push_back(std::make_unique<ScriptedPath>(frame_, m));
+                motion = std::make_unique<ScriptedMotion>(*paths_.back(), m, offset, k * o.phaseStepDeg);
+            }
             add(o.count > 1 ? o.name + "#" + std::to_string(k) : o.name, o, std::move(motion));
         }
     }

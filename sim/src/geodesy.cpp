@@ -4,6 +4,8 @@
 // z-y-x rotation, with the gimbal lock at pitch +-90 handled explicitly.
 #include "sim/geodesy.h"
 
+#include <vector>
+
 #include <GeographicLib/Geocentric.hpp>
 #include <GeographicLib/Math.hpp>
 #include <cmath>
@@ -76,6 +78,17 @@ glm::dvec3 ecefFromGeodetic(const Geodetic& p) {
     return out;
 }
 
+glm::dvec3 ecefFromGeodetic(const Geodetic& p, glm::dmat3& ecefFromNedOut) {
+    // GeographicLib's rotation is the ENU axes as columns, row-major, formed from the same
+    // sincosd of latitude and longitude (and the same products) as localAxes.
+    thread_local std::vector<double> m(9);
+    glm::dvec3 out;
+    GeographicLib::Geocentric::WGS84().Forward(p.latDeg, p.lonDeg, p.heightM, out.x, out.y, out.z, m);
+    const glm::dvec3 east(m[0], m[3], m[6]), north(m[1], m[4], m[7]), up(m[2], m[5], m[8]);
+    ecefFromNedOut = glm::dmat3(north, east, -up);
+    return out;
+}
+
 Geodetic geodeticFromEcef(const glm::dvec3& ecefM) {
     Geodetic g;
     GeographicLib::Geocentric::WGS84().Reverse(ecefM.x, ecefM.y, ecefM.z, g.latDeg, g.lonDeg, g.heightM);
@@ -111,11 +124,18 @@ glm::dmat3 nedToFromNedFrom(const Geodetic& to, const Geodetic& from) {
     return nedFromEcef(to.latDeg, to.lonDeg) * ecefFromNed(from.latDeg, from.lonDeg);
 }
 
+HalfAngle halfAngle(double deg) {
+    HalfAngle h;
+    Math::sincosd(0.5 * deg, h.s, h.c);
+    return h;
+}
+
 glm::dquat nedFromBodyQuat(const HeadingPitchRoll& hpr) {
-    double sh = 0, ch = 0, sp = 0, cp = 0, sr = 0, cr = 0;
-    Math::sincosd(0.5 * hpr.headingDeg, sh, ch);
-    Math::sincosd(0.5 * hpr.pitchDeg, sp, cp);
-    Math::sincosd(0.5 * hpr.rollDeg, sr, cr);
+    return nedFromBodyQuat(halfAngle(hpr.headingDeg), halfAngle(hpr.pitchDeg), halfAngle(hpr.rollDeg));
+}
+
+glm::dquat nedFromBodyQuat(HalfAngle heading, HalfAngle pitch, HalfAngle roll) {
+    const double sh = heading.s, ch = heading.c, sp = pitch.s, cp = pitch.c, sr = roll.s, cr = roll.c;
     // q = qz(heading) * qy(pitch) * qx(roll), expanded.
     return glm::dquat(ch * cp * cr + sh * sp * sr, ch * cp * sr - sh * sp * cr, ch * sp * cr + sh * cp * sr,
                       sh * cp * cr - ch * sp * sr);
@@ -142,7 +162,10 @@ HeadingPitchRoll headingPitchRollFromNedFromBody(const glm::dmat3& nedFromBodyM)
 }
 
 glm::dquat ecefFromBodyQuat(const Geodetic& at, const HeadingPitchRoll& hpr) {
-    return glm::normalize(glm::quat_cast(ecefFromNed(at.latDeg, at.lonDeg)) * nedFromBodyQuat(hpr));
+    return ecefFromBodyQuat(ecefFromNed(at.latDeg, at.lonDeg), nedFromBodyQuat(hpr));
+}
+glm::dquat ecefFromBodyQuat(const glm::dmat3& ecefFromNedAt, const glm::dquat& nedFromBody) {
+    return glm::normalize(glm::quat_cast(ecefFromNedAt) * nedFromBody);
 }
 glm::dquat enuFromBodyQuat(const Geodetic& sceneOrigin, const Geodetic& at, const HeadingPitchRoll& hpr) {
     const glm::dmat3 enuFromNedAt = enuFromEcef(sceneOrigin.latDeg, sceneOrigin.lonDeg) *

@@ -47,6 +47,7 @@ struct RunOptions {
     bool embedded = false;
     std::filesystem::path embeddedBaseDir;  // resolves the embedded scene's models/ paths
     std::vector<std::string> overrides;     // "section.key=value", as --set
+    double countScale = 1.0;                // --scale-counts: every group's count times this (scene_file.h)
     std::filesystem::path out = "out/run";
     std::optional<int> frames;                                   // overrides output.frames
     std::optional<std::pair<std::int64_t, std::int64_t>> range;  // inclusive A:B
@@ -147,5 +148,8 @@ std::optional<std::filesystem::path> findOnPath(const std::string& name);
 
 // Parses "A:B" (inclusive, 0 <= A <= B); throws InputError naming `flag` otherwise.
 std::pair<std::int64_t, std::int64_t> parseFrameRange(const std::string& flag, const std::string& text);
+// The factor of --scale-counts: a decimal number, all of `text`, finite and > 0 (a scaled
+// count above the limits is refused when the scene is loaded). Throws InputError otherwise.
+double parseCountScale(const std::string& text);
 
 }  // namespace skylit::app

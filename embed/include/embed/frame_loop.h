@@ -47,8 +47,8 @@ struct FrameLoopOptions {
     // is then no outlier. The frame drawn is the same either way (the textures are pure
     // functions of their lobe). Off (the library): the first frame pays for them.
     bool warmUp = false;
-    // Lend the renderer's workers to World::snapshot to pose the objects (the snapshot is
-    // the same bit for bit).
+    // Lend the renderer's workers to the per-object stages: World::snapshot's posing,
+    // frameFromSnapshot and the governor's choice (each result is the same bit for bit).
     bool poseInParallel = true;
     // Called right after the warm-up, before the first frame is timed (run samples its
     // baseline memory and starts --realtime pacing there). May be empty.

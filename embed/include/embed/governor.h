@@ -33,7 +33,9 @@
 // machine's speed and load: they are not part of the bit-identical guarantee.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -97,7 +99,15 @@ public:
     // belong to the governor: those of meshes with an id stay valid for at least
     // kEvictAfterApplies further calls (longer while few), those of meshes with id 0 until
     // the next call.
-    void apply(render::FrameDesc& frame, std::int64_t frameIndex, double wallUs, std::vector<GovernorEvent>& events);
+    //
+    // With `parallel` (the renderer's workers, lent by FrameLoop), the per-object part
+    // (view test, size on screen, each tier's LOD) runs in fixed chunks on the workers;
+    // the choice is the same bit for bit with or without it, at any thread count. The
+    // objects' ids index the governor's state (a World's ids are 0..n-1), so its memory
+    // grows with the largest id seen.
+    using ParallelFor = std::function<void(int count, const std::function<void(int)>& fn)>;
+    void apply(render::FrameDesc& frame, std::int64_t frameIndex, double wallUs, std::vector<GovernorEvent>& events,
+               const ParallelFor& parallel = {});
     // Builds the LOD chains of the frame's meshes now, so that apply() does not (untimed
     // warm-up; apply() builds any mesh it has not seen). Meshes with id 0 are skipped: their
     // chains are never kept.
@@ -115,9 +125,9 @@ public:
 
 private:
     struct ObjectState {
-        int tier = 0;
-        int lod = 0;
-        int lastDir = 0;  // +1 degraded, -1 restored, 0 never changed
+        std::int8_t tier = 0;
+        std::int8_t lod = 0;
+        std::int8_t lastDir = 0;  // +1 degraded, -1 restored, 0 never changed
         std::int64_t changedAt = 0;
     };
     struct MeshInfo {
@@ -125,6 +135,14 @@ private:
         std::vector<double> errors;
         double radius = 0;          // bounding sphere about the object origin, mesh units
         std::int64_t lastUsed = 0;  // applies_ when an apply() last took it
+    };
+    // apply()'s per-item arrays, kept between calls so that a frame allocates nothing.
+    struct Candidates {
+        std::vector<const MeshInfo*> info;  // null: the ground, or no mesh
+        std::vector<double> px, estPixels;  // bounding radius on screen; estimated pixels
+        std::vector<std::array<std::int8_t, kGovernorTiers>> lod;
+        std::vector<std::uint8_t> inView;
+        std::vector<std::size_t> order;  // the objects in view, by size on screen
     };
     static std::unique_ptr<MeshInfo> buildMeshInfo(const scene::TriangleMesh& mesh);
     const MeshInfo& meshInfo(const scene::TriangleMesh* mesh);
@@ -136,7 +154,8 @@ private:
     // This apply()'s chains of meshes with id 0, by address (valid for the one frame).
     std::vector<std::pair<const scene::TriangleMesh*, std::unique_ptr<MeshInfo>>> frameOnly_;
     std::int64_t applies_ = 0;
-    std::unordered_map<std::uint32_t, ObjectState> objects_;
+    std::vector<ObjectState> objects_;  // by object id
+    Candidates cands_;
     OnlineLine geometry_{0.9, 3e-5};  // ms per triangle
     OnlineLine pixels_{0.9, 2e-6};    // ms per weighted pixel
     double otherMs_ = 0.5;            // objects stage, smoothed

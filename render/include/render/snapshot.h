@@ -37,9 +37,11 @@ struct FramePrecision {
 // The FrameDesc for `snapshot`: hidden objects are left out, the ground comes last.
 // Accuracy: each translation is the double difference rounded once to float (relative
 // error 6e-8); rotations are rounded once per element (6e-8). `precision`, when given,
-// receives the figures above.
+// receives the figures above. With `parallel` (workers lent by the caller) the objects are
+// converted in fixed chunks on them; the FrameDesc and the figures are the same bit for
+// bit with or without it.
 FrameDesc frameFromSnapshot(const scene::Snapshot& snapshot, const SnapshotToFrameOptions& options = {},
-                            FramePrecision* precision = nullptr);
+                            FramePrecision* precision = nullptr, const scene::World::ParallelFor& parallel = {});
 
 // renderFromObject for one body: the translation enuFromEcef * (ecefM - eyeEcefM) taken in
 // double, then rotation enuFromBody and a uniform scale, all rounded to float at the end.

@@ -78,5 +78,9 @@ double projectedErrorPx(double errorM, double distanceM, double fovYDeg, double 
 // is clamped into range.
 int selectLod(std::span<const double> levelErrorsM, int current, double distanceM, double fovYDeg,
               double viewportHeightPx, double thresholdPx, double hysteresis = 0.2);
+// The same choice from the levels' shown errors, shownPx[k] = projectedErrorPx(level k's
+// error, ...) at the object's distance: a caller choosing for several thresholds at one
+// distance forms them once. Equal to selectLod for equal shownPx.
+int selectLodFromShown(std::span<const double> shownPx, int current, double thresholdPx, double hysteresis = 0.2);
 
 }  // namespace skylit::scene

@@ -85,7 +85,8 @@ std::string_view toString(MotionKind k);  // "static", "circle", "line", "figure
 //   circle: radius radiusM about centre, counter-clockwise seen from above unless
 //   clockwise; figure-eight: two circles of radius radiusM touching at the centre, east
 //   and west of it; line: along headingDeg through the centre, lengthM long, restarting
-//   from its start after each pass. phaseDeg shifts where on the path the object is at
+//   from its start after each pass, climbing at climbDeg (negative: descending) through
+//   altitudeM at the centre, so that its height runs over altitudeM -+ lengthM/2 tan(climbDeg). phaseDeg shifts where on the path the object is at
 //   the scene's start (in degrees of the whole path). Turns are flown coordinated: the
 //   roll is atan(v^2 / (g r)).
 // - Trajectory: object `objectId` of the recording `file` ("*": every object in it),
@@ -100,6 +101,7 @@ struct MotionConfig {
     double radiusM = 2000.0;                        // circle, figure-eight, (0, 1e6]
     double lengthM = 10000.0;                       // line, (0, 1e7]
     double headingDeg = 0.0;                        // line
+    double climbDeg = 0.0;                          // line, flight-path angle, [-30, 30]
     double speedMps = 100.0;                        // scripted, [0, 3000]
     double phaseDeg = 0.0;                          // scripted
     bool clockwise = false;                         // circle
@@ -175,12 +177,20 @@ struct SceneConfig {
 // tables is indexed by number: objects.0.count=5). Relative model and trajectory paths are
 // resolved against the file's folder. Throws InputError (file:line:col and the expected
 // form) for anything it cannot accept; an error in an override names "--set <override>".
-SceneConfig loadSceneFile(const std::filesystem::path& path, const std::vector<std::string>& overrides = {});
+// countScale (`--scale-counts`) multiplies the count of every group but trajectories
+// before it is checked, rounding to the nearest and at least 1, so that one scene serves a
+// scaling table; its phase step, when the file gives none, follows the scaled count. A
+// factor that is not finite and > 0 throws InputError (checkCountScale), and so does a
+// scaled count over the limits (docs/limits.md).
+SceneConfig loadSceneFile(const std::filesystem::path& path, const std::vector<std::string>& overrides = {},
+                          double countScale = 1.0);
 
 // The same from text in memory: `name` is used in messages, `baseDir` resolves relative
 // paths.
 SceneConfig parseSceneText(std::string_view text, const std::string& name, const std::filesystem::path& baseDir,
-                           const std::vector<std::string>& overrides = {});
+                           const std::vector<std::string>& overrides = {}, double countScale = 1.0);
+// Throws InputError unless countScale is finite and > 0.
+void checkCountScale(double countScale);
 
 // The built-in scene the main job runs when no file is given: the same as
 // config/default.toml (a test holds them equal), with models/ paths relative to the

@@ -167,7 +167,8 @@ public:
     std::size_t meshCount() const { return meshes_->meshes.size(); }
     std::int64_t stepsTaken() const { return stepsTaken_; }
 
-    struct Motion;  // one object's motion (world.cpp)
+    struct Motion;        // one object's motion (world.cpp)
+    struct ScriptedPath;  // what the copies of one scripted group share (world.cpp)
 
 private:
     // What was set from outside for one object.
@@ -180,9 +181,10 @@ private:
     SceneFrame frame_;
     std::shared_ptr<MeshLibrary> meshes_;
     std::vector<std::string> names_;
-    std::vector<std::unique_ptr<Motion>> motions_;  // per object
-    std::vector<ObjectState> base_;                 // mesh, material, scale per object
-    std::vector<Held> held_;                        // per object
+    std::vector<std::unique_ptr<ScriptedPath>> paths_;  // per scripted group
+    std::vector<std::unique_ptr<Motion>> motions_;      // per object
+    std::vector<ObjectState> base_;                     // mesh, material, scale per object
+    std::vector<Held> held_;                            // per object
     std::uint32_t cameraTarget_ = kNoCameraTarget;
     CameraRig camera_;
     std::optional<CameraPose> fixedCamera_;

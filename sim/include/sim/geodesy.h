@@ -32,6 +32,10 @@ inline constexpr double kWgs84F = 1.0 / 298.257223563;
 // ECEF (WGS84, metres) of a geodetic point. Exact to rounding (~1 nm). Latitudes outside
 // [-90, 90] give NaN (GeographicLib's convention). Any height; tested -500 m .. 100 km.
 glm::dvec3 ecefFromGeodetic(const Geodetic& p);
+// The same point and, in one evaluation of the sines and cosines of latitude and
+// longitude, the local NED axes there: ecefFromNedOut equals ecefFromNed(p.latDeg,
+// p.lonDeg) bit for bit (a test holds both equal), for a caller that needs both per object.
+glm::dvec3 ecefFromGeodetic(const Geodetic& p, glm::dmat3& ecefFromNedOut);
 // Inverse, by GeographicLib's closed form: error below 5 nm for |h| < 10,000 km. Longitude
 // in [-180, 180]; at the poles (x = y = 0) longitude is 0.
 Geodetic geodeticFromEcef(const glm::dvec3& ecefM);
@@ -71,6 +75,14 @@ struct HeadingPitchRoll {
 // heading/roll under pitch = +-90 with the same heading - roll (pitch up) or heading + roll
 // (pitch down): that is the gimbal lock.
 glm::dquat nedFromBodyQuat(const HeadingPitchRoll& hpr);
+// The sine and cosine of half an angle given in degrees, as nedFromBodyQuat forms them: a
+// caller whose pitch or roll stays the same forms them once (halfAngle(pitchDeg)).
+struct HalfAngle {
+    double s = 0.0, c = 1.0;
+};
+HalfAngle halfAngle(double deg);
+// nedFromBodyQuat from the half angles of heading, pitch and roll; equal to it bit for bit.
+glm::dquat nedFromBodyQuat(HalfAngle heading, HalfAngle pitch, HalfAngle roll);
 glm::dmat3 nedFromBody(const HeadingPitchRoll& hpr);
 
 // Euler angles of a rotation; q and -q give the same angles. Domain: any unit quaternion
@@ -85,6 +97,9 @@ HeadingPitchRoll headingPitchRollFromNedFromBody(const glm::dmat3& nedFromBodyM)
 
 // Attitude in ECEF at a point: ecefFromNed(point) * nedFromBody.
 glm::dquat ecefFromBodyQuat(const Geodetic& at, const HeadingPitchRoll& hpr);
+// The same from ecefFromNed at the point (ecefFromGeodetic's second output) and
+// nedFromBody; equal to it bit for bit for those inputs.
+glm::dquat ecefFromBodyQuat(const glm::dmat3& ecefFromNedAt, const glm::dquat& nedFromBody);
 // Attitude in the scene's ENU frame (origin `sceneOrigin`) of a body at `at` whose
 // attitude is given in its own NED frame.
 glm::dquat enuFromBodyQuat(const Geodetic& sceneOrigin, const Geodetic& at, const HeadingPitchRoll& hpr);
