@@ -199,6 +199,17 @@ TEST(Run, BadInputIsAnInputError) {
     EXPECT_THROW(runScene(badSet), InputError);
 }
 
+TEST(Run, ScaleCountsTakesPlainPositiveFactorsOnly) {
+    EXPECT_EQ(parseCountScale("0.1"), 0.1);
+    EXPECT_EQ(parseCountScale("3"), 3.0);
+    EXPECT_EQ(parseCountScale("1e-3"), 1e-3);
+    for (const char* bad : {"", "0", "-1", "-0.5", "nan", "NaN", "inf", "-inf", "1e999", "0x10", " 1", "1 ", "1.5x",
+                            "1e", "--1", "1..2"}) {
+        EXPECT_THROW(parseCountScale(bad), InputError) << "'" << bad << "'";
+    }
+    EXPECT_THROW(parseCountScale(std::string(100, '1')), InputError) << "over 64 characters";
+}
+
 // A disk that fills mid-run, made with RLIMIT_FSIZE (every write past the limit fails with
 // EFBIG; SIGXFSZ ignored so that it is an error, not a kill): the run stops with an error
 // naming the file, leaves no temporary file, and the profile of an earlier run in the

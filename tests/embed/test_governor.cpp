@@ -5,9 +5,11 @@
 
 #include <cmath>
 #include <optional>
+#include <vector>
 
 #include "embed/governor.h"
 #include "scene/world.h"
+#include "three_threads.h"
 
 namespace skylit::embed {
 namespace {
@@ -161,6 +163,50 @@ TEST(Governor, AMeshWithoutAnIdIsTakenAfreshEachFrame) {
     g.apply(d2, 1, 0.0, events);
     EXPECT_EQ(d2.items[0].mesh->positions, mesh.positions);
     EXPECT_EQ(d2.items[0].mesh->triangleCount(), mesh.triangleCount());
+}
+
+TEST(Governor, TheChoiceOnLentWorkersEqualsTheSerialOneBitForBit) {
+    // 3000 objects in a cone ahead and behind, near and far, over several frames with a
+    // budget that forces changes: the per-object pass on three threads in reverse order
+    // must give the same tiers, meshes, modes and decisions as the serial one.
+    scene::TriangleMesh mesh = bumpyMesh();
+    scene::assignMeshId(mesh);
+    render::FrameDesc base;
+    for (std::uint32_t id = 0; id < 3000; ++id) {
+        render::DrawItem item;
+        item.mesh = &mesh;
+        const float a = 0.37f * float(id), d = 5.0f + 3.0f * float(id % 700);
+        item.renderFromObject[3] = glm::vec4(d * 0.3f * std::cos(a), d * 0.2f * std::sin(a), id % 5 ? -d : d, 1.0f);
+        item.id = id;
+        base.items.push_back(item);
+    }
+    Governor serial(options(2.0)), parallel(options(2.0));
+    for (std::int64_t f = 0; f < 40; ++f) {
+        render::FrameDesc a = base, b = base;
+        std::vector<GovernorEvent> ea, eb;
+        serial.apply(a, f, 0.0, ea);
+        parallel.apply(b, f, 0.0, eb, skylit::test::threeThreadsReversed);
+        ASSERT_EQ(ea.size(), eb.size()) << "frame " << f;
+        for (std::size_t k = 0; k < ea.size(); ++k) {
+            ASSERT_EQ(ea[k].objectId, eb[k].objectId);
+            ASSERT_EQ(ea[k].toTier, eb[k].toTier);
+            ASSERT_EQ(ea[k].predictedMs, eb[k].predictedMs);
+        }
+        for (std::size_t i = 0; i < a.items.size(); ++i) {
+            // Each governor builds its own chains: a level is known by its triangles (they
+            // strictly fall along a chain).
+            ASSERT_EQ(a.items[i].mesh->indices.size(), b.items[i].mesh->indices.size())
+                << "frame " << f << " item " << i;
+            ASSERT_EQ(a.items[i].mode, b.items[i].mode) << "frame " << f << " item " << i;
+        }
+        EXPECT_EQ(serial.objectsPerTier(), parallel.objectsPerTier());
+        render::FrameStats stats;
+        stats.geometryMs = 3.0, stats.tilesMs = 1.0, stats.totalMs = 4.5;
+        serial.observe(stats, 0.5);
+        parallel.observe(stats, 0.5);
+        if (f == 39) EXPECT_GT(serial.objectsPerTier()[0], 0u);
+    }
+    EXPECT_LT(serial.objectsPerTier()[0], 3000u) << "the budget must have forced changes";
 }
 
 }  // namespace

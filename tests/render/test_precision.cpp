@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 
@@ -22,6 +23,7 @@
 #include "scene/scene_file.h"
 #include "scene/world.h"
 #include "sim/geodesy.h"
+#include "three_threads.h"
 
 namespace {
 
@@ -257,6 +259,30 @@ DepthResult renderPair(double distanceM, bool farFirst) {
             }
         }
     return res;
+}
+
+TEST(Precision, AFrameConvertedOnLentWorkersEqualsTheSerialOneBitForBit) {
+    // The traffic scene at a tenth (10 000 objects, ten chunks and more), on three threads
+    // in reverse chunk order: the items, their order and the precision figures must be
+    // those of the serial conversion. Some objects are hidden, so the chunks' counts differ.
+    scene::World w(
+        scene::loadSceneFile(std::filesystem::path(SKYLIT_SOURCE_DIR) / "config/traffic-100k.toml", {}, 0.1));
+    for (std::uint32_t id = 0; id < 10000; id += 7) w.setHidden(id, true);
+    const scene::Snapshot snap = w.snapshot(w.instantOfFrame(5));
+    render::FramePrecision pa, pb;
+    const FrameDesc a = render::frameFromSnapshot(snap, {}, &pa);
+    const FrameDesc b = render::frameFromSnapshot(snap, {}, &pb, skylit::test::threeThreadsReversed);
+    ASSERT_EQ(a.items.size(), b.items.size());
+    ASSERT_EQ(a.items.size(), 10000u - 1429u + 1u) << "the hidden left out, the ground last";
+    for (std::size_t i = 0; i < a.items.size(); ++i) {
+        ASSERT_EQ(a.items[i].id, b.items[i].id) << i;
+        ASSERT_EQ(a.items[i].mesh, b.items[i].mesh) << i;
+        ASSERT_EQ(std::memcmp(&a.items[i].renderFromObject, &b.items[i].renderFromObject, sizeof(glm::mat4)), 0) << i;
+    }
+    EXPECT_EQ(a.items.back().id, render::kGroundObjectId);
+    EXPECT_EQ(pa.maxMagnitudeM, pb.maxMagnitudeM);
+    EXPECT_EQ(pa.itemId, pb.itemId);
+    EXPECT_EQ(pa.spacingM, pb.spacingM);
 }
 
 TEST(Precision, ReversedZResolvesSurfaces01PercentApartFromHalfAMetreTo100km) {

@@ -170,4 +170,19 @@ TEST(SelectLod, ClampsCurrentAndHandlesEyeInside) {
 }
 
 }  // namespace
+TEST(SelectLod, FromShownErrorsEqualsTheSelectorFromDistances) {
+    // The governor forms the shown errors once per object; the choice must not change.
+    const std::vector<double> errors = {0.0, 0.01, 0.05, 0.05, 0.4};
+    for (double d : {0.5, 3.0, 17.0, 120.0, 900.0, 1e4, 1e6}) {
+        const double tanHalf = std::tan(0.5 * 40.0 * 3.14159265358979323846 / 180.0);
+        std::vector<double> shown;
+        for (double e : errors) shown.push_back(e * 720.0 / (2.0 * d * tanHalf));
+        for (int current = -1; current < 6; ++current)
+            for (double px : {0.5, 1.0, 2.0, 4.0}) {
+                EXPECT_EQ(selectLodFromShown(shown, current, px), selectLod(errors, current, d, 40.0, 720.0, px))
+                    << d << " " << current << " " << px;
+            }
+    }
+}
+
 }  // namespace skylit::scene

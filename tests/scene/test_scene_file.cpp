@@ -4,7 +4,10 @@
 // InputError naming file:line:col and the expected form.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <string>
 
 #include "base/error.h"
@@ -252,6 +255,46 @@ TEST(SceneFile, EditDistance) {
     EXPECT_EQ(editDistance("kitten", "sitting"), 3u);
     EXPECT_EQ(editDistance("heigth_m", "height_m"), 2u);
     EXPECT_EQ(editDistance("abc", ""), 3u);
+}
+
+TEST(SceneFile, ScaleCountsScalesEveryGroupRoundingAndAtLeastOne) {
+    const std::filesystem::path traffic = std::filesystem::path(SKYLIT_SOURCE_DIR) / "config/traffic-100k.toml";
+    const SceneConfig full = loadSceneFile(traffic);
+    std::uint64_t total = 0;
+    for (const auto& o : full.objects) total += static_cast<std::uint64_t>(o.count);
+    EXPECT_EQ(total, 100000u) << "the shipped traffic scene";
+    for (double f : {0.001, 0.003, 0.01, 0.03, 0.1, 0.3}) {
+        const SceneConfig s = loadSceneFile(traffic, {}, f);
+        std::uint64_t n = 0;
+        for (std::size_t g = 0; g < s.objects.size(); ++g) {
+            n += static_cast<std::uint64_t>(s.objects[g].count);
+            const bool closed = s.objects[g].motion.kind != MotionKind::Line;
+            if (closed) EXPECT_DOUBLE_EQ(s.objects[g].phaseStepDeg, 360.0 / s.objects[g].count) << "follows the count";
+            else EXPECT_EQ(s.objects[g].phaseStepDeg, full.objects[g].phaseStepDeg) << "the file's own";
+        }
+        EXPECT_EQ(n, static_cast<std::uint64_t>(std::llround(100000 * f))) << f;
+    }
+    const SceneConfig tiny = loadSceneFile(traffic, {}, 1e-9);
+    for (const auto& o : tiny.objects) EXPECT_EQ(o.count, 1) << "at least one per group";
+    // Rounding to the nearest: 16000 * 0.0001 = 1.6 -> 2.
+    EXPECT_EQ(loadSceneFile(traffic, {}, 0.0001).objects[3].count, 2);
+}
+
+TEST(SceneFile, HostileScaleCountsAreRefusedWithAnInputError) {
+    const std::filesystem::path traffic = std::filesystem::path(SKYLIT_SOURCE_DIR) / "config/traffic-100k.toml";
+    for (double f : {0.0, -1.0, -0.0, std::nan(""), std::numeric_limits<double>::infinity(),
+                     -std::numeric_limits<double>::infinity()}) {
+        EXPECT_THROW(loadSceneFile(traffic, {}, f), skylit::InputError) << f;
+    }
+    // A factor that passes but places too many: the group limit (kMaxObjectsPerGroup), not an overflow.
+    for (double f : {10.0, 1e300, std::numeric_limits<double>::max()}) {
+        try {
+            loadSceneFile(traffic, {}, f);
+            ADD_FAILURE() << f << " was accepted";
+        } catch (const skylit::InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("kMaxObjectsPerGroup"), std::string::npos) << e.what();
+        }
+    }
 }
 
 }  // namespace

@@ -182,6 +182,101 @@ TEST(World, ASnapshotPosedInParallelEqualsTheSerialOneBitForBit) {
     }
 }
 
+// The slow reference for scripted poses: the path's formulas evaluated from the scene
+// file's values alone, with nothing formed ahead and every frame built afresh (each
+// geodetic conversion and local frame its own call), as World did before it cached the
+// unchanging parts of a path. World must equal it bit for bit.
+BodyPose referenceScriptedPose(const SceneFrame& frame, const ObjectConfig& o, int k, double sceneSeconds) {
+    const MotionConfig& m = o.motion;
+    const double pi = 3.14159265358979323846;
+    const double length = m.kind == MotionKind::Circle        ? 2.0 * pi * m.radiusM
+                          : m.kind == MotionKind::FigureEight ? 4.0 * pi * m.radiusM
+                                                              : m.lengthM;
+    const glm::dvec3 offset = o.offsetEnuM + static_cast<double>(k) * o.offsetStepEnuM;
+    double s = std::fmod((m.phaseDeg + k * o.phaseStepDeg) / 360.0 * length + m.speedMps * sceneSeconds, length);
+    if (s < 0.0) s += length;
+    const double r = m.radiusM;
+    double e = 0, n = 0, te = 0, tn = 0, curvature = 0;
+    if (m.kind == MotionKind::Circle) {
+        const double a = m.clockwise ? -s / r : s / r;
+        e = r * std::cos(a), n = r * std::sin(a);
+        te = m.clockwise ? std::sin(a) : -std::sin(a), tn = m.clockwise ? -std::cos(a) : std::cos(a);
+        curvature = m.clockwise ? -1.0 / r : 1.0 / r;
+    } else if (m.kind == MotionKind::FigureEight) {
+        const double half = 2.0 * pi * r;
+        const bool east = s < half;
+        const double a = east ? pi + s / r : -(s - half) / r;
+        e = (east ? r : -r) + r * std::cos(a), n = r * std::sin(a);
+        te = east ? -std::sin(a) : std::sin(a), tn = east ? std::cos(a) : -std::cos(a);
+        curvature = east ? 1.0 / r : -1.0 / r;
+    } else {
+        const double h = m.headingDeg * kDeg, d = s - 0.5 * m.lengthM;
+        e = d * std::sin(h), n = d * std::cos(h), te = std::sin(h), tn = std::cos(h);
+    }
+    double heightM = m.altitudeM + offset.z;
+    if (m.climbDeg != 0.0) heightM += (s - 0.5 * length) * std::tan(m.climbDeg * kDeg);
+    const glm::dmat3 ecefFromCentreEnu = skylit::sim::ecefFromEnu(m.centreLatDeg, m.centreLonDeg);
+    const glm::dvec3 onPlane = skylit::sim::ecefFromGeodetic({m.centreLatDeg, m.centreLonDeg, 0.0}) +
+                               ecefFromCentreEnu * glm::dvec3(e + offset.x, n + offset.y, 0.0);
+    Geodetic g = skylit::sim::geodeticFromEcef(onPlane);
+    g.heightM = heightM;
+    const glm::dvec3 tangentNed = skylit::sim::nedFromEcef(g.latDeg, g.lonDeg) *
+                                  (ecefFromCentreEnu * glm::dvec3(te, tn, 0.0));
+    skylit::sim::HeadingPitchRoll hpr;
+    hpr.headingDeg = std::atan2(tangentNed.y, tangentNed.x) / kDeg;
+    hpr.pitchDeg = m.climbDeg;
+    hpr.rollDeg = -std::atan(m.speedMps * m.speedMps * curvature / kStandardGravity) / kDeg;
+    BodyPose p;
+    p.ecefM = skylit::sim::ecefFromGeodetic(g);
+    p.geodetic = g;
+    p.enuFromBody = glm::normalize(glm::quat_cast(frame.enuFromEcef) * skylit::sim::ecefFromBodyQuat(g, hpr));
+    return p;
+}
+
+TEST(World, ScriptedPosesEqualTheUncachedReferenceBitForBit) {
+    // The traffic scene at a hundredth: circles both ways, figure-eights, level, climbing
+    // and descending legs, 1000 objects in nine groups.
+    const SceneConfig cfg = loadSceneFile(kRoot / "config/traffic-100k.toml", {}, 0.01);
+    World w(cfg);
+    for (int f : {0, 1, 977, 60000}) {
+        const Snapshot snap = w.snapshot(w.instantOfFrame(f));
+        std::size_t i = 0;
+        for (const ObjectConfig& o : cfg.objects) {
+            for (int k = 0; k < o.count; ++k, ++i) {
+                const BodyPose ref = referenceScriptedPose(w.frame(), o, k, snap.sceneSeconds);
+                const BodyPose& got = snap.objects[i].pose;
+                ASSERT_EQ(std::memcmp(&got.ecefM, &ref.ecefM, sizeof ref.ecefM), 0) << o.name << "#" << k;
+                ASSERT_EQ(std::memcmp(&got.geodetic, &ref.geodetic, sizeof ref.geodetic), 0) << o.name << "#" << k;
+                ASSERT_EQ(std::memcmp(&got.enuFromBody, &ref.enuFromBody, sizeof ref.enuFromBody), 0)
+                    << o.name << "#" << k;
+            }
+        }
+        ASSERT_EQ(i, snap.objects.size());
+    }
+}
+
+TEST(World, AClimbingLegPassesItsAltitudeAtTheCentreNoseUpByItsAngle) {
+    // 10 km east at 5 degrees from 1000 m at the centre: 1000 -+ 5000 tan 5 at the ends.
+    World w(
+        sceneWith("[[objects]]\nname = \"c\"\nmodel = \"models/airliner.obj\"\n"
+                  "motion = { type = \"line\", centre_lat_deg = 47.0, centre_lon_deg = 8.0, altitude_m = 1000.0, "
+                  "heading_deg = 90.0, length_m = 10000.0, speed_mps = 100.0, climb_deg = 5.0 }\n"));
+    const double rise = 5000.0 * std::tan(5.0 * kDeg);
+    const Instant t0 = w.instantOfFrame(0);
+    EXPECT_NEAR(w.snapshot(t0).objects[0].pose.geodetic.heightM, 1000.0 - rise, 1e-6);                           // m
+    EXPECT_NEAR(w.snapshot(t0.plusSeconds(50.0)).objects[0].pose.geodetic.heightM, 1000.0, 1e-6);                // m
+    EXPECT_NEAR(w.snapshot(t0.plusSeconds(99.0)).objects[0].pose.geodetic.heightM, 1000.0 + 0.98 * rise, 1e-6);  // m
+    const BodyPose p = w.snapshot(t0.plusSeconds(50.0)).objects[0].pose;
+    const glm::dvec3 noseEnu = p.enuFromBody * glm::dvec3(1.0, 0.0, 0.0);
+    EXPECT_NEAR(std::asin(noseEnu.z) / kDeg, 5.0, 1e-6);  // degrees (at the origin, ENU is the local frame)
+    EXPECT_THROW(
+        sceneWith("[[objects]]\nname = \"c\"\nmodel = \"models/airliner.obj\"\n"
+                  "motion = { type = \"line\", centre_lat_deg = 47.0, centre_lon_deg = 8.0, altitude_m = 100.0, "
+                  "length_m = 100000.0, climb_deg = 5.0 }\n"),
+        InputError)
+        << "the leg's low end would be 4 km under the ellipsoid";
+}
+
 TEST(World, CircleIsFlownAtItsAltitudeRadiusAndSpeedWithCoordinatedRoll) {
     World w(sceneWith(R"([[objects]]
 model = "models/sphere-1600.obj"

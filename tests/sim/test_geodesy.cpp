@@ -7,7 +7,9 @@
 #include <GeographicLib/Geocentric.hpp>
 #include <GeographicLib/LocalCartesian.hpp>
 #include <cmath>
+#include <cstring>
 #include <random>
+#include <vector>
 
 #include "sim/geodesy.h"
 
@@ -194,6 +196,30 @@ TEST(Geodesy, BodyAxesInEcefAndScene) {
     const Geodetic away{47.7, 0.0, 0.0};
     const glm::dvec3 noseEnu = enuFromBodyQuat(origin, away, {0, 0, 0}) * glm::dvec3(1, 0, 0);
     EXPECT_NEAR(std::asin(noseEnu.z) / kDeg, -2.7, 1e-9);
+}
+
+TEST(Geodesy, FusedEcefAndNedAxesEqualTheSeparateCallsBitForBit) {
+    // World poses each scripted object through the fused forms; they must change no bit.
+    std::mt19937_64 rng(15);
+    std::uniform_real_distribution<double> lat(-90.0, 90.0), lon(-540.0, 540.0), h(-500.0, 1e5), ang(-720.0, 720.0);
+    std::vector<Geodetic> points = {{90.0, 0.0, 0.0},   {-90.0, 180.0, 10.0}, {0.0, 180.0, 0.0},
+                                    {0.0, -180.0, 0.0}, {45.0, 90.0, 1e5},    {-0.0, -0.0, -500.0}};
+    for (int i = 0; i < 2000; ++i) points.push_back({lat(rng), lon(rng), h(rng)});
+    for (const Geodetic& p : points) {
+        glm::dmat3 ned(0.0);
+        const glm::dvec3 fused = ecefFromGeodetic(p, ned);
+        const glm::dvec3 ecef = ecefFromGeodetic(p);
+        const glm::dmat3 ref = ecefFromNed(p.latDeg, p.lonDeg);
+        ASSERT_EQ(std::memcmp(&fused, &ecef, sizeof ecef), 0) << p.latDeg << " " << p.lonDeg;
+        ASSERT_EQ(std::memcmp(&ned, &ref, sizeof ref), 0) << p.latDeg << " " << p.lonDeg;
+        const HeadingPitchRoll hpr{ang(rng), std::fmod(ang(rng), 90.0), ang(rng)};
+        const glm::dquat q = nedFromBodyQuat(halfAngle(hpr.headingDeg), halfAngle(hpr.pitchDeg),
+                                             halfAngle(hpr.rollDeg));
+        const glm::dquat qRef = nedFromBodyQuat(hpr);
+        ASSERT_EQ(std::memcmp(&q, &qRef, sizeof q), 0);
+        const glm::dquat e = ecefFromBodyQuat(ned, q), eRef = ecefFromBodyQuat(p, hpr);
+        ASSERT_EQ(std::memcmp(&e, &eRef, sizeof e), 0);
+    }
 }
 
 }  // namespace
