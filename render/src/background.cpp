@@ -63,7 +63,8 @@ void buildMips(MipTexture& t) {
                         return src[(static_cast<std::size_t>(yy) * s + static_cast<std::size_t>(xx)) * c + k];
                     };
                     dst[(static_cast<std::size_t>(y) * n + x) * c + k] =
-                        0.25f * (at(2 * x, 2 * y) + at(2 * x + 1, 2 * y) + at(2 * x, 2 * y + 1) + at(2 * x + 1, 2 * y + 1));
+                        0.25f *
+                        (at(2 * x, 2 * y) + at(2 * x + 1, 2 * y) + at(2 * x, 2 * y + 1) + at(2 * x + 1, 2 * y + 1));
                 }
         t.levels.push_back(std::move(dst));
     }
@@ -279,13 +280,13 @@ inline glm::vec3 horizonColour(const BackgroundFrame& bg, float mu, float cg) {
 
 struct Point {
     bool ground = false;
-    bool nearSun = false;     // within the sun's disc and a block's diagonal of it
-    glm::vec3 sky{0.0f};      // sky: its colour (without the disc)
-    float invW = 0.0f;        // ground: 1 / w (the view depth)
+    bool nearSun = false;          // within the sun's disc and a block's diagonal of it
+    glm::vec3 sky{0.0f};           // sky: its colour (without the disc)
+    float invW = 0.0f;             // ground: 1 / w (the view depth)
     float gxw = 0.0f, gyw = 0.0f;  // ground texture position times 1 / w
     float log2Footprint = 0.0f;
-    float keep = 1.0f;            // the haze's transmittance
-    glm::vec3 horizon{0.0f};      // the haze's colour
+    float keep = 1.0f;        // the haze's transmittance
+    glm::vec3 horizon{0.0f};  // the haze's colour
 };
 
 Point evaluate(const BackgroundFrame& bg, float x, float y, float nearSunCos) {
@@ -354,8 +355,9 @@ inline void packCellRow(const glm::vec3& left, const glm::vec3& step, std::uint3
         return _mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(v, scale), half));
     };
     const __m128i r = channel(left.r, step.r), g = channel(left.g, step.g), b = channel(left.b, step.b);
-    const __m128i rgba = _mm_or_si128(_mm_or_si128(r, _mm_slli_epi32(g, 8)),
-                                      _mm_or_si128(_mm_slli_epi32(b, 16), _mm_set1_epi32(static_cast<int>(0xFF000000u))));
+    const __m128i rgba = _mm_or_si128(
+        _mm_or_si128(r, _mm_slli_epi32(g, 8)),
+        _mm_or_si128(_mm_slli_epi32(b, 16), _mm_set1_epi32(static_cast<int>(0xFF000000u))));
     _mm_storeu_si128(reinterpret_cast<__m128i*>(out), rgba);
 #else
     for (int i = 0; i < 4; ++i) out[i] = packRgba8(left + step * static_cast<float>(i));
@@ -365,8 +367,8 @@ inline void packCellRow(const glm::vec3& left, const glm::vec3& step, std::uint3
 // The depth of the ground at pixel (x, y), which must see the ground: as evaluate's.
 float groundDepth(const BackgroundFrame& bg, int x, int y) {
     const Environment& env = bg.env;
-    const glm::vec3 d =
-        glm::normalize(bg.rayOrigin + static_cast<float>(x) * bg.rayDx + static_cast<float>(y) * bg.rayDy);
+    const glm::vec3 d = glm::normalize(bg.rayOrigin + static_cast<float>(x) * bg.rayDx +
+                                       static_cast<float>(y) * bg.rayDy);
     const float mu = glm::dot(d, env.up);
     const float eyeH = std::max(env.eyeHeightM, 0.01f);
     const float rg = env.groundRadiusM, rh = rg + eyeH;
@@ -411,8 +413,8 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
     const float rg = env.groundRadiusM, rh = rg + eyeH, k = eyeH * (2.0f * rg + eyeH);
     const float mu2h = bg.horizonMu * bg.horizonMu;
     for (int j = 0; j < ny; ++j) {
-        float mu[kMaxCorners], cg[kMaxCorners], t[kMaxCorners], gx[kMaxCorners], gy[kMaxCorners],
-            invW[kMaxCorners], lfp[kMaxCorners];
+        float mu[kMaxCorners], cg[kMaxCorners], t[kMaxCorners], gx[kMaxCorners], gy[kMaxCorners], invW[kMaxCorners],
+            lfp[kMaxCorners];
         const glm::vec3 rowRay = bg.rayOrigin + static_cast<float>(y0 + j * G) * bg.rayDy;
         for (int i = 0; i < kMaxCorners; ++i) {
             const glm::vec3 r = rowRay + static_cast<float>(x0 + i * G) * bg.rayDx;
@@ -426,8 +428,8 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
             const float den = std::max(-rh * mu[i] + std::sqrt(disc), 1e-30f);
             t[i] = k / den;
             const float cosIncidence = std::max(-(rh * mu[i] + t[i]) / rg, 1e-4f);
-            invW[i] = 1.0f / std::max(t[i] * (dx * bg.viewForward.x + dy * bg.viewForward.y + dz * bg.viewForward.z),
-                                      1e-30f);
+            invW[i] = 1.0f /
+                      std::max(t[i] * (dx * bg.viewForward.x + dy * bg.viewForward.y + dz * bg.viewForward.z), 1e-30f);
             gx[i] = env.eyeTextureM.x + t[i] * dx;
             gy[i] = env.eyeTextureM.y + t[i] * dy;
             lfp[i] = std::max(t[i] * bg.pixelAngleRad / cosIncidence, 1e-30f);
@@ -465,7 +467,8 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
             const bool sun = bg.env.drawSunDisc && (a.nearSun || b.nearSun || c.nearSun || d.nearSun);
             if (!same || sun) {
                 for (int y = cy0; y < cy1; ++y) {
-                    std::uint32_t* row = target.colour + static_cast<std::size_t>(y) * static_cast<std::size_t>(target.width);
+                    std::uint32_t* row = target.colour +
+                                         static_cast<std::size_t>(y) * static_cast<std::size_t>(target.width);
                     float* depthRow = target.depthRow(y);
                     for (int x = cx0; x < cx1; ++x) row[x] = packRgba8(backgroundPixel(bg, x, y, depthRow[x]));
                 }
@@ -479,7 +482,8 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
                 const glm::vec3 step = (right - left) * kInv;
                 const float wl = a.invW + (c.invW - a.invW) * v, wr = b.invW + (d.invW - b.invW) * v;
                 const float wstep = (wr - wl) * kInv;
-                std::uint32_t* row = target.colour + static_cast<std::size_t>(y) * static_cast<std::size_t>(target.width);
+                std::uint32_t* row = target.colour +
+                                     static_cast<std::size_t>(y) * static_cast<std::size_t>(target.width);
                 float* depthRow = target.depthRow(y);
                 if (exactDepth) {
                     for (int x = cx0; x < cx1; ++x) {
@@ -529,8 +533,7 @@ void hazeObjects(const BackgroundFrame& bg, int x0, int x1, int y0, int y1, cons
 glm::dvec3 backgroundReference(const BackgroundFrame& bg, const SkyModel& model, double x, double y, double* depth) {
     const Environment& env = bg.env;
     const glm::dvec3 up = glm::normalize(glm::dvec3(env.up)), sun = glm::normalize(glm::dvec3(env.towardSun));
-    const glm::dvec3 d =
-        glm::normalize(glm::dvec3(bg.rayOrigin) + x * glm::dvec3(bg.rayDx) + y * glm::dvec3(bg.rayDy));
+    const glm::dvec3 d = glm::normalize(glm::dvec3(bg.rayOrigin) + x * glm::dvec3(bg.rayDx) + y * glm::dvec3(bg.rayDy));
     const double mu = glm::dot(d, up), cg = glm::dot(d, sun);
     const double eyeH = std::max(static_cast<double>(env.eyeHeightM), 0.01);
     const double rg = env.groundRadiusM, rh = rg + eyeH;

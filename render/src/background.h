@@ -5,8 +5,8 @@
 // alone, so the image does not depend on the tiling or the thread count.
 #pragma once
 
-#include <cstddef>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -52,9 +52,9 @@ struct BackgroundFrame {
     // (render frame); viewForward is the view's -Z in the render frame.
     glm::vec3 rayOrigin{0.0f}, rayDx{0.0f}, rayDy{0.0f}, viewForward{0.0f, 0.0f, -1.0f};
     float nearM = 0.1f;
-    float pixelAngleRad = 0.001f;  // angle one pixel spans at the image centre
-    float horizonMu = 0.0f;        // up . dir at the ground's horizon (negative: it dips)
-    float extinctionPerM = 0.0f;   // 3.912 / visibility, 0 for none
+    float pixelAngleRad = 0.001f;                  // angle one pixel spans at the image centre
+    float horizonMu = 0.0f;                        // up . dir at the ground's horizon (negative: it dips)
+    float extinctionPerM = 0.0f;                   // 3.912 / visibility, 0 for none
     float cosSunOuter = 1.0f, cosSunInner = 1.0f;  // the disc's anti-aliased edge
     // What the table was built for (prepareBackground rebuilds it when these change).
     long skyKey = -1000000;
@@ -86,9 +86,7 @@ struct BackgroundTarget {
     int width = 0;
     float* depth = nullptr;
     int depthStride = 0, depthX0 = 0, depthY0 = 0;
-    float* depthRow(int y) const {
-        return depth + static_cast<std::ptrdiff_t>(y - depthY0) * depthStride - depthX0;
-    }
+    float* depthRow(int y) const { return depth + static_cast<std::ptrdiff_t>(y - depthY0) * depthStride - depthX0; }
 };
 void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y1, const BackgroundTarget& target);
 

@@ -60,7 +60,8 @@ struct Image {
 };
 
 Image fillFast(const BackgroundFrame& bg, int w, int h) {
-    Image im{w, h, std::vector<std::uint32_t>(static_cast<std::size_t>(w) * h), std::vector<float>(static_cast<std::size_t>(w) * h)};
+    Image im{w, h, std::vector<std::uint32_t>(static_cast<std::size_t>(w) * h),
+             std::vector<float>(static_cast<std::size_t>(w) * h)};
     const BackgroundTarget t{im.colour.data(), w, im.depth.data(), w, 0, 0};
     for (int y0 = 0; y0 < h; y0 += render::kTileSizePx)
         for (int x0 = 0; x0 < w; x0 += render::kTileSizePx)
@@ -90,8 +91,8 @@ TEST(Sky, TableMatchesTheModel) {
                     if (e > worst) worst = e, worstAt = glm::dvec2(ct, j);
                 }
             }
-        EXPECT_LE(worst, 2.0) << "sun elevation " << sunElevation << " deg: worst " << worst << "/255 at cos(theta) " << worstAt.x
-                              << ", gamma " << worstAt.y << " deg";
+        EXPECT_LE(worst, 2.0) << "sun elevation " << sunElevation << " deg: worst " << worst << "/255 at cos(theta) "
+                              << worstAt.x << ", gamma " << worstAt.y << " deg";
     }
 }
 
@@ -132,7 +133,8 @@ TEST(Background, FastFillMatchesThePerPixelPath) {
     struct Case {
         double pitch, height, sunE, sunA;
     };
-    for (const Case c : {Case{5, 500, 40, 20}, Case{-20, 3000, 8, 0}, Case{10, 12000, -4, 30}, Case{-60, 150, 60, 180}}) {
+    for (const Case c :
+         {Case{5, 500, 40, 20}, Case{-20, 3000, 8, 0}, Case{10, 12000, -4, 30}, Case{-60, 150, 60, 180}}) {
         const int w = 320, h = 200;
         BackgroundFrame bg;
         render::detail::prepareBackground(frameLookingNorth(c.pitch, c.height, c.sunE, c.sunA), w, h, bg);
@@ -268,8 +270,8 @@ TEST(Background, HazeFadesAnObjectByKoschmiedersLaw) {
         BackgroundFrame bg;
         render::detail::prepareBackground(f, 64, 64, bg);
         const glm::vec3 d = glm::normalize(bg.rayOrigin + 32.0f * bg.rayDx + 32.0f * bg.rayDy);
-        const glm::vec3 horizon = bg.sky.colour(0.0f, glm::dot(d, bg.env.towardSun) /
-                                                          std::sqrt(1.0f - glm::dot(d, bg.env.up) * glm::dot(d, bg.env.up)));
+        const glm::vec3 horizon = bg.sky.colour(
+            0.0f, glm::dot(d, bg.env.towardSun) / std::sqrt(1.0f - glm::dot(d, bg.env.up) * glm::dot(d, bg.env.up)));
         // The pixel's own distance: the square is a plane at y = D, so along d it is D / d.y.
         const double keep = std::exp(-3.912 / 10000.0 * distance / static_cast<double>(d.y));
         const std::uint32_t got = target.colour[32 * 64 + 32];

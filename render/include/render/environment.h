@@ -28,9 +28,9 @@ struct Environment {
     // The ground: a sphere of groundRadiusM about the Earth's centre, which lies straight
     // down from the eye at eyeHeightM above it, so the horizon dips as it does from altitude.
     bool drawGround = true;
-    float eyeHeightM = 100.0f;          // above the ground sphere; clamped to >= 0.01 m
-    float groundRadiusM = 6371000.0f;   // the ellipsoid's local mean radius plus the ground's height
-    glm::vec3 groundLitColour{0.3f};    // the ground's material colour times its lighting (display)
+    float eyeHeightM = 100.0f;         // above the ground sphere; clamped to >= 0.01 m
+    float groundRadiusM = 6371000.0f;  // the ellipsoid's local mean radius plus the ground's height
+    glm::vec3 groundLitColour{0.3f};   // the ground's material colour times its lighting (display)
     // The eye's position on the ground texture's plane (render X and Y, metres), reduced
     // modulo the texture's period (kGroundTexturePeriodM) in double by the caller, so that
     // float texture coordinates keep centimetre precision anywhere on Earth.
