@@ -9,3 +9,4 @@ endforeach()
 # The stage benchmarks run render's internal stages alone: they see render/src, the
 # public API is unchanged.
 target_include_directories(bench_stages PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../render/src)
+target_include_directories(bench_background PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../render/src)

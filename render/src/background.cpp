@@ -377,6 +377,44 @@ float groundDepth(const BackgroundFrame& bg, int x, int y) {
     return bg.nearM / (t * glm::dot(d, bg.viewForward));
 }
 
+#if defined(__SSE2__)
+// A 4 x 4 cell's colours, bilinear between its corners' RGBA8 colours a (top left), b (top
+// right), c (bottom left), d (bottom right) in 1/16 steps of integer weights: each pixel is
+// (sum of weight * corner + 8) / 16, weights (4 - u)(4 - v), u(4 - v), (4 - u)v, uv. Exact
+// integer arithmetic, so the same bytes on every machine; within 1/255 of bilinear in float.
+static_assert(kBackgroundCellPx == 4, "fillCell is written for 4 x 4 cells");
+inline void fillCell(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d, const BackgroundTarget& target,
+                     int x0, int y0) {
+    const __m128i zero = _mm_setzero_si128();
+    auto corner = [&](std::uint32_t v) {
+        const __m128i p = _mm_unpacklo_epi8(_mm_cvtsi32_si128(static_cast<int>(v)), zero);  // 4 x u16
+        return _mm_unpacklo_epi64(p, p);                                                    // two pixels' worth
+    };
+    const __m128i ca = corner(a), cb = corner(b), cc = corner(c), cd = corner(d);
+    const __m128i round = _mm_set1_epi16(8);
+    for (int v = 0; v < 4; ++v) {
+        __m128i pair[2];
+        for (int h = 0; h < 2; ++h) {
+            const int u0 = 2 * h, u1 = 2 * h + 1;
+            auto weights = [](int w0, int w1) {
+                return _mm_setr_epi16(static_cast<short>(w0), static_cast<short>(w0), static_cast<short>(w0),
+                                      static_cast<short>(w0), static_cast<short>(w1), static_cast<short>(w1),
+                                      static_cast<short>(w1), static_cast<short>(w1));
+            };
+            const __m128i wa = weights((4 - u0) * (4 - v), (4 - u1) * (4 - v));
+            const __m128i wb = weights(u0 * (4 - v), u1 * (4 - v));
+            const __m128i wc = weights((4 - u0) * v, (4 - u1) * v);
+            const __m128i wd = weights(u0 * v, u1 * v);
+            __m128i sum = _mm_add_epi16(_mm_mullo_epi16(ca, wa), _mm_mullo_epi16(cb, wb));
+            sum = _mm_add_epi16(sum, _mm_add_epi16(_mm_mullo_epi16(cc, wc), _mm_mullo_epi16(cd, wd)));
+            pair[h] = _mm_srli_epi16(_mm_add_epi16(sum, round), 4);
+        }
+        std::uint32_t* row = target.colour + static_cast<std::size_t>(y0 + v) * static_cast<std::size_t>(target.width);
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(row + x0), _mm_packus_epi16(pair[0], pair[1]));
+    }
+}
+#endif
+
 glm::vec3 backgroundPixel(const BackgroundFrame& bg, int x, int y, float& depth) {
     const float fx = static_cast<float>(x), fy = static_cast<float>(y);
     const Point p = evaluate(bg, fx, fy, bg.cosSunOuter);
@@ -388,9 +426,71 @@ glm::vec3 backgroundPixel(const BackgroundFrame& bg, int x, int y, float& depth)
     return shadeGround(bg, p.invW, p.gxw, p.gyw, p.log2Footprint, p.keep, p.horizon);
 }
 
+namespace {
+
+struct CornerConstants {
+    glm::vec3 up, sun, forward;
+    float rh, rg, k, mu2h, eyeTexX, eyeTexY, pixelAngle;
+};
+
+// The geometry of N rays (unnormalized components rx, ry, rz), four at a time: the cosines
+// to the vertical (mu) and to the sun (cg), and for the ground its distance t, 1/w, texture
+// position and footprint, by evaluate()'s formulas. Where a ray misses the ground the
+// ground values are finite and unused.
+template <int N>
+void cornerGeometryN(const float* rx, const float* ry, const float* rz, const CornerConstants& c, float* mu, float* cg,
+                     float* t, float* invW, float* gx, float* gy, float* lfp) {
+#if defined(__SSE2__)
+    static_assert(N % 4 == 0, "four lanes");
+    const __m128 one = _mm_set1_ps(1.0f), zero = _mm_setzero_ps(), tiny = _mm_set1_ps(1e-30f),
+                 minInc = _mm_set1_ps(1e-4f);
+    const __m128 rh = _mm_set1_ps(c.rh), negRh = _mm_set1_ps(-c.rh), rh2 = _mm_set1_ps(c.rh * c.rh),
+                 rg = _mm_set1_ps(c.rg), k = _mm_set1_ps(c.k), mu2h = _mm_set1_ps(c.mu2h);
+    auto dot = [](__m128 x, __m128 y, __m128 z, const glm::vec3& v) {
+        return _mm_add_ps(_mm_add_ps(_mm_mul_ps(x, _mm_set1_ps(v.x)), _mm_mul_ps(y, _mm_set1_ps(v.y))),
+                          _mm_mul_ps(z, _mm_set1_ps(v.z)));
+    };
+    for (int i = 0; i < N; i += 4) {
+        const __m128 x = _mm_loadu_ps(rx + i), y = _mm_loadu_ps(ry + i), z = _mm_loadu_ps(rz + i);
+        const __m128 len = _mm_sqrt_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(x, x), _mm_mul_ps(y, y)), _mm_mul_ps(z, z)));
+        const __m128 inv = _mm_div_ps(one, len);
+        const __m128 dx = _mm_mul_ps(x, inv), dy = _mm_mul_ps(y, inv), dz = _mm_mul_ps(z, inv);
+        const __m128 m = dot(dx, dy, dz, c.up);
+        _mm_storeu_ps(mu + i, m);
+        _mm_storeu_ps(cg + i, dot(dx, dy, dz, c.sun));
+        const __m128 disc = _mm_max_ps(_mm_mul_ps(rh2, _mm_sub_ps(_mm_mul_ps(m, m), mu2h)), zero);
+        const __m128 den = _mm_max_ps(_mm_add_ps(_mm_mul_ps(negRh, m), _mm_sqrt_ps(disc)), tiny);
+        const __m128 ti = _mm_div_ps(k, den);
+        _mm_storeu_ps(t + i, ti);
+        const __m128 cosInc = _mm_max_ps(_mm_sub_ps(zero, _mm_div_ps(_mm_add_ps(_mm_mul_ps(rh, m), ti), rg)), minInc);
+        _mm_storeu_ps(invW + i, _mm_div_ps(one, _mm_max_ps(_mm_mul_ps(ti, dot(dx, dy, dz, c.forward)), tiny)));
+        _mm_storeu_ps(gx + i, _mm_add_ps(_mm_set1_ps(c.eyeTexX), _mm_mul_ps(ti, dx)));
+        _mm_storeu_ps(gy + i, _mm_add_ps(_mm_set1_ps(c.eyeTexY), _mm_mul_ps(ti, dy)));
+        _mm_storeu_ps(lfp + i, _mm_max_ps(_mm_div_ps(_mm_mul_ps(ti, _mm_set1_ps(c.pixelAngle)), cosInc), tiny));
+    }
+#else
+    for (int i = 0; i < N; ++i) {
+        const float inv = 1.0f / std::sqrt(rx[i] * rx[i] + ry[i] * ry[i] + rz[i] * rz[i]);
+        const float dx = rx[i] * inv, dy = ry[i] * inv, dz = rz[i] * inv;
+        mu[i] = dx * c.up.x + dy * c.up.y + dz * c.up.z;
+        cg[i] = dx * c.sun.x + dy * c.sun.y + dz * c.sun.z;
+        const float disc = std::max(c.rh * c.rh * (mu[i] * mu[i] - c.mu2h), 0.0f);
+        t[i] = c.k / std::max(-c.rh * mu[i] + std::sqrt(disc), 1e-30f);
+        const float cosIncidence = std::max(0.0f - (c.rh * mu[i] + t[i]) / c.rg, 1e-4f);
+        invW[i] = 1.0f / std::max(t[i] * (dx * c.forward.x + dy * c.forward.y + dz * c.forward.z), 1e-30f);
+        gx[i] = c.eyeTexX + t[i] * dx;
+        gy[i] = c.eyeTexY + t[i] * dy;
+        lfp[i] = std::max(t[i] * c.pixelAngle / cosIncidence, 1e-30f);
+    }
+#endif
+}
+
+}  // namespace
+
 void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y1, const BackgroundTarget& target) {
     constexpr int G = kBackgroundCellPx;
     constexpr int kMaxCorners = kTileSizePx / G + 1;
+    constexpr int kPadded = (kMaxCorners + 3) / 4 * 4;
     SKYLIT_DCHECK(x0 % G == 0 && y0 % G == 0 && x1 - x0 <= kTileSizePx && y1 - y0 <= kTileSizePx);
     // A cell with a corner within the disc and a cell's diagonal of the sun may hold the
     // disc: the pixel angle is largest at the image centre, so the bound holds everywhere.
@@ -412,28 +512,19 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
     const float eyeH = std::max(env.eyeHeightM, 0.01f);
     const float rg = env.groundRadiusM, rh = rg + eyeH, k = eyeH * (2.0f * rg + eyeH);
     const float mu2h = bg.horizonMu * bg.horizonMu;
+    const CornerConstants geo{
+        env.up, env.towardSun, bg.viewForward, rh, rg, k, mu2h, env.eyeTextureM.x, env.eyeTextureM.y, bg.pixelAngleRad};
     for (int j = 0; j < ny; ++j) {
-        float mu[kMaxCorners], cg[kMaxCorners], t[kMaxCorners], gx[kMaxCorners], gy[kMaxCorners], invW[kMaxCorners],
-            lfp[kMaxCorners];
+        float mu[kPadded], cg[kPadded], t[kPadded], gx[kPadded], gy[kPadded], invW[kPadded], lfp[kPadded];
         const glm::vec3 rowRay = bg.rayOrigin + static_cast<float>(y0 + j * G) * bg.rayDy;
-        for (int i = 0; i < kMaxCorners; ++i) {
-            const glm::vec3 r = rowRay + static_cast<float>(x0 + i * G) * bg.rayDx;
-            const float inv = 1.0f / std::sqrt(r.x * r.x + r.y * r.y + r.z * r.z);
-            const float dx = r.x * inv, dy = r.y * inv, dz = r.z * inv;
-            mu[i] = dx * env.up.x + dy * env.up.y + dz * env.up.z;
-            cg[i] = dx * env.towardSun.x + dy * env.towardSun.y + dz * env.towardSun.z;
-            const float disc = std::max(rh * rh * (mu[i] * mu[i] - mu2h), 0.0f);
-            // Above the horizon the denominator may be 0 or negative; those corners are sky
-            // and their t is not used.
-            const float den = std::max(-rh * mu[i] + std::sqrt(disc), 1e-30f);
-            t[i] = k / den;
-            const float cosIncidence = std::max(-(rh * mu[i] + t[i]) / rg, 1e-4f);
-            invW[i] = 1.0f /
-                      std::max(t[i] * (dx * bg.viewForward.x + dy * bg.viewForward.y + dz * bg.viewForward.z), 1e-30f);
-            gx[i] = env.eyeTextureM.x + t[i] * dx;
-            gy[i] = env.eyeTextureM.y + t[i] * dy;
-            lfp[i] = std::max(t[i] * bg.pixelAngleRad / cosIncidence, 1e-30f);
+        float rx[kPadded], ry[kPadded], rz[kPadded];
+        for (int i = 0; i < kPadded; ++i) {
+            const auto fx = static_cast<float>(x0 + i * G);
+            rx[i] = rowRay.x + fx * bg.rayDx.x;
+            ry[i] = rowRay.y + fx * bg.rayDx.y;
+            rz[i] = rowRay.z + fx * bg.rayDx.z;
         }
+        cornerGeometryN<kPadded>(rx, ry, rz, geo, mu, cg, t, invW, gx, gy, lfp);
         for (int i = 0; i < nx; ++i) {
             Corner& c = corner[j][i];
             c.ground = env.drawGround && mu[i] < bg.horizonMu;
@@ -475,6 +566,22 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
                 continue;
             }
             const bool exactDepth = a.ground && (a.nearHorizon || b.nearHorizon || c.nearHorizon || d.nearHorizon);
+#if defined(__SSE2__)
+            if (cx1 - cx0 == G && cy1 - cy0 == G && !exactDepth) {
+                fillCell(packRgba8(a.colour), packRgba8(b.colour), packRgba8(c.colour), packRgba8(d.colour), target,
+                         cx0, cy0);
+                for (int y = cy0; y < cy1; ++y) {
+                    const float v = static_cast<float>(y - cy0) * kInv;
+                    const float wl = a.invW + (c.invW - a.invW) * v, wr = b.invW + (d.invW - b.invW) * v;
+                    const float wstep = (wr - wl) * kInv;
+                    float* depthRow = target.depthRow(y) + cx0;
+                    const __m128 w = _mm_add_ps(_mm_set1_ps(wl),
+                                                _mm_mul_ps(_mm_set1_ps(wstep), _mm_setr_ps(0.0f, 1.0f, 2.0f, 3.0f)));
+                    _mm_storeu_ps(depthRow, _mm_mul_ps(_mm_set1_ps(bg.nearM), w));
+                }
+                continue;
+            }
+#endif
             for (int y = cy0; y < cy1; ++y) {
                 const float v = static_cast<float>(y - cy0) * kInv;
                 const glm::vec3 left = a.colour + (c.colour - a.colour) * v;

@@ -14,6 +14,7 @@
 #include <glm/vec3.hpp>
 
 #include "render/environment.h"
+#include "render/limits.h"
 #include "render/sky.h"
 #include "render/types.h"
 

@@ -109,22 +109,6 @@ SkyTable::SkyTable(const SkyModel& model) {
     }
 }
 
-glm::vec3 SkyTable::colour(float cosTheta, float cosGamma) const {
-    const float fr = std::sqrt(std::clamp(cosTheta, 0.0f, 1.0f)) * static_cast<float>(kRows - 1);
-    const float fc = std::sqrt(std::clamp(0.5f - 0.5f * cosGamma, 0.0f, 1.0f)) * static_cast<float>(kColumns - 1);
-    const int r0 = std::min(static_cast<int>(fr), kRows - 2), c0 = std::min(static_cast<int>(fc), kColumns - 2);
-    const float wr = fr - static_cast<float>(r0), wc = fc - static_cast<float>(c0);
-    const float* p00 = &rgb_[(static_cast<std::size_t>(r0) * kColumns + static_cast<std::size_t>(c0)) * 3];
-    const float* p10 = p00 + static_cast<std::size_t>(kColumns) * 3;
-    glm::vec3 out;
-    for (int k = 0; k < 3; ++k) {
-        const float top = p00[k] + (p00[k + 3] - p00[k]) * wc;
-        const float bottom = p10[k] + (p10[k + 3] - p10[k]) * wc;
-        out[k] = top + (bottom - top) * wr;
-    }
-    return out;
-}
-
 glm::vec3 SkyTable::colour(const glm::vec3& up, const glm::vec3& towardSun, const glm::vec3& dir) const {
     // Below the horizon: the horizon at the same azimuth, whose angle to the sun is that of
     // dir with its vertical part removed.

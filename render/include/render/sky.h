@@ -7,7 +7,9 @@
 // given with that frame's local up.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -78,5 +80,22 @@ public:
 private:
     std::vector<float> rgb_ = std::vector<float>(static_cast<std::size_t>(kRows) * kColumns * 3, 0.0f);
 };
+
+// Inline: the background pass looks it up for every cell corner.
+inline glm::vec3 SkyTable::colour(float cosTheta, float cosGamma) const {
+    const float fr = std::sqrt(std::clamp(cosTheta, 0.0f, 1.0f)) * static_cast<float>(kRows - 1);
+    const float fc = std::sqrt(std::clamp(0.5f - 0.5f * cosGamma, 0.0f, 1.0f)) * static_cast<float>(kColumns - 1);
+    const int r0 = std::min(static_cast<int>(fr), kRows - 2), c0 = std::min(static_cast<int>(fc), kColumns - 2);
+    const float wr = fr - static_cast<float>(r0), wc = fc - static_cast<float>(c0);
+    const float* p00 = &rgb_[(static_cast<std::size_t>(r0) * kColumns + static_cast<std::size_t>(c0)) * 3];
+    const float* p10 = p00 + static_cast<std::size_t>(kColumns) * 3;
+    glm::vec3 out;
+    for (int k = 0; k < 3; ++k) {
+        const float top = p00[k] + (p00[k + 3] - p00[k]) * wc;
+        const float bottom = p10[k] + (p10[k + 3] - p10[k]) * wc;
+        out[k] = top + (bottom - top) * wr;
+    }
+    return out;
+}
 
 }  // namespace skylit::render
