@@ -169,6 +169,26 @@ inline float fastExp(float x) {
     return p * scale;
 }
 
+#if defined(__SSE2__)
+// fastExp on four lanes: the same float operations in the same order, so the same bits.
+inline __m128 fastExp4(__m128 x) {
+    x = _mm_max_ps(x, _mm_set1_ps(-87.0f));
+    const __m128 y = _mm_mul_ps(x, _mm_set1_ps(1.44269504f));
+    __m128i fi = _mm_cvttps_epi32(y);
+    // floorToInt: one less where truncation rounded up (negative non-integers).
+    fi = _mm_add_epi32(fi, _mm_castps_si128(_mm_cmplt_ps(y, _mm_cvtepi32_ps(fi))));
+    const __m128 f = _mm_sub_ps(y, _mm_cvtepi32_ps(fi));
+    __m128 p = _mm_set1_ps(0.00187537f);
+    p = _mm_add_ps(_mm_set1_ps(0.00898730f), _mm_mul_ps(f, p));
+    p = _mm_add_ps(_mm_set1_ps(0.05583590f), _mm_mul_ps(f, p));
+    p = _mm_add_ps(_mm_set1_ps(0.24014653f), _mm_mul_ps(f, p));
+    p = _mm_add_ps(_mm_set1_ps(0.69315473f), _mm_mul_ps(f, p));
+    p = _mm_add_ps(_mm_set1_ps(0.99999983f), _mm_mul_ps(f, p));
+    const __m128 scale = _mm_castsi128_ps(_mm_slli_epi32(_mm_add_epi32(fi, _mm_set1_epi32(127)), 23));
+    return _mm_mul_ps(p, scale);
+}
+#endif
+
 template <int C>
 inline void bilinearAt(const MipTexture& t, int level, float xM, float yM, float* dst) {
     const int s = t.size >> level;
@@ -617,22 +637,77 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
 void hazeObjects(const BackgroundFrame& bg, int x0, int x1, int y0, int y1, const BackgroundTarget& target,
                  const float* backgroundDepth) {
     if (!(bg.extinctionPerM > 0.0f)) return;
+    // The haze's colour varies slowly across the image: it is taken every kStep pixels of a
+    // row and interpolated between (within 1/255 of per pixel: the horizon's colour changes
+    // by less than that over kStep pixels but within a few pixels of the sun's azimuth).
+    constexpr int kStep = 4, kSamples = kTileSizePx / kStep + 1;
     for (int y = y0; y < y1; ++y) {
         std::uint32_t* row = target.colour + static_cast<std::size_t>(y) * static_cast<std::size_t>(target.width);
         const float* depthRow = target.depthRow(y);
         const float* before = backgroundDepth + static_cast<std::size_t>(y - y0) * kTileSizePx - x0;
         const glm::vec3 rowRay = bg.rayOrigin + static_cast<float>(y) * bg.rayDy;
-        for (int x = x0; x < x1; ++x) {
+        glm::vec3 horizon[kSamples];
+        int sampled = -1;  // samples [0, sampled] are filled
+        int x = x0;
+#if defined(__SSE2__)
+        static_assert(kStep == 4, "four lanes a step");
+        for (; x + 4 <= x1; x += 4) {
+            const __m128 depth = _mm_loadu_ps(depthRow + x);
+            const __m128 drawn = _mm_and_ps(_mm_cmpneq_ps(depth, _mm_loadu_ps(before + x)),
+                                            _mm_cmpgt_ps(depth, _mm_setzero_ps()));
+            const int mask = _mm_movemask_ps(drawn);
+            if (mask == 0) continue;
+            const int i = (x - x0) / kStep;
+            for (; sampled < i + 1; ++sampled) {
+                const glm::vec3 d = glm::normalize(rowRay + static_cast<float>(x0 + (sampled + 1) * kStep) * bg.rayDx);
+                horizon[sampled + 1] = horizonColour(bg, glm::dot(d, bg.env.up), glm::dot(d, bg.env.towardSun));
+            }
+            const __m128 lane = _mm_setr_ps(0.0f, 1.0f, 2.0f, 3.0f);
+            const __m128 u = _mm_mul_ps(lane, _mm_set1_ps(1.0f / kStep));
+            const __m128 fx = _mm_add_ps(_mm_set1_ps(static_cast<float>(x)), lane);
+            auto comp = [&](float o, float dx) { return _mm_add_ps(_mm_set1_ps(o), _mm_mul_ps(fx, _mm_set1_ps(dx))); };
+            const __m128 rx = comp(rowRay.x, bg.rayDx.x), ry = comp(rowRay.y, bg.rayDx.y),
+                         rz = comp(rowRay.z, bg.rayDx.z);
+            const __m128 len = _mm_sqrt_ps(
+                _mm_add_ps(_mm_add_ps(_mm_mul_ps(rx, rx), _mm_mul_ps(ry, ry)), _mm_mul_ps(rz, rz)));
+            const __m128 distance = _mm_div_ps(_mm_mul_ps(_mm_set1_ps(bg.nearM), len), depth);
+            const __m128 keep = fastExp4(_mm_mul_ps(_mm_set1_ps(-bg.extinctionPerM), distance));
+            const __m128i c = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + x));
+            const __m128i byte = _mm_set1_epi32(0xFF);
+            const __m128 inv255 = _mm_set1_ps(1.0f / 255.0f);
+            __m128i out = _mm_set1_epi32(static_cast<int>(0xFF000000u));
+            for (int k = 0; k < 3; ++k) {
+                const __m128 h0 = _mm_set1_ps(horizon[i][k]), h1 = _mm_set1_ps(horizon[i + 1][k]);
+                const __m128 h = _mm_add_ps(h0, _mm_mul_ps(_mm_sub_ps(h1, h0), u));
+                const __m128 v = _mm_mul_ps(_mm_cvtepi32_ps(_mm_and_si128(_mm_srli_epi32(c, 8 * k), byte)), inv255);
+                __m128 m = _mm_add_ps(h, _mm_mul_ps(_mm_sub_ps(v, h), keep));
+                m = _mm_min_ps(_mm_max_ps(m, _mm_setzero_ps()), _mm_set1_ps(1.0f));
+                const __m128i q = _mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(m, _mm_set1_ps(255.0f)), _mm_set1_ps(0.5f)));
+                out = _mm_or_si128(out, _mm_slli_epi32(q, 8 * k));
+            }
+            const __m128i keepMask = _mm_castps_si128(drawn);
+            const __m128i blended = _mm_or_si128(_mm_and_si128(keepMask, out), _mm_andnot_si128(keepMask, c));
+            _mm_storeu_si128(reinterpret_cast<__m128i*>(row + x), blended);
+        }
+#endif
+        for (; x < x1; ++x) {
             const float depth = depthRow[x];
             if (depth == before[x] || !(depth > 0.0f)) continue;
-            const glm::vec3 d = glm::normalize(rowRay + static_cast<float>(x) * bg.rayDx);
-            const float distance = bg.nearM / (depth * glm::dot(d, bg.viewForward));
+            const int i = (x - x0) / kStep;
+            for (; sampled < i + 1; ++sampled) {
+                const glm::vec3 d = glm::normalize(rowRay + static_cast<float>(x0 + (sampled + 1) * kStep) * bg.rayDx);
+                horizon[sampled + 1] = horizonColour(bg, glm::dot(d, bg.env.up), glm::dot(d, bg.env.towardSun));
+            }
+            const glm::vec3 h = horizon[i] + (horizon[i + 1] - horizon[i]) *
+                                                 (static_cast<float>(x - x0 - i * kStep) * (1.0f / kStep));
+            // The ray's view-space z is -1, so its distance factor is its length.
+            const glm::vec3 r = rowRay + static_cast<float>(x) * bg.rayDx;
+            const float distance = bg.nearM * std::sqrt(r.x * r.x + r.y * r.y + r.z * r.z) / depth;
             const float keep = fastExp(-bg.extinctionPerM * distance);
-            const glm::vec3 horizon = horizonColour(bg, glm::dot(d, bg.env.up), glm::dot(d, bg.env.towardSun));
             const std::uint32_t c = row[x];
             const glm::vec3 rgb(static_cast<float>(c & 0xFFu), static_cast<float>((c >> 8) & 0xFFu),
                                 static_cast<float>((c >> 16) & 0xFFu));
-            row[x] = packRgba8(horizon + (rgb * (1.0f / 255.0f) - horizon) * keep);
+            row[x] = packRgba8(h + (rgb * (1.0f / 255.0f) - h) * keep);
         }
     }
 }
