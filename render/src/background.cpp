@@ -120,6 +120,7 @@ GroundTextures makeGroundTextures() {
         t.levels.push_back(std::move(l0));
         buildMips(t);
         t.finish();
+        g.detailMean = t.levels.back()[0];
     }
     return g;
 }
@@ -280,9 +281,15 @@ namespace {
 // The ground's colour at (gx, gy) metres for a footprint of 2^log2Footprint metres.
 glm::vec3 groundColour(const Environment& env, float gx, float gy, float log2Footprint) {
     const GroundTextures& tex = groundTextures();
-    float fields[3], detail[1];
+    float fields[3], detail[1] = {tex.detailMean};
     tex.fields.sampleLog2(gx, gy, log2Footprint, fields);
-    tex.detail.sampleLog2(gx, gy, log2Footprint, detail);
+    // The detail fades to its mean over one level from kDetailFadeLod, where its filtered
+    // contrast is gone (its coarser octave has 8 m cells), and is not sampled beyond.
+    const float fade = std::clamp(kDetailFadeLod + 1.0f - (log2Footprint - tex.detail.log2TexelM), 0.0f, 1.0f);
+    if (fade > 0.0f) {
+        tex.detail.sampleLog2(gx, gy, log2Footprint, detail);
+        detail[0] = tex.detailMean + (detail[0] - tex.detailMean) * fade;
+    }
     return env.groundLitColour * glm::vec3(fields[0], fields[1], fields[2]) * detail[0];
 }
 
@@ -402,36 +409,49 @@ float groundDepth(const BackgroundFrame& bg, int x, int y) {
 // right), c (bottom left), d (bottom right) in 1/16 steps of integer weights: each pixel is
 // (sum of weight * corner + 8) / 16, weights (4 - u)(4 - v), u(4 - v), (4 - u)v, uv. Exact
 // integer arithmetic, so the same bytes on every machine; within 1/255 of bilinear in float.
-static_assert(kBackgroundCellPx == 4, "fillCell is written for 4 x 4 cells");
-inline void fillCell(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d, const BackgroundTarget& target,
-                     int x0, int y0) {
+// N x N pixels from x0, y0 (N = 4 or 8: the weights' sum N^2 times 255 fits 16 bits).
+template <int N>
+inline void fillSquare(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d,
+                       const BackgroundTarget& target, int x0, int y0) {
+    static_assert(N == 4 || N == 8, "N^2 * 255 must fit in 16 bits, four pixels a store");
+    constexpr int kShift = N == 4 ? 2 : 3;  // log2 N
     const __m128i zero = _mm_setzero_si128();
     auto corner = [&](std::uint32_t v) {
         const __m128i p = _mm_unpacklo_epi8(_mm_cvtsi32_si128(static_cast<int>(v)), zero);  // 4 x u16
         return _mm_unpacklo_epi64(p, p);                                                    // two pixels' worth
     };
     const __m128i ca = corner(a), cb = corner(b), cc = corner(c), cd = corner(d);
-    const __m128i round = _mm_set1_epi16(8);
-    for (int v = 0; v < 4; ++v) {
-        __m128i pair[2];
-        for (int h = 0; h < 2; ++h) {
-            const int u0 = 2 * h, u1 = 2 * h + 1;
-            auto weights = [](int w0, int w1) {
-                return _mm_setr_epi16(static_cast<short>(w0), static_cast<short>(w0), static_cast<short>(w0),
-                                      static_cast<short>(w0), static_cast<short>(w1), static_cast<short>(w1),
-                                      static_cast<short>(w1), static_cast<short>(w1));
-            };
-            const __m128i wa = weights((4 - u0) * (4 - v), (4 - u1) * (4 - v));
-            const __m128i wb = weights(u0 * (4 - v), u1 * (4 - v));
-            const __m128i wc = weights((4 - u0) * v, (4 - u1) * v);
-            const __m128i wd = weights(u0 * v, u1 * v);
-            __m128i sum = _mm_add_epi16(_mm_mullo_epi16(ca, wa), _mm_mullo_epi16(cb, wb));
-            sum = _mm_add_epi16(sum, _mm_add_epi16(_mm_mullo_epi16(cc, wc), _mm_mullo_epi16(cd, wd)));
-            pair[h] = _mm_srli_epi16(_mm_add_epi16(sum, round), 4);
-        }
-        std::uint32_t* row = target.colour + static_cast<std::size_t>(y0 + v) * static_cast<std::size_t>(target.width);
-        _mm_storeu_si128(reinterpret_cast<__m128i*>(row + x0), _mm_packus_epi16(pair[0], pair[1]));
+    const __m128i round = _mm_set1_epi16(static_cast<short>(1 << (2 * kShift - 1)));
+    // u for each pixel pair of a row: (0, 1), (2, 3), ...
+    __m128i u[N / 2];
+    for (int h = 0; h < N / 2; ++h) {
+        const auto s0 = static_cast<short>(2 * h), s1 = static_cast<short>(2 * h + 1);
+        u[h] = _mm_setr_epi16(s0, s0, s0, s0, s1, s1, s1, s1);
     }
+    for (int v = 0; v < N; ++v) {
+        const __m128i wTop = _mm_set1_epi16(static_cast<short>(N - v)), wBottom = _mm_set1_epi16(static_cast<short>(v));
+        // The row's ends times N (<= 255 N), and the step between them; each pixel is
+        // (left N + u (right - left)) / N^2, rounded: the bilinear weights, summed exactly.
+        const __m128i left = _mm_add_epi16(_mm_mullo_epi16(ca, wTop), _mm_mullo_epi16(cc, wBottom));
+        const __m128i right = _mm_add_epi16(_mm_mullo_epi16(cb, wTop), _mm_mullo_epi16(cd, wBottom));
+        const __m128i base = _mm_add_epi16(_mm_slli_epi16(left, kShift), round);
+        const __m128i step = _mm_sub_epi16(right, left);
+        std::uint32_t* row = target.colour + static_cast<std::size_t>(y0 + v) * static_cast<std::size_t>(target.width);
+        for (int q = 0; q < N / 2; q += 2) {
+            const __m128i p0 = _mm_srli_epi16(_mm_add_epi16(base, _mm_mullo_epi16(step, u[q])), 2 * kShift);
+            const __m128i p1 = _mm_srli_epi16(_mm_add_epi16(base, _mm_mullo_epi16(step, u[q + 1])), 2 * kShift);
+            _mm_storeu_si128(reinterpret_cast<__m128i*>(row + x0 + 2 * q), _mm_packus_epi16(p0, p1));
+        }
+    }
+}
+static_assert(kBackgroundCellPx == 4, "fillCell is written for 4 x 4 cells");
+inline void fillCell(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d, const BackgroundTarget& target,
+                     int x0, int y0) {
+    fillSquare<4>(a, b, c, d, target, x0, y0);
+}
+inline void fillBlock8(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d,
+                       const BackgroundTarget& target, int x0, int y0) {
+    fillSquare<8>(a, b, c, d, target, x0, y0);
 }
 #endif
 
@@ -520,14 +540,15 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
     struct Corner {
         glm::vec3 colour;
         float invW;
-        bool ground, nearSun, nearHorizon;
+        bool ground, nearSun, nearHorizon, shaded;
+        float mu, cg, t, gx, gy, lfp;  // the geometry shade() reads
     };
     // Near the horizon the ground's 1/w curves too fast (the sphere's, not a plane's) for
     // interpolation across a cell: there the depth is computed per pixel.
     const float horizonBand = kHorizonBandCells * static_cast<float>(G) * bg.pixelAngleRad;
     Corner corner[kMaxCorners][kMaxCorners];
-    // The corners' geometry a row at a time, without branches, so that the compiler can
-    // take several corners per instruction; then each corner's texture or sky lookup.
+    // The corners' geometry a row at a time, four rays at a time; a corner's shading (the
+    // sky table, or the ground's textures and haze) is done when a cell needs it.
     const Environment& env = bg.env;
     const float eyeH = std::max(env.eyeHeightM, 0.01f);
     const float rg = env.groundRadiusM, rh = rg + eyeH, k = eyeH * (2.0f * rg + eyeH);
@@ -550,87 +571,126 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
             c.ground = env.drawGround && mu[i] < bg.horizonMu;
             c.nearSun = cg[i] > nearSunCos;
             c.nearHorizon = mu[i] > bg.horizonMu - horizonBand;
-            if (!c.ground) {
-                c.invW = 0.0f;
-                c.colour = bg.sky.colour(std::max(mu[i], 0.0f), cg[i]);
-                continue;
-            }
-            c.invW = invW[i];
-            const glm::vec3 ground = groundColour(env, gx[i], gy[i], fastLog2(lfp[i]) + log2Spacing);
-            if (bg.extinctionPerM > 0.0f) {
-                const glm::vec3 horizon = horizonColour(bg, mu[i], cg[i]);
-                c.colour = horizon + (ground - horizon) * fastExp(-bg.extinctionPerM * t[i]);
-            } else {
-                c.colour = ground;
-            }
+            c.shaded = false;
+            c.invW = c.ground ? invW[i] : 0.0f;
+            c.mu = mu[i], c.cg = cg[i], c.t = t[i], c.gx = gx[i], c.gy = gy[i], c.lfp = lfp[i];
         }
     }
+    auto shade = [&](Corner& c) {
+        if (c.shaded) return;
+        c.shaded = true;
+        if (!c.ground) {
+            c.colour = bg.sky.colour(std::max(c.mu, 0.0f), c.cg);
+            return;
+        }
+        const glm::vec3 ground = groundColour(env, c.gx, c.gy, fastLog2(c.lfp) + log2Spacing);
+        if (bg.extinctionPerM > 0.0f) {
+            const glm::vec3 horizon = horizonColour(bg, c.mu, c.cg);
+            c.colour = horizon + (ground - horizon) * fastExp(-bg.extinctionPerM * c.t);
+        } else {
+            c.colour = ground;
+        }
+    };
     constexpr float kInv = 1.0f / static_cast<float>(G);
-    for (int j = 0; j + 1 < ny; ++j)
-        for (int i = 0; i + 1 < nx; ++i) {
-            const Corner& a = corner[j][i];
-            const Corner& b = corner[j][i + 1];
-            const Corner& c = corner[j + 1][i];
-            const Corner& d = corner[j + 1][i + 1];
-            const int cx0 = x0 + i * G, cy0 = y0 + j * G;
-            const int cx1 = std::min(cx0 + G, x1), cy1 = std::min(cy0 + G, y1);
-            const bool same = a.ground == b.ground && a.ground == c.ground && a.ground == d.ground;
-            const bool sun = bg.env.drawSunDisc && (a.nearSun || b.nearSun || c.nearSun || d.nearSun);
-            if (!same || sun) {
+    auto cell = [&](int i, int j) {
+        Corner& a = corner[j][i];
+        Corner& b = corner[j][i + 1];
+        Corner& c = corner[j + 1][i];
+        Corner& d = corner[j + 1][i + 1];
+        const int cx0 = x0 + i * G, cy0 = y0 + j * G;
+        const int cx1 = std::min(cx0 + G, x1), cy1 = std::min(cy0 + G, y1);
+        const bool same = a.ground == b.ground && a.ground == c.ground && a.ground == d.ground;
+        const bool sun = bg.env.drawSunDisc && (a.nearSun || b.nearSun || c.nearSun || d.nearSun);
+        if (!same || sun) {
+            for (int y = cy0; y < cy1; ++y) {
+                std::uint32_t* row = target.colour +
+                                     static_cast<std::size_t>(y) * static_cast<std::size_t>(target.width);
+                float* depthRow = target.depthRow(y);
+                for (int x = cx0; x < cx1; ++x) row[x] = packRgba8(backgroundPixel(bg, x, y, depthRow[x]));
+            }
+            return;
+        }
+        shade(a), shade(b), shade(c), shade(d);
+        const bool exactDepth = a.ground && (a.nearHorizon || b.nearHorizon || c.nearHorizon || d.nearHorizon);
+#if defined(__SSE2__)
+        if (cx1 - cx0 == G && cy1 - cy0 == G) {
+            fillCell(packRgba8(a.colour), packRgba8(b.colour), packRgba8(c.colour), packRgba8(d.colour), target, cx0,
+                     cy0);
+            if (exactDepth) {
                 for (int y = cy0; y < cy1; ++y) {
-                    std::uint32_t* row = target.colour +
-                                         static_cast<std::size_t>(y) * static_cast<std::size_t>(target.width);
                     float* depthRow = target.depthRow(y);
-                    for (int x = cx0; x < cx1; ++x) row[x] = packRgba8(backgroundPixel(bg, x, y, depthRow[x]));
+                    for (int x = cx0; x < cx1; ++x) depthRow[x] = groundDepth(bg, x, y);
+                }
+                return;
+            }
+            for (int y = cy0; y < cy1; ++y) {
+                const float v = static_cast<float>(y - cy0) * kInv;
+                const float wl = a.invW + (c.invW - a.invW) * v, wr = b.invW + (d.invW - b.invW) * v;
+                const float wstep = (wr - wl) * kInv;
+                float* depthRow = target.depthRow(y) + cx0;
+                const __m128 w = _mm_add_ps(_mm_set1_ps(wl),
+                                            _mm_mul_ps(_mm_set1_ps(wstep), _mm_setr_ps(0.0f, 1.0f, 2.0f, 3.0f)));
+                _mm_storeu_ps(depthRow, _mm_mul_ps(_mm_set1_ps(bg.nearM), w));
+            }
+            return;
+        }
+#endif
+        for (int y = cy0; y < cy1; ++y) {
+            const float v = static_cast<float>(y - cy0) * kInv;
+            const glm::vec3 left = a.colour + (c.colour - a.colour) * v;
+            const glm::vec3 right = b.colour + (d.colour - b.colour) * v;
+            const glm::vec3 step = (right - left) * kInv;
+            const float wl = a.invW + (c.invW - a.invW) * v, wr = b.invW + (d.invW - b.invW) * v;
+            const float wstep = (wr - wl) * kInv;
+            std::uint32_t* row = target.colour + static_cast<std::size_t>(y) * static_cast<std::size_t>(target.width);
+            float* depthRow = target.depthRow(y);
+            if (exactDepth) {
+                for (int x = cx0; x < cx1; ++x) {
+                    row[x] = packRgba8(left + step * static_cast<float>(x - cx0));
+                    depthRow[x] = groundDepth(bg, x, y);
                 }
                 continue;
             }
-            const bool exactDepth = a.ground && (a.nearHorizon || b.nearHorizon || c.nearHorizon || d.nearHorizon);
+            if (cx1 - cx0 == G) {
+                for (int k = 0; k < G; k += 4) packCellRow(left + step * static_cast<float>(k), step, row + cx0 + k);
+                for (int k = 0; k < G; ++k) depthRow[cx0 + k] = bg.nearM * (wl + wstep * static_cast<float>(k));
+                continue;
+            }
+            for (int x = cx0; x < cx1; ++x) {
+                const auto u = static_cast<float>(x - cx0);
+                row[x] = packRgba8(left + step * u);
+                depthRow[x] = bg.nearM * (wl + wstep * u);
+            }
+        }
+    };
+    // Blocks of 2 x 2 cells that are sky at all nine corners and not near the sun are
+    // filled from their four outer corners alone: the sky is smooth, and its table lookups
+    // are most of a sky cell's cost. Other blocks go cell by cell.
+    for (int j = 0; j + 1 < ny; j += 2)
+        for (int i = 0; i + 1 < nx; i += 2) {
+            bool skyBlock = i + 2 < nx && j + 2 < ny && x0 + (i + 2) * G <= x1 && y0 + (j + 2) * G <= y1;
+            for (int jj = j; skyBlock && jj <= j + 2; ++jj)
+                for (int ii = i; skyBlock && ii <= i + 2; ++ii) {
+                    const Corner& q = corner[jj][ii];
+                    skyBlock = !q.ground && !(bg.env.drawSunDisc && q.nearSun);
+                }
 #if defined(__SSE2__)
-            if (cx1 - cx0 == G && cy1 - cy0 == G && !exactDepth) {
-                fillCell(packRgba8(a.colour), packRgba8(b.colour), packRgba8(c.colour), packRgba8(d.colour), target,
-                         cx0, cy0);
-                for (int y = cy0; y < cy1; ++y) {
-                    const float v = static_cast<float>(y - cy0) * kInv;
-                    const float wl = a.invW + (c.invW - a.invW) * v, wr = b.invW + (d.invW - b.invW) * v;
-                    const float wstep = (wr - wl) * kInv;
-                    float* depthRow = target.depthRow(y) + cx0;
-                    const __m128 w = _mm_add_ps(_mm_set1_ps(wl),
-                                                _mm_mul_ps(_mm_set1_ps(wstep), _mm_setr_ps(0.0f, 1.0f, 2.0f, 3.0f)));
-                    _mm_storeu_ps(depthRow, _mm_mul_ps(_mm_set1_ps(bg.nearM), w));
+            if (skyBlock) {
+                Corner &a = corner[j][i], &b = corner[j][i + 2], &c = corner[j + 2][i], &d = corner[j + 2][i + 2];
+                shade(a), shade(b), shade(c), shade(d);
+                const int bx0 = x0 + i * G, by0 = y0 + j * G;
+                fillBlock8(packRgba8(a.colour), packRgba8(b.colour), packRgba8(c.colour), packRgba8(d.colour), target,
+                           bx0, by0);
+                for (int y = by0; y < by0 + 2 * G; ++y) {
+                    float* depthRow = target.depthRow(y) + bx0;
+                    _mm_storeu_ps(depthRow, _mm_setzero_ps());
+                    _mm_storeu_ps(depthRow + 4, _mm_setzero_ps());
                 }
                 continue;
             }
 #endif
-            for (int y = cy0; y < cy1; ++y) {
-                const float v = static_cast<float>(y - cy0) * kInv;
-                const glm::vec3 left = a.colour + (c.colour - a.colour) * v;
-                const glm::vec3 right = b.colour + (d.colour - b.colour) * v;
-                const glm::vec3 step = (right - left) * kInv;
-                const float wl = a.invW + (c.invW - a.invW) * v, wr = b.invW + (d.invW - b.invW) * v;
-                const float wstep = (wr - wl) * kInv;
-                std::uint32_t* row = target.colour +
-                                     static_cast<std::size_t>(y) * static_cast<std::size_t>(target.width);
-                float* depthRow = target.depthRow(y);
-                if (exactDepth) {
-                    for (int x = cx0; x < cx1; ++x) {
-                        row[x] = packRgba8(left + step * static_cast<float>(x - cx0));
-                        depthRow[x] = groundDepth(bg, x, y);
-                    }
-                    continue;
-                }
-                if (cx1 - cx0 == G) {
-                    for (int k = 0; k < G; k += 4)
-                        packCellRow(left + step * static_cast<float>(k), step, row + cx0 + k);
-                    for (int k = 0; k < G; ++k) depthRow[cx0 + k] = bg.nearM * (wl + wstep * static_cast<float>(k));
-                    continue;
-                }
-                for (int x = cx0; x < cx1; ++x) {
-                    const auto u = static_cast<float>(x - cx0);
-                    row[x] = packRgba8(left + step * u);
-                    depthRow[x] = bg.nearM * (wl + wstep * u);
-                }
-            }
+            for (int jj = j; jj < std::min(j + 2, ny - 1); ++jj)
+                for (int ii = i; ii < std::min(i + 2, nx - 1); ++ii) cell(ii, jj);
         }
 }
 
@@ -738,6 +798,9 @@ glm::dvec3 backgroundReference(const BackgroundFrame& bg, const SkyModel& model,
     const auto fp = static_cast<float>(std::log2(footprint));
     tex.fields.sampleLog2(static_cast<float>(gx), static_cast<float>(gy), fp, fields);
     tex.detail.sampleLog2(static_cast<float>(gx), static_cast<float>(gy), fp, detail);
+    const double fade = std::clamp(double(kDetailFadeLod) + 1.0 - (double(fp) - double(tex.detail.log2TexelM)), 0.0,
+                                   1.0);
+    detail[0] = static_cast<float>(double(tex.detailMean) + (double(detail[0]) - double(tex.detailMean)) * fade);
     glm::dvec3 c = glm::dvec3(env.groundLitColour) * glm::dvec3(fields[0], fields[1], fields[2]) * double(detail[0]);
     if (env.visibilityM > 0.0f) {
         glm::dvec3 h = d - up * mu;

@@ -43,7 +43,10 @@ struct MipTexture {
 // `detail` (1 m texels, period 256 m: brightness noise, the cue of motion low over it).
 struct GroundTextures {
     MipTexture fields, detail;
+    float detailMean = 1.0f;  // the detail's 1 x 1 level
 };
+// The detail texture's level from which it fades, over one level, to its mean.
+inline constexpr float kDetailFadeLod = 4.0f;
 const GroundTextures& groundTextures();
 
 struct BackgroundFrame {
