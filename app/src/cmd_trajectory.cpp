@@ -13,6 +13,7 @@
 #include "app/trajectory_csv.h"
 #include "base/error.h"
 #include "commands.h"
+#include "scene/model_map.h"
 #include "sim/input_file.h"
 #include "sim/trajectory.h"
 #include "sim/trajectory_interp.h"
@@ -64,7 +65,12 @@ void runInfo(const CommonOptions& o) {
     j["format"] = std::string(toString(tr.format));
     j["time_is_relative"] = tr.timeIsRelative;
     nlohmann::ordered_json objs = nlohmann::ordered_json::array();
+    // What a scene would draw each object as, by the built-in model table alone (a scene
+    // file's [[models.map]] may say otherwise); counted so nothing is left out unseen.
+    const scene::ModelsConfig builtinModels;
+    std::map<std::string, std::size_t> notDrawn;
     for (const auto& obj : tr.objects) {
+        const scene::ModelRule* rule = scene::chooseModelRule(builtinModels, obj, tr.format);
         double latMin = 90, latMax = -90, lonMin = 180, lonMax = -180, hMin = INFINITY, hMax = -INFINITY;
         long segments = 1;
         for (const auto& s : obj.samples) {
@@ -80,6 +86,9 @@ void runInfo(const CommonOptions& o) {
         jo["id"] = obj.id;
         jo["name"] = obj.name;
         jo["type"] = obj.type;
+        jo["colour"] = obj.colour;
+        jo["drawn_as"] = !rule ? "the scene entry's model" : rule->drawn() ? rule->kind : "not drawn: " + rule->kind;
+        if (rule && !rule->drawn()) ++notDrawn[rule->kind];
         jo["samples"] = obj.samples.size();
         jo["t_start"] = obj.samples.front().t.toIso8601Utc(3);
         jo["t_end"] = obj.samples.back().t.toIso8601Utc(3);
@@ -96,6 +105,9 @@ void runInfo(const CommonOptions& o) {
         objs.push_back(jo);
     }
     j["objects"] = objs;
+    nlohmann::ordered_json nd = nlohmann::ordered_json::object();
+    for (const auto& [kind, n] : notDrawn) nd[kind] = n;
+    j["not_drawn"] = nd;
     nlohmann::ordered_json warns = nlohmann::ordered_json::array();
     for (const auto& w : tr.warnings) warns.push_back({{"line", w.line}, {"message", w.message}});
     j["warnings"] = warns;

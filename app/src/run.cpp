@@ -200,6 +200,7 @@ RunResult runScene(const RunOptions& o) {
     }
 
     scene::World world(cfg);
+    if (std::string models = world.modelSummary(); !models.empty()) result.notes.push_back(std::move(models));
     embed::FrameLoopOptions lo = embed::frameLoopOptions(o.threads, o.governor, cfg.frameBudgetMs, cfg.output.width,
                                                          cfg.output.height);
     lo.warmUp = true;  // the profile's first frame is no outlier

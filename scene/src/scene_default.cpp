@@ -55,14 +55,16 @@ model = "models/airliner.obj"
 material = "livery"
 motion = { type = "circle", centre_lat_deg = 47.0, centre_lon_deg = 8.0, altitude_m = 1500.0, radius_m = 3000.0, speed_mps = 120.0 }
 
-# 60 aircraft spread evenly round one circle, stacked 15 m apart.
+# 60 aircraft in trail ahead of the lead on its own circle, 2 degrees (105 m) apart and
+# stepping up 2 m each from 60 m below it: the chase camera sees the stream curve away.
 [[objects]]
 name = "ring"
 model = "models/airliner.obj"
 material = "livery"
 count = 60
-offset_step_enu_m = [0.0, 0.0, 15.0]
-motion = { type = "circle", centre_lat_deg = 47.0, centre_lon_deg = 8.0, altitude_m = 1200.0, radius_m = 2500.0, speed_mps = 110.0, clockwise = true }
+offset_step_enu_m = [0.0, 0.0, 2.0]
+phase_step_deg = 2.0
+motion = { type = "circle", centre_lat_deg = 47.0, centre_lon_deg = 8.0, altitude_m = 1440.0, radius_m = 3000.0, speed_mps = 120.0, phase_deg = 2.0 }
 
 # 24 aircraft on a figure-eight south of the origin.
 [[objects]]

@@ -14,8 +14,10 @@
 #include "scene/scene_file.h"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -640,6 +642,69 @@ void applyOverride(toml::table& root, const std::string& text) {
     mergeTable(root, parsed);
 }
 
+// A type or name pattern of [[models.map]]: printable ASCII (no control bytes reach a
+// message), at most kMaxModelPatternChars; a type's tags are letters, digits, '_' and '-'.
+std::string readPattern(TableReader& r, std::string_view key, bool isType) {
+    const toml::node* n = r.find(key);
+    if (!n) return {};
+    const std::string form = isType ? "Tacview type tags joined by '+' (\"Air+FixedWing\")"
+                                    : "a name glob ('*' any run, '|' between alternatives: \"F-15*|F-16*\")";
+    const std::string v = r.stringOf(*n, key, form);
+    if (v.size() > limits::kMaxModelPatternChars) {
+        r.fail(*n, r.keyPath(key) + ": " + std::to_string(v.size()) + " characters is over the " +
+                       limits::limitMessage("kMaxModelPatternChars", limits::kMaxModelPatternChars));
+    }
+    for (const char c : v) {
+        const auto u = static_cast<unsigned char>(c);
+        const bool ok = isType ? (std::isalnum(u) || c == '+' || c == '_' || c == '-') : (u >= 0x20 && u < 0x7f);
+        if (!ok) {
+            char code[8];
+            std::snprintf(code, sizeof code, "0x%02x", u);
+            r.fail(*n, r.keyPath(key) + ": character " + code + " is not allowed; expected " + form);
+        }
+    }
+    return v;
+}
+
+// [models]: builtin, dir, tint and the [[models.map]] rules, each located for messages.
+void readModels(TableReader& r, const std::filesystem::path& baseDir, ModelsConfig& models) {
+    models.builtin = r.boolean("builtin", models.builtin);
+    models.tint = r.boolean("tint", models.tint);
+    if (const toml::node* d = r.find("dir")) models.dir = resolve(baseDir, r.stringOf(*d, "dir", "a folder path"));
+    const toml::node* n = r.find("map");
+    if (n) {
+        auto* arr = n->as_array();
+        if (!arr || !arr->is_array_of_tables()) r.wrongType(*n, "map", "an array of tables ([[models.map]])");
+        if (arr->size() > limits::kMaxModelRules) {
+            r.fail(*n, "models.map: " + std::to_string(arr->size()) + " rules is over the " +
+                           limits::limitMessage("kMaxModelRules", limits::kMaxModelRules));
+        }
+        for (std::size_t i = 0; i < arr->size(); ++i) {
+            const toml::table& et = *arr->get(i)->as_table();
+            TableReader e(et, "models.map[" + std::to_string(i) + "]", r.file());
+            ModelRule rule;
+            rule.type = readPattern(e, "type", true);
+            rule.name = readPattern(e, "name", false);
+            const bool draw = e.boolean("draw", true);
+            const toml::node* mn = e.find("model");
+            if (mn) rule.model = resolve(baseDir, e.stringOf(*mn, "model", "a mesh path (.obj, .off, .ply, .stl)"));
+            rule.scale = e.number("scale", 1.0, openLo(0.0, 1e6));
+            e.finish();  // a misspelt key is the likelier mistake than a missing one
+            if (!e.has("type") && !e.has("name"))
+                e.failHere("[" + e.path() + "] has neither 'type' nor 'name'; expected at least one of them");
+            if (draw && !mn)
+                e.failHere("[" + e.path() +
+                           "] has no key 'model'; expected model = \"path/to/mesh.obj\" (or draw = false)");
+            if (!draw && mn) e.fail(*mn, e.keyPath("model") + ": expected no model with draw = false");
+            rule.kind = draw ? rule.model.stem().string() : "not drawn";
+            const auto& where = et.source();
+            rule.where = (where.path ? *where.path : r.file()) + ":" + std::to_string(where.begin.line);
+            models.rules.push_back(std::move(rule));
+        }
+    }
+    r.finish();
+}
+
 SceneConfig check(const toml::table& root, const std::string& file, const std::filesystem::path& baseDir) {
     SceneConfig cfg;
     cfg.source = file;
@@ -734,6 +799,11 @@ SceneConfig check(const toml::table& root, const std::string& file, const std::f
         TableReader r(*t, "budget", file);
         cfg.frameBudgetMs = r.number("frame_ms", cfg.frameBudgetMs, openLo(0.0, 10000.0, "milliseconds"));
         r.finish();
+    }
+
+    if (const toml::table* t = top.table("models")) {
+        TableReader r(*t, "models", file);
+        readModels(r, baseDir, cfg.models);
     }
 
     const toml::node& objs = top.required("objects", "one or more [[objects]] tables");

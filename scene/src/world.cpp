@@ -81,6 +81,9 @@ struct World::Motion {
     virtual ~Motion() = default;
     // nullopt: no state at t (a trajectory outside its span or in a gap).
     virtual std::optional<BodyPose> at(sim::Instant t, double sceneSeconds) const = 0;
+    // The first state the motion has (a recording's first sample), for a camera whose
+    // target has not appeared yet; nullopt for motions defined at every instant.
+    virtual std::optional<BodyPose> first() const { return std::nullopt; }
 };
 
 namespace {
@@ -208,6 +211,8 @@ public:
         return p;
     }
 
+    std::optional<BodyPose> first() const override { return at(interp_.start().plusNanoseconds(-shiftNs_), 0.0); }
+
 private:
     SceneFrame frame_;
     sim::TrajectoryInterpolator interp_;
@@ -226,6 +231,7 @@ World::World(const SceneConfig& config)
     : config_(config), frame_(config.origin), meshes_(std::make_shared<MeshLibrary>()) {
     std::map<std::string, const TriangleMesh*> meshByPath;
     std::map<std::string, std::shared_ptr<sim::Trajectory>> recordings;
+    std::vector<std::string> notDrawnNames;  // for the camera target's message
     auto meshFor = [&](const ObjectConfig& o) {
         const std::string key = o.model.string();
         auto it = meshByPath.find(key);
@@ -272,8 +278,27 @@ World::World(const SceneConfig& config)
             for (const auto& ro : rec->objects) {
                 if (m.objectId != "*" && ro.id != m.objectId) continue;
                 found = true;
-                add(m.objectId == "*" ? o.name + "#" + ro.id : o.name, o,
-                    std::make_unique<TrajectoryMotion>(frame_, ro, gaps, shift));
+                const std::string name = m.objectId == "*" ? o.name + "#" + ro.id : o.name;
+                // The model table (model_map.h) picks the model by the recorded Type and
+                // Name; what it does not draw is counted, not dropped unseen.
+                const ModelRule* rule = chooseModelRule(config_.models, ro, rec->format);
+                if (rule && !rule->drawn()) {
+                    ++notDrawn_[rule->kind];
+                    notDrawnNames.push_back(name);
+                    continue;
+                }
+                ObjectConfig drawnAs = o;
+                if (rule) {
+                    const std::filesystem::path dir = config_.models.dir.empty() ? o.model.parent_path()
+                                                                                 : config_.models.dir;
+                    drawnAs.model = rule->builtin ? (dir / rule->model).lexically_normal() : rule->model;
+                    drawnAs.scale = rule->scale;
+                }
+                if (config_.models.tint) {
+                    if (const auto tint = acmiTint(ro.colour)) drawnAs.material.colour = *tint;
+                }
+                ++drawnAs_[rule ? rule->kind : o.model.stem().string()];
+                add(name, drawnAs, std::make_unique<TrajectoryMotion>(frame_, ro, gaps, shift));
             }
             if (!found) {
                 std::string ids;
@@ -307,8 +332,12 @@ World::World(const SceneConfig& config)
         }
     }
     if (!found) {
+        const bool hidden = std::find(notDrawnNames.begin(), notDrawnNames.end(), target) != notDrawnNames.end();
         throw InputError(config_.source, 0, 0,
-                         "camera.target: no object \"" + target + "\" (a recorded id must be one of the recording's)");
+                         "camera.target: no object \"" + target + "\"" +
+                             (hidden ? std::string(": the model table does not draw it (a navaid or aerodrome); "
+                                                   "expected an object that is drawn")
+                                     : std::string(" (a recorded id must be one of the recording's)")));
     }
     camera_ = CameraRig(config_.camera);
 
@@ -331,6 +360,21 @@ World::World(const SceneConfig& config)
 }
 
 World::~World() = default;
+
+std::string World::modelSummary() const {
+    std::string out;
+    for (const auto& [kind, n] : drawnAs_) out += (out.empty() ? "" : ", ") + std::to_string(n) + " " + kind;
+    if (out.empty()) return out;
+    out = "recorded objects drawn as: " + out;
+    std::size_t hidden = 0;
+    std::string kinds;
+    for (const auto& [kind, n] : notDrawn_) {
+        hidden += n;
+        kinds += (kinds.empty() ? "" : ", ") + std::to_string(n) + " " + kind;
+    }
+    if (hidden) out += "; " + std::to_string(hidden) + " objects not drawn: " + kinds;
+    return out;
+}
 
 sim::Instant World::instantOfFrame(std::int64_t frame) const {
     return config_.time.startUtc.plusSeconds(static_cast<double>(frame) / config_.output.frameRateHz *
@@ -401,10 +445,15 @@ void World::setFixedCamera(const std::optional<CameraPose>& pose) {
 
 CameraPose World::advanceCamera(double sceneSeconds, const ObjectState* target) {
     // While the target is hidden (a recorded gap) the camera stays on its last pose; before
-    // it was ever seen, on the scene origin, level and facing north.
+    // it was ever seen, where it will first appear (a recording that starts after the
+    // scene: the camera waits there, not on the origin hundreds of km away), and for a
+    // target with no state at all, on the scene origin, level and facing north.
     if (target && target->visible) {
         lastTargetPose_ = target->pose;
-    } else if (!lastTargetPose_) {
+    } else if (!lastTargetPose_ && target && target->id < motions_.size()) {
+        lastTargetPose_ = motions_[target->id]->first();
+    }
+    if (!lastTargetPose_) {
         BodyPose origin;
         origin.ecefM = frame_.originEcefM;
         origin.geodetic = frame_.origin;

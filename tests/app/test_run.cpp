@@ -54,6 +54,27 @@ TEST(Run, FramesAreBitIdenticalAcrossRunsAndThreadCounts) {
     EXPECT_EQ(a.records.front().simTimeIso, "2024-06-21T08:00:00.000Z");
 }
 
+// The main job once showed 2 of its 112 objects in its median frame (the lead and the
+// ground): the rest flew behind and beside the chase camera. Counted as the run counts
+// them (frames.csv's objects_drawn: in the frustum and covering a pixel), at 1280x720.
+TEST(Run, TheDefaultScenesMedianFrameDrawsAtLeast25Aircraft) {
+    RunOptions o;
+    o.config = std::filesystem::path(SKYLIT_SOURCE_DIR) / "config/default.toml";
+    o.range = std::make_pair(std::int64_t{299}, std::int64_t{300});  // the middle of frames 0..599
+    o.every = 0;
+    o.threads = 2;
+    o.writeProfile = false;
+    const RunResult r = runScene(o);
+    ASSERT_EQ(r.records.size(), 2u);
+    EXPECT_EQ(r.width, 1280);
+    for (const auto& rec : r.records) {
+        const std::uint64_t all = rec.render.objectsDrawn + rec.render.objectsCulled;
+        EXPECT_GE(all, 101u) << "the scene must still hold 100 aircraft and the ground";
+        // objects_drawn counts the ground too: it fills the lower half of every frame.
+        EXPECT_GE(rec.render.objectsDrawn, 25u + 1u) << "frame " << rec.frame;
+    }
+}
+
 TEST(Run, ARangeGivesTheSameFramesAsTheFullRun) {
     const RunResult full = runScene(smallRun(2));
     RunOptions o = smallRun(2);

@@ -40,8 +40,8 @@ TEST(SceneFile, DefaultSceneIsTheMainJob) {
     EXPECT_EQ(c.time.startUtc.toIso8601Utc(0), "2024-06-21T08:00:00Z");
     EXPECT_EQ(c.camera.mode, CameraMode::Chase);
     EXPECT_EQ(c.objects[1].count, 60);
-    EXPECT_DOUBLE_EQ(c.objects[1].phaseStepDeg, 6.0);  // 360 / count when not given
-    EXPECT_DOUBLE_EQ(c.objects[3].phaseStepDeg, 7.0);
+    EXPECT_DOUBLE_EQ(c.objects[1].phaseStepDeg, 2.0);         // the trail ahead of the lead
+    EXPECT_DOUBLE_EQ(c.objects[2].phaseStepDeg, 15.0);        // 360 / count when not given
     EXPECT_FLOAT_EQ(c.objects[0].material.shininess, 48.0f);  // from [materials.livery]
 }
 

@@ -254,7 +254,7 @@ TEST(World, AttitudeUsesTheObjectsOwnNedFrame300kmOut) {
 
 TEST(World, TrajectoryObjectsMatchTheInterpolator) {
     World w(loadSceneFile(kRoot / "config/replay-acmi.toml"));
-    EXPECT_EQ(w.names().size(), 14u);
+    EXPECT_EQ(w.names().size(), 11u);  // 14 recorded, less 3 bullseyes (not drawn)
     EXPECT_EQ(w.names()[w.cameraTarget()], "acmi#d01");
     const Instant t = Instant::parseIso8601("1990-05-01T06:01:00.25Z");
     const Snapshot s = w.snapshot(t);
@@ -340,6 +340,48 @@ TEST(World, GroundGridIsFlatAndFacesUp) {
 }  // namespace
 
 namespace {
+
+// Is `p` (ECEF) inside the camera's view frustum (past the near plane, within both half
+// angles at the output's aspect)? The renderer's frustum in double, from camera.h's
+// conventions: enuFromView's columns are right, up and back.
+bool inView(const Snapshot& s, const SceneConfig& c, const glm::dvec3& p) {
+    const glm::dvec3 enu = s.frame.enuFromEcef * (p - s.camera.ecefM);
+    const glm::dvec3 view = glm::transpose(s.camera.enuFromView) * enu;
+    const double depth = -view.z;
+    const double tanV = std::tan(0.5 * s.camera.verticalFovRad);
+    const double tanH = tanV * c.output.width / c.output.height;
+    return depth > s.camera.nearM && std::fabs(view.x) < tanH * depth && std::fabs(view.y) < tanV * depth;
+}
+
+// The replay scene showed an empty sky for its first frames: at its old start (06:00:00)
+// the chased d01 had no sample yet (its first is at 06:00:00.01), so it was not drawn and
+// the camera sat on the scene origin, 200 km away.
+TEST(World, TheReplaysChasedObjectIsInViewFromFrameZero) {
+    const SceneConfig c = loadSceneFile(kRoot / "config/replay-acmi.toml");
+    World w(c);
+    for (const std::int64_t frame : {0, 1, 60}) {
+        const Snapshot s = w.snapshot(w.instantOfFrame(frame));
+        const ObjectState& target = s.objects[w.cameraTarget()];
+        EXPECT_TRUE(target.visible) << "frame " << frame;
+        EXPECT_TRUE(inView(s, c, target.pose.ecefM)) << "frame " << frame;
+        EXPECT_LT(glm::length(target.pose.ecefM - s.camera.ecefM), 100.0) << "frame " << frame;  // m
+    }
+}
+
+// Before its target's recording starts, the chase camera waits where the target will
+// first appear, not on the scene origin.
+TEST(World, BeforeItsTargetAppearsTheCameraWaitsWhereItWillAppear) {
+    SceneConfig c = loadSceneFile(kRoot / "config/replay-acmi.toml");
+    c.time.startUtc = Instant::parseIso8601("1990-05-01T05:59:00Z");
+    World w(c);
+    const Snapshot s = w.snapshot(w.instantOfFrame(0));
+    EXPECT_FALSE(s.objects[w.cameraTarget()].visible);
+    const Snapshot later = w.snapshot(Instant::parseIso8601("1990-05-01T06:00:00.01Z"));
+    const ObjectState& target = later.objects[w.cameraTarget()];
+    ASSERT_TRUE(target.visible);
+    EXPECT_LT(glm::length(target.pose.ecefM - s.camera.ecefM), 100.0);  // m: the chase distance
+    EXPECT_TRUE(inView(s, c, target.pose.ecefM));
+}
 
 TEST(World, EveryShippedSceneBuildsAndGivesFinitePoses) {
     for (const char* file : {"default.toml", "formation.toml", "replay-acmi.toml", "stress.toml"}) {

@@ -22,6 +22,7 @@
 #include <glm/vec3.hpp>
 
 #include "scene/material.h"
+#include "scene/model_map.h"
 #include "sim/geodesy.h"
 #include "sim/time.h"
 
@@ -165,6 +166,7 @@ struct SceneConfig {
     GroundConfig ground;
     SkyConfig sky;
     std::vector<ObjectConfig> objects;  // at least one
+    ModelsConfig models;                // which model each recorded object is drawn with (model_map.h)
     CameraConfig camera;
     OutputConfig output;
     double frameBudgetMs = 1000.0 / 60.0;  // (0, 10000]

@@ -23,6 +23,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -166,6 +167,14 @@ public:
     static constexpr std::uint32_t kNoCameraTarget = 0xFFFFFFFFu;
     std::size_t meshCount() const { return meshes_->meshes.size(); }
     std::int64_t stepsTaken() const { return stepsTaken_; }
+    // The recorded objects by what the model table (model_map.h) made of them: drawn, per
+    // model kind ("fighter", or an entry's own model's stem), and not drawn, per kind
+    // ("navaid"), in name order.
+    const std::map<std::string, std::size_t>& drawnAsKind() const { return drawnAs_; }
+    const std::map<std::string, std::size_t>& notDrawnKind() const { return notDrawn_; }
+    // The same as one line for a run's log: "recorded objects drawn as: 4 fighter, ...; 3
+    // objects not drawn: 3 navaid"; empty for a scene without recordings.
+    std::string modelSummary() const;
 
     struct Motion;  // one object's motion (world.cpp)
 
@@ -183,6 +192,8 @@ private:
     std::vector<std::unique_ptr<Motion>> motions_;  // per object
     std::vector<ObjectState> base_;                 // mesh, material, scale per object
     std::vector<Held> held_;                        // per object
+    // The recorded objects per model kind, drawn and not drawn.
+    std::map<std::string, std::size_t> drawnAs_, notDrawn_;
     std::uint32_t cameraTarget_ = kNoCameraTarget;
     CameraRig camera_;
     std::optional<CameraPose> fixedCamera_;

@@ -55,6 +55,11 @@ inline constexpr std::size_t kMaxSceneObjectGroups = 100'000;
 // Copies one [[objects]] group may make (its count): a group is one formation or one
 // stream of traffic; a whole airspace takes several groups.
 inline constexpr std::size_t kMaxObjectsPerGroup = 100'000;
+// Rules of a scene's model table ([[models.map]]) and the characters of one rule's type
+// or name pattern: every recorded object is tried against each rule, so the product
+// bounds the matching work; a thousand rules covers every type a simulator names.
+inline constexpr std::size_t kMaxModelRules = 1'000;
+inline constexpr std::size_t kMaxModelPatternChars = 1'024;
 // Headless frame rate (output.frame_rate_hz). Below 1 Hz a run is no animation (a
 // time-lapse raises time.rate instead); above 1 kHz no display or video can show the
 // frames. A run must also end by kLastYear: frames / rate * time.rate is checked.
@@ -120,6 +125,8 @@ inline constexpr LimitEntry kAllLimits[] = {
     {"kMaxSceneObjects", static_cast<double>(kMaxSceneObjects)},
     {"kMaxSceneObjectGroups", static_cast<double>(kMaxSceneObjectGroups)},
     {"kMaxObjectsPerGroup", static_cast<double>(kMaxObjectsPerGroup)},
+    {"kMaxModelRules", static_cast<double>(kMaxModelRules)},
+    {"kMaxModelPatternChars", static_cast<double>(kMaxModelPatternChars)},
     {"kMinFrameRateHz", kMinFrameRateHz},
     {"kMaxFrameRateHz", kMaxFrameRateHz},
     {"kMinPlausibleHeightM", kMinPlausibleHeightM},

@@ -73,6 +73,7 @@ struct TrajectoryObject {
     std::string id;                         // the file's own id (ACMI hex id, OpenSky icao24), or "1", "2", ...
     std::string name;                       // ACMI Name, IGC glider id, GPX track name, OpenSky callsign
     std::string type;                       // ACMI Type tags ("Air+FixedWing"), or "" when the format has none
+    std::string colour;                     // ACMI Color ("Red", "Blue", ...: the coalition's), or ""
     std::vector<TrajectorySample> samples;  // strictly increasing in time
     bool hasAttitude() const;               // any sample with a recorded or derived attitude
     bool hasRecordedAttitude() const;

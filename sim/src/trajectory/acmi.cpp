@@ -33,7 +33,7 @@ struct ObjectState {
 };
 
 struct RawObject {
-    std::string id, name, type;
+    std::string id, name, type, colour;
     std::vector<RawSample> samples;
 };
 
@@ -222,7 +222,7 @@ void loadAcmiText(std::string_view text, LoadContext& ctx) {
             os.index = objects.size();
             char buf[20];
             std::snprintf(buf, sizeof buf, "%llx", static_cast<unsigned long long>(*id));
-            objects.push_back({buf, "", "", {}});
+            objects.push_back({buf, "", "", "", {}});
         } else if (os.removed) {
             // A new lifespan: the object comes back after `-id`; do not bridge the gap.
             os.removed = false;
@@ -239,6 +239,7 @@ void loadAcmiText(std::string_view text, LoadContext& ctx) {
             std::string_view key(p.data(), eq), val(p.data() + eq + 1, p.size() - eq - 1);
             if (key == "Name") obj.name = std::string(val);
             else if (key == "Type") obj.type = std::string(val);
+            else if (key == "Color") obj.colour = std::string(trim(val));
             if (key != "T") continue;
             auto fields = split(val, '|');
             std::size_t n = fields.size();
@@ -313,6 +314,7 @@ void loadAcmiText(std::string_view text, LoadContext& ctx) {
         out.id = o.id;
         out.name = o.name;
         out.type = o.type;
+        out.colour = o.colour;
         out.samples.reserve(o.samples.size());
         for (const RawSample& r : o.samples) {
             TrajectorySample s;
