@@ -72,8 +72,8 @@ std::map<std::string, int> kinds(const std::filesystem::path& file) {
 TEST(ModelMap, TheSimpleAcmiRecordingsObjectsBecomeTheirKinds) {
     // Ships (ALBATROS, TICONDEROG, PERRY), the carrier Stennis, an Mi-8 helicopter, the
     // F-14B, three transports (Yak-40, Tu-95MS, S-3B Tanker) and three bullseyes.
-    const std::map<std::string, int> expected = {{"-navaid", 3},   {"airliner", 3}, {"carrier", 1},
-                                                 {"fighter", 1},   {"helicopter", 1}, {"ship", 5}};
+    const std::map<std::string, int> expected = {{"-navaid", 3}, {"airliner", 3},   {"carrier", 1},
+                                                 {"fighter", 1}, {"helicopter", 1}, {"ship", 5}};
     EXPECT_EQ(kinds(kAcmi / "simple-acmi.txt.acmi"), expected);
 }
 
@@ -81,8 +81,8 @@ TEST(ModelMap, TheDogfightRecordingsObjectsBecomeTheirKinds) {
     // Four Su-27 and four FA-18C, their missiles, the guns' shells, flares and chaff, the
     // ejected pilots and their seats, drop tanks and three bullseyes.
     const std::map<std::string, int> expected = {
-        {"-navaid", 3}, {"container", 3}, {"debris", 8}, {"decoy", 401}, {"fighter", 8},
-        {"human", 4},   {"missile", 6},   {"projectile", 327},
+        {"-navaid", 3}, {"container", 3}, {"debris", 8},  {"decoy", 401},
+        {"fighter", 8}, {"human", 4},     {"missile", 6}, {"projectile", 327},
     };
     EXPECT_EQ(kinds(kAcmi / "sample.zip.acmi"), expected);
 }
@@ -130,8 +130,8 @@ TEST(ModelMap, AcmiColoursTintAndOthersLeaveTheMaterial) {
 
 TEST(ModelMap, TheReplaySceneDrawsEachKindTintedAndCountsTheNavaids) {
     World w(loadSceneFile(kRoot / "config/replay-acmi.toml"));
-    const std::map<std::string, std::size_t> drawn = {{"airliner", 3}, {"carrier", 1}, {"fighter", 1},
-                                                      {"helicopter", 1}, {"ship", 5}};
+    const std::map<std::string, std::size_t> drawn = {
+        {"airliner", 3}, {"carrier", 1}, {"fighter", 1}, {"helicopter", 1}, {"ship", 5}};
     EXPECT_EQ(w.drawnAsKind(), drawn);
     EXPECT_EQ(w.notDrawnKind(), (std::map<std::string, std::size_t>{{"navaid", 3}}));
     EXPECT_NE(w.modelSummary().find("3 objects not drawn: 3 navaid"), std::string::npos) << w.modelSummary();
@@ -171,8 +171,8 @@ motion = { type = "trajectory", file = "tests/data/trajectories/acmi/simple-acmi
     EXPECT_EQ(c.models.rules[0].where, "test.toml:8");
     EXPECT_EQ(c.models.rules[0].kind, "light-aircraft");
     World w(c);
-    const std::map<std::string, std::size_t> drawn = {{"airliner", 1}, {"fighter", 1}, {"helicopter", 1},
-                                                      {"light-aircraft", 2}};
+    const std::map<std::string, std::size_t> drawn = {
+        {"airliner", 1}, {"fighter", 1}, {"helicopter", 1}, {"light-aircraft", 2}};
     EXPECT_EQ(w.drawnAsKind(), drawn);
     EXPECT_EQ(w.notDrawnKind(), (std::map<std::string, std::size_t>{{"navaid", 3}, {"not drawn", 6}}));
     const Snapshot s = w.snapshot(c.time.startUtc.plusSeconds(10.0));

@@ -32,10 +32,11 @@ namespace skylit::scene {
 struct ModelRule {
     std::string type;
     std::string name;
-    std::filesystem::path model;  // built in: a file name in ModelsConfig::dir; a scene file's: resolved; empty: not drawn
-    double scale = 1.0;           // model units to metres
+    // Built in: a file name in ModelsConfig::dir; a scene file's: resolved; empty: not drawn.
+    std::filesystem::path model;
+    double scale = 1.0;  // model units to metres
     std::string kind;
-    std::string where;  // "built-in", or "file:line" of the scene file's entry, for messages
+    std::string where;     // "built-in", or "file:line" of the scene file's entry, for messages
     bool builtin = false;  // model is a file name in ModelsConfig::dir
     bool drawn() const { return !model.empty(); }
 };
