@@ -71,12 +71,47 @@ void runHoldOut() {
     std::fflush(stdout);
 }
 
+// Every spacing from 1 in 2 up to where the kept samples are 2 s apart (median), each as
+// the ratio to the baseline of the reference and of the default (5-point + tangent
+// Hermite), over all objects and over aircraft alone.
+void runSpacingSweep() {
+    std::printf(
+        "\n| file | 1 in | median step (s) | n | pos ratio ref | pos ratio default | att ratio ref | att ratio default | Air pos ratio default | Air att ratio default |\n");
+    std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    auto ratio = [](const std::vector<double>& a, const std::vector<double>& b) {
+        const double rb = stats(b).rms;
+        return rb > 0 ? stats(a).rms / rb : 0.0;
+    };
+    for (const char* name : {"simple-acmi.txt.acmi", "sample.zip.acmi"}) {
+        Trajectory t = loadTrajectory(dataDir() + name);
+        for (std::size_t keep = 2; keep <= 64; ++keep) {
+            Result all, air;
+            for (const auto& obj : t.objects) {
+                holdOut(obj, keep, all);
+                if (obj.type.find("Air") != std::string::npos) holdOut(obj, keep, air);
+            }
+            if (all.stepS.empty()) break;
+            std::vector<double> steps = all.stepS;
+            std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
+            const double median = steps[steps.size() / 2];
+            std::printf("| %s | %zu | %.2f | %zu | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |\n", name, keep, median,
+                        all.e[0].pos.size(), ratio(all.e[1].pos, all.e[0].pos), ratio(all.e[2].pos, all.e[0].pos),
+                        ratio(all.e[1].att, all.e[0].att), ratio(all.e[2].att, all.e[0].att),
+                        ratio(air.e[2].pos, air.e[0].pos), ratio(air.e[2].att, air.e[0].att));
+            if (median > 2.0) break;
+        }
+    }
+    std::fflush(stdout);
+}
+
+// One at() call on the longest track of simple-acmi; range(0) 1: the default options,
+// 0: the reference (three-point slopes + slerp), timed in the same run.
 void BM_InterpolatorAt(benchmark::State& state) {
     static Trajectory t = loadTrajectory(dataDir() + "simple-acmi.txt.acmi");
     const TrajectoryObject* best = &t.objects.front();
     for (const auto& o : t.objects)
         if (o.samples.size() > best->samples.size()) best = &o;
-    TrajectoryInterpolator in(*best);
+    TrajectoryInterpolator in(*best, state.range(0) ? TrajectoryInterpOptions{} : referenceInterpOptions());
     double span = in.end().secondsSince(in.start());
     double u = 0;
     for (auto _ : state) {
@@ -85,12 +120,13 @@ void BM_InterpolatorAt(benchmark::State& state) {
         benchmark::DoNotOptimize(in.at(in.start().plusSeconds(u * span)));
     }
 }
-BENCHMARK(BM_InterpolatorAt);
+BENCHMARK(BM_InterpolatorAt)->Arg(0)->Arg(1);
 
 }  // namespace
 
 int main(int argc, char** argv) {
     runHoldOut();
+    runSpacingSweep();
     benchmark::Initialize(&argc, argv);
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();

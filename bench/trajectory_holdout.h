@@ -56,12 +56,13 @@ inline Stats stats(std::vector<double> v) {
 }
 
 // The methods compared. 0 is the baseline; 1 the reference interpolator (Hermite with
-// parabola slopes + slerp, the default options); 2 five-point slopes for the velocities
-// and body rates, with the tangent-space Hermite attitude; 3 adds the time de-quantisation.
+// parabola slopes + slerp, referenceInterpOptions); 2 five-point slopes for the velocities
+// and body rates, with the tangent-space Hermite attitude (the default options); 3 adds
+// the time de-quantisation.
 // Each sees only the kept samples.
 inline constexpr int kMethods = 4;
 inline const TrajectoryInterpOptions kOptions[3] = {
-    {},
+    referenceInterpOptions(),
     {.attitude = AttitudeInterp::TangentHermite, .slopePoints = 5},
     {.attitude = AttitudeInterp::TangentHermite, .dequantiseTimes = true, .slopePoints = 5},
 };
@@ -73,6 +74,9 @@ struct Result {
     // |v| from the full recording's neighbours). No fit, no method: a scale for the
     // along-track column.
     std::vector<double> floorM;
+    // Per held-out sample, the step between the two kept samples around it, seconds: what
+    // "1 in keep" means in time for this recording.
+    std::vector<double> stepS;
 };
 
 inline void addError(Errors& e, const glm::dvec3& p, const glm::dvec3& pTrue, const glm::dvec3& trackDir) {
@@ -128,6 +132,7 @@ inline void holdOut(const TrajectoryObject& obj, std::size_t keep, Result& res) 
         double chordT = s[i + 1].t.secondsSince(s[i - 1].t);
         glm::dvec3 dir = glm::length(chord) > 0 ? chord / glm::length(chord) : glm::dvec3(0.0);
         res.floorM.push_back(glm::length(chord) / chordT * quantumS / std::sqrt(12.0));
+        res.stepS.push_back(b.t.secondsSince(a.t));
         addError(res.e[0], pLin, pTrue, dir);
         for (int m = 0; m < 3; ++m) addError(res.e[m + 1], st[m]->ecefM, pTrue, dir);
         bool att = truth.attitude == AttitudeSource::Recorded && a.attitude == AttitudeSource::Recorded &&

@@ -80,7 +80,8 @@ TEST(TrajectoryInterpHigherOrder, TangentHermiteBeatsSlerpUnderAngularAccelerati
     // and here off only by the heading turn's cross-coupling (third order in h).
     const double h = 0.25;
     TrajectoryObject obj = rollingTrack(h, 13);
-    TrajectoryInterpolator slerp(obj), tangent(obj, {.attitude = AttitudeInterp::TangentHermite});
+    TrajectoryInterpolator slerp(obj, referenceInterpOptions()),
+        tangent(obj, {.attitude = AttitudeInterp::TangentHermite, .slopePoints = 3});
     double worstSlerp = 0, worstTangent = 0;
     for (double t = 0.5; t < 2.5; t += 0.01) {
         glm::dquat truth = ecefFromBodyQuat(kWhere, attitudeAt(t));
@@ -115,7 +116,7 @@ TEST(TrajectoryInterpHigherOrder, TangentHermiteIsExactForAConstantBodyRate) {
         s.rollDeg = a.rollDeg;
         obj.samples.push_back(s);
     }
-    TrajectoryInterpolator tangent(obj, {.attitude = AttitudeInterp::TangentHermite});
+    TrajectoryInterpolator tangent(obj, {.attitude = AttitudeInterp::TangentHermite, .slopePoints = 3});
     for (double t = 0.05; t < 2.1; t += 0.07) {
         glm::dquat truth = q0 * quatFromRotationVector(w * t);
         ASSERT_LT(angleDeg(tangent.at(kT0.plusSeconds(t))->ecefFromBody, truth), 1e-9) << t;
@@ -132,18 +133,33 @@ TEST(TrajectoryInterpHigherOrder, TangentHermiteBodyRateIsContinuousAtSamples) {
         glm::dquat a = in.at(kT0.plusSeconds(tS))->ecefFromBody, b = in.at(kT0.plusSeconds(tS + d))->ecefFromBody;
         return rotationVectorFromQuat(glm::conjugate(a) * b) / d;
     };
-    TrajectoryInterpolator slerp(obj), tangent(obj, {.attitude = AttitudeInterp::TangentHermite});
+    TrajectoryInterpolator slerp(obj, referenceInterpOptions()),
+        tangent(obj, {.attitude = AttitudeInterp::TangentHermite, .slopePoints = 3});
     const double knot = 1.0;
     EXPECT_LT(glm::length(rate(tangent, knot - 2e-6) - rate(tangent, knot + 1e-6)), 1e-4);
     EXPECT_GT(glm::length(rate(slerp, knot - 2e-6) - rate(slerp, knot + 1e-6)), 0.1);
 }
 
-TEST(TrajectoryInterpHigherOrder, DefaultStaysSlerp) {
+TEST(TrajectoryInterpHigherOrder, TheReferenceIsSlerp) {
     TrajectoryObject obj = rollingTrack(0.25, 5);
-    TrajectoryInterpolator def(obj);
+    TrajectoryInterpolator def(obj, referenceInterpOptions());
     auto st = def.at(kT0.plusSeconds(0.375));
     glm::dquat a = ecefFromBodyQuat(kWhere, attitudeAt(0.25)), b = ecefFromBodyQuat(kWhere, attitudeAt(0.5));
     EXPECT_LT(angleDeg(st->ecefFromBody, slerpShortest(a, b, 0.5)), 1e-9);
+}
+
+// The defaults are what measured best on the real recordings (bench/RESULTS.md): the
+// tangent Hermite with five-point slopes; the plain constructor takes them.
+TEST(TrajectoryInterpHigherOrder, TheDefaultIsTheTangentHermiteWithFivePointSlopes) {
+    const TrajectoryInterpOptions o;
+    EXPECT_EQ(o.attitude, AttitudeInterp::TangentHermite);
+    EXPECT_EQ(o.slopePoints, 5u);
+    EXPECT_FALSE(o.dequantiseTimes);
+    TrajectoryObject obj = rollingTrack(0.25, 13);
+    TrajectoryInterpolator plain(obj), best(obj, TrajectoryInterpOptions{}), ref(obj, referenceInterpOptions());
+    const Instant t = kT0.plusSeconds(1.375);
+    EXPECT_EQ(angleDeg(plain.at(t)->ecefFromBody, best.at(t)->ecefFromBody), 0.0);
+    EXPECT_GT(angleDeg(plain.at(t)->ecefFromBody, ref.at(t)->ecefFromBody), 0.01);  // degrees apart
 }
 
 TEST(TrajectoryInterpHigherOrder, FivePointSlopesReduceThePositionError) {
@@ -167,7 +183,8 @@ TEST(TrajectoryInterpHigherOrder, FivePointSlopesReduceThePositionError) {
         s.altRef = AltitudeRef::Ellipsoid;
         obj.samples.push_back(s);
     }
-    TrajectoryInterpolator three(obj), five(obj, {.slopePoints = 5});
+    TrajectoryInterpolator three(obj, referenceInterpOptions()),
+        five(obj, {.attitude = AttitudeInterp::Slerp, .slopePoints = 5});
     double e3 = 0, e5 = 0;
     for (double t = 2.0; t < 8.0; t += 0.05) {  // inside, where both are centred
         e3 = std::max(e3, glm::length(three.at(kT0.plusSeconds(t))->ecefM - pos(t)));

@@ -31,7 +31,7 @@ struct Row {
     const char* file;
     bool airOnly;
     std::size_t n;
-    double posRmsM[kMethods];  // baseline, default, 5-point + tangent, + de-quantised
+    double posRmsM[kMethods];  // baseline, reference, 5-point + tangent (the default), + de-quantised
     double attRmsDeg[kMethods];
 };
 
@@ -75,7 +75,7 @@ TEST(TrajectoryHoldout, PublishedRatiosAgainstTheBaseline) {
     // "met for Normandy position over all objects (0.14)"; "F-14 attitude (0.58)".
     EXPECT_NEAR(stats(b.e[2].pos).rms / stats(b.e[0].pos).rms, 0.14, 0.005);
     EXPECT_NEAR(stats(a.e[2].att).rms / stats(a.e[0].att).rms, 0.58, 0.005);
-    // Across the track the default is ten times better than linear on the F-14 (0.006 m
+    // Across the track the reference is ten times better than linear on the F-14 (0.006 m
     // against 0.059 m).
     EXPECT_NEAR(stats(a.e[1].across).rms, 0.006, allowed(0.006));
     EXPECT_NEAR(stats(a.e[0].across).rms, 0.059, allowed(0.059));

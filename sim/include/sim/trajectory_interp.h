@@ -7,8 +7,9 @@
 // the antimeridian, the poles and heading wrap need no special case: no angle is ever
 // interpolated. Euler angles are only read back at the end, in the NED frame at the
 // interpolated position. TrajectoryInterpOptions adds a C1 tangent-space Hermite attitude,
-// five-point slopes and the de-quantisation of coarsely written sample times; the defaults
-// are the method above, the simple reference.
+// five-point slopes and the de-quantisation of coarsely written sample times; the method
+// above is the simple reference (referenceInterpOptions), the defaults are the first two,
+// which measured better on real recordings.
 //
 // Gaps: a sample with segmentBreakBefore is never bridged. GapPolicy::Hide (the default)
 // hides the object inside the gap (at() returns nullopt), since drawing it anywhere there
@@ -54,9 +55,13 @@ enum class AttitudeInterp {
     TangentHermite,
 };
 
+// The defaults are the configuration that measured best on real ACMI samples held out
+// from their recordings, at every spacing measured (bench/RESULTS.md, "Trajectories"):
+// five-point slopes and the tangent-space Hermite attitude. referenceInterpOptions() is
+// the simple reference (three-point slopes, slerp) the tests hold them against.
 struct TrajectoryInterpOptions {
     GapPolicy gaps = GapPolicy::Hide;
-    AttitudeInterp attitude = AttitudeInterp::Slerp;
+    AttitudeInterp attitude = AttitudeInterp::TangentHermite;
     // Estimate each sample's true time from its position when the file writes times
     // coarsely (e.g. ACMI to 10 ms): see dequantiseSampleTimes. Off by default: it moves
     // the knots off the recorded instants.
@@ -64,8 +69,17 @@ struct TrajectoryInterpOptions {
     // Samples each slope (velocity, body rate) is fitted through: 3 (the parabola, O(h²))
     // or 5 (the quartic, O(h⁴), but it weighs the samples' noise more). Anything else
     // throws InputError (seven points amplify the noise: bench/RESULTS.md).
-    std::size_t slopePoints = 3;
+    std::size_t slopePoints = 5;
 };
+
+// The simple reference: parabola (three-point) slopes and shortest-arc slerp.
+inline TrajectoryInterpOptions referenceInterpOptions(GapPolicy gaps = GapPolicy::Hide) {
+    TrajectoryInterpOptions o;
+    o.gaps = gaps;
+    o.attitude = AttitudeInterp::Slerp;
+    o.slopePoints = 3;
+    return o;
+}
 
 struct TrajectoryState {
     Instant t;
