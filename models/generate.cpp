@@ -527,6 +527,14 @@ int main(int argc, char** argv) {
         {"missile.obj", makeMissile()},
         {"marker.obj", makeMarker()},
     };
+    // The airliner's first decimated level (LOD chain level 1, 864 triangles, 0.05 m from
+    // the full mesh): for traffic that stays far from the camera, as the default scene's
+    // trail ahead of the lead.
+    {
+        TriangleMesh far = skylit::scene::buildLodChain(models.front().second).levels.at(1).mesh;
+        far.name = "airliner-864";
+        models.emplace_back("airliner-864.obj", std::move(far));
+    }
     for (auto& [file, mesh] : models) {
         if (mesh.name.empty()) mesh.name = file;
         skylit::scene::saveMesh(mesh, out / file);

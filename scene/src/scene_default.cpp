@@ -57,9 +57,11 @@ motion = { type = "circle", centre_lat_deg = 47.0, centre_lon_deg = 8.0, altitud
 
 # 60 aircraft in trail ahead of the lead on its own circle, 2 degrees (105 m) apart and
 # stepping up 2 m each from 60 m below it: the chase camera sees the stream curve away.
+# They keep their distance from the camera (105 m to 6 km), so they fly the airliner's
+# first LOD level (864 triangles, 0.05 m off the full mesh: under a pixel from 105 m).
 [[objects]]
 name = "ring"
-model = "models/airliner.obj"
+model = "models/airliner-864.obj"
 material = "livery"
 count = 60
 offset_step_enu_m = [0.0, 0.0, 2.0]

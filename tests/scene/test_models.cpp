@@ -8,6 +8,7 @@
 #include <cctype>
 #include <filesystem>
 #include <string>
+#include <utility>
 
 #include <glm/common.hpp>
 
@@ -19,6 +20,24 @@ namespace skylit::scene {
 namespace {
 
 const std::filesystem::path kModels = std::filesystem::path(SKYLIT_SOURCE_DIR) / "models";
+
+// A file name as a test name: every character but letters and digits becomes '_'.
+std::string testNameOf(const char* file) {
+    std::string name = file;
+    for (char& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return name;
+}
+
+// The mesh's axis-aligned bounds in model units: {lo, hi}.
+std::pair<glm::vec3, glm::vec3> boundsOf(const TriangleMesh& m) {
+    glm::vec3 lo(1e9f), hi(-1e9f);
+    for (const auto& p : m.positions) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    return {lo, hi};
+}
 
 struct ModelCase {
     const char* file;
@@ -53,24 +72,15 @@ INSTANTIATE_TEST_SUITE_P(
                       ModelCase{"helicopter.obj", 712, true}, ModelCase{"light-aircraft.obj", 804, true},
                       ModelCase{"glider.obj", 804, true}, ModelCase{"ship.obj", 208, true},
                       ModelCase{"ground-vehicle.obj", 64, true}, ModelCase{"missile.obj", 396, true},
-                      ModelCase{"marker.obj", 8, true}),
+                      ModelCase{"marker.obj", 8, true}, ModelCase{"airliner-864.obj", 864, true}),
     // Stable names: ctest discovers tests by name at build time.
-    [](const ::testing::TestParamInfo<ModelCase>& p) {
-        std::string name = p.param.file;
-        for (char& c : name)
-            if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-        return name;
-    });
+    [](const ::testing::TestParamInfo<ModelCase>& p) { return testNameOf(p.param.file); });
 
 TEST(ShippedModel, AirlinerIsInMetresWithBodyAxes) {
     // +X forward (nose at x = +20 m), +Y right, +Z down: span 34 m, the fin reaches up
     // (negative z) about 7.5 m above the cabin axis.
     const TriangleMesh m = loadMesh(kModels / "airliner.obj");
-    glm::vec3 lo(1e9f), hi(-1e9f);
-    for (const auto& p : m.positions) {
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
-    }
+    const auto [lo, hi] = boundsOf(m);
     EXPECT_NEAR(hi.x, 20.0f, 0.01f);  // metres
     EXPECT_NEAR(lo.x, -20.0f, 0.5f);
     EXPECT_NEAR(hi.y - lo.y, 34.0f, 0.5f);
@@ -91,11 +101,7 @@ class ShippedModelSize : public ::testing::TestWithParam<Extent> {};
 TEST_P(ShippedModelSize, IsInMetresWithBodyAxes) {
     const auto c = GetParam();
     const TriangleMesh m = loadMesh(kModels / c.file);
-    glm::vec3 lo(1e9f), hi(-1e9f);
-    for (const auto& p : m.positions) {
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
-    }
+    const auto [lo, hi] = boundsOf(m);
     EXPECT_NEAR(hi.x - lo.x, c.size.x, c.tolerance) << c.file;
     EXPECT_NEAR(hi.y - lo.y, c.size.y, c.tolerance) << c.file;
     EXPECT_NEAR(hi.z - lo.z, c.size.z, c.tolerance) << c.file;
@@ -111,12 +117,7 @@ INSTANTIATE_TEST_SUITE_P(Models, ShippedModelSize,
                                            Extent{"ground-vehicle.obj", {9.7f, 3.5f, 2.4f}, 0.1f},
                                            Extent{"missile.obj", {3.74f, 0.88f, 0.88f}, 0.1f},
                                            Extent{"marker.obj", {1.0f, 1.0f, 1.0f}, 0.01f}),
-                         [](const ::testing::TestParamInfo<Extent>& p) {
-                             std::string name = p.param.file;
-                             for (char& c : name)
-                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                             return name;
-                         });
+                         [](const ::testing::TestParamInfo<Extent>& p) { return testNameOf(p.param.file); });
 
 // Every model the built-in table names is shipped, and the marker is small.
 TEST(ShippedModel, EveryBuiltInRuleNamesAShippedModel) {

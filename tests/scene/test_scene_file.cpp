@@ -34,7 +34,7 @@ TEST(SceneFile, DefaultSceneIsTheMainJob) {
     EXPECT_DOUBLE_EQ(c.output.frameRateHz, 60.0);
     EXPECT_DOUBLE_EQ(c.frameBudgetMs, 16.7);
     for (const auto& o : c.objects) {
-        EXPECT_EQ(o.model.filename(), "airliner.obj");
+        EXPECT_EQ(o.model.filename(), o.name == "ring" ? "airliner-864.obj" : "airliner.obj");
         EXPECT_TRUE(std::filesystem::exists(o.model)) << o.model;
     }
     EXPECT_EQ(c.time.startUtc.toIso8601Utc(0), "2024-06-21T08:00:00Z");

@@ -39,7 +39,7 @@ double angleDeg(const glm::dvec3& a, const glm::dvec3& b) {
 TEST(World, DefaultSceneSharesOneMeshAcrossItsAircraft) {
     World w(loadSceneFile(kRoot / "config/default.toml"));
     EXPECT_EQ(w.names().size(), 111u);
-    EXPECT_EQ(w.meshCount(), 2u);  // the airliner, once, and the ground grid
+    EXPECT_EQ(w.meshCount(), 3u);  // the airliner and its far level, once each, and the ground grid
     const Snapshot s = w.snapshot(w.instantOfFrame(30));
     ASSERT_EQ(s.objects.size(), 111u);
     EXPECT_EQ(s.objects[0].mesh, s.objects[110].mesh);

@@ -103,6 +103,23 @@ TEST(TrajectoryInput, AcmiWithoutReferenceTimeIsRelative) {
     EXPECT_TRUE(hasWarning(t, 0, "offsets may be missing"));
 }
 
+// Color= is kept per object (trimmed; an update replaces it), and a hostile value is kept
+// as read, not interpreted: the scene's tint table (scene/model_map.h) ignores what it
+// does not know.
+TEST(TrajectoryInput, AcmiColourIsKeptAsWritten) {
+    const std::string text =
+        "FileType=text/acmi/tacview\nFileVersion=2.1\n#0\n"
+        "1,T=1|2|3,Type=Air+FixedWing,Name=F-15C,Color= Red \n"
+        "2,T=1|2|3,Color=Bl\\,ue\x01\n"
+        "3,T=1|2|3\n#1\n1,T=1|2|4,Color=Blue\n";
+    Trajectory t = parseTrajectory(text, "c.acmi");
+    ASSERT_EQ(t.objects.size(), 3u);
+    EXPECT_EQ(t.objects[0].colour, "Blue");  // the later value
+    EXPECT_EQ(t.objects[0].type, "Air+FixedWing");
+    EXPECT_EQ(t.objects[1].colour, "Bl,ue\x01");  // the escaped comma unescaped, the byte kept
+    EXPECT_EQ(t.objects[2].colour, "");
+}
+
 TEST(TrajectoryInput, ZipThatIsNotAZipFails) {
     static const char kNotAZip[] = "PK\x03\x04garbage that is not an archive";
     std::string e = errorOf(std::string(kNotAZip, sizeof kNotAZip - 1), "z.zip.acmi");
