@@ -298,3 +298,37 @@ TEST(SceneFile, HostileScaleCountsAreRefusedWithAnInputError) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(SceneFile, SkyModelAndAtmosphereTakeDefaultsAndValues) {
+    const SceneConfig d = parseSceneText(kMinimal, "scene.toml", "/base");
+    EXPECT_EQ(d.sky.model, SkyConfig::Model::Preetham);
+    EXPECT_EQ(d.atmosphere.visibilityM, 40000.0);
+    EXPECT_EQ(d.atmosphere.turbidity, 3.0);
+    const SceneConfig c = parseSceneText(std::string(kMinimal) +
+                                             "[sky]\nmodel = \"flat\"\n[atmosphere]\nvisibility_m = 0\nturbidity = 6\n",
+                                         "scene.toml", "/base");
+    EXPECT_EQ(c.sky.model, SkyConfig::Model::Flat);
+    EXPECT_EQ(c.atmosphere.visibilityM, 0.0);
+    EXPECT_EQ(c.atmosphere.turbidity, 6.0);
+}
+
+TEST(SceneFileErrors, SkyModelAndAtmosphereOutOfRangeNameTheKey) {
+    struct Case {
+        const char* text;
+        const char* expected;
+    };
+    for (const Case& c : {Case{"[sky]\nmodel = \"hosek\"\n", "sky.model: expected \"preetham\" or \"flat\""},
+                          Case{"[atmosphere]\nvisibility_m = 50\n", "expected 0 (no haze) or 100 to 1e6 metres"},
+                          Case{"[atmosphere]\nvisibility_m = -1\n", "atmosphere.visibility_m"},
+                          Case{"[atmosphere]\nturbidity = 20\n", "atmosphere.turbidity"},
+                          Case{"[atmosphere]\nfog = 1\n", "unknown key 'atmosphere.fog'"}}) {
+        const std::string text = std::string(kMinimal) + c.text;
+        const InputError e = errorOf(text);
+        EXPECT_NE(std::string(e.what()).find(c.expected), std::string::npos) << e.what();
+        EXPECT_GT(e.line(), 0) << e.what();
+    }
+}
+
+}  // namespace

@@ -453,3 +453,42 @@ TEST(World, EveryShippedSceneBuildsAndGivesFinitePoses) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Environment, UpHeightRadiusAndTextureOffsetAtTheEye) {
+    SceneConfig config;
+    config.origin = {46.8, 7.4, 500.0};
+    config.ground.heightM = 450.0;
+    const SceneFrame frame(config.origin);
+    // At the origin, 1500 m up: up is the ENU +Z, the eye is 1050 m above the ground.
+    const Geodetic above{46.8, 7.4, 1500.0};
+    const EnvironmentState e = environmentAt(config, frame, skylit::sim::ecefFromGeodetic(above), 8192.0);
+    EXPECT_TRUE(e.enabled);
+    EXPECT_NEAR(e.upEnu.z, 1.0, 1e-12);
+    EXPECT_NEAR(e.eyeHeightM, 1050.0, 1e-6);  // metres
+    // The Gaussian mean radius in its other closed form, a sqrt(1 - e^2) / (1 - e^2 sin^2 lat):
+    // 6 379.5 km at 46.8 N, plus the ground's 450 m.
+    const double lat = 46.8 * 3.14159265358979323846 / 180.0;
+    const double e2 = skylit::sim::kWgs84F * (2.0 - skylit::sim::kWgs84F);
+    const double expected = skylit::sim::kWgs84A * std::sqrt(1.0 - e2) / (1.0 - e2 * std::sin(lat) * std::sin(lat));
+    EXPECT_NEAR(e.groundRadiusM, expected + 450.0, 1e-6);  // metres
+    // 100 km east the vertical leans toward the east by 100 / 6376 rad (0.90 degrees).
+    const glm::dvec3 east = frame.ecefPointFromEnu({100000.0, 0.0, 0.0});
+    const Geodetic eastGeo = skylit::sim::geodeticFromEcef(east);
+    const EnvironmentState f = environmentAt(
+        config, frame, skylit::sim::ecefFromGeodetic({eastGeo.latDeg, eastGeo.lonDeg, 2000.0}), 8192.0);
+    EXPECT_NEAR(std::atan2(f.upEnu.x, f.upEnu.z), 100000.0 / 6376.0e3, 2e-4);  // radians
+    // The texture offset is the eye's east and north modulo the period, non-negative.
+    EXPECT_GE(f.eyeTextureM.x, 0.0);
+    EXPECT_LT(f.eyeTextureM.x, 8192.0);
+    const glm::dvec3 enu = frame.enuPointFromEcef(
+        skylit::sim::ecefFromGeodetic({eastGeo.latDeg, eastGeo.lonDeg, 2000.0}));
+    EXPECT_NEAR(f.eyeTextureM.x, std::fmod(enu.x, 8192.0), 1e-6);
+    EXPECT_NEAR(f.eyeTextureM.y, std::fmod(enu.y, 8192.0) + (enu.y < 0 ? 8192.0 : 0.0), 1e-6);
+    // The flat sky has no environment.
+    config.sky.model = SkyConfig::Model::Flat;
+    EXPECT_FALSE(environmentAt(config, frame, skylit::sim::ecefFromGeodetic(above), 8192.0).enabled);
+}
+
+}  // namespace
