@@ -46,6 +46,7 @@ struct ViewArgs {
     bool embedded = false, noVsync = false, governor = false;
     std::vector<std::string> sets, listen;
     std::string backend = "soft", mode = "lighttex-split", screenshot, shots = "out/view", keys;
+    std::string background = "cells";
     int frames = 0, threads = 0;
 };
 
@@ -194,8 +195,9 @@ void runView(const ViewArgs& a, bool configGiven) {
     glfwSetScrollCallback(window.handle(), onScroll);
     applyScriptedKeys(window.handle(), state, a.keys);
 
-    const embed::FrameLoopOptions lo = embed::frameLoopOptions(a.threads, a.governor, cfg.frameBudgetMs,
-                                                               cfg.output.width, cfg.output.height);
+    embed::FrameLoopOptions lo = embed::frameLoopOptions(a.threads, a.governor, cfg.frameBudgetMs, cfg.output.width,
+                                                         cfg.output.height);
+    lo.render.backgroundPerPixel = a.background == "per-pixel";
     embed::FrameLoop loop(lo);
     // Live poses at the wall clock, polled without blocking (app/live_input.h).
     if (live) loop.setPoseSource(live->poseSource());
@@ -371,6 +373,11 @@ void registerViewCommand(CLI::App& root, int& exitCode) {
     view->add_flag("--governor", a->governor,
                    "Software backend: hold the frame budget with run's governor (the HUD shows its tiers)");
     view->add_flag("--no-vsync", a->noVsync, "Swap without waiting for the vertical blank");
+    view->add_option("--background", a->background,
+                     "Software backend's sky and ground: cells (fast: shaded every 4 pixels, interpolated) "
+                     "or per-pixel (the reference, as the gl backend draws them)")
+        ->check(CLI::IsMember({"cells", "per-pixel"}))
+        ->capture_default_str();
     view->add_option("--threads", a->threads, "Software render threads (0: all cores)")->check(CLI::Range(0, 256));
     view->add_option("--listen", a->listen,
                      "native-fdm:udp:[HOST:]PORT[,from=ADDR[:PORT]]: drive the scene's k-th object "

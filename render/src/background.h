@@ -1,8 +1,9 @@
 // The background pass: per pixel, the sky or the ground (with its haze) and the ground's
 // depth, written before a tile's triangles (render/environment.h says what is drawn).
-// BackgroundFrame holds the constants of one frame; fillBackgroundRow fills one pixel row
-// of a tile. Every pixel is a function of its own coordinates and the frame's constants
-// alone, so the image does not depend on the tiling or the thread count.
+// BackgroundFrame (render/background_frame.h, public for the GL backend) holds the
+// constants of one frame; fillBackgroundTile fills a tile. Every pixel is a function of its
+// own coordinates and the frame's constants alone, so the image does not depend on the
+// tiling or the thread count.
 #pragma once
 
 #include <cmath>
@@ -13,61 +14,16 @@
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
+#include "render/background_frame.h"
 #include "render/environment.h"
 #include "render/sky.h"
 #include "render/types.h"
 
 namespace skylit::render::detail {
 
-// A square tiling texture with its box-filtered mip chain. `channels` floats per texel.
-struct MipTexture {
-    int size = 0;  // level 0 is size x size, a power of two
-    int channels = 1;
-    float texelM = 1.0f;  // metres per texel at level 0
-    std::vector<std::vector<float>> levels;
-    float invTexelM = 1.0f, log2TexelM = 0.0f;  // set by finish()
-    void finish() {
-        invTexelM = 1.0f / texelM;
-        log2TexelM = std::log2(texelM);
-    }
-    // Trilinear lookup at (xM, yM) metres for a footprint of footprintM metres per pixel:
-    // bilinear in the two levels about log2(footprint / texel), weighted between them.
-    // Wraps at the period size * texelM. out: `channels` floats.
-    void sample(float xM, float yM, float footprintM, float* out) const;
-    void sampleLog2(float xM, float yM, float log2FootprintM, float* out) const;
-};
-
-// The ground's two textures, made once per process from a fixed seed: `fields` (16 m
-// texels, period 8192 m: an RGB factor on the ground's colour, fields 100-500 m wide) and
-// `detail` (1 m texels, period 256 m: brightness noise, the cue of motion low over it).
-struct GroundTextures {
-    MipTexture fields, detail;
-};
-const GroundTextures& groundTextures();
-
-struct BackgroundFrame {
-    Environment env;
-    SkyTable sky;
-    // The unnormalized ray through pixel (x, y)'s centre is rayOrigin + x * rayDx + y * rayDy
-    // (render frame); viewForward is the view's -Z in the render frame.
-    glm::vec3 rayOrigin{0.0f}, rayDx{0.0f}, rayDy{0.0f}, viewForward{0.0f, 0.0f, -1.0f};
-    float nearM = 0.1f;
-    float pixelAngleRad = 0.001f;                  // angle one pixel spans at the image centre
-    float horizonMu = 0.0f;                        // up . dir at the ground's horizon (negative: it dips)
-    float extinctionPerM = 0.0f;                   // 3.912 / visibility, 0 for none
-    float cosSunOuter = 1.0f, cosSunInner = 1.0f;  // the disc's anti-aliased edge
-    // What the table was built for (prepareBackground rebuilds it when these change).
-    long skyKey = -1000000;
-    float skyTurbidity = -1.0f;
-};
-
-// The frame's constants; the sky table is built anew only when the sun's elevation moves by
-// more than kSkyElevationStepDeg (the table is a function of the elevation rounded to it,
-// so frames do not depend on which frame came first).
-inline constexpr double kSkyElevationStepDeg = 0.05;
-void prepareBackground(const FrameDesc& frame, int width, int height, BackgroundFrame& out);
-
-// One pixel, evaluated in full (float): its display colour and reversed-Z depth (0 for the sky).
+// One pixel, evaluated in full (float): its display colour and reversed-Z depth (0 for the
+// sky). The reference of the fast path below, the whole pass with
+// RenderOptions::backgroundPerPixel, and what the GL backend's background shader computes.
 glm::vec3 backgroundPixel(const BackgroundFrame& bg, int x, int y, float& depth);
 
 // The pixels [x0, x1) x [y0, y1) of one tile, x0 and y0 multiples of kBackgroundCellPx.

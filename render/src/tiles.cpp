@@ -38,7 +38,16 @@ std::uint64_t rasterTile(const FrameConstants& fc, const RenderOptions& options,
     const BackgroundTarget bt{rt.colour, fc.width, rt.depth, rt.depthStride, rt.depthX0, rt.depthY0};
     bool haze = false;
     if (background) {
-        fillBackgroundTile(*background, rect.x0, rect.x1, rect.y0, rect.y1, bt);
+        if (options.backgroundPerPixel) {
+            for (int y = rect.y0; y < rect.y1; ++y) {
+                std::uint32_t* row = rt.colour + static_cast<std::size_t>(y) * fc.width;
+                float* depthRow = bt.depthRow(y);
+                for (int x = rect.x0; x < rect.x1; ++x)
+                    row[x] = packRgba8(backgroundPixel(*background, x, y, depthRow[x]));
+            }
+        } else {
+            fillBackgroundTile(*background, rect.x0, rect.x1, rect.y0, rect.y1, bt);
+        }
         // The haze needs the background's depth to tell the objects' pixels from it; only
         // tiles with triangles keep a copy.
         if (background->extinctionPerM > 0.0f) {

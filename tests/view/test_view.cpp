@@ -240,7 +240,10 @@ std::vector<std::uint32_t> closeUp(const std::string& backend, const std::string
         " --set output.width=640 --set output.height=360 --set camera.mode=orbit"
         " --set camera.orbit.distance_m=35 --set camera.orbit.elevation_deg=25";
     int w = 0, h = 0;
-    auto img = viewScreenshot("--backend " + backend + " --mode " + mode, backend + "-" + mode + ".png", w, h, size);
+    // The software reference draws its background per pixel, as the GL backend does.
+    const std::string background = backend == "soft" ? " --background per-pixel" : "";
+    auto img = viewScreenshot("--backend " + backend + background + " --mode " + mode, backend + "-" + mode + ".png", w,
+                              h, size);
     EXPECT_EQ(w * h, 640 * 360);
     return cache.emplace(key, std::move(img)).first->second;
 }

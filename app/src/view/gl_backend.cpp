@@ -3,6 +3,9 @@
 // function render's object stage calls, so the two cannot drift apart), meshes uploaded
 // once and cached by mesh id (scene/mesh.h; id 0 is uploaded for the frame and freed after
 // it), and the light textures of every lobe in one RG32F texture behind one sampler.
+// With the frame's environment on, a full-screen pass draws the sky, the sun's disc and
+// the hazed ground first (with the ground's depth), from render's own BackgroundFrame and
+// textures, and the objects' fragments are hazed by their distance, as render does.
 #include "app/gl_backend.h"
 
 #include <epoxy/gl.h>
@@ -17,6 +20,7 @@
 #include <vector>
 
 #include "base/error.h"
+#include "render/background_frame.h"
 #include "render/limits.h"
 #include "render/object_lighting.h"
 #include "render/projection.h"
@@ -89,6 +93,64 @@ vec2 texCoord(vec3 t) {
 vec2 fetchLobe(vec2 uv) {
     int k = int(min(uv.x * uv.x + uv.y * uv.y, float(textureSide)));
     return texelFetch(lightTexture, ivec2(k, lobeRow), 0).rg;
+}
+)";
+
+// The background's arithmetic, shared by the background pass and the objects' haze: each
+// function is render/src/background.cpp's (or sky.cpp's) of the same name, in the same
+// order of operations, with texelFetch and the filtering written out so that the texels
+// and weights are the CPU's. SKY_ROWS and SKY_COLUMNS are defined in front of it.
+constexpr const char* kEnvironment = R"(
+uniform sampler2D skyTable;  // RGB32F, SKY_COLUMNS x SKY_ROWS: render::SkyTable's texels
+uniform vec3 envUp, envTowardSun;
+uniform vec3 rayOrigin, rayDx, rayDy, viewForward;  // BackgroundFrame's, render frame
+uniform int targetHeight;
+uniform float extinctionPerM;  // 0: no haze
+
+// SkyTable::colour: bilinear in (sqrt(cos theta), sin(gamma / 2)).
+vec3 skyColour(float cosTheta, float cosGamma) {
+    float fr = sqrt(clamp(cosTheta, 0.0, 1.0)) * float(SKY_ROWS - 1);
+    float fc = sqrt(clamp(0.5 - 0.5 * cosGamma, 0.0, 1.0)) * float(SKY_COLUMNS - 1);
+    int r0 = min(int(fr), SKY_ROWS - 2), c0 = min(int(fc), SKY_COLUMNS - 2);
+    float wr = fr - float(r0), wc = fc - float(c0);
+    vec3 p00 = texelFetch(skyTable, ivec2(c0, r0), 0).rgb;
+    vec3 p01 = texelFetch(skyTable, ivec2(c0 + 1, r0), 0).rgb;
+    vec3 p10 = texelFetch(skyTable, ivec2(c0, r0 + 1), 0).rgb;
+    vec3 p11 = texelFetch(skyTable, ivec2(c0 + 1, r0 + 1), 0).rgb;
+    vec3 top = p00 + (p01 - p00) * wc;
+    vec3 bottom = p10 + (p11 - p10) * wc;
+    return top + (bottom - top) * wr;
+}
+
+// The haze's colour: the sky at the horizon in the view direction's azimuth.
+vec3 horizonColour(float mu, float cg) {
+    float us = dot(envUp, envTowardSun);
+    float h2 = 1.0 - mu * mu;
+    float cgh = h2 > 1e-12 ? (cg - mu * us) / sqrt(h2) : 0.0;
+    return skyColour(0.0, cgh);
+}
+
+int floorToInt(float x) {
+    int i = int(x);
+    return i - (x < float(i) ? 1 : 0);
+}
+
+// exp(x), x in [-87, 0], to 1e-6 relative: render's fastExp, bit for bit in exact IEEE float.
+float fastExp(float x) {
+    x = max(x, -87.0);
+    float y = x * 1.44269504;
+    int fi = floorToInt(y);
+    float f = y - float(fi);
+    float p = 0.99999983 +
+              f * (0.69315473 + f * (0.24014653 + f * (0.05583590 + f * (0.00898730 + f * 0.00187537))));
+    return p * uintBitsToFloat(uint(fi + 127) << 23);
+}
+
+// The unit ray through this fragment's pixel centre: pixel (x, y) of the image, y down.
+vec3 pixelRay() {
+    float x = float(int(gl_FragCoord.x)), y = float(targetHeight - 1 - int(gl_FragCoord.y));
+    vec3 r = rayOrigin + x * rayDx + y * rayDy;
+    return r * (1.0 / sqrt(dot(r, r)));
 }
 )";
 
@@ -199,7 +261,119 @@ void main() {
     vec3 c = vDiffuse;
     for (int l = 0; l < lightCount; ++l) c += fetchLobe(vUv[l]).g * specWeight[l] * lightColour[l];
 #endif
+    c = clamp(c, 0.0, 1.0);
+    if (extinctionPerM > 0.0) {
+        // render's hazeObjects: the object's colour as written (8 bits), faded toward the
+        // horizon's colour by exp(-extinction * distance), the distance along the pixel's ray.
+        vec3 written = floor(c * 255.0 + 0.5) * (1.0 / 255.0);
+        vec3 d = pixelRay();
+        float distance = 1.0 / (gl_FragCoord.w * dot(d, viewForward));
+        float keep = fastExp(-extinctionPerM * distance);
+        vec3 horizon = horizonColour(dot(d, envUp), dot(d, envTowardSun));
+        c = horizon + (written - horizon) * keep;
+    }
     fragColour = vec4(clamp(c, 0.0, 1.0), 1.0);
+}
+)";
+
+// The background pass: a full-screen triangle whose fragments are render's backgroundPixel
+// (render/src/background.cpp): the sky from the table with the sun's disc, or the ground
+// sphere, trilinearly textured at the pixel's footprint and hazed, with its depth.
+constexpr const char* kBackgroundVertex = R"(
+void main() {
+    vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);
+    gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+}
+)";
+
+constexpr const char* kBackgroundFragment = R"(
+uniform float nearM, pixelAngleRad, horizonMu, eyeHeightM, groundRadiusM, cosSunOuter, cosSunInner;
+uniform bool drawGround, drawSunDisc, depthZeroToOne;
+uniform vec3 sunDiscColour, groundLitColour;
+uniform vec2 eyeTextureM;
+// render::groundTextures(): every mip level, texel for texel (fields RGB32F, detail R32F).
+uniform sampler2D fieldsTexture, detailTexture;
+uniform int fieldsSize, fieldsTop, detailSize, detailTop;
+uniform float fieldsInvTexelM, fieldsLog2TexelM, detailInvTexelM, detailLog2TexelM;
+out vec4 fragColour;
+
+// render's fastLog2: log2 to within 0.0014 for normal positive floats.
+float fastLog2(float x) {
+    uint bits = floatBitsToUint(x);
+    float e = float(int((bits >> 23) & 0xFFu) - 127);
+    float m = uintBitsToFloat((bits & 0x007FFFFFu) | 0x3F800000u);
+    return e + (-2.1338866 + m * (3.0108510 + m * (-1.0295584 + m * 0.15392465)));
+}
+
+// bilinearAt of background.cpp: level `level`, wrapping in integers (the period is a power
+// of two in texels), texel centres at (i + 0.5) texels.
+vec3 bilinearAt(sampler2D t, int size, float invTexelM, int level, vec2 pM) {
+    int s = size >> level;
+    float scale = invTexelM / float(1 << level);
+    float u = pM.x * scale - 0.5, v = pM.y * scale - 0.5;
+    int fu = floorToInt(u), fv = floorToInt(v);
+    float wu = u - float(fu), wv = v - float(fv);
+    int mask = s - 1;
+    int iu = fu & mask, iv = fv & mask, iu1 = (fu + 1) & mask, iv1 = (fv + 1) & mask;
+    vec3 p00 = texelFetch(t, ivec2(iu, iv), level).rgb;
+    vec3 p10 = texelFetch(t, ivec2(iu1, iv), level).rgb;
+    vec3 p01 = texelFetch(t, ivec2(iu, iv1), level).rgb;
+    vec3 p11 = texelFetch(t, ivec2(iu1, iv1), level).rgb;
+    vec3 r0 = p00 + (p10 - p00) * wu;
+    vec3 r1 = p01 + (p11 - p01) * wu;
+    return r0 + (r1 - r0) * wv;
+}
+
+// trilinear of background.cpp: the two levels about log2(footprint / texel).
+vec3 trilinear(sampler2D t, int size, int top, float invTexelM, float log2TexelM, vec2 pM, float log2Footprint) {
+    float lod = clamp(log2Footprint - log2TexelM, 0.0, float(top));
+    int l0 = min(int(lod), top);
+    float wl = lod - float(l0);
+    vec3 a = bilinearAt(t, size, invTexelM, l0, pM);
+    if (wl > 0.0 && l0 < top) {
+        vec3 b = bilinearAt(t, size, invTexelM, l0 + 1, pM);
+        a = a + (b - a) * wl;
+    }
+    return a;
+}
+
+void main() {
+    vec3 d = pixelRay();
+    float mu = dot(d, envUp);
+    float cg = dot(d, envTowardSun);
+    if (!drawGround || mu >= horizonMu) {
+        vec3 c = skyColour(max(mu, 0.0), cg);
+        if (drawSunDisc && cg > cosSunOuter) {
+            float cover = min((cg - cosSunOuter) / (cosSunInner - cosSunOuter), 1.0);
+            c += (sunDiscColour - c) * cover;
+        }
+        fragColour = vec4(clamp(c, 0.0, 1.0), 1.0);
+        gl_FragDepth = 0.0;
+        return;
+    }
+    // The ray against the ground sphere, in the form without cancellation (evaluate()).
+    float eyeH = eyeHeightM;
+    float rg = groundRadiusM, rh = rg + eyeH;
+    float disc = max(rh * rh * (mu * mu - horizonMu * horizonMu), 0.0);
+    float t = eyeH * (2.0 * rg + eyeH) / (-rh * mu + sqrt(disc));
+    float cosIncidence = max(-(rh * mu + t) / rg, 1e-4);
+    float invW = 1.0 / (t * dot(d, viewForward));
+    float gxw = (eyeTextureM.x + t * d.x) * invW;
+    float gyw = (eyeTextureM.y + t * d.y) * invW;
+    float log2Footprint = fastLog2(max(t * pixelAngleRad / cosIncidence, 1e-30));
+    float w = 1.0 / invW;
+    vec2 g = vec2(gxw * w, gyw * w);
+    vec3 fields = trilinear(fieldsTexture, fieldsSize, fieldsTop, fieldsInvTexelM, fieldsLog2TexelM, g, log2Footprint);
+    float detail = trilinear(detailTexture, detailSize, detailTop, detailInvTexelM, detailLog2TexelM, g,
+                             log2Footprint).r;
+    vec3 c = groundLitColour * fields * detail;
+    if (extinctionPerM > 0.0) {
+        vec3 horizon = horizonColour(mu, cg);
+        c = horizon + (c - horizon) * fastExp(-extinctionPerM * t);
+    }
+    fragColour = vec4(clamp(c, 0.0, 1.0), 1.0);
+    float depth = nearM * invW;
+    gl_FragDepth = depthZeroToOne ? depth : 0.5 * depth + 0.5;
 }
 )";
 
@@ -246,6 +420,92 @@ const char* modeDefine(render::ShadingMode m) {
     return "MODE_GOURAUD";
 }
 
+// Locations of kEnvironment's uniforms in one program, and their values for a frame.
+struct EnvironmentUniforms {
+    GLint skyTable = -1, envUp = -1, envTowardSun = -1, rayOrigin = -1, rayDx = -1, rayDy = -1, viewForward = -1,
+          targetHeight = -1, extinctionPerM = -1;
+    void locate(GLuint id) {
+        auto at = [id](const char* n) { return glGetUniformLocation(id, n); };
+        skyTable = at("skyTable");
+        envUp = at("envUp");
+        envTowardSun = at("envTowardSun");
+        rayOrigin = at("rayOrigin");
+        rayDx = at("rayDx");
+        rayDy = at("rayDy");
+        viewForward = at("viewForward");
+        targetHeight = at("targetHeight");
+        extinctionPerM = at("extinctionPerM");
+    }
+    // For the bound program; without an environment the haze is off (extinction 0).
+    void set(const render::BackgroundFrame* bg, int height, GLint skyUnit) const {
+        glUniform1f(extinctionPerM, bg ? bg->extinctionPerM : 0.0f);
+        if (!bg) return;
+        glUniform1i(skyTable, skyUnit);
+        glUniform3fv(envUp, 1, glm::value_ptr(bg->env.up));
+        glUniform3fv(envTowardSun, 1, glm::value_ptr(bg->env.towardSun));
+        glUniform3fv(rayOrigin, 1, glm::value_ptr(bg->rayOrigin));
+        glUniform3fv(rayDx, 1, glm::value_ptr(bg->rayDx));
+        glUniform3fv(rayDy, 1, glm::value_ptr(bg->rayDy));
+        glUniform3fv(viewForward, 1, glm::value_ptr(bg->viewForward));
+        glUniform1i(targetHeight, height);
+    }
+};
+
+// The background program's own uniforms (kBackgroundFragment).
+struct BackgroundProgram {
+    GLuint id = 0;
+    EnvironmentUniforms env;
+    GLint nearM, pixelAngleRad, horizonMu, eyeHeightM, groundRadiusM, cosSunOuter, cosSunInner, drawGround, drawSunDisc,
+        depthZeroToOne, sunDiscColour, groundLitColour, eyeTextureM, fieldsTexture, detailTexture, fieldsSize,
+        fieldsTop, detailSize, detailTop, fieldsInvTexelM, fieldsLog2TexelM, detailInvTexelM, detailLog2TexelM;
+    void locate() {
+        env.locate(id);
+        auto at = [this](const char* n) { return glGetUniformLocation(id, n); };
+        nearM = at("nearM");
+        pixelAngleRad = at("pixelAngleRad");
+        horizonMu = at("horizonMu");
+        eyeHeightM = at("eyeHeightM");
+        groundRadiusM = at("groundRadiusM");
+        cosSunOuter = at("cosSunOuter");
+        cosSunInner = at("cosSunInner");
+        drawGround = at("drawGround");
+        drawSunDisc = at("drawSunDisc");
+        depthZeroToOne = at("depthZeroToOne");
+        sunDiscColour = at("sunDiscColour");
+        groundLitColour = at("groundLitColour");
+        eyeTextureM = at("eyeTextureM");
+        fieldsTexture = at("fieldsTexture");
+        detailTexture = at("detailTexture");
+        fieldsSize = at("fieldsSize");
+        fieldsTop = at("fieldsTop");
+        detailSize = at("detailSize");
+        detailTop = at("detailTop");
+        fieldsInvTexelM = at("fieldsInvTexelM");
+        fieldsLog2TexelM = at("fieldsLog2TexelM");
+        detailInvTexelM = at("detailInvTexelM");
+        detailLog2TexelM = at("detailLog2TexelM");
+    }
+};
+
+// Texture units: 0 the light texture (bound per object), then the background's.
+constexpr GLint kSkyUnit = 1, kFieldsUnit = 2, kDetailUnit = 3;
+
+// A MipTexture's levels, texel for texel, as one texture (fetched, never filtered by GL).
+void uploadMips(GLuint texture, const render::MipTexture& t) {
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    const bool rgb = t.channels == 3;
+    for (std::size_t l = 0; l < t.levels.size(); ++l) {
+        const GLsizei side = t.size >> l;
+        glTexImage2D(GL_TEXTURE_2D, static_cast<GLint>(l), rgb ? GL_RGB32F : GL_R32F, side, side, 0,
+                     rgb ? GL_RGB : GL_RED, GL_FLOAT, t.levels[l].data());
+    }
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, static_cast<GLint>(t.levels.size()) - 1);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST_MIPMAP_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+}
+
 // Uniform locations of one program, looked up once.
 struct Program {
     GLuint id = 0;
@@ -274,7 +534,9 @@ struct Program {
         lobeRow = at("lobeRow");
         textureSide = at("textureSide");
         lightTexture = at("lightTexture");
+        env.locate(id);
     }
+    EnvironmentUniforms env;
 };
 
 struct GpuMesh {
@@ -311,6 +573,14 @@ struct GlRenderer::Impl {
     std::uint64_t frameCount = 0;
     std::map<float, int> lobeRows;  // shininess -> row of the shared light texture
     GLuint lightTexture = 0;
+    // The background (render/background_frame.h): its constants kept across frames, so the
+    // sky table is rebuilt (and uploaded) only when the sun's elevation moves.
+    BackgroundProgram background;
+    render::BackgroundFrame backgroundFrame;
+    GLuint skyTexture = 0, fieldsTexture = 0, detailTexture = 0, backgroundVao = 0;
+    long uploadedSkyKey = 0;
+    float uploadedSkyTurbidity = -1.0f;  // no table uploaded yet
+    bool groundUploaded = false;
     GLuint fbo = 0, colourRb = 0, depthRb = 0;
     int width = 0, height = 0;
     bool clipControl = false;
@@ -323,13 +593,16 @@ struct GlRenderer::Impl {
         clipControl = epoxy_gl_version() >= 45 || epoxy_has_gl_extension("GL_ARB_clip_control");
         const std::string interpQualifier = interp == render::Interp::Affine ? "#define INTERP noperspective\n"
                                                                              : "#define INTERP smooth\n";
+        const std::string skySize = "#define SKY_ROWS " + std::to_string(render::SkyTable::kRows) +
+                                    "\n#define SKY_COLUMNS " + std::to_string(render::SkyTable::kColumns) + "\n";
         for (render::ShadingMode m : render::kAllModes) {
             const std::string head = std::string("#version 330 core\n#define ") + modeDefine(m) + "\n" +
                                      interpQualifier;
             const std::string name(render::toString(m));
             Program& p = programs[static_cast<int>(m)];
             const GLuint vs = compile(GL_VERTEX_SHADER, head + kCommon + kVertex, (name + " vertex").c_str());
-            const GLuint fs = compile(GL_FRAGMENT_SHADER, head + kCommon + kFragment, (name + " fragment").c_str());
+            const GLuint fs = compile(GL_FRAGMENT_SHADER, head + skySize + kCommon + kEnvironment + kFragment,
+                                      (name + " fragment").c_str());
             if (m == render::ShadingMode::Flat) {
                 const GLuint gs = compile(GL_GEOMETRY_SHADER, head + kGeometryFlat, "flat geometry");
                 p.id = link({vs, gs, fs}, name.c_str());
@@ -338,6 +611,16 @@ struct GlRenderer::Impl {
             }
             p.locate();
         }
+        const std::string head = "#version 330 core\n" + skySize;
+        background.id = link(
+            {compile(GL_VERTEX_SHADER, head + kBackgroundVertex, "background vertex"),
+             compile(GL_FRAGMENT_SHADER, head + kEnvironment + kBackgroundFragment, "background fragment")},
+            "background");
+        background.locate();
+        glGenTextures(1, &skyTexture);
+        glGenTextures(1, &fieldsTexture);
+        glGenTextures(1, &detailTexture);
+        glGenVertexArrays(1, &backgroundVao);
         glGenTextures(1, &lightTexture);
         glGenFramebuffers(1, &fbo);
         glGenRenderbuffers(1, &colourRb);
@@ -348,6 +631,10 @@ struct GlRenderer::Impl {
         for (auto& [id, m] : meshes) release(m);
         for (GpuMesh& g : frameOnly) release(g);
         for (Program& p : programs) glDeleteProgram(p.id);
+        glDeleteProgram(background.id);
+        const GLuint textures[3] = {skyTexture, fieldsTexture, detailTexture};
+        glDeleteTextures(3, textures);
+        glDeleteVertexArrays(1, &backgroundVao);
         glDeleteTextures(1, &lightTexture);
         glDeleteFramebuffers(1, &fbo);
         glDeleteRenderbuffers(1, &colourRb);
@@ -455,8 +742,76 @@ struct GlRenderer::Impl {
         return row;
     }
 
+    void drawBackground(const render::FrameDesc& frame);
     void draw(const render::FrameDesc& frame);
 };
+
+// The frame's background constants (render's prepareBackground), the textures uploaded
+// where they changed, and the full-screen pass, which writes every pixel's colour and depth.
+void GlRenderer::Impl::drawBackground(const render::FrameDesc& frame) {
+    render::BackgroundFrame& bg = backgroundFrame;
+    render::prepareBackground(frame, width, height, bg);
+    if (bg.skyKey != uploadedSkyKey || bg.skyTurbidity != uploadedSkyTurbidity) {
+        glBindTexture(GL_TEXTURE_2D, skyTexture);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB32F, render::SkyTable::kColumns, render::SkyTable::kRows, 0, GL_RGB,
+                     GL_FLOAT, bg.sky.data());
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+        uploadedSkyKey = bg.skyKey;
+        uploadedSkyTurbidity = bg.skyTurbidity;
+    }
+    const render::GroundTextures& ground = render::groundTextures();
+    if (!groundUploaded) {
+        uploadMips(fieldsTexture, ground.fields);
+        uploadMips(detailTexture, ground.detail);
+        groundUploaded = true;
+    }
+    glActiveTexture(GL_TEXTURE0 + kSkyUnit);
+    glBindTexture(GL_TEXTURE_2D, skyTexture);
+    glActiveTexture(GL_TEXTURE0 + kFieldsUnit);
+    glBindTexture(GL_TEXTURE_2D, fieldsTexture);
+    glActiveTexture(GL_TEXTURE0 + kDetailUnit);
+    glBindTexture(GL_TEXTURE_2D, detailTexture);
+    glActiveTexture(GL_TEXTURE0);
+
+    const BackgroundProgram& p = background;
+    const render::Environment& env = bg.env;
+    glUseProgram(p.id);
+    p.env.set(&bg, height, kSkyUnit);
+    glUniform1f(p.nearM, bg.nearM);
+    glUniform1f(p.pixelAngleRad, bg.pixelAngleRad);
+    glUniform1f(p.horizonMu, bg.horizonMu);
+    glUniform1f(p.eyeHeightM, std::max(env.eyeHeightM, 0.01f));  // as render clamps it
+    glUniform1f(p.groundRadiusM, env.groundRadiusM);
+    glUniform1f(p.cosSunOuter, bg.cosSunOuter);
+    glUniform1f(p.cosSunInner, bg.cosSunInner);
+    glUniform1i(p.drawGround, env.drawGround ? 1 : 0);
+    glUniform1i(p.drawSunDisc, env.drawSunDisc ? 1 : 0);
+    glUniform1i(p.depthZeroToOne, clipControl ? 1 : 0);
+    glUniform3fv(p.sunDiscColour, 1, glm::value_ptr(env.sunDiscColour));
+    glUniform3fv(p.groundLitColour, 1, glm::value_ptr(env.groundLitColour));
+    glUniform2fv(p.eyeTextureM, 1, glm::value_ptr(env.eyeTextureM));
+    glUniform1i(p.fieldsTexture, kFieldsUnit);
+    glUniform1i(p.detailTexture, kDetailUnit);
+    auto mips = [](GLint size, GLint top, GLint inv, GLint log2, const render::MipTexture& t) {
+        glUniform1i(size, t.size);
+        glUniform1i(top, static_cast<GLint>(t.levels.size()) - 1);
+        glUniform1f(inv, t.invTexelM);
+        glUniform1f(log2, t.log2TexelM);
+    };
+    mips(p.fieldsSize, p.fieldsTop, p.fieldsInvTexelM, p.fieldsLog2TexelM, ground.fields);
+    mips(p.detailSize, p.detailTop, p.detailInvTexelM, p.detailLog2TexelM, ground.detail);
+    // Every pixel is written, its depth too (0 for the sky, as the clear).
+    glDepthFunc(GL_ALWAYS);
+    glDisable(GL_CULL_FACE);
+    glBindVertexArray(backgroundVao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    glEnable(GL_CULL_FACE);
+    glDepthFunc(GL_GREATER);
+}
 
 void GlRenderer::Impl::draw(const render::FrameDesc& frame) {
     ++frameCount;
@@ -483,7 +838,14 @@ void GlRenderer::Impl::draw(const render::FrameDesc& frame) {
     glClearColor(frame.clearColour.r, frame.clearColour.g, frame.clearColour.b, 1.0f);
     glClearDepth(0.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    const bool environment = frame.environment.enabled;
+    if (environment) drawBackground(frame);
     glActiveTexture(GL_TEXTURE0);
+    // The objects' haze (kFragment), per program once a frame: off without an environment.
+    for (const Program& p : programs) {
+        glUseProgram(p.id);
+        p.env.set(environment ? &backgroundFrame : nullptr, height, kSkyUnit);
+    }
 
     for (const render::DrawItem& item : frame.items) {
         if (!item.mesh) throw InputError("draw item has no mesh; expected one per item");

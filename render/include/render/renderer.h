@@ -50,6 +50,12 @@ struct RenderOptions {
     // empty: the image is the same bit for bit, and the frame saves writing and
     // clearing 4 B a pixel (bench/RESULTS.md). The run and profile commands turn it off.
     bool keepDepth = true;
+    // The background pass (sky, ground and haze; render/environment.h) in full at every
+    // pixel instead of at the corners of 4-pixel cells with the cells interpolated between
+    // (render/src/background.h): the slow reference, whose ground is textured at the pixel's
+    // footprint rather than the cell's. The GL backend draws its background this way, so its
+    // agreement test compares against this (tests/view).
+    bool backgroundPerPixel = false;
     // Debug planes (cost a branch per pixel when on): object ids, fragment counts, and the
     // phong reference's specular term.
     bool writeObjectId = false;
