@@ -282,6 +282,41 @@ TEST(Background, HazeFadesAnObjectByKoschmiedersLaw) {
     }
 }
 
+TEST(Background, PerPixelOptionIsBackgroundPixelAtEveryPixel) {
+    // RenderOptions::backgroundPerPixel: the frame's colour and depth are backgroundPixel's
+    // at every pixel, bit for bit (the reference the GL backend's agreement test uses), and
+    // they are not the cell path's (so the option reaches the tiles). 333 x 211: partial
+    // tiles and cells at the right and bottom edges.
+    const int w = 333, h = 211;
+    render::FrameDesc f = frameLookingNorth(-8, 600, 12, 5, 20000.0f);
+    auto render = [&](bool perPixel) {
+        render::RenderOptions opt;
+        opt.threads = 2;
+        opt.keepDepth = true;
+        opt.backgroundPerPixel = perPixel;
+        render::Renderer r(opt);
+        render::RenderTarget t;
+        r.render(f, w, h, t);
+        return t;
+    };
+    const render::RenderTarget perPixel = render(true), cells = render(false);
+    BackgroundFrame bg;
+    render::prepareBackground(f, w, h, bg);
+    std::size_t colourDiffers = 0, depthDiffers = 0, cellsDiffer = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            float depth = -1.0f;
+            const std::uint32_t want = render::packRgba8(render::detail::backgroundPixel(bg, x, y, depth));
+            const std::size_t i = static_cast<std::size_t>(y) * w + x;
+            colourDiffers += perPixel.colour[i] != want;
+            depthDiffers += perPixel.depth[i] != depth;
+            cellsDiffer += cells.colour[i] != want;
+        }
+    EXPECT_EQ(colourDiffers, 0u) << "pixels whose colour is not backgroundPixel's";
+    EXPECT_EQ(depthDiffers, 0u) << "pixels whose depth is not backgroundPixel's";
+    EXPECT_GT(cellsDiffer, static_cast<std::size_t>(w) * h / 10) << "the cell path is not a tenth different";
+}
+
 TEST(Background, FramesDoNotDependOnTheThreadCount) {
     const scene::TriangleMesh sphere = scene::makeUvSphere(16, 24);
     auto render = [&](int threads) {

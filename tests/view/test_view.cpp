@@ -231,19 +231,22 @@ TEST(ViewXvfb, ListenTakesALiveStreamAndReportsIt) {
 constexpr double kGlMinPsnrDb = 70.0;
 constexpr const char* kModes[] = {"flat", "gouraud", "phong", "lighttex", "lighttex-split"};
 
-std::vector<std::uint32_t> closeUp(const std::string& backend, const std::string& mode) {
+// The close-up's screenshot. backend: "gl", "soft" (its background per pixel, as the GL
+// backend draws it: the reference) or "soft-cells" (the software default, whose background
+// is interpolated over 4-pixel cells). extra: more view arguments (--set ...).
+std::vector<std::uint32_t> closeUp(const std::string& backend, const std::string& mode, const std::string& extra = "") {
     static std::map<std::string, std::vector<std::uint32_t>> cache;
-    const std::string key = backend + " " + mode;
+    const std::string key = backend + " " + mode + extra;
     auto it = cache.find(key);
     if (it != cache.end()) return it->second;
     const std::string size =
         " --set output.width=640 --set output.height=360 --set camera.mode=orbit"
         " --set camera.orbit.distance_m=35 --set camera.orbit.elevation_deg=25";
     int w = 0, h = 0;
-    // The software reference draws its background per pixel, as the GL backend does.
-    const std::string background = backend == "soft" ? " --background per-pixel" : "";
-    auto img = viewScreenshot("--backend " + backend + background + " --mode " + mode, backend + "-" + mode + ".png", w,
-                              h, size);
+    const std::string args = backend == "gl"     ? "--backend gl"
+                             : backend == "soft" ? "--backend soft --background per-pixel"
+                                                 : "--backend soft --background cells";
+    auto img = viewScreenshot(args + " --mode " + mode + extra, "closeup.png", w, h, size);
     EXPECT_EQ(w * h, 640 * 360);
     return cache.emplace(key, std::move(img)).first->second;
 }
@@ -267,6 +270,48 @@ TEST_P(ViewGl, MatchesTheSoftwareImageWithinAStatedPsnr) {
                 e.psnrDb, e.meanAbs, e.maxAbs, other, eOther.psnrDb);
     EXPECT_GE(e.psnrDb, kGlMinPsnrDb) << mode;
     EXPECT_LT(eOther.psnrDb, kGlMinPsnrDb) << mode << " against " << other;
+}
+
+// The software default interpolates its background over 4-pixel cells with the ground's
+// textures filtered at the cell's spacing, so against the GL backend's per-pixel ground it
+// is softer in the texture's detail: 40.9 dB measured in every mode (mean |d| 1.45/255,
+// docs/view.md). The bound, 36 dB, is stated on that measurement; a GL backend without its
+// background (10.4 dB measured) would fail it.
+constexpr double kGlAgainstCellsMinPsnrDb = 36.0;
+
+TEST(ViewGlBackground, MatchesTheSoftwareDefaultWithinAStatedPsnr) {
+    if (!haveXvfbRun()) SKYLIT_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
+    const auto gl = closeUp("gl", "lighttex-split");
+    const auto cells = closeUp("soft-cells", "lighttex-split");
+    ASSERT_FALSE(gl.empty());
+    ASSERT_EQ(gl.size(), cells.size());
+    const ImageError e = compareImages(cells, gl, {});
+    std::printf("[ GL vs soft cells ] PSNR %.2f dB, mean |d| %.4f, max |d| %d\n", e.psnrDb, e.meanAbs, e.maxAbs);
+    EXPECT_GE(e.psnrDb, kGlAgainstCellsMinPsnrDb);
+}
+
+// The haze on objects: at 300 m visibility the airliner 35 m away keeps 63 % of its
+// colour, so a GL backend that hazed the ground but not the objects' fragments, or hazed
+// them by another distance, would be far from the software image; the bound is the
+// modes' 70 dB.
+TEST(ViewGlBackground, HazesObjectsAsTheSoftwareRenderer) {
+    if (!haveXvfbRun()) SKYLIT_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
+    const std::string thick = " --set atmosphere.visibility_m=300";
+    const auto gl = closeUp("gl", "phong", thick);
+    const auto soft = closeUp("soft", "phong", thick);
+    const auto clear = closeUp("soft", "phong");
+    ASSERT_FALSE(gl.empty());
+    ASSERT_EQ(gl.size(), soft.size());
+    ASSERT_EQ(gl.size(), clear.size());
+    const ImageError e = compareImages(soft, gl, {});
+    const ImageError eClear = compareImages(clear, soft, {});
+    std::printf(
+        "[ GL vs soft, 300 m visibility ] PSNR %.2f dB, mean |d| %.4f, max |d| %d; soft against its "
+        "clear image: %.2f dB\n",
+        e.psnrDb, e.meanAbs, e.maxAbs, eClear.psnrDb);
+    EXPECT_GE(e.psnrDb, kGlMinPsnrDb);
+    // Not passing by accident: the haze changes the image far beyond the bound.
+    EXPECT_LT(eClear.psnrDb, 40.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, ViewGl, ::testing::Range(0, 5), [](const ::testing::TestParamInfo<int>& param) {
