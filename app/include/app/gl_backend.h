@@ -16,6 +16,11 @@
 //     interpolates colours, phong normalises per pixel, lighttex applies the paper's colour
 //     rules per pixel (render uses a palette: same arithmetic), lighttex-split adds the
 //     texture's specular to the per-vertex diffuse with the per-vertex view rotation;
+//   - with the frame's environment on, the sky, sun disc, ground (with its depth) and haze
+//     of render's background pass, per pixel from render::prepareBackground's constants and
+//     render's sky table and ground textures (render/background_frame.h), filtered in the
+//     shader as render filters them: render's image with RenderOptions::backgroundPerPixel
+//     (the software default interpolates the background over 4-pixel cells instead);
 //   - it differs in rasterization (GL's own fill rule and sub-pixel precision, no guard
 //     band, the driver's float arithmetic and its rounding to 8 bits), so edges and a few
 //     texels move: the images agree within a PSNR, not bit for bit. Only the radial light
