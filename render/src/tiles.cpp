@@ -39,6 +39,7 @@ std::uint64_t rasterTile(const FrameConstants& fc, const RenderOptions& options,
     bool haze = false;
     if (background) {
         if (options.backgroundPerPixel) {
+            // The reference (renderer.h): every pixel in full, as the GL backend draws it.
             for (int y = rect.y0; y < rect.y1; ++y) {
                 std::uint32_t* row = rt.colour + static_cast<std::size_t>(y) * fc.width;
                 float* depthRow = bt.depthRow(y);
