@@ -314,6 +314,40 @@ TEST(ViewGlBackground, HazesObjectsAsTheSoftwareRenderer) {
     EXPECT_LT(eClear.psnrDb, 40.0);
 }
 
+// The sun's disc: at 11:30 UTC on the embedded scene's day, the orbit camera 300 m north
+// of the lead airliner and 60 degrees below it looks up past it at the sun, whose disc
+// (0.53 degrees, about 4 pixels across here) lies near the image centre. Both images must
+// hold the disc (pixels of the sun's colour, 1 / 0.96 / 0.9 of full scale) and agree
+// within the modes' 70 dB; a GL backend without the disc measured 65.4 dB, and none of its
+// pixels would be of the disc's colour.
+TEST(ViewGlBackground, DrawsTheSunsDiscAsTheSoftwareRenderer) {
+    if (!haveXvfbRun()) SKYLIT_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
+    const std::string size =
+        " --set output.width=640 --set output.height=360 --set time.start_utc=2024-06-21T11:30:00Z"
+        " --set camera.mode=orbit --set camera.orbit.distance_m=300 --set camera.orbit.elevation_deg=-60"
+        " --set camera.orbit.azimuth_deg=0";
+    int w = 0, h = 0;
+    const auto gl = viewScreenshot("--backend gl", "sun-gl.png", w, h, size);
+    const auto soft = viewScreenshot("--backend soft --background per-pixel", "sun-soft.png", w, h, size);
+    ASSERT_FALSE(gl.empty());
+    ASSERT_EQ(gl.size(), soft.size());
+    auto discPixels = [](const std::vector<std::uint32_t>& img) {
+        int n = 0;
+        for (std::uint32_t c : img) {
+            const int r = static_cast<int>(c & 0xFFu), g = static_cast<int>((c >> 8) & 0xFFu),
+                      b = static_cast<int>((c >> 16) & 0xFFu);
+            n += r >= 252 && g >= 240 && g <= 250 && b >= 224 && b <= 236;
+        }
+        return n;
+    };
+    const ImageError e = compareImages(soft, gl, {});
+    std::printf("[ GL vs soft, sun in view ] PSNR %.2f dB, max |d| %d; disc pixels GL %d, soft %d\n", e.psnrDb,
+                e.maxAbs, discPixels(gl), discPixels(soft));
+    EXPECT_GE(discPixels(soft), 9) << "the sun's disc is not in the software image: the test sees no disc";
+    EXPECT_EQ(discPixels(gl), discPixels(soft));
+    EXPECT_GE(e.psnrDb, kGlMinPsnrDb);
+}
+
 INSTANTIATE_TEST_SUITE_P(Modes, ViewGl, ::testing::Range(0, 5), [](const ::testing::TestParamInfo<int>& param) {
     std::string n = kModes[param.param];
     for (char& ch : n) ch = ch == '-' ? '_' : ch;
