@@ -231,16 +231,22 @@ TEST(ViewXvfb, ListenTakesALiveStreamAndReportsIt) {
 constexpr double kGlMinPsnrDb = 70.0;
 constexpr const char* kModes[] = {"flat", "gouraud", "phong", "lighttex", "lighttex-split"};
 
-std::vector<std::uint32_t> closeUp(const std::string& backend, const std::string& mode) {
+// The close-up's screenshot. backend: "gl", "soft" (its background per pixel, as the GL
+// backend draws it: the reference) or "soft-cells" (the software default, whose background
+// is interpolated over 4-pixel cells). extra: more view arguments (--set ...).
+std::vector<std::uint32_t> closeUp(const std::string& backend, const std::string& mode, const std::string& extra = "") {
     static std::map<std::string, std::vector<std::uint32_t>> cache;
-    const std::string key = backend + " " + mode;
+    const std::string key = backend + " " + mode + extra;
     auto it = cache.find(key);
     if (it != cache.end()) return it->second;
     const std::string size =
         " --set output.width=640 --set output.height=360 --set camera.mode=orbit"
         " --set camera.orbit.distance_m=35 --set camera.orbit.elevation_deg=25";
     int w = 0, h = 0;
-    auto img = viewScreenshot("--backend " + backend + " --mode " + mode, backend + "-" + mode + ".png", w, h, size);
+    const std::string args = backend == "gl"     ? "--backend gl"
+                             : backend == "soft" ? "--backend soft --background per-pixel"
+                                                 : "--backend soft --background cells";
+    auto img = viewScreenshot(args + " --mode " + mode + extra, "closeup.png", w, h, size);
     EXPECT_EQ(w * h, 640 * 360);
     return cache.emplace(key, std::move(img)).first->second;
 }
@@ -264,6 +270,82 @@ TEST_P(ViewGl, MatchesTheSoftwareImageWithinAStatedPsnr) {
                 e.psnrDb, e.meanAbs, e.maxAbs, other, eOther.psnrDb);
     EXPECT_GE(e.psnrDb, kGlMinPsnrDb) << mode;
     EXPECT_LT(eOther.psnrDb, kGlMinPsnrDb) << mode << " against " << other;
+}
+
+// The software default interpolates its background over 4-pixel cells with the ground's
+// textures filtered at the cell's spacing, so against the GL backend's per-pixel ground it
+// is softer in the texture's detail: 40.9 dB measured in every mode (mean |d| 1.45/255,
+// docs/view.md). The bound, 36 dB, is stated on that measurement; a GL backend without its
+// background (10.4 dB measured) would fail it.
+constexpr double kGlAgainstCellsMinPsnrDb = 36.0;
+
+TEST(ViewGlBackground, MatchesTheSoftwareDefaultWithinAStatedPsnr) {
+    if (!haveXvfbRun()) SKYLIT_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
+    const auto gl = closeUp("gl", "lighttex-split");
+    const auto cells = closeUp("soft-cells", "lighttex-split");
+    ASSERT_FALSE(gl.empty());
+    ASSERT_EQ(gl.size(), cells.size());
+    const ImageError e = compareImages(cells, gl, {});
+    std::printf("[ GL vs soft cells ] PSNR %.2f dB, mean |d| %.4f, max |d| %d\n", e.psnrDb, e.meanAbs, e.maxAbs);
+    EXPECT_GE(e.psnrDb, kGlAgainstCellsMinPsnrDb);
+}
+
+// The haze on objects: at 300 m visibility the airliner 35 m away keeps 63 % of its
+// colour, so a GL backend that hazed the ground but not the objects' fragments, or hazed
+// them by another distance, would be far from the software image; the bound is the
+// modes' 70 dB.
+TEST(ViewGlBackground, HazesObjectsAsTheSoftwareRenderer) {
+    if (!haveXvfbRun()) SKYLIT_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
+    const std::string thick = " --set atmosphere.visibility_m=300";
+    const auto gl = closeUp("gl", "phong", thick);
+    const auto soft = closeUp("soft", "phong", thick);
+    const auto clear = closeUp("soft", "phong");
+    ASSERT_FALSE(gl.empty());
+    ASSERT_EQ(gl.size(), soft.size());
+    ASSERT_EQ(gl.size(), clear.size());
+    const ImageError e = compareImages(soft, gl, {});
+    const ImageError eClear = compareImages(clear, soft, {});
+    std::printf(
+        "[ GL vs soft, 300 m visibility ] PSNR %.2f dB, mean |d| %.4f, max |d| %d; soft against its "
+        "clear image: %.2f dB\n",
+        e.psnrDb, e.meanAbs, e.maxAbs, eClear.psnrDb);
+    EXPECT_GE(e.psnrDb, kGlMinPsnrDb);
+    // Not passing by accident: the haze changes the image far beyond the bound.
+    EXPECT_LT(eClear.psnrDb, 40.0);
+}
+
+// The sun's disc: at 11:30 UTC on the embedded scene's day, the orbit camera 300 m north
+// of the lead airliner and 60 degrees below it looks up past it at the sun, whose disc
+// (0.53 degrees, about 4 pixels across here) lies near the image centre. Both images must
+// hold the disc (pixels of the sun's colour, 1 / 0.96 / 0.9 of full scale) and agree
+// within the modes' 70 dB; a GL backend without the disc measured 65.4 dB, and none of its
+// pixels would be of the disc's colour.
+TEST(ViewGlBackground, DrawsTheSunsDiscAsTheSoftwareRenderer) {
+    if (!haveXvfbRun()) SKYLIT_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
+    const std::string size =
+        " --set output.width=640 --set output.height=360 --set time.start_utc=2024-06-21T11:30:00Z"
+        " --set camera.mode=orbit --set camera.orbit.distance_m=300 --set camera.orbit.elevation_deg=-60"
+        " --set camera.orbit.azimuth_deg=0";
+    int w = 0, h = 0;
+    const auto gl = viewScreenshot("--backend gl", "sun-gl.png", w, h, size);
+    const auto soft = viewScreenshot("--backend soft --background per-pixel", "sun-soft.png", w, h, size);
+    ASSERT_FALSE(gl.empty());
+    ASSERT_EQ(gl.size(), soft.size());
+    auto discPixels = [](const std::vector<std::uint32_t>& img) {
+        int n = 0;
+        for (std::uint32_t c : img) {
+            const int r = static_cast<int>(c & 0xFFu), g = static_cast<int>((c >> 8) & 0xFFu),
+                      b = static_cast<int>((c >> 16) & 0xFFu);
+            n += r >= 252 && g >= 240 && g <= 250 && b >= 224 && b <= 236;
+        }
+        return n;
+    };
+    const ImageError e = compareImages(soft, gl, {});
+    std::printf("[ GL vs soft, sun in view ] PSNR %.2f dB, max |d| %d; disc pixels GL %d, soft %d\n", e.psnrDb,
+                e.maxAbs, discPixels(gl), discPixels(soft));
+    EXPECT_GE(discPixels(soft), 9) << "the sun's disc is not in the software image: the test sees no disc";
+    EXPECT_EQ(discPixels(gl), discPixels(soft));
+    EXPECT_GE(e.psnrDb, kGlMinPsnrDb);
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, ViewGl, ::testing::Range(0, 5), [](const ::testing::TestParamInfo<int>& param) {
