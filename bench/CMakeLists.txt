@@ -10,3 +10,9 @@ endforeach()
 # public API is unchanged.
 target_include_directories(bench_stages PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../render/src)
 target_include_directories(bench_background PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../render/src)
+# GCC 12 reports -Wfree-nonheap-object inside std::vector's deallocation once the hold-out
+# statistics are inlined into the spacing sweep (a known false positive of its value-range
+# analysis on inlined allocator code); the code frees only what it allocated.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(bench_trajectory_holdout PRIVATE -Wno-free-nonheap-object)
+endif()

@@ -551,10 +551,11 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
     // sky table, or the ground's textures and haze) is done when a cell needs it.
     const Environment& env = bg.env;
     const float eyeH = std::max(env.eyeHeightM, 0.01f);
-    const float rg = env.groundRadiusM, rh = rg + eyeH, k = eyeH * (2.0f * rg + eyeH);
+    const float rg = env.groundRadiusM, rh = rg + eyeH, chord = eyeH * (2.0f * rg + eyeH);
     const float mu2h = bg.horizonMu * bg.horizonMu;
     const CornerConstants geo{
-        env.up, env.towardSun, bg.viewForward, rh, rg, k, mu2h, env.eyeTextureM.x, env.eyeTextureM.y, bg.pixelAngleRad};
+        env.up,          env.towardSun, bg.viewForward, rh, rg, chord, mu2h, env.eyeTextureM.x, env.eyeTextureM.y,
+        bg.pixelAngleRad};
     for (int j = 0; j < ny; ++j) {
         float mu[kPadded], cg[kPadded], t[kPadded], gx[kPadded], gy[kPadded], invW[kPadded], lfp[kPadded];
         const glm::vec3 rowRay = bg.rayOrigin + static_cast<float>(y0 + j * G) * bg.rayDy;

@@ -35,19 +35,19 @@ std::uint64_t rasterTile(const FrameConstants& fc, const RenderOptions& options,
     rt.specular = options.writeSpecular ? target.specular.data() : nullptr;
     rt.nearM = fc.nearM;
     rt.depthTest = options.depthTest;
-    const BackgroundTarget bt{rt.colour, fc.width, rt.depth, rt.depthStride, rt.depthX0, rt.depthY0};
+    const BackgroundTarget bgTarget{rt.colour, fc.width, rt.depth, rt.depthStride, rt.depthX0, rt.depthY0};
     bool haze = false;
     if (background) {
         if (options.backgroundPerPixel) {
             // The reference (renderer.h): every pixel in full, as the GL backend draws it.
             for (int y = rect.y0; y < rect.y1; ++y) {
                 std::uint32_t* row = rt.colour + static_cast<std::size_t>(y) * fc.width;
-                float* depthRow = bt.depthRow(y);
+                float* depthRow = bgTarget.depthRow(y);
                 for (int x = rect.x0; x < rect.x1; ++x)
                     row[x] = packRgba8(backgroundPixel(*background, x, y, depthRow[x]));
             }
         } else {
-            fillBackgroundTile(*background, rect.x0, rect.x1, rect.y0, rect.y1, bt);
+            fillBackgroundTile(*background, rect.x0, rect.x1, rect.y0, rect.y1, bgTarget);
         }
         // The haze needs the background's depth to tell the objects' pixels from it; only
         // tiles with triangles keep a copy.
@@ -56,7 +56,7 @@ std::uint64_t rasterTile(const FrameConstants& fc, const RenderOptions& options,
         }
         if (haze) {
             for (int y = rect.y0; y < rect.y1; ++y)
-                std::copy(bt.depthRow(y) + rect.x0, bt.depthRow(y) + rect.x1,
+                std::copy(bgTarget.depthRow(y) + rect.x0, bgTarget.depthRow(y) + rect.x1,
                           sc.backgroundDepth.data() + static_cast<std::size_t>(y - rect.y0) * kTileSizePx);
         }
     }
@@ -93,7 +93,7 @@ std::uint64_t rasterTile(const FrameConstants& fc, const RenderOptions& options,
             pixels += rasterTriangle(pv, pa, o.shading, flat, options.interp, rect, rt);
         }
     }
-    if (haze) hazeObjects(*background, rect.x0, rect.x1, rect.y0, rect.y1, bt, sc.backgroundDepth.data());
+    if (haze) hazeObjects(*background, rect.x0, rect.x1, rect.y0, rect.y1, bgTarget, sc.backgroundDepth.data());
     return pixels;
 }
 

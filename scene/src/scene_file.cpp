@@ -714,7 +714,6 @@ void readModels(TableReader& r, const std::filesystem::path& baseDir, ModelsConf
     r.finish();
 }
 
-
 SceneConfig check(const toml::table& root, const std::string& file, const std::filesystem::path& baseDir,
                   double countScale) {
     checkCountScale(countScale);

@@ -204,7 +204,9 @@ TEST(Governor, TheChoiceOnLentWorkersEqualsTheSerialOneBitForBit) {
         stats.geometryMs = 3.0, stats.tilesMs = 1.0, stats.totalMs = 4.5;
         serial.observe(stats, 0.5);
         parallel.observe(stats, 0.5);
-        if (f == 39) EXPECT_GT(serial.objectsPerTier()[0], 0u);
+        if (f == 39) {
+            EXPECT_GT(serial.objectsPerTier()[0], 0u);
+        }
     }
     EXPECT_LT(serial.objectsPerTier()[0], 3000u) << "the budget must have forced changes";
 }

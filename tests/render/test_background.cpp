@@ -196,7 +196,9 @@ TEST(Background, PerPixelPathMatchesTheDoubleReference) {
                 int e = 0;
                 for (int k = 0; k < 3; ++k) e = std::max(e, std::abs(channel(want, k) - channel(got, k)));
                 if (e > worst) worst = e, worstX = x, worstY = y;
-                if (refDepth > 0.0) EXPECT_NEAR(depth, refDepth, 1e-4 * refDepth) << x << "," << y;
+                if (refDepth > 0.0) {
+                    EXPECT_NEAR(depth, refDepth, 1e-4 * refDepth) << x << "," << y;
+                }
             }
         EXPECT_LE(worst, 3) << "height " << height << " at " << worstX << "," << worstY;
         EXPECT_LE(horizonPixels, w) << "height " << height;  // at most one row's worth
@@ -325,7 +327,8 @@ TEST(Background, FramesDoNotDependOnTheThreadCount) {
             render::DrawItem item;
             item.mesh = &sphere;
             item.renderFromObject = glm::mat4(30.0f);
-            item.renderFromObject[3] = glm::vec4(-200.0f + 80.0f * i, 400.0f + 300.0f * i, -60.0f, 1.0f);
+            const auto fi = static_cast<float>(i);
+            item.renderFromObject[3] = glm::vec4(-200.0f + 80.0f * fi, 400.0f + 300.0f * fi, -60.0f, 1.0f);
             item.mode = render::kAllModes[i % 5];
             f.items.push_back(item);
         }
