@@ -52,7 +52,7 @@ struct StageFrame {
         target.depth = {};
         runSetup();
         std::uint64_t tris = 0;
-        for (const ObjectFrame& o : objects) tris += o.culled ? 0 : o.mesh->triangleCount();
+        for (const ObjectFrame& o : objects) tris += o.mesh->triangleCount();
         partition = partitionBlocks(tris);
         prepareBlocks(partition, static_cast<std::size_t>(fc.tilesX) * fc.tilesY, blocks);
         runGeometry();

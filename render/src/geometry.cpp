@@ -405,7 +405,7 @@ void geometryBlock(const FrameConstants& fc, bool cullBackFaces, const std::vect
                                [](std::uint64_t t, const ObjectFrame& o) { return t < o.firstTriangle; });
     std::size_t oi = static_cast<std::size_t>(it - objects.begin()) - 1;
     for (std::uint64_t t = begin; t < end;) {
-        while (objects[oi].culled || t >= objects[oi].firstTriangle + objects[oi].mesh->triangleCount()) ++oi;
+        while (t >= objects[oi].firstTriangle + objects[oi].mesh->triangleCount()) ++oi;
         const ObjectFrame& o = objects[oi];
         const std::uint64_t objTris = o.mesh->triangleCount();
         const std::uint64_t objEnd = std::min(end, o.firstTriangle + objTris);

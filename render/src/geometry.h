@@ -39,7 +39,7 @@ struct GeometryScratch {
 };
 
 // Transforms, clips, bins and shades the vertices of the triangles [begin, end) of the
-// frame's numbering (ObjectFrame::firstTriangle over the unculled objects) into `block`,
+// frame's numbering (ObjectFrame::firstTriangle over the drawn objects) into `block`,
 // whose bins must number fc.tilesX * fc.tilesY; the block's previous contents are
 // dropped (capacity kept). cullBackFaces: RenderOptions::cullBackFaces.
 void geometryBlock(const FrameConstants& fc, bool cullBackFaces, const std::vector<ObjectFrame>& objects,

@@ -78,7 +78,8 @@ struct ObjectShading {
     std::uint32_t id;
 };
 
-// One object's frame state: its transforms and where its triangles start.
+// A drawn object's frame state: its transforms and where its triangles start. Made for
+// the objects that survive the cull only (setup.h), so a culled object holds none.
 struct ObjectFrame {
     const scene::TriangleMesh* mesh;
     glm::mat4 clipFromObject;
@@ -88,8 +89,6 @@ struct ObjectFrame {
     ObjectLighting lighting;
     bool perVertexView;
     std::uint64_t firstTriangle;  // in the frame's global triangle numbering
-    bool culled;
-    bool betweenSamples;  // culled because it covers no pixel centre
     ObjectShading shading;
 };
 

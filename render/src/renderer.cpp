@@ -75,7 +75,8 @@ struct Renderer::Impl {
     // The frame's data, stage to stage (pipeline.h); capacity kept across frames.
     FrameConstants fc;
     ObjectSetup setup;
-    std::vector<ObjectFrame> objects;
+    ParallelChunks chunks;               // setup's chunks on the pool
+    std::vector<ObjectFrame> objects;    // the drawn objects
     std::vector<WorkerScratch> scratch;  // per pool thread
     std::vector<Block> blocks;
     std::vector<std::uint64_t> pixelsPerTile;
@@ -90,6 +91,9 @@ struct Renderer::Impl {
         if (n <= 0) n = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
         pool = std::make_unique<ThreadPool>(n);
         scratch.resize(static_cast<std::size_t>(pool->size()));
+        chunks = [p = pool.get()](int count, const std::function<void(int)>& fn) {
+            p->parallelFor(count, [&fn](int i, int) { fn(i); });
+        };
     }
 
     // The frame's constants, and the target sized to them with the planes options ask for.
@@ -133,11 +137,15 @@ void Renderer::Impl::beginFrame(const FrameDesc& desc, int w, int h, RenderTarge
 void Renderer::reserve(const FrameDesc& frame, int width, int height, RenderTarget& target) {
     Impl& s = *impl_;
     s.beginFrame(frame, width, height, target);
-    // Builds the light textures and bounding spheres of every object, and the palettes of
-    // those in view.
-    s.setup.run(frame, s.fc, s.options, s.bank, s.objects);
+    // Builds the bounding spheres of every object and the palettes of those in view, and
+    // the light textures of every object in a light-texture mode, drawn or not.
+    s.setup.run(frame, s.fc, s.options, s.bank, s.objects, s.chunks);
     std::size_t most = 0;
-    for (const DrawItem& item : frame.items) most = std::max(most, item.mesh->positions.size());
+    for (const DrawItem& item : frame.items) {
+        most = std::max(most, item.mesh->positions.size());
+        if (item.mode == ShadingMode::LightTex || item.mode == ShadingMode::LightTexSplit)
+            s.bank.get(item.material.shininess);
+    }
     for (WorkerScratch& sc : s.scratch) sc.geometry.begin(most);
     s.stats = FrameStats{};
 }
@@ -146,19 +154,12 @@ const FrameStats& Renderer::render(const FrameDesc& frame, int width, int height
     Impl& s = *impl_;
     const auto t0 = Clock::now();
     s.beginFrame(frame, width, height, target);
-    s.setup.run(frame, s.fc, s.options, s.bank, s.objects);
+    const ObjectCounts counts = s.setup.run(frame, s.fc, s.options, s.bank, s.objects, s.chunks);
     s.stats.objectsMs = msSince(t0);
-
-    std::uint64_t totalTris = 0;
-    for (const ObjectFrame& o : s.objects) {
-        if (o.culled) {
-            ++s.stats.objectsCulled;
-            if (o.betweenSamples) ++s.stats.objectsBetweenSamples;
-            continue;
-        }
-        ++s.stats.objectsDrawn;
-        totalTris += o.mesh->triangleCount();
-    }
+    s.stats.objectsDrawn = counts.drawn;
+    s.stats.objectsCulled = counts.culled;
+    s.stats.objectsBetweenSamples = counts.betweenSamples;
+    const std::uint64_t totalTris = counts.triangles;
     s.stats.trianglesIn = totalTris;
 
     // Geometry: blocks of the global triangle numbering, each transformed, clipped, binned
