@@ -325,7 +325,7 @@ World::World(const SceneConfig& config)
         s.scale = o.scale;
         names_.push_back(name);
         base_.push_back(s);
-        held_.emplace_back();
+        held_.push_back(0);
         motions_.push_back(std::move(motion));
     };
 
@@ -447,13 +447,13 @@ std::optional<std::int64_t> World::lastStepAtOrBefore(sim::Instant t) const {
 
 void World::setPose(std::uint32_t id, const BodyPose& pose) {
     SKYLIT_CHECK(id < held_.size());
-    held_[id].posed = true;
-    held_[id].pose = pose;
+    held_[id] = static_cast<std::uint8_t>(held_[id] | kHeldPosed);
+    heldPoses_[id] = pose;
 }
 
 void World::setHidden(std::uint32_t id, bool hidden) {
     SKYLIT_CHECK(id < held_.size());
-    held_[id].hidden = hidden;
+    held_[id] = static_cast<std::uint8_t>(hidden ? held_[id] | kHeldHidden : held_[id] & ~kHeldHidden);
 }
 
 std::uint32_t World::addObject(const std::string& name, TriangleMesh mesh, const Material& material, double scale) {
@@ -466,7 +466,7 @@ std::uint32_t World::addObject(const std::string& name, TriangleMesh mesh, const
     s.scale = scale;
     names_.push_back(name);
     base_.push_back(s);
-    held_.emplace_back();
+    held_.push_back(0);
     motions_.push_back(std::make_unique<HeldOnlyMotion>());
     if (ground_.mesh) ground_.id = static_cast<std::uint32_t>(names_.size());
     return s.id;
@@ -498,13 +498,13 @@ CameraPose World::advanceCamera(double sceneSeconds, const ObjectState* target) 
 
 ObjectState World::objectAt(std::size_t i, sim::Instant t, double sceneSeconds, bool drawn) const {
     ObjectState o = base_[i];
-    const Held& h = held_[i];
-    if (h.posed) o.pose = h.pose;
+    const std::uint8_t h = held_[i];
+    if (h & kHeldPosed) o.pose = heldPoses_.at(static_cast<std::uint32_t>(i));
     else if (auto p = motions_[i]->at(t, sceneSeconds)) o.pose = *p;
     else o.visible = false;
     // Hiding stops the drawing, not the motion: a camera follows a hidden target (a
     // cockpit view with the own aircraft hidden).
-    if (drawn && h.hidden) o.visible = false;
+    if (drawn && (h & kHeldHidden)) o.visible = false;
     return o;
 }
 
@@ -567,7 +567,7 @@ Snapshot World::snapshot(sim::Instant t, const ParallelFor& parallel) {
 
     // A World may have no objects (a scene built in code through the library API adds its
     // own): then the camera stays on the origin.
-    if (cameraTarget_ < n && held_[cameraTarget_].hidden) {
+    if (cameraTarget_ < n && (held_[cameraTarget_] & kHeldHidden)) {
         const ObjectState target = objectAt(cameraTarget_, t, s.sceneSeconds, false);
         s.camera = advanceCamera(s.sceneSeconds, &target);
     } else {

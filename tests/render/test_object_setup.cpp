@@ -51,7 +51,8 @@ TEST(SphereCull, EightLanesEqualTheReferenceOnRandomSpheres) {
     int outside = 0;
     for (int trial = 0; trial < 20000; ++trial) {
         SphereLanes s{};
-        for (int l = 0; l < kCullLanes; ++l) s.x[l] = pos(rng), s.y[l] = pos(rng), s.z[l] = depth(rng), s.r[l] = rad(rng);
+        for (int l = 0; l < kCullLanes; ++l)
+            s.x[l] = pos(rng), s.y[l] = pos(rng), s.z[l] = depth(rng), s.r[l] = rad(rng);
         const std::uint32_t ref = referenceMask(kPlanes, s);
         ASSERT_EQ(spheresOutsideFrustum(kPlanes, s), ref) << "trial " << trial;
         outside += __builtin_popcount(ref);
@@ -91,19 +92,19 @@ TEST(SphereCull, BehindTheEyeHugeInfiniteAndNaNAgreeWithTheReference) {
     const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
     const float big = std::numeric_limits<float>::max();
     const float cases[][4] = {
-        {0, 0, 10, 1},          // behind the eye
-        {0, 0, 10, 10.05f},     // behind, its front face at the near plane
-        {0, 0, 0, 0},           // on the eye, no radius
-        {0, 0, -1e30f, 1e29f},  // far ahead, huge
-        {1e30f, 0, -1e30f, 1},  // huge, off to the side
-        {big, big, -big, big},  // at the float limit (products overflow to inf)
-        {0, 0, -inf, 1},        // infinitely far ahead
-        {inf, 0, -1, 1},        // infinitely far right
-        {0, 0, -10, inf},       // infinite radius
-        {nan, 0, -10, 1},       // NaN: every comparison is false, kept
-        {0, 0, -10, nan},       // NaN radius
-        {-inf, inf, -inf, inf}, // inf - inf
-        {0, 0, -10, -1},        // negative radius
+        {0, 0, 10, 1},           // behind the eye
+        {0, 0, 10, 10.05f},      // behind, its front face at the near plane
+        {0, 0, 0, 0},            // on the eye, no radius
+        {0, 0, -1e30f, 1e29f},   // far ahead, huge
+        {1e30f, 0, -1e30f, 1},   // huge, off to the side
+        {big, big, -big, big},   // at the float limit (products overflow to inf)
+        {0, 0, -inf, 1},         // infinitely far ahead
+        {inf, 0, -1, 1},         // infinitely far right
+        {0, 0, -10, inf},        // infinite radius
+        {nan, 0, -10, 1},        // NaN: every comparison is false, kept
+        {0, 0, -10, nan},        // NaN radius
+        {-inf, inf, -inf, inf},  // inf - inf
+        {0, 0, -10, -1},         // negative radius
     };
     std::vector<float> flat;
     for (const auto& c : cases) flat.insert(flat.end(), c, c + 4);
@@ -145,7 +146,8 @@ struct ManyObjects {
             render::DrawItem item;
             // Runs of one mesh, as the scenes' groups give, with changes between.
             item.mesh = &meshes[(i / 37 + (i % 11 == 0 ? 1 : 0)) % meshes.size()];
-            const float depth = (i % 5 == 0) ? 3000.0f + 5000.0f * std::fabs(u(rng)) : 2.0f + 200.0f * std::fabs(u(rng));
+            const float depth = (i % 5 == 0) ? 3000.0f + 5000.0f * std::fabs(u(rng))
+                                             : 2.0f + 200.0f * std::fabs(u(rng));
             const float z = (i % 9 == 0) ? depth : -depth;  // some behind the eye
             item.renderFromObject = glm::mat4(1.0f + 0.5f * u(rng));
             item.renderFromObject[3] = glm::vec4(u(rng) * depth, u(rng) * depth * 0.6f, z, 1.0f);
@@ -164,8 +166,7 @@ void expectSameFrame(const ObjectFrame& a, const ObjectFrame& b, std::size_t k) 
     EXPECT_EQ(std::memcmp(&a.renderFromObject, &b.renderFromObject, sizeof a.renderFromObject), 0) << k;
     const render::ObjectLighting &la = a.lighting, &lb = b.lighting;
     EXPECT_EQ(std::memcmp(&la.centreRender, &lb.centreRender, sizeof la.centreRender), 0) << k;
-    EXPECT_EQ(std::memcmp(&la.normalRenderFromObject, &lb.normalRenderFromObject, sizeof la.normalRenderFromObject),
-              0)
+    EXPECT_EQ(std::memcmp(&la.normalRenderFromObject, &lb.normalRenderFromObject, sizeof la.normalRenderFromObject), 0)
         << k;
     EXPECT_EQ(std::memcmp(la.texFromObject, lb.texFromObject, sizeof la.texFromObject), 0) << k;
     EXPECT_EQ(std::memcmp(la.halfVector, lb.halfVector, sizeof la.halfVector), 0) << k;

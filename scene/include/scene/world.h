@@ -26,6 +26,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -197,20 +198,22 @@ public:
     struct ScriptedPath;  // what the copies of one scripted group share (world.cpp)
 
 private:
-    // What was set from outside for one object.
-    struct Held {
-        bool posed = false;  // pose replaces the motion
-        bool hidden = false;
-        BodyPose pose;
+    // What was set from outside for one object: a byte per object, and the held poses
+    // apart, for the few objects that have one (a live stream, the library's setPose), so
+    // that a scene of 10^5 scripted aircraft carries no pose record per object.
+    enum : std::uint8_t {
+        kHeldPosed = 1,   // heldPoses_ has its pose, which replaces the motion
+        kHeldHidden = 2,  // not drawn
     };
     SceneConfig config_;
     SceneFrame frame_;
     std::shared_ptr<MeshLibrary> meshes_;
     std::vector<std::string> names_;
-    std::vector<std::unique_ptr<ScriptedPath>> paths_;  // per scripted group
-    std::vector<std::unique_ptr<Motion>> motions_;      // per object
-    std::vector<ObjectState> base_;                     // mesh, material, scale per object
-    std::vector<Held> held_;                            // per object
+    std::vector<std::unique_ptr<ScriptedPath>> paths_;       // per scripted group
+    std::vector<std::unique_ptr<Motion>> motions_;           // per object
+    std::vector<ObjectState> base_;                          // mesh, material, scale per object
+    std::vector<std::uint8_t> held_;                         // per object: kHeld* bits
+    std::unordered_map<std::uint32_t, BodyPose> heldPoses_;  // by id, where kHeldPosed
     std::uint32_t cameraTarget_ = kNoCameraTarget;
     CameraRig camera_;
     std::optional<CameraPose> fixedCamera_;
