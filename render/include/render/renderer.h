@@ -1,8 +1,9 @@
 // The CPU renderer: one geometry path for every shading mode, in stages that hand plain
 // data to each other (as llvmpipe; render/src/pipeline.h), one file each in render/src:
-//   1. objects:  per object, frustum cull of its bounding sphere, shading setup (the
-//                light-texture frame texFromObject per light, once per object per frame,
-//                by render/object_lighting.h, which the GL backend calls too) (setup.h);
+//   1. objects:  per object on the workers, frustum cull of its bounding sphere (8 at a
+//                time), and for the drawn ones shading setup (the light-texture frame
+//                texFromObject per light, once per object per frame, by
+//                render/object_lighting.h, which the GL backend calls too) (setup.h);
 //   2. geometry: per block of triangles, fused so that a vertex is used while it is in the
 //                worker's cache: transform to clip space and snap to fixed point, clipping
 //                (near plane, guard band), back-face cull, binning into 64x64 tiles in
