@@ -140,6 +140,37 @@ static void BM_StageWholeFrame(benchmark::State& state) {
     label(state, modeArg(state));
 }
 
+// The object stage alone on state.range(0) items of one 1600-triangle sphere, one thread:
+// range(1) = 0 puts each behind the eye (every item culled by the frustum test), 1 spreads
+// them 50..5000 m ahead across the view (most drawn, the rest between pixel centres or
+// outside). Reports ns per item.
+static void BM_StageSetupMany(benchmark::State& state) {
+    StageFrame f(1, 1, render::ShadingMode::LightTex);
+    const auto n = static_cast<std::size_t>(state.range(0));
+    const bool ahead = state.range(1) != 0;
+    render::FrameDesc desc = f.desc;
+    const render::DrawItem proto = desc.items.front();
+    desc.items.assign(n, proto);
+    for (std::size_t i = 0; i < n; ++i) {
+        const float u = static_cast<float>(i % 997) / 997.0f, v = static_cast<float>(i % 101) / 101.0f;
+        const float z = ahead ? -(50.0f + 4950.0f * u) : 50.0f + 4950.0f * u;
+        desc.items[i].renderFromObject[3] = glm::vec4((v - 0.5f) * 0.6f * -z, (u - 0.5f) * 0.4f * -z, z, 1.0f);
+        desc.items[i].id = static_cast<std::uint32_t>(i);
+    }
+    ObjectSetup setup;
+    std::vector<ObjectFrame> objects;
+    ObjectCounts counts;
+    for (auto _ : state) {
+        counts = setup.run(desc, f.fc, f.options, f.bank, objects);
+        benchmark::DoNotOptimize(objects.data());
+    }
+    state.counters["drawn"] = static_cast<double>(counts.drawn);
+    state.counters["ns_per_item"] = benchmark::Counter(
+        static_cast<double>(n) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+    state.SetLabel(ahead ? "ahead" : "behind the eye");
+}
+BENCHMARK(BM_StageSetupMany)->Args({100000, 0})->Args({100000, 1})->Unit(benchmark::kMillisecond);
+
 // grid-10x10 in lighttex and phong, grid-40x25 in lighttex.
 static void stageArgs(benchmark::internal::Benchmark* b) {
     const auto lighttex = static_cast<std::int64_t>(render::ShadingMode::LightTex);
