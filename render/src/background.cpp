@@ -190,36 +190,50 @@ inline __m128 fastExp4(__m128 x) {
 }
 #endif
 
-template <int C>
-inline void bilinearAt(const MipTexture& t, int level, float xM, float yM, float* dst) {
+// The four texels about (xM, yM) metres in one level and the weights between them.
+struct Taps {
+    std::size_t i00, i10, i01, i11;  // texel indices (times channels for the address)
+    float wu, wv;
+};
+inline Taps tapsAt(const MipTexture& t, int level, float xM, float yM) {
     const int s = t.size >> level;
     const float scale = t.invTexelM / static_cast<float>(1 << level);
     const float u = xM * scale - 0.5f, v = yM * scale - 0.5f;
     const int fu = floorToInt(u), fv = floorToInt(v);
-    const float wu = u - static_cast<float>(fu), wv = v - static_cast<float>(fv);
     // Wrap in integers: the period is a power of two in texels.
     const int mask = s - 1;
     const auto iu = static_cast<std::size_t>(fu & mask), iv = static_cast<std::size_t>(fv & mask);
     const auto iu1 = static_cast<std::size_t>((fu + 1) & mask), iv1 = static_cast<std::size_t>((fv + 1) & mask);
     const auto stride = static_cast<std::size_t>(s);
+    return {iv * stride + iu,   iv * stride + iu1,          iv1 * stride + iu,
+            iv1 * stride + iu1, u - static_cast<float>(fu), v - static_cast<float>(fv)};
+}
+
+template <int C>
+inline void bilinearAt(const MipTexture& t, int level, float xM, float yM, float* dst) {
+    const Taps a = tapsAt(t, level, xM, yM);
     const float* p = t.levels[static_cast<std::size_t>(level)].data();
-    const float* p00 = p + (iv * stride + iu) * C;
-    const float* p10 = p + (iv * stride + iu1) * C;
-    const float* p01 = p + (iv1 * stride + iu) * C;
-    const float* p11 = p + (iv1 * stride + iu1) * C;
+    const float *p00 = p + a.i00 * C, *p10 = p + a.i10 * C, *p01 = p + a.i01 * C, *p11 = p + a.i11 * C;
     for (int k = 0; k < C; ++k) {
-        const float r0 = p00[k] + (p10[k] - p00[k]) * wu;
-        const float r1 = p01[k] + (p11[k] - p01[k]) * wu;
-        dst[k] = r0 + (r1 - r0) * wv;
+        const float r0 = p00[k] + (p10[k] - p00[k]) * a.wu;
+        const float r1 = p01[k] + (p11[k] - p01[k]) * a.wu;
+        dst[k] = r0 + (r1 - r0) * a.wv;
     }
+}
+
+// The level about log2(footprint / texel) and the weight of the next one.
+inline void lodOf(const MipTexture& t, float log2FootprintM, int& top, int& l0, float& wl) {
+    top = static_cast<int>(t.levels.size()) - 1;
+    const float lod = std::clamp(log2FootprintM - t.log2TexelM, 0.0f, static_cast<float>(top));
+    l0 = std::min(static_cast<int>(lod), top);
+    wl = lod - static_cast<float>(l0);
 }
 
 template <int C>
 inline void trilinear(const MipTexture& t, float xM, float yM, float log2FootprintM, float* out) {
-    const int top = static_cast<int>(t.levels.size()) - 1;
-    const float lod = std::clamp(log2FootprintM - t.log2TexelM, 0.0f, static_cast<float>(top));
-    const int l0 = std::min(static_cast<int>(lod), top);
-    const float wl = lod - static_cast<float>(l0);
+    int top = 0, l0 = 0;
+    float wl = 0.0f;
+    lodOf(t, log2FootprintM, top, l0, wl);
     bilinearAt<C>(t, l0, xM, yM, out);
     if (wl > 0.0f && l0 < top) {
         float b[C];
@@ -227,12 +241,47 @@ inline void trilinear(const MipTexture& t, float xM, float yM, float log2Footpri
         for (int k = 0; k < C; ++k) out[k] = out[k] + (b[k] - out[k]) * wl;
     }
 }
+
+#if defined(__SSE2__)
+// bilinearAt<3> and trilinear<3> on the padded levels: the same float operations on each
+// channel, the three channels in one register, so the same bits (lane 3 is 0).
+inline __m128 bilinearPadded(const MipTexture& t, int level, float xM, float yM) {
+    const Taps a = tapsAt(t, level, xM, yM);
+    const float* p = t.padded[static_cast<std::size_t>(level)].data();
+    const __m128 p00 = _mm_loadu_ps(p + a.i00 * 4), p10 = _mm_loadu_ps(p + a.i10 * 4);
+    const __m128 p01 = _mm_loadu_ps(p + a.i01 * 4), p11 = _mm_loadu_ps(p + a.i11 * 4);
+    const __m128 wu = _mm_set1_ps(a.wu);
+    const __m128 r0 = _mm_add_ps(p00, _mm_mul_ps(_mm_sub_ps(p10, p00), wu));
+    const __m128 r1 = _mm_add_ps(p01, _mm_mul_ps(_mm_sub_ps(p11, p01), wu));
+    return _mm_add_ps(r0, _mm_mul_ps(_mm_sub_ps(r1, r0), _mm_set1_ps(a.wv)));
+}
+inline __m128 trilinearPadded(const MipTexture& t, float xM, float yM, float log2FootprintM) {
+    int top = 0, l0 = 0;
+    float wl = 0.0f;
+    lodOf(t, log2FootprintM, top, l0, wl);
+    __m128 out = bilinearPadded(t, l0, xM, yM);
+    if (wl > 0.0f && l0 < top) {
+        const __m128 b = bilinearPadded(t, l0 + 1, xM, yM);
+        out = _mm_add_ps(out, _mm_mul_ps(_mm_sub_ps(b, out), _mm_set1_ps(wl)));
+    }
+    return out;
+}
+#endif
 }  // namespace
 
 void MipTexture::sampleLog2(float xM, float yM, float log2FootprintM, float* out) const {
     switch (channels) {
         case 1: trilinear<1>(*this, xM, yM, log2FootprintM, out); return;
-        case 3: trilinear<3>(*this, xM, yM, log2FootprintM, out); return;
+        case 3: {
+#if defined(__SSE2__)
+            alignas(16) float v[4];
+            _mm_store_ps(v, trilinearPadded(*this, xM, yM, log2FootprintM));
+            std::memcpy(out, v, 3 * sizeof(float));
+#else
+            trilinear<3>(*this, xM, yM, log2FootprintM, out);
+#endif
+            return;
+        }
         default: SKYLIT_CHECK(channels == 1 || channels == 3);
     }
 }
@@ -278,33 +327,82 @@ void prepareBackground(const FrameDesc& frame, int width, int height, Background
 
 namespace {
 
+#if defined(__SSE2__)
+// SkyTable::colour with an entry loaded as one register: the same float operations on each
+// channel, so the same bits (lane 3 is 0).
+inline __m128 skyColour4(const SkyTable& sky, float cosTheta, float cosGamma) {
+    constexpr int kRows = SkyTable::kRows, kColumns = SkyTable::kColumns;
+    const float fr = std::sqrt(std::clamp(cosTheta, 0.0f, 1.0f)) * static_cast<float>(kRows - 1);
+    const float fc = std::sqrt(std::clamp(0.5f - 0.5f * cosGamma, 0.0f, 1.0f)) * static_cast<float>(kColumns - 1);
+    const int r0 = std::min(static_cast<int>(fr), kRows - 2), c0 = std::min(static_cast<int>(fc), kColumns - 2);
+    const __m128 wr = _mm_set1_ps(fr - static_cast<float>(r0)), wc = _mm_set1_ps(fc - static_cast<float>(c0));
+    const float* p00 = sky.rgbaData() + (static_cast<std::size_t>(r0) * kColumns + static_cast<std::size_t>(c0)) * 4;
+    const float* p10 = p00 + static_cast<std::size_t>(kColumns) * 4;
+    const __m128 a = _mm_load_ps(p00), b = _mm_load_ps(p00 + 4), c = _mm_load_ps(p10), d = _mm_load_ps(p10 + 4);
+    const __m128 top = _mm_add_ps(a, _mm_mul_ps(_mm_sub_ps(b, a), wc));
+    const __m128 bottom = _mm_add_ps(c, _mm_mul_ps(_mm_sub_ps(d, c), wc));
+    return _mm_add_ps(top, _mm_mul_ps(_mm_sub_ps(bottom, top), wr));
+}
+inline glm::vec3 toVec3(__m128 v) {
+    alignas(16) float f[4];
+    _mm_store_ps(f, v);
+    return {f[0], f[1], f[2]};
+}
+// packRgba8 on lanes 0-2: the same clamp, scale and truncation.
+inline std::uint32_t packLanes(__m128 c) {
+    const __m128 v = _mm_min_ps(_mm_max_ps(c, _mm_setzero_ps()), _mm_set1_ps(1.0f));
+    __m128i q = _mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(v, _mm_set1_ps(255.0f)), _mm_set1_ps(0.5f)));
+    q = _mm_packs_epi32(q, q);
+    q = _mm_packus_epi16(q, q);
+    return (static_cast<std::uint32_t>(_mm_cvtsi128_si32(q)) & 0x00FFFFFFu) | 0xFF000000u;
+}
+#endif
+
 // The ground's colour at (gx, gy) metres for a footprint of 2^log2Footprint metres.
-glm::vec3 groundColour(const Environment& env, float gx, float gy, float log2Footprint) {
+#if defined(__SSE2__)
+inline __m128 groundColour4(const Environment& env, float gx, float gy, float log2Footprint) {
     const GroundTextures& tex = groundTextures();
-    float fields[3], detail[1] = {tex.detailMean};
-    tex.fields.sampleLog2(gx, gy, log2Footprint, fields);
+    const __m128 fields = trilinearPadded(tex.fields, gx, gy, log2Footprint);
+#else
+inline glm::vec3 groundColour(const Environment& env, float gx, float gy, float log2Footprint) {
+    const GroundTextures& tex = groundTextures();
+    float fields[3];
+    trilinear<3>(tex.fields, gx, gy, log2Footprint, fields);
+#endif
+    float detail[1] = {tex.detailMean};
     // The detail fades to its mean over one level from kDetailFadeLod, where its filtered
     // contrast is gone (its coarser octave has 8 m cells), and is not sampled beyond.
     const float fade = std::clamp(kDetailFadeLod + 1.0f - (log2Footprint - tex.detail.log2TexelM), 0.0f, 1.0f);
     if (fade > 0.0f) {
-        tex.detail.sampleLog2(gx, gy, log2Footprint, detail);
+        trilinear<1>(tex.detail, gx, gy, log2Footprint, detail);
         detail[0] = tex.detailMean + (detail[0] - tex.detailMean) * fade;
     }
+#if defined(__SSE2__)
+    const __m128 lit = _mm_setr_ps(env.groundLitColour.r, env.groundLitColour.g, env.groundLitColour.b, 0.0f);
+    return _mm_mul_ps(_mm_mul_ps(lit, fields), _mm_set1_ps(detail[0]));
+}
+inline glm::vec3 groundColour(const Environment& env, float gx, float gy, float log2Footprint) {
+    return toVec3(groundColour4(env, gx, gy, log2Footprint));
+}
+#else
     return env.groundLitColour * glm::vec3(fields[0], fields[1], fields[2]) * detail[0];
+}
+#endif
+
+// The haze's colour for a view direction below the horizon: the sky at the horizon in the
+// same azimuth, whose angle to the sun has cosine (cg - mu us) / sqrt(1 - mu^2) (the
+// direction with its vertical part removed, normalized), us = up . sun.
+inline float horizonCosGamma(const BackgroundFrame& bg, float mu, float cg) {
+    const float us = glm::dot(bg.env.up, bg.env.towardSun);
+    const float h2 = 1.0f - mu * mu;
+    return h2 > 1e-12f ? (cg - mu * us) / std::sqrt(h2) : 0.0f;
+}
+inline glm::vec3 horizonColour(const BackgroundFrame& bg, float mu, float cg) {
+    return bg.sky.colour(0.0f, horizonCosGamma(bg, mu, cg));
 }
 
 // What a point of the background is, at pixel position (x, y) (pixel centres at integers).
 // Ground: the values that the fast path interpolates across a block.
-// The haze's colour for a view direction below the horizon: the sky at the horizon in the
-// same azimuth, whose angle to the sun has cosine (cg - mu us) / sqrt(1 - mu^2) (the
-// direction with its vertical part removed, normalized), us = up . sun.
-inline glm::vec3 horizonColour(const BackgroundFrame& bg, float mu, float cg) {
-    const float us = glm::dot(bg.env.up, bg.env.towardSun);
-    const float h2 = 1.0f - mu * mu;
-    const float cgh = h2 > 1e-12f ? (cg - mu * us) / std::sqrt(h2) : 0.0f;
-    return bg.sky.colour(0.0f, cgh);
-}
-
 struct Point {
     bool ground = false;
     bool nearSun = false;          // within the sun's disc and a block's diagonal of it
@@ -539,6 +637,7 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
     const int nx = (x1 - x0 + G - 1) / G + 1, ny = (y1 - y0 + G - 1) / G + 1;
     struct Corner {
         glm::vec3 colour;
+        std::uint32_t packed;  // colour as RGBA8
         float invW;
         bool ground, nearSun, nearHorizon, shaded;
         float mu, cg, t, gx, gy, lfp;  // the geometry shade() reads
@@ -580,17 +679,34 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
     auto shade = [&](Corner& c) {
         if (c.shaded) return;
         c.shaded = true;
+#if defined(__SSE2__)
+        __m128 colour;
+        if (!c.ground) {
+            colour = skyColour4(bg.sky, std::max(c.mu, 0.0f), c.cg);
+        } else {
+            colour = groundColour4(env, c.gx, c.gy, fastLog2(c.lfp) + log2Spacing);
+            if (bg.extinctionPerM > 0.0f) {
+                const __m128 horizon = skyColour4(bg.sky, 0.0f, horizonCosGamma(bg, c.mu, c.cg));
+                colour = _mm_add_ps(
+                    horizon, _mm_mul_ps(_mm_sub_ps(colour, horizon), _mm_set1_ps(fastExp(-bg.extinctionPerM * c.t))));
+            }
+        }
+        c.colour = toVec3(colour);
+        c.packed = packLanes(colour);
+#else
         if (!c.ground) {
             c.colour = bg.sky.colour(std::max(c.mu, 0.0f), c.cg);
-            return;
-        }
-        const glm::vec3 ground = groundColour(env, c.gx, c.gy, fastLog2(c.lfp) + log2Spacing);
-        if (bg.extinctionPerM > 0.0f) {
-            const glm::vec3 horizon = horizonColour(bg, c.mu, c.cg);
-            c.colour = horizon + (ground - horizon) * fastExp(-bg.extinctionPerM * c.t);
         } else {
-            c.colour = ground;
+            const glm::vec3 ground = groundColour(env, c.gx, c.gy, fastLog2(c.lfp) + log2Spacing);
+            if (bg.extinctionPerM > 0.0f) {
+                const glm::vec3 horizon = horizonColour(bg, c.mu, c.cg);
+                c.colour = horizon + (ground - horizon) * fastExp(-bg.extinctionPerM * c.t);
+            } else {
+                c.colour = ground;
+            }
         }
+        c.packed = packRgba8(c.colour);
+#endif
     };
     constexpr float kInv = 1.0f / static_cast<float>(G);
     auto cell = [&](int i, int j) {
@@ -615,8 +731,7 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
         const bool exactDepth = a.ground && (a.nearHorizon || b.nearHorizon || c.nearHorizon || d.nearHorizon);
 #if defined(__SSE2__)
         if (cx1 - cx0 == G && cy1 - cy0 == G) {
-            fillCell(packRgba8(a.colour), packRgba8(b.colour), packRgba8(c.colour), packRgba8(d.colour), target, cx0,
-                     cy0);
+            fillCell(a.packed, b.packed, c.packed, d.packed, target, cx0, cy0);
             if (exactDepth) {
                 for (int y = cy0; y < cy1; ++y) {
                     float* depthRow = target.depthRow(y);
@@ -680,8 +795,7 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
                 Corner &a = corner[j][i], &b = corner[j][i + 2], &c = corner[j + 2][i], &d = corner[j + 2][i + 2];
                 shade(a), shade(b), shade(c), shade(d);
                 const int bx0 = x0 + i * G, by0 = y0 + j * G;
-                fillBlock8(packRgba8(a.colour), packRgba8(b.colour), packRgba8(c.colour), packRgba8(d.colour), target,
-                           bx0, by0);
+                fillBlock8(a.packed, b.packed, c.packed, d.packed, target, bx0, by0);
                 for (int y = by0; y < by0 + 2 * G; ++y) {
                     float* depthRow = target.depthRow(y) + bx0;
                     _mm_storeu_ps(depthRow, _mm_setzero_ps());

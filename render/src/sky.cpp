@@ -104,7 +104,8 @@ SkyTable::SkyTable(const SkyModel& model) {
             const double cosGamma = 1.0 - 2.0 * s * s;
             const glm::dvec3 rgb = model.displayRgb(cosTheta, cosGamma);
             float* p = &rgb_[(static_cast<std::size_t>(r) * kColumns + static_cast<std::size_t>(c)) * 3];
-            for (int k = 0; k < 3; ++k) p[k] = static_cast<float>(rgb[k]);
+            float* q = rgba_[static_cast<std::size_t>(r) * kColumns + static_cast<std::size_t>(c)].v;
+            for (int k = 0; k < 3; ++k) p[k] = q[k] = static_cast<float>(rgb[k]);
         }
     }
 }

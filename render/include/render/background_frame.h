@@ -31,9 +31,19 @@ struct MipTexture {
     float texelM = 1.0f;  // metres per texel at level 0
     std::vector<std::vector<float>> levels;
     float invTexelM = 1.0f, log2TexelM = 0.0f;  // set by finish()
+    // With 3 channels, set by finish(): levels with a fourth float of 0 after each texel, so
+    // that the CPU path loads a texel as one SSE register (the same values, the same bits).
+    std::vector<std::vector<float>> padded;
     void finish() {
         invTexelM = 1.0f / texelM;
         log2TexelM = std::log2(texelM);
+        padded.clear();
+        if (channels != 3) return;
+        for (const std::vector<float>& l : levels) {
+            std::vector<float>& p = padded.emplace_back(l.size() / 3 * 4, 0.0f);
+            for (std::size_t i = 0, n = l.size() / 3; i < n; ++i)
+                for (std::size_t k = 0; k < 3; ++k) p[4 * i + k] = l[3 * i + k];
+        }
     }
     // Trilinear lookup at (xM, yM) metres for a footprint of footprintM metres per pixel:
     // bilinear in the two levels about log2(footprint / texel), weighted between them

@@ -76,9 +76,16 @@ public:
     glm::vec3 colour(float cosTheta, float cosGamma) const;
     glm::vec3 colour(const glm::vec3& up, const glm::vec3& towardSun, const glm::vec3& dir) const;
     const float* data() const { return rgb_.data(); }  // kRows x kColumns x 3, row-major
+    // The same entries with a fourth float of 0 each (kRows x kColumns x 4, 16-byte
+    // aligned), so that the background pass loads an entry as one SSE register.
+    const float* rgbaData() const { return rgba_.front().v; }
 
 private:
     std::vector<float> rgb_ = std::vector<float>(static_cast<std::size_t>(kRows) * kColumns * 3, 0.0f);
+    struct alignas(16) Entry {
+        float v[4];
+    };
+    std::vector<Entry> rgba_ = std::vector<Entry>(static_cast<std::size_t>(kRows) * kColumns, Entry{});
 };
 
 // Inline: the background pass looks it up for every cell corner.
