@@ -255,6 +255,28 @@ inline __m128 bilinearPadded(const MipTexture& t, int level, float xM, float yM)
     const __m128 r1 = _mm_add_ps(p01, _mm_mul_ps(_mm_sub_ps(p11, p01), wu));
     return _mm_add_ps(r0, _mm_mul_ps(_mm_sub_ps(r1, r0), _mm_set1_ps(a.wv)));
 }
+// bilinearAt<1> on the 1-channel padded level: one load for the four taps, the same float
+// operations (r0 and r1 in two lanes, then the blend between them), so the same bits.
+inline float bilinearQuad(const MipTexture& t, int level, float xM, float yM) {
+    const Taps a = tapsAt(t, level, xM, yM);
+    const __m128 q = _mm_loadu_ps(t.padded[static_cast<std::size_t>(level)].data() + a.i00 * 4);  // 00 10 01 11
+    const __m128 left = _mm_shuffle_ps(q, q, _MM_SHUFFLE(2, 0, 2, 0)),
+                 right = _mm_shuffle_ps(q, q, _MM_SHUFFLE(3, 1, 3, 1));
+    const __m128 r = _mm_add_ps(left, _mm_mul_ps(_mm_sub_ps(right, left), _mm_set1_ps(a.wu)));  // r0 r1
+    const __m128 r1 = _mm_shuffle_ps(r, r, _MM_SHUFFLE(1, 1, 1, 1));
+    return _mm_cvtss_f32(_mm_add_ss(r, _mm_mul_ss(_mm_sub_ss(r1, r), _mm_set_ss(a.wv))));
+}
+inline float trilinearQuad(const MipTexture& t, float xM, float yM, float log2FootprintM) {
+    int top = 0, l0 = 0;
+    float wl = 0.0f;
+    lodOf(t, log2FootprintM, top, l0, wl);
+    float out = bilinearQuad(t, l0, xM, yM);
+    if (wl > 0.0f && l0 < top) {
+        const float b = bilinearQuad(t, l0 + 1, xM, yM);
+        out = out + (b - out) * wl;
+    }
+    return out;
+}
 inline __m128 trilinearPadded(const MipTexture& t, float xM, float yM, float log2FootprintM) {
     int top = 0, l0 = 0;
     float wl = 0.0f;
@@ -374,7 +396,11 @@ inline glm::vec3 groundColour(const Environment& env, float gx, float gy, float 
     // contrast is gone (its coarser octave has 8 m cells), and is not sampled beyond.
     const float fade = std::clamp(kDetailFadeLod + 1.0f - (log2Footprint - tex.detail.log2TexelM), 0.0f, 1.0f);
     if (fade > 0.0f) {
+#if defined(__SSE2__)
+        detail[0] = trilinearQuad(tex.detail, gx, gy, log2Footprint);
+#else
         trilinear<1>(tex.detail, gx, gy, log2Footprint, detail);
+#endif
         detail[0] = tex.detailMean + (detail[0] - tex.detailMean) * fade;
     }
 #if defined(__SSE2__)
@@ -501,6 +527,38 @@ float groundDepth(const BackgroundFrame& bg, int x, int y) {
     const float t = eyeH * (2.0f * rg + eyeH) / std::max(-rh * mu + std::sqrt(disc), 1e-30f);
     return bg.nearM / (t * glm::dot(d, bg.viewForward));
 }
+
+#if defined(__SSE2__)
+// groundDepth at pixels (x .. x + 3, y): the same float operations in the same order on four
+// lanes, so the same bits.
+void groundDepth4(const BackgroundFrame& bg, int x, int y, float* out) {
+    const Environment& env = bg.env;
+    const __m128 fx = _mm_add_ps(_mm_set1_ps(static_cast<float>(x)), _mm_setr_ps(0.0f, 1.0f, 2.0f, 3.0f));
+    const __m128 fy = _mm_set1_ps(static_cast<float>(y));
+    auto comp = [&](float o, float dx, float dy) {
+        return _mm_add_ps(_mm_add_ps(_mm_set1_ps(o), _mm_mul_ps(fx, _mm_set1_ps(dx))), _mm_mul_ps(fy, _mm_set1_ps(dy)));
+    };
+    const __m128 rx = comp(bg.rayOrigin.x, bg.rayDx.x, bg.rayDy.x), ry = comp(bg.rayOrigin.y, bg.rayDx.y, bg.rayDy.y),
+                 rz = comp(bg.rayOrigin.z, bg.rayDx.z, bg.rayDy.z);
+    const __m128 inv = _mm_div_ps(
+        _mm_set1_ps(1.0f),
+        _mm_sqrt_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(rx, rx), _mm_mul_ps(ry, ry)), _mm_mul_ps(rz, rz))));
+    const __m128 dx = _mm_mul_ps(rx, inv), dy = _mm_mul_ps(ry, inv), dz = _mm_mul_ps(rz, inv);
+    auto dot = [&](const glm::vec3& v) {
+        return _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, _mm_set1_ps(v.x)), _mm_mul_ps(dy, _mm_set1_ps(v.y))),
+                          _mm_mul_ps(dz, _mm_set1_ps(v.z)));
+    };
+    const __m128 mu = dot(env.up);
+    const float eyeH = std::max(env.eyeHeightM, 0.01f);
+    const float rg = env.groundRadiusM, rh = rg + eyeH;
+    const __m128 disc = _mm_max_ps(
+        _mm_mul_ps(_mm_set1_ps(rh * rh), _mm_sub_ps(_mm_mul_ps(mu, mu), _mm_set1_ps(bg.horizonMu * bg.horizonMu))),
+        _mm_setzero_ps());
+    const __m128 den = _mm_max_ps(_mm_add_ps(_mm_mul_ps(_mm_set1_ps(-rh), mu), _mm_sqrt_ps(disc)), _mm_set1_ps(1e-30f));
+    const __m128 t = _mm_div_ps(_mm_set1_ps(eyeH * (2.0f * rg + eyeH)), den);
+    _mm_storeu_ps(out, _mm_div_ps(_mm_set1_ps(bg.nearM), _mm_mul_ps(t, dot(bg.viewForward))));
+}
+#endif
 
 #if defined(__SSE2__)
 // A 4 x 4 cell's colours, bilinear between its corners' RGBA8 colours a (top left), b (top
@@ -733,10 +791,8 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
         if (cx1 - cx0 == G && cy1 - cy0 == G) {
             fillCell(a.packed, b.packed, c.packed, d.packed, target, cx0, cy0);
             if (exactDepth) {
-                for (int y = cy0; y < cy1; ++y) {
-                    float* depthRow = target.depthRow(y);
-                    for (int x = cx0; x < cx1; ++x) depthRow[x] = groundDepth(bg, x, y);
-                }
+                static_assert(G == 4, "one groundDepth4 a cell row");
+                for (int y = cy0; y < cy1; ++y) groundDepth4(bg, cx0, y, target.depthRow(y) + cx0);
                 return;
             }
             for (int y = cy0; y < cy1; ++y) {

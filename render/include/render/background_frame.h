@@ -31,18 +31,30 @@ struct MipTexture {
     float texelM = 1.0f;  // metres per texel at level 0
     std::vector<std::vector<float>> levels;
     float invTexelM = 1.0f, log2TexelM = 0.0f;  // set by finish()
-    // With 3 channels, set by finish(): levels with a fourth float of 0 after each texel, so
-    // that the CPU path loads a texel as one SSE register (the same values, the same bits).
+    // Set by finish(), four floats a texel, so that the CPU path loads what one bilinear tap
+    // reads as one SSE register (the same values, so the same bits): with 3 channels the
+    // texel's and a 0; with 1 channel the texel (u, v) and its neighbours (u + 1, v),
+    // (u, v + 1), (u + 1, v + 1), wrapped.
     std::vector<std::vector<float>> padded;
     void finish() {
         invTexelM = 1.0f / texelM;
         log2TexelM = std::log2(texelM);
         padded.clear();
-        if (channels != 3) return;
-        for (const std::vector<float>& l : levels) {
-            std::vector<float>& p = padded.emplace_back(l.size() / 3 * 4, 0.0f);
-            for (std::size_t i = 0, n = l.size() / 3; i < n; ++i)
-                for (std::size_t k = 0; k < 3; ++k) p[4 * i + k] = l[3 * i + k];
+        for (std::size_t l = 0; l < levels.size(); ++l) {
+            const std::vector<float>& src = levels[l];
+            const std::size_t s = static_cast<std::size_t>(size) >> l, n = s * s, m = s - 1;
+            std::vector<float>& p = padded.emplace_back(n * 4, 0.0f);
+            for (std::size_t i = 0; i < n; ++i) {
+                if (channels == 3) {
+                    for (std::size_t k = 0; k < 3; ++k) p[4 * i + k] = src[3 * i + k];
+                } else if (channels == 1) {
+                    const std::size_t u = i % s, v = i / s, u1 = (u + 1) & m, v1 = ((v + 1) & m) * s;
+                    p[4 * i] = src[i];
+                    p[4 * i + 1] = src[v * s + u1];
+                    p[4 * i + 2] = src[v1 + u];
+                    p[4 * i + 3] = src[v1 + u1];
+                }
+            }
         }
     }
     // Trilinear lookup at (xM, yM) metres for a footprint of footprintM metres per pixel:
