@@ -293,7 +293,13 @@ inline __m128 trilinearPadded(const MipTexture& t, float xM, float yM, float log
 
 void MipTexture::sampleLog2(float xM, float yM, float log2FootprintM, float* out) const {
     switch (channels) {
-        case 1: trilinear<1>(*this, xM, yM, log2FootprintM, out); return;
+        case 1:
+#if defined(__SSE2__)
+            out[0] = trilinearQuad(*this, xM, yM, log2FootprintM);
+#else
+            trilinear<1>(*this, xM, yM, log2FootprintM, out);
+#endif
+            return;
         case 3: {
 #if defined(__SSE2__)
             alignas(16) float v[4];

@@ -5,6 +5,7 @@
 // and the frame's bits against the thread count.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -96,6 +97,20 @@ TEST(Sky, TableMatchesTheModel) {
     }
 }
 
+TEST(Sky, PaddedTableHoldsTheSameEntries) {
+    // The background pass reads rgbaData() (four floats an entry); the GL backend and
+    // SkyTable::colour read data() (three): the same values, the fourth 0.
+    const SkyTable table(SkyModel(std::sin(25.0 * kPi / 180.0), 3.0));
+    const std::size_t n = static_cast<std::size_t>(SkyTable::kRows) * SkyTable::kColumns;
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t k = 0; k < 3; ++k) differ += table.rgbaData()[4 * i + k] != table.data()[3 * i + k];
+        differ += table.rgbaData()[4 * i + 3] != 0.0f;
+    }
+    EXPECT_EQ(differ, 0u);
+    EXPECT_GT(table.data()[3 * (n - 1) + 2], 0.0f) << "the last entry is filled";
+}
+
 TEST(Sky, DaylightHasAGradientAndBrightensTowardTheSun) {
     const SkyModel noon(std::sin(60.0 * kPi / 180.0), 3.0);
     const glm::dvec3 zenith = noon.displayRgb(1.0, std::cos(30.0 * kPi / 180.0));
@@ -124,6 +139,63 @@ TEST(Sky, TwilightDarkensToTheNightFloor) {
     const glm::dvec3 c = night.displayRgb(1.0, 0.0);
     for (int k = 0; k < 3; ++k)
         EXPECT_NEAR(c[k], std::pow(SkyModel::kNightFloor[k], 1.0 / 2.2), 2.0 / 255.0) << "channel " << k;
+}
+
+// MipTexture's trilinear filter written out on its levels, texel by texel: the reference of
+// its padded, one-load-a-tap path (render/src/background.cpp), which must give the same bits.
+void trilinearReference(const render::MipTexture& t, float xM, float yM, float log2FootprintM, float* out) {
+    const int top = static_cast<int>(t.levels.size()) - 1;
+    const float lod = std::clamp(log2FootprintM - t.log2TexelM, 0.0f, static_cast<float>(top));
+    const int l0 = std::min(static_cast<int>(lod), top);
+    const float wl = lod - static_cast<float>(l0);
+    auto bilinear = [&](int level, float* dst) {
+        const int s = t.size >> level;
+        const float scale = t.invTexelM / static_cast<float>(1 << level);
+        const float u = xM * scale - 0.5f, v = yM * scale - 0.5f;
+        const auto fu = static_cast<int>(std::floor(u)), fv = static_cast<int>(std::floor(v));
+        const float wu = u - static_cast<float>(fu), wv = v - static_cast<float>(fv);
+        const std::vector<float>& p = t.levels[static_cast<std::size_t>(level)];
+        auto at = [&](int i, int j, int k) {
+            const int iu = ((i % s) + s) % s, iv = ((j % s) + s) % s;
+            return p[(static_cast<std::size_t>(iv) * static_cast<std::size_t>(s) + static_cast<std::size_t>(iu)) *
+                         static_cast<std::size_t>(t.channels) +
+                     static_cast<std::size_t>(k)];
+        };
+        for (int k = 0; k < t.channels; ++k) {
+            const float r0 = at(fu, fv, k) + (at(fu + 1, fv, k) - at(fu, fv, k)) * wu;
+            const float r1 = at(fu, fv + 1, k) + (at(fu + 1, fv + 1, k) - at(fu, fv + 1, k)) * wu;
+            dst[k] = r0 + (r1 - r0) * wv;
+        }
+    };
+    bilinear(l0, out);
+    if (wl > 0.0f && l0 < top) {
+        float b[4];
+        bilinear(l0 + 1, b);
+        for (int k = 0; k < t.channels; ++k) out[k] = out[k] + (b[k] - out[k]) * wl;
+    }
+}
+
+TEST(Background, TextureLookupsAreTheTrilinearFilterBitForBit) {
+    // Both ground textures at positions on and off texel centres (negative ones and ones
+    // beyond the period, so the wrap is used) and footprints from below a texel to above
+    // the top level: sampleLog2 gives the reference's bits.
+    const render::GroundTextures& tex = render::groundTextures();
+    int checked = 0;
+    for (const render::MipTexture* t : {&tex.fields, &tex.detail})
+        for (int i = 0; i < 400; ++i) {
+            const float period = static_cast<float>(t->size) * t->texelM;
+            const float x = (static_cast<float>((i * 7919) % 1000) / 1000.0f - 0.3f) * 2.5f * period;
+            const float y = (static_cast<float>((i * 104729) % 1000) / 1000.0f - 0.3f) * 2.5f * period;
+            const float lfp = -2.0f + 0.037f * static_cast<float>(i);
+            float got[4] = {}, want[4] = {};
+            t->sampleLog2(x, y, lfp, got);
+            trilinearReference(*t, x, y, lfp, want);
+            for (int k = 0; k < t->channels; ++k) {
+                EXPECT_EQ(got[k], want[k]) << "channels " << t->channels << " at " << x << "," << y << " lod " << lfp;
+                ++checked;
+            }
+        }
+    EXPECT_EQ(checked, 400 * 4);
 }
 
 TEST(Background, FastFillMatchesThePerPixelPath) {
