@@ -266,27 +266,27 @@ inline float bilinearQuad(const MipTexture& t, int level, float xM, float yM) {
     const __m128 r1 = _mm_shuffle_ps(r, r, _MM_SHUFFLE(1, 1, 1, 1));
     return _mm_cvtss_f32(_mm_add_ss(r, _mm_mul_ss(_mm_sub_ss(r1, r), _mm_set_ss(a.wv))));
 }
-inline float trilinearQuad(const MipTexture& t, float xM, float yM, float log2FootprintM) {
+// trilinear's two levels and their blend, for a bilinear tap returning float or __m128.
+inline float blendLevels(float a, float b, float w) {
+    return a + (b - a) * w;
+}
+inline __m128 blendLevels(__m128 a, __m128 b, float w) {
+    return _mm_add_ps(a, _mm_mul_ps(_mm_sub_ps(b, a), _mm_set1_ps(w)));
+}
+template <class Bilinear>
+inline auto trilinearBy(const MipTexture& t, float log2FootprintM, Bilinear bilinear) {
     int top = 0, l0 = 0;
     float wl = 0.0f;
     lodOf(t, log2FootprintM, top, l0, wl);
-    float out = bilinearQuad(t, l0, xM, yM);
-    if (wl > 0.0f && l0 < top) {
-        const float b = bilinearQuad(t, l0 + 1, xM, yM);
-        out = out + (b - out) * wl;
-    }
+    auto out = bilinear(l0);
+    if (wl > 0.0f && l0 < top) out = blendLevels(out, bilinear(l0 + 1), wl);
     return out;
 }
+inline float trilinearQuad(const MipTexture& t, float xM, float yM, float log2FootprintM) {
+    return trilinearBy(t, log2FootprintM, [&](int level) { return bilinearQuad(t, level, xM, yM); });
+}
 inline __m128 trilinearPadded(const MipTexture& t, float xM, float yM, float log2FootprintM) {
-    int top = 0, l0 = 0;
-    float wl = 0.0f;
-    lodOf(t, log2FootprintM, top, l0, wl);
-    __m128 out = bilinearPadded(t, l0, xM, yM);
-    if (wl > 0.0f && l0 < top) {
-        const __m128 b = bilinearPadded(t, l0 + 1, xM, yM);
-        out = _mm_add_ps(out, _mm_mul_ps(_mm_sub_ps(b, out), _mm_set1_ps(wl)));
-    }
-    return out;
+    return trilinearBy(t, log2FootprintM, [&](int level) { return bilinearPadded(t, level, xM, yM); });
 }
 #endif
 }  // namespace
