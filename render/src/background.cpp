@@ -347,6 +347,8 @@ void prepareBackground(const FrameDesc& frame, int width, int height, Background
     const float eyeH = std::max(env.eyeHeightM, 0.01f);
     const float rh = env.groundRadiusM + eyeH;
     bg.horizonMu = -std::sqrt(eyeH * (2.0f * env.groundRadiusM + eyeH)) / rh;
+    bg.skyMuOffset = env.drawGround ? bg.horizonMu : 0.0f;
+    bg.skyMuScale = 1.0f / (1.0f - bg.skyMuOffset);
     bg.extinctionPerM = env.visibilityM > 0.0f ? 3.912f / env.visibilityM : 0.0f;
     const float halfPixel = 0.5f * bg.pixelAngleRad;
     bg.cosSunOuter = std::cos(kSunAngularRadiusRad + halfPixel);
@@ -421,16 +423,17 @@ inline glm::vec3 groundColour(const Environment& env, float gx, float gy, float 
 }
 #endif
 
-// The haze's colour for a view direction below the horizon: the sky at the horizon in the
-// same azimuth, whose angle to the sun has cosine (cg - mu us) / sqrt(1 - mu^2) (the
-// direction with its vertical part removed, normalized), us = up . sun.
-inline float horizonCosGamma(const BackgroundFrame& bg, float mu, float cg) {
-    const float us = glm::dot(bg.env.up, bg.env.towardSun);
-    const float h2 = 1.0f - mu * mu;
-    return h2 > 1e-12f ? (cg - mu * us) / std::sqrt(h2) : 0.0f;
+// The sky table's elevation cosine for a view direction of vertical cosine mu
+// (BackgroundFrame::skyMuOffset says why).
+inline float skyCosTheta(const BackgroundFrame& bg, float mu) {
+    return std::max((mu - bg.skyMuOffset) * bg.skyMuScale, 0.0f);
 }
-inline glm::vec3 horizonColour(const BackgroundFrame& bg, float mu, float cg) {
-    return bg.sky.colour(0.0f, horizonCosGamma(bg, mu, cg));
+
+// The haze's colour for a view direction at cosine cg to the sun: the sky at the (dipped)
+// horizon at that angle to the sun. At the horizon it is the sky's own colour there, so the
+// hazed ground meets the sky without a step.
+inline glm::vec3 horizonColour(const BackgroundFrame& bg, float cg) {
+    return bg.sky.colour(0.0f, cg);
 }
 
 // What a point of the background is, at pixel position (x, y) (pixel centres at integers).
@@ -454,7 +457,7 @@ Point evaluate(const BackgroundFrame& bg, float x, float y, float nearSunCos) {
     const float cg = glm::dot(d, env.towardSun);
     p.nearSun = cg > nearSunCos;
     if (!env.drawGround || mu >= bg.horizonMu) {
-        p.sky = bg.sky.colour(std::max(mu, 0.0f), cg);
+        p.sky = bg.sky.colour(skyCosTheta(bg, mu), cg);
         return p;
     }
     p.ground = true;
@@ -470,7 +473,7 @@ Point evaluate(const BackgroundFrame& bg, float x, float y, float nearSunCos) {
     p.gyw = (env.eyeTextureM.y + t * d.y) * p.invW;
     p.log2Footprint = fastLog2(std::max(t * bg.pixelAngleRad / cosIncidence, 1e-30f));
     if (bg.extinctionPerM > 0.0f) {
-        p.horizon = horizonColour(bg, mu, cg);
+        p.horizon = horizonColour(bg, cg);
         p.keep = fastExp(-bg.extinctionPerM * t);
     }
     return p;
@@ -746,11 +749,11 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
 #if defined(__SSE2__)
         __m128 colour;
         if (!c.ground) {
-            colour = skyColour4(bg.sky, std::max(c.mu, 0.0f), c.cg);
+            colour = skyColour4(bg.sky, skyCosTheta(bg, c.mu), c.cg);
         } else {
             colour = groundColour4(env, c.gx, c.gy, fastLog2(c.lfp) + log2Spacing);
             if (bg.extinctionPerM > 0.0f) {
-                const __m128 horizon = skyColour4(bg.sky, 0.0f, horizonCosGamma(bg, c.mu, c.cg));
+                const __m128 horizon = skyColour4(bg.sky, 0.0f, c.cg);
                 colour = _mm_add_ps(
                     horizon, _mm_mul_ps(_mm_sub_ps(colour, horizon), _mm_set1_ps(fastExp(-bg.extinctionPerM * c.t))));
             }
@@ -759,11 +762,11 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
         c.packed = packLanes(colour);
 #else
         if (!c.ground) {
-            c.colour = bg.sky.colour(std::max(c.mu, 0.0f), c.cg);
+            c.colour = bg.sky.colour(skyCosTheta(bg, c.mu), c.cg);
         } else {
             const glm::vec3 ground = groundColour(env, c.gx, c.gy, fastLog2(c.lfp) + log2Spacing);
             if (bg.extinctionPerM > 0.0f) {
-                const glm::vec3 horizon = horizonColour(bg, c.mu, c.cg);
+                const glm::vec3 horizon = horizonColour(bg, c.cg);
                 c.colour = horizon + (ground - horizon) * fastExp(-bg.extinctionPerM * c.t);
             } else {
                 c.colour = ground;
@@ -897,7 +900,7 @@ void hazeObjects(const BackgroundFrame& bg, int x0, int x1, int y0, int y1, cons
             const int i = (x - x0) / kStep;
             for (; sampled < i + 1; ++sampled) {
                 const glm::vec3 d = glm::normalize(rowRay + static_cast<float>(x0 + (sampled + 1) * kStep) * bg.rayDx);
-                horizon[sampled + 1] = horizonColour(bg, glm::dot(d, bg.env.up), glm::dot(d, bg.env.towardSun));
+                horizon[sampled + 1] = horizonColour(bg, glm::dot(d, bg.env.towardSun));
             }
             const __m128 lane = _mm_setr_ps(0.0f, 1.0f, 2.0f, 3.0f);
             const __m128 u = _mm_mul_ps(lane, _mm_set1_ps(1.0f / kStep));
@@ -933,7 +936,7 @@ void hazeObjects(const BackgroundFrame& bg, int x0, int x1, int y0, int y1, cons
             const int i = (x - x0) / kStep;
             for (; sampled < i + 1; ++sampled) {
                 const glm::vec3 d = glm::normalize(rowRay + static_cast<float>(x0 + (sampled + 1) * kStep) * bg.rayDx);
-                horizon[sampled + 1] = horizonColour(bg, glm::dot(d, bg.env.up), glm::dot(d, bg.env.towardSun));
+                horizon[sampled + 1] = horizonColour(bg, glm::dot(d, bg.env.towardSun));
             }
             const glm::vec3 h = horizon[i] + (horizon[i + 1] - horizon[i]) *
                                                  (static_cast<float>(x - x0 - i * kStep) * (1.0f / kStep));
@@ -959,7 +962,8 @@ glm::dvec3 backgroundReference(const BackgroundFrame& bg, const SkyModel& model,
     const double horizonMu = -std::sqrt(eyeH * (2.0 * rg + eyeH)) / rh;
     if (depth) *depth = 0.0;
     if (!env.drawGround || mu >= horizonMu) {
-        glm::dvec3 c = model.displayRgb(std::max(mu, 0.0), cg);
+        const double offset = env.drawGround ? horizonMu : 0.0;
+        glm::dvec3 c = model.displayRgb(std::max((mu - offset) / (1.0 - offset), 0.0), cg);
         const double gamma = std::acos(std::clamp(cg, -1.0, 1.0));
         if (env.drawSunDisc && gamma < kSunAngularRadiusRad) c = glm::dvec3(env.sunDiscColour);
         return c;
@@ -980,9 +984,7 @@ glm::dvec3 backgroundReference(const BackgroundFrame& bg, const SkyModel& model,
     detail[0] = static_cast<float>(double(tex.detailMean) + (double(detail[0]) - double(tex.detailMean)) * fade);
     glm::dvec3 c = glm::dvec3(env.groundLitColour) * glm::dvec3(fields[0], fields[1], fields[2]) * double(detail[0]);
     if (env.visibilityM > 0.0f) {
-        glm::dvec3 h = d - up * mu;
-        h = glm::normalize(h);
-        const glm::dvec3 horizon = model.displayRgb(0.0, glm::dot(h, sun));
+        const glm::dvec3 horizon = model.displayRgb(0.0, cg);
         c = horizon + (c - horizon) * std::exp(-3.912 / env.visibilityM * t);
     }
     if (depth) *depth = bg.nearM / (t * glm::dot(d, glm::dvec3(bg.viewForward)));

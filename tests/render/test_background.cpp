@@ -344,8 +344,8 @@ TEST(Background, HazeFadesAnObjectByKoschmiedersLaw) {
         BackgroundFrame bg;
         render::detail::prepareBackground(f, 64, 64, bg);
         const glm::vec3 d = glm::normalize(bg.rayOrigin + 32.0f * bg.rayDx + 32.0f * bg.rayDy);
-        const glm::vec3 horizon = bg.sky.colour(
-            0.0f, glm::dot(d, bg.env.towardSun) / std::sqrt(1.0f - glm::dot(d, bg.env.up) * glm::dot(d, bg.env.up)));
+        // The haze's colour: the sky at the horizon at the pixel's angle to the sun.
+        const glm::vec3 horizon = bg.sky.colour(0.0f, glm::dot(d, bg.env.towardSun));
         // The pixel's own distance: the square is a plane at y = D, so along d it is D / d.y.
         const double keep = std::exp(-3.912 / 10000.0 * distance / static_cast<double>(d.y));
         const std::uint32_t got = target.colour[32 * 64 + 32];

@@ -122,12 +122,9 @@ vec3 skyColour(float cosTheta, float cosGamma) {
     return top + (bottom - top) * wr;
 }
 
-// The haze's colour: the sky at the horizon in the view direction's azimuth.
-vec3 horizonColour(float mu, float cg) {
-    float us = dot(envUp, envTowardSun);
-    float h2 = 1.0 - mu * mu;
-    float cgh = h2 > 1e-12 ? (cg - mu * us) / sqrt(h2) : 0.0;
-    return skyColour(0.0, cgh);
+// The haze's colour: the sky at the (dipped) horizon at the view direction's angle to the sun.
+vec3 horizonColour(float cg) {
+    return skyColour(0.0, cg);
 }
 
 int floorToInt(float x) {
@@ -269,7 +266,7 @@ void main() {
         vec3 d = pixelRay();
         float distance = 1.0 / (gl_FragCoord.w * dot(d, viewForward));
         float keep = fastExp(-extinctionPerM * distance);
-        vec3 horizon = horizonColour(dot(d, envUp), dot(d, envTowardSun));
+        vec3 horizon = horizonColour(dot(d, envTowardSun));
         c = horizon + (written - horizon) * keep;
     }
     fragColour = vec4(clamp(c, 0.0, 1.0), 1.0);
@@ -288,6 +285,7 @@ void main() {
 
 constexpr const char* kBackgroundFragment = R"(
 uniform float nearM, pixelAngleRad, horizonMu, eyeHeightM, groundRadiusM, cosSunOuter, cosSunInner;
+uniform float skyMuOffset, skyMuScale;  // render::BackgroundFrame's
 uniform bool drawGround, drawSunDisc, depthZeroToOne;
 uniform vec3 sunDiscColour, groundLitColour;
 uniform vec2 eyeTextureM;
@@ -344,7 +342,7 @@ void main() {
     float mu = dot(d, envUp);
     float cg = dot(d, envTowardSun);
     if (!drawGround || mu >= horizonMu) {
-        vec3 c = skyColour(max(mu, 0.0), cg);
+        vec3 c = skyColour(max((mu - skyMuOffset) * skyMuScale, 0.0), cg);
         if (drawSunDisc && cg > cosSunOuter) {
             float cover = min((cg - cosSunOuter) / (cosSunInner - cosSunOuter), 1.0);
             c += (sunDiscColour - c) * cover;
@@ -374,7 +372,7 @@ void main() {
     }
     vec3 c = groundLitColour * fields * detail;
     if (extinctionPerM > 0.0) {
-        vec3 horizon = horizonColour(mu, cg);
+        vec3 horizon = horizonColour(cg);
         c = horizon + (c - horizon) * fastExp(-extinctionPerM * t);
     }
     fragColour = vec4(clamp(c, 0.0, 1.0), 1.0);
@@ -464,7 +462,7 @@ struct BackgroundProgram {
     GLint nearM, pixelAngleRad, horizonMu, eyeHeightM, groundRadiusM, cosSunOuter, cosSunInner, drawGround, drawSunDisc,
         depthZeroToOne, sunDiscColour, groundLitColour, eyeTextureM, fieldsTexture, detailTexture, fieldsSize,
         fieldsTop, detailSize, detailTop, fieldsInvTexelM, fieldsLog2TexelM, detailInvTexelM, detailLog2TexelM,
-        detailMean, detailFadeLod;
+        detailMean, detailFadeLod, skyMuOffset, skyMuScale;
     void locate() {
         env.locate(id);
         auto at = [this](const char* n) { return glGetUniformLocation(id, n); };
@@ -493,6 +491,8 @@ struct BackgroundProgram {
         detailLog2TexelM = at("detailLog2TexelM");
         detailMean = at("detailMean");
         detailFadeLod = at("detailFadeLod");
+        skyMuOffset = at("skyMuOffset");
+        skyMuScale = at("skyMuScale");
     }
 };
 
@@ -792,6 +792,8 @@ void GlRenderer::Impl::drawBackground(const render::FrameDesc& frame) {
     glUniform1f(p.nearM, bg.nearM);
     glUniform1f(p.pixelAngleRad, bg.pixelAngleRad);
     glUniform1f(p.horizonMu, bg.horizonMu);
+    glUniform1f(p.skyMuOffset, bg.skyMuOffset);
+    glUniform1f(p.skyMuScale, bg.skyMuScale);
     glUniform1f(p.eyeHeightM, std::max(env.eyeHeightM, 0.01f));  // as render clamps it
     glUniform1f(p.groundRadiusM, env.groundRadiusM);
     glUniform1f(p.cosSunOuter, bg.cosSunOuter);

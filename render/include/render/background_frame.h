@@ -89,8 +89,13 @@ struct BackgroundFrame {
     // depth w = t * dot(d, viewForward) and the reversed-Z depth nearM / w.
     glm::vec3 rayOrigin{0.0f}, rayDx{0.0f}, rayDy{0.0f}, viewForward{0.0f, 0.0f, -1.0f};
     float nearM = 0.1f;
-    float pixelAngleRad = 0.001f;                  // angle one pixel spans at the image centre
-    float horizonMu = 0.0f;                        // up . dir at the ground's horizon (negative: it dips)
+    float pixelAngleRad = 0.001f;  // angle one pixel spans at the image centre
+    float horizonMu = 0.0f;        // up . dir at the ground's horizon (negative: it dips)
+    // The sky's elevation cosine for the table: max((mu - skyMuOffset) * skyMuScale, 0), so
+    // that the sky's horizon lies on the ground's dipped horizon (offset = horizonMu with the
+    // ground drawn, else 0; scale = 1 / (1 - offset)). Without it the sky would be the flat
+    // horizon colour between the geometric and the dipped horizon, a visible band from altitude.
+    float skyMuOffset = 0.0f, skyMuScale = 1.0f;
     float extinctionPerM = 0.0f;                   // 3.912 / visibility, 0 for none
     float cosSunOuter = 1.0f, cosSunInner = 1.0f;  // the disc's anti-aliased edge
     // What the table was built for (prepareBackground rebuilds it when these change; a
