@@ -165,13 +165,12 @@ bool NetFdmListener::waitReadable(int timeoutMs) const {
 }
 
 std::size_t NetFdmListener::poll(std::size_t maxPackets) {
-    // One byte more than a packet, so that a long datagram shows as long; MSG_TRUNC makes
-    // recvmsg return the datagram's real length anyway.
-    std::uint8_t data[kNetFdmPacketBytes + 1];
     alignas(cmsghdr) char control[256];
-    std::size_t n = 0;
-    while (n < maxPackets) {
-        iovec iov{data, sizeof data};
+    // One recvmsg into `d`; false when the queue is empty (EAGAIN) or on any other error
+    // (tried again next poll). A peek leaves the datagram queued and counts nothing.
+    const auto read = [&](NetFdmDatagram& d, bool peek) {
+        // MSG_TRUNC makes recvmsg return the datagram's real length, past the buffer's.
+        iovec iov{d.bytes.data(), d.bytes.size()};
         sockaddr_in from{};
         msghdr msg{};
         msg.msg_name = &from;
@@ -180,17 +179,16 @@ std::size_t NetFdmListener::poll(std::size_t maxPackets) {
         msg.msg_iovlen = 1;
         msg.msg_control = control;
         msg.msg_controllen = sizeof control;
-        const ssize_t got = recvmsg(fd_, &msg, MSG_DONTWAIT | MSG_TRUNC);
-        if (got < 0) break;  // EAGAIN: empty; any other error: try again next poll
-        ++n;
-        std::int64_t stampNs = 0;
+        const ssize_t got = recvmsg(fd_, &msg, MSG_DONTWAIT | MSG_TRUNC | (peek ? MSG_PEEK : 0));
+        if (got < 0) return false;
+        d.receiveNs = 0;
         for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c; c = CMSG_NXTHDR(&msg, c)) {
             if (c->cmsg_level != SOL_SOCKET) continue;
             if (c->cmsg_type == SCM_TIMESTAMPNS) {
                 timespec ts{};
                 std::memcpy(&ts, CMSG_DATA(c), sizeof ts);
-                stampNs = nsFromTimespec(ts);
-            } else if (c->cmsg_type == SO_RXQ_OVFL) {
+                d.receiveNs = nsFromTimespec(ts);
+            } else if (c->cmsg_type == SO_RXQ_OVFL && !peek) {
                 std::uint32_t drops = 0;
                 std::memcpy(&drops, CMSG_DATA(c), sizeof drops);
                 // A running total since the socket opened (it wraps at 2^32).
@@ -200,15 +198,36 @@ std::size_t NetFdmListener::poll(std::size_t maxPackets) {
                 counters_.dropped[static_cast<std::size_t>(NetFdmDrop::QueueFull)] += fresh;
             }
         }
-        if (stampNs == 0) stampNs = nowNs();
-        NetFdmSender sender;
+        if (d.receiveNs == 0) d.receiveNs = nowNs();  // no kernel stamp: the read time, an upper bound
+        d.size = std::min(static_cast<std::size_t>(got), d.bytes.size());
+        d.sender = {};
         if (msg.msg_namelen >= sizeof(sockaddr_in) && from.sin_family == AF_INET)
-            sender = {ntohl(from.sin_addr.s_addr), ntohs(from.sin_port)};
-        // A datagram longer than a packet was cut to one byte more: WrongSize either way.
-        ingest(std::span<const std::uint8_t>(data, std::min(static_cast<std::size_t>(got), sizeof data)), sender,
-               stampNs);
+            d.sender = {ntohl(from.sin_addr.s_addr), ntohs(from.sin_port)};
+        return true;
+    };
+    std::size_t n = 0;
+    while (n < maxPackets) {
+        if (drain_.size() <= n) drain_.emplace_back();
+        if (!read(drain_[n], false)) break;
+        ++n;
     }
+    // Stopped with datagrams still queued: the first of them bounds the last stamp read.
+    std::optional<std::int64_t> nextQueuedNs;
+    NetFdmDatagram next;
+    if (n == maxPackets && n > 0 && read(next, true)) nextQueuedNs = next.receiveNs;
+    ingestDrain(std::span<NetFdmDatagram>(drain_.data(), n), nextQueuedNs);
     return n;
+}
+
+void NetFdmListener::ingestDrain(std::span<NetFdmDatagram> drain, std::optional<std::int64_t> nextQueuedNs) {
+    std::optional<std::int64_t> bound = nextQueuedNs;
+    for (std::size_t i = drain.size(); i-- > 0;) {
+        if (bound) drain[i].receiveNs = std::min(drain[i].receiveNs, *bound);
+        bound = drain[i].receiveNs;
+    }
+    // A datagram longer than a packet was cut to one byte more: WrongSize either way.
+    for (const NetFdmDatagram& d : drain)
+        ingest(std::span<const std::uint8_t>(d.bytes.data(), d.size), d.sender, d.receiveNs);
 }
 
 void NetFdmListener::ingest(std::span<const std::uint8_t> datagram, const NetFdmSender& sender,

@@ -5,7 +5,9 @@
 // read back (at each packet and half-way between packets) match the recording. Then the
 // sender lock: strangers dropped as foreign_sender (over real sockets, and with chosen
 // senders and receive times through ingest()), from= pinning, a forged packet from another
-// port before the real stream, and a new sender taking over a silent stream.
+// port before the real stream, and a new sender taking over a silent stream. Last, the
+// receive stamps of a drain bounded by the queue order (the read-time stamp Linux gives a
+// datagram that comes before stamping is on), with chosen stamps and over a real socket.
 #include <gtest/gtest.h>
 #include <ifaddrs.h>
 
@@ -14,6 +16,8 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <numbers>
+#include <span>
 #include <thread>
 #include <vector>
 
@@ -375,6 +379,110 @@ TEST(NetFdmListener, MalformedDatagramsDoNotLockTheStream) {
     EXPECT_EQ(l.counters().count(NetFdmDrop::WrongSize), 1);
     EXPECT_EQ(l.counters().accepted, 1);
     EXPECT_EQ(*l.sender(), kReal);
+}
+
+// The stamps Linux gives a socket's first datagrams when no socket on the host had asked for
+// stamps before: it turns stamping on from a deferred work item, so a datagram that arrives
+// first is stamped when it is read, the ones queued behind it when they arrive, earlier. Here
+// a packet arrives at t0 and three more one step apart; the drain is read 5 ms after the last.
+std::vector<NetFdmDatagram> drainWithAReadTimeStamp(const std::vector<NetFdm>& packets, std::int64_t t0) {
+    std::vector<NetFdmDatagram> drain;
+    for (std::size_t k = 0; k < packets.size(); ++k) {
+        NetFdmDatagram d;
+        const auto w = encodeNetFdm(packets[k]);
+        std::copy(w.begin(), w.end(), d.bytes.begin());
+        d.size = w.size();
+        d.sender = kReal;
+        d.receiveNs = t0 + static_cast<std::int64_t>(k) * kStepNs;
+        drain.push_back(d);
+    }
+    drain[0].receiveNs = t0 + static_cast<std::int64_t>(packets.size() - 1) * kStepNs + 5'000'000;
+    return drain;
+}
+
+// A parked aircraft (order only from the stamps) and a flying one (from the motion too).
+std::vector<std::vector<NetFdm>> fourPacketsParkedAndFlying() {
+    NetFdm parked;
+    parked.latitude = 46.9 * std::numbers::pi / 180;
+    parked.longitude = 7.4 * std::numbers::pi / 180;
+    parked.altitude = 1200;
+    std::vector<std::vector<NetFdm>> out(2);
+    for (std::uint32_t k = 0; k < 4; ++k) {
+        parked.visibility = static_cast<float>(k);  // distinct bytes, the same pose
+        out[0].push_back(parked);
+        out[1].push_back(stream()[k]);
+    }
+    return out;
+}
+
+// The bug of RunListen.TwoStreamsDriveTwoObjectsWithTheirOwnCounters on a loaded host:
+// stream 0 accepted 1 of 4, the other 3 dropped as Late behind the read-time stamp.
+TEST(NetFdmListener, AReadTimeStampDoesNotMakeThePacketsQueuedBehindItLate) {
+    constexpr std::int64_t t0 = 1'700'000'000'000'000'000;
+    for (const auto& packets : fourPacketsParkedAndFlying()) {
+        // One by one, as the stamps came, the three are Late: what the queue order repairs.
+        std::vector<NetFdmDatagram> drain = drainWithAReadTimeStamp(packets, t0);
+        NetFdmListener raw(parseNetFdmSpec("native-fdm:udp:127.0.0.1:0"));
+        for (const auto& d : drain) raw.ingest(std::span(d.bytes.data(), d.size), d.sender, d.receiveNs);
+        EXPECT_EQ(raw.counters().count(NetFdmDrop::Late), 3);
+
+        NetFdmListener l(parseNetFdmSpec("native-fdm:udp:127.0.0.1:0"));
+        l.ingestDrain(drain);
+        EXPECT_EQ(l.counters().accepted, 4) << describe(l.counters());
+        EXPECT_EQ(l.counters().count(NetFdmDrop::Late), 0);
+        EXPECT_EQ(l.counters().restarts, 0);
+        // The read-time stamp becomes the next arrival's, the tightest bound; true stamps stay.
+        ASSERT_EQ(l.buffer().size(), 4u);
+        EXPECT_EQ(l.buffer().packets()[0].receiveNs, t0 + kStepNs);
+        for (std::size_t k = 1; k < 4; ++k)
+            EXPECT_EQ(l.buffer().packets()[k].receiveNs, t0 + static_cast<std::int64_t>(k) * kStepNs);
+    }
+}
+
+// A drain that stops at maxPackets leaves datagrams queued: the first of them bounds its last
+// stamp (poll() peeks at it), or the next drain's packets would be Late behind that one.
+TEST(NetFdmListener, ADrainCutShortIsBoundedByTheNextQueuedDatagram) {
+    constexpr std::int64_t t0 = 1'700'000'000'000'000'000;
+    for (const auto& packets : fourPacketsParkedAndFlying()) {
+        std::vector<NetFdmDatagram> drain = drainWithAReadTimeStamp(packets, t0);
+        const auto first = std::span(drain).first(1), rest = std::span(drain).subspan(1);
+        NetFdmListener unbounded(parseNetFdmSpec("native-fdm:udp:127.0.0.1:0"));
+        std::vector<NetFdmDatagram> copy = drain;
+        unbounded.ingestDrain(std::span(copy).first(1));
+        unbounded.ingestDrain(std::span(copy).subspan(1));
+        EXPECT_EQ(unbounded.counters().count(NetFdmDrop::Late), 3);
+
+        NetFdmListener l(parseNetFdmSpec("native-fdm:udp:127.0.0.1:0"));
+        l.ingestDrain(first, rest[0].receiveNs);
+        l.ingestDrain(rest);
+        EXPECT_EQ(l.counters().accepted, 4) << describe(l.counters());
+        EXPECT_EQ(l.buffer().packets()[0].receiveNs, t0 + kStepNs);
+    }
+}
+
+// Over a real socket, the pattern of the app test: one packet, a pause, three more, all read
+// in drains of at most 2 (so that poll() must peek and leave the peeked datagram queued). On
+// a host where no socket had asked for stamps, the first one is stamped at read time (about
+// 1 run in 4 measured on the 2-core VM, loaded); then only the queue's bound keeps it in.
+TEST(NetFdmListener, LoopbackPacketsQueuedBeforeTheFirstPollAreAllAccepted) {
+    for (const auto& packets : fourPacketsParkedAndFlying()) {
+        NetFdmListener l(parseNetFdmSpec("native-fdm:udp:127.0.0.1:0"));
+        {
+            LoopbackSender tx(l.port());
+            for (std::size_t k = 0; k < packets.size(); ++k) {
+                ASSERT_TRUE(tx.send(packets[k]));
+                std::this_thread::sleep_for(std::chrono::milliseconds(k == 0 ? 3 : 1));
+            }
+        }
+        // Loopback datagrams are normally all queued when sendto returns, so the first drain
+        // is cut short; on a loaded host they may trickle in, and then no drain is.
+        for (int i = 0; i < 2000 && l.counters().received < 4; ++i)
+            if (l.waitReadable(5)) EXPECT_LE(l.poll(2), 2u);
+        EXPECT_EQ(l.counters().received, 4);
+        EXPECT_EQ(l.counters().accepted, 4) << describe(l.counters());
+        for (std::size_t k = 1; k < l.buffer().size(); ++k)
+            EXPECT_LE(l.buffer().packets()[k - 1].receiveNs, l.buffer().packets()[k].receiveNs);
+    }
 }
 
 // Over real sockets: the sender is the datagram's source address and port, as the kernel

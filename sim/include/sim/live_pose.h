@@ -6,7 +6,8 @@
 // (the caller passes the times), so the tests drive it with any arrival pattern.
 //
 // Time base: the receive time, in nanoseconds on the caller's clock (NetFdmListener uses the
-// kernel's CLOCK_REALTIME receive stamp). FGNetFDM v24 carries no sub-second sender time:
+// kernel's CLOCK_REALTIME receive stamp, bounded by the queue order, so that the stamps of
+// one socket never go back). FGNetFDM v24 carries no sub-second sender time:
 // its cur_time is whole Unix seconds, too coarse to place 60 Hz packets, so it is not used
 // for timing. A packet's place on the timeline (senderNs) is its receive time, except when
 // it arrives more than kLiveJitterToleranceNs later than its motion says (the chord from the

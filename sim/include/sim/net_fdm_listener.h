@@ -9,11 +9,19 @@
 //
 // Never blocks the caller: poll() reads with MSG_DONTWAIT until the socket is empty or
 // maxPackets datagrams were read (the rest wait for the next poll, in the kernel's receive
-// buffer, whose size bounds memory; what overflows it the kernel drops and reports through
-// SO_RXQ_OVFL, counted here as QueueFull). No thread: the owner calls poll() once per frame
+// buffer, whose size bounds memory with maxPackets datagrams here; what overflows it the
+// kernel drops and reports through SO_RXQ_OVFL, counted here as QueueFull). No thread: the owner calls poll() once per frame
 // (or waitReadable() first, where blocking is the point, as in `skylit listen`). The receive
 // stamp is the kernel's (SO_TIMESTAMPNS, CLOCK_REALTIME), so the time a datagram waits
-// before poll() reads it does not enter the pose; nowNs() is the same clock.
+// before poll() reads it does not enter the pose; nowNs() is the same clock. But Linux
+// stamps arrivals only while some socket on the host asks for stamps, and it turns that on
+// from a deferred work item after the first one asks: a datagram that arrives in between
+// (right after start-up, ms on a loaded host) is stamped when it is read, later than the
+// arrivals queued behind it, which the pose buffer would then drop as Late. A socket's queue
+// is in arrival order, so poll() bounds each stamp by the next queued datagram's (ingestDrain
+// below): true stamps, which rise along the queue, stay as they are; a read-time one becomes
+// the tightest bound the queue gives. (Datagrams that all came before stamping was on are all
+// stamped at read time, in order, so none is dropped; their waiting enters the pose then.)
 //
 // One sender per stream: the stream locks to the sender (address and port) of its first
 // valid packet, or to the from= address (any port, or the one given). Datagrams from anyone
@@ -30,6 +38,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "sim/live_pose.h"
 #include "sim/net_fdm.h"
@@ -56,6 +65,15 @@ struct NetFdmEndpoint {
 // when absent; 0.0.0.0 for every interface), PORT 0..65535, ADDR an IPv4 address. Throws
 // InputError naming the spec and the expected form.
 NetFdmEndpoint parseNetFdmSpec(std::string_view spec);
+
+// A datagram as poll() reads it: at most one byte more than a packet (so that a long one
+// shows as long), its sender, and its receive stamp (nowNs() clock).
+struct NetFdmDatagram {
+    std::array<std::uint8_t, kNetFdmPacketBytes + 1> bytes{};
+    std::size_t size = 0;
+    NetFdmSender sender;
+    std::int64_t receiveNs = 0;
+};
 
 struct NetFdmCounters {
     long received = 0;  // datagrams read (and kernel overflow drops, which count as received)
@@ -85,6 +103,13 @@ public:
     // What poll() does with one datagram: the sender check, parse, counters and buffer.
     // Public so that tests can drive the stream with chosen senders and receive times.
     void ingest(std::span<const std::uint8_t> datagram, const NetFdmSender& sender, std::int64_t receiveNs);
+    // What poll() does with the datagrams of one drain, in queue order: every receive stamp
+    // lowered to at most the next one's (the last one's to at most nextQueuedNs, the stamp of
+    // the first datagram left in the queue when the drain stopped at maxPackets), then each
+    // ingested. Arrival order is queue order, so the stamps of one queue can only rise; one
+    // that does not was taken at read time (above) and is an upper bound of its arrival.
+    // Public so that tests can give the stamps the kernel gives when that happens.
+    void ingestDrain(std::span<NetFdmDatagram> drain, std::optional<std::int64_t> nextQueuedNs = std::nullopt);
     // The sender the stream is locked to (none before the first valid packet).
     const std::optional<NetFdmSender>& sender() const { return sender_; }
 
@@ -105,6 +130,7 @@ private:
     LivePoseBuffer buffer_;
     NetFdmCounters counters_;
     std::uint32_t kernelDropsSeen_ = 0;
+    std::vector<NetFdmDatagram> drain_;  // poll()'s datagrams, kept for their capacity
     std::optional<NetFdmSender> sender_;
     std::int64_t senderLastNs_ = 0;  // the locked sender's latest datagram
 };
