@@ -477,7 +477,9 @@ TEST(NetFdmListener, LoopbackPacketsQueuedBeforeTheFirstPollAreAllAccepted) {
         // Loopback datagrams are normally all queued when sendto returns, so the first drain
         // is cut short; on a loaded host they may trickle in, and then no drain is.
         for (int i = 0; i < 2000 && l.counters().received < 4; ++i)
-            if (l.waitReadable(5)) EXPECT_LE(l.poll(2), 2u);
+            if (l.waitReadable(5)) {
+                EXPECT_LE(l.poll(2), 2u);
+            }
         EXPECT_EQ(l.counters().received, 4);
         EXPECT_EQ(l.counters().accepted, 4) << describe(l.counters());
         for (std::size_t k = 1; k < l.buffer().size(); ++k)
