@@ -17,12 +17,13 @@
 // before poll() reads it does not enter the pose; nowNs() is the same clock. But Linux
 // stamps arrivals only while some socket on the host asks for stamps, and it turns that on
 // from a deferred work item after the first one asks: a datagram that arrives in between
-// (right after start-up; about 30 ms on a loaded 2-core host) is stamped when it is read, later than the
-// arrivals queued behind it, which the pose buffer would then drop as Late. A socket's queue
-// is in arrival order, so poll() bounds each stamp by the next queued datagram's (ingestDrain
-// below): true stamps, which rise along the queue, stay as they are; a read-time one becomes
-// the tightest bound the queue gives. (Datagrams that all came before stamping was on are all
-// stamped at read time, in order, so none is dropped; their waiting enters the pose then.)
+// (right after start-up; about 30 ms on a loaded 2-core host) is stamped when it is read,
+// later than the arrivals queued behind it, which the pose buffer would then drop as Late.
+// A socket's queue is in arrival order, so poll() bounds each stamp by the next queued
+// datagram's (ingestDrain below): true stamps, which rise along the queue, stay as they
+// are; a read-time one becomes the tightest bound the queue gives. (Datagrams that all came
+// before stamping was on are all stamped at read time, in order, so none is dropped; their
+// waiting enters the pose then.)
 //
 // One sender per stream: the stream locks to the sender (address and port) of its first
 // valid packet, or to the from= address (any port, or the one given). Datagrams from anyone
