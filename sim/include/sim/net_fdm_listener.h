@@ -12,9 +12,8 @@
 // buffer, whose size bounds memory with maxPackets datagrams here; what overflows it the
 // kernel drops and reports through SO_RXQ_OVFL, counted here as QueueFull). No thread: the
 // owner calls poll() once per frame (or waitReadable() first, where blocking is the point,
-// as in `skylit listen`). The receive
-// stamp is the kernel's (SO_TIMESTAMPNS, CLOCK_REALTIME), so the time a datagram waits
-// before poll() reads it does not enter the pose; nowNs() is the same clock. But Linux
+// as in `skylit listen`). The receive stamp is the kernel's (SO_TIMESTAMPNS,
+// CLOCK_REALTIME), so the time a datagram waits before poll() reads it does not enter the pose; nowNs() is the same clock. But Linux
 // stamps arrivals only while some socket on the host asks for stamps, and it turns that on
 // from a deferred work item after the first one asks: a datagram that arrives in between
 // (right after start-up; about 30 ms on a loaded 2-core host) is stamped when it is read,
