@@ -127,10 +127,6 @@ GroundTextures makeGroundTextures() {
 
 }  // namespace
 
-void MipTexture::sample(float xM, float yM, float footprintM, float* out) const {
-    sampleLog2(xM, yM, std::log2(std::max(footprintM, 1e-30f)), out);
-}
-
 namespace {
 // log2 for normal positive floats to within 0.0014 (a least-squares cubic in the mantissa): enough for a
 // mip level (the blend between two levels moves by that much), and the same bits on every

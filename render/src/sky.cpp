@@ -110,16 +110,4 @@ SkyTable::SkyTable(const SkyModel& model) {
     }
 }
 
-glm::vec3 SkyTable::colour(const glm::vec3& up, const glm::vec3& towardSun, const glm::vec3& dir) const {
-    // Below the horizon: the horizon at the same azimuth, whose angle to the sun is that of
-    // dir with its vertical part removed.
-    const float ct = up.x * dir.x + up.y * dir.y + up.z * dir.z;
-    if (ct >= 0.0f) return colour(ct, towardSun.x * dir.x + towardSun.y * dir.y + towardSun.z * dir.z);
-    glm::vec3 h = dir - up * ct;
-    const float len = std::sqrt(h.x * h.x + h.y * h.y + h.z * h.z);
-    if (!(len > 1e-6f)) return colour(0.0f, 0.0f);
-    h /= len;
-    return colour(0.0f, towardSun.x * h.x + towardSun.y * h.y + towardSun.z * h.z);
-}
-
 }  // namespace skylit::render

@@ -57,11 +57,10 @@ struct MipTexture {
             }
         }
     }
-    // Trilinear lookup at (xM, yM) metres for a footprint of footprintM metres per pixel:
+    // Trilinear lookup at (xM, yM) metres for a footprint of 2^log2FootprintM metres per pixel:
     // bilinear in the two levels about log2(footprint / texel), weighted between them
     // (lod = clamp(log2FootprintM - log2TexelM, 0, top level), level floor(lod) and the next
     // weighted by its fraction). Wraps at the period size * texelM. out: `channels` floats.
-    void sample(float xM, float yM, float footprintM, float* out) const;
     void sampleLog2(float xM, float yM, float log2FootprintM, float* out) const;
 };
 

@@ -71,10 +71,9 @@ public:
     SkyTable() = default;
     explicit SkyTable(const SkyModel& model);
 
-    // up, towardSun, dir: unit vectors in one frame. dir below the horizon gives the
-    // horizon's colour at that azimuth.
+    // cosTheta: the view direction's cosine to the vertical (clamped to [0, 1]); cosGamma:
+    // its cosine to the sun.
     glm::vec3 colour(float cosTheta, float cosGamma) const;
-    glm::vec3 colour(const glm::vec3& up, const glm::vec3& towardSun, const glm::vec3& dir) const;
     const float* data() const { return rgb_.data(); }  // kRows x kColumns x 3, row-major
     // The same entries with a fourth float of 0 each (kRows x kColumns x 4, 16-byte
     // aligned), so that the background pass loads an entry as one SSE register.
