@@ -17,6 +17,9 @@ option(SKYLIT_WERROR "Treat warnings as errors (CI turns this on)" OFF)
 set(SKYLIT_SANITIZE "" CACHE STRING "Sanitizers: empty, address,undefined or thread")
 option(SKYLIT_BUILD_TESTS "Build the unit tests" ON)
 option(SKYLIT_BUILD_BENCH "Build the Google Benchmark kernels" ON)
+# The CIGI Class Library (third_party/, LGPL-2.1) is built only for the tests: they check
+# skylit's own CIGI codec against it and drive skylit from a host written with it.
+option(SKYLIT_BUILD_CCL "Build the vendored CIGI Class Library and the CIGI tests that need it" ON)
 
 # BUILD_SHARED_LIBS=ON makes the embed library a shared libskylit.so; the modules below it
 # stay static archives linked into it, so they are compiled position-independent.
@@ -51,6 +54,9 @@ add_subdirectory(models)
 if(SKYLIT_BUILD_TESTS)
   enable_testing()
   find_package(GTest CONFIG REQUIRED)
+  if(SKYLIT_BUILD_CCL)
+    add_subdirectory(third_party/cigi-ccl-3.3.3)
+  endif()
   add_subdirectory(tests)
 endif()
 if(SKYLIT_BUILD_BENCH)

@@ -5,6 +5,11 @@
 # test fails the run too: SKYLIT_SKIP (tests/common/skip.h) fails instead of skipping, and
 # any test ctest still reports as skipped fails the run here (ctest counts a skip as a pass).
 # Options: SKYLIT_SKIP_ASAN=1 runs the Release pass only (for quick local iteration).
+# The vendored CIGI Class Library and the tests that need it are built in the Release pass
+# only: it is third-party code that skylit does not ship, and it would add minutes to the
+# sanitizer pass; skylit's own CIGI codec is in both passes and in the fuzzers.
+# When ccache is installed (scripts/install-deps.sh installs it) the compiler goes through
+# it, keyed on paths relative to the repository, so a second clone rebuilds from the cache.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$root"
@@ -25,15 +30,21 @@ run_ctest() {
   fi
 }
 
+launcher=()
+if command -v ccache >/dev/null; then
+  export CCACHE_BASEDIR="$root"
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
+
 echo "== Release build and tests (build/)"
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSKYLIT_WERROR="$werror"
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSKYLIT_WERROR="$werror" "${launcher[@]}"
 cmake --build build -j"$jobs"
 run_ctest build
 
 if [ "${SKYLIT_SKIP_ASAN:-0}" != "1" ]; then
   echo "== ASan+UBSan build and tests (build-asan/)"
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSKYLIT_WERROR="$werror" \
-    -DSKYLIT_SANITIZE=address,undefined -DSKYLIT_BUILD_BENCH=OFF
+    -DSKYLIT_SANITIZE=address,undefined -DSKYLIT_BUILD_BENCH=OFF -DSKYLIT_BUILD_CCL=OFF "${launcher[@]}"
   cmake --build build-asan -j"$jobs"
   run_ctest build-asan env ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
