@@ -114,3 +114,26 @@ if(_view_srcs)
     # xvfb-run -a picks a free display number racily: one Xvfb at a time.
     RESOURCE_LOCK xvfb)
 endif()
+
+# CIGI against the field's reference implementation (tests/cigi), only where the vendored
+# CIGI Class Library is built (SKYLIT_BUILD_CCL): skylit_ccl_host plays a scripted scenario to
+# `skylit listen cigi:...`, and test_cigi checks skylit's codec against the CCL byte for byte.
+if(TARGET skylit_cigi_ccl)
+  add_executable(skylit_ccl_host ${CMAKE_CURRENT_SOURCE_DIR}/cigi/ccl_host.cpp)
+  target_link_libraries(skylit_ccl_host PRIVATE skylit_cigi_ccl GeographicLib::GeographicLib)
+  skylit_target_defaults(skylit_ccl_host)
+  file(GLOB _cigi_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cigi/test_*.cpp)
+  if(_cigi_srcs)
+    add_executable(test_cigi ${_cigi_srcs})
+    target_link_libraries(test_cigi PRIVATE skylit::sim skylit_cigi_ccl GeographicLib::GeographicLib
+      GTest::gtest GTest::gtest_main)
+    add_dependencies(test_cigi skylit skylit_ccl_host)
+    target_include_directories(test_cigi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+    target_compile_definitions(test_cigi PRIVATE
+      SKYLIT_BIN="$<TARGET_FILE:skylit>"
+      SKYLIT_CCL_HOST="$<TARGET_FILE:skylit_ccl_host>")
+    skylit_target_defaults(test_cigi)
+    gtest_discover_tests(test_cigi NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60
+      PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+  endif()
+endif()
