@@ -24,26 +24,26 @@
 #include <CigiSOFV3_2.h>
 #include <CigiViewCtrlV3.h>
 #include <CigiViewDefV3.h>
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
 #include <GeographicLib/Geodesic.hpp>
 #include <GeographicLib/LocalCartesian.hpp>
-#include <arpa/inet.h>
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fcntl.h>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
-#include <netinet/in.h>
 #include <optional>
 #include <random>
 #include <string>
-#include <sys/socket.h>
 #include <thread>
-#include <unistd.h>
 #include <vector>
 
 namespace {
@@ -163,7 +163,8 @@ Pose attachedWorldPose(const Pose& parent, const std::array<double, 3>& offsetM,
     const GeographicLib::Geocentric& earth = GeographicLib::Geocentric::WGS84();
     double px, py, pz;
     earth.Forward(parent.lat, parent.lon, parent.alt, px, py, pz);
-    const Mat3 ecefFromParent = mul(ecefFromNed(parent.lat, parent.lon), nedFromBody(parent.yaw, parent.pitch, parent.roll));
+    const Mat3 ecefFromParent = mul(ecefFromNed(parent.lat, parent.lon),
+                                    nedFromBody(parent.yaw, parent.pitch, parent.roll));
     std::array<double, 3> c{px, py, pz};
     for (int i = 0; i < 3; ++i)
         for (int k = 0; k < 3; ++k) c[i] += ecefFromParent[i][k] * offsetM[k];
@@ -366,8 +367,7 @@ int main(int argc, char** argv) {
             wireParent.roll = static_cast<float>(circ.roll);
             truth.push_back({k, t, 2, attachedWorldPose(wireParent, kAttachOffsetM, kAttachRelative), !dropThis});
         }
-        if (k >= kLateCreateFrame && k < kLateRemoveFrame)
-            entity(3, 4, lateEntity(t), CigiBaseEntityCtrl::Active);
+        if (k >= kLateCreateFrame && k < kLateRemoveFrame) entity(3, 4, lateEntity(t), CigiBaseEntityCtrl::Active);
         else if (k >= kLateRemoveFrame && k < kLateRemoveFrame + 5)
             entity(3, 4, lateEntity(t), CigiBaseEntityCtrl::Remove);
 

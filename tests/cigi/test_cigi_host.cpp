@@ -4,9 +4,9 @@
 // computed by GeographicLib in the host, attached entities included) within 1 mm and
 // 0.01 degrees at the host's frames; every Start of Frame datagram skylit sends back must
 // parse in the CCL.
-#include <GeographicLib/Geocentric.hpp>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <GeographicLib/Geocentric.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -46,15 +46,13 @@ Table readCsv(const std::filesystem::path& path) {
     std::string line;
     while (std::getline(f, line)) {
         if (line.empty() || line[0] == '#') continue;
-        if (t.header.empty())
-            t.header = splitCsv(line);
-        else
-            t.rows.push_back(splitCsv(line));
+        if (t.header.empty()) t.header = splitCsv(line);
+        else t.rows.push_back(splitCsv(line));
     }
     return t;
 }
 
-struct Run {
+struct ChildRun {
     int exitCode = -1;
     std::string output;
 };
@@ -70,7 +68,7 @@ std::string readUntil(std::FILE* p, const std::regex& re, std::string& output) {
     return {};
 }
 
-Run finish(std::FILE* p, std::string output) {
+ChildRun finish(std::FILE* p, std::string output) {
     char buf[1024];
     std::size_t n;
     while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) output.append(buf, n);
@@ -78,7 +76,9 @@ Run finish(std::FILE* p, std::string output) {
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
 }
 
-Run runCommand(const std::string& cmd) { return finish(popen((cmd + " 2>&1").c_str(), "r"), {}); }
+ChildRun runCommand(const std::string& cmd) {
+    return finish(popen((cmd + " 2>&1").c_str(), "r"), {});
+}
 
 double angleDiffDeg(double a, double b) {
     double d = std::fmod(a - b, 360.0);
@@ -93,16 +93,16 @@ TEST(CigiHost, ListenRecordsWhatTheLibrarysHostSentWithin1mmAnd0p01Degree) {
     const auto rec = dir / "rec.csv", truth = dir / "truth.csv", sof = dir / "sof.csv";
 
     // 300 host frames at 60 Hz take 5 s; the IG listens for 8.
-    std::FILE* ig =
-        popen((std::string(SKYLIT_BIN) + " listen cigi:udp:0 --out " + rec.string() + " --duration 8 2>&1").c_str(), "r");
+    std::FILE* ig = popen(
+        (std::string(SKYLIT_BIN) + " listen cigi:udp:0 --out " + rec.string() + " --duration 8 2>&1").c_str(), "r");
     ASSERT_TRUE(ig);
     std::string igOutput;
     const std::string port = readUntil(ig, std::regex("listening on UDP port ([0-9]+)"), igOutput);
     ASSERT_FALSE(port.empty()) << igOutput;
-    const Run host = runCommand(std::string(SKYLIT_CCL_HOST) + " --ig 127.0.0.1:" + port +
-                                " --frames 300 --rate 60 --loss 0.05 --reorder 0.05 --seed 7 --truth " +
-                                truth.string() + " --sof " + sof.string());
-    const Run listen = finish(ig, igOutput);
+    const ChildRun host = runCommand(std::string(SKYLIT_CCL_HOST) + " --ig 127.0.0.1:" + port +
+                                     " --frames 300 --rate 60 --loss 0.05 --reorder 0.05 --seed 7 --truth " +
+                                     truth.string() + " --sof " + sof.string());
+    const ChildRun listen = finish(ig, igOutput);
     ASSERT_EQ(host.exitCode, 0) << host.output;
     ASSERT_EQ(listen.exitCode, 0) << listen.output;
 
@@ -131,8 +131,8 @@ TEST(CigiHost, ListenRecordsWhatTheLibrarysHostSentWithin1mmAnd0p01Degree) {
     // The truth, by (host frame, entity); `sent` 0 for the lost datagrams.
     const Table t = readCsv(truth);
     const int tf = t.column("host_frame"), te = t.column("entity_id"), tlat = t.column("lat_deg"),
-              tlon = t.column("lon_deg"), th = t.column("h_m"), tyaw = t.column("yaw_deg"), tpitch = t.column("pitch_deg"),
-              troll = t.column("roll_deg"), tsent = t.column("sent");
+              tlon = t.column("lon_deg"), th = t.column("h_m"), tyaw = t.column("yaw_deg"),
+              tpitch = t.column("pitch_deg"), troll = t.column("roll_deg"), tsent = t.column("sent");
     std::map<std::pair<long, long>, std::vector<std::string>> expected;
     std::set<long> sentFrames, lostFrames;
     for (const auto& r : t.rows) {
