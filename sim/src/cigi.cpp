@@ -369,6 +369,7 @@ std::string_view toString(Drop d) {
         case Drop::PacketTooShort: return "packet_too_short";
         case Drop::NonFinite: return "non_finite";
         case Drop::OutOfRange: return "out_of_range";
+        case Drop::Late: return "late";
         case Drop::TableFull: return "table_full";
         case Drop::ForeignSender: return "foreign_sender";
         case Drop::Count_: break;
@@ -385,6 +386,7 @@ bool dropsDatagram(Drop d) {
         case Drop::PacketSizeZero:
         case Drop::PacketSizeNotMultipleOf8:
         case Drop::PacketPastEnd:
+        case Drop::Late:
         case Drop::ForeignSender: return true;
         default: return false;
     }

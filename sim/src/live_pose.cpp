@@ -135,6 +135,34 @@ std::optional<NetFdmDrop> LivePoseBuffer::push(const NetFdm& p, std::int64_t rec
     return std::nullopt;
 }
 
+std::optional<NetFdmDrop> LivePoseBuffer::pushStamped(LivePacket k, bool estimateVelocity) {
+    k.velocityEstimated = estimateVelocity;
+    if (!ring_.empty()) {
+        LivePacket& newest = ring_.back();
+        if (k.senderNs <= newest.senderNs) return NetFdmDrop::Late;
+        if (estimateVelocity) {
+            // A chord faster than any body flies is a reposition, not motion: no velocity
+            // is better than a wild one (the Hermite then eases across the step).
+            const auto chord = [](const LivePacket& a, const LivePacket& b) {
+                const glm::dvec3 v = (b.ecefM - a.ecefM) / seconds(b.senderNs - a.senderNs);
+                return glm::length(v) <= limits::kMaxPlausibleSpeedMps ? v : glm::dvec3(0.0);
+            };
+            k.ecefVelocityMps = chord(newest, k);
+            if (newest.velocityEstimated)
+                newest.ecefVelocityMps = ring_.size() >= 2 ? chord(ring_[ring_.size() - 2], k) : k.ecefVelocityMps;
+        }
+        if (glm::dot(newest.ecefFromBody, k.ecefFromBody) < 0) k.ecefFromBody = -k.ecefFromBody;
+    }
+    if (ring_.size() >= options_.capacity) ring_.pop_front();
+    ring_.push_back(k);
+    return std::nullopt;
+}
+
+void LivePoseBuffer::setMaxExtrapolationNs(std::int64_t ns) {
+    SKYLIT_CHECK_GE(ns, 0);
+    options_.maxExtrapolationNs = ns;
+}
+
 void LivePoseBuffer::restart() {
     ring_.clear();
     ratios_.clear();

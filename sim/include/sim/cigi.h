@@ -74,8 +74,8 @@ inline constexpr double kMaxLinearRateMps = 10000.0;     // |x|, |y|, |z| rate: 
 inline constexpr double kMaxAngularRateDegPerS = 1.0e5;  // propellers spin fast as articulated parts
 inline constexpr double kMaxViewOffsetM = 1.0e6;
 
-// Why a datagram or a packet was dropped. The first ten are decode()'s; TableFull is the
-// session's (sim/cigi_session.h), ForeignSender the listener's.
+// Why a datagram or a packet was dropped. The first ten are decode()'s; Late and TableFull
+// are the session's (sim/cigi_session.h), ForeignSender the listener's.
 enum class Drop : std::uint8_t {
     DatagramTooShort,    // fewer bytes than an IG Control packet (24)
     NotIgControlFirst,   // the first packet's id is not 1
@@ -87,13 +87,15 @@ enum class Drop : std::uint8_t {
     PacketTooShort,  // framed right, but smaller than its kind's size (the packet alone is dropped)
     NonFinite,       // a field used is NaN or infinite (the packet alone)
     OutOfRange,      // a field beyond the ICD's range or the limits above (the packet alone)
-    TableFull,       // the session's entity table is full: a new entity was refused
+    Late,            // a host frame not after the newest applied one (reordered or repeated): whole datagram
+    TableFull,       // the session's entity or view table is full: a new one was refused
     ForeignSender,   // from another address or port than the listener is locked to
     Count_
 };
 inline constexpr std::size_t kDropKinds = static_cast<std::size_t>(Drop::Count_);
 std::string_view toString(Drop d);  // "datagram_too_short", "not_ig_control_first", ...
-// True for the drops after which the datagram's packet boundaries cannot be trusted.
+// True for the drops that refuse a whole datagram (framing faults, Late, ForeignSender);
+// the others refuse one packet.
 bool dropsDatagram(Drop d);
 
 enum class IgMode : std::uint8_t { Standby = 0, Operate = 1, Debug = 2, OfflineMaintenance = 3 };

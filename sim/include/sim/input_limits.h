@@ -107,6 +107,24 @@ inline constexpr int kLiveLateRunRestartPackets = 5;
 // silent for half a second, while a restarted fgfs (a new source port) is followed.
 inline constexpr double kLiveSenderSilenceS = 0.5;
 
+// CIGI image-generator sessions (sim/cigi_session.h, docs/cigi.md). Entity ids are 16-bit,
+// so a host could name 65 536 entities; each costs a pose ring (about 10 kB), so the table
+// holds at most this many, and an Entity Control that would create one more is refused
+// and counted as table_full. A CIGI IG scene is a few hundred entities.
+inline constexpr std::size_t kMaxCigiEntities = 4096;
+// Views (View Definition / View Control ids, also 16-bit): an IG channel has a few.
+inline constexpr std::size_t kMaxCigiViews = 256;
+// Attach chains (an entity attached to an entity attached to ...): a deeper chain, or a
+// cycle, is not drawn (a refuelling boom on a tanker is two levels).
+inline constexpr int kMaxCigiAttachDepth = 16;
+// The extrapolation horizon while the host gives an entity's rates (Rate Control): CIGI
+// lets a host send rates and stop sending positions, so the IG moves the entity on for this
+// long past its last position, then holds it.
+inline constexpr double kCigiRateExtrapolationS = 2.0;
+// A step back in the host's timestamp (or frame number) of at least this is a host restart:
+// the session starts afresh. Honest reordering moves it back by a frame or two.
+inline constexpr double kCigiHostRestartStepBackS = 1.0;
+
 // Every limit above by name, for the test that holds docs/limits.md to these values.
 struct LimitEntry {
     std::string_view name;
@@ -141,6 +159,11 @@ inline constexpr LimitEntry kAllLimits[] = {
     {"kLiveLateRunRestartS", kLiveLateRunRestartS},
     {"kLiveLateRunRestartPackets", static_cast<double>(kLiveLateRunRestartPackets)},
     {"kLiveSenderSilenceS", kLiveSenderSilenceS},
+    {"kMaxCigiEntities", static_cast<double>(kMaxCigiEntities)},
+    {"kMaxCigiViews", static_cast<double>(kMaxCigiViews)},
+    {"kMaxCigiAttachDepth", static_cast<double>(kMaxCigiAttachDepth)},
+    {"kCigiRateExtrapolationS", kCigiRateExtrapolationS},
+    {"kCigiHostRestartStepBackS", kCigiHostRestartStepBackS},
 };
 
 // "limit kMaxMeshFaces = 16000000 (docs/limits.md); <how>": the tail of a message for a

@@ -94,6 +94,7 @@ struct LivePacket {
     glm::dvec3 ecefM{0.0};
     glm::dvec3 ecefVelocityMps{0.0};
     glm::dquat ecefFromBody{1, 0, 0, 0};
+    bool velocityEstimated = false;  // pushStamped's chord estimate, refined by the next packet
 };
 
 struct LivePose {
@@ -129,6 +130,18 @@ public:
     // Accepts the packet, or returns why not (Late, Duplicate, Jump). The oldest packet
     // leaves when the ring is full. May restart the stream (above).
     std::optional<NetFdmDrop> push(const NetFdm& p, std::int64_t receiveNs);
+    // A packet whose place on the timeline its sender stamped (k.senderNs, e.g. CIGI's IG
+    // Control timestamp; sim/cigi_session.h): kept in stamp order, Late when its stamp is not
+    // after the newest one's, and none of push()'s arrival-time heuristics apply (the
+    // sender's clock is the timeline; peek() and sample() then take render instants on that
+    // clock). With estimateVelocity the packet's velocity is the chord from the newest packet
+    // over the stamp interval, and the newest packet's, when it was estimated too, becomes the
+    // central difference of its two neighbours (exact for constant acceleration on even
+    // steps), so that every packet but the newest carries a second-order velocity for the
+    // Hermite. Otherwise k.ecefVelocityMps is the sender's own (CIGI Rate Control).
+    std::optional<NetFdmDrop> pushStamped(LivePacket k, bool estimateVelocity);
+    // The extrapolation horizon from now on (CIGI: longer while the host gives rates).
+    void setMaxExtrapolationNs(std::int64_t ns);
     // Forgets the stream: the next packet is the first (a new sender took over). Counted.
     void restart();
     long restarts() const { return restarts_; }
