@@ -372,6 +372,7 @@ std::string_view toString(Drop d) {
         case Drop::Late: return "late";
         case Drop::TableFull: return "table_full";
         case Drop::ForeignSender: return "foreign_sender";
+        case Drop::QueueFull: return "queue_full";
         case Drop::Count_: break;
     }
     return "?";
@@ -387,7 +388,8 @@ bool dropsDatagram(Drop d) {
         case Drop::PacketSizeNotMultipleOf8:
         case Drop::PacketPastEnd:
         case Drop::Late:
-        case Drop::ForeignSender: return true;
+        case Drop::ForeignSender:
+        case Drop::QueueFull: return true;
         default: return false;
     }
 }

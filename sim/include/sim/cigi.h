@@ -75,7 +75,7 @@ inline constexpr double kMaxAngularRateDegPerS = 1.0e5;  // propellers spin fast
 inline constexpr double kMaxViewOffsetM = 1.0e6;
 
 // Why a datagram or a packet was dropped. The first ten are decode()'s; Late and TableFull
-// are the session's (sim/cigi_session.h), ForeignSender the listener's.
+// are the session's (sim/cigi_session.h), ForeignSender and QueueFull the listener's.
 enum class Drop : std::uint8_t {
     DatagramTooShort,    // fewer bytes than an IG Control packet (24)
     NotIgControlFirst,   // the first packet's id is not 1
@@ -90,11 +90,12 @@ enum class Drop : std::uint8_t {
     Late,            // a host frame not after the newest applied one (reordered or repeated): whole datagram
     TableFull,       // the session's entity or view table is full: a new one was refused
     ForeignSender,   // from another address or port than the listener is locked to
+    QueueFull,       // dropped by the kernel: the listener's receive buffer was full
     Count_
 };
 inline constexpr std::size_t kDropKinds = static_cast<std::size_t>(Drop::Count_);
 std::string_view toString(Drop d);  // "datagram_too_short", "not_ig_control_first", ...
-// True for the drops that refuse a whole datagram (framing faults, Late, ForeignSender);
+// True for the drops that refuse a whole datagram (framing faults, Late, ForeignSender, QueueFull);
 // the others refuse one packet.
 bool dropsDatagram(Drop d);
 

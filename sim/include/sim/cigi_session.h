@@ -108,8 +108,10 @@ public:
     void ingest(std::span<const std::uint8_t> datagram, std::int64_t receiveNs);
     // Applies one decoded datagram (counted in counters()).
     void apply(const Decoded& decoded, std::int64_t receiveNs);
-    // Counts a datagram dropped before decoding (the listener's ForeignSender).
-    void countDrop(Drop d) { counters_.addDrop(d); }
+    // Counts a datagram dropped before decoding (the listener's ForeignSender, QueueFull).
+    void countDrop(Drop d, long n = 1) { counters_.dropped[static_cast<std::size_t>(d)] += n; }
+    // Forgets everything (a new host took over); the next datagram is the first. Counted.
+    void restart();
 
     // Every drawn entity at renderNs (receive clock), sorted by id; counts the modes.
     std::vector<EntityPose> sample(std::int64_t renderNs);
@@ -142,7 +144,6 @@ private:
         explicit Entity(const LivePoseOptions& o) : poses(o) {}
     };
 
-    void restart();
     void removeWithChildren(std::uint16_t id);
     void applyEntityControl(const EntityControl& e, std::vector<std::uint16_t>& touched);
     void applyRateControl(const RateControl& r);
