@@ -2,15 +2,18 @@
 // `skylit listen` recorder (app/live_input.h).
 #include "app/live_input.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <set>
 
 #include "app/trajectory_csv.h"
 #include "base/error.h"
 #include "scene/world.h"
+#include "sim/cigi_listener.h"
 #include "sim/geodesy.h"
 
 namespace skylit::app {
@@ -23,6 +26,40 @@ volatile std::sig_atomic_t gInterrupted = 0;
 extern "C" void onInterrupt(int) {
     gInterrupted = 1;
 }
+
+// The CSV being written: OUT.tmp, renamed over OUT when closed without error.
+class CsvOut {
+public:
+    explicit CsvOut(const std::filesystem::path& out) : out_(out), tmp_(out.string() + ".tmp") {
+        f_ = std::fopen(tmp_.c_str(), "w");
+        if (!f_) throw InputError("--out " + out_.string() + ": cannot be written");
+    }
+    ~CsvOut() {
+        if (!f_) return;
+        std::fclose(f_);
+        std::error_code ec;
+        std::filesystem::remove(tmp_, ec);
+    }
+    CsvOut(const CsvOut&) = delete;
+    CsvOut& operator=(const CsvOut&) = delete;
+    std::FILE* file() const { return f_; }
+    void commit() {
+        const bool ok = std::fflush(f_) == 0 && !std::ferror(f_);
+        std::fclose(f_);
+        f_ = nullptr;
+        std::error_code ec;
+        if (!ok) {
+            std::filesystem::remove(tmp_, ec);
+            throw std::runtime_error("--out " + out_.string() + ": writing failed");
+        }
+        std::filesystem::rename(tmp_, out_, ec);
+        if (ec) throw std::runtime_error("--out " + out_.string() + ": cannot rename into place: " + ec.message());
+    }
+
+private:
+    std::filesystem::path out_, tmp_;
+    std::FILE* f_ = nullptr;
+};
 
 }  // namespace
 
@@ -128,16 +165,14 @@ ListenResult runListen(const ListenOptions& o) {
         throw InputError("--duration " + std::to_string(*o.durationS) + ": expected a positive number of seconds");
     if (o.out.empty()) throw InputError("--out: expected a CSV file name");
     sim::NetFdmListener listener(sim::parseNetFdmSpec(o.spec));
-    const std::filesystem::path tmp = o.out.string() + ".tmp";
-    std::FILE* f = std::fopen(tmp.c_str(), "w");
-    if (!f) throw InputError("--out " + o.out.string() + ": cannot be written");
+    CsvOut csv(o.out);
     ListenResult result;
     result.port = listener.port();
     if (o.onBound) o.onBound(result.port);
-    std::fputs(kTrajectoryCsvHeader, f);
+    std::fputs(kTrajectoryCsvHeader, csv.file());
     listener.onAccepted = [&](const sim::LivePacket& p) {
         const sim::TrajectoryState st = trajectoryStateFromLivePacket(p);
-        writeTrajectoryCsvRow(f, st.t, st);
+        writeTrajectoryCsvRow(csv.file(), st.t, st);
         ++result.rows;
     };
     gInterrupted = 0;
@@ -151,17 +186,70 @@ ListenResult runListen(const ListenOptions& o) {
     }
     listener.poll();
     std::signal(SIGINT, previous);
-    const bool ok = std::fflush(f) == 0 && !std::ferror(f);
-    std::fclose(f);
-    std::error_code ec;
-    if (!ok) {
-        std::filesystem::remove(tmp, ec);
-        throw std::runtime_error("--out " + o.out.string() + ": writing failed");
-    }
-    std::filesystem::rename(tmp, o.out, ec);
-    if (ec) throw std::runtime_error("--out " + o.out.string() + ": cannot rename into place: " + ec.message());
+    csv.commit();
     result.counters = listener.counters();
     if (listener.sender()) result.sender = sim::toString(*listener.sender());
+    return result;
+}
+
+CigiListenResult runListenCigi(const ListenOptions& o) {
+    if (o.durationS && !(std::isfinite(*o.durationS) && *o.durationS > 0))
+        throw InputError("--duration " + std::to_string(*o.durationS) + ": expected a positive number of seconds");
+    if (!(std::isfinite(o.igRateHz) && o.igRateHz >= 1 && o.igRateHz <= 1000))
+        throw InputError("--ig-rate " + std::to_string(o.igRateHz) + ": expected 1 to 1000 frames per second");
+    if (o.out.empty()) throw InputError("--out: expected a CSV file name");
+    sim::cigi::Listener listener(sim::cigi::parseSpec(o.spec));
+    CsvOut csv(o.out);
+    CigiListenResult result;
+    result.port = listener.port();
+    if (o.onBound) o.onBound(result.port);
+    std::fputs(kTrajectoryCsvCigiHeader, csv.file());
+    std::set<std::uint16_t> entities;
+    listener.session().onHostFrame = [&](const sim::cigi::IgControl& ig, std::int64_t frameNs,
+                                         std::span<const sim::cigi::EntityPose> poses) {
+        const sim::Instant t = instantFromUnixNs(frameNs);
+        for (const auto& p : poses) {
+            sim::TrajectoryState st;
+            st.t = t;
+            st.position = p.position;
+            st.ecefM = p.ecefM;
+            st.ecefVelocityMps = p.ecefVelocityMps;
+            st.hasAttitude = true;
+            st.ecefFromBody = p.ecefFromBody.w < 0 ? -p.ecefFromBody : p.ecefFromBody;
+            st.nedFromBodyHpr = sim::headingPitchRollFromEcefFromBody(st.position, st.ecefFromBody);
+            char tail[48];
+            const int n = std::snprintf(tail, sizeof tail, ",%u,%u,%u", static_cast<unsigned>(p.entityId),
+                                        static_cast<unsigned>(ig.hostFrame), static_cast<unsigned>(p.entityType));
+            writeTrajectoryCsvRow(csv.file(), t, st, std::string_view(tail, static_cast<std::size_t>(n)));
+            entities.insert(p.entityId);
+            ++result.rows;
+        }
+    };
+    gInterrupted = 0;
+    auto* previous = std::signal(SIGINT, onInterrupt);
+    const auto start = std::chrono::steady_clock::now();
+    const auto elapsedS = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    // Start of Frame on a fixed period; a late wake-up is not made up with a burst.
+    const auto periodNs = static_cast<std::int64_t>(std::llround(1e9 / o.igRateHz));
+    std::int64_t nextSofNs = sim::cigi::Listener::nowNs();
+    while (!gInterrupted && !(o.durationS && elapsedS() >= *o.durationS) && !(o.stop && o.stop())) {
+        const std::int64_t now = sim::cigi::Listener::nowNs();
+        if (now >= nextSofNs) {
+            listener.sendStartOfFrame(now);
+            nextSofNs += periodNs;
+            if (nextSofNs <= now) nextSofNs = now + periodNs;
+        }
+        const auto waitMs = static_cast<int>(std::clamp<std::int64_t>((nextSofNs - now) / 1'000'000, 0, 50));
+        if (listener.waitReadable(waitMs)) listener.poll();
+    }
+    listener.poll();
+    std::signal(SIGINT, previous);
+    csv.commit();
+    result.hostFrames = listener.session().stats().hostFrames;
+    result.entities.assign(entities.begin(), entities.end());
+    result.summary = sim::cigi::describe(listener);
     return result;
 }
 

@@ -6,10 +6,11 @@
 
 namespace skylit::app {
 
-void writeTrajectoryCsvRow(std::FILE* out, const sim::Instant& t, const std::optional<sim::TrajectoryState>& st) {
+void writeTrajectoryCsvRow(std::FILE* out, const sim::Instant& t, const std::optional<sim::TrajectoryState>& st,
+                           std::string_view tail) {
     const std::string ts = t.toIso8601Utc(6);
     if (!st) {
-        std::fprintf(out, "%s,,,,,,,,,,,,,\n", ts.c_str());
+        std::fprintf(out, "%s,,,,,,,,,,,,,%.*s\n", ts.c_str(), static_cast<int>(tail.size()), tail.data());
         return;
     }
     std::fprintf(out, "%s,%.9f,%.9f,%.3f,", ts.c_str(), st->position.latDeg, st->position.lonDeg, st->position.heightM);
@@ -21,7 +22,8 @@ void writeTrajectoryCsvRow(std::FILE* out, const sim::Instant& t, const std::opt
     } else {
         std::fputs(",,,,,,,", out);
     }
-    std::fprintf(out, "%.3f,%.3f,%.3f\n", st->ecefM.x, st->ecefM.y, st->ecefM.z);
+    std::fprintf(out, "%.3f,%.3f,%.3f%.*s\n", st->ecefM.x, st->ecefM.y, st->ecefM.z, static_cast<int>(tail.size()),
+                 tail.data());
 }
 
 }  // namespace skylit::app

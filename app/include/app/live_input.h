@@ -63,11 +63,12 @@ private:
 void printLiveInputs(const std::vector<LiveInputReport>& reports);
 
 struct ListenOptions {
-    std::string spec;                                 // native-fdm:udp:[HOST:]PORT[,from=ADDR[:PORT]]
+    std::string spec;                                 // native-fdm:udp:... or cigi:udp:... (runListenCigi)
     std::filesystem::path out;                        // the CSV to write (written to OUT.tmp, renamed at the end)
     std::optional<double> durationS;                  // stop after this many seconds; none: until stop() or SIGINT
     std::function<bool()> stop;                       // polled about every 50 ms; true ends the recording
     std::function<void(std::uint16_t port)> onBound;  // the bound port (tests bind port 0)
+    double igRateHz = 60.0;                           // CIGI: Start of Frame datagrams per second
 };
 
 struct ListenResult {
@@ -81,5 +82,21 @@ struct ListenResult {
 // time (UTC). Throws InputError for a bad spec, a port in use, a duration that is not a
 // positive finite number, or an output that cannot be written.
 ListenResult runListen(const ListenOptions& options);
+
+struct CigiListenResult {
+    long rows = 0;
+    long hostFrames = 0;
+    std::uint16_t port = 0;
+    std::vector<std::uint16_t> entities;  // the entity ids recorded, ascending
+    std::string summary;                  // sim::cigi::describe of the listener: every counter
+};
+
+// `skylit listen cigi:udp:...`: skylit as a CIGI 3.3 IG (sim/cigi_listener.h) that records
+// every drawn entity at every host frame, one CSV row each (kTrajectoryCsvCigiHeader:
+// the trajectory columns, then entity_id, host_frame, entity_type), stamped with the host
+// frame's time on the receive clock (UTC), and sends Start of Frame at igRateHz. Throws
+// InputError for a bad spec, a port in use, a duration or rate out of range, or an output
+// that cannot be written.
+CigiListenResult runListenCigi(const ListenOptions& options);
 
 }  // namespace skylit::app

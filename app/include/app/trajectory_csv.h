@@ -9,6 +9,7 @@
 
 #include <cstdio>
 #include <optional>
+#include <string_view>
 
 #include "sim/time.h"
 #include "sim/trajectory_interp.h"
@@ -17,7 +18,15 @@ namespace skylit::app {
 
 inline constexpr const char* kTrajectoryCsvHeader =
     "t_utc,lat_deg,lon_deg,h_m,heading_deg,pitch_deg,roll_deg,qw,qx,qy,qz,ecef_x,ecef_y,ecef_z\n";
+// The same columns and three more for a CIGI recording: the entity (the loader's object
+// id), the host frame number and the entity type.
+inline constexpr const char* kTrajectoryCsvCigiHeader =
+    "t_utc,lat_deg,lon_deg,h_m,heading_deg,pitch_deg,roll_deg,qw,qx,qy,qz,ecef_x,ecef_y,ecef_z,entity_id,host_frame,"
+    "entity_type\n";
 
-void writeTrajectoryCsvRow(std::FILE* out, const sim::Instant& t, const std::optional<sim::TrajectoryState>& state);
+// `tail` is appended to the row before its newline: the cells of extra columns, each with
+// its leading comma (`skylit listen cigi:` adds entity_id, host_frame, entity_type).
+void writeTrajectoryCsvRow(std::FILE* out, const sim::Instant& t, const std::optional<sim::TrajectoryState>& state,
+                           std::string_view tail = {});
 
 }  // namespace skylit::app

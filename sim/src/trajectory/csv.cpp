@@ -165,7 +165,8 @@ void loadCsv(std::string_view text, TrajectoryFormat format, LoadContext& ctx) {
             cHead = table.find({"heading_deg"});
             cPitch = table.find({"pitch_deg"});
             cRoll = table.find({"roll_deg"});
-            cId = table.find({"object"});
+            // entity_id: a CIGI recording (`skylit listen cigi:`), one object per entity.
+            cId = table.find({"object", "entity_id"});
             altRef = AltitudeRef::Ellipsoid;
             if (!cTime) missing(ctx, table, "time", "t_utc");
             if (!cLat) missing(ctx, table, "latitude", "lat_deg");

@@ -1,0 +1,159 @@
+// `skylit listen cigi:` (app::runListenCigi) end to end on loopback: a host sending 30
+// frames of three entities (one attached) with malformed and unsupported packets in
+// between, Start of Frame coming back at the IG rate, the CSV read back by the trajectory
+// loader as one object per entity with the poses sent, `skylit trajectory info` on it, and
+// the command line's errors.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <future>
+#include <thread>
+
+#include "app/live_input.h"
+#include "app/trajectory_csv.h"
+#include "base/error.h"
+#include "cigi_bytes.h"
+#include "shell.h"
+#include "sim/cigi.h"
+#include "sim/geodesy.h"
+#include "sim/trajectory.h"
+
+namespace {
+
+using namespace skylit;
+using namespace skylit::sim;
+using skylit::sim::cigi::decodeStartOfFrame;
+using skylit::test::cigi::Bytes;
+using skylit::test::cigi::LoopbackHost;
+
+std::filesystem::path tempDir(const std::string& name) {
+    auto d = std::filesystem::temp_directory_path() / ("skylit_cigi_" + name + "_" + std::to_string(getpid()));
+    std::filesystem::remove_all(d);
+    std::filesystem::create_directories(d);
+    return d;
+}
+
+Geodetic ownshipAt(std::uint32_t f) {
+    return Geodetic{47.0 + f * 2e-5, 8.0 + f * 1e-5, 1200.0 + f * 0.5};
+}
+
+TEST(CigiListen, RecordsEveryEntityAtEveryHostFrameAndRepliesStartOfFrame) {
+    const auto dir = tempDir("listen");
+    app::ListenOptions o;
+    o.spec = "cigi:udp:127.0.0.1:0";
+    o.out = dir / "ig.csv";
+    o.igRateHz = 200;
+    std::promise<std::uint16_t> bound;
+    o.onBound = [&](std::uint16_t port) { bound.set_value(port); };
+    std::atomic<bool> done{false};
+    o.stop = [&] { return done.load(); };
+    auto result = std::async(std::launch::async, [&] { return app::runListenCigi(o); });
+    const std::uint16_t port = bound.get_future().get();
+    long sofs = 0;
+    {
+        LoopbackHost host(port);
+        for (std::uint32_t f = 1; f <= 30; ++f) {
+            Bytes b;
+            b.igControl(f, f * 1667);
+            const Geodetic g = ownshipAt(f);
+            b.entity(0, g.latDeg, g.lonDeg, g.heightM, 1.0F, 2.0F, 45.0F);
+            b.entity(3, 46.5, 7.5, 800.0, 0, 0, 180.0F);
+            b.entity(7, 5.0, 0.0, 0.0, 0, 0, 0, 1, true, 0);  // 5 m ahead of the ownship
+            b.packet(4, 32);                                  // Component Control: counted, skipped
+            ASSERT_TRUE(host.send(b.data));
+            if (f % 10 == 0) {
+                ASSERT_TRUE(host.send(std::vector<std::uint8_t>{1, 24, 3}));  // too short
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+            while (auto sof = host.receive(0))
+                if (decodeStartOfFrame(*sof)) ++sofs;
+        }
+        // Start of Frame keeps coming at the IG rate while the host is silent.
+        for (int k = 0; k < 50 && sofs < 30; ++k)
+            if (auto sof = host.receive(20); sof && decodeStartOfFrame(*sof)) ++sofs;
+    }
+    done = true;
+    const app::CigiListenResult r = result.get();
+    EXPECT_EQ(r.hostFrames, 30);
+    EXPECT_EQ(r.rows, 90);
+    EXPECT_EQ(r.entities, (std::vector<std::uint16_t>{0, 3, 7}));
+    EXPECT_GE(sofs, 30);
+    EXPECT_NE(r.summary.find("id 4 30"), std::string::npos) << r.summary;
+    EXPECT_NE(r.summary.find("datagram_too_short 3"), std::string::npos) << r.summary;
+
+    const Trajectory back = loadTrajectory(o.out.string());
+    EXPECT_EQ(back.format, TrajectoryFormat::CsvProject);
+    ASSERT_EQ(back.objects.size(), 3U);
+    const TrajectoryObject* own = nullptr;
+    const TrajectoryObject* boom = nullptr;
+    for (const auto& obj : back.objects) {
+        EXPECT_EQ(obj.samples.size(), 30U) << obj.id;
+        if (obj.id == "0") own = &obj;
+        if (obj.id == "7") boom = &obj;
+    }
+    ASSERT_TRUE(own && boom);
+    double worstM = 0;
+    for (std::size_t k = 0; k < own->samples.size(); ++k) {
+        const auto& s = own->samples[k];
+        const glm::dvec3 p = ecefFromGeodetic({s.latDeg, s.lonDeg, s.heightM});
+        worstM = std::max(worstM, glm::length(p - ecefFromGeodetic(ownshipAt(static_cast<std::uint32_t>(k + 1)))));
+        EXPECT_NEAR(s.headingDeg, 45.0, 1e-5);
+        EXPECT_NEAR(s.pitchDeg, 2.0, 1e-5);
+        EXPECT_NEAR(s.rollDeg, 1.0, 1e-5);
+        if (k > 0) {
+            EXPECT_GT(s.t, own->samples[k - 1].t);
+        }
+        // The attached entity: 5 m along the ownship's nose.
+        const auto& b = boom->samples[k];
+        const double apartM = glm::length(ecefFromGeodetic({b.latDeg, b.lonDeg, b.heightM}) - p);
+        EXPECT_NEAR(apartM, 5.0, 2e-3);
+    }
+    EXPECT_LT(worstM, 2e-3) << "metres (the CSV's precision)";
+
+    const auto info = skylit::testing::shell(std::string(SKYLIT_BIN) + " trajectory info " + o.out.string());
+    EXPECT_EQ(info.exitCode, 0) << info.output;
+    for (const char* id : {"\"id\": \"0\"", "\"id\": \"3\"", "\"id\": \"7\""})
+        EXPECT_NE(info.output.find(id), std::string::npos) << id << "\n" << info.output;
+    std::filesystem::remove_all(dir);
+}
+
+TEST(CigiListen, BadInputIsAnInputErrorAndExit2) {
+    const auto dir = tempDir("bad");
+    app::ListenOptions o;
+    o.spec = "cigi:udp:127.0.0.1:0";
+    o.out = dir / "x.csv";
+    o.durationS = 0.1;
+    app::ListenOptions bad = o;
+    bad.igRateHz = 0;
+    EXPECT_THROW(app::runListenCigi(bad), InputError);
+    bad = o;
+    bad.spec = "cigi:udp:0,reply=10.0.0.1";
+    EXPECT_THROW(app::runListenCigi(bad), InputError);
+    const app::CigiListenResult r = app::runListenCigi(o);
+    EXPECT_EQ(r.rows, 0);
+    std::ifstream f(o.out);
+    std::string header;
+    std::getline(f, header);
+    EXPECT_EQ(header + "\n", std::string(app::kTrajectoryCsvCigiHeader));
+
+    const std::string out = " --out " + (dir / "y.csv").string() + " --duration 0.2";
+    const auto port = skylit::testing::shell(std::string(SKYLIT_BIN) + " listen cigi:udp:99999" + out);
+    EXPECT_EQ(port.exitCode, 2) << port.output;
+    EXPECT_NE(port.output.find("cigi:udp:99999: '99999' is not a port; expected cigi:udp:[HOST:]PORT"),
+              std::string::npos)
+        << port.output;
+    const auto rate = skylit::testing::shell(std::string(SKYLIT_BIN) + " listen native-fdm:udp:0 --ig-rate 30" + out);
+    EXPECT_EQ(rate.exitCode, 2) << rate.output;
+    EXPECT_NE(rate.output.find("--ig-rate: only for a cigi: spec"), std::string::npos) << rate.output;
+    const auto ok = skylit::testing::shell(std::string(SKYLIT_BIN) + " listen cigi:udp:0" + out);
+    EXPECT_EQ(ok.exitCode, 0) << ok.output;
+    EXPECT_NE(ok.output.find("0 rows (0 host frames)"), std::string::npos) << ok.output;
+    EXPECT_NE(ok.output.find("start of frame sent"), std::string::npos) << ok.output;
+    std::filesystem::remove_all(dir);
+}
+
+}  // namespace
