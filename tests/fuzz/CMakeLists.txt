@@ -1,4 +1,4 @@
-# libFuzzer targets for the trajectory loaders, the native-FDM packet parser, the mesh
+# libFuzzer targets for the trajectory loaders, the native-FDM packet parser, the CIGI codec, the mesh
 # loaders and scene files: a separate, small CMake project (so the main build is untouched)
 # that builds skylit_sim and skylit_scene with clang, ASan and UBSan (every UBSan report is
 # fatal, so undefined behaviour fails a run), and one fuzz_<target> executable per input. Off unless SKYLIT_FUZZ=ON; tests/fuzz/run.sh
@@ -43,6 +43,11 @@ add_executable(fuzz_net_fdm fuzz_net_fdm.cpp)
 target_link_libraries(fuzz_net_fdm PRIVATE skylit::sim)
 target_link_options(fuzz_net_fdm PRIVATE -fsanitize=fuzzer)
 skylit_target_defaults(fuzz_net_fdm)
+# The CIGI codec and IG session (docs/cigi.md).
+add_executable(fuzz_cigi fuzz_cigi.cpp)
+target_link_libraries(fuzz_cigi PRIVATE skylit::sim)
+target_link_options(fuzz_cigi PRIVATE -fsanitize=fuzzer)
+skylit_target_defaults(fuzz_cigi)
 # The mesh loaders, one target per format (the bytes are loaded under a name with that
 # extension), and scene files with --set overrides.
 foreach(format obj off ply stl)

@@ -14,7 +14,7 @@ build="${FUZZ_BUILD_DIR:-$root/build-fuzz}"
 seconds="${FUZZ_SECONDS:-30}"
 jobs="${FUZZ_JOBS:-2}"
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(acmi acmi_zip igc gpx csv detect net_fdm mesh_obj mesh_off mesh_ply mesh_stl scene)
+[ ${#targets[@]} -eq 0 ] && targets=(acmi acmi_zip igc gpx csv detect net_fdm cigi mesh_obj mesh_off mesh_ply mesh_stl scene)
 
 cmake -S "$here" -B "$build" -DSKYLIT_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_COMPILER="${CXX_FUZZ:-clang++}" >/dev/null
@@ -24,7 +24,7 @@ cmake --build "$build" -j"$jobs" --target $(printf 'fuzz_%s ' "${targets[@]}")
 # inputs faster), and a small zip is made from the F-14 recording.
 seeds="$build/seeds"
 rm -rf "$seeds"
-mkdir -p "$seeds"/{acmi,acmi_zip,igc,gpx,csv,detect,net_fdm,mesh_obj,mesh_off,mesh_ply,mesh_stl,scene}
+mkdir -p "$seeds"/{acmi,acmi_zip,igc,gpx,csv,detect,net_fdm,cigi,mesh_obj,mesh_off,mesh_ply,mesh_stl,scene}
 head -c 60000 "$mit/acmi/simple-acmi.txt.acmi" > "$seeds/acmi/f14-head.acmi"
 cp "$mit"/igc/* "$seeds/igc/"
 head -c 20000 "$mit/synthetic/g1000_synthetic_gpx.gpx" > "$seeds/gpx/g1000.gpx"
@@ -50,6 +50,29 @@ for k in range(3):
     pkt = head + floats + rest
     out += struct.pack(">H", len(pkt)) + pkt
 open(sys.argv[1], "wb").write(out)
+PY
+# CIGI seeds, each datagram behind its 2-byte length: host frames of IG Control, Entity
+# Control (one attached), Rate, Celestial Sphere, Atmosphere, View Control and Definition,
+# and an unsupported Component Control, in both byte orders; and a Start of Frame.
+python3 - "$seeds/cigi" <<'PY'
+import struct, sys
+d = sys.argv[1]
+def frame(e, n, mode=1):
+    out = struct.pack(e + "BBBbBBH4I", 1, 24, 3, 0, (3 << 4) | 0x04 | mode, 0, 0x8000, n, n * 1667, n - 1, 0)
+    out += struct.pack(e + "BBHBBBBHH3f3d", 2, 48, 0, 0x01, 0, 255, 0, 1, 0, 0.5, 2.0, 90.0,
+                       47.0 + n * 1e-5, 8.0, 1000.0)
+    out += struct.pack(e + "BBHBBBBHH3f3d", 2, 48, 5, 0x05, 0, 255, 0, 2, 0, 0, 0, 0, 10.0, 0.0, 1.0)
+    out += struct.pack(e + "BBHBBH6f", 8, 32, 0, 0, 0, 0, 100.0, 0, 0, 0, 0, 1.0)
+    out += struct.pack(e + "BBBBBBHIf", 9, 16, 12, 30, 0x13, 0, 0, 6212024, 50.0)
+    out += struct.pack(e + "BBBB6fI", 10, 32, 1, 40, 15.0, 9000.0, 5.0, 0.0, 270.0, 1013.0, 0)
+    out += struct.pack(e + "BBHBBH6f", 16, 32, 1, 0, 0x3F, 0, 0, 0, -1.0, 0, 0, 0)
+    out += struct.pack(e + "BBHBBBB6f", 21, 32, 1, 0, 0x3F, 0, 0, 0.5, 20000.0, -30.0, 30.0, 20.0, -20.0)
+    out += struct.pack(e + "BB30x", 4, 32)
+    return out
+for e, name in ((">", "big"), ("<", "little")):
+    blob = b"".join(struct.pack(">H", len(f)) + f for f in (frame(e, 1), frame(e, 2), frame(e, 3, 0)))
+    open("%s/frames-%s.bin" % (d, name), "wb").write(blob)
+open(d + "/start-of-frame.bin", "wb").write(struct.pack(">BBBbBBH4I", 101, 24, 3, 0, 0x35, 0, 0x8000, 7, 99, 6, 0))
 PY
 # Mesh seeds: every mesh in the repository by format (big models cut to their first
 # 60 kB, which keeps their vertex records), and binary PLY, OFF and STL of a tetrahedron.
