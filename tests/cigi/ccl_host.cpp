@@ -29,8 +29,8 @@
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
+#include <GeographicLib/Geocentric.hpp>
 #include <GeographicLib/Geodesic.hpp>
-#include <GeographicLib/LocalCartesian.hpp>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -141,12 +141,12 @@ Mat3 nedFromBody(double yawDeg, double pitchDeg, double rollDeg) {
                  {-sp, cp * sr, cp * cr}}};
 }
 
-// ecefFromNed at a point, from GeographicLib's ecefFromEnu rotation.
+// ecefFromNed at a point, from GeographicLib's ecefFromEnu rotation (Geocentric::Forward's M;
+// LocalCartesian's M would be relative to its own origin's frame instead).
 Mat3 ecefFromNed(double lat, double lon) {
-    const GeographicLib::LocalCartesian lc(lat, lon, 0.0, GeographicLib::Geocentric::WGS84());
     std::vector<double> m(9);
     double x, y, z;
-    lc.Forward(lat, lon, 0.0, x, y, z, m);
+    GeographicLib::Geocentric::WGS84().Forward(lat, lon, 0.0, x, y, z, m);
     // m is row-major ecefFromEnu; NED = (N, E, -U) = (enu[1], enu[0], -enu[2]).
     Mat3 r{};
     for (int i = 0; i < 3; ++i) {
