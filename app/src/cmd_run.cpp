@@ -26,6 +26,7 @@ struct Args {
     bool embedded = false, realtime = false, governor = false, video = false;
     std::string out = "out/run", frames, range, scaleCounts;
     int every = 60, threads = 0, psnrEvery = 100;
+    int channel = -1;  // --channel: a view id, -1: every channel
     std::vector<std::string> sets;
     std::vector<std::string> listen;  // native-fdm:udp:[HOST:]PORT[,from=...], one per aircraft
 };
@@ -49,6 +50,10 @@ CLI::Option* addSharedOptions(CLI::App* sub, Args& a, bool frames) {
     sub->add_option("--threads", a.threads, "Render threads (0: all cores); frames do not depend on it")
         ->check(CLI::Range(0, 256))
         ->capture_default_str();
+    sub->add_option("--channel", a.channel,
+                    "Draw only the scene's channel of this view id ([[channels]], docs/channels.md); "
+                    "frames go to DIR/frames/ch<id>/ as in a run of every channel")
+        ->check(CLI::Range(0, 65535));
     sub->add_option("--set", a.sets, "Override a scene key: section.key=value (repeatable), e.g. output.width=640");
     sub->add_option("--scale-counts", a.scaleCounts,
                     "F: multiply every object group's count by F (rounded, at least 1; trajectories "
@@ -95,6 +100,7 @@ RunOptions toRunOptions(const Args& a, const CLI::Option* cfgOpt) {
     if (!a.range.empty()) o.range = parseFrameRange("--frames-range", a.range);
     o.every = a.every;
     o.threads = a.threads;
+    if (a.channel >= 0) o.channel = a.channel;
     o.realtime = a.realtime;
     o.governor = a.governor;
     o.psnrEvery = a.psnrEvery;

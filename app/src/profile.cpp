@@ -70,17 +70,19 @@ PsnrStats psnrStats(const RunResult& r) {
     return s;
 }
 
-std::string csvHeader() {
+std::string csvHeader(const std::vector<int>& channelIds) {
     std::ostringstream o;
     o << "frame,sim_time_utc,sim_ms,scene_ms,governor_ms,render_objects_ms,render_geometry_ms,"
          "render_tiles_ms,render_total_ms,total_ms,triangles_in,triangles_binned,"
          "pixels_shaded,objects_drawn,objects_culled,governor_predicted_ms";
     for (int t = 0; t < kGovernorTiers; ++t) o << ",tier" << t << "_objects";
+    if (channelIds.size() > 1)
+        for (int id : channelIds) o << ",ch" << id << "_render_ms";
     o << "\n";
     return o.str();
 }
 
-std::string csvLine(const FrameRecord& x) {
+std::string csvLine(const FrameRecord& x, std::size_t channelColumns) {
     std::ostringstream o;
     char buf[512];
     const auto& s = x.render;
@@ -93,6 +95,10 @@ std::string csvLine(const FrameRecord& x) {
     o << buf;
     for (int t = 0; t < kGovernorTiers; ++t) {
         o << ',' << (static_cast<std::size_t>(t) < x.objectsPerTier.size() ? x.objectsPerTier[std::size_t(t)] : 0u);
+    }
+    for (std::size_t k = 0; k < channelColumns; ++k) {
+        std::snprintf(buf, sizeof buf, ",%.4f", k < x.channelRenderMs.size() ? x.channelRenderMs[k] : 0.0);
+        o << buf;
     }
     o << "\n";
     return o.str();
@@ -120,6 +126,18 @@ nlohmann::json summaryJson(const RunResult& r) {
                     {"end", r.rssEndKiB},
                     {"growth_after_1000_frames", r.rssSettledKiB > 0 ? r.rssEndKiB - r.rssSettledKiB : 0.0}};
     j["misses"] = s.misses;
+    if (r.channelsInScene > 1 || r.channelIds.size() > 1) {
+        nlohmann::json chans = nlohmann::json::array();
+        for (std::size_t k = 0; k < r.channelIds.size(); ++k) {
+            const FrameTimeSummary c = r.channelTimes[k].summary();
+            chans.push_back({{"id", r.channelIds[k]},
+                             {"width", r.channelSizes[k].first},
+                             {"height", r.channelSizes[k].second},
+                             {"render_ms", {{"p50", c.p50}, {"p99", c.p99}, {"mean", c.meanMs}, {"max", c.maxMs}}}});
+        }
+        j["channels"] = chans;
+        j["channels_in_scene"] = r.channelsInScene;
+    }
     j["governor"] = {{"decisions", r.governorDecisions}, {"reversals", r.governorReversals}, {"tiers", r.tierNames}};
     if (!r.psnr.empty()) {
         const PsnrStats p = psnrStats(r);
@@ -367,13 +385,14 @@ MachineInfo machineInfo() {
     return m;
 }
 
-ProfileWriter::ProfileWriter(const std::filesystem::path& dir) : dir_(dir) {
+ProfileWriter::ProfileWriter(const std::filesystem::path& dir, const std::vector<int>& channelIds)
+    : dir_(dir), channelColumns_(channelIds.size() > 1 ? channelIds.size() : 0) {
     std::error_code ec;
     std::filesystem::create_directories(dir_, ec);
     if (ec) throw std::runtime_error("cannot create " + dir_.string() + ": " + ec.message());
     csv_.open(dir_ / "frames.csv.tmp", std::ios::binary);
     trace_.open(dir_ / "trace.json.tmp", std::ios::binary);
-    csv_ << csvHeader();
+    csv_ << csvHeader(channelIds);
     trace_ << "{\"displayTimeUnit\":\"ms\",\"traceEvents\":[\n"
               "{\"name\":\"process_name\",\"ph\":\"M\",\"pid\":1,\"args\":{\"name\":\"skylit "
               "run\"}},\n"
@@ -400,7 +419,7 @@ void ProfileWriter::check() {
 }
 
 void ProfileWriter::frame(const FrameRecord& record) {
-    csv_ << csvLine(record);
+    csv_ << csvLine(record, channelColumns_);
     trace_ << ",\n" << traceFrame(record);
     check();
 }
@@ -445,6 +464,16 @@ std::string summaryTable(const RunResult& r) {
       << " | " << fmt("%.2f", s.p999) << " | " << fmt("%.2f", s.maxMs) << " | " << fmt("%.2f", s.meanMs) << " | "
       << fmt("%.1f", s.low1Fps) << " | " << fmt("%.1f", s.low01Fps) << " | " << fmt("%.1f", s.budgetMs) << " | "
       << s.misses << " |\n";
+    // Several channels (or one picked from several): each one's render, the part of the
+    // frame that is per view; the rest of the frame (sim, scene, governor) is shared.
+    if (r.channelsInScene > 1 || r.channelIds.size() > 1) {
+        o << "\n| channel | size | render p50 ms | render p99 ms | render mean ms |\n|---:|---|---:|---:|---:|\n";
+        for (std::size_t k = 0; k < r.channelIds.size(); ++k) {
+            const FrameTimeSummary c = r.channelTimes[k].summary();
+            o << "| " << r.channelIds[k] << " | " << r.channelSizes[k].first << "x" << r.channelSizes[k].second << " | "
+              << fmt("%.2f", c.p50) << " | " << fmt("%.2f", c.p99) << " | " << fmt("%.2f", c.meanMs) << " |\n";
+        }
+    }
     return o.str();
 }
 

@@ -189,18 +189,56 @@ RunResult runScene(const RunOptions& o) {
         throw InputError("--frames: frame " + std::to_string(last) + " would be " + std::to_string(lastOffsetS) +
                          " s of sim time from the scene's start, outside " + std::to_string(limits::kFirstYear) + ".." +
                          std::to_string(limits::kLastYear) + "; expected fewer frames");
+    // The channels to draw: every one of the scene's, or the one --channel names.
+    const std::size_t channelsInScene = cfg.channels.size();
+    if (o.channel) {
+        std::string ids;
+        for (const scene::ChannelConfig& c : cfg.channels) {
+            if (c.id == *o.channel) {
+                const scene::ChannelConfig one = c;
+                cfg.channels = {one};
+                ids.clear();
+                break;
+            }
+            ids += (ids.empty() ? "" : ", ") + std::to_string(c.id);
+        }
+        if (!ids.empty())
+            throw InputError("--channel " + std::to_string(*o.channel) + ": " + cfg.source +
+                             " has no channel of that id; expected one of " + ids);
+    }
+    if (cfg.channels.size() > 1 && o.governor)
+        throw InputError("--governor with " + std::to_string(cfg.channels.size()) +
+                         " channels: expected one (the governor plans one view; pick one with --channel)");
+    if (cfg.channels.size() > 1 && o.video)
+        throw InputError("--video with " + std::to_string(cfg.channels.size()) +
+                         " channels: expected one (pick one with --channel)");
+    // A scene of several channels writes each one's frames to frames/ch<id>/, --channel or
+    // not; a scene of one writes them to frames/ as it always did.
+    std::vector<std::filesystem::path> frameDirs;
+    for (const scene::ChannelConfig& c : cfg.channels) {
+        frameDirs.push_back(channelsInScene > 1 ? o.out / "frames" / ("ch" + std::to_string(c.id)) : o.out / "frames");
+    }
     if (o.writeProfile) checkWritable(o.out / "profile");
-    if (o.every > 0) checkWritable(o.out / "frames");
+    if (o.every > 0)
+        for (const auto& d : frameDirs) checkWritable(d);
 
     RunResult result;
+    result.channelsInScene = channelsInScene;
+    for (const scene::ChannelConfig& c : cfg.channels) {
+        result.channelIds.push_back(c.id);
+        result.channelSizes.emplace_back(c.width > 0 ? c.width : cfg.output.width,
+                                         c.height > 0 ? c.height : cfg.output.height);
+        result.channelTimes.emplace_back(cfg.frameBudgetMs);
+    }
     result.source = cfg.source;
-    result.width = cfg.output.width;
-    result.height = cfg.output.height;
+    result.width = result.channelSizes[0].first;  // the first channel's (the output's without [[channels]])
+    result.height = result.channelSizes[0].second;
     result.budgetMs = cfg.frameBudgetMs;
     for (int t = 0; t < kGovernorTiers; ++t) result.tierNames.push_back(Governor::tierName(t));
 
     std::optional<ProfileWriter> profile;
-    if (o.writeProfile) profile.emplace(o.out / "profile");
+    if (o.writeProfile)
+        profile.emplace(o.out / "profile", result.channelIds.size() > 1 ? result.channelIds : std::vector<int>{});
     result.firstFrame = first;
     // Reserved before the RSS baseline so the vector does not reallocate mid-run; capped so a
     // huge --frames range does not ask for it all up front.
@@ -210,8 +248,8 @@ RunResult runScene(const RunOptions& o) {
     std::unique_ptr<VideoPipe> video;
     if (ffmpeg) {
         checkWritable(o.out);
-        video = std::make_unique<VideoPipe>(*ffmpeg, o.out / "run.mp4", cfg.output.width, cfg.output.height,
-                                            cfg.output.frameRateHz);
+        video = std::make_unique<VideoPipe>(*ffmpeg, o.out / "run.mp4", result.channelSizes[0].first,
+                                            result.channelSizes[0].second, cfg.output.frameRateHz);
     }
 
     scene::World world(cfg);
@@ -246,6 +284,7 @@ RunResult runScene(const RunOptions& o) {
         rq.width = cfg.output.width;
         rq.height = cfg.output.height;
         rq.reference = psnrFrame ? &reference : nullptr;
+        rq.channels = &cfg.channels;
         const embed::FrameOutcome& out = loop.frame(world, rq);
         const render::RenderTarget& target = loop.target();
 
@@ -260,6 +299,10 @@ RunResult runScene(const RunOptions& o) {
         rec.objectsPerTier = out.objectsPerTier;
         rec.render = out.render;
         rec.totalMs = out.totalMs;
+        for (std::size_t k = 0; k < out.channels.size(); ++k) {
+            rec.channelRenderMs.push_back(out.channels[k].totalMs);
+            result.channelTimes[k].add(out.channels[k].totalMs);
+        }
         if (f == first) result.warmupMs = loop.warmupMs();
         if (psnrFrame) {
             const ImageError e = compareImages(reference.colour, target.colour, {});
@@ -268,9 +311,12 @@ RunResult runScene(const RunOptions& o) {
         if (o.every > 0 && f % o.every == 0) {
             char name[32];
             std::snprintf(name, sizeof name, "frame_%06lld.png", static_cast<long long>(f));
-            const auto path = o.out / "frames" / name;
-            writePng(path, target.width, target.height, target.colour.data());
-            result.written.push_back(path.string());
+            for (std::size_t k = 0; k < frameDirs.size(); ++k) {
+                const render::RenderTarget& ct = loop.channelTarget(k);
+                const auto path = frameDirs[k] / name;
+                writePng(path, ct.width, ct.height, ct.colour.data());
+                result.written.push_back(path.string());
+            }
         }
         if (video) video->write(target.colour);  // outside the frame's timing, as the PNGs
         if (o.keepFrames) result.frames.push_back(target.colour);

@@ -2,11 +2,32 @@
 // stats. Each stage is timed on the steady clock around its own call.
 #include "embed/frame_loop.h"
 
+#include <string>
+
+#include "base/error.h"
+
 namespace skylit::embed {
 
 namespace {
 double msSince(std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+// a += b, stage times and counters.
+void addStats(render::FrameStats& a, const render::FrameStats& b) {
+    a.objectsMs += b.objectsMs;
+    a.geometryMs += b.geometryMs;
+    a.tilesMs += b.tilesMs;
+    a.totalMs += b.totalMs;
+    a.objectsDrawn += b.objectsDrawn;
+    a.objectsCulled += b.objectsCulled;
+    a.objectsBetweenSamples += b.objectsBetweenSamples;
+    a.trianglesIn += b.trianglesIn;
+    a.trianglesBinned += b.trianglesBinned;
+    a.trianglesClipped += b.trianglesClipped;
+    a.trianglesBackfacing += b.trianglesBackfacing;
+    a.pixelsShaded += b.pixelsShaded;
+    a.verticesShaded += b.verticesShaded;
 }
 }  // namespace
 
@@ -60,19 +81,44 @@ const FrameOutcome& FrameLoop::frame(scene::World& world, const FrameRequest& rq
     const scene::Snapshot snap = world.snapshot(rq.t, perObject);
     if (observer_) observer_(snap);
     desc_ = render::frameFromSnapshot(snap, rq.shading, nullptr, perObject);
+    // Each channel's camera, from the one eye: the FrameDesc is shared but for it.
+    const bool channelled = rq.channels && !rq.channels->empty();
+    const std::size_t nch = channelled ? rq.channels->size() : 1;
+    if (nch > 1 && (rq.draw || governor_)) {
+        throw InputError(std::to_string(nch) + " channels with " + (rq.draw ? "the GL backend" : "the governor") +
+                         ": expected one channel (pick one with --channel)");
+    }
+    cameras_.resize(nch);
+    std::vector<int> widths(nch, rq.width), heights(nch, rq.height);
+    for (std::size_t k = 0; k < nch; ++k) {
+        if (!channelled) {
+            cameras_[k] = desc_.camera;
+            continue;
+        }
+        const scene::ChannelConfig& ch = (*rq.channels)[k];
+        cameras_[k] = render::channelCamera(snap.camera, ch);
+        if (ch.width > 0) widths[k] = ch.width;
+        if (ch.height > 0) heights[k] = ch.height;
+    }
+    if (targets_.size() < nch) targets_.resize(nch);
+    desc_.camera = cameras_[0];  // what the governor and the reference see
     out.sceneMs = msSince(t2);
 
     if (framesDrawn_ == 0 && options_.warmUp) {
         const auto tw = Clock::now();
         if (!rq.draw) {
-            renderer_.reserve(desc_, rq.width, rq.height, target_);
-            renderer_.render(desc_, rq.width, rq.height, target_);
+            for (std::size_t k = 0; k < nch; ++k) {
+                desc_.camera = cameras_[k];
+                renderer_.reserve(desc_, widths[k], heights[k], targets_[k]);
+                renderer_.render(desc_, widths[k], heights[k], targets_[k], static_cast<int>(k));
+            }
+            desc_.camera = cameras_[0];
         }
         if (governor_) governor_->prepare(desc_);
         warmupMs_ = msSince(tw);
         if (options_.afterWarmUp) options_.afterWarmUp();
     }
-    if (rq.reference) renderer_.render(desc_, rq.width, rq.height, *rq.reference);
+    if (rq.reference) renderer_.render(desc_, widths[0], heights[0], *rq.reference);
 
     // 4. governor.
     if (governor_) {
@@ -95,10 +141,16 @@ const FrameOutcome& FrameLoop::frame(scene::World& world, const FrameRequest& rq
     const double beforeRenderMs = out.poseMs + out.simMs + out.sceneMs + out.governorMs;
     if (rq.draw) {
         const auto tr = Clock::now();
-        rq.draw(desc_, rq.width, rq.height);
+        rq.draw(desc_, widths[0], heights[0]);
         out.render.totalMs = msSince(tr);
+        out.channels.assign(1, out.render);
     } else {
-        out.render = renderer_.render(desc_, rq.width, rq.height, target_);
+        out.channels.resize(nch);
+        for (std::size_t k = 0; k < nch; ++k) {
+            desc_.camera = cameras_[k];
+            out.channels[k] = renderer_.render(desc_, widths[k], heights[k], targets_[k], static_cast<int>(k));
+            addStats(out.render, out.channels[k]);
+        }
         if (governor_) governor_->observe(out.render, beforeRenderMs);
     }
 

@@ -330,16 +330,26 @@ void prepareBackground(const FrameDesc& frame, int width, int height, Background
         bg.skyTurbidity = env.turbidity;
     }
     const Camera& cam = frame.camera;
-    const float f = 1.0f / std::tan(0.5f * cam.verticalFovRad);
-    const float aspect = static_cast<float>(width) / static_cast<float>(height);
     const glm::mat3 renderFromView = glm::transpose(cam.viewFromRender);
     const float w = static_cast<float>(width), h = static_cast<float>(height);
-    bg.rayOrigin = renderFromView * glm::vec3(aspect / f * (1.0f / w - 1.0f), (1.0f - 1.0f / h) / f, -1.0f);
-    bg.rayDx = renderFromView * glm::vec3(2.0f * aspect / (f * w), 0.0f, 0.0f);
-    bg.rayDy = renderFromView * glm::vec3(0.0f, -2.0f / (f * h), 0.0f);
+    if (!cam.offAxis) {
+        const float f = 1.0f / std::tan(0.5f * cam.verticalFovRad);
+        const float aspect = static_cast<float>(width) / static_cast<float>(height);
+        bg.rayOrigin = renderFromView * glm::vec3(aspect / f * (1.0f / w - 1.0f), (1.0f - 1.0f / h) / f, -1.0f);
+        bg.rayDx = renderFromView * glm::vec3(2.0f * aspect / (f * w), 0.0f, 0.0f);
+        bg.rayDy = renderFromView * glm::vec3(0.0f, -2.0f / (f * h), 0.0f);
+        bg.pixelAngleRad = 2.0f / (f * h);
+    } else {
+        // Off axis (render/types.h): pixel (i, j)'s centre ray is (-tanLeft + (tanLeft +
+        // tanRight) (i + 1/2) / w, tanTop - (tanBottom + tanTop) (j + 1/2) / h, -1).
+        const float sx = cam.tanLeft + cam.tanRight, sy = cam.tanBottom + cam.tanTop;
+        bg.rayOrigin = renderFromView * glm::vec3(-cam.tanLeft + 0.5f * sx / w, cam.tanTop - 0.5f * sy / h, -1.0f);
+        bg.rayDx = renderFromView * glm::vec3(sx / w, 0.0f, 0.0f);
+        bg.rayDy = renderFromView * glm::vec3(0.0f, -sy / h, 0.0f);
+        bg.pixelAngleRad = sy / h;  // at the axis, as the symmetric camera's
+    }
     bg.viewForward = renderFromView * glm::vec3(0.0f, 0.0f, -1.0f);
     bg.nearM = std::max(cam.nearM, 1e-6f);
-    bg.pixelAngleRad = 2.0f / (f * h);
     const float eyeH = std::max(env.eyeHeightM, 0.01f);
     const float rh = env.groundRadiusM + eyeH;
     bg.horizonMu = -std::sqrt(eyeH * (2.0f * env.groundRadiusM + eyeH)) / rh;

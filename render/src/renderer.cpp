@@ -9,6 +9,7 @@
 #include <chrono>
 #include <string>
 
+#include "base/check.h"
 #include "geometry.h"
 #include "pipeline.h"
 #include "schedule.h"
@@ -80,10 +81,11 @@ struct Renderer::Impl {
     std::vector<WorkerScratch> scratch;  // per pool thread
     std::vector<Block> blocks;
     std::vector<std::uint64_t> pixelsPerTile;
-    TileRowSchedule rows;
+    std::vector<TileRowSchedule> rows = std::vector<TileRowSchedule>(1);  // per view
     // The sky, ground and haze (background.h), when the frame's environment is enabled;
     // its sky table is kept across frames while the sun's elevation stays put.
     BackgroundFrame backgroundFrame;
+    TileRowSchedule* rowsNow = nullptr;  // the view's schedule, while its tiles run
     bool background = false;
 
     explicit Impl(const RenderOptions& o) : options(o), bank(o.texture) {
@@ -151,7 +153,15 @@ void Renderer::reserve(const FrameDesc& frame, int width, int height, RenderTarg
 }
 
 const FrameStats& Renderer::render(const FrameDesc& frame, int width, int height, RenderTarget& target) {
+    return render(frame, width, height, target, 0);
+}
+
+const FrameStats& Renderer::render(const FrameDesc& frame, int width, int height, RenderTarget& target, int view) {
+    SKYLIT_CHECK_GE(view, 0);
+    SKYLIT_CHECK_LT(view, kMaxViews);
     Impl& s = *impl_;
+    if (s.rows.size() <= static_cast<std::size_t>(view)) s.rows.resize(static_cast<std::size_t>(view) + 1);
+    TileRowSchedule& rows = s.rows[static_cast<std::size_t>(view)];
     const auto t0 = Clock::now();
     s.beginFrame(frame, width, height, target);
     const ObjectCounts counts = s.setup.run(frame, s.fc, s.options, s.bank, s.objects, s.chunks);
@@ -189,7 +199,8 @@ const FrameStats& Renderer::render(const FrameDesc& frame, int width, int height
     // planned by schedule.h.
     const auto t3 = Clock::now();
     s.pixelsPerTile.assign(nTiles, 0);
-    const int* rowSplit = s.rows.plan(s.fc, s.blocks, s.pool->size());
+    const int* rowSplit = rows.plan(s.fc, s.blocks, s.pool->size());
+    s.rowsNow = &rows;
     s.pool->parallelFor(
         s.fc.tilesY,
         [&s, &target](int ty, int thread) {
@@ -201,10 +212,10 @@ const FrameStats& Renderer::render(const FrameDesc& frame, int width, int height
                     s.fc, s.options, s.objects, s.blocks, tile, s.background ? &s.backgroundFrame : nullptr, target,
                     sc);
             }
-            s.rows.recordRow(ty, std::chrono::duration<double, std::nano>(Clock::now() - tr).count());
+            s.rowsNow->recordRow(ty, std::chrono::duration<double, std::nano>(Clock::now() - tr).count());
         },
         rowSplit);
-    s.rows.finish(s.fc);
+    rows.finish(s.fc);
     for (auto p : s.pixelsPerTile) s.stats.pixelsShaded += p;
     s.stats.tilesMs = msSince(t3);
     s.stats.totalMs = msSince(t0);

@@ -60,7 +60,8 @@ FrameConstants frameConstants(const FrameDesc& frame, int width, int height) {
 // kSnapMarginPx covers the 1/2^kSubpixelBits snapping of the vertices and the float
 // rounding between this path and the vertex path (about 1e-6 of the coordinate).
 // xScale, yScale: clip x and y per unit of view x and y at unit depth.
-bool coversNoPixelCentre(const FrameConstants& fc, const glm::vec3& c, float radius, float xScale, float yScale) {
+bool coversNoPixelCentre(const FrameConstants& fc, const glm::vec3& c, float radius, float xScale, float yScale,
+                         float xShift, float yShift) {
     const float zNear = -c.z - radius;  // distance in front of the eye of the nearest face
     if (!(zNear >= fc.nearM)) return false;
     float x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
@@ -68,8 +69,10 @@ bool coversNoPixelCentre(const FrameConstants& fc, const glm::vec3& c, float rad
         const float x = c.x + ((k & 1) ? radius : -radius);
         const float y = c.y + ((k & 2) ? radius : -radius);
         const float w = -c.z + ((k & 4) ? radius : -radius);
-        const float sx = (xScale * x / w + 1.0f) * 0.5f * static_cast<float>(fc.width);
-        const float sy = (1.0f - yScale * y / w) * 0.5f * static_cast<float>(fc.height);
+        // A zero shift adds nothing (a + 0 is a, and -0 + 0 = +0 only changes a zero's sign
+        // before the 1 is added), so a symmetric camera gets the bits it always had.
+        const float sx = (xScale * x / w + xShift + 1.0f) * 0.5f * static_cast<float>(fc.width);
+        const float sy = (1.0f - (yScale * y / w + yShift)) * 0.5f * static_cast<float>(fc.height);
         x0 = std::min(x0, sx);
         x1 = std::max(x1, sx);
         y0 = std::min(y0, sy);
@@ -84,11 +87,15 @@ bool coversNoPixelCentre(const FrameConstants& fc, const glm::vec3& c, float rad
 }
 
 FrustumPlanes frustumPlanes(float tx, float ty, float nearM) {
+    return frustumPlanes(tx, tx, ty, ty, nearM);
+}
+
+FrustumPlanes frustumPlanes(float tanLeft, float tanRight, float tanBottom, float tanTop, float nearM) {
     FrustumPlanes p;
-    p.side[0] = glm::normalize(glm::vec3(1.0f, 0.0f, tx));
-    p.side[1] = glm::normalize(glm::vec3(-1.0f, 0.0f, tx));
-    p.side[2] = glm::normalize(glm::vec3(0.0f, 1.0f, ty));
-    p.side[3] = glm::normalize(glm::vec3(0.0f, -1.0f, ty));
+    p.side[0] = glm::normalize(glm::vec3(1.0f, 0.0f, tanRight));
+    p.side[1] = glm::normalize(glm::vec3(-1.0f, 0.0f, tanLeft));
+    p.side[2] = glm::normalize(glm::vec3(0.0f, 1.0f, tanTop));
+    p.side[3] = glm::normalize(glm::vec3(0.0f, -1.0f, tanBottom));
     p.nearM = nearM;
     return p;
 }
@@ -134,6 +141,7 @@ struct ObjectSetup::Pass {
     FrustumPlanes planes;
     glm::mat4 clipFromRender;
     float xScale, yScale;  // clip x, y per unit of view x, y at unit depth
+    float xShift, yShift;  // the off-axis frustum's NDC shift (0 when symmetric)
     int lightCount;
     std::size_t items, chunks;
 };
@@ -226,7 +234,8 @@ void ObjectSetup::cullChunk(const Pass& p, std::size_t chunk) {
             std::uint8_t fate = kCulled;
             if (!(out >> l & 1u)) {
                 const glm::vec3 cView(s.x[l], s.y[l], s.z[l]);
-                fate = p.options.cullBetweenSamples && coversNoPixelCentre(p.fc, cView, s.r[l], p.xScale, p.yScale)
+                fate = p.options.cullBetweenSamples &&
+                               coversNoPixelCentre(p.fc, cView, s.r[l], p.xScale, p.yScale, p.xShift, p.yShift)
                            ? kBetweenSamples
                            : kDrawn;
             }
@@ -312,16 +321,18 @@ ObjectCounts ObjectSetup::run(const FrameDesc& frame, const FrameConstants& fc, 
                               LightTextureBank& bank, std::vector<ObjectFrame>& objects,
                               const ParallelChunks& parallel) {
     const Camera& cam = frame.camera;
-    const float f = 1.0f / std::tan(0.5f * cam.verticalFovRad);
-    const float aspect = static_cast<float>(fc.width) / static_cast<float>(fc.height);
-    // clip = P * view, with x_clip = f/aspect x, y_clip = f y, z_clip = near, w = -z.
+    // clip = P * view, with x_clip = xScale x - xShift z, y_clip likewise, z_clip = near,
+    // w = -z (render/projection.h; for a symmetric camera xScale = f/aspect, yScale = f).
+    const ViewFrustum v = viewFrustum(cam, fc.width, fc.height);
     const Pass p{frame,
                  fc,
                  options,
-                 frustumPlanes(aspect / f, 1.0f / f, fc.nearM),
-                 clipFromView(cam.verticalFovRad, fc.nearM, aspect) * glm::mat4(cam.viewFromRender),
-                 f / aspect,
-                 f,
+                 frustumPlanes(v.tanLeft, v.tanRight, v.tanBottom, v.tanTop, fc.nearM),
+                 clipFromView(cam, fc.nearM, fc.width, fc.height) * glm::mat4(cam.viewFromRender),
+                 v.xScale,
+                 v.yScale,
+                 v.xShift,
+                 v.yShift,
                  static_cast<int>(frame.lights.size()),
                  frame.items.size(),
                  (frame.items.size() + kChunk - 1) / kChunk};

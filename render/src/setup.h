@@ -31,9 +31,10 @@ FrameConstants frameConstants(const FrameDesc& frame, int width, int height);
 // True when the sphere (view space, looking down -Z; centre and radius in metres) lies
 // wholly in front of the near plane and its projection holds no pixel centre of the
 // fc.width x fc.height target, so no triangle inside it can cover a sample. xScale,
-// yScale: clip x and y per unit of view x and y at unit depth.
+// yScale: clip x and y per unit of view x and y at unit depth; xShift, yShift: the off-axis
+// frustum's shift of NDC (render/projection.h, ViewFrustum; 0 for a symmetric one).
 bool coversNoPixelCentre(const FrameConstants& fc, const glm::vec3& centreView, float radius, float xScale,
-                         float yScale);
+                         float yScale, float xShift = 0.0f, float yShift = 0.0f);
 
 // The view frustum for sphere culling, view space (looking down -Z, metres): the unit
 // outward normals of its four side planes, which pass through the eye (left, right,
@@ -45,6 +46,9 @@ struct FrustumPlanes {
 // The planes of a camera whose horizontal and vertical half angles have the tangents
 // tanHalfX and tanHalfY.
 FrustumPlanes frustumPlanes(float tanHalfX, float tanHalfY, float nearM);
+// The planes of an off-axis frustum by the tangents of its four half-angles (render/types.h,
+// Camera); for tanLeft = tanRight and tanBottom = tanTop the planes above, bit for bit.
+FrustumPlanes frustumPlanes(float tanLeft, float tanRight, float tanBottom, float tanTop, float nearM);
 
 // The reference test: true when the sphere (view-space centre, radius in metres) lies
 // wholly behind the near plane or wholly outside a side plane (its centre farther than

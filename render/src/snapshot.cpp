@@ -24,15 +24,37 @@ glm::mat4 renderFromObject(const scene::SceneFrame& frame, const glm::dvec3& eye
     return glm::mat4(m);
 }
 
+Camera cameraFromPose(const scene::CameraPose& pose) {
+    Camera c;
+    c.viewFromRender = glm::mat3(glm::transpose(pose.enuFromView));
+    c.verticalFovRad = static_cast<float>(pose.verticalFovRad);
+    c.nearM = static_cast<float>(pose.nearM);
+    return c;
+}
+
+Camera channelCamera(const scene::CameraPose& camera, const scene::ChannelConfig& channel) {
+    Camera c = cameraFromPose(scene::channelPose(camera, channel));
+    if (channel.frustumGiven) {
+        constexpr double kRadPerDeg = 0.017453292519943295;
+        const double l = std::tan(channel.leftDeg * kRadPerDeg), r = std::tan(channel.rightDeg * kRadPerDeg);
+        const double b = std::tan(channel.bottomDeg * kRadPerDeg), t = std::tan(channel.topDeg * kRadPerDeg);
+        c.offAxis = true;
+        c.tanLeft = static_cast<float>(l);
+        c.tanRight = static_cast<float>(r);
+        c.tanBottom = static_cast<float>(b);
+        c.tanTop = static_cast<float>(t);
+        c.verticalFovRad = static_cast<float>((channel.bottomDeg + channel.topDeg) * kRadPerDeg);
+    }
+    return c;
+}
+
 FrameDesc frameFromSnapshot(const scene::Snapshot& s, const SnapshotToFrameOptions& options, FramePrecision* precision,
                             const scene::World::ParallelFor& parallel) {
     static_assert(scene::kMaxExtraLights + 1 == kMaxLights, "scene's light limit must follow render's");
     static_assert(scene::kMaxOutputPx == kMaxTargetPx, "scene's output limit must follow render's");
     static_assert(scene::kGroundTexturePeriodM == kGroundTexturePeriodM, "the ground texture's period, said twice");
     FrameDesc f;
-    f.camera.viewFromRender = glm::mat3(glm::transpose(s.camera.enuFromView));
-    f.camera.verticalFovRad = static_cast<float>(s.camera.verticalFovRad);
-    f.camera.nearM = static_cast<float>(s.camera.nearM);
+    f.camera = cameraFromPose(s.camera);
     f.ambient = static_cast<float>(s.ambient);
     f.clearColour = glm::vec3(s.skyColour);
     for (const auto& l : s.lights) {

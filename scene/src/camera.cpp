@@ -35,6 +35,27 @@ SceneFrame::SceneFrame(const sim::Geodetic& sceneOrigin)
       enuFromEcef(sim::enuFromEcef(sceneOrigin.latDeg, sceneOrigin.lonDeg)),
       ecefFromEnu(sim::ecefFromEnu(sceneOrigin.latDeg, sceneOrigin.lonDeg)) {}
 
+glm::dmat3 viewFromChannel(double headingDeg, double pitchDeg, double rollDeg) {
+    if (headingDeg == 0.0 && pitchDeg == 0.0 && rollDeg == 0.0) return glm::dmat3(1.0);
+    const double h = -headingDeg * kDegToRad, p = pitchDeg * kDegToRad, r = -rollDeg * kDegToRad;
+    // glm is column-major: m[c][r]. Ry(h): x' = (cos h, 0, -sin h), z' = (sin h, 0, cos h).
+    glm::dmat3 ry(1.0), rx(1.0), rz(1.0);
+    ry[0] = {std::cos(h), 0.0, -std::sin(h)};
+    ry[2] = {std::sin(h), 0.0, std::cos(h)};
+    rx[1] = {0.0, std::cos(p), std::sin(p)};
+    rx[2] = {0.0, -std::sin(p), std::cos(p)};
+    rz[0] = {std::cos(r), std::sin(r), 0.0};
+    rz[1] = {-std::sin(r), std::cos(r), 0.0};
+    return ry * rx * rz;
+}
+
+CameraPose channelPose(const CameraPose& camera, const ChannelConfig& channel) {
+    CameraPose pose = camera;
+    if (channel.headingDeg != 0.0 || channel.pitchDeg != 0.0 || channel.rollDeg != 0.0)
+        pose.enuFromView = camera.enuFromView * viewFromChannel(channel.headingDeg, channel.pitchDeg, channel.rollDeg);
+    return pose;
+}
+
 glm::dmat3 SceneFrame::enuFromLocalEnu(double latDeg, double lonDeg) const {
     return enuFromEcef * sim::ecefFromEnu(latDeg, lonDeg);
 }

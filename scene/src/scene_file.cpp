@@ -579,6 +579,48 @@ void readCamera(TableReader& r, CameraConfig& c) {
     r.finish();
 }
 
+// One [[channels]] table (ChannelConfig). The half-angles are all four or none.
+ChannelConfig readChannel(TableReader& r) {
+    ChannelConfig c;
+    c.id = r.integer("id", 0, 0, 65535);
+    c.headingDeg = r.number("heading_deg", 0.0, closed(-180.0, 180.0, "degrees"));
+    c.pitchDeg = r.number("pitch_deg", 0.0, closed(-90.0, 90.0, "degrees"));
+    c.rollDeg = r.number("roll_deg", 0.0, closed(-180.0, 180.0, "degrees"));
+    static const char* const kSides[4] = {"left_deg", "right_deg", "bottom_deg", "top_deg"};
+    int given = 0;
+    for (const char* k : kSides) given += r.has(k) ? 1 : 0;
+    if (given != 0 && given != 4) {
+        std::string missing;
+        for (const char* k : kSides) {
+            if (!r.has(k)) missing += std::string(missing.empty() ? "" : ", ") + k;
+        }
+        r.failHere("[" + r.path() + "] gives " + std::to_string(given) +
+                   " of the frustum's four half-angles; expected all of left_deg, right_deg, bottom_deg, top_deg "
+                   "or none (missing: " +
+                   missing + ")");
+    }
+    if (given == 4) {
+        const Range side{-89.0, 89.0, true, true, "degrees"};
+        c.frustumGiven = true;
+        c.leftDeg = r.number("left_deg", 0.0, side);
+        c.rightDeg = r.number("right_deg", 0.0, side);
+        c.bottomDeg = r.number("bottom_deg", 0.0, side);
+        c.topDeg = r.number("top_deg", 0.0, side);
+        if (!(c.leftDeg + c.rightDeg > 0.0))
+            r.fail(*r.find("right_deg"), r.keyPath("right_deg") +
+                                             ": left_deg + right_deg = " + formatNumber(c.leftDeg + c.rightDeg) +
+                                             "; expected a frustum of positive width (left_deg + right_deg > 0)");
+        if (!(c.bottomDeg + c.topDeg > 0.0))
+            r.fail(*r.find("top_deg"), r.keyPath("top_deg") +
+                                           ": bottom_deg + top_deg = " + formatNumber(c.bottomDeg + c.topDeg) +
+                                           "; expected a frustum of positive height (bottom_deg + top_deg > 0)");
+    }
+    c.width = r.integer("width", 0, 1, kMaxOutputPx);
+    c.height = r.integer("height", 0, 1, kMaxOutputPx);
+    r.finish();
+    return c;
+}
+
 // Moves `src` into `dst`, table into table, so that the moved nodes keep their source.
 void mergeTable(toml::table& dst, toml::table& src);
 
@@ -917,6 +959,29 @@ SceneConfig check(const toml::table& root, const std::string& file, const std::f
     if (const toml::table* t = top.table("camera")) {
         TableReader r(*t, "camera", file);
         readCamera(r, cfg.camera);
+    }
+    if (const toml::node* cn = top.find("channels")) {
+        auto* carr = cn->as_array();
+        if (!carr || !carr->is_array_of_tables() || carr->empty())
+            top.wrongType(*cn, "channels", "one or more [[channels]] tables");
+        if (carr->size() > static_cast<std::size_t>(kMaxChannels)) {
+            top.fail(*cn, "channels: " + std::to_string(carr->size()) + " [[channels]] tables; expected at most " +
+                              std::to_string(kMaxChannels));
+        }
+        cfg.channels.clear();
+        std::set<int> ids;
+        for (std::size_t i = 0; i < carr->size(); ++i) {
+            const toml::table& ct = *carr->get(i)->as_table();
+            TableReader r(ct, "channels[" + std::to_string(i) + "]", file);
+            ChannelConfig c = readChannel(r);
+            if (!ids.insert(c.id).second) {
+                const toml::node* idn = ct.get("id");
+                failAt(idn ? idn->source() : ct.source(), file,
+                       "channels[" + std::to_string(i) + "].id: " + std::to_string(c.id) +
+                           " is already used by an earlier channel; expected a unique view id");
+            }
+            cfg.channels.push_back(c);
+        }
     }
     top.finish();
 

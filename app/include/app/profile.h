@@ -34,7 +34,9 @@ MachineInfo machineInfo();
 // naming the file.
 class ProfileWriter {
 public:
-    explicit ProfileWriter(const std::filesystem::path& dir);
+    // channelIds: with two or more, frames.csv has a column ch<id>_render_ms per channel
+    // after the others (FrameRecord::channelRenderMs); empty or one: no such columns.
+    explicit ProfileWriter(const std::filesystem::path& dir, const std::vector<int>& channelIds = {});
     ~ProfileWriter();
     ProfileWriter(const ProfileWriter&) = delete;
     ProfileWriter& operator=(const ProfileWriter&) = delete;
@@ -46,6 +48,7 @@ private:
     void check();
     std::filesystem::path dir_;
     std::ofstream csv_, trace_;
+    std::size_t channelColumns_ = 0;
     bool finished_ = false;
 };
 

@@ -53,6 +53,9 @@ struct RunOptions {
     std::optional<std::pair<std::int64_t, std::int64_t>> range;  // inclusive A:B
     int every = 60;                                              // write every K-th frame's PNG to out/frames (0: none)
     int threads = 0;                                             // render workers, 0: all cores
+    // --channel N: draw only the scene's channel of view id N (docs/channels.md), so that N
+    // processes can each draw one; its frames go where they go in a run of every channel.
+    std::optional<int> channel;
     bool realtime = false;
     bool governor = false;
     // Also encode the rendered frames to DIR/run.mp4 through ffmpeg (raw RGBA on a pipe,
@@ -84,7 +87,9 @@ struct FrameRecord {
     double simMs = 0, sceneMs = 0, governorMs = 0;
     double predictedMs = 0;  // the governor's prediction of totalMs (0 when off)
     render::FrameStats render;
-    double totalMs = 0;                         // sim + scene + governor + render total
+    double totalMs = 0;  // sim + scene + governor + render total
+    // Per drawn channel (RunResult::channelIds), its render's total ms; `render` is their sum.
+    std::vector<double> channelRenderMs;
     std::vector<std::uint32_t> objectsPerTier;  // governor tiers (all at tier 0 when off)
     double wallStartUs = 0;                     // from the run's start, for the trace
 };
@@ -121,6 +126,13 @@ struct RunResult {
     double rssAfterWarmupKiB = 0, rssSettledKiB = 0, rssEndKiB = 0;
     // totalMs of each frame of the range, for the statistics and the plot, in fixed memory.
     FrameTimeRecorder frameTimes;
+    // The channels drawn (view ids, in the scene's order; one, id 0, for a scene without
+    // [[channels]]), their sizes, and each one's render ms per frame. channelsInScene: how
+    // many the scene has (--channel draws one of them).
+    std::vector<int> channelIds;
+    std::vector<std::pair<int, int>> channelSizes;
+    std::vector<FrameTimeRecorder> channelTimes;
+    std::size_t channelsInScene = 1;
     std::int64_t firstFrame = 0, lastFrame = -1;
     std::size_t governorDecisions = 0;
     std::size_t governorReversals = 0;          // changes undoing the same object's previous one (flicker)
@@ -128,7 +140,7 @@ struct RunResult {
     std::vector<GovernorEvent> governorEvents;  // keepRecords
     std::vector<PsnrSample> psnr;
     std::vector<std::string> tierNames;
-    std::vector<std::vector<std::uint32_t>> frames;  // keepFrames: colour per frame of the range
+    std::vector<std::vector<std::uint32_t>> frames;  // keepFrames: colour per frame of the range (the first channel)
     std::vector<std::string> written;                // files written, for the summary
     std::vector<std::string> notes;                  // things a person should be told (no ffmpeg)
     std::vector<LiveInputReport> liveInputs;         // --listen, one per port

@@ -830,9 +830,7 @@ void GlRenderer::Impl::draw(const render::FrameDesc& frame) {
     ++frameCount;
     const render::Camera& cam = frame.camera;
     const float nearM = std::max(cam.nearM, 1e-6f);
-    const float aspect = static_cast<float>(width) / static_cast<float>(height);
-    const glm::mat4 clipFromRender = render::clipFromView(cam.verticalFovRad, nearM, aspect) *
-                                     glm::mat4(cam.viewFromRender);
+    const glm::mat4 clipFromRender = render::clipFromView(cam, nearM, width, height) * glm::mat4(cam.viewFromRender);
     const int lightCount = static_cast<int>(frame.lights.size());
     if (lightCount > render::kMaxLights)
         throw InputError(std::to_string(lightCount) + " lights in the frame; expected at most " +

@@ -72,6 +72,16 @@ struct FrameRequest {
     // Draws the frame instead of the CPU renderer (the GL backend); its time is the render
     // stage's total. Empty: the CPU renderer draws into target().
     std::function<void(const render::FrameDesc&, int width, int height)> draw;
+    // The display channels to draw from the frame's one snapshot (scene_file.h,
+    // ChannelConfig; docs/channels.md), channel k into channelTarget(k) at its own size
+    // (a channel's width or height of 0 takes width or height above). What does not
+    // depend on the view is done once for all of them: the poses, the steps, the
+    // snapshot and its conversion to float, the governor, the light textures; each
+    // channel then costs a render (cull, setup, geometry, tiles, background). Null or
+    // empty: the one view of the snapshot's camera at width x height, into target(), the
+    // same bits as one channel with no offset and no frustum. With `draw` (the GL backend)
+    // or the governor, at most one channel (InputError otherwise).
+    const std::vector<scene::ChannelConfig>* channels = nullptr;
 };
 
 // What one frame cost and what the governor did. Milliseconds of the steady clock.
@@ -79,7 +89,10 @@ struct FrameOutcome {
     std::int64_t frame = 0;
     double wallStartUs = 0;  // the frame's start, from the FrameLoop's creation
     double poseMs = 0, simMs = 0, sceneMs = 0, governorMs = 0;
-    render::FrameStats render;                  // the CPU renderer's stages; with `draw`, only totalMs
+    render::FrameStats render;  // the CPU renderer's stages; with `draw`, only totalMs
+    // Per channel of the request, in its order (one entry without channels): that
+    // channel's render. `render` is their sum (stage times and counters alike).
+    std::vector<render::FrameStats> channels;
     double totalMs = 0;                         // pose + sim + scene + governor + render
     double predictedMs = 0;                     // the governor's prediction of totalMs (0 when off)
     std::vector<std::uint32_t> objectsPerTier;  // objects (not the ground) per tier; all at 0 when off
@@ -109,7 +122,9 @@ public:
     void skip(scene::World& world, sim::Instant t);
 
     const FrameOutcome& last() const { return outcome_; }
-    const render::RenderTarget& target() const { return target_; }
+    const render::RenderTarget& target() const { return targets_[0]; }
+    // Channel k's image of the last frame (k below the request's channel count).
+    const render::RenderTarget& channelTarget(std::size_t k) const { return targets_.at(k); }
     render::Renderer& renderer() { return renderer_; }
     const Governor* governor() const { return governor_.get(); }
     double warmupMs() const { return warmupMs_; }  // the untimed first render (warmUp)
@@ -120,8 +135,9 @@ private:
     FrameLoopOptions options_;
     render::Renderer renderer_;
     std::unique_ptr<Governor> governor_;
-    render::RenderTarget target_;
+    std::vector<render::RenderTarget> targets_ = std::vector<render::RenderTarget>(1);  // per channel
     render::FrameDesc desc_;
+    std::vector<render::Camera> cameras_;  // per channel, this frame's
     FrameOutcome outcome_;
     std::function<void(scene::World&)> poseSource_;
     std::function<void(const scene::Snapshot&)> observer_;

@@ -26,6 +26,59 @@ inline glm::mat4 clipFromView(float verticalFovRad, float nearM, float aspect) {
     return m;
 }
 
+// A camera's frustum on a width x height target as what projects a view-space point: its
+// normalised device coordinates are ndcX = xScale * x / w + xShift and ndcY = yScale * y /
+// w + yShift with w = -z_view, and the tangents of its four half-angles (render/types.h).
+// Symmetric (camera.offAxis false): xScale = f / aspect, yScale = f, no shift, tanLeft =
+// tanRight = aspect / f, tanBottom = tanTop = 1 / f, f = 1 / tan(fov / 2), the float
+// operations of clipFromView above. Off axis: xScale = 2 / (tanLeft + tanRight) and xShift
+// = (tanLeft - tanRight) / (tanLeft + tanRight), so that x / w = -tanLeft maps to -1 and
+// tanRight to +1; likewise y. Float, about 2 roundings per figure. Domain: as clipFromView,
+// or an off-axis camera as render/types.h requires.
+struct ViewFrustum {
+    float xScale = 1.0f, yScale = 1.0f, xShift = 0.0f, yShift = 0.0f;
+    float tanLeft = 1.0f, tanRight = 1.0f, tanBottom = 1.0f, tanTop = 1.0f;
+};
+inline ViewFrustum viewFrustum(const Camera& camera, int width, int height) {
+    ViewFrustum v;
+    if (!camera.offAxis) {
+        const float f = 1.0f / std::tan(0.5f * camera.verticalFovRad);
+        const float aspect = static_cast<float>(width) / static_cast<float>(height);
+        v.xScale = f / aspect;
+        v.yScale = f;
+        v.tanLeft = v.tanRight = aspect / f;
+        v.tanBottom = v.tanTop = 1.0f / f;
+        return v;
+    }
+    const float sx = camera.tanLeft + camera.tanRight, sy = camera.tanBottom + camera.tanTop;
+    v.xScale = 2.0f / sx;
+    v.yScale = 2.0f / sy;
+    v.xShift = (camera.tanLeft - camera.tanRight) / sx;
+    v.yShift = (camera.tanBottom - camera.tanTop) / sy;
+    v.tanLeft = camera.tanLeft;
+    v.tanRight = camera.tanRight;
+    v.tanBottom = camera.tanBottom;
+    v.tanTop = camera.tanTop;
+    return v;
+}
+
+// clipFromView of `camera` on a width x height target: clipFromView(fov, near, aspect)
+// above, the same bits, when it is symmetric; off axis the same matrix with the shifts in
+// its third column (x_clip = xScale x - xShift z, so x_clip / w = xScale x / w + xShift).
+inline glm::mat4 clipFromView(const Camera& camera, float nearM, int width, int height) {
+    if (!camera.offAxis)
+        return clipFromView(camera.verticalFovRad, nearM, static_cast<float>(width) / static_cast<float>(height));
+    const ViewFrustum v = viewFrustum(camera, width, height);
+    glm::mat4 m(0.0f);
+    m[0][0] = v.xScale;
+    m[1][1] = v.yScale;
+    m[2][0] = -v.xShift;
+    m[2][1] = -v.yShift;
+    m[3][2] = nearM;
+    m[2][3] = -1.0f;
+    return m;
+}
+
 // Screen position in pixels of normalised device coordinates (clip x / w, clip y / w) on a
 // width x height target. Exact to float rounding (two roundings per axis); total domain.
 inline glm::vec2 screenFromNdc(float ndcX, float ndcY, int width, int height) {

@@ -88,6 +88,14 @@ public:
     // (scene::assignMeshId) or the frustum cull uses its old sphere. A mesh with id 0 is
     // measured afresh every frame (O(vertices)), edits in place included.
     const FrameStats& render(const FrameDesc& frame, int width, int height, RenderTarget& target);
+    // The same for view `view` of several drawn each frame from one FrameDesc (display
+    // channels, docs/channels.md: frames that differ in their camera): the renderer keeps
+    // the state that predicts a frame from the last one (the split of tile rows between
+    // threads, by each row's time) per view, so that views of different content do not
+    // predict each other. The image does not depend on `view`; render() is view 0.
+    // Domain: 0 <= view < kMaxViews.
+    static constexpr int kMaxViews = 64;
+    const FrameStats& render(const FrameDesc& frame, int width, int height, RenderTarget& target, int view);
 
     // Builds the light textures and bounding spheres (of meshes with an id) of every object
     // of `frame`, sizes the workers' vertex scratch for its largest mesh (44 B per vertex

@@ -43,6 +43,21 @@ struct FramePrecision {
 FrameDesc frameFromSnapshot(const scene::Snapshot& snapshot, const SnapshotToFrameOptions& options = {},
                             FramePrecision* precision = nullptr, const scene::World::ParallelFor& parallel = {});
 
+// The render camera of a scene camera pose: viewFromRender = transpose(enuFromView), the
+// field of view and near plane, each rounded once to float; symmetric. frameFromSnapshot's
+// camera is this of the snapshot's.
+Camera cameraFromPose(const scene::CameraPose& pose);
+
+// The render camera of display channel `channel` (scene_file.h, ChannelConfig;
+// docs/channels.md) of a frame whose camera is `camera`: the pose turned by the channel's
+// offsets (scene::channelPose, in double), then cameraFromPose, then the channel's
+// frustum when it gives one (offAxis, the tangents of its half-angles taken in double and
+// rounded once; verticalFovRad = atan(tanBottom) + atan(tanTop)). A channel with no offset
+// and no frustum gives cameraFromPose(camera), bit for bit, so a scene's one default
+// channel draws what the scene's camera always drew. The eye is the camera's: every
+// channel shares the frame's render frame and so its FrameDesc but for the camera.
+Camera channelCamera(const scene::CameraPose& camera, const scene::ChannelConfig& channel);
+
 // renderFromObject for one body: the translation enuFromEcef * (ecefM - eyeEcefM) taken in
 // double, then rotation enuFromBody and a uniform scale, all rounded to float at the end.
 glm::mat4 renderFromObject(const scene::SceneFrame& frame, const glm::dvec3& eyeEcefM, const scene::BodyPose& pose,

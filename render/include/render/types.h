@@ -39,10 +39,22 @@ struct DirectionalLight {
 // the camera looks down -Z with +Y up (OpenGL convention). Depth is reversed-Z with an
 // infinite far plane: stored depth = nearM / w, 1 at the near plane, 0 at infinity, so
 // float depth keeps ~7 significant digits of relative precision at any distance.
+//
+// The frustum is symmetric by default: verticalFovRad vertically, and horizontally as wide
+// as the target's aspect makes it. A display channel (docs/channels.md) may give it off
+// axis instead (offAxis): by the tangents of its four half-angles, each measured from the
+// line of sight outward to its side, so that the view-space ray (x, y, -1) is in view for
+// -tanLeft <= x <= tanRight and -tanBottom <= y <= tanTop (tanLeft + tanRight > 0 and
+// tanBottom + tanTop > 0; one may be negative, putting that side past the axis). Pixels
+// are then as wide as (tanLeft + tanRight) / width and as high as (tanBottom + tanTop) /
+// height, square only where the two agree. verticalFovRad then only informs what reads it
+// as a size (the governor's pixel estimate): set it to atan(tanBottom) + atan(tanTop).
 struct Camera {
     glm::mat3 viewFromRender{1.0f};
     float verticalFovRad = 0.6981317f;  // 40 degrees
     float nearM = 0.1f;
+    bool offAxis = false;
+    float tanLeft = 0.0f, tanRight = 0.0f, tanBottom = 0.0f, tanTop = 0.0f;  // with offAxis
 };
 
 struct DrawItem {

@@ -79,6 +79,20 @@ CameraPose orbitCamera(const SceneFrame& frame, const BodyPose& target, double a
 // axis, or -z nose down, projected), heightM up along the target's local up.
 glm::dvec3 chaseOffsetEnu(const SceneFrame& frame, const BodyPose& target, double distanceM, double heightM);
 
+// A display channel's view axes in the camera's: the rotation viewFromChannel whose columns
+// are the channel's view x (right), y (up), z (backward) in the camera's view frame, for
+// heading about the camera's +Y (positive turns the line of sight right), then pitch about
+// the turned +X (positive up), then roll about the turned line of sight (positive tips the
+// channel's right side down): Ry(-heading) Rx(pitch) Rz(-roll). Degrees, any finite value;
+// exact to double rounding (1e-16 per element); identity, exactly, for three zeros.
+glm::dmat3 viewFromChannel(double headingDeg, double pitchDeg, double rollDeg);
+
+// The camera of channel `channel`: the eye, near plane and vertical field of view of
+// `camera`, turned by the channel's offsets (enuFromView * viewFromChannel, double). With
+// no offset the pose is `camera`'s exactly, bit for bit. The frustum is render's to apply
+// (render/snapshot.h: channelCamera).
+CameraPose channelPose(const CameraPose& camera, const ChannelConfig& channel);
+
 // The camera a scene's [camera] table asks for. Stateful only for the chase camera, whose
 // offset follows the desired one through a first-order lag of time constant tau:
 // offset += (desired - offset) * (1 - exp(-dt / tau)), dt in simulated seconds. The first

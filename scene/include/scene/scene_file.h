@@ -165,6 +165,31 @@ struct CameraConfig {
     double orbitRateDegPerS = 0.0;    // azimuth change per simulated second
 };
 
+// One display channel ([[channels]] in a scene file; docs/channels.md): a view drawn from
+// the camera's eye with its own orientation offset, frustum and size, as a simulator's
+// visual system has a forward and side displays. CIGI's View Definition and View Control
+// packets carry the same things (a view id, yaw/pitch/roll offsets, four half-angles). The
+// offsets turn the view in the camera's own frame: heading about its up axis (positive to
+// the right), then pitch about the turned right axis (positive up), then roll about the
+// turned line of sight (positive right side down).
+struct ChannelConfig {
+    int id = 0;               // [0, 65535], unique in the scene (CIGI's view id)
+    double headingDeg = 0.0;  // [-180, 180]
+    double pitchDeg = 0.0;    // [-90, 90]
+    double rollDeg = 0.0;     // [-180, 180]
+    // The frustum by its four half-angles, each from the line of sight outward to its side
+    // (so a symmetric 50-degree-wide view has left = right = 25), each in (-89, 89) with
+    // left + right > 0 and bottom + top > 0; a negative one puts that side past the axis
+    // (CIGI's FOV Left and Bottom are the negatives of left and bottom). Not given
+    // (frustumGiven false): symmetric, camera.fov_deg vertically and the width from the
+    // channel's aspect, which is today's camera exactly.
+    bool frustumGiven = false;
+    double leftDeg = 0.0, rightDeg = 0.0, bottomDeg = 0.0, topDeg = 0.0;
+    int width = 0, height = 0;  // pixels, [1, kMaxOutputPx]; 0: output.width / output.height
+};
+// At most this many channels in a scene.
+inline constexpr int kMaxChannels = 16;
+
 struct OutputConfig {
     int width = 1280;           // [1, kMaxOutputPx]
     int height = 720;           // [1, kMaxOutputPx]
@@ -184,6 +209,9 @@ struct SceneConfig {
     std::vector<ObjectConfig> objects;  // at least one
     ModelsConfig models;                // which model each recorded object is drawn with (model_map.h)
     CameraConfig camera;
+    // The display channels, in file order; never empty: a file without [[channels]] has
+    // the one channel {id 0, no offset, symmetric frustum, the output's size}.
+    std::vector<ChannelConfig> channels = {ChannelConfig{}};
     OutputConfig output;
     double frameBudgetMs = 1000.0 / 60.0;  // (0, 10000]
 };
