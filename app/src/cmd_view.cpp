@@ -48,6 +48,7 @@ struct ViewArgs {
     std::string backend = "soft", mode = "lighttex-split", screenshot, shots = "out/view", keys;
     std::string background = "cells";
     int frames = 0, threads = 0;
+    int channel = -1;  // --channel: a view id, -1: every channel side by side
 };
 
 constexpr scene::CameraMode kCameraCycle[] = {scene::CameraMode::Chase, scene::CameraMode::Cockpit,
@@ -181,12 +182,43 @@ void runView(const ViewArgs& a, bool configGiven) {
         throw InputError(
             "--governor: only with the software backend (it calibrates on render's stage "
             "times)");
+    // The channels, left to right in the scene's order, or the one --channel names.
+    if (a.channel >= 0) {
+        std::string ids;
+        bool found = false;
+        for (const scene::ChannelConfig& c : cfg.channels) {
+            ids += (ids.empty() ? "" : ", ") + std::to_string(c.id);
+            if (c.id == a.channel && !found) {
+                const scene::ChannelConfig one = c;
+                cfg.channels = {one};
+                found = true;
+                break;
+            }
+        }
+        if (!found)
+            throw InputError("--channel " + std::to_string(a.channel) + ": " + cfg.source +
+                             " has no channel of that id; expected one of " + ids);
+    }
+    const std::size_t nch = cfg.channels.size();
+    if (nch > 1 && gl)
+        throw InputError("--backend gl draws one channel; " + std::to_string(nch) +
+                         " channels side by side are the software backend's (pick one with --channel)");
+    if (nch > 1 && a.governor)
+        throw InputError("--governor with " + std::to_string(nch) +
+                         " channels: expected one (pick one with --channel)");
+    // The window holds the channels side by side at their sizes; as it is resized, each
+    // channel gets an equal share of its width and all of its height.
+    int windowW = 0, windowH = 0;
+    for (const scene::ChannelConfig& c : cfg.channels) {
+        windowW += c.width > 0 ? c.width : cfg.output.width;
+        windowH = std::max(windowH, c.height > 0 ? c.height : cfg.output.height);
+    }
     // The window last: a bad scene or option, a bad --listen spec or a port in use is
     // reported without opening one.
     auto world = std::make_unique<scene::World>(cfg);
     std::unique_ptr<LiveInputs> live;
     if (!a.listen.empty()) live = std::make_unique<LiveInputs>(a.listen);
-    GlWindow window("skylit view", cfg.output.width, cfg.output.height, true, !a.noVsync);
+    GlWindow window("skylit view", windowW, windowH, true, !a.noVsync);
     state.sceneCamera = &cfg.camera;
     glfwSetWindowUserPointer(window.handle(), &state);
     glfwSetKeyCallback(window.handle(), onKey);
@@ -211,7 +243,9 @@ void runView(const ViewArgs& a, bool configGiven) {
     std::fprintf(stderr, "skylit view: %s backend on %s\n", gl ? "gl" : "software",
                  GlRenderer::driverDescription().c_str());
 
-    double virtualS = 0.0;  // the view's clock: virtual seconds since the scene's start
+    std::vector<scene::ChannelConfig> viewChannels;  // the channels at this frame's window size
+    std::vector<std::uint32_t> composite;            // several channels side by side
+    double virtualS = 0.0;                           // the view's clock: virtual seconds since the scene's start
     auto wallLast = Clock::now(), titleLast = wallLast;
     double frameMsSum = 0.0, frameMsMax = 0.0;
     int framesSinceTitle = 0, shotCount = 0;
@@ -252,13 +286,13 @@ void runView(const ViewArgs& a, bool configGiven) {
             glfwWaitEventsTimeout(0.1);
             continue;
         }
-        if (a.frames > 0 && frame == 0 && (w != cfg.output.width || h != cfg.output.height)) {
+        if (a.frames > 0 && frame == 0 && (w != windowW || h != windowH)) {
             // Frames follow the window; one the screen or window manager resized is not the
             // headless frame of the config, so say so rather than let a comparison puzzle.
             std::fprintf(stderr,
                          "skylit view: the window is %dx%d, not the config's %dx%d; frames are "
                          "rendered at %dx%d\n",
-                         w, h, cfg.output.width, cfg.output.height, w, h);
+                         w, h, windowW, windowH, w, h);
         }
         embed::FrameRequest rq;
         rq.frame = frame;
@@ -266,6 +300,17 @@ void runView(const ViewArgs& a, bool configGiven) {
         rq.width = w;
         rq.height = h;
         rq.shading.mode = state.mode;
+        // Each channel's share of the window: equal widths (the last takes the remainder).
+        viewChannels = cfg.channels;
+        for (std::size_t k = 0; k < nch; ++k) {
+            const int x0 = static_cast<int>(static_cast<std::int64_t>(w) * static_cast<std::int64_t>(k) /
+                                            static_cast<std::int64_t>(nch));
+            const int x1 = static_cast<int>(static_cast<std::int64_t>(w) * static_cast<std::int64_t>(k + 1) /
+                                            static_cast<std::int64_t>(nch));
+            viewChannels[k].width = std::max(1, x1 - x0);
+            viewChannels[k].height = h;
+        }
+        rq.channels = &viewChannels;
         if (gl) {
             rq.draw = [&glRenderer](const render::FrameDesc& desc, int dw, int dh) {
                 glRenderer->render(desc, dw, dh);
@@ -273,7 +318,21 @@ void runView(const ViewArgs& a, bool configGiven) {
             };
         }
         const embed::FrameOutcome& out = loop.frame(*world, rq);
-        if (!gl) presenter->present(loop.target().colour.data(), w, h);
+        if (!gl && nch == 1) presenter->present(loop.target().colour.data(), w, h);
+        if (!gl && nch > 1) {
+            // Side by side, row by row: channel k's rows at its column offset.
+            composite.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+            int x0 = 0;
+            for (std::size_t k = 0; k < nch; ++k) {
+                const render::RenderTarget& ct = loop.channelTarget(k);
+                for (int y = 0; y < h; ++y) {
+                    std::copy_n(ct.colour.begin() + static_cast<std::ptrdiff_t>(y) * ct.width, ct.width,
+                                composite.begin() + static_cast<std::ptrdiff_t>(y) * w + x0);
+                }
+                x0 += ct.width;
+            }
+            presenter->present(composite.data(), w, h);
+        }
         const double frameMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
         frameMsSum += frameMs;
         totalMs += frameMs;
@@ -379,6 +438,10 @@ void registerViewCommand(CLI::App& root, int& exitCode) {
         ->check(CLI::IsMember({"cells", "per-pixel"}))
         ->capture_default_str();
     view->add_option("--threads", a->threads, "Software render threads (0: all cores)")->check(CLI::Range(0, 256));
+    view->add_option("--channel", a->channel,
+                     "Show only the scene's channel of this view id ([[channels]], docs/channels.md); "
+                     "without it, every channel side by side (software backend)")
+        ->check(CLI::Range(0, 65535));
     view->add_option("--listen", a->listen,
                      "native-fdm:udp:[HOST:]PORT[,from=ADDR[:PORT]]: drive the scene's k-th object "
                      "from the k-th FlightGear native-FDM stream (repeatable; docs/live-input.md)");

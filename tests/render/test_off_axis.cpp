@@ -69,8 +69,8 @@ TEST(OffAxis, ProjectionMatchesTheDoubleReference) {
     };
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> uni(-1.2, 1.2), depth(0.5, 500.0);
-    for (const Frustum f : {Frustum{0.2, 0.9, 0.5, 0.1}, Frustum{0.4663, 0.4663, 0.3120, 0.2126},
-                            Frustum{-0.3, 1.1, 0.05, 0.6}}) {
+    for (const Frustum f :
+         {Frustum{0.2, 0.9, 0.5, 0.1}, Frustum{0.4663, 0.4663, 0.3120, 0.2126}, Frustum{-0.3, 1.1, 0.05, 0.6}}) {
         const Camera cam = offAxisCamera(float(f.l), float(f.r), float(f.b), float(f.t));
         for (int i = 0; i < 2000; ++i) {
             const double z = -depth(rng);
@@ -118,8 +118,8 @@ TEST(OffAxis, BackgroundRaysAreThePixelsRays) {
     BackgroundFrame bg;
     prepareBackground(f, w, h, bg);
     const glm::dmat3 renderFromView = glm::transpose(glm::dmat3(f.camera.viewFromRender));
-    for (const auto& [i, j] : {std::pair{0, 0}, std::pair{639, 0}, std::pair{0, 359}, std::pair{639, 359},
-                               std::pair{320, 100}}) {
+    for (const auto& [i, j] :
+         {std::pair{0, 0}, std::pair{639, 0}, std::pair{0, 359}, std::pair{639, 359}, std::pair{320, 100}}) {
         const double u = -0.2 + 1.1 * (i + 0.5) / w, v = 0.1 - 0.6 * (j + 0.5) / h;
         const glm::dvec3 want = glm::normalize(renderFromView * glm::dvec3(u, v, -1.0));
         const glm::dvec3 got = glm::normalize(glm::dvec3(bg.rayOrigin + float(i) * bg.rayDx + float(j) * bg.rayDy));

@@ -112,8 +112,8 @@ id = 3
 }
 
 TEST(SceneChannels, OverrideSetsAChannelKey) {
-    const SceneConfig c =
-        parseSceneText(kMinimal + "\n[[channels]]\nid = 1\n", "scene.toml", "/base", {"channels.0.heading_deg=20"});
+    const SceneConfig c = parseSceneText(kMinimal + "\n[[channels]]\nid = 1\n", "scene.toml", "/base",
+                                         {"channels.0.heading_deg=20"});
     EXPECT_EQ(c.channels[0].headingDeg, 20.0);
 }
 
