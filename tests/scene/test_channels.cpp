@@ -171,9 +171,12 @@ TEST(SceneChannels, OffsetsTurnTheViewAsDocumented) {
         // Roll right side down: up tips toward right.
         const glm::dvec3 up = std::cos(r) * up0 + std::sin(r) * right0;
         const glm::dvec3 gotUp = m * glm::dvec3(0, 1, 0);
+        const glm::dvec3 right = std::cos(r) * right0 - std::sin(r) * up0;
+        const glm::dvec3 gotRight = m * glm::dvec3(1, 0, 0);
         for (int i = 0; i < 3; ++i) {
             EXPECT_NEAR(gotFwd[i], fwd[i], 1e-15) << c.h << " " << c.p << " " << c.r;
             EXPECT_NEAR(gotUp[i], up[i], 1e-15) << c.h << " " << c.p << " " << c.r;
+            EXPECT_NEAR(gotRight[i], right[i], 1e-15) << c.h << " " << c.p << " " << c.r;
         }
     }
     CameraPose cam;
