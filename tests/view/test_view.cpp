@@ -110,6 +110,47 @@ TEST(ViewXvfb, SoftwareScreenshotEqualsTheHeadlessFramePixelForPixel) {
     EXPECT_EQ(differing, 0u) << "pixels of the window that differ from runScene's frame " << kFrames - 1;
 }
 
+// Display channels side by side (docs/channels.md): the window of config/three-channel.toml
+// holds its three channels left to right in the file's order, each pixel for pixel the
+// frame `skylit run` writes for that channel.
+TEST(ViewXvfb, ChannelsSideBySideAreRunsChannelFrames) {
+    if (!haveXvfbRun()) SKYLIT_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh adds xvfb)";
+    std::string size;
+    for (int k = 0; k < 3; ++k) {
+        size += " --set channels." + std::to_string(k) + ".width=160 --set channels." + std::to_string(k) +
+                ".height=90";
+    }
+    const auto png = tempDir() / "channels.png";
+    std::filesystem::remove(png);
+    const std::string config = std::string(SKYLIT_SOURCE_DIR) + "/config/three-channel.toml";
+    const Result r = shell(childEnv() + "xvfb-run -a -s '-screen 0 1024x768x24' " + kSkylit + " view " + config +
+                           " --no-vsync --frames " + std::to_string(kFrames) + size + " --screenshot " + png.string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    int w = 0, h = 0;
+    const auto shot = readPng(png, w, h);
+    ASSERT_EQ(w, 480);
+    ASSERT_EQ(h, 90);
+    const auto out = tempDir() / "channels-run";
+    std::filesystem::remove_all(out);
+    const Result run = shell(kSkylit + " run " + config + " --frames " + std::to_string(kFrames) + " --every " +
+                             std::to_string(kFrames - 1) + size + " --out " + out.string());
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06d.png", kFrames - 1);
+    const int ids[3] = {1, 0, 2};  // the file's order, left to right
+    for (int k = 0; k < 3; ++k) {
+        int cw = 0, ch = 0;
+        const auto frame = readPng(out / "frames" / ("ch" + std::to_string(ids[k])) / name, cw, ch);
+        ASSERT_EQ(cw, 160);
+        ASSERT_EQ(ch, 90);
+        std::size_t differing = 0;
+        for (int y = 0; y < 90; ++y)
+            for (int x = 0; x < 160; ++x)
+                differing += shot[std::size_t(y) * 480 + std::size_t(160 * k + x)] != frame[std::size_t(y) * 160 + x];
+        EXPECT_EQ(differing, 0u) << "channel " << ids[k] << " (window third " << k << ")";
+    }
+}
+
 // Pixels that differ between two images of the same size (all of them if the sizes differ).
 std::size_t differingPixels(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b) {
     if (a.size() != b.size()) return std::max(a.size(), b.size());
