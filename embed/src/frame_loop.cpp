@@ -89,7 +89,10 @@ const FrameOutcome& FrameLoop::frame(scene::World& world, const FrameRequest& rq
                          ": expected one channel (pick one with --channel)");
     }
     cameras_.resize(nch);
-    std::vector<int> widths(nch, rq.width), heights(nch, rq.height);
+    widths_.assign(nch, rq.width);
+    heights_.assign(nch, rq.height);
+    std::vector<int>& widths = widths_;
+    std::vector<int>& heights = heights_;
     for (std::size_t k = 0; k < nch; ++k) {
         if (!channelled) {
             cameras_[k] = desc_.camera;

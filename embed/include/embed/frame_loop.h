@@ -138,6 +138,7 @@ private:
     std::vector<render::RenderTarget> targets_ = std::vector<render::RenderTarget>(1);  // per channel
     render::FrameDesc desc_;
     std::vector<render::Camera> cameras_;  // per channel, this frame's
+    std::vector<int> widths_, heights_;    // per channel, this frame's size (capacity kept)
     FrameOutcome outcome_;
     std::function<void(scene::World&)> poseSource_;
     std::function<void(const scene::Snapshot&)> observer_;
