@@ -183,22 +183,7 @@ void runView(const ViewArgs& a, bool configGiven) {
             "--governor: only with the software backend (it calibrates on render's stage "
             "times)");
     // The channels, left to right in the scene's order, or the one --channel names.
-    if (a.channel >= 0) {
-        std::string ids;
-        bool found = false;
-        for (const scene::ChannelConfig& c : cfg.channels) {
-            ids += (ids.empty() ? "" : ", ") + std::to_string(c.id);
-            if (c.id == a.channel && !found) {
-                const scene::ChannelConfig one = c;
-                cfg.channels = {one};
-                found = true;
-                break;
-            }
-        }
-        if (!found)
-            throw InputError("--channel " + std::to_string(a.channel) + ": " + cfg.source +
-                             " has no channel of that id; expected one of " + ids);
-    }
+    if (a.channel >= 0) pickChannel(cfg, a.channel);
     const std::size_t nch = cfg.channels.size();
     if (nch > 1 && gl)
         throw InputError("--backend gl draws one channel; " + std::to_string(nch) +

@@ -119,6 +119,20 @@ scene::SceneConfig loadRunConfig(const RunOptions& o) {
     return scene::loadSceneFile(o.config, o.overrides, o.countScale);
 }
 
+void pickChannel(scene::SceneConfig& cfg, int id) {
+    std::string ids;
+    for (const scene::ChannelConfig& c : cfg.channels) {
+        if (c.id == id) {
+            const scene::ChannelConfig one = c;
+            cfg.channels = {one};
+            return;
+        }
+        ids += (ids.empty() ? "" : ", ") + std::to_string(c.id);
+    }
+    throw InputError("--channel " + std::to_string(id) + ": " + cfg.source +
+                     " has no channel of that id; expected one of " + ids);
+}
+
 std::optional<std::filesystem::path> findOnPath(const std::string& name) {
     const char* path = std::getenv("PATH");
     if (!path) return std::nullopt;
@@ -191,21 +205,7 @@ RunResult runScene(const RunOptions& o) {
                          std::to_string(limits::kLastYear) + "; expected fewer frames");
     // The channels to draw: every one of the scene's, or the one --channel names.
     const std::size_t channelsInScene = cfg.channels.size();
-    if (o.channel) {
-        std::string ids;
-        for (const scene::ChannelConfig& c : cfg.channels) {
-            if (c.id == *o.channel) {
-                const scene::ChannelConfig one = c;
-                cfg.channels = {one};
-                ids.clear();
-                break;
-            }
-            ids += (ids.empty() ? "" : ", ") + std::to_string(c.id);
-        }
-        if (!ids.empty())
-            throw InputError("--channel " + std::to_string(*o.channel) + ": " + cfg.source +
-                             " has no channel of that id; expected one of " + ids);
-    }
+    if (o.channel) pickChannel(cfg, *o.channel);
     if (cfg.channels.size() > 1 && o.governor)
         throw InputError("--governor with " + std::to_string(cfg.channels.size()) +
                          " channels: expected one (the governor plans one view; pick one with --channel)");

@@ -155,6 +155,10 @@ RunResult runScene(const RunOptions& options);
 // Throws InputError as runScene does; `skylit view` loads its scene through it too.
 scene::SceneConfig loadRunConfig(const RunOptions& options);
 
+// Keeps only the channel of view id `id` in cfg.channels (--channel of run, profile and
+// view); throws InputError naming the ids the scene has when none is `id`.
+void pickChannel(scene::SceneConfig& cfg, int id);
+
 // The first executable `name` in the folders of $PATH, or nothing.
 std::optional<std::filesystem::path> findOnPath(const std::string& name);
 
