@@ -27,7 +27,7 @@ struct Args {
     std::string out = "out/run", frames, range, scaleCounts;
     int every = 60, threads = 0, psnrEvery = 100;
     std::vector<std::string> sets;
-    std::vector<std::string> listen;  // native-fdm:udp:[HOST:]PORT[,from=...], one per aircraft
+    std::vector<std::string> listen;  // native-fdm:udp:[HOST:]PORT[,from=...] (one per aircraft) or cigi:udp:...
 };
 
 // The options `run` and `profile` share; `profile` has no --every (it writes no frames).
@@ -65,7 +65,9 @@ CLI::Option* addSharedOptions(CLI::App* sub, Args& a, bool frames) {
     sub->add_option("--listen", a.listen,
                     "native-fdm:udp:[HOST:]PORT[,from=ADDR[:PORT]]: drive the scene's k-th object "
                     "from the k-th FlightGear native-FDM stream (repeatable; implies --realtime; "
-                    "docs/live-input.md)");
+                    "docs/live-input.md); or cigi:udp:[HOST:]PORT[,reply=ADDR:PORT]: be a CIGI 3.3 "
+                    "image generator, its entities driving the next objects in the order they first "
+                    "appear, a Start of Frame sent each frame (docs/cigi.md)");
     return cfgOpt;
 }
 

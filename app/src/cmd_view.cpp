@@ -381,7 +381,9 @@ void registerViewCommand(CLI::App& root, int& exitCode) {
     view->add_option("--threads", a->threads, "Software render threads (0: all cores)")->check(CLI::Range(0, 256));
     view->add_option("--listen", a->listen,
                      "native-fdm:udp:[HOST:]PORT[,from=ADDR[:PORT]]: drive the scene's k-th object "
-                     "from the k-th FlightGear native-FDM stream (repeatable; docs/live-input.md)");
+                     "from the k-th FlightGear native-FDM stream (repeatable; docs/live-input.md); or "
+                     "cigi:udp:[HOST:]PORT[,reply=ADDR:PORT]: be a CIGI 3.3 image generator, its "
+                     "entities driving the next objects in the order they first appear (docs/cigi.md)");
     view->footer(
         "\nKeys:\n"
         "  M / Shift+M     next / previous shading mode (flat, gouraud, phong, lighttex, "

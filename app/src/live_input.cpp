@@ -93,16 +93,42 @@ scene::BodyPose bodyPoseFromLivePose(const scene::SceneFrame& frame, const sim::
     return b;
 }
 
+scene::BodyPose bodyPoseFromEntityPose(const scene::SceneFrame& frame, const sim::cigi::EntityPose& pose) {
+    scene::BodyPose b;
+    b.ecefM = pose.ecefM;
+    b.geodetic = pose.position;
+    b.enuFromBody = glm::normalize(glm::quat_cast(frame.enuFromEcef) * pose.ecefFromBody);
+    return b;
+}
+
 LiveInputs::LiveInputs(const std::vector<std::string>& specs, sim::LivePoseOptions options) {
+    std::vector<std::uint16_t> ports;
     for (const auto& spec : specs) {
-        const sim::NetFdmEndpoint ep = sim::parseNetFdmSpec(spec);
-        for (const auto& l : listeners_) {
-            if (ep.port != 0 && l->endpoint().port == ep.port)
-                throw InputError("--listen " + spec + ": port " + std::to_string(ep.port) +
-                                 " is given twice; expected one port per aircraft");
+        const bool cigi = spec.rfind("cigi:", 0) == 0;
+        const sim::cigi::Endpoint cep = cigi ? sim::cigi::parseSpec(spec) : sim::cigi::Endpoint{};
+        const sim::NetFdmEndpoint ep = cigi ? sim::NetFdmEndpoint{} : sim::parseNetFdmSpec(spec);
+        const std::uint16_t port = cigi ? cep.port : ep.port;
+        if (port != 0 && std::find(ports.begin(), ports.end(), port) != ports.end())
+            throw InputError("--listen " + spec + ": port " + std::to_string(port) +
+                             " is given twice; expected one port per stream");
+        ports.push_back(port);
+        if (cigi) {
+            sim::cigi::SessionOptions so;
+            so.renderDelayNs = options.renderDelayNs;
+            so.maxExtrapolationNs = options.maxExtrapolationNs;
+            cigi_.push_back(Cigi{std::make_unique<sim::cigi::Listener>(cep, so), {}, 0});
+        } else {
+            listeners_.push_back(std::make_unique<sim::NetFdmListener>(ep, options));
         }
-        listeners_.push_back(std::make_unique<sim::NetFdmListener>(ep, options));
     }
+    nextCigiObject_ = static_cast<std::uint32_t>(listeners_.size());
+}
+
+std::optional<std::uint32_t> LiveInputs::objectOfEntity(std::size_t cigiIndex, std::uint16_t entityId) const {
+    const auto& m = cigi_.at(cigiIndex).objectOf;
+    const auto it = m.find(entityId);
+    if (it == m.end()) return std::nullopt;
+    return it->second;
 }
 
 void LiveInputs::apply(scene::World& world, std::int64_t nowNs) {
@@ -117,6 +143,22 @@ void LiveInputs::apply(scene::World& world, std::int64_t nowNs) {
         if (!pose) continue;  // nothing received yet: the object keeps its scripted pose
         // A held pose (World::setPose): the camera's fixed steps follow it like any motion.
         world.setPose(static_cast<std::uint32_t>(i), bodyPoseFromLivePose(world.frame(), *pose));
+    }
+    const auto objects = static_cast<std::uint32_t>(world.names().size());
+    for (Cigi& c : cigi_) {
+        c.listener->poll();
+        c.listener->sendStartOfFrame(nowNs);  // one IG frame per rendered frame
+        for (const sim::cigi::EntityPose& pose : c.listener->session().sample(nowNs)) {
+            auto it = c.objectOf.find(pose.entityId);
+            if (it == c.objectOf.end()) {
+                if (nextCigiObject_ >= objects) {
+                    ++c.unmapped;
+                    continue;
+                }
+                it = c.objectOf.emplace(pose.entityId, nextCigiObject_++).first;
+            }
+            world.setPose(it->second, bodyPoseFromEntityPose(world.frame(), pose));
+        }
     }
 }
 
@@ -138,6 +180,36 @@ std::vector<LiveInputReport> LiveInputs::report(const scene::World* world) const
             r.dropped.emplace_back(std::string(sim::toString(static_cast<sim::NetFdmDrop>(k))), c.dropped[k]);
         const auto& s = l.buffer().stats();
         r.renderDelayMs = static_cast<double>(l.buffer().options().renderDelayNs) * 1e-6;
+        r.latencyMeanMs = s.meanLatencyS() * 1e3;
+        r.latencyMaxMs = s.latencyMaxS * 1e3;
+        r.framesInterpolated = s.interpolated;
+        r.framesExtrapolated = s.extrapolated;
+        r.framesHeld = s.held;
+        r.framesEarly = s.early;
+        r.framesEmpty = s.empty;
+        out.push_back(std::move(r));
+    }
+    const auto& names = world ? world->names() : objectNames_;
+    for (const Cigi& c : cigi_) {
+        const auto& l = *c.listener;
+        LiveInputReport r;
+        r.spec = l.endpoint().spec;
+        r.port = l.port();
+        for (const auto& [entity, object] : c.objectOf) {
+            if (!r.object.empty()) r.object += ", ";
+            r.object += "entity " + std::to_string(entity) + " -> " +
+                        (object < names.size() ? names[object] : "object " + std::to_string(object));
+        }
+        if (c.unmapped > 0) r.object += (r.object.empty() ? "" : "; ") + std::to_string(c.unmapped) + " unmapped draws";
+        const auto& cc = l.session().counters();
+        r.received = l.counters().received;
+        r.accepted = l.session().stats().hostFrames;
+        r.restarts = l.session().stats().restarts;
+        for (std::size_t k = 0; k < sim::cigi::kDropKinds; ++k)
+            r.dropped.emplace_back(std::string(sim::cigi::toString(static_cast<sim::cigi::Drop>(k))), cc.dropped[k]);
+        if (l.sender()) r.sender = sim::toString(*l.sender());
+        const sim::LivePoseStats s = l.session().poseStats();
+        r.renderDelayMs = static_cast<double>(l.session().options().renderDelayNs) * 1e-6;
         r.latencyMeanMs = s.meanLatencyS() * 1e3;
         r.latencyMaxMs = s.latencyMaxS * 1e3;
         r.framesInterpolated = s.interpolated;

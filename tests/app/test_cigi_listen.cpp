@@ -2,7 +2,9 @@
 // frames of three entities (one attached) with malformed and unsupported packets in
 // between, Start of Frame coming back at the IG rate, the CSV read back by the trajectory
 // loader as one object per entity with the poses sent, `skylit trajectory info` on it, and
-// the command line's errors.
+// the command line's errors. Then `skylit run --listen cigi:` (LiveInputs): two parked
+// entities driving the scene's first two objects, a Start of Frame per rendered frame, and
+// the report in summary.json.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -11,12 +13,15 @@
 #include <filesystem>
 #include <fstream>
 #include <future>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "app/live_input.h"
+#include "app/run.h"
 #include "app/trajectory_csv.h"
 #include "base/error.h"
 #include "cigi_bytes.h"
+#include "scene/world.h"
 #include "shell.h"
 #include "sim/cigi.h"
 #include "sim/geodesy.h"
@@ -153,6 +158,63 @@ TEST(CigiListen, BadInputIsAnInputErrorAndExit2) {
     EXPECT_EQ(ok.exitCode, 0) << ok.output;
     EXPECT_NE(ok.output.find("0 rows (0 host frames)"), std::string::npos) << ok.output;
     EXPECT_NE(ok.output.find("start of frame sent"), std::string::npos) << ok.output;
+    std::filesystem::remove_all(dir);
+}
+
+TEST(RunListenCigi, EntitiesDriveTheFirstObjectsAndEachFrameSendsStartOfFrame) {
+    const auto dir = tempDir("run");
+    app::RunOptions o;
+    o.embedded = true;
+    o.embeddedBaseDir = SKYLIT_SOURCE_DIR;
+    o.overrides = {"output.width=64", "output.height=36"};
+    o.frames = 12;
+    o.every = 0;
+    o.threads = 1;
+    o.out = dir;
+    app::LiveInputs live({"cigi:udp:127.0.0.1:0"});
+    live.attach(o);
+    ASSERT_EQ(live.cigiSize(), 1U);
+    const Geodetic a{46.9, 7.4, 1200.0}, b{46.95, 7.45, 1500.0};
+    LoopbackHost host(live.cigiListener(0).port());
+    for (std::uint32_t f = 1; f <= 5; ++f) {
+        Bytes d;
+        d.igControl(f, f * 1667);
+        d.entity(9, b.latDeg, b.lonDeg, b.heightM, 0, 0, 270.0F);
+        d.entity(0, a.latDeg, a.lonDeg, a.heightM, 0, 0, 57.3F);
+        ASSERT_TRUE(host.send(d.data));
+    }
+    for (int i = 0; i < 500 && live.cigiListener(0).counters().received < 5; ++i) {
+        live.cigiListener(0).poll();
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_EQ(live.cigiListener(0).counters().received, 5);
+    std::this_thread::sleep_for(std::chrono::milliseconds(80));  // past the render delay
+    double maxPosM = 0;
+    long frames = 0;
+    o.snapshotObserver = [&](const scene::Snapshot& snap) {
+        // Both entities appear in the first sample, in id order: 0 takes object 0, 9 object 1.
+        maxPosM = std::max(maxPosM, glm::length(snap.objects[0].pose.ecefM - ecefFromGeodetic(a)));
+        maxPosM = std::max(maxPosM, glm::length(snap.objects[1].pose.ecefM - ecefFromGeodetic(b)));
+        ++frames;
+    };
+    const app::RunResult r = app::runScene(o);
+    EXPECT_EQ(frames, 12);
+    EXPECT_LT(maxPosM, 1e-6) << "metres";
+    EXPECT_EQ(live.objectOfEntity(0, 0), std::optional<std::uint32_t>(0));
+    EXPECT_EQ(live.objectOfEntity(0, 9), std::optional<std::uint32_t>(1));
+    long sofs = 0;
+    while (auto sof = host.receive(50))
+        if (decodeStartOfFrame(*sof)) ++sofs;
+    EXPECT_GE(sofs, 12);  // one per rendered frame (the warm-up may add one)
+    ASSERT_EQ(r.liveInputs.size(), 1U);
+    EXPECT_EQ(r.liveInputs[0].received, 5);
+    EXPECT_EQ(r.liveInputs[0].accepted, 5);
+    EXPECT_NE(r.liveInputs[0].object.find("entity 9 -> "), std::string::npos) << r.liveInputs[0].object;
+    std::ifstream f(dir / "profile" / "summary.json");
+    const auto j = nlohmann::json::parse(f);
+    ASSERT_TRUE(j.contains("live_input"));
+    EXPECT_EQ(j["live_input"][0]["accepted"], 5);
+    EXPECT_EQ(j["live_input"][0]["dropped"]["late"], 0);
     std::filesystem::remove_all(dir);
 }
 

@@ -4,8 +4,13 @@
 // sample` (app/trajectory_csv.h). docs/live-input.md describes the protocol, the mapping
 // and the latency model.
 //
-// Mapping: the k-th --listen spec drives the scene's k-th object (the order of the scene
-// file's objects, World::names()); more specs than objects is an error at start-up. A live
+// Mapping: the k-th native-fdm --listen spec drives the scene's k-th object (the order of
+// the scene file's objects, World::names()); more specs than objects is an error at
+// start-up. A cigi:udp: spec (docs/cigi.md) drives many: its entities take the objects after
+// those of the native-fdm specs, in the order the entities first appear (a second cigi spec's
+// entities after the first's, from one shared pool); an entity past the last object is not
+// drawn (counted as unmapped in its report). Each frame also ends an IG frame: the cigi
+// listener sends its Start of Frame then. A live
 // object is drawn at the pose the stream gives at the frame's wall-clock time (minus the
 // render delay); before its first packet it keeps its scripted pose. The live pose is a
 // held pose of the World (World::setPose), so a camera that follows a live object follows
@@ -15,6 +20,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -22,6 +28,7 @@
 
 #include "app/run.h"
 #include "scene/camera.h"
+#include "sim/cigi_listener.h"
 #include "sim/net_fdm_listener.h"
 #include "sim/trajectory_interp.h"
 
@@ -32,6 +39,8 @@ namespace skylit::app {
 sim::TrajectoryState trajectoryStateFromLivePacket(const sim::LivePacket& p);
 // A live pose as a scene object's pose in the frame of `frame`.
 scene::BodyPose bodyPoseFromLivePose(const scene::SceneFrame& frame, const sim::LivePose& pose);
+// The same for a CIGI entity's pose.
+scene::BodyPose bodyPoseFromEntityPose(const scene::SceneFrame& frame, const sim::cigi::EntityPose& pose);
 // The UTC instant of a CLOCK_REALTIME stamp (exact to the nanosecond; leap seconds as POSIX).
 sim::Instant instantFromUnixNs(std::int64_t unixNs);
 
@@ -44,8 +53,12 @@ public:
     // as the World's held poses (the pose source of embed::FrameLoop).
     void apply(scene::World& world, std::int64_t nowNs);
     std::vector<LiveInputReport> report(const scene::World* world) const;
-    std::size_t size() const { return listeners_.size(); }
+    std::size_t size() const { return listeners_.size(); }  // native-fdm streams
     sim::NetFdmListener& listener(std::size_t i) { return *listeners_[i]; }
+    std::size_t cigiSize() const { return cigi_.size(); }
+    sim::cigi::Listener& cigiListener(std::size_t i) { return *cigi_[i].listener; }
+    // The scene object a CIGI entity draws (nullopt: not seen yet, or no object left).
+    std::optional<std::uint32_t> objectOfEntity(std::size_t cigiIndex, std::uint16_t entityId) const;
     // apply at the wall clock, as embed::FrameLoop's pose source (`skylit view --listen`);
     // the LiveInputs must outlive it.
     std::function<void(scene::World&)> poseSource();
@@ -54,7 +67,14 @@ public:
     void attach(RunOptions& o);
 
 private:
+    struct Cigi {
+        std::unique_ptr<sim::cigi::Listener> listener;
+        std::map<std::uint16_t, std::uint32_t> objectOf;  // entity id -> scene object
+        long unmapped = 0;                                // entity draws with no object left
+    };
     std::vector<std::unique_ptr<sim::NetFdmListener>> listeners_;
+    std::vector<Cigi> cigi_;
+    std::uint32_t nextCigiObject_ = 0;  // the next object a new CIGI entity takes (after the native-fdm ones)
     std::vector<std::string> objectNames_;
 };
 
