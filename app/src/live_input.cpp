@@ -162,6 +162,19 @@ void LiveInputs::apply(scene::World& world, std::int64_t nowNs) {
     }
 }
 
+namespace {
+void setPoseStats(LiveInputReport& r, const sim::LivePoseStats& s, std::int64_t renderDelayNs) {
+    r.renderDelayMs = static_cast<double>(renderDelayNs) * 1e-6;
+    r.latencyMeanMs = s.meanLatencyS() * 1e3;
+    r.latencyMaxMs = s.latencyMaxS * 1e3;
+    r.framesInterpolated = s.interpolated;
+    r.framesExtrapolated = s.extrapolated;
+    r.framesHeld = s.held;
+    r.framesEarly = s.early;
+    r.framesEmpty = s.empty;
+}
+}  // namespace
+
 std::vector<LiveInputReport> LiveInputs::report(const scene::World* world) const {
     std::vector<LiveInputReport> out;
     for (std::size_t i = 0; i < listeners_.size(); ++i) {
@@ -178,15 +191,7 @@ std::vector<LiveInputReport> LiveInputs::report(const scene::World* world) const
         if (l.sender()) r.sender = sim::toString(*l.sender());
         for (std::size_t k = 0; k < sim::kNetFdmDropKinds; ++k)
             r.dropped.emplace_back(std::string(sim::toString(static_cast<sim::NetFdmDrop>(k))), c.dropped[k]);
-        const auto& s = l.buffer().stats();
-        r.renderDelayMs = static_cast<double>(l.buffer().options().renderDelayNs) * 1e-6;
-        r.latencyMeanMs = s.meanLatencyS() * 1e3;
-        r.latencyMaxMs = s.latencyMaxS * 1e3;
-        r.framesInterpolated = s.interpolated;
-        r.framesExtrapolated = s.extrapolated;
-        r.framesHeld = s.held;
-        r.framesEarly = s.early;
-        r.framesEmpty = s.empty;
+        setPoseStats(r, l.buffer().stats(), l.buffer().options().renderDelayNs);
         out.push_back(std::move(r));
     }
     const auto& names = world ? world->names() : objectNames_;
@@ -208,15 +213,7 @@ std::vector<LiveInputReport> LiveInputs::report(const scene::World* world) const
         for (std::size_t k = 0; k < sim::cigi::kDropKinds; ++k)
             r.dropped.emplace_back(std::string(sim::cigi::toString(static_cast<sim::cigi::Drop>(k))), cc.dropped[k]);
         if (l.sender()) r.sender = sim::toString(*l.sender());
-        const sim::LivePoseStats s = l.session().poseStats();
-        r.renderDelayMs = static_cast<double>(l.session().options().renderDelayNs) * 1e-6;
-        r.latencyMeanMs = s.meanLatencyS() * 1e3;
-        r.latencyMaxMs = s.latencyMaxS * 1e3;
-        r.framesInterpolated = s.interpolated;
-        r.framesExtrapolated = s.extrapolated;
-        r.framesHeld = s.held;
-        r.framesEarly = s.early;
-        r.framesEmpty = s.empty;
+        setPoseStats(r, l.session().poseStats(), l.session().options().renderDelayNs);
         out.push_back(std::move(r));
     }
     return out;

@@ -270,6 +270,16 @@ void Session::applyRateControl(const RateControl& r) {
     }
 }
 
+View* Session::viewFor(std::uint16_t id) {
+    auto it = views_.find(id);
+    if (it != views_.end()) return &it->second;
+    if (views_.size() >= options_.maxViews) {
+        counters_.addDrop(Drop::TableFull);
+        return nullptr;
+    }
+    return &views_.try_emplace(id).first->second;
+}
+
 void Session::applyViewControl(const ViewControl& v) {
     if (v.groupId != 0) {
         // A group id addresses every view defined in that group; the view id is ignored.
@@ -281,29 +291,17 @@ void Session::applyViewControl(const ViewControl& v) {
         }
         return;
     }
-    auto it = views_.find(v.viewId);
-    if (it == views_.end()) {
-        if (views_.size() >= options_.maxViews) {
-            counters_.addDrop(Drop::TableFull);
-            return;
-        }
-        it = views_.try_emplace(v.viewId).first;
-    }
-    if (!it->second.control) it->second.control = ViewControl{};
-    merge(*it->second.control, v);
+    View* view = viewFor(v.viewId);
+    if (!view) return;
+    if (!view->control) view->control = ViewControl{};
+    merge(*view->control, v);
 }
 
 void Session::applyViewDefinition(const ViewDefinition& v) {
-    auto it = views_.find(v.viewId);
-    if (it == views_.end()) {
-        if (views_.size() >= options_.maxViews) {
-            counters_.addDrop(Drop::TableFull);
-            return;
-        }
-        it = views_.try_emplace(v.viewId).first;
-    }
-    if (!it->second.definition) it->second.definition = ViewDefinition{};
-    merge(*it->second.definition, v);
+    View* view = viewFor(v.viewId);
+    if (!view) return;
+    if (!view->definition) view->definition = ViewDefinition{};
+    merge(*view->definition, v);
 }
 
 void Session::pushKnot(Entity& e, std::int64_t hostNs, std::int64_t receiveNs) {

@@ -3,7 +3,6 @@
 #include "sim/net_fdm_listener.h"
 
 #include <arpa/inet.h>
-#include <fcntl.h>
 #include <netinet/in.h>
 #include <poll.h>
 #include <sys/socket.h>
@@ -12,11 +11,11 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <charconv>
 #include <cstring>
 
 #include "base/error.h"
 #include "sim/input_limits.h"
+#include "udp_socket.h"
 
 namespace skylit::sim {
 
@@ -27,26 +26,8 @@ constexpr const char* kSpecForm =
     "expected native-fdm:udp:[HOST:]PORT[,from=ADDR[:PORT]] (HOST the IPv4 address to bind, "
     "127.0.0.1 when absent; ADDR the IPv4 address of the only sender taken; PORT 0..65535)";
 
-[[noreturn]] void badSpec(std::string_view spec, const std::string& why) {
-    throw InputError(std::string(spec) + ": " + why + "; " + kSpecForm);
-}
-
 std::int64_t nsFromTimespec(const timespec& ts) {
     return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
-
-std::uint16_t parsePort(std::string_view spec, std::string_view text) {
-    unsigned value = 0;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (text.empty() || ec != std::errc() || end != text.data() + text.size() || value > 65535)
-        badSpec(spec, std::string("'").append(text).append("' is not a port"));
-    return static_cast<std::uint16_t>(value);
-}
-
-std::uint32_t parseAddress(std::string_view spec, const std::string& text) {
-    in_addr addr{};
-    if (inet_pton(AF_INET, text.c_str(), &addr) != 1) badSpec(spec, "'" + text + "' is not an IPv4 address");
-    return ntohl(addr.s_addr);
 }
 
 }  // namespace
@@ -60,39 +41,19 @@ std::string toString(const NetFdmSender& s) {
 }
 
 NetFdmEndpoint parseNetFdmSpec(std::string_view spec) {
-    if (spec.substr(0, kSpecPrefix.size()) != kSpecPrefix) badSpec(spec, "unknown protocol");
-    std::string_view rest = spec.substr(kSpecPrefix.size());
+    if (spec.substr(0, kSpecPrefix.size()) != kSpecPrefix) udp::badSpec(spec, "unknown protocol", kSpecForm);
+    const udp::BindPart bindPart = udp::parseBindPart(spec, spec.substr(kSpecPrefix.size()), kSpecForm);
     NetFdmEndpoint ep;
     ep.spec = std::string(spec);
-    const auto comma = rest.find(',');
-    std::string_view options = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
-    rest = rest.substr(0, comma);
-    const auto colon = rest.rfind(':');
-    std::string_view portText = rest;
-    if (colon != std::string_view::npos) {
-        ep.host = std::string(rest.substr(0, colon));
-        portText = rest.substr(colon + 1);
-        parseAddress(spec, ep.host);
-    }
-    ep.port = parsePort(spec, portText);
-    for (bool more = comma != std::string_view::npos; more;) {
-        const auto end = options.find(',');
-        const std::string_view option = options.substr(0, end);
-        more = end != std::string_view::npos;
-        if (more) options = options.substr(end + 1);
+    ep.host = bindPart.host;
+    ep.port = bindPart.port;
+    for (const std::string_view option : bindPart.options) {
         constexpr std::string_view kFrom = "from=";
         if (option.substr(0, kFrom.size()) != kFrom)
-            badSpec(spec, "unknown option '" + std::string(option) + "' (the only option is from=)");
-        if (ep.from) badSpec(spec, "from= is given twice");
-        const std::string_view value = option.substr(kFrom.size());
-        const auto at = value.find(':');
-        NetFdmSender from;
-        from.address = parseAddress(spec, std::string(value.substr(0, at)));
-        if (at != std::string_view::npos) {
-            from.port = parsePort(spec, value.substr(at + 1));
-            if (from.port == 0) badSpec(spec, "from= port 0 is no sender's port (leave the port out for any)");
-        }
-        ep.from = from;
+            udp::badSpec(spec, "unknown option '" + std::string(option) + "' (the only option is from=)", kSpecForm);
+        if (ep.from) udp::badSpec(spec, "from= is given twice", kSpecForm);
+        ep.from = udp::parseSender(spec, option.substr(kFrom.size()), false,
+                                   "from=", "is no sender's port (leave the port out for any)", kSpecForm);
     }
     return ep;
 }
@@ -125,34 +86,7 @@ std::int64_t NetFdmListener::nowNs() {
 
 NetFdmListener::NetFdmListener(const NetFdmEndpoint& endpoint, LivePoseOptions options)
     : endpoint_(endpoint), buffer_(options) {
-    const std::string where = endpoint.spec;
-    fd_ = socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
-    if (fd_ < 0) throw InputError(where + ": cannot create a UDP socket: " + std::strerror(errno));
-    const int on = 1;
-    // Kernel receive stamps and the count of datagrams the kernel dropped on overflow; both
-    // are optional (a kernel without them gives the read time and no overflow count).
-    (void)setsockopt(fd_, SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof on);
-    (void)setsockopt(fd_, SOL_SOCKET, SO_RXQ_OVFL, &on, sizeof on);
-    sockaddr_in addr{};
-    addr.sin_family = AF_INET;
-    addr.sin_port = htons(endpoint.port);
-    if (inet_pton(AF_INET, endpoint.host.c_str(), &addr.sin_addr) != 1) {
-        close(fd_);
-        throw InputError(where + ": '" + endpoint.host + "' is not an IPv4 address");
-    }
-    if (bind(fd_, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) != 0) {
-        const int err = errno;
-        close(fd_);
-        if (err == EADDRINUSE)
-            throw InputError(where + ": UDP port " + std::to_string(endpoint.port) +
-                             " is already in use (another listener or fgfs instance?); expected a free port");
-        if (err == EADDRNOTAVAIL) throw InputError(where + ": " + endpoint.host + " is not an address of this machine");
-        throw InputError(where + ": cannot bind: " + std::strerror(err));
-    }
-    sockaddr_in bound{};
-    socklen_t len = sizeof bound;
-    getsockname(fd_, reinterpret_cast<sockaddr*>(&bound), &len);
-    port_ = ntohs(bound.sin_port);
+    fd_ = udp::bindUdp(endpoint.spec, endpoint.host, endpoint.port, "another listener or fgfs instance?", port_);
 }
 
 NetFdmListener::~NetFdmListener() {
@@ -165,44 +99,16 @@ bool NetFdmListener::waitReadable(int timeoutMs) const {
 }
 
 std::size_t NetFdmListener::poll(std::size_t maxPackets) {
-    alignas(cmsghdr) char control[256];
-    // One recvmsg into `d`; false when the queue is empty (EAGAIN) or on any other error
+    // One datagram into `d`; false when the queue is empty (EAGAIN) or on any other error
     // (tried again next poll). A peek leaves the datagram queued and counts nothing.
     const auto read = [&](NetFdmDatagram& d, bool peek) {
-        // MSG_TRUNC makes recvmsg return the datagram's real length, past the buffer's.
-        iovec iov{d.bytes.data(), d.bytes.size()};
-        sockaddr_in from{};
-        msghdr msg{};
-        msg.msg_name = &from;
-        msg.msg_namelen = sizeof from;
-        msg.msg_iov = &iov;
-        msg.msg_iovlen = 1;
-        msg.msg_control = control;
-        msg.msg_controllen = sizeof control;
-        const ssize_t got = recvmsg(fd_, &msg, MSG_DONTWAIT | MSG_TRUNC | (peek ? MSG_PEEK : 0));
-        if (got < 0) return false;
-        d.receiveNs = 0;
-        for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c; c = CMSG_NXTHDR(&msg, c)) {
-            if (c->cmsg_level != SOL_SOCKET) continue;
-            if (c->cmsg_type == SCM_TIMESTAMPNS) {
-                timespec ts{};
-                std::memcpy(&ts, CMSG_DATA(c), sizeof ts);
-                d.receiveNs = nsFromTimespec(ts);
-            } else if (c->cmsg_type == SO_RXQ_OVFL && !peek) {
-                std::uint32_t drops = 0;
-                std::memcpy(&drops, CMSG_DATA(c), sizeof drops);
-                // A running total since the socket opened (it wraps at 2^32).
-                const std::uint32_t fresh = drops - kernelDropsSeen_;
-                kernelDropsSeen_ = drops;
-                counters_.received += fresh;
-                counters_.dropped[static_cast<std::size_t>(NetFdmDrop::QueueFull)] += fresh;
-            }
-        }
-        if (d.receiveNs == 0) d.receiveNs = nowNs();  // no kernel stamp: the read time, an upper bound
-        d.size = std::min(static_cast<std::size_t>(got), d.bytes.size());
-        d.sender = {};
-        if (msg.msg_namelen >= sizeof(sockaddr_in) && from.sin_family == AF_INET)
-            d.sender = {ntohl(from.sin_addr.s_addr), ntohs(from.sin_port)};
+        const udp::Received got = udp::receiveOne(fd_, d.bytes, peek, kernelDropsSeen_);
+        if (got.size < 0) return false;
+        counters_.received += got.newKernelDrops;
+        counters_.dropped[static_cast<std::size_t>(NetFdmDrop::QueueFull)] += got.newKernelDrops;
+        d.receiveNs = got.receiveNs != 0 ? got.receiveNs : nowNs();  // no kernel stamp: the read time, an upper bound
+        d.size = std::min(static_cast<std::size_t>(got.size), d.bytes.size());
+        d.sender = got.sender;
         return true;
     };
     std::size_t n = 0;

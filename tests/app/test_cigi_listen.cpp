@@ -21,6 +21,7 @@
 #include "app/trajectory_csv.h"
 #include "base/error.h"
 #include "cigi_bytes.h"
+#include "net_fdm_test_util.h"
 #include "scene/world.h"
 #include "shell.h"
 #include "sim/cigi.h"
@@ -33,7 +34,7 @@ using namespace skylit;
 using namespace skylit::sim;
 using skylit::sim::cigi::decodeStartOfFrame;
 using skylit::test::cigi::Bytes;
-using skylit::test::cigi::LoopbackHost;
+using LoopbackHost = skylit::testing::LoopbackSender;
 
 std::filesystem::path tempDir(const std::string& name) {
     auto d = std::filesystem::temp_directory_path() / ("skylit_cigi_" + name + "_" + std::to_string(getpid()));

@@ -1,22 +1,13 @@
 // Hand-built CIGI 3.3 host-to-IG datagrams for the tests, written byte by byte at the ICD's
 // offsets in either byte order, independent of the codec under test (sim/cigi.h): a
-// layout error in the codec then shows as a mismatch instead of cancelling out. And a
-// loopback UDP host that sends them and receives what the IG sends back.
+// layout error in the codec then shows as a mismatch instead of cancelling out. (The
+// loopback host that sends them is net_fdm_test_util.h's LoopbackSender.)
 #pragma once
-
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <poll.h>
-#include <sys/socket.h>
-#include <unistd.h>
 
 #include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
-#include <optional>
-#include <span>
-#include <stdexcept>
 #include <vector>
 
 namespace skylit::test::cigi {
@@ -124,47 +115,6 @@ private:
         }
     }
     std::endian order_;
-};
-
-// A host on 127.0.0.1 (port chosen by the system) sending to the IG's port.
-class LoopbackHost {
-public:
-    explicit LoopbackHost(std::uint16_t igPort) : fd_(socket(AF_INET, SOCK_DGRAM, 0)) {
-        to_.sin_family = AF_INET;
-        to_.sin_port = htons(igPort);
-        to_.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-        sockaddr_in self{};
-        self.sin_family = AF_INET;
-        self.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-        socklen_t len = sizeof self;
-        if (bind(fd_, reinterpret_cast<const sockaddr*>(&self), sizeof self) != 0 ||
-            getsockname(fd_, reinterpret_cast<sockaddr*>(&self), &len) != 0)
-            throw std::runtime_error("LoopbackHost: cannot bind 127.0.0.1:0");
-        port_ = ntohs(self.sin_port);
-    }
-    ~LoopbackHost() { close(fd_); }
-    LoopbackHost(const LoopbackHost&) = delete;
-    LoopbackHost& operator=(const LoopbackHost&) = delete;
-    std::uint16_t port() const { return port_; }
-    bool send(std::span<const std::uint8_t> bytes) const {
-        return sendto(fd_, bytes.data(), bytes.size(), 0, reinterpret_cast<const sockaddr*>(&to_), sizeof to_) ==
-               static_cast<ssize_t>(bytes.size());
-    }
-    // The next datagram sent to this host, waiting up to timeoutMs.
-    std::optional<std::vector<std::uint8_t>> receive(int timeoutMs) const {
-        pollfd p{fd_, POLLIN, 0};
-        if (::poll(&p, 1, timeoutMs) <= 0) return std::nullopt;
-        std::vector<std::uint8_t> buf(65536);
-        const ssize_t got = recv(fd_, buf.data(), buf.size(), MSG_DONTWAIT);
-        if (got < 0) return std::nullopt;
-        buf.resize(static_cast<std::size_t>(got));
-        return buf;
-    }
-
-private:
-    int fd_;
-    sockaddr_in to_{};
-    std::uint16_t port_ = 0;
 };
 
 }  // namespace skylit::test::cigi

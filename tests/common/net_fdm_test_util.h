@@ -1,17 +1,19 @@
 // Test helpers for live native-FDM input, shared by tests/sim and tests/app: a recorded
 // trajectory turned into the FGNetFDM packets FlightGear would send for it, and a loopback
-// UDP sender. Header-only (each test binary includes it once per file that needs it). The
-// recording is the MIT-licensed copy in tests/data (tests/data/trajectories/NOTICE.md), so
-// the tests run in a bare clone.
+// UDP sender (which also receives: the CIGI tests' host). Header-only (each test binary
+// includes it once per file that needs it). The recording is the MIT-licensed copy in
+// tests/data (tests/data/trajectories/NOTICE.md), so the tests run in a bare clone.
 #pragma once
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
+#include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
 #include <cstdint>
 #include <numbers>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -93,6 +95,17 @@ public:
     bool send(const sim::NetFdm& p) const {
         const auto wire = sim::encodeNetFdm(p);
         return send(std::span<const std::uint8_t>(wire));
+    }
+    // The next datagram sent to this socket (a CIGI IG's Start of Frame), waiting up to
+    // timeoutMs.
+    std::optional<std::vector<std::uint8_t>> receive(int timeoutMs) const {
+        pollfd p{fd_, POLLIN, 0};
+        if (::poll(&p, 1, timeoutMs) <= 0) return std::nullopt;
+        std::vector<std::uint8_t> buf(65536);
+        const ssize_t got = recv(fd_, buf.data(), buf.size(), MSG_DONTWAIT);
+        if (got < 0) return std::nullopt;
+        buf.resize(static_cast<std::size_t>(got));
+        return buf;
     }
 
 private:

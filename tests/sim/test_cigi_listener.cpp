@@ -11,6 +11,7 @@
 
 #include "base/error.h"
 #include "cigi_bytes.h"
+#include "net_fdm_test_util.h"
 #include "sim/cigi_listener.h"
 
 namespace {
@@ -19,7 +20,7 @@ using namespace skylit::sim;
 using namespace skylit::sim::cigi;
 using skylit::InputError;
 using skylit::test::cigi::Bytes;
-using skylit::test::cigi::LoopbackHost;
+using LoopbackHost = skylit::testing::LoopbackSender;
 
 TEST(CigiSpec, ParsesPortHostReplyAndFrom) {
     const Endpoint a = parseSpec("cigi:udp:8004");

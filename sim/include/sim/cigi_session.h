@@ -149,6 +149,7 @@ private:
     void applyRateControl(const RateControl& r);
     void applyViewControl(const ViewControl& v);
     void applyViewDefinition(const ViewDefinition& v);
+    View* viewFor(std::uint16_t id);  // found or made; nullptr (counted) when the table is full
     void pushKnot(Entity& e, std::int64_t hostNs, std::int64_t receiveNs);
     // The pose of entity `id`: a top-level entity's from `top`, an attached one's composed
     // from its parents'; nullopt when not drawable.
