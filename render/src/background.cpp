@@ -414,6 +414,180 @@ inline glm::vec3 groundColour(const Environment& env, float gx, float gy, float 
 inline glm::vec3 groundColour(const Environment& env, float gx, float gy, float log2Footprint) {
     return toVec3(groundColour4(env, gx, gy, log2Footprint));
 }
+
+// fastLog2 on four lanes: the same operations in the same order, so the same bits.
+inline __m128 fastLog2x4(__m128 x) {
+    const __m128i bits = _mm_castps_si128(x);
+    const __m128 e = _mm_cvtepi32_ps(
+        _mm_sub_epi32(_mm_and_si128(_mm_srli_epi32(bits, 23), _mm_set1_epi32(0xFF)), _mm_set1_epi32(127)));
+    const __m128 m = _mm_castsi128_ps(
+        _mm_or_si128(_mm_and_si128(bits, _mm_set1_epi32(0x007FFFFF)), _mm_set1_epi32(0x3F800000)));
+    __m128 p = _mm_add_ps(_mm_set1_ps(-1.0295584f), _mm_mul_ps(m, _mm_set1_ps(0.15392465f)));
+    p = _mm_add_ps(_mm_set1_ps(3.0108510f), _mm_mul_ps(m, p));
+    p = _mm_add_ps(_mm_set1_ps(-2.1338866f), _mm_mul_ps(m, p));
+    return _mm_add_ps(e, p);
+}
+
+// floorToInt on four lanes.
+inline __m128i floorToInt4(__m128 x) {
+    const __m128i i = _mm_cvttps_epi32(x);
+    return _mm_add_epi32(i, _mm_castps_si128(_mm_cmplt_ps(x, _mm_cvtepi32_ps(i))));
+}
+
+// lodOf and tapsAt for four lanes of one texture: each lane's two levels (l0, and l1 = the
+// next, or l0 at the top), the weight of l1 (0 where trilinear takes l0 alone) and, per
+// level, the texel indices and weights of the bilinear tap. The same float operations as
+// the scalar functions on each lane, so the same bits.
+struct TapLanes {
+    alignas(16) int level[2][4];
+    alignas(16) float wl[4];
+    alignas(16) int i00[2][4], i10[2][4], i01[2][4], i11[2][4];
+    alignas(16) float wu[2][4], wv[2][4];
+};
+inline void tapLanes(const MipTexture& t, __m128 log2FootprintM, __m128 xM, __m128 yM, TapLanes& out) {
+    const int top = static_cast<int>(t.levels.size()) - 1;
+    const __m128 topF = _mm_set1_ps(static_cast<float>(top));
+    const __m128 d = _mm_sub_ps(log2FootprintM, _mm_set1_ps(t.log2TexelM));
+    // std::clamp(d, 0, top): d < 0 gives 0 (so -0 stays -0, as in the scalar code).
+    const __m128 lod = _mm_min_ps(_mm_or_ps(_mm_andnot_ps(_mm_cmplt_ps(d, _mm_setzero_ps()), d), _mm_setzero_ps()),
+                                  topF);
+    const __m128i topI = _mm_set1_epi32(top);
+    __m128i l0 = _mm_cvttps_epi32(lod);
+    l0 = _mm_add_epi32(l0, _mm_and_si128(_mm_cmpgt_epi32(l0, topI), _mm_sub_epi32(topI, l0)));  // min(l0, top)
+    const __m128 wl = _mm_sub_ps(lod, _mm_cvtepi32_ps(l0));
+    const __m128i below = _mm_cmplt_epi32(l0, topI);
+    const __m128 blend = _mm_and_ps(_mm_cmpgt_ps(wl, _mm_setzero_ps()), _mm_castsi128_ps(below));
+    _mm_store_ps(out.wl, _mm_and_ps(blend, wl));
+    const __m128i l1 = _mm_sub_epi32(l0, _mm_castps_si128(blend));  // l0 + 1 where blended
+    const int log2Size = [&] {
+        int n = 0;
+        while ((1 << n) < t.size) ++n;
+        return n;
+    }();
+    for (int k = 0; k < 2; ++k) {
+        const __m128i l = k == 0 ? l0 : l1;
+        _mm_store_si128(reinterpret_cast<__m128i*>(out.level[k]), l);
+        // 1 << l as a float (exactly), then the scalar code's scale = invTexelM / 2^l.
+        const __m128 pow2 = _mm_castsi128_ps(_mm_slli_epi32(_mm_add_epi32(l, _mm_set1_epi32(127)), 23));
+        const __m128 scale = _mm_div_ps(_mm_set1_ps(t.invTexelM), pow2);
+        const __m128 u = _mm_sub_ps(_mm_mul_ps(xM, scale), _mm_set1_ps(0.5f));
+        const __m128 v = _mm_sub_ps(_mm_mul_ps(yM, scale), _mm_set1_ps(0.5f));
+        const __m128i fu = floorToInt4(u), fv = floorToInt4(v);
+        _mm_store_ps(out.wu[k], _mm_sub_ps(u, _mm_cvtepi32_ps(fu)));
+        _mm_store_ps(out.wv[k], _mm_sub_ps(v, _mm_cvtepi32_ps(fv)));
+        alignas(16) int fus[4], fvs[4];
+        _mm_store_si128(reinterpret_cast<__m128i*>(fus), fu);
+        _mm_store_si128(reinterpret_cast<__m128i*>(fvs), fv);
+        for (int lane = 0; lane < 4; ++lane) {
+            const int shift = log2Size - out.level[k][lane];
+            const int mask = (1 << shift) - 1;
+            const int iu = fus[lane] & mask, iv = fvs[lane] & mask;
+            const int iu1 = (fus[lane] + 1) & mask, iv1 = (fvs[lane] + 1) & mask;
+            out.i00[k][lane] = (iv << shift) + iu;
+            out.i10[k][lane] = (iv << shift) + iu1;
+            out.i01[k][lane] = (iv1 << shift) + iu;
+            out.i11[k][lane] = (iv1 << shift) + iu1;
+        }
+    }
+}
+
+// bilinearPadded from a lane's precomputed taps.
+inline __m128 bilinearPaddedLane(const MipTexture& t, const TapLanes& a, int k, int lane) {
+    const float* p = t.padded[static_cast<std::size_t>(a.level[k][lane])].data();
+    const __m128 p00 = _mm_loadu_ps(p + static_cast<std::size_t>(a.i00[k][lane]) * 4),
+                 p10 = _mm_loadu_ps(p + static_cast<std::size_t>(a.i10[k][lane]) * 4);
+    const __m128 p01 = _mm_loadu_ps(p + static_cast<std::size_t>(a.i01[k][lane]) * 4),
+                 p11 = _mm_loadu_ps(p + static_cast<std::size_t>(a.i11[k][lane]) * 4);
+    const __m128 wu = _mm_set1_ps(a.wu[k][lane]);
+    const __m128 r0 = _mm_add_ps(p00, _mm_mul_ps(_mm_sub_ps(p10, p00), wu));
+    const __m128 r1 = _mm_add_ps(p01, _mm_mul_ps(_mm_sub_ps(p11, p01), wu));
+    return _mm_add_ps(r0, _mm_mul_ps(_mm_sub_ps(r1, r0), _mm_set1_ps(a.wv[k][lane])));
+}
+
+// bilinearQuad of the 1-channel texture at level k of all four lanes at once (the lanes
+// are corners): the four taps of each lane transposed into one register per tap.
+inline __m128 bilinearQuadLanes(const MipTexture& t, const TapLanes& a, int k) {
+    __m128 q[4];
+    for (int lane = 0; lane < 4; ++lane)
+        q[lane] = _mm_loadu_ps(t.padded[static_cast<std::size_t>(a.level[k][lane])].data() +
+                               static_cast<std::size_t>(a.i00[k][lane]) * 4);
+    _MM_TRANSPOSE4_PS(q[0], q[1], q[2], q[3]);  // now p00, p10, p01, p11 over the lanes
+    const __m128 wu = _mm_load_ps(a.wu[k]);
+    const __m128 r0 = _mm_add_ps(q[0], _mm_mul_ps(_mm_sub_ps(q[1], q[0]), wu));
+    const __m128 r1 = _mm_add_ps(q[2], _mm_mul_ps(_mm_sub_ps(q[3], q[2]), wu));
+    return _mm_add_ps(r0, _mm_mul_ps(_mm_sub_ps(r1, r0), _mm_load_ps(a.wv[k])));
+}
+
+// The corner shading of fillBackgroundTile for ground corners, four at once: the ground's
+// colour (groundColour4) at (gx, gy) for a footprint of 2^(fastLog2(lfp) + log2Spacing),
+// and with haze, toward the horizon's colour in direction cg by fastExp(-extinction t).
+// Lanes whose bit in `lanes` is clear are not written. Every lane takes the same float
+// operations as groundColour4 and the haze do one corner at a time, so the same bits.
+inline void shadeGround4(const BackgroundFrame& bg, const float* gx, const float* gy, const float* lfp,
+                         const float* t, const float* cg, float log2Spacing, int lanes, __m128* out) {
+    const GroundTextures& tex = groundTextures();
+    const __m128 x = _mm_loadu_ps(gx), y = _mm_loadu_ps(gy);
+    const __m128 log2Footprint = _mm_add_ps(fastLog2x4(_mm_loadu_ps(lfp)), _mm_set1_ps(log2Spacing));
+    TapLanes fields;
+    tapLanes(tex.fields, log2Footprint, x, y, fields);
+    // The detail, as groundColour4: faded to its mean, not sampled where the fade is 0.
+    const __m128 fade = _mm_min_ps(
+        _mm_max_ps(_mm_sub_ps(_mm_set1_ps(kDetailFadeLod + 1.0f),
+                              _mm_sub_ps(log2Footprint, _mm_set1_ps(tex.detail.log2TexelM))),
+                   _mm_setzero_ps()),
+        _mm_set1_ps(1.0f));
+    const __m128 mean = _mm_set1_ps(tex.detailMean);
+    __m128 detail = mean;
+    const __m128 sampled = _mm_cmpgt_ps(fade, _mm_setzero_ps());
+    if (_mm_movemask_ps(sampled) & lanes) {
+        TapLanes dt;
+        tapLanes(tex.detail, log2Footprint, x, y, dt);
+        const __m128 d0 = bilinearQuadLanes(tex.detail, dt, 0);
+        const __m128 wl = _mm_load_ps(dt.wl);
+        __m128 d = d0;
+        if (_mm_movemask_ps(_mm_cmpgt_ps(wl, _mm_setzero_ps()))) {
+            const __m128 d1 = bilinearQuadLanes(tex.detail, dt, 1);
+            const __m128 blend = _mm_cmpgt_ps(wl, _mm_setzero_ps());
+            const __m128 mixed = _mm_add_ps(d0, _mm_mul_ps(_mm_sub_ps(d1, d0), wl));
+            d = _mm_or_ps(_mm_and_ps(blend, mixed), _mm_andnot_ps(blend, d0));
+        }
+        const __m128 faded = _mm_add_ps(mean, _mm_mul_ps(_mm_sub_ps(d, mean), fade));
+        detail = _mm_or_ps(_mm_and_ps(sampled, faded), _mm_andnot_ps(sampled, mean));
+    }
+    alignas(16) float detailLane[4], keep[4], wc[4];
+    alignas(16) int c0[4];
+    _mm_store_ps(detailLane, detail);
+    const bool haze = bg.extinctionPerM > 0.0f;
+    if (haze) {
+        _mm_store_ps(keep, fastExp4(_mm_mul_ps(_mm_set1_ps(-bg.extinctionPerM), _mm_loadu_ps(t))));
+        // skyColour4(sky, 0, cg): row 0 (its weight toward row 1 is 0, which adds +-0 to a
+        // positive colour, so the row alone has the same bits).
+        constexpr int kColumns = SkyTable::kColumns;
+        const __m128 s = _mm_sub_ps(_mm_set1_ps(0.5f), _mm_mul_ps(_mm_set1_ps(0.5f), _mm_loadu_ps(cg)));
+        const __m128 fc = _mm_mul_ps(_mm_sqrt_ps(_mm_min_ps(_mm_max_ps(s, _mm_setzero_ps()), _mm_set1_ps(1.0f))),
+                                     _mm_set1_ps(static_cast<float>(kColumns - 1)));
+        __m128i c = _mm_cvttps_epi32(fc);
+        const __m128i cmax = _mm_set1_epi32(kColumns - 2);
+        c = _mm_add_epi32(c, _mm_and_si128(_mm_cmpgt_epi32(c, cmax), _mm_sub_epi32(cmax, c)));
+        _mm_store_si128(reinterpret_cast<__m128i*>(c0), c);
+        _mm_store_ps(wc, _mm_sub_ps(fc, _mm_cvtepi32_ps(c)));
+    }
+    const __m128 lit = _mm_setr_ps(bg.env.groundLitColour.r, bg.env.groundLitColour.g, bg.env.groundLitColour.b, 0.0f);
+    for (int lane = 0; lane < 4; ++lane) {
+        if (!(lanes >> lane & 1)) continue;
+        __m128 f = bilinearPaddedLane(tex.fields, fields, 0, lane);
+        if (fields.wl[lane] > 0.0f)
+            f = blendLevels(f, bilinearPaddedLane(tex.fields, fields, 1, lane), fields.wl[lane]);
+        __m128 colour = _mm_mul_ps(_mm_mul_ps(lit, f), _mm_set1_ps(detailLane[lane]));
+        if (haze) {
+            const float* p = bg.sky.rgbaData() + static_cast<std::size_t>(c0[lane]) * 4;
+            const __m128 a = _mm_load_ps(p), b = _mm_load_ps(p + 4);
+            const __m128 horizon = _mm_add_ps(a, _mm_mul_ps(_mm_sub_ps(b, a), _mm_set1_ps(wc[lane])));
+            colour = _mm_add_ps(horizon, _mm_mul_ps(_mm_sub_ps(colour, horizon), _mm_set1_ps(keep[lane])));
+        }
+        out[lane] = colour;
+    }
+}
 #else
     return env.groundLitColour * glm::vec3(fields[0], fields[1], fields[2]) * detail[0];
 }
@@ -738,6 +912,25 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
             c.invW = c.ground ? invW[i] : 0.0f;
             c.mu = mu[i], c.cg = cg[i], c.t = t[i], c.gx = gx[i], c.gy = gy[i], c.lfp = lfp[i];
         }
+#if defined(__SSE2__)
+        // The ground corners are shaded here, four at a time (nearly every one is needed);
+        // the sky's are shaded when a cell or block needs them (a sky block uses four of
+        // its nine corners).
+        for (int i = 0; i < nx; i += 4) {
+            int lanes = 0;
+            for (int k = 0; k < 4 && i + k < nx; ++k) lanes |= corner[j][i + k].ground ? 1 << k : 0;
+            if (lanes == 0) continue;
+            __m128 colour[4];
+            shadeGround4(bg, gx + i, gy + i, lfp + i, t + i, cg + i, log2Spacing, lanes, colour);
+            for (int k = 0; k < 4; ++k) {
+                if (!(lanes >> k & 1)) continue;
+                Corner& c = corner[j][i + k];
+                c.shaded = true;
+                c.colour = toVec3(colour[k]);
+                c.packed = packLanes(colour[k]);
+            }
+        }
+#endif
     }
     auto shade = [&](Corner& c) {
         if (c.shaded) return;
