@@ -523,19 +523,18 @@ inline __m128 bilinearQuadLanes(const MipTexture& t, const TapLanes& a, int k) {
 // and with haze, toward the horizon's colour in direction cg by fastExp(-extinction t).
 // Lanes whose bit in `lanes` is clear are not written. Every lane takes the same float
 // operations as groundColour4 and the haze do one corner at a time, so the same bits.
-inline void shadeGround4(const BackgroundFrame& bg, const float* gx, const float* gy, const float* lfp,
-                         const float* t, const float* cg, float log2Spacing, int lanes, __m128* out) {
+inline void shadeGround4(const BackgroundFrame& bg, const float* gx, const float* gy, const float* lfp, const float* t,
+                         const float* cg, float log2Spacing, int lanes, __m128* out) {
     const GroundTextures& tex = groundTextures();
     const __m128 x = _mm_loadu_ps(gx), y = _mm_loadu_ps(gy);
     const __m128 log2Footprint = _mm_add_ps(fastLog2x4(_mm_loadu_ps(lfp)), _mm_set1_ps(log2Spacing));
     TapLanes fields;
     tapLanes(tex.fields, log2Footprint, x, y, fields);
     // The detail, as groundColour4: faded to its mean, not sampled where the fade is 0.
-    const __m128 fade = _mm_min_ps(
-        _mm_max_ps(_mm_sub_ps(_mm_set1_ps(kDetailFadeLod + 1.0f),
-                              _mm_sub_ps(log2Footprint, _mm_set1_ps(tex.detail.log2TexelM))),
-                   _mm_setzero_ps()),
-        _mm_set1_ps(1.0f));
+    const __m128 fade = _mm_min_ps(_mm_max_ps(_mm_sub_ps(_mm_set1_ps(kDetailFadeLod + 1.0f),
+                                                         _mm_sub_ps(log2Footprint, _mm_set1_ps(tex.detail.log2TexelM))),
+                                              _mm_setzero_ps()),
+                                   _mm_set1_ps(1.0f));
     const __m128 mean = _mm_set1_ps(tex.detailMean);
     __m128 detail = mean;
     const __m128 sampled = _mm_cmpgt_ps(fade, _mm_setzero_ps());
@@ -757,26 +756,30 @@ inline void fillSquare(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::u
     };
     const __m128i ca = corner(a), cb = corner(b), cc = corner(c), cd = corner(d);
     const __m128i round = _mm_set1_epi16(static_cast<short>(1 << (2 * kShift - 1)));
-    // u for each pixel pair of a row: (0, 1), (2, 3), ...
-    __m128i u[N / 2];
-    for (int h = 0; h < N / 2; ++h) {
-        const auto s0 = static_cast<short>(2 * h), s1 = static_cast<short>(2 * h + 1);
-        u[h] = _mm_setr_epi16(s0, s0, s0, s0, s1, s1, s1, s1);
-    }
+    // The products below are stepped by additions: 16-bit arithmetic wraps, so the sums
+    // are the products' low 16 bits exactly, as the multiplications would give them.
+    // Row v: left = a (N - v) + c v and right = b (N - v) + d v, stepped by c - a, d - b.
+    __m128i left = _mm_slli_epi16(ca, kShift), right = _mm_slli_epi16(cb, kShift);
+    const __m128i leftStep = _mm_sub_epi16(cc, ca), rightStep = _mm_sub_epi16(cd, cb);
+    // The low four lanes (pixel u = 0 of a pair) against the high four (u = 1).
+    const __m128i oddHalf = _mm_setr_epi16(0, 0, 0, 0, -1, -1, -1, -1);
     for (int v = 0; v < N; ++v) {
-        const __m128i wTop = _mm_set1_epi16(static_cast<short>(N - v)), wBottom = _mm_set1_epi16(static_cast<short>(v));
-        // The row's ends times N (<= 255 N), and the step between them; each pixel is
-        // (left N + u (right - left)) / N^2, rounded: the bilinear weights, summed exactly.
-        const __m128i left = _mm_add_epi16(_mm_mullo_epi16(ca, wTop), _mm_mullo_epi16(cc, wBottom));
-        const __m128i right = _mm_add_epi16(_mm_mullo_epi16(cb, wTop), _mm_mullo_epi16(cd, wBottom));
+        // Each pixel is (left N + u (right - left)) / N^2, rounded: the bilinear weights,
+        // summed exactly (left and right are the row's ends times N, <= 255 N).
         const __m128i base = _mm_add_epi16(_mm_slli_epi16(left, kShift), round);
         const __m128i step = _mm_sub_epi16(right, left);
+        const __m128i step2 = _mm_add_epi16(step, step);
         std::uint32_t* row = target.colour + static_cast<std::size_t>(y0 + v) * static_cast<std::size_t>(target.width);
+        __m128i pair = _mm_add_epi16(base, _mm_and_si128(step, oddHalf));  // u = (0, 1)
         for (int q = 0; q < N / 2; q += 2) {
-            const __m128i p0 = _mm_srli_epi16(_mm_add_epi16(base, _mm_mullo_epi16(step, u[q])), 2 * kShift);
-            const __m128i p1 = _mm_srli_epi16(_mm_add_epi16(base, _mm_mullo_epi16(step, u[q + 1])), 2 * kShift);
+            const __m128i p0 = _mm_srli_epi16(pair, 2 * kShift);
+            pair = _mm_add_epi16(pair, step2);
+            const __m128i p1 = _mm_srli_epi16(pair, 2 * kShift);
+            pair = _mm_add_epi16(pair, step2);
             _mm_storeu_si128(reinterpret_cast<__m128i*>(row + x0 + 2 * q), _mm_packus_epi16(p0, p1));
         }
+        left = _mm_add_epi16(left, leftStep);
+        right = _mm_add_epi16(right, rightStep);
     }
 }
 static_assert(kBackgroundCellPx == 4, "fillCell is written for 4 x 4 cells");
@@ -806,6 +809,8 @@ namespace {
 struct CornerConstants {
     glm::vec3 up, sun, forward;
     float rh, rg, k, mu2h, eyeTexX, eyeTexY, pixelAngle;
+    bool drawGround;
+    float horizonMu;
 };
 
 // The geometry of N rays (unnormalized components rx, ry, rz), four at a time: the cosines
@@ -833,6 +838,11 @@ void cornerGeometryN(const float* rx, const float* ry, const float* rz, const Co
         const __m128 m = dot(dx, dy, dz, c.up);
         _mm_storeu_ps(mu + i, m);
         _mm_storeu_ps(cg + i, dot(dx, dy, dz, c.sun));
+        if (!c.drawGround || _mm_movemask_ps(_mm_cmplt_ps(m, _mm_set1_ps(c.horizonMu))) == 0) {
+            // No lane sees the ground: its values go unread (0 rather than left unset).
+            for (float* out : {t, invW, gx, gy, lfp}) _mm_storeu_ps(out + i, zero);
+            continue;
+        }
         const __m128 disc = _mm_max_ps(_mm_mul_ps(rh2, _mm_sub_ps(_mm_mul_ps(m, m), mu2h)), zero);
         const __m128 den = _mm_max_ps(_mm_add_ps(_mm_mul_ps(negRh, m), _mm_sqrt_ps(disc)), tiny);
         const __m128 ti = _mm_div_ps(k, den);
@@ -877,8 +887,15 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
         std::uint32_t packed;  // colour as RGBA8
         float invW;
         bool ground, nearSun, nearHorizon, shaded;
-        float mu, cg, t, gx, gy, lfp;  // the geometry shade() reads
     };
+    // The corners' geometry, a row of arrays a corner row (what shade() reads).
+    struct RowGeometry {
+        float mu[kPadded], cg[kPadded], t[kPadded], gx[kPadded], gy[kPadded], invW[kPadded], lfp[kPadded];
+    };
+    RowGeometry geometry[kMaxCorners];
+    // Bit i of row j: corner (i, j) is sky and not near the sun's disc (a sky block's corner).
+    std::uint32_t plainSky[kMaxCorners];
+    static_assert(kMaxCorners <= 32, "a row's flags in one word");
     // Near the horizon the ground's 1/w curves too fast (the sphere's, not a plane's) for
     // interpolation across a cell: there the depth is computed per pixel.
     const float horizonBand = kHorizonBandCells * static_cast<float>(G) * bg.pixelAngleRad;
@@ -890,10 +907,11 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
     const float rg = env.groundRadiusM, rh = rg + eyeH, chord = eyeH * (2.0f * rg + eyeH);
     const float mu2h = bg.horizonMu * bg.horizonMu;
     const CornerConstants geo{
-        env.up,          env.towardSun, bg.viewForward, rh, rg, chord, mu2h, env.eyeTextureM.x, env.eyeTextureM.y,
-        bg.pixelAngleRad};
+        env.up,           env.towardSun,  bg.viewForward, rh, rg, chord, mu2h, env.eyeTextureM.x, env.eyeTextureM.y,
+        bg.pixelAngleRad, env.drawGround, bg.horizonMu};
     for (int j = 0; j < ny; ++j) {
-        float mu[kPadded], cg[kPadded], t[kPadded], gx[kPadded], gy[kPadded], invW[kPadded], lfp[kPadded];
+        RowGeometry& g = geometry[j];
+        float *mu = g.mu, *cg = g.cg, *t = g.t, *gx = g.gx, *gy = g.gy, *invW = g.invW, *lfp = g.lfp;
         const glm::vec3 rowRay = bg.rayOrigin + static_cast<float>(y0 + j * G) * bg.rayDy;
         float rx[kPadded], ry[kPadded], rz[kPadded];
         for (int i = 0; i < kPadded; ++i) {
@@ -903,6 +921,7 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
             rz[i] = rowRay.z + fx * bg.rayDx.z;
         }
         cornerGeometryN<kPadded>(rx, ry, rz, geo, mu, cg, t, invW, gx, gy, lfp);
+        plainSky[j] = 0;
         for (int i = 0; i < nx; ++i) {
             Corner& c = corner[j][i];
             c.ground = env.drawGround && mu[i] < bg.horizonMu;
@@ -910,7 +929,7 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
             c.nearHorizon = mu[i] > bg.horizonMu - horizonBand;
             c.shaded = false;
             c.invW = c.ground ? invW[i] : 0.0f;
-            c.mu = mu[i], c.cg = cg[i], c.t = t[i], c.gx = gx[i], c.gy = gy[i], c.lfp = lfp[i];
+            if (!c.ground && !(env.drawSunDisc && c.nearSun)) plainSky[j] |= 1u << i;
         }
 #if defined(__SSE2__)
         // The ground corners are shaded here, four at a time (nearly every one is needed);
@@ -932,31 +951,25 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
         }
 #endif
     }
-    auto shade = [&](Corner& c) {
+    auto shade = [&](int i, int j) {
+        Corner& c = corner[j][i];
         if (c.shaded) return;
         c.shaded = true;
+        const RowGeometry& g = geometry[j];
 #if defined(__SSE2__)
-        __m128 colour;
-        if (!c.ground) {
-            colour = skyColour4(bg.sky, skyCosTheta(bg, c.mu), c.cg);
-        } else {
-            colour = groundColour4(env, c.gx, c.gy, fastLog2(c.lfp) + log2Spacing);
-            if (bg.extinctionPerM > 0.0f) {
-                const __m128 horizon = skyColour4(bg.sky, 0.0f, c.cg);
-                colour = _mm_add_ps(
-                    horizon, _mm_mul_ps(_mm_sub_ps(colour, horizon), _mm_set1_ps(fastExp(-bg.extinctionPerM * c.t))));
-            }
-        }
+        // The ground's corners were shaded with their row (shadeGround4).
+        SKYLIT_DCHECK(!c.ground);
+        const __m128 colour = skyColour4(bg.sky, skyCosTheta(bg, g.mu[i]), g.cg[i]);
         c.colour = toVec3(colour);
         c.packed = packLanes(colour);
 #else
         if (!c.ground) {
-            c.colour = bg.sky.colour(skyCosTheta(bg, c.mu), c.cg);
+            c.colour = bg.sky.colour(skyCosTheta(bg, g.mu[i]), g.cg[i]);
         } else {
-            const glm::vec3 ground = groundColour(env, c.gx, c.gy, fastLog2(c.lfp) + log2Spacing);
+            const glm::vec3 ground = groundColour(env, g.gx[i], g.gy[i], fastLog2(g.lfp[i]) + log2Spacing);
             if (bg.extinctionPerM > 0.0f) {
-                const glm::vec3 horizon = horizonColour(bg, c.cg);
-                c.colour = horizon + (ground - horizon) * fastExp(-bg.extinctionPerM * c.t);
+                const glm::vec3 horizon = horizonColour(bg, g.cg[i]);
+                c.colour = horizon + (ground - horizon) * fastExp(-bg.extinctionPerM * g.t[i]);
             } else {
                 c.colour = ground;
             }
@@ -983,7 +996,7 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
             }
             return;
         }
-        shade(a), shade(b), shade(c), shade(d);
+        shade(i, j), shade(i + 1, j), shade(i, j + 1), shade(i + 1, j + 1);
         const bool exactDepth = a.ground && (a.nearHorizon || b.nearHorizon || c.nearHorizon || d.nearHorizon);
 #if defined(__SSE2__)
         if (cx1 - cx0 == G && cy1 - cy0 == G) {
@@ -1038,16 +1051,12 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
     // are most of a sky cell's cost. Other blocks go cell by cell.
     for (int j = 0; j + 1 < ny; j += 2)
         for (int i = 0; i + 1 < nx; i += 2) {
-            bool skyBlock = i + 2 < nx && j + 2 < ny && x0 + (i + 2) * G <= x1 && y0 + (j + 2) * G <= y1;
-            for (int jj = j; skyBlock && jj <= j + 2; ++jj)
-                for (int ii = i; skyBlock && ii <= i + 2; ++ii) {
-                    const Corner& q = corner[jj][ii];
-                    skyBlock = !q.ground && !(bg.env.drawSunDisc && q.nearSun);
-                }
+            const bool skyBlock = i + 2 < nx && j + 2 < ny && x0 + (i + 2) * G <= x1 && y0 + (j + 2) * G <= y1 &&
+                                  ((plainSky[j] & plainSky[j + 1] & plainSky[j + 2]) >> i & 7u) == 7u;
 #if defined(__SSE2__)
             if (skyBlock) {
-                Corner &a = corner[j][i], &b = corner[j][i + 2], &c = corner[j + 2][i], &d = corner[j + 2][i + 2];
-                shade(a), shade(b), shade(c), shade(d);
+                shade(i, j), shade(i + 2, j), shade(i, j + 2), shade(i + 2, j + 2);
+                const Corner &a = corner[j][i], &b = corner[j][i + 2], &c = corner[j + 2][i], &d = corner[j + 2][i + 2];
                 const int bx0 = x0 + i * G, by0 = y0 + j * G;
                 fillBlock8(a.packed, b.packed, c.packed, d.packed, target, bx0, by0);
                 for (int y = by0; y < by0 + 2 * G; ++y) {
