@@ -459,11 +459,6 @@ inline void tapLanes(const MipTexture& t, __m128 log2FootprintM, __m128 xM, __m1
     const __m128 blend = _mm_and_ps(_mm_cmpgt_ps(wl, _mm_setzero_ps()), _mm_castsi128_ps(below));
     _mm_store_ps(out.wl, _mm_and_ps(blend, wl));
     const __m128i l1 = _mm_sub_epi32(l0, _mm_castps_si128(blend));  // l0 + 1 where blended
-    const int log2Size = [&] {
-        int n = 0;
-        while ((1 << n) < t.size) ++n;
-        return n;
-    }();
     for (int k = 0; k < 2; ++k) {
         const __m128i l = k == 0 ? l0 : l1;
         _mm_store_si128(reinterpret_cast<__m128i*>(out.level[k]), l);
@@ -475,19 +470,19 @@ inline void tapLanes(const MipTexture& t, __m128 log2FootprintM, __m128 xM, __m1
         const __m128i fu = floorToInt4(u), fv = floorToInt4(v);
         _mm_store_ps(out.wu[k], _mm_sub_ps(u, _mm_cvtepi32_ps(fu)));
         _mm_store_ps(out.wv[k], _mm_sub_ps(v, _mm_cvtepi32_ps(fv)));
-        alignas(16) int fus[4], fvs[4];
-        _mm_store_si128(reinterpret_cast<__m128i*>(fus), fu);
-        _mm_store_si128(reinterpret_cast<__m128i*>(fvs), fv);
-        for (int lane = 0; lane < 4; ++lane) {
-            const int shift = log2Size - out.level[k][lane];
-            const int mask = (1 << shift) - 1;
-            const int iu = fus[lane] & mask, iv = fvs[lane] & mask;
-            const int iu1 = (fus[lane] + 1) & mask, iv1 = (fvs[lane] + 1) & mask;
-            out.i00[k][lane] = (iv << shift) + iu;
-            out.i10[k][lane] = (iv << shift) + iu1;
-            out.i01[k][lane] = (iv1 << shift) + iu;
-            out.i11[k][lane] = (iv1 << shift) + iu1;
-        }
+        // The level's size s = size / 2^l and the rows' offsets iv s in floats, exact (s^2 <=
+        // 2^24); SSE2 has neither a per-lane shift nor a 32-bit multiply.
+        const __m128 sizeF = _mm_div_ps(_mm_set1_ps(static_cast<float>(t.size)), pow2);
+        const __m128i mask = _mm_sub_epi32(_mm_cvttps_epi32(sizeF), _mm_set1_epi32(1)), one = _mm_set1_epi32(1);
+        const __m128i iu = _mm_and_si128(fu, mask), iv = _mm_and_si128(fv, mask);
+        const __m128i iu1 = _mm_and_si128(_mm_add_epi32(fu, one), mask);
+        const __m128i iv1 = _mm_and_si128(_mm_add_epi32(fv, one), mask);
+        const __m128i row0 = _mm_cvttps_epi32(_mm_mul_ps(_mm_cvtepi32_ps(iv), sizeF));
+        const __m128i row1 = _mm_cvttps_epi32(_mm_mul_ps(_mm_cvtepi32_ps(iv1), sizeF));
+        _mm_store_si128(reinterpret_cast<__m128i*>(out.i00[k]), _mm_add_epi32(row0, iu));
+        _mm_store_si128(reinterpret_cast<__m128i*>(out.i10[k]), _mm_add_epi32(row0, iu1));
+        _mm_store_si128(reinterpret_cast<__m128i*>(out.i01[k]), _mm_add_epi32(row1, iu));
+        _mm_store_si128(reinterpret_cast<__m128i*>(out.i11[k]), _mm_add_epi32(row1, iu1));
     }
 }
 
@@ -1006,15 +1001,26 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
                 for (int y = cy0; y < cy1; ++y) groundDepth4(bg, cx0, y, target.depthRow(y) + cx0);
                 return;
             }
-            for (int y = cy0; y < cy1; ++y) {
-                const float v = static_cast<float>(y - cy0) * kInv;
-                const float wl = a.invW + (c.invW - a.invW) * v, wr = b.invW + (d.invW - b.invW) * v;
-                const float wstep = (wr - wl) * kInv;
-                float* depthRow = target.depthRow(y) + cx0;
-                const __m128 w = _mm_add_ps(_mm_set1_ps(wl),
-                                            _mm_mul_ps(_mm_set1_ps(wstep), _mm_setr_ps(0.0f, 1.0f, 2.0f, 3.0f)));
-                _mm_storeu_ps(depthRow, _mm_mul_ps(_mm_set1_ps(bg.nearM), w));
-            }
+            // The loop below's wl, wr and wstep for the four rows at once (v = 0, 1/4, 2/4,
+            // 3/4 exactly), then each row from its lane: the same operations, so the same bits.
+            static_assert(G == 4, "one lane a cell row");
+            const __m128 v = _mm_setr_ps(0.0f, kInv, 2.0f * kInv, 3.0f * kInv);
+            const __m128 aw = _mm_set1_ps(a.invW), bw = _mm_set1_ps(b.invW);
+            const __m128 wl = _mm_add_ps(aw, _mm_mul_ps(_mm_sub_ps(_mm_set1_ps(c.invW), aw), v));
+            const __m128 wr = _mm_add_ps(bw, _mm_mul_ps(_mm_sub_ps(_mm_set1_ps(d.invW), bw), v));
+            const __m128 wstep = _mm_mul_ps(_mm_sub_ps(wr, wl), _mm_set1_ps(kInv));
+            const __m128 lane = _mm_setr_ps(0.0f, 1.0f, 2.0f, 3.0f), nearM = _mm_set1_ps(bg.nearM);
+            auto row = [&](int k, __m128 l, __m128 st) {
+                _mm_storeu_ps(target.depthRow(cy0 + k) + cx0, _mm_mul_ps(nearM, _mm_add_ps(l, _mm_mul_ps(st, lane))));
+            };
+            row(0, _mm_shuffle_ps(wl, wl, _MM_SHUFFLE(0, 0, 0, 0)),
+                _mm_shuffle_ps(wstep, wstep, _MM_SHUFFLE(0, 0, 0, 0)));
+            row(1, _mm_shuffle_ps(wl, wl, _MM_SHUFFLE(1, 1, 1, 1)),
+                _mm_shuffle_ps(wstep, wstep, _MM_SHUFFLE(1, 1, 1, 1)));
+            row(2, _mm_shuffle_ps(wl, wl, _MM_SHUFFLE(2, 2, 2, 2)),
+                _mm_shuffle_ps(wstep, wstep, _MM_SHUFFLE(2, 2, 2, 2)));
+            row(3, _mm_shuffle_ps(wl, wl, _MM_SHUFFLE(3, 3, 3, 3)),
+                _mm_shuffle_ps(wstep, wstep, _MM_SHUFFLE(3, 3, 3, 3)));
             return;
         }
 #endif
