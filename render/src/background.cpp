@@ -462,9 +462,10 @@ inline void tapLanes(const MipTexture& t, __m128 log2FootprintM, __m128 xM, __m1
     for (int k = 0; k < 2; ++k) {
         const __m128i l = k == 0 ? l0 : l1;
         _mm_store_si128(reinterpret_cast<__m128i*>(out.level[k]), l);
-        // 1 << l as a float (exactly), then the scalar code's scale = invTexelM / 2^l.
-        const __m128 pow2 = _mm_castsi128_ps(_mm_slli_epi32(_mm_add_epi32(l, _mm_set1_epi32(127)), 23));
-        const __m128 scale = _mm_div_ps(_mm_set1_ps(t.invTexelM), pow2);
+        // 2^-l as a float, exactly; the scalar code's scale = invTexelM / 2^l is the same
+        // number (a power of two divides exactly), without the division.
+        const __m128 pow2inv = _mm_castsi128_ps(_mm_slli_epi32(_mm_sub_epi32(_mm_set1_epi32(127), l), 23));
+        const __m128 scale = _mm_mul_ps(_mm_set1_ps(t.invTexelM), pow2inv);
         const __m128 u = _mm_sub_ps(_mm_mul_ps(xM, scale), _mm_set1_ps(0.5f));
         const __m128 v = _mm_sub_ps(_mm_mul_ps(yM, scale), _mm_set1_ps(0.5f));
         const __m128i fu = floorToInt4(u), fv = floorToInt4(v);
@@ -472,7 +473,7 @@ inline void tapLanes(const MipTexture& t, __m128 log2FootprintM, __m128 xM, __m1
         _mm_store_ps(out.wv[k], _mm_sub_ps(v, _mm_cvtepi32_ps(fv)));
         // The level's size s = size / 2^l and the rows' offsets iv s in floats, exact (s^2 <=
         // 2^24); SSE2 has neither a per-lane shift nor a 32-bit multiply.
-        const __m128 sizeF = _mm_div_ps(_mm_set1_ps(static_cast<float>(t.size)), pow2);
+        const __m128 sizeF = _mm_mul_ps(_mm_set1_ps(static_cast<float>(t.size)), pow2inv);
         const __m128i mask = _mm_sub_epi32(_mm_cvttps_epi32(sizeF), _mm_set1_epi32(1)), one = _mm_set1_epi32(1);
         const __m128i iu = _mm_and_si128(fu, mask), iv = _mm_and_si128(fv, mask);
         const __m128i iu1 = _mm_and_si128(_mm_add_epi32(fu, one), mask);
@@ -901,6 +902,16 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
     const float eyeH = std::max(env.eyeHeightM, 0.01f);
     const float rg = env.groundRadiusM, rh = rg + eyeH, chord = eyeH * (2.0f * rg + eyeH);
     const float mu2h = bg.horizonMu * bg.horizonMu;
+#if defined(__SSE2__)
+    // The tile's colour rows are written whole below; asking for their lines now, while the
+    // corners are computed, hides the misses of the stores (the image is larger than the cache).
+    for (int y = y0; y < y1; ++y) {
+        const char* row = reinterpret_cast<const char*>(target.colour + static_cast<std::size_t>(y) *
+                                                                            static_cast<std::size_t>(target.width));
+        for (int x = x0; x < x1; x += 16)
+            _mm_prefetch(reinterpret_cast<const char*>(row + 4 * static_cast<std::size_t>(x)), _MM_HINT_T0);
+    }
+#endif
     const CornerConstants geo{
         env.up,           env.towardSun,  bg.viewForward, rh, rg, chord, mu2h, env.eyeTextureM.x, env.eyeTextureM.y,
         bg.pixelAngleRad, env.drawGround, bg.horizonMu};
