@@ -741,8 +741,9 @@ void groundDepth4(const BackgroundFrame& bg, int x, int y, float* out) {
 // integer arithmetic, so the same bytes on every machine; within 1/255 of bilinear in float.
 // N x N pixels from x0, y0 (N = 4 or 8: the weights' sum N^2 times 255 fits 16 bits).
 template <int N>
-inline void fillSquare(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d,
-                       const BackgroundTarget& target, int x0, int y0) {
+// topLeft: the square's first pixel; stride: pixels from a row to the next.
+inline void fillSquare(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d, std::uint32_t* topLeft,
+                       std::size_t stride) {
     static_assert(N == 4 || N == 8, "N^2 * 255 must fit in 16 bits, four pixels a store");
     constexpr int kShift = N == 4 ? 2 : 3;  // log2 N
     const __m128i zero = _mm_setzero_si128();
@@ -765,14 +766,14 @@ inline void fillSquare(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::u
         const __m128i base = _mm_add_epi16(_mm_slli_epi16(left, kShift), round);
         const __m128i step = _mm_sub_epi16(right, left);
         const __m128i step2 = _mm_add_epi16(step, step);
-        std::uint32_t* row = target.colour + static_cast<std::size_t>(y0 + v) * static_cast<std::size_t>(target.width);
+        std::uint32_t* row = topLeft + static_cast<std::size_t>(v) * stride;
         __m128i pair = _mm_add_epi16(base, _mm_and_si128(step, oddHalf));  // u = (0, 1)
         for (int q = 0; q < N / 2; q += 2) {
             const __m128i p0 = _mm_srli_epi16(pair, 2 * kShift);
             pair = _mm_add_epi16(pair, step2);
             const __m128i p1 = _mm_srli_epi16(pair, 2 * kShift);
             pair = _mm_add_epi16(pair, step2);
-            _mm_storeu_si128(reinterpret_cast<__m128i*>(row + x0 + 2 * q), _mm_packus_epi16(p0, p1));
+            _mm_storeu_si128(reinterpret_cast<__m128i*>(row + 2 * q), _mm_packus_epi16(p0, p1));
         }
         left = _mm_add_epi16(left, leftStep);
         right = _mm_add_epi16(right, rightStep);
@@ -781,11 +782,15 @@ inline void fillSquare(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::u
 static_assert(kBackgroundCellPx == 4, "fillCell is written for 4 x 4 cells");
 inline void fillCell(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d, const BackgroundTarget& target,
                      int x0, int y0) {
-    fillSquare<4>(a, b, c, d, target, x0, y0);
+    fillSquare<4>(a, b, c, d,
+                  target.colour + static_cast<std::size_t>(y0) * static_cast<std::size_t>(target.width) + x0,
+                  static_cast<std::size_t>(target.width));
 }
 inline void fillBlock8(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d,
                        const BackgroundTarget& target, int x0, int y0) {
-    fillSquare<8>(a, b, c, d, target, x0, y0);
+    fillSquare<8>(a, b, c, d,
+                  target.colour + static_cast<std::size_t>(y0) * static_cast<std::size_t>(target.width) + x0,
+                  static_cast<std::size_t>(target.width));
 }
 #endif
 
@@ -868,7 +873,10 @@ void cornerGeometryN(const float* rx, const float* ry, const float* rz, const Co
 
 }  // namespace
 
-void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y1, const BackgroundTarget& target) {
+void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y1, const BackgroundTarget& targetIn) {
+    // A copy: the SSE stores below may alias anything, and would make the compiler reload
+    // the target's fields after each one.
+    const BackgroundTarget target = targetIn;
     constexpr int G = kBackgroundCellPx;
     constexpr int kMaxCorners = kTileSizePx / G + 1;
     constexpr int kPadded = (kMaxCorners + 3) / 4 * 4;
@@ -891,6 +899,7 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
     RowGeometry geometry[kMaxCorners];
     // Bit i of row j: corner (i, j) is sky and not near the sun's disc (a sky block's corner).
     std::uint32_t plainSky[kMaxCorners];
+    std::uint32_t groundBits[kMaxCorners];  // bit i of row j: corner (i, j) sees the ground
     static_assert(kMaxCorners <= 32, "a row's flags in one word");
     // Near the horizon the ground's 1/w curves too fast (the sphere's, not a plane's) for
     // interpolation across a cell: there the depth is computed per pixel.
@@ -927,7 +936,7 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
             rz[i] = rowRay.z + fx * bg.rayDx.z;
         }
         cornerGeometryN<kPadded>(rx, ry, rz, geo, mu, cg, t, invW, gx, gy, lfp);
-        plainSky[j] = 0;
+        plainSky[j] = groundBits[j] = 0;
         for (int i = 0; i < nx; ++i) {
             Corner& c = corner[j][i];
             c.ground = env.drawGround && mu[i] < bg.horizonMu;
@@ -936,14 +945,14 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
             c.shaded = false;
             c.invW = c.ground ? invW[i] : 0.0f;
             if (!c.ground && !(env.drawSunDisc && c.nearSun)) plainSky[j] |= 1u << i;
+            groundBits[j] |= c.ground ? 1u << i : 0u;
         }
 #if defined(__SSE2__)
         // The ground corners are shaded here, four at a time (nearly every one is needed);
         // the sky's are shaded when a cell or block needs them (a sky block uses four of
         // its nine corners).
         for (int i = 0; i < nx; i += 4) {
-            int lanes = 0;
-            for (int k = 0; k < 4 && i + k < nx; ++k) lanes |= corner[j][i + k].ground ? 1 << k : 0;
+            const auto lanes = static_cast<int>(groundBits[j] >> i & 15u);
             if (lanes == 0) continue;
             __m128 colour[4];
             shadeGround4(bg, gx + i, gy + i, lfp + i, t + i, cg + i, log2Spacing, lanes, colour);
@@ -1021,8 +1030,11 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
             const __m128 wr = _mm_add_ps(bw, _mm_mul_ps(_mm_sub_ps(_mm_set1_ps(d.invW), bw), v));
             const __m128 wstep = _mm_mul_ps(_mm_sub_ps(wr, wl), _mm_set1_ps(kInv));
             const __m128 lane = _mm_setr_ps(0.0f, 1.0f, 2.0f, 3.0f), nearM = _mm_set1_ps(bg.nearM);
+            float* const depth0 = target.depthRow(cy0) + cx0;
+            const auto depthStride = static_cast<std::size_t>(target.depthStride);
             auto row = [&](int k, __m128 l, __m128 st) {
-                _mm_storeu_ps(target.depthRow(cy0 + k) + cx0, _mm_mul_ps(nearM, _mm_add_ps(l, _mm_mul_ps(st, lane))));
+                _mm_storeu_ps(depth0 + static_cast<std::size_t>(k) * depthStride,
+                              _mm_mul_ps(nearM, _mm_add_ps(l, _mm_mul_ps(st, lane))));
             };
             row(0, _mm_shuffle_ps(wl, wl, _MM_SHUFFLE(0, 0, 0, 0)),
                 _mm_shuffle_ps(wstep, wstep, _MM_SHUFFLE(0, 0, 0, 0)));
