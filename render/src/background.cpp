@@ -889,18 +889,21 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
     struct Corner {
         glm::vec3 colour;
         std::uint32_t packed;  // colour as RGBA8
-        float invW;
-        bool ground, nearSun, nearHorizon, shaded;
     };
-    // The corners' geometry, a row of arrays a corner row (what shade() reads).
+    // The corners' geometry, a row of arrays a corner row (what shade() reads); invW is 0
+    // where the corner sees the sky.
     struct RowGeometry {
         float mu[kPadded], cg[kPadded], t[kPadded], gx[kPadded], gy[kPadded], invW[kPadded], lfp[kPadded];
     };
     RowGeometry geometry[kMaxCorners];
-    // Bit i of row j: corner (i, j) is sky and not near the sun's disc (a sky block's corner).
-    std::uint32_t plainSky[kMaxCorners];
-    std::uint32_t groundBits[kMaxCorners];  // bit i of row j: corner (i, j) sees the ground
+    // The corners' flags, bit i of word j for corner (i, j): it sees the ground; it lies
+    // within a cell's diagonal of the sun's disc (only where the disc is drawn); it lies in
+    // the horizon's band (below); it is shaded. plainSky and plainGround: sky, or ground
+    // outside the horizon's band, not near the sun (a sky or ground block's corner).
+    std::uint32_t groundBits[kMaxCorners], sunBits[kMaxCorners], horizonBits[kMaxCorners], shadedBits[kMaxCorners],
+        plainSky[kMaxCorners], plainGround[kMaxCorners];
     static_assert(kMaxCorners <= 32, "a row's flags in one word");
+    auto bit = [](const std::uint32_t* word, int i, int j) { return (word[j] >> i & 1u) != 0; };
     // Near the horizon the ground's 1/w curves too fast (the sphere's, not a plane's) for
     // interpolation across a cell: there the depth is computed per pixel.
     const float horizonBand = kHorizonBandCells * static_cast<float>(G) * bg.pixelAngleRad;
@@ -936,17 +939,37 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
             rz[i] = rowRay.z + fx * bg.rayDx.z;
         }
         cornerGeometryN<kPadded>(rx, ry, rz, geo, mu, cg, t, invW, gx, gy, lfp);
-        plainSky[j] = groundBits[j] = 0;
-        for (int i = 0; i < nx; ++i) {
-            Corner& c = corner[j][i];
-            c.ground = env.drawGround && mu[i] < bg.horizonMu;
-            c.nearSun = cg[i] > nearSunCos;
-            c.nearHorizon = mu[i] > bg.horizonMu - horizonBand;
-            c.shaded = false;
-            c.invW = c.ground ? invW[i] : 0.0f;
-            if (!c.ground && !(env.drawSunDisc && c.nearSun)) plainSky[j] |= 1u << i;
-            groundBits[j] |= c.ground ? 1u << i : 0u;
+        std::uint32_t ground = 0, sun = 0, horizon = 0;
+#if defined(__SSE2__)
+        for (int i = 0; i < nx; i += 4) {
+            const __m128 m = _mm_loadu_ps(mu + i);
+            const __m128 sees = env.drawGround ? _mm_cmplt_ps(m, _mm_set1_ps(bg.horizonMu)) : _mm_setzero_ps();
+            _mm_storeu_ps(invW + i, _mm_and_ps(sees, _mm_loadu_ps(invW + i)));
+            ground |= static_cast<std::uint32_t>(_mm_movemask_ps(sees)) << i;
+            sun |=
+                static_cast<std::uint32_t>(_mm_movemask_ps(_mm_cmpgt_ps(_mm_loadu_ps(cg + i), _mm_set1_ps(nearSunCos))))
+                << i;
+            horizon |=
+                static_cast<std::uint32_t>(_mm_movemask_ps(_mm_cmpgt_ps(m, _mm_set1_ps(bg.horizonMu - horizonBand))))
+                << i;
         }
+#else
+        for (int i = 0; i < nx; ++i) {
+            const bool sees = env.drawGround && mu[i] < bg.horizonMu;
+            if (!sees) invW[i] = 0.0f;
+            ground |= sees ? 1u << i : 0u;
+            sun |= cg[i] > nearSunCos ? 1u << i : 0u;
+            horizon |= mu[i] > bg.horizonMu - horizonBand ? 1u << i : 0u;
+        }
+#endif
+        const std::uint32_t row = (1u << nx) - 1u;
+        if (!env.drawSunDisc) sun = 0;
+        groundBits[j] = ground & row;
+        sunBits[j] = sun & row;
+        horizonBits[j] = horizon & row;
+        shadedBits[j] = 0;
+        plainSky[j] = ~ground & ~sun & row;
+        plainGround[j] = ground & ~sun & ~horizon & row;
 #if defined(__SSE2__)
         // The ground corners are shaded here, four at a time (nearly every one is needed);
         // the sky's are shaded when a cell or block needs them (a sky block uses four of
@@ -954,12 +977,12 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
         for (int i = 0; i < nx; i += 4) {
             const auto lanes = static_cast<int>(groundBits[j] >> i & 15u);
             if (lanes == 0) continue;
+            shadedBits[j] |= static_cast<std::uint32_t>(lanes) << i;
             __m128 colour[4];
             shadeGround4(bg, gx + i, gy + i, lfp + i, t + i, cg + i, log2Spacing, lanes, colour);
             for (int k = 0; k < 4; ++k) {
                 if (!(lanes >> k & 1)) continue;
                 Corner& c = corner[j][i + k];
-                c.shaded = true;
                 c.colour = toVec3(colour[k]);
                 c.packed = packLanes(colour[k]);
             }
@@ -967,18 +990,18 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
 #endif
     }
     auto shade = [&](int i, int j) {
+        if (bit(shadedBits, i, j)) return;
+        shadedBits[j] |= 1u << i;
         Corner& c = corner[j][i];
-        if (c.shaded) return;
-        c.shaded = true;
         const RowGeometry& g = geometry[j];
 #if defined(__SSE2__)
         // The ground's corners were shaded with their row (shadeGround4).
-        SKYLIT_DCHECK(!c.ground);
+        SKYLIT_DCHECK(!bit(groundBits, i, j));
         const __m128 colour = skyColour4(bg.sky, skyCosTheta(bg, g.mu[i]), g.cg[i]);
         c.colour = toVec3(colour);
         c.packed = packLanes(colour);
 #else
-        if (!c.ground) {
+        if (!bit(groundBits, i, j)) {
             c.colour = bg.sky.colour(skyCosTheta(bg, g.mu[i]), g.cg[i]);
         } else {
             const glm::vec3 ground = groundColour(env, g.gx[i], g.gy[i], fastLog2(g.lfp[i]) + log2Spacing);
@@ -993,6 +1016,35 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
 #endif
     };
     constexpr float kInv = 1.0f / static_cast<float>(G);
+#if defined(__SSE2__)
+    // A full ground cell away from the horizon and the sun: the colours and 1/w bilinear
+    // between its shaded corners.
+    auto groundCell = [&](int i, int j) {
+        const Corner &a = corner[j][i], &b = corner[j][i + 1], &c = corner[j + 1][i], &d = corner[j + 1][i + 1];
+        const int cx0 = x0 + i * G, cy0 = y0 + j * G;
+        fillCell(a.packed, b.packed, c.packed, d.packed, target, cx0, cy0);
+        // The scalar loop of cell()'s wl, wr and wstep for the four rows at once (v = 0, 1/4, 2/4,
+        // 3/4 exactly), then each row from its lane: the same operations, so the same bits.
+        static_assert(G == 4, "one lane a cell row");
+        const __m128 v = _mm_setr_ps(0.0f, kInv, 2.0f * kInv, 3.0f * kInv);
+        const float *top = geometry[j].invW + i, *bottom = geometry[j + 1].invW + i;
+        const __m128 aw = _mm_set1_ps(top[0]), bw = _mm_set1_ps(top[1]);
+        const __m128 wl = _mm_add_ps(aw, _mm_mul_ps(_mm_sub_ps(_mm_set1_ps(bottom[0]), aw), v));
+        const __m128 wr = _mm_add_ps(bw, _mm_mul_ps(_mm_sub_ps(_mm_set1_ps(bottom[1]), bw), v));
+        const __m128 wstep = _mm_mul_ps(_mm_sub_ps(wr, wl), _mm_set1_ps(kInv));
+        const __m128 lane = _mm_setr_ps(0.0f, 1.0f, 2.0f, 3.0f), nearM = _mm_set1_ps(bg.nearM);
+        float* const depth0 = target.depthRow(cy0) + cx0;
+        const auto depthStride = static_cast<std::size_t>(target.depthStride);
+        auto row = [&](int k, __m128 l, __m128 st) {
+            _mm_storeu_ps(depth0 + static_cast<std::size_t>(k) * depthStride,
+                          _mm_mul_ps(nearM, _mm_add_ps(l, _mm_mul_ps(st, lane))));
+        };
+        row(0, _mm_shuffle_ps(wl, wl, _MM_SHUFFLE(0, 0, 0, 0)), _mm_shuffle_ps(wstep, wstep, _MM_SHUFFLE(0, 0, 0, 0)));
+        row(1, _mm_shuffle_ps(wl, wl, _MM_SHUFFLE(1, 1, 1, 1)), _mm_shuffle_ps(wstep, wstep, _MM_SHUFFLE(1, 1, 1, 1)));
+        row(2, _mm_shuffle_ps(wl, wl, _MM_SHUFFLE(2, 2, 2, 2)), _mm_shuffle_ps(wstep, wstep, _MM_SHUFFLE(2, 2, 2, 2)));
+        row(3, _mm_shuffle_ps(wl, wl, _MM_SHUFFLE(3, 3, 3, 3)), _mm_shuffle_ps(wstep, wstep, _MM_SHUFFLE(3, 3, 3, 3)));
+    };
+#endif
     auto cell = [&](int i, int j) {
         Corner& a = corner[j][i];
         Corner& b = corner[j][i + 1];
@@ -1000,8 +1052,9 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
         Corner& d = corner[j + 1][i + 1];
         const int cx0 = x0 + i * G, cy0 = y0 + j * G;
         const int cx1 = std::min(cx0 + G, x1), cy1 = std::min(cy0 + G, y1);
-        const bool same = a.ground == b.ground && a.ground == c.ground && a.ground == d.ground;
-        const bool sun = bg.env.drawSunDisc && (a.nearSun || b.nearSun || c.nearSun || d.nearSun);
+        const std::uint32_t seen = (groundBits[j] >> i & 3u) | (groundBits[j + 1] >> i & 3u) << 2;
+        const bool same = seen == 0u || seen == 15u;
+        const bool sun = ((sunBits[j] | sunBits[j + 1]) >> i & 3u) != 0u;
         if (!same || sun) {
             for (int y = cy0; y < cy1; ++y) {
                 std::uint32_t* row = target.colour +
@@ -1012,38 +1065,16 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
             return;
         }
         shade(i, j), shade(i + 1, j), shade(i, j + 1), shade(i + 1, j + 1);
-        const bool exactDepth = a.ground && (a.nearHorizon || b.nearHorizon || c.nearHorizon || d.nearHorizon);
+        const bool exactDepth = seen == 15u && ((horizonBits[j] | horizonBits[j + 1]) >> i & 3u) != 0u;
 #if defined(__SSE2__)
         if (cx1 - cx0 == G && cy1 - cy0 == G) {
-            fillCell(a.packed, b.packed, c.packed, d.packed, target, cx0, cy0);
             if (exactDepth) {
+                fillCell(a.packed, b.packed, c.packed, d.packed, target, cx0, cy0);
                 static_assert(G == 4, "one groundDepth4 a cell row");
                 for (int y = cy0; y < cy1; ++y) groundDepth4(bg, cx0, y, target.depthRow(y) + cx0);
                 return;
             }
-            // The loop below's wl, wr and wstep for the four rows at once (v = 0, 1/4, 2/4,
-            // 3/4 exactly), then each row from its lane: the same operations, so the same bits.
-            static_assert(G == 4, "one lane a cell row");
-            const __m128 v = _mm_setr_ps(0.0f, kInv, 2.0f * kInv, 3.0f * kInv);
-            const __m128 aw = _mm_set1_ps(a.invW), bw = _mm_set1_ps(b.invW);
-            const __m128 wl = _mm_add_ps(aw, _mm_mul_ps(_mm_sub_ps(_mm_set1_ps(c.invW), aw), v));
-            const __m128 wr = _mm_add_ps(bw, _mm_mul_ps(_mm_sub_ps(_mm_set1_ps(d.invW), bw), v));
-            const __m128 wstep = _mm_mul_ps(_mm_sub_ps(wr, wl), _mm_set1_ps(kInv));
-            const __m128 lane = _mm_setr_ps(0.0f, 1.0f, 2.0f, 3.0f), nearM = _mm_set1_ps(bg.nearM);
-            float* const depth0 = target.depthRow(cy0) + cx0;
-            const auto depthStride = static_cast<std::size_t>(target.depthStride);
-            auto row = [&](int k, __m128 l, __m128 st) {
-                _mm_storeu_ps(depth0 + static_cast<std::size_t>(k) * depthStride,
-                              _mm_mul_ps(nearM, _mm_add_ps(l, _mm_mul_ps(st, lane))));
-            };
-            row(0, _mm_shuffle_ps(wl, wl, _MM_SHUFFLE(0, 0, 0, 0)),
-                _mm_shuffle_ps(wstep, wstep, _MM_SHUFFLE(0, 0, 0, 0)));
-            row(1, _mm_shuffle_ps(wl, wl, _MM_SHUFFLE(1, 1, 1, 1)),
-                _mm_shuffle_ps(wstep, wstep, _MM_SHUFFLE(1, 1, 1, 1)));
-            row(2, _mm_shuffle_ps(wl, wl, _MM_SHUFFLE(2, 2, 2, 2)),
-                _mm_shuffle_ps(wstep, wstep, _MM_SHUFFLE(2, 2, 2, 2)));
-            row(3, _mm_shuffle_ps(wl, wl, _MM_SHUFFLE(3, 3, 3, 3)),
-                _mm_shuffle_ps(wstep, wstep, _MM_SHUFFLE(3, 3, 3, 3)));
+            groundCell(i, j);
             return;
         }
 #endif
@@ -1052,7 +1083,9 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
             const glm::vec3 left = a.colour + (c.colour - a.colour) * v;
             const glm::vec3 right = b.colour + (d.colour - b.colour) * v;
             const glm::vec3 step = (right - left) * kInv;
-            const float wl = a.invW + (c.invW - a.invW) * v, wr = b.invW + (d.invW - b.invW) * v;
+            const float aw = geometry[j].invW[i], bw = geometry[j].invW[i + 1];
+            const float cw = geometry[j + 1].invW[i], dw = geometry[j + 1].invW[i + 1];
+            const float wl = aw + (cw - aw) * v, wr = bw + (dw - bw) * v;
             const float wstep = (wr - wl) * kInv;
             std::uint32_t* row = target.colour + static_cast<std::size_t>(y) * static_cast<std::size_t>(target.width);
             float* depthRow = target.depthRow(y);
@@ -1077,12 +1110,17 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
     };
     // Blocks of 2 x 2 cells that are sky at all nine corners and not near the sun are
     // filled from their four outer corners alone: the sky is smooth, and its table lookups
-    // are most of a sky cell's cost. Other blocks go cell by cell.
+    // are most of a sky cell's cost. Blocks of plain ground cells go without the per-cell
+    // tests; other blocks go cell by cell.
     for (int j = 0; j + 1 < ny; j += 2)
         for (int i = 0; i + 1 < nx; i += 2) {
-            const bool skyBlock = i + 2 < nx && j + 2 < ny && x0 + (i + 2) * G <= x1 && y0 + (j + 2) * G <= y1 &&
-                                  ((plainSky[j] & plainSky[j + 1] & plainSky[j + 2]) >> i & 7u) == 7u;
+            const bool whole = i + 2 < nx && j + 2 < ny && x0 + (i + 2) * G <= x1 && y0 + (j + 2) * G <= y1;
+            const bool skyBlock = whole && ((plainSky[j] & plainSky[j + 1] & plainSky[j + 2]) >> i & 7u) == 7u;
 #if defined(__SSE2__)
+            if (whole && ((plainGround[j] & plainGround[j + 1] & plainGround[j + 2]) >> i & 7u) == 7u) {
+                groundCell(i, j), groundCell(i + 1, j), groundCell(i, j + 1), groundCell(i + 1, j + 1);
+                continue;
+            }
             if (skyBlock) {
                 shade(i, j), shade(i + 2, j), shade(i, j + 2), shade(i + 2, j + 2);
                 const Corner &a = corner[j][i], &b = corner[j][i + 2], &c = corner[j + 2][i], &d = corner[j + 2][i + 2];
