@@ -753,30 +753,31 @@ inline void fillSquare(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::u
     };
     const __m128i ca = corner(a), cb = corner(b), cc = corner(c), cd = corner(d);
     const __m128i round = _mm_set1_epi16(static_cast<short>(1 << (2 * kShift - 1)));
-    // The products below are stepped by additions: 16-bit arithmetic wraps, so the sums
-    // are the products' low 16 bits exactly, as the multiplications would give them.
-    // Row v: left = a (N - v) + c v and right = b (N - v) + d v, stepped by c - a, d - b.
-    __m128i left = _mm_slli_epi16(ca, kShift), right = _mm_slli_epi16(cb, kShift);
-    const __m128i leftStep = _mm_sub_epi16(cc, ca), rightStep = _mm_sub_epi16(cd, cb);
-    // The low four lanes (pixel u = 0 of a pair) against the high four (u = 1).
+    // Pixel (u, v) is (left(v) N + u (right(v) - left(v))) / N^2, rounded, where left(v) =
+    // a (N - v) + c v and right(v) = b (N - v) + d v are the row's ends times N (<= 255 N):
+    // the bilinear weights, summed exactly. The sum is affine in u and in v, so it is
+    // stepped by additions, a register per pixel pair (u, u + 1), down the rows: 16-bit
+    // arithmetic wraps, so each sum is the exact value (< 2^16) as a product would give it.
+    const __m128i left = _mm_slli_epi16(ca, kShift), step = _mm_sub_epi16(_mm_slli_epi16(cb, kShift), left);
+    const __m128i leftStep = _mm_sub_epi16(cc, ca), stepStep = _mm_sub_epi16(_mm_sub_epi16(cd, cb), leftStep);
+    // The low four lanes (pixel u of a pair) against the high four (u + 1).
     const __m128i oddHalf = _mm_setr_epi16(0, 0, 0, 0, -1, -1, -1, -1);
+    __m128i pair[N / 2], down[N / 2];  // the sums of row 0, and their change a row
+    pair[0] = _mm_add_epi16(_mm_add_epi16(_mm_slli_epi16(left, kShift), round), _mm_and_si128(step, oddHalf));
+    down[0] = _mm_add_epi16(_mm_slli_epi16(leftStep, kShift), _mm_and_si128(stepStep, oddHalf));
+    const __m128i step2 = _mm_add_epi16(step, step), stepStep2 = _mm_add_epi16(stepStep, stepStep);
+    for (int h = 1; h < N / 2; ++h) {
+        pair[h] = _mm_add_epi16(pair[h - 1], step2);
+        down[h] = _mm_add_epi16(down[h - 1], stepStep2);
+    }
     for (int v = 0; v < N; ++v) {
-        // Each pixel is (left N + u (right - left)) / N^2, rounded: the bilinear weights,
-        // summed exactly (left and right are the row's ends times N, <= 255 N).
-        const __m128i base = _mm_add_epi16(_mm_slli_epi16(left, kShift), round);
-        const __m128i step = _mm_sub_epi16(right, left);
-        const __m128i step2 = _mm_add_epi16(step, step);
         std::uint32_t* row = topLeft + static_cast<std::size_t>(v) * stride;
-        __m128i pair = _mm_add_epi16(base, _mm_and_si128(step, oddHalf));  // u = (0, 1)
-        for (int q = 0; q < N / 2; q += 2) {
-            const __m128i p0 = _mm_srli_epi16(pair, 2 * kShift);
-            pair = _mm_add_epi16(pair, step2);
-            const __m128i p1 = _mm_srli_epi16(pair, 2 * kShift);
-            pair = _mm_add_epi16(pair, step2);
-            _mm_storeu_si128(reinterpret_cast<__m128i*>(row + 2 * q), _mm_packus_epi16(p0, p1));
+        for (int h = 0; h < N / 2; h += 2) {
+            const __m128i p0 = _mm_srli_epi16(pair[h], 2 * kShift), p1 = _mm_srli_epi16(pair[h + 1], 2 * kShift);
+            _mm_storeu_si128(reinterpret_cast<__m128i*>(row + 2 * h), _mm_packus_epi16(p0, p1));
+            pair[h] = _mm_add_epi16(pair[h], down[h]);
+            pair[h + 1] = _mm_add_epi16(pair[h + 1], down[h + 1]);
         }
-        left = _mm_add_epi16(left, leftStep);
-        right = _mm_add_epi16(right, rightStep);
     }
 }
 static_assert(kBackgroundCellPx == 4, "fillCell is written for 4 x 4 cells");
