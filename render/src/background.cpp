@@ -815,13 +815,14 @@ struct CornerConstants {
     float horizonMu;
 };
 
-// The geometry of N rays (unnormalized components rx, ry, rz), four at a time: the cosines
+// The geometry of N rays, four at a time, ray i (unnormalized) = rowRay + (x0 + i step) rayDx
+// (a corner row's, as fillBackgroundTile's pixels take them): the cosines
 // to the vertical (mu) and to the sun (cg), and for the ground its distance t, 1/w, texture
 // position and footprint, by evaluate()'s formulas. Where a ray misses the ground the
 // ground values are finite and unused.
 template <int N>
-void cornerGeometryN(const float* rx, const float* ry, const float* rz, const CornerConstants& c, float* mu, float* cg,
-                     float* t, float* invW, float* gx, float* gy, float* lfp) {
+void cornerGeometryN(const glm::vec3& rowRay, const glm::vec3& rayDx, int x0, int step, const CornerConstants& c,
+                     float* mu, float* cg, float* t, float* invW, float* gx, float* gy, float* lfp) {
 #if defined(__SSE2__)
     static_assert(N % 4 == 0, "four lanes");
     const __m128 one = _mm_set1_ps(1.0f), zero = _mm_setzero_ps(), tiny = _mm_set1_ps(1e-30f),
@@ -832,8 +833,12 @@ void cornerGeometryN(const float* rx, const float* ry, const float* rz, const Co
         return _mm_add_ps(_mm_add_ps(_mm_mul_ps(x, _mm_set1_ps(v.x)), _mm_mul_ps(y, _mm_set1_ps(v.y))),
                           _mm_mul_ps(z, _mm_set1_ps(v.z)));
     };
+    const __m128i lanes = _mm_setr_epi32(0, step, 2 * step, 3 * step);
     for (int i = 0; i < N; i += 4) {
-        const __m128 x = _mm_loadu_ps(rx + i), y = _mm_loadu_ps(ry + i), z = _mm_loadu_ps(rz + i);
+        const __m128 fx = _mm_cvtepi32_ps(_mm_add_epi32(_mm_set1_epi32(x0 + i * step), lanes));  // exact
+        const __m128 x = _mm_add_ps(_mm_set1_ps(rowRay.x), _mm_mul_ps(fx, _mm_set1_ps(rayDx.x)));
+        const __m128 y = _mm_add_ps(_mm_set1_ps(rowRay.y), _mm_mul_ps(fx, _mm_set1_ps(rayDx.y)));
+        const __m128 z = _mm_add_ps(_mm_set1_ps(rowRay.z), _mm_mul_ps(fx, _mm_set1_ps(rayDx.z)));
         const __m128 len = _mm_sqrt_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(x, x), _mm_mul_ps(y, y)), _mm_mul_ps(z, z)));
         const __m128 inv = _mm_div_ps(one, len);
         const __m128 dx = _mm_mul_ps(x, inv), dy = _mm_mul_ps(y, inv), dz = _mm_mul_ps(z, inv);
@@ -857,8 +862,10 @@ void cornerGeometryN(const float* rx, const float* ry, const float* rz, const Co
     }
 #else
     for (int i = 0; i < N; ++i) {
-        const float inv = 1.0f / std::sqrt(rx[i] * rx[i] + ry[i] * ry[i] + rz[i] * rz[i]);
-        const float dx = rx[i] * inv, dy = ry[i] * inv, dz = rz[i] * inv;
+        const auto fx = static_cast<float>(x0 + i * step);
+        const float rx = rowRay.x + fx * rayDx.x, ry = rowRay.y + fx * rayDx.y, rz = rowRay.z + fx * rayDx.z;
+        const float inv = 1.0f / std::sqrt(rx * rx + ry * ry + rz * rz);
+        const float dx = rx * inv, dy = ry * inv, dz = rz * inv;
         mu[i] = dx * c.up.x + dy * c.up.y + dz * c.up.z;
         cg[i] = dx * c.sun.x + dy * c.sun.y + dz * c.sun.z;
         const float disc = std::max(c.rh * c.rh * (mu[i] * mu[i] - c.mu2h), 0.0f);
@@ -932,14 +939,7 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
         RowGeometry& g = geometry[j];
         float *mu = g.mu, *cg = g.cg, *t = g.t, *gx = g.gx, *gy = g.gy, *invW = g.invW, *lfp = g.lfp;
         const glm::vec3 rowRay = bg.rayOrigin + static_cast<float>(y0 + j * G) * bg.rayDy;
-        float rx[kPadded], ry[kPadded], rz[kPadded];
-        for (int i = 0; i < kPadded; ++i) {
-            const auto fx = static_cast<float>(x0 + i * G);
-            rx[i] = rowRay.x + fx * bg.rayDx.x;
-            ry[i] = rowRay.y + fx * bg.rayDx.y;
-            rz[i] = rowRay.z + fx * bg.rayDx.z;
-        }
-        cornerGeometryN<kPadded>(rx, ry, rz, geo, mu, cg, t, invW, gx, gy, lfp);
+        cornerGeometryN<kPadded>(rowRay, bg.rayDx, x0, G, geo, mu, cg, t, invW, gx, gy, lfp);
         std::uint32_t ground = 0, sun = 0, horizon = 0;
 #if defined(__SSE2__)
         for (int i = 0; i < nx; i += 4) {
@@ -1115,24 +1115,25 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
     // tests; other blocks go cell by cell.
     for (int j = 0; j + 1 < ny; j += 2)
         for (int i = 0; i + 1 < nx; i += 2) {
-            const bool whole = i + 2 < nx && j + 2 < ny && x0 + (i + 2) * G <= x1 && y0 + (j + 2) * G <= y1;
-            const bool skyBlock = whole && ((plainSky[j] & plainSky[j + 1] & plainSky[j + 2]) >> i & 7u) == 7u;
 #if defined(__SSE2__)
-            if (whole && ((plainGround[j] & plainGround[j + 1] & plainGround[j + 2]) >> i & 7u) == 7u) {
-                groundCell(i, j), groundCell(i + 1, j), groundCell(i, j + 1), groundCell(i + 1, j + 1);
-                continue;
-            }
-            if (skyBlock) {
-                shade(i, j), shade(i + 2, j), shade(i, j + 2), shade(i + 2, j + 2);
-                const Corner &a = corner[j][i], &b = corner[j][i + 2], &c = corner[j + 2][i], &d = corner[j + 2][i + 2];
-                const int bx0 = x0 + i * G, by0 = y0 + j * G;
-                fillBlock8(a.packed, b.packed, c.packed, d.packed, target, bx0, by0);
-                for (int y = by0; y < by0 + 2 * G; ++y) {
-                    float* depthRow = target.depthRow(y) + bx0;
-                    _mm_storeu_ps(depthRow, _mm_setzero_ps());
-                    _mm_storeu_ps(depthRow + 4, _mm_setzero_ps());
+            if (i + 2 < nx && j + 2 < ny && x0 + (i + 2) * G <= x1 && y0 + (j + 2) * G <= y1) {
+                if (((plainSky[j] & plainSky[j + 1] & plainSky[j + 2]) >> i & 7u) == 7u) {
+                    shade(i, j), shade(i + 2, j), shade(i, j + 2), shade(i + 2, j + 2);
+                    const Corner &a = corner[j][i], &b = corner[j][i + 2], &c = corner[j + 2][i],
+                                 &d = corner[j + 2][i + 2];
+                    const int bx0 = x0 + i * G, by0 = y0 + j * G;
+                    fillBlock8(a.packed, b.packed, c.packed, d.packed, target, bx0, by0);
+                    float* depthRow = target.depthRow(by0) + bx0;
+                    for (int k = 0; k < 2 * G; ++k, depthRow += target.depthStride) {
+                        _mm_storeu_ps(depthRow, _mm_setzero_ps());
+                        _mm_storeu_ps(depthRow + 4, _mm_setzero_ps());
+                    }
+                    continue;
                 }
-                continue;
+                if (((plainGround[j] & plainGround[j + 1] & plainGround[j + 2]) >> i & 7u) == 7u) {
+                    groundCell(i, j), groundCell(i + 1, j), groundCell(i, j + 1), groundCell(i + 1, j + 1);
+                    continue;
+                }
             }
 #endif
             for (int jj = j; jj < std::min(j + 2, ny - 1); ++jj)
