@@ -815,6 +815,55 @@ struct CornerConstants {
     float horizonMu;
 };
 
+CornerConstants cornerConstants(const BackgroundFrame& bg) {
+    const Environment& env = bg.env;
+    const float eyeH = std::max(env.eyeHeightM, 0.01f);
+    const float rg = env.groundRadiusM, rh = rg + eyeH, chord = eyeH * (2.0f * rg + eyeH);
+    return {env.up,
+            env.towardSun,
+            bg.viewForward,
+            rh,
+            rg,
+            chord,
+            bg.horizonMu * bg.horizonMu,
+            env.eyeTextureM.x,
+            env.eyeTextureM.y,
+            bg.pixelAngleRad,
+            env.drawGround,
+            bg.horizonMu};
+}
+
+// cornerGeometryN below for the one ray rowRay + x rayDx, in scalar code: the reference of
+// its lanes (the same operations in the same order).
+void cornerGeometry1(const glm::vec3& rowRay, const glm::vec3& rayDx, int x, const CornerConstants& c, float& mu,
+                     float& cg, float& t, float& invW, float& gx, float& gy, float& lfp) {
+    const auto fx = static_cast<float>(x);
+    const float rx = rowRay.x + fx * rayDx.x, ry = rowRay.y + fx * rayDx.y, rz = rowRay.z + fx * rayDx.z;
+    const float inv = 1.0f / std::sqrt(rx * rx + ry * ry + rz * rz);
+    const float dx = rx * inv, dy = ry * inv, dz = rz * inv;
+    mu = dx * c.up.x + dy * c.up.y + dz * c.up.z;
+    cg = dx * c.sun.x + dy * c.sun.y + dz * c.sun.z;
+    const float disc = std::max(c.rh * c.rh * (mu * mu - c.mu2h), 0.0f);
+    t = c.k / std::max(-c.rh * mu + std::sqrt(disc), 1e-30f);
+    const float cosIncidence = std::max(0.0f - (c.rh * mu + t) / c.rg, 1e-4f);
+    invW = 1.0f / std::max(t * (dx * c.forward.x + dy * c.forward.y + dz * c.forward.z), 1e-30f);
+    gx = c.eyeTexX + t * dx;
+    gy = c.eyeTexY + t * dy;
+    lfp = std::max(t * c.pixelAngle / cosIncidence, 1e-30f);
+}
+
+// A corner's colour from its geometry, one corner at a time (what fillBackgroundTile's
+// lanes compute: the sky table, or the ground's textures filtered for the cell's spacing,
+// 2^log2Spacing pixels, and the haze).
+glm::vec3 cornerColour(const BackgroundFrame& bg, bool ground, float mu, float cg, float t, float gx, float gy,
+                       float lfp, float log2Spacing) {
+    if (!ground) return bg.sky.colour(skyCosTheta(bg, mu), cg);
+    const glm::vec3 colour = groundColour(bg.env, gx, gy, fastLog2(lfp) + log2Spacing);
+    if (!(bg.extinctionPerM > 0.0f)) return colour;
+    const glm::vec3 horizon = horizonColour(bg, cg);
+    return horizon + (colour - horizon) * fastExp(-bg.extinctionPerM * t);
+}
+
 // The geometry of N rays, four at a time, ray i (unnormalized) = rowRay + (x0 + i step) rayDx
 // (a corner row's, as fillBackgroundTile's pixels take them): the cosines
 // to the vertical (mu) and to the sun (cg), and for the ground its distance t, 1/w, texture
@@ -861,21 +910,8 @@ void cornerGeometryN(const glm::vec3& rowRay, const glm::vec3& rayDx, int x0, in
         _mm_storeu_ps(lfp + i, _mm_max_ps(_mm_div_ps(_mm_mul_ps(ti, _mm_set1_ps(c.pixelAngle)), cosInc), tiny));
     }
 #else
-    for (int i = 0; i < N; ++i) {
-        const auto fx = static_cast<float>(x0 + i * step);
-        const float rx = rowRay.x + fx * rayDx.x, ry = rowRay.y + fx * rayDx.y, rz = rowRay.z + fx * rayDx.z;
-        const float inv = 1.0f / std::sqrt(rx * rx + ry * ry + rz * rz);
-        const float dx = rx * inv, dy = ry * inv, dz = rz * inv;
-        mu[i] = dx * c.up.x + dy * c.up.y + dz * c.up.z;
-        cg[i] = dx * c.sun.x + dy * c.sun.y + dz * c.sun.z;
-        const float disc = std::max(c.rh * c.rh * (mu[i] * mu[i] - c.mu2h), 0.0f);
-        t[i] = c.k / std::max(-c.rh * mu[i] + std::sqrt(disc), 1e-30f);
-        const float cosIncidence = std::max(0.0f - (c.rh * mu[i] + t[i]) / c.rg, 1e-4f);
-        invW[i] = 1.0f / std::max(t[i] * (dx * c.forward.x + dy * c.forward.y + dz * c.forward.z), 1e-30f);
-        gx[i] = c.eyeTexX + t[i] * dx;
-        gy[i] = c.eyeTexY + t[i] * dy;
-        lfp[i] = std::max(t[i] * c.pixelAngle / cosIncidence, 1e-30f);
-    }
+    for (int i = 0; i < N; ++i)
+        cornerGeometry1(rowRay, rayDx, x0 + i * step, c, mu[i], cg[i], t[i], invW[i], gx[i], gy[i], lfp[i]);
 #endif
 }
 
@@ -919,9 +955,6 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
     // The corners' geometry a row at a time, four rays at a time; a corner's shading (the
     // sky table, or the ground's textures and haze) is done when a cell needs it.
     const Environment& env = bg.env;
-    const float eyeH = std::max(env.eyeHeightM, 0.01f);
-    const float rg = env.groundRadiusM, rh = rg + eyeH, chord = eyeH * (2.0f * rg + eyeH);
-    const float mu2h = bg.horizonMu * bg.horizonMu;
 #if defined(__SSE2__)
     // The tile's colour rows are written whole below; asking for their lines now, while the
     // corners are computed, hides the misses of the stores (the image is larger than the cache).
@@ -932,9 +965,7 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
             _mm_prefetch(reinterpret_cast<const char*>(row + 4 * static_cast<std::size_t>(x)), _MM_HINT_T0);
     }
 #endif
-    const CornerConstants geo{
-        env.up,           env.towardSun,  bg.viewForward, rh, rg, chord, mu2h, env.eyeTextureM.x, env.eyeTextureM.y,
-        bg.pixelAngleRad, env.drawGround, bg.horizonMu};
+    const CornerConstants geo = cornerConstants(bg);
     for (int j = 0; j < ny; ++j) {
         RowGeometry& g = geometry[j];
         float *mu = g.mu, *cg = g.cg, *t = g.t, *gx = g.gx, *gy = g.gy, *invW = g.invW, *lfp = g.lfp;
@@ -1002,17 +1033,8 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
         c.colour = toVec3(colour);
         c.packed = packLanes(colour);
 #else
-        if (!bit(groundBits, i, j)) {
-            c.colour = bg.sky.colour(skyCosTheta(bg, g.mu[i]), g.cg[i]);
-        } else {
-            const glm::vec3 ground = groundColour(env, g.gx[i], g.gy[i], fastLog2(g.lfp[i]) + log2Spacing);
-            if (bg.extinctionPerM > 0.0f) {
-                const glm::vec3 horizon = horizonColour(bg, g.cg[i]);
-                c.colour = horizon + (ground - horizon) * fastExp(-bg.extinctionPerM * g.t[i]);
-            } else {
-                c.colour = ground;
-            }
-        }
+        c.colour = cornerColour(bg, bit(groundBits, i, j), g.mu[i], g.cg[i], g.t[i], g.gx[i], g.gy[i], g.lfp[i],
+                                log2Spacing);
         c.packed = packRgba8(c.colour);
 #endif
     };
@@ -1139,6 +1161,15 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
             for (int jj = j; jj < std::min(j + 2, ny - 1); ++jj)
                 for (int ii = i; ii < std::min(i + 2, nx - 1); ++ii) cell(ii, jj);
         }
+}
+
+std::uint32_t backgroundCorner(const BackgroundFrame& bg, int x, int y, bool& ground) {
+    float mu = 0.0f, cg = 0.0f, t = 0.0f, invW = 0.0f, gx = 0.0f, gy = 0.0f, lfp = 0.0f;
+    cornerGeometry1(bg.rayOrigin + static_cast<float>(y) * bg.rayDy, bg.rayDx, x, cornerConstants(bg), mu, cg, t, invW,
+                    gx, gy, lfp);
+    ground = bg.env.drawGround && mu < bg.horizonMu;
+    return packRgba8(
+        cornerColour(bg, ground, mu, cg, t, gx, gy, lfp, std::log2(static_cast<float>(kBackgroundCellPx))));
 }
 
 void hazeObjects(const BackgroundFrame& bg, int x0, int x1, int y0, int y1, const BackgroundTarget& target,

@@ -47,6 +47,12 @@ struct BackgroundTarget {
 };
 void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y1, const BackgroundTarget& target);
 
+// The reference of the fast path's corner shading, one corner at a time in scalar code: the
+// RGBA8 colour of the corner at pixel (x, y) (multiples of kBackgroundCellPx) and whether
+// it sees the ground. fillBackgroundTile shades the corners four at a time; the top-left
+// pixel of each cell it interpolates is its corner's colour, and must be this, bit for bit.
+std::uint32_t backgroundCorner(const BackgroundFrame& bg, int x, int y, bool& ground);
+
 // Aerial perspective on what the tile's triangles drew: each pixel whose depth differs from
 // the background's (backgroundDepth, the tile's depth as fillBackgroundTile left it, row
 // stride kTileSizePx) is faded toward the horizon's colour in its direction by

@@ -198,6 +198,42 @@ TEST(Background, TextureLookupsAreTheTrilinearFilterBitForBit) {
     EXPECT_EQ(checked, 400 * 4);
 }
 
+TEST(Background, CellCornersAreTheScalarCornerShadingBitForBit) {
+    // The fast path shades its corners four at a time (SIMD over corners); the top-left
+    // pixel of each ground cell it interpolates is its corner's colour, which must be the
+    // scalar reference's bits: every such corner of five views (with and without haze,
+    // ground textures from the detail's levels to the fields' top) is checked.
+    struct Case {
+        double pitch, height, sunE, sunA;
+        float visibilityM;
+    };
+    int checked = 0;
+    for (const Case c : {Case{5, 500, 40, 20, 40000.0f}, Case{-20, 3000, 8, 0, 40000.0f}, Case{10, 12000, -4, 30, 0.0f},
+                         Case{-60, 150, 60, 180, 2000.0f}, Case{-10, 1000, 40, 60, 0.0f}}) {
+        const int w = 320, h = 200, g = render::detail::kBackgroundCellPx;
+        BackgroundFrame bg;
+        render::detail::prepareBackground(frameLookingNorth(c.pitch, c.height, c.sunE, c.sunA, c.visibilityM), w, h,
+                                          bg);
+        const Image fast = fillFast(bg, w, h);
+        for (int y = 0; y + g < h; y += g)
+            for (int x = 0; x + g < w; x += g) {
+                bool ground[4] = {};
+                const std::uint32_t want = render::detail::backgroundCorner(bg, x, y, ground[0]);
+                render::detail::backgroundCorner(bg, x + g, y, ground[1]);
+                render::detail::backgroundCorner(bg, x, y + g, ground[2]);
+                render::detail::backgroundCorner(bg, x + g, y + g, ground[3]);
+                // A cell that sees the ground at all four corners is interpolated unless it
+                // lies near the sun, which these views keep off the ground.
+                if (!(ground[0] && ground[1] && ground[2] && ground[3])) continue;
+                EXPECT_EQ(fast.colour[static_cast<std::size_t>(y) * w + x], want)
+                    << "pitch " << c.pitch << " corner " << x << "," << y;
+                ++checked;
+            }
+    }
+    // 5 views of 79 x 49 cells, most of them ground.
+    EXPECT_GT(checked, 8000);
+}
+
 TEST(Background, FastFillMatchesThePerPixelPath) {
     // The cell interpolation against the per-pixel path. The sky is smooth; the ground's
     // cells are textured at the cell's spacing, so they are softer than per-pixel: the
