@@ -944,8 +944,8 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
     // within a cell's diagonal of the sun's disc (only where the disc is drawn); it lies in
     // the horizon's band (below); it is shaded. plainSky and plainGround: sky, or ground
     // outside the horizon's band, not near the sun (a sky or ground block's corner).
-    std::uint32_t groundBits[kMaxCorners], sunBits[kMaxCorners], horizonBits[kMaxCorners], shadedBits[kMaxCorners],
-        plainSky[kMaxCorners], plainGround[kMaxCorners];
+    std::uint32_t groundBits[kMaxCorners], sunBits[kMaxCorners], horizonBits[kMaxCorners], shadedBits[kMaxCorners];
+    [[maybe_unused]] std::uint32_t plainSky[kMaxCorners], plainGround[kMaxCorners];  // read by the SSE2 blocks
     static_assert(kMaxCorners <= 32, "a row's flags in one word");
     auto bit = [](const std::uint32_t* word, int i, int j) { return (word[j] >> i & 1u) != 0; };
     // Near the horizon the ground's 1/w curves too fast (the sphere's, not a plane's) for
