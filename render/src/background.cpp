@@ -424,6 +424,175 @@ inline glm::vec3 groundColour(const Environment& env, float gx, float gy, float 
 inline glm::vec3 groundColour(const Environment& env, float gx, float gy, float log2Footprint) {
     return toVec3(groundColour4(env, gx, gy, log2Footprint));
 }
+
+// fastLog2 on four lanes: the same operations in the same order, so the same bits.
+inline __m128 fastLog2x4(__m128 x) {
+    const __m128i bits = _mm_castps_si128(x);
+    const __m128 e = _mm_cvtepi32_ps(
+        _mm_sub_epi32(_mm_and_si128(_mm_srli_epi32(bits, 23), _mm_set1_epi32(0xFF)), _mm_set1_epi32(127)));
+    const __m128 m = _mm_castsi128_ps(
+        _mm_or_si128(_mm_and_si128(bits, _mm_set1_epi32(0x007FFFFF)), _mm_set1_epi32(0x3F800000)));
+    __m128 p = _mm_add_ps(_mm_set1_ps(-1.0295584f), _mm_mul_ps(m, _mm_set1_ps(0.15392465f)));
+    p = _mm_add_ps(_mm_set1_ps(3.0108510f), _mm_mul_ps(m, p));
+    p = _mm_add_ps(_mm_set1_ps(-2.1338866f), _mm_mul_ps(m, p));
+    return _mm_add_ps(e, p);
+}
+
+// floorToInt on four lanes.
+inline __m128i floorToInt4(__m128 x) {
+    const __m128i i = _mm_cvttps_epi32(x);
+    return _mm_add_epi32(i, _mm_castps_si128(_mm_cmplt_ps(x, _mm_cvtepi32_ps(i))));
+}
+
+// lodOf and tapsAt for four lanes of one texture: each lane's two levels (l0, and l1 = the
+// next, or l0 at the top), the weight of l1 (0 where trilinear takes l0 alone) and, per
+// level, the texel indices and weights of the bilinear tap. The same float operations as
+// the scalar functions on each lane, so the same bits.
+struct TapLanes {
+    alignas(16) int level[2][4];
+    alignas(16) float wl[4];
+    alignas(16) int i00[2][4], i10[2][4], i01[2][4], i11[2][4];
+    alignas(16) float wu[2][4], wv[2][4];
+};
+inline void tapLanes(const MipTexture& t, __m128 log2FootprintM, __m128 xM, __m128 yM, TapLanes& out) {
+    const int top = static_cast<int>(t.levels.size()) - 1;
+    const __m128 topF = _mm_set1_ps(static_cast<float>(top));
+    const __m128 d = _mm_sub_ps(log2FootprintM, _mm_set1_ps(t.log2TexelM));
+    // std::clamp(d, 0, top): d < 0 gives 0 (so -0 stays -0, as in the scalar code).
+    const __m128 lod = _mm_min_ps(_mm_or_ps(_mm_andnot_ps(_mm_cmplt_ps(d, _mm_setzero_ps()), d), _mm_setzero_ps()),
+                                  topF);
+    const __m128i topI = _mm_set1_epi32(top);
+    __m128i l0 = _mm_cvttps_epi32(lod);
+    l0 = _mm_add_epi32(l0, _mm_and_si128(_mm_cmpgt_epi32(l0, topI), _mm_sub_epi32(topI, l0)));  // min(l0, top)
+    const __m128 wl = _mm_sub_ps(lod, _mm_cvtepi32_ps(l0));
+    const __m128i below = _mm_cmplt_epi32(l0, topI);
+    const __m128 blend = _mm_and_ps(_mm_cmpgt_ps(wl, _mm_setzero_ps()), _mm_castsi128_ps(below));
+    _mm_store_ps(out.wl, _mm_and_ps(blend, wl));
+    const __m128i l1 = _mm_sub_epi32(l0, _mm_castps_si128(blend));  // l0 + 1 where blended
+    for (int k = 0; k < 2; ++k) {
+        const __m128i l = k == 0 ? l0 : l1;
+        _mm_store_si128(reinterpret_cast<__m128i*>(out.level[k]), l);
+        // 2^-l as a float, exactly; the scalar code's scale = invTexelM / 2^l is the same
+        // number (a power of two divides exactly), without the division.
+        const __m128 pow2inv = _mm_castsi128_ps(_mm_slli_epi32(_mm_sub_epi32(_mm_set1_epi32(127), l), 23));
+        const __m128 scale = _mm_mul_ps(_mm_set1_ps(t.invTexelM), pow2inv);
+        const __m128 u = _mm_sub_ps(_mm_mul_ps(xM, scale), _mm_set1_ps(0.5f));
+        const __m128 v = _mm_sub_ps(_mm_mul_ps(yM, scale), _mm_set1_ps(0.5f));
+        const __m128i fu = floorToInt4(u), fv = floorToInt4(v);
+        _mm_store_ps(out.wu[k], _mm_sub_ps(u, _mm_cvtepi32_ps(fu)));
+        _mm_store_ps(out.wv[k], _mm_sub_ps(v, _mm_cvtepi32_ps(fv)));
+        // The level's size s = size / 2^l and the rows' offsets iv s in floats, exact (s^2 <=
+        // 2^24); SSE2 has neither a per-lane shift nor a 32-bit multiply.
+        const __m128 sizeF = _mm_mul_ps(_mm_set1_ps(static_cast<float>(t.size)), pow2inv);
+        const __m128i mask = _mm_sub_epi32(_mm_cvttps_epi32(sizeF), _mm_set1_epi32(1)), one = _mm_set1_epi32(1);
+        const __m128i iu = _mm_and_si128(fu, mask), iv = _mm_and_si128(fv, mask);
+        const __m128i iu1 = _mm_and_si128(_mm_add_epi32(fu, one), mask);
+        const __m128i iv1 = _mm_and_si128(_mm_add_epi32(fv, one), mask);
+        const __m128i row0 = _mm_cvttps_epi32(_mm_mul_ps(_mm_cvtepi32_ps(iv), sizeF));
+        const __m128i row1 = _mm_cvttps_epi32(_mm_mul_ps(_mm_cvtepi32_ps(iv1), sizeF));
+        _mm_store_si128(reinterpret_cast<__m128i*>(out.i00[k]), _mm_add_epi32(row0, iu));
+        _mm_store_si128(reinterpret_cast<__m128i*>(out.i10[k]), _mm_add_epi32(row0, iu1));
+        _mm_store_si128(reinterpret_cast<__m128i*>(out.i01[k]), _mm_add_epi32(row1, iu));
+        _mm_store_si128(reinterpret_cast<__m128i*>(out.i11[k]), _mm_add_epi32(row1, iu1));
+    }
+}
+
+// bilinearPadded from a lane's precomputed taps.
+inline __m128 bilinearPaddedLane(const MipTexture& t, const TapLanes& a, int k, int lane) {
+    const float* p = t.padded[static_cast<std::size_t>(a.level[k][lane])].data();
+    const __m128 p00 = _mm_loadu_ps(p + static_cast<std::size_t>(a.i00[k][lane]) * 4),
+                 p10 = _mm_loadu_ps(p + static_cast<std::size_t>(a.i10[k][lane]) * 4);
+    const __m128 p01 = _mm_loadu_ps(p + static_cast<std::size_t>(a.i01[k][lane]) * 4),
+                 p11 = _mm_loadu_ps(p + static_cast<std::size_t>(a.i11[k][lane]) * 4);
+    const __m128 wu = _mm_set1_ps(a.wu[k][lane]);
+    const __m128 r0 = _mm_add_ps(p00, _mm_mul_ps(_mm_sub_ps(p10, p00), wu));
+    const __m128 r1 = _mm_add_ps(p01, _mm_mul_ps(_mm_sub_ps(p11, p01), wu));
+    return _mm_add_ps(r0, _mm_mul_ps(_mm_sub_ps(r1, r0), _mm_set1_ps(a.wv[k][lane])));
+}
+
+// bilinearQuad of the 1-channel texture at level k of all four lanes at once (the lanes
+// are corners): the four taps of each lane transposed into one register per tap.
+inline __m128 bilinearQuadLanes(const MipTexture& t, const TapLanes& a, int k) {
+    __m128 q[4];
+    for (int lane = 0; lane < 4; ++lane)
+        q[lane] = _mm_loadu_ps(t.padded[static_cast<std::size_t>(a.level[k][lane])].data() +
+                               static_cast<std::size_t>(a.i00[k][lane]) * 4);
+    _MM_TRANSPOSE4_PS(q[0], q[1], q[2], q[3]);  // now p00, p10, p01, p11 over the lanes
+    const __m128 wu = _mm_load_ps(a.wu[k]);
+    const __m128 r0 = _mm_add_ps(q[0], _mm_mul_ps(_mm_sub_ps(q[1], q[0]), wu));
+    const __m128 r1 = _mm_add_ps(q[2], _mm_mul_ps(_mm_sub_ps(q[3], q[2]), wu));
+    return _mm_add_ps(r0, _mm_mul_ps(_mm_sub_ps(r1, r0), _mm_load_ps(a.wv[k])));
+}
+
+// The corner shading of fillBackgroundTile for ground corners, four at once: the ground's
+// colour (groundColour4) at (gx, gy) for a footprint of 2^(fastLog2(lfp) + log2Spacing),
+// and with haze, toward the horizon's colour in direction cg by fastExp(-extinction t).
+// Lanes whose bit in `lanes` is clear are not written. Every lane takes the same float
+// operations as groundColour4 and the haze do one corner at a time, so the same bits.
+inline void shadeGround4(const BackgroundFrame& bg, const float* gx, const float* gy, const float* lfp, const float* t,
+                         const float* cg, float log2Spacing, int lanes, __m128* out) {
+    const GroundTextures& tex = groundTextures();
+    const __m128 x = _mm_loadu_ps(gx), y = _mm_loadu_ps(gy);
+    const __m128 log2Footprint = _mm_add_ps(fastLog2x4(_mm_loadu_ps(lfp)), _mm_set1_ps(log2Spacing));
+    TapLanes fields;
+    tapLanes(tex.fields, log2Footprint, x, y, fields);
+    // The detail, as groundColour4: faded to its mean, not sampled where the fade is 0.
+    const __m128 fade = _mm_min_ps(_mm_max_ps(_mm_sub_ps(_mm_set1_ps(kDetailFadeLod + 1.0f),
+                                                         _mm_sub_ps(log2Footprint, _mm_set1_ps(tex.detail.log2TexelM))),
+                                              _mm_setzero_ps()),
+                                   _mm_set1_ps(1.0f));
+    const __m128 mean = _mm_set1_ps(tex.detailMean);
+    __m128 detail = mean;
+    const __m128 sampled = _mm_cmpgt_ps(fade, _mm_setzero_ps());
+    if (_mm_movemask_ps(sampled) & lanes) {
+        TapLanes dt;
+        tapLanes(tex.detail, log2Footprint, x, y, dt);
+        const __m128 d0 = bilinearQuadLanes(tex.detail, dt, 0);
+        const __m128 wl = _mm_load_ps(dt.wl);
+        __m128 d = d0;
+        if (_mm_movemask_ps(_mm_cmpgt_ps(wl, _mm_setzero_ps()))) {
+            const __m128 d1 = bilinearQuadLanes(tex.detail, dt, 1);
+            const __m128 blend = _mm_cmpgt_ps(wl, _mm_setzero_ps());
+            const __m128 mixed = _mm_add_ps(d0, _mm_mul_ps(_mm_sub_ps(d1, d0), wl));
+            d = _mm_or_ps(_mm_and_ps(blend, mixed), _mm_andnot_ps(blend, d0));
+        }
+        const __m128 faded = _mm_add_ps(mean, _mm_mul_ps(_mm_sub_ps(d, mean), fade));
+        detail = _mm_or_ps(_mm_and_ps(sampled, faded), _mm_andnot_ps(sampled, mean));
+    }
+    alignas(16) float detailLane[4], keep[4], wc[4];
+    alignas(16) int c0[4];
+    _mm_store_ps(detailLane, detail);
+    const bool haze = bg.extinctionPerM > 0.0f;
+    if (haze) {
+        _mm_store_ps(keep, fastExp4(_mm_mul_ps(_mm_set1_ps(-bg.extinctionPerM), _mm_loadu_ps(t))));
+        // skyColour4(sky, 0, cg): row 0 (its weight toward row 1 is 0, which adds +-0 to a
+        // positive colour, so the row alone has the same bits).
+        constexpr int kColumns = SkyTable::kColumns;
+        const __m128 s = _mm_sub_ps(_mm_set1_ps(0.5f), _mm_mul_ps(_mm_set1_ps(0.5f), _mm_loadu_ps(cg)));
+        const __m128 fc = _mm_mul_ps(_mm_sqrt_ps(_mm_min_ps(_mm_max_ps(s, _mm_setzero_ps()), _mm_set1_ps(1.0f))),
+                                     _mm_set1_ps(static_cast<float>(kColumns - 1)));
+        __m128i c = _mm_cvttps_epi32(fc);
+        const __m128i cmax = _mm_set1_epi32(kColumns - 2);
+        c = _mm_add_epi32(c, _mm_and_si128(_mm_cmpgt_epi32(c, cmax), _mm_sub_epi32(cmax, c)));
+        _mm_store_si128(reinterpret_cast<__m128i*>(c0), c);
+        _mm_store_ps(wc, _mm_sub_ps(fc, _mm_cvtepi32_ps(c)));
+    }
+    const __m128 lit = _mm_setr_ps(bg.env.groundLitColour.r, bg.env.groundLitColour.g, bg.env.groundLitColour.b, 0.0f);
+    for (int lane = 0; lane < 4; ++lane) {
+        if (!(lanes >> lane & 1)) continue;
+        __m128 f = bilinearPaddedLane(tex.fields, fields, 0, lane);
+        if (fields.wl[lane] > 0.0f)
+            f = blendLevels(f, bilinearPaddedLane(tex.fields, fields, 1, lane), fields.wl[lane]);
+        __m128 colour = _mm_mul_ps(_mm_mul_ps(lit, f), _mm_set1_ps(detailLane[lane]));
+        if (haze) {
+            const float* p = bg.sky.rgbaData() + static_cast<std::size_t>(c0[lane]) * 4;
+            const __m128 a = _mm_load_ps(p), b = _mm_load_ps(p + 4);
+            const __m128 horizon = _mm_add_ps(a, _mm_mul_ps(_mm_sub_ps(b, a), _mm_set1_ps(wc[lane])));
+            colour = _mm_add_ps(horizon, _mm_mul_ps(_mm_sub_ps(colour, horizon), _mm_set1_ps(keep[lane])));
+        }
+        out[lane] = colour;
+    }
+}
 #else
     return env.groundLitColour * glm::vec3(fields[0], fields[1], fields[2]) * detail[0];
 }
@@ -582,8 +751,9 @@ void groundDepth4(const BackgroundFrame& bg, int x, int y, float* out) {
 // integer arithmetic, so the same bytes on every machine; within 1/255 of bilinear in float.
 // N x N pixels from x0, y0 (N = 4 or 8: the weights' sum N^2 times 255 fits 16 bits).
 template <int N>
-inline void fillSquare(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d,
-                       const BackgroundTarget& target, int x0, int y0) {
+// topLeft: the square's first pixel; stride: pixels from a row to the next.
+inline void fillSquare(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d, std::uint32_t* topLeft,
+                       std::size_t stride) {
     static_assert(N == 4 || N == 8, "N^2 * 255 must fit in 16 bits, four pixels a store");
     constexpr int kShift = N == 4 ? 2 : 3;  // log2 N
     const __m128i zero = _mm_setzero_si128();
@@ -593,36 +763,45 @@ inline void fillSquare(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::u
     };
     const __m128i ca = corner(a), cb = corner(b), cc = corner(c), cd = corner(d);
     const __m128i round = _mm_set1_epi16(static_cast<short>(1 << (2 * kShift - 1)));
-    // u for each pixel pair of a row: (0, 1), (2, 3), ...
-    __m128i u[N / 2];
-    for (int h = 0; h < N / 2; ++h) {
-        const auto s0 = static_cast<short>(2 * h), s1 = static_cast<short>(2 * h + 1);
-        u[h] = _mm_setr_epi16(s0, s0, s0, s0, s1, s1, s1, s1);
+    // Pixel (u, v) is (left(v) N + u (right(v) - left(v))) / N^2, rounded, where left(v) =
+    // a (N - v) + c v and right(v) = b (N - v) + d v are the row's ends times N (<= 255 N):
+    // the bilinear weights, summed exactly. The sum is affine in u and in v, so it is
+    // stepped by additions, a register per pixel pair (u, u + 1), down the rows: 16-bit
+    // arithmetic wraps, so each sum is the exact value (< 2^16) as a product would give it.
+    const __m128i left = _mm_slli_epi16(ca, kShift), step = _mm_sub_epi16(_mm_slli_epi16(cb, kShift), left);
+    const __m128i leftStep = _mm_sub_epi16(cc, ca), stepStep = _mm_sub_epi16(_mm_sub_epi16(cd, cb), leftStep);
+    // The low four lanes (pixel u of a pair) against the high four (u + 1).
+    const __m128i oddHalf = _mm_setr_epi16(0, 0, 0, 0, -1, -1, -1, -1);
+    __m128i pair[N / 2], down[N / 2];  // the sums of row 0, and their change a row
+    pair[0] = _mm_add_epi16(_mm_add_epi16(_mm_slli_epi16(left, kShift), round), _mm_and_si128(step, oddHalf));
+    down[0] = _mm_add_epi16(_mm_slli_epi16(leftStep, kShift), _mm_and_si128(stepStep, oddHalf));
+    const __m128i step2 = _mm_add_epi16(step, step), stepStep2 = _mm_add_epi16(stepStep, stepStep);
+    for (int h = 1; h < N / 2; ++h) {
+        pair[h] = _mm_add_epi16(pair[h - 1], step2);
+        down[h] = _mm_add_epi16(down[h - 1], stepStep2);
     }
     for (int v = 0; v < N; ++v) {
-        const __m128i wTop = _mm_set1_epi16(static_cast<short>(N - v)), wBottom = _mm_set1_epi16(static_cast<short>(v));
-        // The row's ends times N (<= 255 N), and the step between them; each pixel is
-        // (left N + u (right - left)) / N^2, rounded: the bilinear weights, summed exactly.
-        const __m128i left = _mm_add_epi16(_mm_mullo_epi16(ca, wTop), _mm_mullo_epi16(cc, wBottom));
-        const __m128i right = _mm_add_epi16(_mm_mullo_epi16(cb, wTop), _mm_mullo_epi16(cd, wBottom));
-        const __m128i base = _mm_add_epi16(_mm_slli_epi16(left, kShift), round);
-        const __m128i step = _mm_sub_epi16(right, left);
-        std::uint32_t* row = target.colour + static_cast<std::size_t>(y0 + v) * static_cast<std::size_t>(target.width);
-        for (int q = 0; q < N / 2; q += 2) {
-            const __m128i p0 = _mm_srli_epi16(_mm_add_epi16(base, _mm_mullo_epi16(step, u[q])), 2 * kShift);
-            const __m128i p1 = _mm_srli_epi16(_mm_add_epi16(base, _mm_mullo_epi16(step, u[q + 1])), 2 * kShift);
-            _mm_storeu_si128(reinterpret_cast<__m128i*>(row + x0 + 2 * q), _mm_packus_epi16(p0, p1));
+        std::uint32_t* row = topLeft + static_cast<std::size_t>(v) * stride;
+        for (int h = 0; h < N / 2; h += 2) {
+            const __m128i p0 = _mm_srli_epi16(pair[h], 2 * kShift), p1 = _mm_srli_epi16(pair[h + 1], 2 * kShift);
+            _mm_storeu_si128(reinterpret_cast<__m128i*>(row + 2 * h), _mm_packus_epi16(p0, p1));
+            pair[h] = _mm_add_epi16(pair[h], down[h]);
+            pair[h + 1] = _mm_add_epi16(pair[h + 1], down[h + 1]);
         }
     }
 }
 static_assert(kBackgroundCellPx == 4, "fillCell is written for 4 x 4 cells");
 inline void fillCell(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d, const BackgroundTarget& target,
                      int x0, int y0) {
-    fillSquare<4>(a, b, c, d, target, x0, y0);
+    fillSquare<4>(a, b, c, d,
+                  target.colour + static_cast<std::size_t>(y0) * static_cast<std::size_t>(target.width) + x0,
+                  static_cast<std::size_t>(target.width));
 }
 inline void fillBlock8(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d,
                        const BackgroundTarget& target, int x0, int y0) {
-    fillSquare<8>(a, b, c, d, target, x0, y0);
+    fillSquare<8>(a, b, c, d,
+                  target.colour + static_cast<std::size_t>(y0) * static_cast<std::size_t>(target.width) + x0,
+                  static_cast<std::size_t>(target.width));
 }
 #endif
 
@@ -642,15 +821,67 @@ namespace {
 struct CornerConstants {
     glm::vec3 up, sun, forward;
     float rh, rg, k, mu2h, eyeTexX, eyeTexY, pixelAngle;
+    bool drawGround;
+    float horizonMu;
 };
 
-// The geometry of N rays (unnormalized components rx, ry, rz), four at a time: the cosines
+CornerConstants cornerConstants(const BackgroundFrame& bg) {
+    const Environment& env = bg.env;
+    const float eyeH = std::max(env.eyeHeightM, 0.01f);
+    const float rg = env.groundRadiusM, rh = rg + eyeH, chord = eyeH * (2.0f * rg + eyeH);
+    return {env.up,
+            env.towardSun,
+            bg.viewForward,
+            rh,
+            rg,
+            chord,
+            bg.horizonMu * bg.horizonMu,
+            env.eyeTextureM.x,
+            env.eyeTextureM.y,
+            bg.pixelAngleRad,
+            env.drawGround,
+            bg.horizonMu};
+}
+
+// cornerGeometryN below for the one ray rowRay + x rayDx, in scalar code: the reference of
+// its lanes (the same operations in the same order).
+void cornerGeometry1(const glm::vec3& rowRay, const glm::vec3& rayDx, int x, const CornerConstants& c, float& mu,
+                     float& cg, float& t, float& invW, float& gx, float& gy, float& lfp) {
+    const auto fx = static_cast<float>(x);
+    const float rx = rowRay.x + fx * rayDx.x, ry = rowRay.y + fx * rayDx.y, rz = rowRay.z + fx * rayDx.z;
+    const float inv = 1.0f / std::sqrt(rx * rx + ry * ry + rz * rz);
+    const float dx = rx * inv, dy = ry * inv, dz = rz * inv;
+    mu = dx * c.up.x + dy * c.up.y + dz * c.up.z;
+    cg = dx * c.sun.x + dy * c.sun.y + dz * c.sun.z;
+    const float disc = std::max(c.rh * c.rh * (mu * mu - c.mu2h), 0.0f);
+    t = c.k / std::max(-c.rh * mu + std::sqrt(disc), 1e-30f);
+    const float cosIncidence = std::max(0.0f - (c.rh * mu + t) / c.rg, 1e-4f);
+    invW = 1.0f / std::max(t * (dx * c.forward.x + dy * c.forward.y + dz * c.forward.z), 1e-30f);
+    gx = c.eyeTexX + t * dx;
+    gy = c.eyeTexY + t * dy;
+    lfp = std::max(t * c.pixelAngle / cosIncidence, 1e-30f);
+}
+
+// A corner's colour from its geometry, one corner at a time (what fillBackgroundTile's
+// lanes compute: the sky table, or the ground's textures filtered for the cell's spacing,
+// 2^log2Spacing pixels, and the haze).
+glm::vec3 cornerColour(const BackgroundFrame& bg, bool ground, float mu, float cg, float t, float gx, float gy,
+                       float lfp, float log2Spacing) {
+    if (!ground) return bg.sky.colour(skyCosTheta(bg, mu), cg);
+    const glm::vec3 colour = groundColour(bg.env, gx, gy, fastLog2(lfp) + log2Spacing);
+    if (!(bg.extinctionPerM > 0.0f)) return colour;
+    const glm::vec3 horizon = horizonColour(bg, cg);
+    return horizon + (colour - horizon) * fastExp(-bg.extinctionPerM * t);
+}
+
+// The geometry of N rays, four at a time, ray i (unnormalized) = rowRay + (x0 + i step) rayDx
+// (a corner row's, as fillBackgroundTile's pixels take them): the cosines
 // to the vertical (mu) and to the sun (cg), and for the ground its distance t, 1/w, texture
 // position and footprint, by evaluate()'s formulas. Where a ray misses the ground the
 // ground values are finite and unused.
 template <int N>
-void cornerGeometryN(const float* rx, const float* ry, const float* rz, const CornerConstants& c, float* mu, float* cg,
-                     float* t, float* invW, float* gx, float* gy, float* lfp) {
+void cornerGeometryN(const glm::vec3& rowRay, const glm::vec3& rayDx, int x0, int step, const CornerConstants& c,
+                     float* mu, float* cg, float* t, float* invW, float* gx, float* gy, float* lfp) {
 #if defined(__SSE2__)
     static_assert(N % 4 == 0, "four lanes");
     const __m128 one = _mm_set1_ps(1.0f), zero = _mm_setzero_ps(), tiny = _mm_set1_ps(1e-30f),
@@ -661,14 +892,23 @@ void cornerGeometryN(const float* rx, const float* ry, const float* rz, const Co
         return _mm_add_ps(_mm_add_ps(_mm_mul_ps(x, _mm_set1_ps(v.x)), _mm_mul_ps(y, _mm_set1_ps(v.y))),
                           _mm_mul_ps(z, _mm_set1_ps(v.z)));
     };
+    const __m128i lanes = _mm_setr_epi32(0, step, 2 * step, 3 * step);
     for (int i = 0; i < N; i += 4) {
-        const __m128 x = _mm_loadu_ps(rx + i), y = _mm_loadu_ps(ry + i), z = _mm_loadu_ps(rz + i);
+        const __m128 fx = _mm_cvtepi32_ps(_mm_add_epi32(_mm_set1_epi32(x0 + i * step), lanes));  // exact
+        const __m128 x = _mm_add_ps(_mm_set1_ps(rowRay.x), _mm_mul_ps(fx, _mm_set1_ps(rayDx.x)));
+        const __m128 y = _mm_add_ps(_mm_set1_ps(rowRay.y), _mm_mul_ps(fx, _mm_set1_ps(rayDx.y)));
+        const __m128 z = _mm_add_ps(_mm_set1_ps(rowRay.z), _mm_mul_ps(fx, _mm_set1_ps(rayDx.z)));
         const __m128 len = _mm_sqrt_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(x, x), _mm_mul_ps(y, y)), _mm_mul_ps(z, z)));
         const __m128 inv = _mm_div_ps(one, len);
         const __m128 dx = _mm_mul_ps(x, inv), dy = _mm_mul_ps(y, inv), dz = _mm_mul_ps(z, inv);
         const __m128 m = dot(dx, dy, dz, c.up);
         _mm_storeu_ps(mu + i, m);
         _mm_storeu_ps(cg + i, dot(dx, dy, dz, c.sun));
+        if (!c.drawGround || _mm_movemask_ps(_mm_cmplt_ps(m, _mm_set1_ps(c.horizonMu))) == 0) {
+            // No lane sees the ground: its values go unread (0 rather than left unset).
+            for (float* out : {t, invW, gx, gy, lfp}) _mm_storeu_ps(out + i, zero);
+            continue;
+        }
         const __m128 disc = _mm_max_ps(_mm_mul_ps(rh2, _mm_sub_ps(_mm_mul_ps(m, m), mu2h)), zero);
         const __m128 den = _mm_max_ps(_mm_add_ps(_mm_mul_ps(negRh, m), _mm_sqrt_ps(disc)), tiny);
         const __m128 ti = _mm_div_ps(k, den);
@@ -680,25 +920,17 @@ void cornerGeometryN(const float* rx, const float* ry, const float* rz, const Co
         _mm_storeu_ps(lfp + i, _mm_max_ps(_mm_div_ps(_mm_mul_ps(ti, _mm_set1_ps(c.pixelAngle)), cosInc), tiny));
     }
 #else
-    for (int i = 0; i < N; ++i) {
-        const float inv = 1.0f / std::sqrt(rx[i] * rx[i] + ry[i] * ry[i] + rz[i] * rz[i]);
-        const float dx = rx[i] * inv, dy = ry[i] * inv, dz = rz[i] * inv;
-        mu[i] = dx * c.up.x + dy * c.up.y + dz * c.up.z;
-        cg[i] = dx * c.sun.x + dy * c.sun.y + dz * c.sun.z;
-        const float disc = std::max(c.rh * c.rh * (mu[i] * mu[i] - c.mu2h), 0.0f);
-        t[i] = c.k / std::max(-c.rh * mu[i] + std::sqrt(disc), 1e-30f);
-        const float cosIncidence = std::max(0.0f - (c.rh * mu[i] + t[i]) / c.rg, 1e-4f);
-        invW[i] = 1.0f / std::max(t[i] * (dx * c.forward.x + dy * c.forward.y + dz * c.forward.z), 1e-30f);
-        gx[i] = c.eyeTexX + t[i] * dx;
-        gy[i] = c.eyeTexY + t[i] * dy;
-        lfp[i] = std::max(t[i] * c.pixelAngle / cosIncidence, 1e-30f);
-    }
+    for (int i = 0; i < N; ++i)
+        cornerGeometry1(rowRay, rayDx, x0 + i * step, c, mu[i], cg[i], t[i], invW[i], gx[i], gy[i], lfp[i]);
 #endif
 }
 
 }  // namespace
 
-void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y1, const BackgroundTarget& target) {
+void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y1, const BackgroundTarget& targetIn) {
+    // A copy: the SSE stores below may alias anything, and would make the compiler reload
+    // the target's fields after each one.
+    const BackgroundTarget target = targetIn;
     constexpr int G = kBackgroundCellPx;
     constexpr int kMaxCorners = kTileSizePx / G + 1;
     constexpr int kPadded = (kMaxCorners + 3) / 4 * 4;
@@ -711,10 +943,21 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
     struct Corner {
         glm::vec3 colour;
         std::uint32_t packed;  // colour as RGBA8
-        float invW;
-        bool ground, nearSun, nearHorizon, shaded;
-        float mu, cg, t, gx, gy, lfp;  // the geometry shade() reads
     };
+    // The corners' geometry, a row of arrays a corner row (what shade() reads); invW is 0
+    // where the corner sees the sky.
+    struct RowGeometry {
+        float mu[kPadded], cg[kPadded], t[kPadded], gx[kPadded], gy[kPadded], invW[kPadded], lfp[kPadded];
+    };
+    RowGeometry geometry[kMaxCorners];
+    // The corners' flags, bit i of word j for corner (i, j): it sees the ground; it lies
+    // within a cell's diagonal of the sun's disc (only where the disc is drawn); it lies in
+    // the horizon's band (below); it is shaded. plainSky and plainGround: sky, or ground
+    // outside the horizon's band, not near the sun (a sky or ground block's corner).
+    std::uint32_t groundBits[kMaxCorners], sunBits[kMaxCorners], horizonBits[kMaxCorners], shadedBits[kMaxCorners];
+    [[maybe_unused]] std::uint32_t plainSky[kMaxCorners], plainGround[kMaxCorners];  // read by the SSE2 blocks
+    static_assert(kMaxCorners <= 32, "a row's flags in one word");
+    auto bit = [](const std::uint32_t* word, int i, int j) { return (word[j] >> i & 1u) != 0; };
     // Near the horizon the ground's 1/w curves too fast (the sphere's, not a plane's) for
     // interpolation across a cell: there the depth is computed per pixel.
     const float horizonBand = kHorizonBandCells * static_cast<float>(G) * bg.pixelAngleRad;
@@ -722,66 +965,119 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
     // The corners' geometry a row at a time, four rays at a time; a corner's shading (the
     // sky table, or the ground's textures and haze) is done when a cell needs it.
     const Environment& env = bg.env;
-    const float eyeH = std::max(env.eyeHeightM, 0.01f);
-    const float rg = env.groundRadiusM, rh = rg + eyeH, chord = eyeH * (2.0f * rg + eyeH);
-    const float mu2h = bg.horizonMu * bg.horizonMu;
-    const CornerConstants geo{
-        env.up,          env.towardSun, bg.viewForward, rh, rg, chord, mu2h, env.eyeTextureM.x, env.eyeTextureM.y,
-        bg.pixelAngleRad};
-    for (int j = 0; j < ny; ++j) {
-        float mu[kPadded], cg[kPadded], t[kPadded], gx[kPadded], gy[kPadded], invW[kPadded], lfp[kPadded];
-        const glm::vec3 rowRay = bg.rayOrigin + static_cast<float>(y0 + j * G) * bg.rayDy;
-        float rx[kPadded], ry[kPadded], rz[kPadded];
-        for (int i = 0; i < kPadded; ++i) {
-            const auto fx = static_cast<float>(x0 + i * G);
-            rx[i] = rowRay.x + fx * bg.rayDx.x;
-            ry[i] = rowRay.y + fx * bg.rayDx.y;
-            rz[i] = rowRay.z + fx * bg.rayDx.z;
-        }
-        cornerGeometryN<kPadded>(rx, ry, rz, geo, mu, cg, t, invW, gx, gy, lfp);
-        for (int i = 0; i < nx; ++i) {
-            Corner& c = corner[j][i];
-            c.ground = env.drawGround && mu[i] < bg.horizonMu;
-            c.nearSun = cg[i] > nearSunCos;
-            c.nearHorizon = mu[i] > bg.horizonMu - horizonBand;
-            c.shaded = false;
-            c.invW = c.ground ? invW[i] : 0.0f;
-            c.mu = mu[i], c.cg = cg[i], c.t = t[i], c.gx = gx[i], c.gy = gy[i], c.lfp = lfp[i];
-        }
-    }
-    auto shade = [&](Corner& c) {
-        if (c.shaded) return;
-        c.shaded = true;
 #if defined(__SSE2__)
-        __m128 colour;
-        if (!c.ground) {
-            colour = skyColour4(bg.sky, skyCosTheta(bg, c.mu), c.cg);
-        } else {
-            colour = groundColour4(env, c.gx, c.gy, fastLog2(c.lfp) + log2Spacing);
-            if (bg.extinctionPerM > 0.0f) {
-                const __m128 horizon = skyColour4(bg.sky, 0.0f, c.cg);
-                colour = _mm_add_ps(
-                    horizon, _mm_mul_ps(_mm_sub_ps(colour, horizon), _mm_set1_ps(fastExp(-bg.extinctionPerM * c.t))));
+    // The tile's colour rows are written whole below; asking for their lines now, while the
+    // corners are computed, hides the misses of the stores (the image is larger than the cache).
+    for (int y = y0; y < y1; ++y) {
+        const char* row = reinterpret_cast<const char*>(target.colour + static_cast<std::size_t>(y) *
+                                                                            static_cast<std::size_t>(target.width));
+        for (int x = x0; x < x1; x += 16)
+            _mm_prefetch(reinterpret_cast<const char*>(row + 4 * static_cast<std::size_t>(x)), _MM_HINT_T0);
+    }
+#endif
+    const CornerConstants geo = cornerConstants(bg);
+    for (int j = 0; j < ny; ++j) {
+        RowGeometry& g = geometry[j];
+        float *mu = g.mu, *cg = g.cg, *t = g.t, *gx = g.gx, *gy = g.gy, *invW = g.invW, *lfp = g.lfp;
+        const glm::vec3 rowRay = bg.rayOrigin + static_cast<float>(y0 + j * G) * bg.rayDy;
+        cornerGeometryN<kPadded>(rowRay, bg.rayDx, x0, G, geo, mu, cg, t, invW, gx, gy, lfp);
+        std::uint32_t ground = 0, sun = 0, horizon = 0;
+#if defined(__SSE2__)
+        for (int i = 0; i < nx; i += 4) {
+            const __m128 m = _mm_loadu_ps(mu + i);
+            const __m128 sees = env.drawGround ? _mm_cmplt_ps(m, _mm_set1_ps(bg.horizonMu)) : _mm_setzero_ps();
+            _mm_storeu_ps(invW + i, _mm_and_ps(sees, _mm_loadu_ps(invW + i)));
+            ground |= static_cast<std::uint32_t>(_mm_movemask_ps(sees)) << i;
+            sun |=
+                static_cast<std::uint32_t>(_mm_movemask_ps(_mm_cmpgt_ps(_mm_loadu_ps(cg + i), _mm_set1_ps(nearSunCos))))
+                << i;
+            horizon |=
+                static_cast<std::uint32_t>(_mm_movemask_ps(_mm_cmpgt_ps(m, _mm_set1_ps(bg.horizonMu - horizonBand))))
+                << i;
+        }
+#else
+        for (int i = 0; i < nx; ++i) {
+            const bool sees = env.drawGround && mu[i] < bg.horizonMu;
+            if (!sees) invW[i] = 0.0f;
+            ground |= sees ? 1u << i : 0u;
+            sun |= cg[i] > nearSunCos ? 1u << i : 0u;
+            horizon |= mu[i] > bg.horizonMu - horizonBand ? 1u << i : 0u;
+        }
+#endif
+        const std::uint32_t row = (1u << nx) - 1u;
+        if (!env.drawSunDisc) sun = 0;
+        groundBits[j] = ground & row;
+        sunBits[j] = sun & row;
+        horizonBits[j] = horizon & row;
+        shadedBits[j] = 0;
+        plainSky[j] = ~ground & ~sun & row;
+        plainGround[j] = ground & ~sun & ~horizon & row;
+#if defined(__SSE2__)
+        // The ground corners are shaded here, four at a time (nearly every one is needed);
+        // the sky's are shaded when a cell or block needs them (a sky block uses four of
+        // its nine corners).
+        for (int i = 0; i < nx; i += 4) {
+            const auto lanes = static_cast<int>(groundBits[j] >> i & 15u);
+            if (lanes == 0) continue;
+            shadedBits[j] |= static_cast<std::uint32_t>(lanes) << i;
+            __m128 colour[4];
+            shadeGround4(bg, gx + i, gy + i, lfp + i, t + i, cg + i, log2Spacing, lanes, colour);
+            for (int k = 0; k < 4; ++k) {
+                if (!(lanes >> k & 1)) continue;
+                Corner& c = corner[j][i + k];
+                c.colour = toVec3(colour[k]);
+                c.packed = packLanes(colour[k]);
             }
         }
+#endif
+    }
+    auto shade = [&](int i, int j) {
+        if (bit(shadedBits, i, j)) return;
+        shadedBits[j] |= 1u << i;
+        Corner& c = corner[j][i];
+        const RowGeometry& g = geometry[j];
+#if defined(__SSE2__)
+        // The ground's corners were shaded with their row (shadeGround4).
+        SKYLIT_DCHECK(!bit(groundBits, i, j));
+        const __m128 colour = skyColour4(bg.sky, skyCosTheta(bg, g.mu[i]), g.cg[i]);
         c.colour = toVec3(colour);
         c.packed = packLanes(colour);
 #else
-        if (!c.ground) {
-            c.colour = bg.sky.colour(skyCosTheta(bg, c.mu), c.cg);
-        } else {
-            const glm::vec3 ground = groundColour(env, c.gx, c.gy, fastLog2(c.lfp) + log2Spacing);
-            if (bg.extinctionPerM > 0.0f) {
-                const glm::vec3 horizon = horizonColour(bg, c.cg);
-                c.colour = horizon + (ground - horizon) * fastExp(-bg.extinctionPerM * c.t);
-            } else {
-                c.colour = ground;
-            }
-        }
+        c.colour = cornerColour(bg, bit(groundBits, i, j), g.mu[i], g.cg[i], g.t[i], g.gx[i], g.gy[i], g.lfp[i],
+                                log2Spacing);
         c.packed = packRgba8(c.colour);
 #endif
     };
     constexpr float kInv = 1.0f / static_cast<float>(G);
+#if defined(__SSE2__)
+    // A full ground cell away from the horizon and the sun: the colours and 1/w bilinear
+    // between its shaded corners.
+    auto groundCell = [&](int i, int j) {
+        const Corner &a = corner[j][i], &b = corner[j][i + 1], &c = corner[j + 1][i], &d = corner[j + 1][i + 1];
+        const int cx0 = x0 + i * G, cy0 = y0 + j * G;
+        fillCell(a.packed, b.packed, c.packed, d.packed, target, cx0, cy0);
+        // The scalar loop of cell()'s wl, wr and wstep for the four rows at once (v = 0, 1/4, 2/4,
+        // 3/4 exactly), then each row from its lane: the same operations, so the same bits.
+        static_assert(G == 4, "one lane a cell row");
+        const __m128 v = _mm_setr_ps(0.0f, kInv, 2.0f * kInv, 3.0f * kInv);
+        const float *top = geometry[j].invW + i, *bottom = geometry[j + 1].invW + i;
+        const __m128 aw = _mm_set1_ps(top[0]), bw = _mm_set1_ps(top[1]);
+        const __m128 wl = _mm_add_ps(aw, _mm_mul_ps(_mm_sub_ps(_mm_set1_ps(bottom[0]), aw), v));
+        const __m128 wr = _mm_add_ps(bw, _mm_mul_ps(_mm_sub_ps(_mm_set1_ps(bottom[1]), bw), v));
+        const __m128 wstep = _mm_mul_ps(_mm_sub_ps(wr, wl), _mm_set1_ps(kInv));
+        const __m128 lane = _mm_setr_ps(0.0f, 1.0f, 2.0f, 3.0f), nearM = _mm_set1_ps(bg.nearM);
+        float* const depth0 = target.depthRow(cy0) + cx0;
+        const auto depthStride = static_cast<std::size_t>(target.depthStride);
+        auto row = [&](int k, __m128 l, __m128 st) {
+            _mm_storeu_ps(depth0 + static_cast<std::size_t>(k) * depthStride,
+                          _mm_mul_ps(nearM, _mm_add_ps(l, _mm_mul_ps(st, lane))));
+        };
+        row(0, _mm_shuffle_ps(wl, wl, _MM_SHUFFLE(0, 0, 0, 0)), _mm_shuffle_ps(wstep, wstep, _MM_SHUFFLE(0, 0, 0, 0)));
+        row(1, _mm_shuffle_ps(wl, wl, _MM_SHUFFLE(1, 1, 1, 1)), _mm_shuffle_ps(wstep, wstep, _MM_SHUFFLE(1, 1, 1, 1)));
+        row(2, _mm_shuffle_ps(wl, wl, _MM_SHUFFLE(2, 2, 2, 2)), _mm_shuffle_ps(wstep, wstep, _MM_SHUFFLE(2, 2, 2, 2)));
+        row(3, _mm_shuffle_ps(wl, wl, _MM_SHUFFLE(3, 3, 3, 3)), _mm_shuffle_ps(wstep, wstep, _MM_SHUFFLE(3, 3, 3, 3)));
+    };
+#endif
     auto cell = [&](int i, int j) {
         Corner& a = corner[j][i];
         Corner& b = corner[j][i + 1];
@@ -789,8 +1085,9 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
         Corner& d = corner[j + 1][i + 1];
         const int cx0 = x0 + i * G, cy0 = y0 + j * G;
         const int cx1 = std::min(cx0 + G, x1), cy1 = std::min(cy0 + G, y1);
-        const bool same = a.ground == b.ground && a.ground == c.ground && a.ground == d.ground;
-        const bool sun = bg.env.drawSunDisc && (a.nearSun || b.nearSun || c.nearSun || d.nearSun);
+        const std::uint32_t seen = (groundBits[j] >> i & 3u) | (groundBits[j + 1] >> i & 3u) << 2;
+        const bool same = seen == 0u || seen == 15u;
+        const bool sun = ((sunBits[j] | sunBits[j + 1]) >> i & 3u) != 0u;
         if (!same || sun) {
             for (int y = cy0; y < cy1; ++y) {
                 std::uint32_t* row = target.colour +
@@ -800,25 +1097,17 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
             }
             return;
         }
-        shade(a), shade(b), shade(c), shade(d);
-        const bool exactDepth = a.ground && (a.nearHorizon || b.nearHorizon || c.nearHorizon || d.nearHorizon);
+        shade(i, j), shade(i + 1, j), shade(i, j + 1), shade(i + 1, j + 1);
+        const bool exactDepth = seen == 15u && ((horizonBits[j] | horizonBits[j + 1]) >> i & 3u) != 0u;
 #if defined(__SSE2__)
         if (cx1 - cx0 == G && cy1 - cy0 == G) {
-            fillCell(a.packed, b.packed, c.packed, d.packed, target, cx0, cy0);
             if (exactDepth) {
+                fillCell(a.packed, b.packed, c.packed, d.packed, target, cx0, cy0);
                 static_assert(G == 4, "one groundDepth4 a cell row");
                 for (int y = cy0; y < cy1; ++y) groundDepth4(bg, cx0, y, target.depthRow(y) + cx0);
                 return;
             }
-            for (int y = cy0; y < cy1; ++y) {
-                const float v = static_cast<float>(y - cy0) * kInv;
-                const float wl = a.invW + (c.invW - a.invW) * v, wr = b.invW + (d.invW - b.invW) * v;
-                const float wstep = (wr - wl) * kInv;
-                float* depthRow = target.depthRow(y) + cx0;
-                const __m128 w = _mm_add_ps(_mm_set1_ps(wl),
-                                            _mm_mul_ps(_mm_set1_ps(wstep), _mm_setr_ps(0.0f, 1.0f, 2.0f, 3.0f)));
-                _mm_storeu_ps(depthRow, _mm_mul_ps(_mm_set1_ps(bg.nearM), w));
-            }
+            groundCell(i, j);
             return;
         }
 #endif
@@ -827,7 +1116,9 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
             const glm::vec3 left = a.colour + (c.colour - a.colour) * v;
             const glm::vec3 right = b.colour + (d.colour - b.colour) * v;
             const glm::vec3 step = (right - left) * kInv;
-            const float wl = a.invW + (c.invW - a.invW) * v, wr = b.invW + (d.invW - b.invW) * v;
+            const float aw = geometry[j].invW[i], bw = geometry[j].invW[i + 1];
+            const float cw = geometry[j + 1].invW[i], dw = geometry[j + 1].invW[i + 1];
+            const float wl = aw + (cw - aw) * v, wr = bw + (dw - bw) * v;
             const float wstep = (wr - wl) * kInv;
             std::uint32_t* row = target.colour + static_cast<std::size_t>(y) * static_cast<std::size_t>(target.width);
             float* depthRow = target.depthRow(y);
@@ -852,32 +1143,43 @@ void fillBackgroundTile(const BackgroundFrame& bg, int x0, int x1, int y0, int y
     };
     // Blocks of 2 x 2 cells that are sky at all nine corners and not near the sun are
     // filled from their four outer corners alone: the sky is smooth, and its table lookups
-    // are most of a sky cell's cost. Other blocks go cell by cell.
+    // are most of a sky cell's cost. Blocks of plain ground cells go without the per-cell
+    // tests; other blocks go cell by cell.
     for (int j = 0; j + 1 < ny; j += 2)
         for (int i = 0; i + 1 < nx; i += 2) {
-            bool skyBlock = i + 2 < nx && j + 2 < ny && x0 + (i + 2) * G <= x1 && y0 + (j + 2) * G <= y1;
-            for (int jj = j; skyBlock && jj <= j + 2; ++jj)
-                for (int ii = i; skyBlock && ii <= i + 2; ++ii) {
-                    const Corner& q = corner[jj][ii];
-                    skyBlock = !q.ground && !(bg.env.drawSunDisc && q.nearSun);
-                }
 #if defined(__SSE2__)
-            if (skyBlock) {
-                Corner &a = corner[j][i], &b = corner[j][i + 2], &c = corner[j + 2][i], &d = corner[j + 2][i + 2];
-                shade(a), shade(b), shade(c), shade(d);
-                const int bx0 = x0 + i * G, by0 = y0 + j * G;
-                fillBlock8(a.packed, b.packed, c.packed, d.packed, target, bx0, by0);
-                for (int y = by0; y < by0 + 2 * G; ++y) {
-                    float* depthRow = target.depthRow(y) + bx0;
-                    _mm_storeu_ps(depthRow, _mm_setzero_ps());
-                    _mm_storeu_ps(depthRow + 4, _mm_setzero_ps());
+            if (i + 2 < nx && j + 2 < ny && x0 + (i + 2) * G <= x1 && y0 + (j + 2) * G <= y1) {
+                if (((plainSky[j] & plainSky[j + 1] & plainSky[j + 2]) >> i & 7u) == 7u) {
+                    shade(i, j), shade(i + 2, j), shade(i, j + 2), shade(i + 2, j + 2);
+                    const Corner &a = corner[j][i], &b = corner[j][i + 2], &c = corner[j + 2][i],
+                                 &d = corner[j + 2][i + 2];
+                    const int bx0 = x0 + i * G, by0 = y0 + j * G;
+                    fillBlock8(a.packed, b.packed, c.packed, d.packed, target, bx0, by0);
+                    float* depthRow = target.depthRow(by0) + bx0;
+                    for (int k = 0; k < 2 * G; ++k, depthRow += target.depthStride) {
+                        _mm_storeu_ps(depthRow, _mm_setzero_ps());
+                        _mm_storeu_ps(depthRow + 4, _mm_setzero_ps());
+                    }
+                    continue;
                 }
-                continue;
+                if (((plainGround[j] & plainGround[j + 1] & plainGround[j + 2]) >> i & 7u) == 7u) {
+                    groundCell(i, j), groundCell(i + 1, j), groundCell(i, j + 1), groundCell(i + 1, j + 1);
+                    continue;
+                }
             }
 #endif
             for (int jj = j; jj < std::min(j + 2, ny - 1); ++jj)
                 for (int ii = i; ii < std::min(i + 2, nx - 1); ++ii) cell(ii, jj);
         }
+}
+
+std::uint32_t backgroundCorner(const BackgroundFrame& bg, int x, int y, bool& ground) {
+    float mu = 0.0f, cg = 0.0f, t = 0.0f, invW = 0.0f, gx = 0.0f, gy = 0.0f, lfp = 0.0f;
+    cornerGeometry1(bg.rayOrigin + static_cast<float>(y) * bg.rayDy, bg.rayDx, x, cornerConstants(bg), mu, cg, t, invW,
+                    gx, gy, lfp);
+    ground = bg.env.drawGround && mu < bg.horizonMu;
+    return packRgba8(
+        cornerColour(bg, ground, mu, cg, t, gx, gy, lfp, std::log2(static_cast<float>(kBackgroundCellPx))));
 }
 
 void hazeObjects(const BackgroundFrame& bg, int x0, int x1, int y0, int y1, const BackgroundTarget& target,
