@@ -5,13 +5,9 @@
 #include <cmath>
 #include <limits>
 
-#if defined(__x86_64__) || defined(__i386__)
-#include <immintrin.h>
-#endif
-
 #include <glm/geometric.hpp>
 
-#include "fill_rule.h"
+#include "geometry_batch.h"
 #include "render/projection.h"
 #include "render/shading.h"
 
@@ -19,26 +15,10 @@ namespace skylit::render::detail {
 
 namespace {
 
-// float to the nearest int, ties to even (the default rounding mode), as std::lrint; the
-// library call it compiles to otherwise spills the whole vertex loop's state around it.
-// In range for every caller: snapped coordinates lie within the guard band.
-inline std::int32_t roundToInt(float x) {
-#if defined(__SSE__) || defined(__x86_64__)
-    return _mm_cvtss_si32(_mm_set_ss(x));
-#else
-    return static_cast<std::int32_t>(std::lrint(x));
-#endif
-}
-
 // A clip-space vertex with attributes, for the clipping path only.
 struct ClipVertex {
     glm::vec4 clip;
     float attr[kMaxAttrs];
-};
-
-// The pixel-centre box of a binned triangle, in tiles.
-struct TileSpan {
-    int tx0, tx1, ty0, ty1;
 };
 
 // The geometry of one block: the frame's inputs, read only; the block and the scratch it
@@ -47,43 +27,18 @@ struct BlockBuilder {
     const FrameConstants fc;  // a copy: read per vertex, kept beside the code that reads it
     const bool cullBackFaces;
     const std::vector<ObjectFrame>& objects;
+    const CullParams cull{fc.width, fc.height, cullBackFaces};
 
-    void finishVertex(PostVertex& v) const;
-    void transformVertex(const glm::mat4& clipFromObject, const glm::vec3& p, PostVertex& v) const;
     void computeAttributes(const ObjectFrame& o, std::uint32_t local, float* out) const;
     void binTriangle(Block& block, std::uint32_t objectIndex, GeometryScratch& sc, const std::uint32_t idx[3]) const;
+    void binCovered(Block& block, std::uint32_t objectIndex, GeometryScratch& sc, const std::uint32_t idx[3],
+                    const TileSpan& span) const;
+    void binBatch(Block& block, std::uint32_t objectIndex, GeometryScratch& sc, const std::uint32_t* idx) const;
     void clipAndBin(Block& block, std::uint32_t objectIndex, const PostVertex* src[3],
                     const std::uint32_t idx[3]) const;
     bool coverage(Block& block, const PostVertex* const pv[3], TileSpan& span) const;
     void pushBins(Block& block, const TileSpan& span, const BinnedTri& bt) const;
 };
-
-void BlockBuilder::finishVertex(PostVertex& v) const {
-    const glm::vec4& c = v.clip;
-    std::uint8_t oc = 0;
-    if (c.x < -c.w) oc |= kOutLeft;
-    if (c.x > c.w) oc |= kOutRight;
-    if (c.y < -c.w) oc |= kOutBottom;
-    if (c.y > c.w) oc |= kOutTop;
-    if (c.w < fc.nearM) oc |= kOutNear;
-    if (!(oc & kOutNear)) {
-        if (c.x < fc.gxLo * c.w || c.x > fc.gxHi * c.w || c.y < fc.gyLo * c.w || c.y > fc.gyHi * c.w) {
-            oc |= kOutGuard;
-        }
-    }
-    // NaN positions (non-finite input) go to the clip path, which drops them.
-    if (!(c.w == c.w) || !(c.x == c.x) || !(c.y == c.y)) oc |= kOutNear;
-    v.outcode = oc;
-    if (!(oc & (kOutNear | kOutGuard))) {
-        v.invW = 1.0f / c.w;
-        const glm::vec2 s = screenFromNdc(c.x * v.invW, c.y * v.invW, fc.width, fc.height);
-        v.X = roundToInt(s.x * static_cast<float>(kSubpixelOne));
-        v.Y = roundToInt(s.y * static_cast<float>(kSubpixelOne));
-    } else {
-        v.invW = 0.0f;
-        v.X = v.Y = 0;
-    }
-}
 
 // x turned by the rotation that takes unit `from` onto unit `to` about from x to
 // (Rodrigues). Accurate to float rounding for angles up to ~170 degrees; beyond that (an
@@ -93,11 +48,6 @@ glm::vec3 rotateOnto(const glm::vec3& x, const glm::vec3& from, const glm::vec3&
     if (c < -0.985f) return x;
     const glm::vec3 k = glm::cross(from, to);
     return x * c + glm::cross(k, x) + k * (glm::dot(k, x) / (1.0f + c));
-}
-
-void BlockBuilder::transformVertex(const glm::mat4& clipFromObject, const glm::vec3& p, PostVertex& v) const {
-    v.clip = clipFromObject * glm::vec4(p, 1.0f);
-    finishVertex(v);
 }
 
 // Per-vertex attributes of each mode (see pipeline.h for the layout).
@@ -212,55 +162,12 @@ void BlockBuilder::computeAttributes(const ObjectFrame& o, std::uint32_t i, floa
 }
 
 // Whether a snapped triangle (no vertex behind the near plane or beyond the guard band)
-// covers a pixel centre, and if so the tiles its pixel-centre box touches. Counts
-// back faces in the block.
+// covers a pixel centre, and if so the tiles its pixel-centre box touches
+// (geometry_batch.h: coverageFate). Counts back faces in the block.
 bool BlockBuilder::coverage(Block& block, const PostVertex* const pv[3], TileSpan& span) const {
-    const std::int64_t X0 = pv[0]->X, Y0 = pv[0]->Y, X1 = pv[1]->X, Y1 = pv[1]->Y;
-    const std::int64_t X2 = pv[2]->X, Y2 = pv[2]->Y;
-    const std::int64_t area = (X1 - X0) * (Y2 - Y0) - (X2 - X0) * (Y1 - Y0);
-    if (area == 0) return false;
-    // Counter-clockwise in NDC (y up) is front; the y flip to screen rows makes a front
-    // face's area negative in this formula.
-    if (area > 0 && cullBackFaces) {
-        ++block.backfacing;
-        return false;
-    }
-    // Pixels whose centre (i + 1/2) lies in [min, max] of the snapped vertices.
-    const std::int64_t half = kSubpixelOne / 2;
-    const std::int64_t minX = std::max<std::int64_t>(0, firstCentreAtOrAfter(std::min({X0, X1, X2})));
-    const std::int64_t maxX = std::min<std::int64_t>(fc.width - 1, lastCentreAtOrBefore(std::max({X0, X1, X2})));
-    const std::int64_t minY = std::max<std::int64_t>(0, firstCentreAtOrAfter(std::min({Y0, Y1, Y2})));
-    const std::int64_t maxY = std::min<std::int64_t>(fc.height - 1, lastCentreAtOrBefore(std::max({Y0, Y1, Y2})));
-    if (minX > maxX || minY > maxY) return false;
-    // Small triangles (a box of at most 4 pixel centres) often cover none of them: test the
-    // centres with the rasterizer's exact edge functions and top-left rule (fill_rule.h), and drop the
-    // triangle here so that neither its vertices nor a tile ever see it. On the 1000-sphere
-    // bench scene most binned triangles are of this size.
-    if ((maxX - minX + 1) * (maxY - minY + 1) <= 4) {
-        std::int64_t X[3] = {X0, X1, X2}, Y[3] = {Y0, Y1, Y2};
-        if (area < 0) {  // the interior is where the edge functions are positive
-            std::swap(X[1], X[2]);
-            std::swap(Y[1], Y[2]);
-        }
-        bool any = false;
-        for (std::int64_t py = minY; py <= maxY && !any; ++py) {
-            for (std::int64_t px = minX; px <= maxX && !any; ++px) {
-                const std::int64_t cx = px * kSubpixelOne + half, cy = py * kSubpixelOne + half;
-                bool inside = true;
-                for (int k = 0; k < 3 && inside; ++k) {
-                    const int k1 = (k + 1) % 3;
-                    const std::int64_t dx = X[k1] - X[k], dy = Y[k1] - Y[k];
-                    const std::int64_t e = -dy * cx + dx * cy + edgeConstant(X[k], Y[k], dx, dy);
-                    inside = e >= 0;
-                }
-                any = inside;
-            }
-        }
-        if (!any) return false;
-    }
-    span = {static_cast<int>(minX) / kTileSizePx, static_cast<int>(maxX) / kTileSizePx,
-            static_cast<int>(minY) / kTileSizePx, static_cast<int>(maxY) / kTileSizePx};
-    return true;
+    const TriangleFate fate = coverageFate(pv, cull, span);
+    if (fate == TriangleFate::BackFacing) ++block.backfacing;
+    return fate == TriangleFate::Binned;
 }
 
 void BlockBuilder::pushBins(Block& block, const TileSpan& span, const BinnedTri& bt) const {
@@ -269,20 +176,41 @@ void BlockBuilder::pushBins(Block& block, const TileSpan& span, const BinnedTri&
     ++block.binned;
 }
 
-// idx: the triangle's vertices, local to the object, all transformed in sc.pv.
+// idx: the triangle's vertices, local to the object, all transformed in sc.pv. The
+// reference path, one triangle at a time (geometry_batch.h: cullTriangle).
 void BlockBuilder::binTriangle(Block& block, std::uint32_t objectIndex, GeometryScratch& sc,
                                const std::uint32_t idx[3]) const {
     const PostVertex* pv[3] = {&sc.pv[idx[0]], &sc.pv[idx[1]], &sc.pv[idx[2]]};
-    const std::uint8_t all = pv[0]->outcode & pv[1]->outcode & pv[2]->outcode;
-    if (all & (kOutLeft | kOutRight | kOutBottom | kOutTop | kOutNear)) return;
-    const std::uint8_t any = pv[0]->outcode | pv[1]->outcode | pv[2]->outcode;
-    if (any & (kOutNear | kOutGuard)) {
-        clipAndBin(block, objectIndex, pv, idx);
-        return;
-    }
     TileSpan span;
-    if (!coverage(block, pv, span)) return;
-    // The block keeps each vertex it uses once, shaded when first used.
+    switch (cullTriangle(pv, cull, span)) {
+        case TriangleFate::Clip: clipAndBin(block, objectIndex, pv, idx); return;
+        case TriangleFate::BackFacing: ++block.backfacing; return;
+        case TriangleFate::Binned: binCovered(block, objectIndex, sc, idx, span); return;
+        default: return;
+    }
+}
+
+// The 8 triangles idx[0 .. 23] (all transformed in sc.pv) culled at once (cullBatch8),
+// then the survivors and the triangles the batch leaves to the reference taken in their
+// order, so the bins and the block's vertices come out as binTriangle would leave them.
+void BlockBuilder::binBatch(Block& block, std::uint32_t objectIndex, GeometryScratch& sc,
+                            const std::uint32_t* idx) const {
+    CullBatch cb;
+    cullBatch8(sc.pv.data(), idx, cull, cb);
+    block.backfacing += cb.backFacing;
+    for (std::uint32_t m = cb.binMask | cb.scalarMask; m != 0; m &= m - 1) {
+        const int k = __builtin_ctz(m);
+        if ((cb.scalarMask >> k) & 1u) {
+            binTriangle(block, objectIndex, sc, idx + 3 * k);
+        } else {
+            binCovered(block, objectIndex, sc, idx + 3 * k, TileSpan{cb.tx0[k], cb.tx1[k], cb.ty0[k], cb.ty1[k]});
+        }
+    }
+}
+
+// The block keeps each vertex it uses once, shaded when first used.
+void BlockBuilder::binCovered(Block& block, std::uint32_t objectIndex, GeometryScratch& sc, const std::uint32_t idx[3],
+                              const TileSpan& span) const {
     const ObjectFrame& o = objects[objectIndex];
     BinnedTri bt{{0, 0, 0}, objectIndex};
     for (int k = 0; k < 3; ++k) {
@@ -290,7 +218,7 @@ void BlockBuilder::binTriangle(Block& block, std::uint32_t objectIndex, Geometry
         if (sc.slotGen[i] != sc.gen) {
             sc.slotGen[i] = sc.gen;
             sc.slot[i] = static_cast<std::uint32_t>(block.verts.size());
-            block.verts.push_back(*pv[k]);
+            block.verts.push_back(sc.pv[i]);
             block.attrs.resize(block.attrs.size() + kMaxAttrs);
             if (o.shading.attrCount > 0) computeAttributes(o, i, block.attrs.data() + block.attrs.size() - kMaxAttrs);
             ++block.shaded;
@@ -369,7 +297,7 @@ void BlockBuilder::clipAndBin(Block& block, std::uint32_t objectIndex, const Pos
         PostVertex v{};
         v.clip = in[k].clip;
         block.attrs.insert(block.attrs.end(), in[k].attr, in[k].attr + kMaxAttrs);
-        finishVertex(v);
+        finishVertex(fc, v);
         // On the guard band or near plane by construction; rounding may set the bit.
         v.outcode &= static_cast<std::uint8_t>(~(kOutGuard | kOutNear));
         if (!(v.invW > 0.0f)) {
@@ -396,6 +324,7 @@ void BlockBuilder::clipAndBin(Block& block, std::uint32_t objectIndex, const Pos
 void geometryBlock(const FrameConstants& fc, bool cullBackFaces, const std::vector<ObjectFrame>& objects,
                    std::uint64_t begin, std::uint64_t end, GeometryScratch& sc, Block& block) {
     const BlockBuilder builder{fc, cullBackFaces, objects};
+    const bool batch = batchAvailable();
     for (auto& b : block.bins) b.clear();
     block.verts.clear();
     block.attrs.clear();
@@ -417,20 +346,33 @@ void geometryBlock(const FrameConstants& fc, bool cullBackFaces, const std::vect
         sc.begin(nv);
         if (whole) {
             PostVertex* out = sc.pv.data();
-            for (std::size_t i = 0; i < nv; ++i) builder.transformVertex(clipFromObject, positions[i], out[i]);
+            std::size_t i = 0;
+            if (batch) {
+                for (; i + 8 <= nv; i += 8) transformBatch8(fc, clipFromObject, positions + i, out + i);
+            }
+            for (; i < nv; ++i) transformVertex(fc, clipFromObject, positions[i], out[i]);
         }
-        for (; t < objEnd; ++t) {
+        // Whole batches of 8 through the AVX2 cull where there is one, the rest (and
+        // everything on the reference path) one at a time.
+        while (t < objEnd) {
             const std::size_t local = static_cast<std::size_t>(t - o.firstTriangle);
-            const std::uint32_t idx[3] = {ind[3 * local], ind[3 * local + 1], ind[3 * local + 2]};
+            const std::uint32_t* tri = ind.data() + 3 * local;
+            const int n = batch && objEnd - t >= 8 ? 8 : 1;
             if (!whole) {
-                for (std::uint32_t i : idx) {
+                for (int k = 0; k < 3 * n; ++k) {
+                    const std::uint32_t i = tri[k];
                     if (sc.transformedGen[i] != sc.gen) {
                         sc.transformedGen[i] = sc.gen;
-                        builder.transformVertex(clipFromObject, positions[i], sc.pv[i]);
+                        transformVertex(fc, clipFromObject, positions[i], sc.pv[i]);
                     }
                 }
             }
-            builder.binTriangle(block, static_cast<std::uint32_t>(oi), sc, idx);
+            if (n == 8) {
+                builder.binBatch(block, static_cast<std::uint32_t>(oi), sc, tri);
+            } else {
+                builder.binTriangle(block, static_cast<std::uint32_t>(oi), sc, tri);
+            }
+            t += static_cast<std::uint64_t>(n);
         }
     }
 }
