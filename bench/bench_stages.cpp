@@ -1,13 +1,16 @@
 // Google Benchmark cases for the renderer's stages one at a time, on one thread: setup
 // (render/src/setup.h), geometry over every block (geometry.h) and tiles over every tile
-// (tiles.h), with the whole frame beside them for scale. The scene is docs/bench-scenes.md's
+// (tiles.h), with the whole frame beside them for scale, and the plain-loop bound on
+// the geometry stage's triangle rate (BM_BoundPlainLoop) beside the stage's own rate. The scene is docs/bench-scenes.md's
 // grid of the 1600-triangle sphere at 640x480, with the options of `skylit run` and
 // `profile` (keepDepth off). Each stage is fed the previous stage's output of the same
 // frame, made once before timing; the stage headers are internal to render, reached
 // through this target's private include path (bench/CMakeLists.txt).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include "app/bench_scene.h"
 #include "geometry.h"
@@ -171,6 +174,65 @@ static void BM_StageSetupMany(benchmark::State& state) {
 }
 BENCHMARK(BM_StageSetupMany)->Args({100000, 0})->Args({100000, 1})->Unit(benchmark::kMillisecond);
 
+// The bound the geometry stage is measured against: the same frame's triangles (every
+// drawn object's mesh and clipFromObject) transformed and culled by a plain loop, the
+// least any geometry stage must do: each vertex taken to clip space, divided and snapped,
+// and each triangle's signed area and pixel-centre box tested, counting the front faces
+// whose box holds a pixel centre. No clipping, no outcodes, no small-triangle centre
+// test, no binning, no attributes, nothing written but the snapped vertices: a rate the
+// real stage cannot reach, written as anyone would write it first, left to the compiler.
+// Reports triangles per second and the survivors.
+static void BM_BoundPlainLoop(benchmark::State& state) {
+    StageFrame f(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), modeArg(state));
+    std::vector<std::int32_t> xs, ys;
+    std::uint64_t tris = 0, kept = 0;
+    const float w = static_cast<float>(f.fc.width), h = static_cast<float>(f.fc.height);
+    for (auto _ : state) {
+        tris = kept = 0;
+        for (const ObjectFrame& o : f.objects) {
+            const auto& pos = o.mesh->positions;
+            const auto& ind = o.mesh->indices;
+            xs.resize(pos.size());
+            ys.resize(pos.size());
+            for (std::size_t i = 0; i < pos.size(); ++i) {
+                const glm::vec4 c = o.clipFromObject * glm::vec4(pos[i], 1.0f);
+                const float inv = 1.0f / c.w;
+                // Truncation, one instruction: std::lrint is a library call without
+                // -fno-math-errno, which would make this bound slower than the stage.
+                xs[i] = static_cast<std::int32_t>((c.x * inv + 1.0f) * 0.5f * w * 256.0f);
+                ys[i] = static_cast<std::int32_t>((1.0f - c.y * inv) * 0.5f * h * 256.0f);
+            }
+            for (std::size_t t = 0; t < ind.size(); t += 3) {
+                const std::int64_t x0 = xs[ind[t]], y0 = ys[ind[t]], x1 = xs[ind[t + 1]], y1 = ys[ind[t + 1]];
+                const std::int64_t x2 = xs[ind[t + 2]], y2 = ys[ind[t + 2]];
+                const std::int64_t area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
+                const std::int64_t minX = (std::min({x0, x1, x2}) + 127) >> 8,
+                                   maxX = (std::max({x0, x1, x2}) - 128) >> 8;
+                const std::int64_t minY = (std::min({y0, y1, y2}) + 127) >> 8,
+                                   maxY = (std::max({y0, y1, y2}) - 128) >> 8;
+                kept += area < 0 && minX <= maxX && minY <= maxY;
+            }
+            tris += ind.size() / 3;
+        }
+        benchmark::DoNotOptimize(kept);
+    }
+    state.counters["kept"] = static_cast<double>(kept);
+    state.counters["tris_per_s"] = benchmark::Counter(static_cast<double>(tris),
+                                                      benchmark::Counter::kIsIterationInvariantRate);
+    label(state, modeArg(state));
+}
+
+// The geometry stage's rate on the same frame, for the ratio to the bound.
+static void BM_StageGeometryRate(benchmark::State& state) {
+    StageFrame f(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), modeArg(state));
+    std::uint64_t binned = 0;
+    for (auto _ : state) binned = f.runGeometry();
+    state.counters["binned"] = static_cast<double>(binned);
+    state.counters["tris_per_s"] = benchmark::Counter(static_cast<double>(f.partition.totalTris),
+                                                      benchmark::Counter::kIsIterationInvariantRate);
+    label(state, modeArg(state));
+}
+
 // grid-10x10 in lighttex and phong, grid-40x25 in lighttex.
 static void stageArgs(benchmark::internal::Benchmark* b) {
     const auto lighttex = static_cast<std::int64_t>(render::ShadingMode::LightTex);
@@ -181,4 +243,6 @@ BENCHMARK(BM_StageSetup)->Apply(stageArgs);
 BENCHMARK(BM_StageGeometry)->Apply(stageArgs);
 BENCHMARK(BM_StageTiles)->Apply(stageArgs);
 BENCHMARK(BM_StageWholeFrame)->Apply(stageArgs);
+BENCHMARK(BM_BoundPlainLoop)->Apply(stageArgs);
+BENCHMARK(BM_StageGeometryRate)->Apply(stageArgs);
 BENCHMARK_MAIN();

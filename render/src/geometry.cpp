@@ -34,6 +34,7 @@ struct BlockBuilder {
     void binCovered(Block& block, std::uint32_t objectIndex, GeometryScratch& sc, const std::uint32_t idx[3],
                     const TileSpan& span) const;
     void binBatch(Block& block, std::uint32_t objectIndex, GeometryScratch& sc, const std::uint32_t* idx) const;
+    void flushAttributes(Block& block, const ObjectFrame& o, GeometryScratch& sc) const;
     void clipAndBin(Block& block, std::uint32_t objectIndex, const PostVertex* src[3],
                     const std::uint32_t idx[3]) const;
     bool coverage(Block& block, const PostVertex* const pv[3], TileSpan& span) const;
@@ -55,21 +56,7 @@ void BlockBuilder::computeAttributes(const ObjectFrame& o, std::uint32_t i, floa
     const ObjectShading& sh = o.shading;
     const scene::TriangleMesh& mesh = *o.mesh;
     const LightTexture* tex = sh.texture;
-    float texScale = 0.0f, texOffset = 0.0f;
-    if (tex) {
-        const float m = static_cast<float>(tex->desc().size);
-        switch (tex->desc().layout) {
-            // Kept from the formatter: one row per layout.
-            // clang-format off
-            case TextureLayout::Full: texScale = 0.5f * m; texOffset = 0.5f * m; break;
-            case TextureLayout::Quadrant: texScale = 0.5f * m; texOffset = 0.0f; break;
-            // clang-format on
-            case TextureLayout::Radial:
-                texScale = std::sqrt(static_cast<float>(tex->side()));
-                texOffset = 0.0f;
-                break;
-        }
-    }
+    const TexMapping map = texMapping(tex);
     const glm::vec4 p(mesh.positions[i], 1.0f);
     glm::vec3 nObj = mesh.normals[i];
     // A zero, NaN or infinite normal (scene's loaders repair them; other callers may not) is
@@ -142,19 +129,7 @@ void BlockBuilder::computeAttributes(const ObjectFrame& o, std::uint32_t i, floa
                 } else {
                     t = o.lighting.texFromObject[l] * nObj;
                 }
-                const float len = glm::length(t);
-                t = len > 0.0f ? t / len : glm::vec3(0.0f, 0.0f, 1.0f);
-                if (t.z < 0.0f) {
-                    // Back side: clamp to the rim, where the texture is dark, so that
-                    // interpolation toward a front vertex never crosses bright texels.
-                    const float r = std::sqrt(t.x * t.x + t.y * t.y);
-                    // Kept from the formatter: the two cases side by side.
-                    // clang-format off
-                    if (r > 0.0f) { t.x /= r; t.y /= r; } else { t.x = 1.0f; t.y = 0.0f; }
-                    // clang-format on
-                }
-                attr[a + 2 * l] = t.x * texScale + texOffset;
-                attr[a + 2 * l + 1] = t.y * texScale + texOffset;
+                texCoords(t, map, attr + a + 2 * l);
             }
             break;
         }
@@ -220,12 +195,41 @@ void BlockBuilder::binCovered(Block& block, std::uint32_t objectIndex, GeometryS
             sc.slot[i] = static_cast<std::uint32_t>(block.verts.size());
             block.verts.push_back(sc.pv[i]);
             block.attrs.resize(block.attrs.size() + kMaxAttrs);
-            if (o.shading.attrCount > 0) computeAttributes(o, i, block.attrs.data() + block.attrs.size() - kMaxAttrs);
+            if (sc.deferAttributes) {
+                sc.pendingVertex.push_back(i);
+                sc.pendingSlot.push_back(sc.slot[i]);
+            } else if (o.shading.attrCount > 0) {
+                computeAttributes(o, i, block.attrs.data() + block.attrs.size() - kMaxAttrs);
+            }
             ++block.shaded;
         }
         bt.v[k] = sc.slot[i];
     }
     pushBins(block, span, bt);
+}
+
+// The attributes that binCovered deferred for object o, 8 vertices at a time, the rest
+// and any lane the batch declines (a normal to repair) by the reference.
+void BlockBuilder::flushAttributes(Block& block, const ObjectFrame& o, GeometryScratch& sc) const {
+    const std::size_t n = sc.pendingVertex.size();
+    const TexMapping map = texMapping(o.shading.texture);
+    std::size_t k = 0;
+    for (; k + 8 <= n; k += 8) {
+        const std::uint32_t* vertex = sc.pendingVertex.data() + k;
+        const std::uint32_t* slot = sc.pendingSlot.data() + k;
+        std::uint32_t redo = lightTexAttributes8(o.lighting.texFromObject, o.shading.lightCount, map,
+                                                 o.mesh->normals.data(), vertex, slot, block.attrs.data());
+        for (; redo != 0; redo &= redo - 1) {
+            const int j = __builtin_ctz(redo);
+            computeAttributes(o, vertex[j], block.attrs.data() + static_cast<std::size_t>(slot[j]) * kMaxAttrs);
+        }
+    }
+    for (; k < n; ++k) {
+        computeAttributes(o, sc.pendingVertex[k],
+                          block.attrs.data() + static_cast<std::size_t>(sc.pendingSlot[k]) * kMaxAttrs);
+    }
+    sc.pendingVertex.clear();
+    sc.pendingSlot.clear();
 }
 
 // Sutherland-Hodgman in homogeneous clip space against the near plane and the guard band.
@@ -344,13 +348,31 @@ void geometryBlock(const FrameConstants& fc, bool cullBackFaces, const std::vect
         const std::size_t nv = o.mesh->positions.size();
         const glm::mat4 clipFromObject = o.clipFromObject;
         sc.begin(nv);
-        if (whole) {
-            PostVertex* out = sc.pv.data();
-            std::size_t i = 0;
-            if (batch) {
-                for (; i + 8 <= nv; i += 8) transformBatch8(fc, clipFromObject, positions + i, out + i);
+        // Faithful lighttex with one frame per object has a batch for its attributes.
+        sc.deferAttributes = batch && o.shading.mode == ShadingMode::LightTex && !o.perVertexView &&
+                             o.shading.attrCount > 0;
+        // The vertices to transform up front: all of an object wholly in the block; of one
+        // that spans blocks, the index range its triangles here use, when that range is
+        // not much more than the vertices they need (as on meshes whose triangles and
+        // vertices run in the same order), so that it too goes 8 at a time. Otherwise
+        // each vertex is transformed when a triangle first needs it.
+        std::size_t lo = 0, hi = whole ? nv : 0;
+        if (!whole && batch) {
+            const std::uint32_t* first = ind.data() + 3 * static_cast<std::size_t>(t - o.firstTriangle);
+            const auto [mn, mx] = std::minmax_element(first, first + 3 * static_cast<std::size_t>(objEnd - t));
+            if (static_cast<std::uint64_t>(*mx - *mn) < 2 * (objEnd - t) + 64) {
+                lo = *mn;
+                hi = static_cast<std::size_t>(*mx) + 1;
             }
-            for (; i < nv; ++i) transformVertex(fc, clipFromObject, positions[i], out[i]);
+        }
+        const bool upFront = hi > lo;
+        if (upFront) {
+            PostVertex* out = sc.pv.data();
+            std::size_t i = lo;
+            if (batch) {
+                for (; i + 8 <= hi; i += 8) transformBatch8(fc, clipFromObject, positions + i, out + i);
+            }
+            for (; i < hi; ++i) transformVertex(fc, clipFromObject, positions[i], out[i]);
         }
         // Whole batches of 8 through the AVX2 cull where there is one, the rest (and
         // everything on the reference path) one at a time.
@@ -358,7 +380,7 @@ void geometryBlock(const FrameConstants& fc, bool cullBackFaces, const std::vect
             const std::size_t local = static_cast<std::size_t>(t - o.firstTriangle);
             const std::uint32_t* tri = ind.data() + 3 * local;
             const int n = batch && objEnd - t >= 8 ? 8 : 1;
-            if (!whole) {
+            if (!upFront) {
                 for (int k = 0; k < 3 * n; ++k) {
                     const std::uint32_t i = tri[k];
                     if (sc.transformedGen[i] != sc.gen) {
@@ -374,6 +396,7 @@ void geometryBlock(const FrameConstants& fc, bool cullBackFaces, const std::vect
             }
             t += static_cast<std::uint64_t>(n);
         }
+        if (sc.deferAttributes) builder.flushAttributes(block, o, sc);
     }
 }
 

@@ -22,6 +22,10 @@ struct GeometryScratch {
     std::vector<PostVertex> pv;
     std::vector<std::uint32_t> transformedGen, slotGen, slot;
     std::uint32_t gen = 0;
+    // Vertices of the current object whose attributes are computed 8 at a time once its
+    // triangles are binned (the mode's batch, geometry_batch.h), with their block slots.
+    bool deferAttributes = false;
+    std::vector<std::uint32_t> pendingVertex, pendingSlot;
     // Starts an object of vertexCount vertices (grows the arrays, never shrinks them).
     void begin(std::size_t vertexCount) {
         if (pv.size() < vertexCount) {

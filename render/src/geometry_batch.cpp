@@ -6,9 +6,11 @@
 #include "geometry_batch.h"
 
 #include <algorithm>
-#include <cstdlib>
+#include <cmath>
 #include <cstddef>
+#include <cstdlib>
 #include <cstring>
+#include <limits>
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
@@ -16,6 +18,8 @@
 // The 8-lane vector types are internal to this file; GCC's ABI note does not apply.
 #pragma GCC diagnostic ignored "-Wpsabi"
 #endif
+
+#include <glm/geometric.hpp>
 
 #include "fill_rule.h"
 #include "render/projection.h"
@@ -52,6 +56,35 @@ void finishVertex(const FrameConstants& fc, PostVertex& v) {
 void transformVertex(const FrameConstants& fc, const glm::mat4& clipFromObject, const glm::vec3& p, PostVertex& v) {
     v.clip = clipFromObject * glm::vec4(p, 1.0f);
     finishVertex(fc, v);
+}
+
+TexMapping texMapping(const LightTexture* tex) {
+    TexMapping map;
+    if (!tex) return map;
+    const float m = static_cast<float>(tex->desc().size);
+    switch (tex->desc().layout) {
+        // Kept from the formatter: one row per layout.
+        // clang-format off
+        case TextureLayout::Full: map = {0.5f * m, 0.5f * m}; break;
+        case TextureLayout::Quadrant: map = {0.5f * m, 0.0f}; break;
+        // clang-format on
+        case TextureLayout::Radial: map = {std::sqrt(static_cast<float>(tex->side())), 0.0f}; break;
+    }
+    return map;
+}
+
+void texCoords(glm::vec3 t, const TexMapping& map, float out[2]) {
+    const float len = glm::length(t);
+    t = len > 0.0f ? t / len : glm::vec3(0.0f, 0.0f, 1.0f);
+    if (t.z < 0.0f) {
+        const float r = std::sqrt(t.x * t.x + t.y * t.y);
+        // Kept from the formatter: the two cases side by side.
+        // clang-format off
+        if (r > 0.0f) { t.x /= r; t.y /= r; } else { t.x = 1.0f; t.y = 0.0f; }
+        // clang-format on
+    }
+    out[0] = t.x * map.scale + map.offset;
+    out[1] = t.y * map.scale + map.offset;
 }
 
 TriangleFate coverageFate(const PostVertex* const pv[3], const CullParams& p, TileSpan& span) {
@@ -126,7 +159,8 @@ SKYLIT_AVX2_FN void loadVertex(const PostVertex* pv, const std::uint32_t* idx, i
     __m256i r[4];
     for (int j = 0; j < 4; ++j) {
         const auto* lo = reinterpret_cast<const __m128i*>(reinterpret_cast<const char*>(pv + idx[3 * j + k]) + 16);
-        const auto* hi = reinterpret_cast<const __m128i*>(reinterpret_cast<const char*>(pv + idx[3 * (j + 4) + k]) + 16);
+        const auto* hi = reinterpret_cast<const __m128i*>(reinterpret_cast<const char*>(pv + idx[3 * (j + 4) + k]) +
+                                                          16);
         r[j] = _mm256_inserti128_si256(_mm256_castsi128_si256(_mm_loadu_si128(lo)), _mm_loadu_si128(hi), 1);
     }
     const __m256i xy01 = _mm256_unpacklo_epi32(r[0], r[1]), xy23 = _mm256_unpacklo_epi32(r[2], r[3]);
@@ -157,18 +191,17 @@ SKYLIT_AVX2_FN std::uint32_t laneMask(__m256i m) {
 // (dx, dy) with bias 0 on top-left edges and 1 elsewhere: E = dx (cy - y) - dy (cx - x)
 // - bias >= 0, the reference's -dy cx + dx cy + edgeConstant rearranged; exact in int32
 // when every term is under 2^30 (the caller's extent bound).
-SKYLIT_AVX2_FN __m256i edgeInside(__m256i cx, __m256i cy, __m256i x, __m256i y, __m256i dx, __m256i dy,
-                                  __m256i bias) {
-    const __m256i e = _mm256_sub_epi32(
-        _mm256_sub_epi32(_mm256_mullo_epi32(dx, _mm256_sub_epi32(cy, y)), _mm256_mullo_epi32(dy, _mm256_sub_epi32(cx, x))),
-        bias);
+SKYLIT_AVX2_FN __m256i edgeInside(__m256i cx, __m256i cy, __m256i x, __m256i y, __m256i dx, __m256i dy, __m256i bias) {
+    const __m256i e = _mm256_sub_epi32(_mm256_sub_epi32(_mm256_mullo_epi32(dx, _mm256_sub_epi32(cy, y)),
+                                                        _mm256_mullo_epi32(dy, _mm256_sub_epi32(cx, x))),
+                                       bias);
     return _mm256_cmpgt_epi32(e, _mm256_set1_epi32(-1));
 }
 
 }  // namespace
 
 __attribute__((target("avx2,popcnt"))) void cullBatch8(const PostVertex* pv, const std::uint32_t* idx,
-                                                        const CullParams& p, CullBatch& out) {
+                                                       const CullParams& p, CullBatch& out) {
     static_assert(sizeof(PostVertex) == 32 && offsetof(PostVertex, X) == 16 && offsetof(PostVertex, Y) == 20 &&
                       offsetof(PostVertex, outcode) == 28,
                   "loadVertex reads X, Y and outcode at these offsets");
@@ -185,8 +218,8 @@ __attribute__((target("avx2,popcnt"))) void cullBatch8(const PostVertex* pv, con
     const __m256i zeroV = _mm256_setzero_si256();
     const __m256i outside = _mm256_cmpgt_epi32(
         _mm256_and_si256(all, _mm256_set1_epi32(kOutLeft | kOutRight | kOutBottom | kOutTop | kOutNear)), zeroV);
-    const __m256i clip =
-        _mm256_andnot_si256(outside, _mm256_cmpgt_epi32(_mm256_and_si256(any, _mm256_set1_epi32(kOutNear | kOutGuard)), zeroV));
+    const __m256i clip = _mm256_andnot_si256(
+        outside, _mm256_cmpgt_epi32(_mm256_and_si256(any, _mm256_set1_epi32(kOutNear | kOutGuard)), zeroV));
     const std::uint32_t outsideMask = laneMask(outside), clipMask = laneMask(clip);
     out.binMask = 0;
     out.scalarMask = clipMask;
@@ -214,8 +247,8 @@ __attribute__((target("avx2,popcnt"))) void cullBatch8(const PostVertex* pv, con
     const __m256i toFirst = _mm256_set1_epi32(half - 1), toLast = _mm256_set1_epi32(half);
     const __m256i minX = _mm256_max_epi32(_mm256_srai_epi32(_mm256_add_epi32(loX, toFirst), kSubpixelBits), zeroV);
     const __m256i minY = _mm256_max_epi32(_mm256_srai_epi32(_mm256_add_epi32(loY, toFirst), kSubpixelBits), zeroV);
-    const __m256i maxX =
-        _mm256_min_epi32(_mm256_srai_epi32(_mm256_sub_epi32(hiX, toLast), kSubpixelBits), _mm256_set1_epi32(p.width - 1));
+    const __m256i maxX = _mm256_min_epi32(_mm256_srai_epi32(_mm256_sub_epi32(hiX, toLast), kSubpixelBits),
+                                          _mm256_set1_epi32(p.width - 1));
     const __m256i maxY = _mm256_min_epi32(_mm256_srai_epi32(_mm256_sub_epi32(hiY, toLast), kSubpixelBits),
                                           _mm256_set1_epi32(p.height - 1));
     const __m256i one = _mm256_set1_epi32(1);
@@ -225,7 +258,8 @@ __attribute__((target("avx2,popcnt"))) void cullBatch8(const PostVertex* pv, con
     const __m256i empty = _mm256_or_si256(_mm256_cmpgt_epi32(one, w), _mm256_cmpgt_epi32(one, h));
     live &= ~laneMask(empty);
     if (live == 0) return;
-    const __m256i small = _mm256_andnot_si256(empty, _mm256_cmpgt_epi32(_mm256_set1_epi32(5), _mm256_mullo_epi32(w, h)));
+    const __m256i small = _mm256_andnot_si256(empty,
+                                              _mm256_cmpgt_epi32(_mm256_set1_epi32(5), _mm256_mullo_epi32(w, h)));
     std::uint32_t smallMask = laneMask(small) & live;
     if (smallMask) {
         // The reference's int64 edge functions fit in int32 when both extents are under
@@ -252,9 +286,9 @@ __attribute__((target("avx2,popcnt"))) void cullBatch8(const PostVertex* pv, con
         __m256i bias[3];
         for (int k = 0; k < 3; ++k) {
             // Not top-left (fill_rule.h: isTopLeftEdge) = dy > 0 || (dy == 0 && dx <= 0).
-            const __m256i notTopLeft =
-                _mm256_or_si256(_mm256_cmpgt_epi32(ey[k], zeroV),
-                                _mm256_andnot_si256(_mm256_cmpgt_epi32(ex[k], zeroV), _mm256_cmpeq_epi32(ey[k], zeroV)));
+            const __m256i notTopLeft = _mm256_or_si256(
+                _mm256_cmpgt_epi32(ey[k], zeroV),
+                _mm256_andnot_si256(_mm256_cmpgt_epi32(ex[k], zeroV), _mm256_cmpeq_epi32(ey[k], zeroV)));
             bias[k] = _mm256_and_si256(notTopLeft, one);
         }
         // The box's up to 4 centres: a 2x2 box as (k & 1, k >> 1), a row as (k, 0), a
@@ -270,14 +304,15 @@ __attribute__((target("avx2,popcnt"))) void cullBatch8(const PostVertex* pv, con
         for (int k = 0; k < 4; ++k) {
             const __m256i kv = _mm256_set1_epi32(k);
             const __m256i lineOff = _mm256_mullo_epi32(kv, step);
-            const __m256i offX = _mm256_blendv_epi8(_mm256_and_si256(row, lineOff),
-                                                    _mm256_set1_epi32((k & 1) * static_cast<int>(kSubpixelOne)), square);
-            const __m256i offY =
-                _mm256_blendv_epi8(_mm256_andnot_si256(row, lineOff),
-                                   _mm256_set1_epi32((k >> 1) * static_cast<int>(kSubpixelOne)), square);
+            const __m256i offX = _mm256_blendv_epi8(
+                _mm256_and_si256(row, lineOff), _mm256_set1_epi32((k & 1) * static_cast<int>(kSubpixelOne)), square);
+            const __m256i offY = _mm256_blendv_epi8(_mm256_andnot_si256(row, lineOff),
+                                                    _mm256_set1_epi32((k >> 1) * static_cast<int>(kSubpixelOne)),
+                                                    square);
             const __m256i sx = _mm256_add_epi32(centreX0, offX), sy = _mm256_add_epi32(centreY0, offY);
             __m256i in = _mm256_cmpgt_epi32(centres, kv);
-            for (int e = 0; e < 3; ++e) in = _mm256_and_si256(in, edgeInside(sx, sy, ox[e], oy[e], ex[e], ey[e], bias[e]));
+            for (int e = 0; e < 3; ++e)
+                in = _mm256_and_si256(in, edgeInside(sx, sy, ox[e], oy[e], ex[e], ey[e], bias[e]));
             covered = _mm256_or_si256(covered, in);
         }
         live &= ~(smallMask & ~laneMask(covered));
@@ -332,7 +367,7 @@ SKYLIT_AVX2_FN __m256i bit(__m256 m, int bitValue) {
 }  // namespace
 
 __attribute__((target("avx2,popcnt"))) void transformBatch8(const FrameConstants& fc, const glm::mat4& clipFromObject,
-                                                             const glm::vec3* positions, PostVertex* out) {
+                                                            const glm::vec3* positions, PostVertex* out) {
     static_assert(sizeof(glm::vec3) == 12 && sizeof(glm::mat4) == 64, "packed vec3 and mat4");
     const float* src = &positions[0].x;
     const __m256 a = _mm256_loadu_ps(src), b = _mm256_loadu_ps(src + 8), c = _mm256_loadu_ps(src + 16);
@@ -365,23 +400,76 @@ __attribute__((target("avx2,popcnt"))) void transformBatch8(const FrameConstants
     const __m256 behind = _mm256_or_ps(nearPlane, nan);
     const __m256 guardOnly = _mm256_andnot_ps(nearPlane, guard);
     oc = _mm256_or_si256(oc, _mm256_or_si256(bit(behind, kOutNear), bit(guardOnly, kOutGuard)));
-    const __m256 snapped = _mm256_andnot_ps(_mm256_or_ps(behind, guardOnly), _mm256_castsi256_ps(_mm256_set1_epi32(-1)));
+    const __m256 snapped = _mm256_andnot_ps(_mm256_or_ps(behind, guardOnly),
+                                            _mm256_castsi256_ps(_mm256_set1_epi32(-1)));
     const __m256 invW = _mm256_and_ps(_mm256_div_ps(oneF, w), snapped);
     // screenFromNdc: (ndc x + 1) / 2 * width, (1 - ndc y) / 2 * height, then 256 per px.
     const __m256 halfF = _mm256_set1_ps(0.5f), sub = _mm256_set1_ps(static_cast<float>(kSubpixelOne));
-    const __m256 sx = _mm256_mul_ps(
-        _mm256_mul_ps(_mm256_mul_ps(_mm256_add_ps(_mm256_mul_ps(x, invW), oneF), halfF),
-                      _mm256_set1_ps(static_cast<float>(fc.width))),
-        sub);
-    const __m256 sy = _mm256_mul_ps(
-        _mm256_mul_ps(_mm256_mul_ps(_mm256_sub_ps(oneF, _mm256_mul_ps(y, invW)), halfF),
-                      _mm256_set1_ps(static_cast<float>(fc.height))),
-        sub);
+    const __m256 sx = _mm256_mul_ps(_mm256_mul_ps(_mm256_mul_ps(_mm256_add_ps(_mm256_mul_ps(x, invW), oneF), halfF),
+                                                  _mm256_set1_ps(static_cast<float>(fc.width))),
+                                    sub);
+    const __m256 sy = _mm256_mul_ps(_mm256_mul_ps(_mm256_mul_ps(_mm256_sub_ps(oneF, _mm256_mul_ps(y, invW)), halfF),
+                                                  _mm256_set1_ps(static_cast<float>(fc.height))),
+                                    sub);
     const __m256i snapMask = _mm256_castps_si256(snapped);
     const __m256 X = _mm256_castsi256_ps(_mm256_and_si256(_mm256_cvtps_epi32(sx), snapMask));
     const __m256 Y = _mm256_castsi256_ps(_mm256_and_si256(_mm256_cvtps_epi32(sy), snapMask));
     const __m256 rows[8] = {clip[0], clip[1], clip[2], clip[3], X, Y, invW, _mm256_castsi256_ps(oc)};
     storeTransposed(rows, out);
+}
+
+__attribute__((target("avx2,popcnt"))) std::uint32_t lightTexAttributes8(const glm::mat3* texFromObject, int lightCount,
+                                                                         const TexMapping& map,
+                                                                         const glm::vec3* normals,
+                                                                         const std::uint32_t* vertex,
+                                                                         const std::uint32_t* slot, float* attrs) {
+    alignas(32) float n[3][8];
+    for (int k = 0; k < 8; ++k) {
+        const glm::vec3& q = normals[vertex[k]];
+        n[0][k] = q.x;
+        n[1][k] = q.y;
+        n[2][k] = q.z;
+    }
+    const __m256 nx = _mm256_load_ps(n[0]), ny = _mm256_load_ps(n[1]), nz = _mm256_load_ps(n[2]);
+    const __m256 zero = _mm256_setzero_ps(), oneF = _mm256_set1_ps(1.0f);
+    // glm::dot: (x x + y y) + z z.
+    const __m256 n2 = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(nx, nx), _mm256_mul_ps(ny, ny)), _mm256_mul_ps(nz, nz));
+    const __m256 good = _mm256_and_ps(_mm256_cmp_ps(n2, zero, _CMP_GT_OQ),
+                                      _mm256_cmp_ps(n2, _mm256_set1_ps(std::numeric_limits<float>::max()), _CMP_LE_OQ));
+    const std::uint32_t bad = ~static_cast<std::uint32_t>(_mm256_movemask_ps(good)) & 0xffu;
+    const __m256 scale = _mm256_set1_ps(map.scale), offset = _mm256_set1_ps(map.offset);
+    for (int l = 0; l < lightCount; ++l) {
+        const glm::mat3& m = texFromObject[l];
+        __m256 t[3];
+        for (int r = 0; r < 3; ++r) {
+            // glm's mat3 * vec3: (m[0][r] x + m[1][r] y) + m[2][r] z.
+            t[r] = _mm256_add_ps(
+                _mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(m[0][r]), nx), _mm256_mul_ps(_mm256_set1_ps(m[1][r]), ny)),
+                _mm256_mul_ps(_mm256_set1_ps(m[2][r]), nz));
+        }
+        const __m256 len = _mm256_sqrt_ps(_mm256_add_ps(
+            _mm256_add_ps(_mm256_mul_ps(t[0], t[0]), _mm256_mul_ps(t[1], t[1])), _mm256_mul_ps(t[2], t[2])));
+        const __m256 some = _mm256_cmp_ps(len, zero, _CMP_GT_OQ);
+        const __m256 ux = _mm256_and_ps(_mm256_div_ps(t[0], len), some);
+        const __m256 uy = _mm256_and_ps(_mm256_div_ps(t[1], len), some);
+        const __m256 uz = _mm256_blendv_ps(oneF, _mm256_div_ps(t[2], len), some);
+        const __m256 backSide = _mm256_cmp_ps(uz, zero, _CMP_LT_OQ);
+        const __m256 r = _mm256_sqrt_ps(_mm256_add_ps(_mm256_mul_ps(ux, ux), _mm256_mul_ps(uy, uy)));
+        const __m256 onRim = _mm256_cmp_ps(r, zero, _CMP_GT_OQ);
+        const __m256 rimX = _mm256_blendv_ps(oneF, _mm256_div_ps(ux, r), onRim);
+        const __m256 rimY = _mm256_and_ps(_mm256_div_ps(uy, r), onRim);
+        const __m256 x = _mm256_blendv_ps(ux, rimX, backSide), y = _mm256_blendv_ps(uy, rimY, backSide);
+        alignas(32) float ox[8], oy[8];
+        _mm256_store_ps(ox, _mm256_add_ps(_mm256_mul_ps(x, scale), offset));
+        _mm256_store_ps(oy, _mm256_add_ps(_mm256_mul_ps(y, scale), offset));
+        for (int k = 0; k < 8; ++k) {
+            if ((bad >> k) & 1u) continue;
+            float* a = attrs + static_cast<std::size_t>(slot[k]) * kMaxAttrs + 2 * l;
+            a[0] = ox[k];
+            a[1] = oy[k];
+        }
+    }
+    return bad;
 }
 
 static bool chooseBatch() {
@@ -397,9 +485,17 @@ bool batchAvailable() {
 
 #else
 
-bool batchAvailable() { return false; }
-void cullBatch8(const PostVertex*, const std::uint32_t*, const CullParams&, CullBatch& out) { out = CullBatch{}; }
+bool batchAvailable() {
+    return false;
+}
+void cullBatch8(const PostVertex*, const std::uint32_t*, const CullParams&, CullBatch& out) {
+    out = CullBatch{};
+}
 void transformBatch8(const FrameConstants&, const glm::mat4&, const glm::vec3*, PostVertex*) {}
+std::uint32_t lightTexAttributes8(const glm::mat3*, int, const TexMapping&, const glm::vec3*, const std::uint32_t*,
+                                  const std::uint32_t*, float*) {
+    return 0xffu;
+}
 
 #endif
 

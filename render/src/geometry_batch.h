@@ -14,6 +14,7 @@
 #include <xmmintrin.h>
 #endif
 
+#include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 
 #include "pipeline.h"
@@ -76,6 +77,28 @@ TriangleFate coverageFate(const PostVertex* const pv[3], const CullParams& p, Ti
 // The reference cull of any triangle of transformed vertices: Outside or Clip from the
 // outcodes, otherwise coverageFate.
 TriangleFate cullTriangle(const PostVertex* const pv[3], const CullParams& p, TileSpan& span);
+
+// The light texture's mapping of a unit texture-frame direction's (x, y) to texel units
+// (the layouts of light_texture.h); zero without a texture.
+struct TexMapping {
+    float scale = 0.0f, offset = 0.0f;
+};
+TexMapping texMapping(const LightTexture* tex);
+
+// A vertex's light-texture coordinates out[0..1] from its direction t in the texture
+// frame (any length): t normalised (+Z where zero), a back-side direction (t.z < 0)
+// clamped to the rim, where the texture is dark, so that interpolation toward a front
+// vertex never crosses bright texels; then mapped. Float rounding; the reference.
+void texCoords(glm::vec3 t, const TexMapping& map, float out[2]);
+
+// The faithful lighttex attributes with one frame per object (ObjectFrame::perVertexView
+// off) of 8 vertices at once: for lane k, attrs + slot[k] * kMaxAttrs gets, for each
+// light l, texCoords(texFromObject[l] * normals[vertex[k]], map), bit for bit. Returns the
+// lanes whose normal is zero, NaN or infinite, whose attributes are left unwritten for
+// the caller's reference path (which repairs the normal). Only when batchAvailable().
+std::uint32_t lightTexAttributes8(const glm::mat3* texFromObject, int lightCount, const TexMapping& map,
+                                  const glm::vec3* normals, const std::uint32_t* vertex, const std::uint32_t* slot,
+                                  float* attrs);
 
 // 8 triangles culled at once. binMask bit k: triangle k is Binned, its span in the
 // arrays; scalarMask bit k: triangle k is not decided here (Clip, or a rare case the

@@ -5,7 +5,8 @@
 // within the guard band, vertices exactly on pixel centres and on the fill rule's edges,
 // zero area, both windings, back faces kept and culled, outcodes that reject or clip):
 // the same fate, the same span, the same back-face count, and the batch leaves to the
-// reference only the triangles its contract names.
+// reference only the triangles its contract names; and the faithful lighttex attributes
+// bit for bit (normals of any length, on the texture's axes, behind it, zero, NaN).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,6 +14,8 @@
 #include <limits>
 #include <random>
 #include <vector>
+
+#include <glm/geometric.hpp>
 
 #include "geometry_batch.h"
 
@@ -35,7 +38,9 @@ FrameConstants makeFrame(int width, int height) {
     return fc;
 }
 
-bool sameBytes(const PostVertex& a, const PostVertex& b) { return std::memcmp(&a, &b, sizeof(PostVertex)) == 0; }
+bool sameBytes(const PostVertex& a, const PostVertex& b) {
+    return std::memcmp(&a, &b, sizeof(PostVertex)) == 0;
+}
 
 TEST(GeometryBatch, TransformMatchesReferenceBitForBit) {
     if (!batchAvailable()) GTEST_SKIP() << "no AVX2 batch on this build or processor";
@@ -216,8 +221,8 @@ TEST(GeometryBatch, CullMatchesReferenceOnRandomTriangles) {
                     y = std::clamp(y, -band, band);
                     t.v[k] = vertexAt(x, y);
                 }
-                if (kind == 1) t.v[2] = t.v[1];                // zero area: two vertices equal
-                if (kind == 2) {                               // zero area: collinear
+                if (kind == 1) t.v[2] = t.v[1];  // zero area: two vertices equal
+                if (kind == 2) {                 // zero area: collinear
                     t.v[2].X = 2 * t.v[1].X - t.v[0].X;
                     t.v[2].Y = 2 * t.v[1].Y - t.v[0].Y;
                     if (std::abs(t.v[2].X) > band || std::abs(t.v[2].Y) > band) t.v[2] = t.v[1];
@@ -287,6 +292,59 @@ TEST(GeometryBatch, CullOfWideTrianglesClampedByTheScreenEdge) {
     int fates[6] = {}, left = 0;
     checkBatch(tris, CullParams{640, 480, false}, fates, left);
     EXPECT_GT(left, 0);
+}
+
+TEST(GeometryBatch, LightTexAttributesMatchReferenceBitForBit) {
+    if (!batchAvailable()) GTEST_SKIP() << "no AVX2 batch on this build or processor";
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+    // Normals of every kind: unit, long and short, back side of the texture frame,
+    // exactly on its axis (the rim's r = 0 case), zero, infinite and NaN.
+    std::vector<glm::vec3> normals;
+    for (int i = 0; i < 2000; ++i) normals.push_back(glm::vec3(u(rng), u(rng), u(rng)) * (i % 3 == 0 ? 1e-3f : 1.0f));
+    const glm::vec3 special[] = {{0, 0, 1},   {0, 0, -1},  {0, 0, -5}, {0, 0, 0},
+                                 {inf, 0, 0}, {nan, 1, 0}, {1, 0, 0},  {0, -1, 0}};
+    normals.insert(normals.end(), std::begin(special), std::end(special));
+    // In the texture frame's z = 0 plane (tex[0] is the identity): the back-side test's edge.
+    for (int i = 0; i < 64; ++i) normals.push_back(glm::vec3(u(rng), u(rng), 0.0f));
+    const TexMapping maps[] = {{16.0f, 0.0f}, {128.0f, 128.0f}, {0.0f, 0.0f}};
+    int badLanes = 0;
+    for (const TexMapping& map : maps) {
+        for (int lights = 1; lights <= kMaxLights; ++lights) {
+            glm::mat3 tex[kMaxLights];
+            for (auto& m : tex)
+                for (int c = 0; c < 3; ++c)
+                    for (int r = 0; r < 3; ++r) m[c][r] = u(rng);
+            tex[0] = glm::mat3(1.0f);  // the special normals on the texture's own axes
+            for (std::size_t start = 0; start + 8 <= normals.size(); start += 8) {
+                std::uint32_t vertex[8], slot[8];
+                for (std::uint32_t k = 0; k < 8; ++k) {
+                    vertex[k] = static_cast<std::uint32_t>(start) + (k * 5) % 8;  // out of order
+                    slot[k] = 7 - k;
+                }
+                std::vector<float> got(8 * kMaxAttrs, -7.0f);
+                const std::uint32_t bad = lightTexAttributes8(tex, lights, map, normals.data(), vertex, slot,
+                                                              got.data());
+                for (int k = 0; k < 8; ++k) {
+                    const glm::vec3 n = normals[vertex[k]];
+                    const float n2 = glm::dot(n, n);
+                    const bool expectBad = !(n2 > 0.0f && n2 <= std::numeric_limits<float>::max());
+                    ASSERT_EQ(((bad >> k) & 1u) != 0, expectBad) << "lane " << k;
+                    badLanes += expectBad;
+                    for (int l = 0; l < lights; ++l) {
+                        float want[2] = {-7.0f, -7.0f};
+                        if (!expectBad) texCoords(tex[l] * n, map, want);
+                        const float* a = got.data() + slot[k] * kMaxAttrs + 2 * l;
+                        ASSERT_EQ(std::memcmp(a, want, sizeof want), 0)
+                            << "lane " << k << " light " << l << ": " << a[0] << ", " << a[1] << " vs " << want[0]
+                            << ", " << want[1];
+                    }
+                }
+            }
+        }
+    }
+    EXPECT_GT(badLanes, 0);
 }
 
 }  // namespace
