@@ -187,17 +187,6 @@ SKYLIT_AVX2_FN std::uint32_t laneMask(__m256i m) {
     return static_cast<std::uint32_t>(_mm256_movemask_ps(_mm256_castsi256_ps(m)));
 }
 
-// Whether the pixel centre (cx, cy) (fixed point) is inside the edge from (x, y) by
-// (dx, dy) with bias 0 on top-left edges and 1 elsewhere: E = dx (cy - y) - dy (cx - x)
-// - bias >= 0, the reference's -dy cx + dx cy + edgeConstant rearranged; exact in int32
-// when every term is under 2^30 (the caller's extent bound).
-SKYLIT_AVX2_FN __m256i edgeInside(__m256i cx, __m256i cy, __m256i x, __m256i y, __m256i dx, __m256i dy, __m256i bias) {
-    const __m256i e = _mm256_sub_epi32(_mm256_sub_epi32(_mm256_mullo_epi32(dx, _mm256_sub_epi32(cy, y)),
-                                                        _mm256_mullo_epi32(dy, _mm256_sub_epi32(cx, x))),
-                                       bias);
-    return _mm256_cmpgt_epi32(e, _mm256_set1_epi32(-1));
-}
-
 }  // namespace
 
 __attribute__((target("avx2,popcnt"))) void cullBatch8(const PostVertex* pv, const std::uint32_t* idx,
@@ -291,29 +280,47 @@ __attribute__((target("avx2,popcnt"))) void cullBatch8(const PostVertex* pv, con
                 _mm256_andnot_si256(_mm256_cmpgt_epi32(ex[k], zeroV), _mm256_cmpeq_epi32(ey[k], zeroV)));
             bias[k] = _mm256_and_si256(notTopLeft, one);
         }
-        // The box's up to 4 centres: a 2x2 box as (k & 1, k >> 1), a row as (k, 0), a
-        // column as (0, k); sample k counts where k < w h.
+        // The box's up to 4 centres, in the order a 2x2 box (0,0) (1,0) (0,1) (1,1), a row
+        // (k, 0), a column (0, k); sample k counts where k < w h. Each edge function is
+        // E = dx (cy - y) - dy (cx - x) - bias (bias 0 on top-left edges, else 1), the
+        // reference's -dy cx + dx cy + edgeConstant rearranged, evaluated at the first
+        // centre and stepped to the others: A = -256 dy per pixel right, B = 256 dx per
+        // pixel down, so sample 1 is +A on a row or the square, +B on a column; sample 2
+        // adds the same step again, or B - A on the square; sample 3 the first step once
+        // more. At every sample that counts, E is the true value of the reference's int64
+        // function and under 2^31 in magnitude (both extents under 2^15, every centre
+        // within the vertices' box), so the int32 lanes are exact there; the steps may
+        // wrap only in lanes and samples that do not count.
         const __m256i two = _mm256_set1_epi32(2);
         const __m256i square = _mm256_and_si256(_mm256_cmpeq_epi32(w, two), _mm256_cmpeq_epi32(h, two));
-        const __m256i row = _mm256_cmpeq_epi32(h, one);
+        const __m256i alongX = _mm256_or_si256(square, _mm256_cmpeq_epi32(h, one));
         const __m256i centres = _mm256_mullo_epi32(w, h);
         const __m256i centreX0 = _mm256_add_epi32(_mm256_slli_epi32(minX, kSubpixelBits), toLast);
         const __m256i centreY0 = _mm256_add_epi32(_mm256_slli_epi32(minY, kSubpixelBits), toLast);
-        const __m256i step = _mm256_set1_epi32(static_cast<int>(kSubpixelOne));
-        __m256i covered = zeroV;
-        for (int k = 0; k < 4; ++k) {
-            const __m256i kv = _mm256_set1_epi32(k);
-            const __m256i lineOff = _mm256_mullo_epi32(kv, step);
-            const __m256i offX = _mm256_blendv_epi8(
-                _mm256_and_si256(row, lineOff), _mm256_set1_epi32((k & 1) * static_cast<int>(kSubpixelOne)), square);
-            const __m256i offY = _mm256_blendv_epi8(_mm256_andnot_si256(row, lineOff),
-                                                    _mm256_set1_epi32((k >> 1) * static_cast<int>(kSubpixelOne)),
-                                                    square);
-            const __m256i sx = _mm256_add_epi32(centreX0, offX), sy = _mm256_add_epi32(centreY0, offY);
-            __m256i in = _mm256_cmpgt_epi32(centres, kv);
-            for (int e = 0; e < 3; ++e)
-                in = _mm256_and_si256(in, edgeInside(sx, sy, ox[e], oy[e], ex[e], ey[e], bias[e]));
-            covered = _mm256_or_si256(covered, in);
+        // OR of the three edge functions per sample: its sign bit is clear iff all are >= 0.
+        __m256i signs[4] = {zeroV, zeroV, zeroV, zeroV};
+        for (int e = 0; e < 3; ++e) {
+            const __m256i e0 = _mm256_sub_epi32(
+                _mm256_sub_epi32(_mm256_mullo_epi32(ex[e], _mm256_sub_epi32(centreY0, oy[e])),
+                                 _mm256_mullo_epi32(ey[e], _mm256_sub_epi32(centreX0, ox[e]))),
+                bias[e]);
+            const __m256i stepA = _mm256_slli_epi32(_mm256_sub_epi32(zeroV, ey[e]), kSubpixelBits);
+            const __m256i stepB = _mm256_slli_epi32(ex[e], kSubpixelBits);
+            const __m256i step1 = _mm256_blendv_epi8(stepB, stepA, alongX);
+            const __m256i step2 = _mm256_blendv_epi8(step1, _mm256_sub_epi32(stepB, stepA), square);
+            const __m256i e1 = _mm256_add_epi32(e0, step1);
+            const __m256i e2 = _mm256_add_epi32(e1, step2);
+            const __m256i e3 = _mm256_add_epi32(e2, step1);
+            signs[0] = _mm256_or_si256(signs[0], e0);
+            signs[1] = _mm256_or_si256(signs[1], e1);
+            signs[2] = _mm256_or_si256(signs[2], e2);
+            signs[3] = _mm256_or_si256(signs[3], e3);
+        }
+        // Sign bit of `covered` set where a counting sample has every edge >= 0.
+        __m256i covered = _mm256_andnot_si256(signs[0], _mm256_set1_epi32(-1));
+        for (int k = 1; k < 4; ++k) {
+            covered = _mm256_or_si256(covered,
+                                      _mm256_andnot_si256(signs[k], _mm256_cmpgt_epi32(centres, _mm256_set1_epi32(k))));
         }
         live &= ~(smallMask & ~laneMask(covered));
     }
