@@ -33,7 +33,8 @@ struct BlockBuilder {
     void binTriangle(Block& block, std::uint32_t objectIndex, GeometryScratch& sc, const std::uint32_t idx[3]) const;
     void binCovered(Block& block, std::uint32_t objectIndex, GeometryScratch& sc, const std::uint32_t idx[3],
                     const TileSpan& span) const;
-    void binBatch(Block& block, std::uint32_t objectIndex, GeometryScratch& sc, const std::uint32_t* idx) const;
+    void binRange(Block& block, std::uint32_t objectIndex, GeometryScratch& sc, const std::uint32_t* idx,
+                  std::size_t count, bool batch) const;
     void flushAttributes(Block& block, const ObjectFrame& o, GeometryScratch& sc) const;
     void clipAndBin(Block& block, std::uint32_t objectIndex, const PostVertex* src[3],
                     const std::uint32_t idx[3]) const;
@@ -165,22 +166,38 @@ void BlockBuilder::binTriangle(Block& block, std::uint32_t objectIndex, Geometry
     }
 }
 
-// The 8 triangles idx[0 .. 23] (all transformed in sc.pv) culled at once (cullBatch8),
-// then the survivors and the triangles the batch leaves to the reference taken in their
-// order, so the bins and the block's vertices come out as binTriangle would leave them.
-void BlockBuilder::binBatch(Block& block, std::uint32_t objectIndex, GeometryScratch& sc,
-                            const std::uint32_t* idx) const {
-    CullBatch cb;
-    cullBatch8(sc.pv.data(), idx, cull, cb);
-    block.backfacing += cb.backFacing;
-    for (std::uint32_t m = cb.binMask | cb.scalarMask; m != 0; m &= m - 1) {
-        const int k = __builtin_ctz(m);
-        if ((cb.scalarMask >> k) & 1u) {
-            binTriangle(block, objectIndex, sc, idx + 3 * k);
-        } else {
-            binCovered(block, objectIndex, sc, idx + 3 * k, TileSpan{cb.tx0[k], cb.tx1[k], cb.ty0[k], cb.ty1[k]});
+// The triangles idx[0 .. 3 count) of object objectIndex, all transformed in sc.pv: whole
+// batches of 8 culled at once (cullRange) where there is the batch, then the kept ones,
+// and those the batch leaves to the reference, taken in their order, then the rest one
+// at a time; so the bins and the block's vertices come out as binTriangle alone would
+// leave them.
+void BlockBuilder::binRange(Block& block, std::uint32_t objectIndex, GeometryScratch& sc, const std::uint32_t* idx,
+                            std::size_t count, bool batch) const {
+    std::size_t done = 0;
+    if (batch) {
+        done = count & ~std::size_t{7};
+        if (sc.keptTri.size() < done + 8) {
+            sc.keptTri.resize(done + 8);
+            sc.keptSpan.resize(done + 8);
+        }
+        std::uint32_t backFacing = 0;
+        const std::size_t kept = cullRange(sc.pv.data(), idx, done, cull, sc.keptTri.data(), sc.keptSpan.data(),
+                                           backFacing);
+        block.backfacing += backFacing;
+        for (std::size_t k = 0; k < kept; ++k) {
+            const std::uint32_t tri = sc.keptTri[k];
+            const std::uint32_t* v = idx + 3 * static_cast<std::size_t>(tri & ~kNeedsReference);
+            if (tri & kNeedsReference) {
+                binTriangle(block, objectIndex, sc, v);
+            } else {
+                const std::uint32_t sp = sc.keptSpan[k];
+                binCovered(block, objectIndex, sc, v,
+                           TileSpan{static_cast<int>(sp & 0xffu), static_cast<int>((sp >> 8) & 0xffu),
+                                    static_cast<int>((sp >> 16) & 0xffu), static_cast<int>(sp >> 24)});
+            }
         }
     }
+    for (std::size_t k = done; k < count; ++k) binTriangle(block, objectIndex, sc, idx + 3 * k);
 }
 
 // The block keeps each vertex it uses once, shaded when first used.
@@ -374,28 +391,19 @@ void geometryBlock(const FrameConstants& fc, bool cullBackFaces, const std::vect
             }
             for (; i < hi; ++i) transformVertex(fc, clipFromObject, positions[i], out[i]);
         }
-        // Whole batches of 8 through the AVX2 cull where there is one, the rest (and
-        // everything on the reference path) one at a time.
-        while (t < objEnd) {
-            const std::size_t local = static_cast<std::size_t>(t - o.firstTriangle);
-            const std::uint32_t* tri = ind.data() + 3 * local;
-            const int n = batch && objEnd - t >= 8 ? 8 : 1;
-            if (!upFront) {
-                for (int k = 0; k < 3 * n; ++k) {
-                    const std::uint32_t i = tri[k];
-                    if (sc.transformedGen[i] != sc.gen) {
-                        sc.transformedGen[i] = sc.gen;
-                        transformVertex(fc, clipFromObject, positions[i], sc.pv[i]);
-                    }
+        const std::size_t count = static_cast<std::size_t>(objEnd - t);
+        const std::uint32_t* tris = ind.data() + 3 * static_cast<std::size_t>(t - o.firstTriangle);
+        if (!upFront) {
+            for (std::size_t k = 0; k < 3 * count; ++k) {
+                const std::uint32_t i = tris[k];
+                if (sc.transformedGen[i] != sc.gen) {
+                    sc.transformedGen[i] = sc.gen;
+                    transformVertex(fc, clipFromObject, positions[i], sc.pv[i]);
                 }
             }
-            if (n == 8) {
-                builder.binBatch(block, static_cast<std::uint32_t>(oi), sc, tri);
-            } else {
-                builder.binTriangle(block, static_cast<std::uint32_t>(oi), sc, tri);
-            }
-            t += static_cast<std::uint64_t>(n);
         }
+        builder.binRange(block, static_cast<std::uint32_t>(oi), sc, tris, count, batch);
+        t = objEnd;
         if (sc.deferAttributes) builder.flushAttributes(block, o, sc);
     }
 }

@@ -26,6 +26,9 @@ struct GeometryScratch {
     // triangles are binned (the mode's batch, geometry_batch.h), with their block slots.
     bool deferAttributes = false;
     std::vector<std::uint32_t> pendingVertex, pendingSlot;
+    // The triangles of the current object that the batch cull kept, and their spans
+    // (geometry_batch.h: cullRange).
+    std::vector<std::uint32_t> keptTri, keptSpan;
     // Starts an object of vertexCount vertices (grows the arrays, never shrinks them).
     void begin(std::size_t vertexCount) {
         if (pv.size() < vertexCount) {

@@ -6,6 +6,7 @@
 #include "geometry_batch.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdlib>
@@ -187,10 +188,16 @@ SKYLIT_AVX2_FN std::uint32_t laneMask(__m256i m) {
     return static_cast<std::uint32_t>(_mm256_movemask_ps(_mm256_castsi256_ps(m)));
 }
 
-}  // namespace
+// The 8-lane cull (cullBatch8's contract) with the spans of the Binned lanes packed one
+// byte a bound: tx0 | tx1 << 8 | ty0 << 16 | ty1 << 24 (tiles number at most
+// kMaxTargetPx / kTileSizePx = 128 a side).
+struct LaneResult {
+    std::uint32_t binMask, scalarMask, backFacing;
+    __m256i span;
+};
 
-__attribute__((target("avx2,popcnt"))) void cullBatch8(const PostVertex* pv, const std::uint32_t* idx,
-                                                       const CullParams& p, CullBatch& out) {
+SKYLIT_AVX2_FN void cullLanes(const PostVertex* pv, const std::uint32_t* idx, const CullParams& p, LaneResult& out) {
+    static_assert(kMaxTargetPx / kTileSizePx <= 255, "a tile index fits a byte");
     static_assert(sizeof(PostVertex) == 32 && offsetof(PostVertex, X) == 16 && offsetof(PostVertex, Y) == 20 &&
                       offsetof(PostVertex, outcode) == 28,
                   "loadVertex reads X, Y and outcode at these offsets");
@@ -213,6 +220,7 @@ __attribute__((target("avx2,popcnt"))) void cullBatch8(const PostVertex* pv, con
     out.binMask = 0;
     out.scalarMask = clipMask;
     out.backFacing = 0;
+    out.span = _mm256_setzero_si256();
     if ((outsideMask | clipMask) == 0xff) return;
     // Vertices that are not snapped (clip lanes) hold X = Y = 0: their lanes are masked.
     const __m256i dx1 = _mm256_sub_epi32(X1, X0), dy1 = _mm256_sub_epi32(Y1, Y0);
@@ -328,10 +336,74 @@ __attribute__((target("avx2,popcnt"))) void cullBatch8(const PostVertex* pv, con
     if (live == 0) return;
     const int tileShift = 6;
     static_assert(kTileSizePx == 1 << tileShift, "tile index by shift");
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out.tx0), _mm256_srai_epi32(minX, tileShift));
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out.tx1), _mm256_srai_epi32(maxX, tileShift));
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out.ty0), _mm256_srai_epi32(minY, tileShift));
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out.ty1), _mm256_srai_epi32(maxY, tileShift));
+    out.span = _mm256_or_si256(
+        _mm256_or_si256(_mm256_srai_epi32(minX, tileShift), _mm256_slli_epi32(_mm256_srai_epi32(maxX, tileShift), 8)),
+        _mm256_or_si256(_mm256_slli_epi32(_mm256_srai_epi32(minY, tileShift), 16),
+                        _mm256_slli_epi32(_mm256_srai_epi32(maxY, tileShift), 24)));
+}
+
+// For each 8-bit lane mask, the indices of its set lanes in order, 4 bits each (the
+// permutation that packs those lanes to the front).
+constexpr std::array<std::uint32_t, 256> makePackTable() {
+    std::array<std::uint32_t, 256> t{};
+    for (unsigned m = 0; m < 256; ++m) {
+        std::uint32_t v = 0;
+        int n = 0;
+        for (unsigned k = 0; k < 8; ++k) {
+            if ((m >> k) & 1u) v |= k << (4 * n++);
+        }
+        t[m] = v;
+    }
+    return t;
+}
+constexpr std::array<std::uint32_t, 256> kPackTable = makePackTable();
+
+}  // namespace
+
+__attribute__((target("avx2,popcnt"))) void cullBatch8(const PostVertex* pv, const std::uint32_t* idx,
+                                                       const CullParams& p, CullBatch& out) {
+    LaneResult r;
+    cullLanes(pv, idx, p, r);
+    out.binMask = r.binMask;
+    out.scalarMask = r.scalarMask;
+    out.backFacing = r.backFacing;
+    alignas(32) std::uint32_t span[8];
+    _mm256_store_si256(reinterpret_cast<__m256i*>(span), r.span);
+    for (int k = 0; k < 8; ++k) {
+        out.tx0[k] = static_cast<std::int32_t>(span[k] & 0xffu);
+        out.tx1[k] = static_cast<std::int32_t>((span[k] >> 8) & 0xffu);
+        out.ty0[k] = static_cast<std::int32_t>((span[k] >> 16) & 0xffu);
+        out.ty1[k] = static_cast<std::int32_t>(span[k] >> 24);
+    }
+}
+
+__attribute__((target("avx2,popcnt"))) std::size_t cullRange(const PostVertex* pv, const std::uint32_t* idx,
+                                                             std::size_t count, const CullParams& p, std::uint32_t* tri,
+                                                             std::uint32_t* span, std::uint32_t& backFacing) {
+    std::size_t n = 0;
+    std::uint32_t back = 0;
+    const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    const __m256i nibble = _mm256_setr_epi32(0, 4, 8, 12, 16, 20, 24, 28);
+    const __m256i reference = _mm256_set1_epi32(static_cast<int>(kNeedsReference));
+    for (std::size_t t = 0; t + 8 <= count; t += 8) {
+        LaneResult r;
+        cullLanes(pv, idx + 3 * t, p, r);
+        back += r.backFacing;
+        const std::uint32_t keep = r.binMask | r.scalarMask;
+        // The kept lanes packed to the front and stored whole; n advances by their count.
+        const __m256i order = _mm256_and_si256(
+            _mm256_srlv_epi32(_mm256_set1_epi32(static_cast<int>(kPackTable[keep])), nibble), _mm256_set1_epi32(7));
+        const __m256i isScalar = _mm256_cmpgt_epi32(_mm256_and_si256(_mm256_set1_epi32(static_cast<int>(r.scalarMask)),
+                                                                     _mm256_sllv_epi32(_mm256_set1_epi32(1), lane)),
+                                                    _mm256_setzero_si256());
+        const __m256i ids = _mm256_or_si256(_mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(t)), lane),
+                                            _mm256_and_si256(isScalar, reference));
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(tri + n), _mm256_permutevar8x32_epi32(ids, order));
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(span + n), _mm256_permutevar8x32_epi32(r.span, order));
+        n += static_cast<std::size_t>(__builtin_popcount(keep));
+    }
+    backFacing += back;
+    return n;
 }
 
 namespace {
@@ -499,6 +571,10 @@ void cullBatch8(const PostVertex*, const std::uint32_t*, const CullParams&, Cull
     out = CullBatch{};
 }
 void transformBatch8(const FrameConstants&, const glm::mat4&, const glm::vec3*, PostVertex*) {}
+std::size_t cullRange(const PostVertex*, const std::uint32_t*, std::size_t, const CullParams&, std::uint32_t*,
+                      std::uint32_t*, std::uint32_t&) {
+    return 0;
+}
 std::uint32_t lightTexAttributes8(const glm::mat3*, int, const TexMapping&, const glm::vec3*, const std::uint32_t*,
                                   const std::uint32_t*, float*) {
     return 0xffu;

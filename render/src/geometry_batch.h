@@ -8,6 +8,7 @@
 // ten triangles end in the cull, so these two are most of the stage.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 #if defined(__x86_64__) || defined(__i386__)
@@ -77,6 +78,17 @@ TriangleFate coverageFate(const PostVertex* const pv[3], const CullParams& p, Ti
 // The reference cull of any triangle of transformed vertices: Outside or Clip from the
 // outcodes, otherwise coverageFate.
 TriangleFate cullTriangle(const PostVertex* const pv[3], const CullParams& p, TileSpan& span);
+
+// cullBatch8 over the triangles [0, count) of idx, count a multiple of 8, with the kept
+// triangles compacted in order: for each triangle that is Binned or left to the reference
+// (cullBatch8's binMask and scalarMask), tri[n] = its index, with kNeedsReference set for
+// the latter, and span[n] = its tile span packed a byte a bound (tx0 | tx1 << 8 | ty0 <<
+// 16 | ty1 << 24; meaningless for the latter). tri and span need room for count + 8
+// (whole vectors are stored). Returns n; adds the back faces to backFacing. Only when
+// batchAvailable().
+inline constexpr std::uint32_t kNeedsReference = 0x80000000u;
+std::size_t cullRange(const PostVertex* pv, const std::uint32_t* idx, std::size_t count, const CullParams& p,
+                      std::uint32_t* tri, std::uint32_t* span, std::uint32_t& backFacing);
 
 // The light texture's mapping of a unit texture-frame direction's (x, y) to texel units
 // (the layouts of light_texture.h); zero without a texture.

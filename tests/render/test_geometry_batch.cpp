@@ -5,7 +5,8 @@
 // within the guard band, vertices exactly on pixel centres and on the fill rule's edges,
 // zero area, both windings, back faces kept and culled, outcodes that reject or clip):
 // the same fate, the same span, the same back-face count, and the batch leaves to the
-// reference only the triangles its contract names; and the faithful lighttex attributes
+// reference only the triangles its contract names; the compaction of the kept triangles
+// over a range in order; and the faithful lighttex attributes
 // bit for bit (normals of any length, on the texture's axes, behind it, zero, NaN).
 #include <gtest/gtest.h>
 
@@ -292,6 +293,52 @@ TEST(GeometryBatch, CullOfWideTrianglesClampedByTheScreenEdge) {
     int fates[6] = {}, left = 0;
     checkBatch(tris, CullParams{640, 480, false}, fates, left);
     EXPECT_GT(left, 0);
+}
+
+TEST(GeometryBatch, CullRangeKeepsTheBatchesTrianglesInOrder) {
+    if (!batchAvailable()) GTEST_SKIP() << "no AVX2 batch on this build or processor";
+    // A shared pool of vertices (small triangles around the target, some clipped) and
+    // 64 batches of random triangles over it: cullRange's compacted records must be
+    // cullBatch8's kept lanes, batch after batch, in order.
+    std::mt19937 rng(3);
+    const std::int32_t one = static_cast<std::int32_t>(kSubpixelOne);
+    std::vector<PostVertex> pv;
+    for (int i = 0; i < 300; ++i) {
+        const std::int32_t x = static_cast<std::int32_t>(rng() % (70 * one)) - 3 * one;
+        const std::int32_t y = static_cast<std::int32_t>(rng() % (50 * one)) - 3 * one;
+        pv.push_back(vertexAt(x, y, i % 37 == 0 ? kOutGuard : 0));
+    }
+    const int batches = 64;
+    std::vector<std::uint32_t> idx(24 * batches);
+    for (std::uint32_t& i : idx) i = static_cast<std::uint32_t>(rng() % pv.size());
+    for (bool cullBack : {true, false}) {
+        const CullParams p{64, 48, cullBack};
+        std::vector<std::uint32_t> tri(8 * batches + 8, 0xdeadu), span(8 * batches + 8, 0xdeadu);
+        std::uint32_t back = 5;
+        const std::size_t n = cullRange(pv.data(), idx.data(), 8 * batches, p, tri.data(), span.data(), back);
+        std::size_t k = 0;
+        std::uint32_t wantBack = 5;
+        for (int b = 0; b < batches; ++b) {
+            CullBatch cb;
+            cullBatch8(pv.data(), idx.data() + 24 * b, p, cb);
+            wantBack += cb.backFacing;
+            for (int j = 0; j < 8; ++j) {
+                const bool scalar = (cb.scalarMask >> j) & 1u, bin = (cb.binMask >> j) & 1u;
+                if (!scalar && !bin) continue;
+                ASSERT_LT(k, n);
+                EXPECT_EQ(tri[k], static_cast<std::uint32_t>(8 * b + j) | (scalar ? kNeedsReference : 0u));
+                if (bin) {
+                    const std::uint32_t want = static_cast<std::uint32_t>(cb.tx0[j]) | cb.tx1[j] << 8 |
+                                               cb.ty0[j] << 16 | static_cast<std::uint32_t>(cb.ty1[j]) << 24;
+                    EXPECT_EQ(span[k], want);
+                }
+                ++k;
+            }
+        }
+        EXPECT_EQ(k, n);
+        EXPECT_EQ(back, wantBack);
+        EXPECT_GT(n, 10u);
+    }
 }
 
 TEST(GeometryBatch, LightTexAttributesMatchReferenceBitForBit) {
