@@ -19,6 +19,7 @@
 #include <glm/geometric.hpp>
 
 #include "geometry_batch.h"
+#include "skip.h"
 
 namespace skylit::test {
 namespace {
@@ -44,7 +45,7 @@ bool sameBytes(const PostVertex& a, const PostVertex& b) {
 }
 
 TEST(GeometryBatch, TransformMatchesReferenceBitForBit) {
-    if (!batchAvailable()) GTEST_SKIP() << "no AVX2 batch on this build or processor";
+    if (!batchAvailable()) SKYLIT_SKIP() << "no AVX2 batch on this build or processor";
     std::mt19937 rng(7);
     std::uniform_real_distribution<float> u(-1.0f, 1.0f);
     const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
@@ -88,7 +89,7 @@ TEST(GeometryBatch, TransformMatchesReferenceBitForBit) {
 }
 
 TEST(GeometryBatch, TransformOnTheNearPlaneAndTheGuardBand) {
-    if (!batchAvailable()) GTEST_SKIP() << "no AVX2 batch on this build or processor";
+    if (!batchAvailable()) SKYLIT_SKIP() << "no AVX2 batch on this build or processor";
     const FrameConstants fc = makeFrame(640, 480);
     // Identity rows for x, y, z and w taken from z: clip = (x, y, z, z), so points sit
     // exactly on the near plane (w = nearM) and on the guard band (x = gxHi w).
@@ -185,7 +186,7 @@ void checkBatch(const Tri tris[8], const CullParams& p, int fates[6], int& leftT
 }
 
 TEST(GeometryBatch, CullMatchesReferenceOnRandomTriangles) {
-    if (!batchAvailable()) GTEST_SKIP() << "no AVX2 batch on this build or processor";
+    if (!batchAvailable()) SKYLIT_SKIP() << "no AVX2 batch on this build or processor";
     std::mt19937 rng(11);
     const std::int32_t one = static_cast<std::int32_t>(kSubpixelOne), half = one / 2;
     const std::int32_t band = kGuardBandPx * one;
@@ -250,7 +251,7 @@ TEST(GeometryBatch, CullMatchesReferenceOnRandomTriangles) {
 }
 
 TEST(GeometryBatch, CullOfTrianglesTouchingPixelCentresExactly) {
-    if (!batchAvailable()) GTEST_SKIP() << "no AVX2 batch on this build or processor";
+    if (!batchAvailable()) SKYLIT_SKIP() << "no AVX2 batch on this build or processor";
     // Eight triangles around the centre of pixel (10, 10) whose edges pass through it and
     // through the centres of its neighbours: each centre on an edge belongs to exactly one
     // of two neighbours by the top-left rule, and the batch must agree with the reference
@@ -278,7 +279,7 @@ TEST(GeometryBatch, CullOfTrianglesTouchingPixelCentresExactly) {
 }
 
 TEST(GeometryBatch, CullOfWideTrianglesClampedByTheScreenEdge) {
-    if (!batchAvailable()) GTEST_SKIP() << "no AVX2 batch on this build or processor";
+    if (!batchAvailable()) SKYLIT_SKIP() << "no AVX2 batch on this build or processor";
     // Thin triangles reaching far beyond the left edge, with a box of one or two pixel
     // centres on the target: the int32 lanes would overflow, so the batch must leave them
     // to the reference, whose answer stands.
@@ -296,7 +297,7 @@ TEST(GeometryBatch, CullOfWideTrianglesClampedByTheScreenEdge) {
 }
 
 TEST(GeometryBatch, CullRangeKeepsTheBatchesTrianglesInOrder) {
-    if (!batchAvailable()) GTEST_SKIP() << "no AVX2 batch on this build or processor";
+    if (!batchAvailable()) SKYLIT_SKIP() << "no AVX2 batch on this build or processor";
     // A shared pool of vertices (small triangles around the target, some clipped) and
     // 64 batches of random triangles over it: cullRange's compacted records must be
     // cullBatch8's kept lanes, batch after batch, in order.
@@ -342,7 +343,7 @@ TEST(GeometryBatch, CullRangeKeepsTheBatchesTrianglesInOrder) {
 }
 
 TEST(GeometryBatch, LightTexAttributesMatchReferenceBitForBit) {
-    if (!batchAvailable()) GTEST_SKIP() << "no AVX2 batch on this build or processor";
+    if (!batchAvailable()) SKYLIT_SKIP() << "no AVX2 batch on this build or processor";
     std::mt19937 rng(5);
     std::uniform_real_distribution<float> u(-1.0f, 1.0f);
     const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
