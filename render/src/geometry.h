@@ -3,8 +3,10 @@
 // to clip space and snap to fixed point, trivial reject, clipping (near plane, guard
 // band), back-face cull, the early reject of small triangles that cover no pixel centre
 // (fill_rule.h), binning into kTileSizePx tiles in submission order, and the mode's
-// per-vertex attributes for the vertices of binned triangles only. A block is written by
-// one worker, which reads the object frames and writes only that block and its own scratch.
+// per-vertex attributes for the vertices of binned triangles only. The transform, the cull
+// and the faithful lighttex attributes run 8 at a time where the processor has AVX2
+// (geometry_batch.h), with the same result. A block is written by one worker, which reads
+// the object frames and writes only that block and its own scratch.
 #pragma once
 
 #include <algorithm>

@@ -1,8 +1,10 @@
-// The geometry stage's triangle cull (geometry_batch.h): the int64 reference, and the
-// 8-lane AVX2 batch that must agree with it triangle for triangle. The batch is compiled
-// with a target attribute rather than a -march build of its own file: it is one function
-// and its helpers, which read only intrinsics, so no inline function of a shared header
-// gets an AVX2 body that the linker could pick for the baseline build.
+// The geometry stage's inner loops (geometry_batch.h): the scalar references (vertex
+// transform and snap, triangle cull in int64, lighttex texture coordinates), and the
+// 8-lane AVX2 batches that must agree with them bit for bit. The batches are compiled
+// with a target attribute rather than a -march build of a file of their own: they and
+// their helpers read only intrinsics, so no inline function of a shared header gets an
+// AVX2 body that the linker could pick for the baseline build. -ffp-contract=off (every
+// target) keeps FMA out, so the float batches round as the references do.
 #include "geometry_batch.h"
 
 #include <algorithm>
