@@ -343,9 +343,9 @@ void BlockBuilder::clipAndBin(Block& block, std::uint32_t objectIndex, const Pos
 // vertices; one that spans blocks has only the vertices its triangles here use
 // transformed, so a large mesh costs each block its share and not the whole mesh.
 void geometryBlock(const FrameConstants& fc, bool cullBackFaces, const std::vector<ObjectFrame>& objects,
-                   std::uint64_t begin, std::uint64_t end, GeometryScratch& sc, Block& block) {
+                   std::uint64_t begin, std::uint64_t end, GeometryScratch& sc, Block& block, bool allowBatch) {
     const BlockBuilder builder{fc, cullBackFaces, objects};
-    const bool batch = batchAvailable();
+    const bool batch = allowBatch && batchAvailable();
     for (auto& b : block.bins) b.clear();
     block.verts.clear();
     block.attrs.clear();

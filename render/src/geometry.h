@@ -50,8 +50,10 @@ struct GeometryScratch {
 // Transforms, clips, bins and shades the vertices of the triangles [begin, end) of the
 // frame's numbering (ObjectFrame::firstTriangle over the drawn objects) into `block`,
 // whose bins must number fc.tilesX * fc.tilesY; the block's previous contents are
-// dropped (capacity kept). cullBackFaces: RenderOptions::cullBackFaces.
+// dropped (capacity kept). cullBackFaces: RenderOptions::cullBackFaces. allowBatch off
+// keeps to the scalar references (geometry_batch.h), which give the same block; for the
+// tests that hold the two paths to that.
 void geometryBlock(const FrameConstants& fc, bool cullBackFaces, const std::vector<ObjectFrame>& objects,
-                   std::uint64_t begin, std::uint64_t end, GeometryScratch& sc, Block& block);
+                   std::uint64_t begin, std::uint64_t end, GeometryScratch& sc, Block& block, bool allowBatch = true);
 
 }  // namespace skylit::render::detail

@@ -7,18 +7,27 @@
 // the same fate, the same span, the same back-face count, and the batch leaves to the
 // reference only the triangles its contract names; the compaction of the kept triangles
 // over a range in order; and the faithful lighttex attributes
-// bit for bit (normals of any length, on the texture's axes, behind it, zero, NaN).
+// bit for bit (normals of any length, on the texture's axes, behind it, zero, NaN); and
+// the whole stage with its batches against the stage on the references, block for block.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
+#include "geometry.h"
 #include "geometry_batch.h"
+#include "render/renderer.h"
+#include "render_test_util.h"
+#include "scene/mesh.h"
+#include "setup.h"
 #include "skip.h"
 
 namespace skylit::test {
@@ -340,6 +349,83 @@ TEST(GeometryBatch, CullRangeKeepsTheBatchesTrianglesInOrder) {
         EXPECT_EQ(back, wantBack);
         EXPECT_GT(n, 10u);
     }
+}
+
+// Two blocks the same: counters, bins triangle for triangle, vertices field for field
+// (PostVertex's padding aside) and attributes bit for bit.
+void expectSameBlock(const Block& a, const Block& b, const char* what) {
+    EXPECT_EQ(a.binned, b.binned) << what;
+    EXPECT_EQ(a.clippedTris, b.clippedTris) << what;
+    EXPECT_EQ(a.backfacing, b.backfacing) << what;
+    EXPECT_EQ(a.shaded, b.shaded) << what;
+    ASSERT_EQ(a.bins.size(), b.bins.size()) << what;
+    for (std::size_t t = 0; t < a.bins.size(); ++t) {
+        ASSERT_EQ(a.bins[t].size(), b.bins[t].size()) << what << " tile " << t;
+        for (std::size_t k = 0; k < a.bins[t].size(); ++k) {
+            ASSERT_EQ(std::memcmp(&a.bins[t][k], &b.bins[t][k], sizeof(BinnedTri)), 0) << what << " tile " << t;
+        }
+    }
+    ASSERT_EQ(a.verts.size(), b.verts.size()) << what;
+    for (std::size_t k = 0; k < a.verts.size(); ++k) {
+        const PostVertex &u = a.verts[k], &v = b.verts[k];
+        ASSERT_TRUE(std::memcmp(&u.clip, &v.clip, sizeof u.clip) == 0 && u.X == v.X && u.Y == v.Y &&
+                    std::memcmp(&u.invW, &v.invW, sizeof u.invW) == 0 && u.outcode == v.outcode)
+            << what << " vertex " << k;
+    }
+    ASSERT_EQ(a.attrs.size(), b.attrs.size()) << what;
+    EXPECT_EQ(std::memcmp(a.attrs.data(), b.attrs.data(), a.attrs.size() * sizeof(float)), 0) << what;
+}
+
+TEST(GeometryBatch, StageGivesTheReferencePathsBlocks) {
+    if (!batchAvailable()) SKYLIT_SKIP() << "no AVX2 batch on this build or processor";
+    // Rows of the bench sphere in every mode, back faces culled and kept, with blocks
+    // smaller than a sphere (objects spanning blocks), one sphere through the near plane
+    // (the clip path) and one seen close enough for lighttex's per-vertex view: the whole
+    // stage with its batches against the same stage on the scalar references.
+    scene::TriangleMesh mesh = scene::makeUvSphere(21, 40);
+    scene::assignMeshId(mesh);
+    const render::ShadingMode modes[] = {render::ShadingMode::LightTex, render::ShadingMode::LightTexSplit,
+                                         render::ShadingMode::Phong, render::ShadingMode::Gouraud,
+                                         render::ShadingMode::Flat};
+    int clipped = 0, binned = 0;
+    for (render::ShadingMode mode : modes) {
+        for (bool cullBack : {true, false}) {
+            render::FrameDesc frame = rowOfMeshes(mesh, 24, mode);
+            for (auto& item : frame.items) item.renderFromObject[3].z -= 20.0f;  // small on screen
+            render::DrawItem nearItem = frame.items[0];
+            nearItem.renderFromObject = glm::translate(glm::mat4(1.0f), glm::vec3(0.9f, 0.1f, -0.5f));
+            frame.items.push_back(nearItem);
+            render::DrawItem closeItem = frame.items[1];
+            closeItem.renderFromObject = glm::translate(glm::mat4(1.0f), glm::vec3(-1.5f, 0.0f, -3.0f));
+            frame.items.push_back(closeItem);
+            render::RenderOptions options;
+            options.cullBackFaces = cullBack;
+            const FrameConstants fc = frameConstants(frame, 320, 240);
+            render::LightTextureBank bank(options.texture);
+            ObjectSetup setup;
+            std::vector<ObjectFrame> objects;
+            setup.run(frame, fc, options, bank, objects);
+            std::uint64_t tris = 0;
+            for (const ObjectFrame& o : objects) tris += o.mesh->triangleCount();
+            ASSERT_GT(tris, 0u);
+            const std::uint64_t perBlock = 1000;  // not a multiple of 8, nor of a sphere's 1600
+            GeometryScratch withBatch, reference;
+            const std::size_t nTiles = static_cast<std::size_t>(fc.tilesX) * fc.tilesY;
+            for (std::uint64_t begin = 0; begin < tris; begin += perBlock) {
+                const std::uint64_t end = std::min(tris, begin + perBlock);
+                Block a, b;
+                a.bins.assign(nTiles, {});
+                b.bins.assign(nTiles, {});
+                geometryBlock(fc, cullBack, objects, begin, end, withBatch, a, true);
+                geometryBlock(fc, cullBack, objects, begin, end, reference, b, false);
+                expectSameBlock(a, b, std::string(render::toString(mode)).c_str());
+                clipped += static_cast<int>(b.clippedTris);
+                binned += static_cast<int>(b.binned);
+            }
+        }
+    }
+    EXPECT_GT(clipped, 0);
+    EXPECT_GT(binned, 1000);
 }
 
 TEST(GeometryBatch, LightTexAttributesMatchReferenceBitForBit) {
