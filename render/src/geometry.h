@@ -3,8 +3,10 @@
 // to clip space and snap to fixed point, trivial reject, clipping (near plane, guard
 // band), back-face cull, the early reject of small triangles that cover no pixel centre
 // (fill_rule.h), binning into kTileSizePx tiles in submission order, and the mode's
-// per-vertex attributes for the vertices of binned triangles only. A block is written by
-// one worker, which reads the object frames and writes only that block and its own scratch.
+// per-vertex attributes for the vertices of binned triangles only. The transform, the cull
+// and the faithful lighttex attributes run 8 at a time where the processor has AVX2
+// (geometry_batch.h), with the same result. A block is written by one worker, which reads
+// the object frames and writes only that block and its own scratch.
 #pragma once
 
 #include <algorithm>
@@ -22,6 +24,13 @@ struct GeometryScratch {
     std::vector<PostVertex> pv;
     std::vector<std::uint32_t> transformedGen, slotGen, slot;
     std::uint32_t gen = 0;
+    // Vertices of the current object whose attributes are computed 8 at a time once its
+    // triangles are binned (the mode's batch, geometry_batch.h), with their block slots.
+    bool deferAttributes = false;
+    std::vector<std::uint32_t> pendingVertex, pendingSlot;
+    // The triangles of the current object that the batch cull kept, and their spans
+    // (geometry_batch.h: cullRange).
+    std::vector<std::uint32_t> keptTri, keptSpan;
     // Starts an object of vertexCount vertices (grows the arrays, never shrinks them).
     void begin(std::size_t vertexCount) {
         if (pv.size() < vertexCount) {
@@ -41,8 +50,10 @@ struct GeometryScratch {
 // Transforms, clips, bins and shades the vertices of the triangles [begin, end) of the
 // frame's numbering (ObjectFrame::firstTriangle over the drawn objects) into `block`,
 // whose bins must number fc.tilesX * fc.tilesY; the block's previous contents are
-// dropped (capacity kept). cullBackFaces: RenderOptions::cullBackFaces.
+// dropped (capacity kept). cullBackFaces: RenderOptions::cullBackFaces. allowBatch off
+// keeps to the scalar references (geometry_batch.h), which give the same block; for the
+// tests that hold the two paths to that.
 void geometryBlock(const FrameConstants& fc, bool cullBackFaces, const std::vector<ObjectFrame>& objects,
-                   std::uint64_t begin, std::uint64_t end, GeometryScratch& sc, Block& block);
+                   std::uint64_t begin, std::uint64_t end, GeometryScratch& sc, Block& block, bool allowBatch = true);
 
 }  // namespace skylit::render::detail
