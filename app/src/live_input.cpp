@@ -116,7 +116,9 @@ LiveInputs::LiveInputs(const std::vector<std::string>& specs, sim::LivePoseOptio
             sim::cigi::SessionOptions so;
             so.renderDelayNs = options.renderDelayNs;
             so.maxExtrapolationNs = options.maxExtrapolationNs;
-            cigi_.push_back(Cigi{std::make_unique<sim::cigi::Listener>(cep, so), {}, 0});
+            Cigi c;
+            c.listener = std::make_unique<sim::cigi::Listener>(cep, so);
+            cigi_.push_back(std::move(c));
         } else {
             listeners_.push_back(std::make_unique<sim::NetFdmListener>(ep, options));
         }
@@ -148,7 +150,8 @@ void LiveInputs::apply(scene::World& world, std::int64_t nowNs) {
     for (Cigi& c : cigi_) {
         c.listener->poll();
         c.listener->sendStartOfFrame(nowNs);  // one IG frame per rendered frame
-        for (const sim::cigi::EntityPose& pose : c.listener->session().sample(nowNs)) {
+        const std::vector<sim::cigi::EntityPose> poses = c.listener->session().sample(nowNs);
+        for (const sim::cigi::EntityPose& pose : poses) {
             auto it = c.objectOf.find(pose.entityId);
             if (it == c.objectOf.end()) {
                 if (nextCigiObject_ >= objects) {
@@ -159,7 +162,83 @@ void LiveInputs::apply(scene::World& world, std::int64_t nowNs) {
             }
             world.setPose(it->second, bodyPoseFromEntityPose(world.frame(), pose));
         }
+        applyCigiEnvironment(c, world, nowNs);
+        applyCigiView(c, world, poses);
     }
+}
+
+void LiveInputs::applyCigiEnvironment(Cigi& c, scene::World& world, std::int64_t nowNs) {
+    const sim::cigi::Session& session = c.listener->session();
+    if (const auto& sky = session.celestial()) {
+        const auto same = [](const sim::cigi::CelestialSphereControl& a, const sim::cigi::CelestialSphereControl& b) {
+            return a.hour == b.hour && a.minute == b.minute && a.dateValid == b.dateValid &&
+                   (!a.dateValid || (a.year == b.year && a.month == b.month && a.day == b.day));
+        };
+        if (!c.celestial || !same(*c.celestial, *sky)) {
+            c.celestial = *sky;
+            c.celestialSinceNs = nowNs;
+        }
+        // Without a valid date the host gives the time of day only: today's date on the
+        // wall clock (UTC) carries it.
+        int year = c.celestial->year, month = c.celestial->month, day = c.celestial->day;
+        if (!c.celestial->dateValid)
+            sim::civilFromDays(sim::daysFromCivil(1970, 1, 1) + nowNs / (86'400LL * 1'000'000'000LL), year, month, day);
+        // The sun's tables are validated for 1950..2100 (sim/time.h): a host's date outside
+        // them is refused and counted, and the sun stays where the frame's clock puts it.
+        if (year >= 1950 && year <= 2100) {
+            const sim::Instant at = sim::Instant::fromUtc(year, month, day, c.celestial->hour, c.celestial->minute, 0.0)
+                                        .plusNanoseconds(nowNs - c.celestialSinceNs);
+            world.setSunInstant(at);
+        } else {
+            ++c.celestialRefused;
+            world.setSunInstant(std::nullopt);
+        }
+    }
+    if (const auto& air = session.atmosphere()) {
+        // CIGI's visibility is the meteorological range in metres; skylit's haze takes 100 m
+        // to 1e6 m (0 there means no haze, which a host's 0 m fog is not).
+        world.setVisibility(std::clamp(static_cast<double>(air->visibilityM), 100.0, 1e6));
+    }
+}
+
+void LiveInputs::applyCigiView(Cigi& c, scene::World& world, const std::vector<sim::cigi::EntityPose>& poses) {
+    // The view the camera takes: the lowest view id that has a View Control (the host's
+    // first channel). Its eye is on its entity, offset in the entity's body frame (x
+    // forward, y right, z down), looking along the entity's axes turned by the view's yaw,
+    // pitch and roll. The scene's [[channels]] turn from there, as from any camera.
+    const sim::cigi::ViewControl* control = nullptr;
+    const sim::cigi::ViewDefinition* definition = nullptr;
+    for (const auto& [id, view] : c.listener->session().views()) {
+        if (view.control) {
+            control = &*view.control;
+            if (view.definition) definition = &*view.definition;
+            break;
+        }
+    }
+    if (!control) return;
+    const auto it = std::find_if(poses.begin(), poses.end(),
+                                 [&](const sim::cigi::EntityPose& p) { return p.entityId == control->entityId; });
+    if (it == poses.end()) return;  // the entity is not (yet, or no longer) shown: the camera stays
+    const glm::dvec3 offsetBody(control->xEnabled ? control->xM : 0.0f, control->yEnabled ? control->yM : 0.0f,
+                                control->zEnabled ? control->zM : 0.0f);
+    const glm::dquat ecefFromEye =
+        it->ecefFromBody * sim::nedFromBodyQuat(sim::HeadingPitchRoll{control->yawEnabled ? control->yawDeg : 0.0,
+                                                                      control->pitchEnabled ? control->pitchDeg : 0.0,
+                                                                      control->rollEnabled ? control->rollDeg : 0.0});
+    scene::CameraPose cam;
+    cam.ecefM = it->ecefM + glm::mat3_cast(it->ecefFromBody) * offsetBody;
+    // The eye's body axes (x forward, y right, z down) as the camera's view axes (x right,
+    // y up, z backward), in scene ENU.
+    const glm::dmat3 enuFromEye = world.frame().enuFromEcef * glm::mat3_cast(ecefFromEye);
+    cam.enuFromView = glm::dmat3(enuFromEye[1], -enuFromEye[2], -enuFromEye[0]);
+    cam.verticalFovRad = world.cameraConfig().verticalFovDeg * (3.14159265358979323846 / 180.0);
+    if (definition && definition->topEnabled && definition->bottomEnabled &&
+        definition->topDeg - definition->bottomDeg > 1.0 && definition->topDeg - definition->bottomDeg < 179.0)
+        cam.verticalFovRad = (definition->topDeg - definition->bottomDeg) * (3.14159265358979323846 / 180.0);
+    if (definition && definition->nearEnabled && definition->nearM > 0.01f && definition->nearM < 1000.0f)
+        cam.nearM = definition->nearM;
+    world.setFixedCamera(cam);
+    ++c.cameraFrames;
 }
 
 namespace {

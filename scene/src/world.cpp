@@ -624,7 +624,7 @@ Snapshot World::snapshot(sim::Instant t, const ParallelFor& parallel) {
     }
     if (fixedCamera_) s.camera = *fixedCamera_;
 
-    s.sun = sun_.direction(config_.origin, t);
+    s.sun = sun_.direction(config_.origin, sunInstant_ ? *sunInstant_ : t);
     const double elevation = s.sun.elevationDeg;
     s.skyColour = skyColourAt(config_.sky, elevation);
     s.ambient = ambientAt(config_.sky, elevation);
@@ -636,7 +636,13 @@ Snapshot World::snapshot(sim::Instant t, const ParallelFor& parallel) {
     s.groundVisible = config_.ground.enabled;
     s.ground = ground_;
     s.environment = environmentAt(config_, frame_, s.camera.ecefM, kGroundTexturePeriodM);
+    if (visibilityM_) s.environment.visibilityM = *visibilityM_;
     return s;
+}
+
+void World::setVisibility(const std::optional<double>& visibilityM) {
+    SKYLIT_CHECK(!visibilityM || *visibilityM == 0.0 || (*visibilityM >= 100.0 && *visibilityM <= 1e6));
+    visibilityM_ = visibilityM;
 }
 
 }  // namespace skylit::scene

@@ -26,6 +26,7 @@
 #include "shell.h"
 #include "sim/cigi.h"
 #include "sim/geodesy.h"
+#include "sim/sun.h"
 #include "sim/trajectory.h"
 
 namespace {
@@ -216,6 +217,69 @@ TEST(RunListenCigi, EntitiesDriveTheFirstObjectsAndEachFrameSendsStartOfFrame) {
     ASSERT_TRUE(j.contains("live_input"));
     EXPECT_EQ(j["live_input"][0]["accepted"], 5);
     EXPECT_EQ(j["live_input"][0]["dropped"]["late"], 0);
+    std::filesystem::remove_all(dir);
+}
+
+// The host's Celestial Sphere Control sets the sun's instant, its Atmosphere Control the
+// haze's visibility, and the first view's View Control puts the camera on its entity with
+// the body-frame offsets, looking along the entity's axes turned by the view's angles.
+TEST(RunListenCigi, TheHostsTimeOfDayVisibilityAndViewDriveTheSunHazeAndCamera) {
+    const auto dir = tempDir("run_env");
+    app::RunOptions o;
+    o.embedded = true;
+    o.embeddedBaseDir = SKYLIT_SOURCE_DIR;
+    o.overrides = {"output.width=64", "output.height=36"};
+    o.frames = 6;
+    o.every = 0;
+    o.threads = 1;
+    o.out = dir;
+    app::LiveInputs live({"cigi:udp:127.0.0.1:0"});
+    live.attach(o);
+    const Geodetic a{46.9, 7.4, 1200.0};
+    LoopbackHost host(live.cigiListener(0).port());
+    for (std::uint32_t f = 1; f <= 3; ++f) {
+        Bytes d;
+        d.igControl(f, f * 1667);
+        d.entity(0, a.latDeg, a.lonDeg, a.heightM, 0, 0, 90.0F);  // heading east, level
+        d.celestial(10, 30, 6212026);                             // 2026-06-21 10:30 UTC
+        d.atmosphere(25000.0F);
+        d.viewControl(0, 0, 10.0F, 0.0F, -2.0F, 0.0F, 0.0F, 270.0F);  // 10 m ahead, 2 m up, looking north
+        ASSERT_TRUE(host.send(d.data));
+    }
+    for (int i = 0; i < 500 && live.cigiListener(0).counters().received < 3; ++i) {
+        live.cigiListener(0).poll();
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_EQ(live.cigiListener(0).counters().received, 3);
+    std::this_thread::sleep_for(std::chrono::milliseconds(80));  // past the render delay
+    const double kDeg = 3.14159265358979323846 / 180.0;
+    const double lat = a.latDeg * kDeg, lon = a.lonDeg * kDeg;
+    // East, north and up at the entity, ECEF, written out (the ellipsoid normal for up).
+    const glm::dvec3 east(-std::sin(lon), std::cos(lon), 0.0);
+    const glm::dvec3 north(-std::sin(lat) * std::cos(lon), -std::sin(lat) * std::sin(lon), std::cos(lat));
+    const glm::dvec3 up(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat));
+    const glm::dvec3 eye = ecefFromGeodetic(a) + 10.0 * east + 2.0 * up;
+    const sim::Instant sunAt = sim::Instant::fromUtc(2026, 6, 21, 10, 30, 0.0);
+    double maxEyeM = 0, maxForward = 0, maxUp = 0, maxSunDeg = 0;
+    std::vector<double> visibility;
+    o.snapshotObserver = [&](const scene::Snapshot& snap) {
+        maxEyeM = std::max(maxEyeM, glm::length(snap.camera.ecefM - eye));
+        const glm::dmat3& ecefFromEnu = snap.frame.ecefFromEnu;
+        maxForward = std::max(maxForward, glm::length(ecefFromEnu * -snap.camera.enuFromView[2] - north));
+        maxUp = std::max(maxUp, glm::length(ecefFromEnu * snap.camera.enuFromView[1] - up));
+        // The sun at the host's 10:30, run on by the wall clock since: under a minute here,
+        // so within 0.25 degrees of the sun at 10:30 (it moves 0.25 degrees a minute).
+        const sim::SunDirection ref = sim::sunDirection(snap.frame.origin, sunAt);
+        maxSunDeg = std::max(maxSunDeg, std::acos(std::min(1.0, glm::dot(ref.enu, snap.sun.enu))) / kDeg);
+        visibility.push_back(snap.environment.visibilityM);
+    };
+    app::runScene(o);
+    ASSERT_EQ(visibility.size(), 6U);
+    EXPECT_LT(maxEyeM, 1e-6) << "metres";
+    EXPECT_LT(maxForward, 1e-9) << "the camera looks north (the view's yaw 270 from the entity's east)";
+    EXPECT_LT(maxUp, 1e-9) << "the camera's up is the ellipsoid normal";
+    EXPECT_LT(maxSunDeg, 0.25) << "degrees";
+    for (double v : visibility) EXPECT_EQ(v, 25000.0) << "metres";
     std::filesystem::remove_all(dir);
 }
 

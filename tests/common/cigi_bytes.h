@@ -107,6 +107,18 @@ public:
         return p;
     }
 
+    // View Control (32 bytes): every offset and angle enabled.
+    std::size_t viewControl(std::uint16_t viewId, std::uint16_t entityId, float x, float y, float z, float roll = 0,
+                            float pitch = 0, float yaw = 0) {
+        const std::size_t p = packet(16, 32);
+        u16(p + 2, viewId);
+        u8(p + 5, 0x3F);
+        u16(p + 6, entityId);
+        const float v[] = {x, y, z, roll, pitch, yaw};
+        for (std::size_t i = 0; i < 6; ++i) f32(p + 8 + 4 * i, v[i]);
+        return p;
+    }
+
 private:
     void put(std::size_t off, std::uint64_t v, int width) {
         for (int i = 0; i < width; ++i) {

@@ -71,7 +71,16 @@ private:
         std::unique_ptr<sim::cigi::Listener> listener;
         std::map<std::uint16_t, std::uint32_t> objectOf;  // entity id -> scene object
         long unmapped = 0;                                // entity draws with no object left
+        // The host's time of day as last changed, and the wall clock then: the sun runs on
+        // from it with the wall clock until the host sends another.
+        std::optional<sim::cigi::CelestialSphereControl> celestial;
+        std::int64_t celestialSinceNs = 0;
+        long celestialRefused = 0;  // dates outside the sun's validated years
+        long cameraFrames = 0;      // frames whose camera a View Control placed
     };
+    // Applies one CIGI stream's time of day, visibility and view (of the poses just sampled).
+    void applyCigiEnvironment(Cigi& c, scene::World& world, std::int64_t nowNs);
+    void applyCigiView(Cigi& c, scene::World& world, const std::vector<sim::cigi::EntityPose>& poses);
     std::vector<std::unique_ptr<sim::NetFdmListener>> listeners_;
     std::vector<Cigi> cigi_;
     std::uint32_t nextCigiObject_ = 0;  // the next object a new CIGI entity takes (after the native-fdm ones)

@@ -180,6 +180,14 @@ public:
     const CameraConfig& cameraConfig() const { return camera_.config(); }
     void setFixedCamera(const std::optional<CameraPose>& pose);
 
+    // The environment given from outside (a CIGI host's Celestial Sphere and Atmosphere
+    // Control), each in place of the scene's own until cleared with nullopt: the instant the
+    // sun and the sky are computed at (else the snapshot's own t), and the meteorological
+    // visibility in metres (0, or 100 to 1e6 as in the scene file; else the file's
+    // atmosphere.visibility_m). A visibility outside that domain is a caller's bug (aborts).
+    void setSunInstant(const std::optional<sim::Instant>& t) { sunInstant_ = t; }
+    void setVisibility(const std::optional<double>& visibilityM);
+
     // The instant of output frame `frame` on the virtual clock: start + frame / rateHz * rate.
     sim::Instant instantOfFrame(std::int64_t frame) const;
     // The instant of fixed step k: start + k / step_hz * rate.
@@ -228,6 +236,8 @@ private:
     std::uint32_t cameraTarget_ = kNoCameraTarget;
     CameraRig camera_;
     std::optional<CameraPose> fixedCamera_;
+    std::optional<sim::Instant> sunInstant_;
+    std::optional<double> visibilityM_;
     std::optional<BodyPose> lastTargetPose_;
     std::int64_t nextStep_ = 0;
     std::int64_t stepsTaken_ = 0;
