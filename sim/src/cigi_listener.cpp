@@ -5,7 +5,6 @@
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
-#include <poll.h>
 #include <sys/socket.h>
 
 #include <unistd.h>
@@ -63,8 +62,7 @@ Listener::~Listener() {
 }
 
 bool Listener::waitReadable(int timeoutMs) const {
-    pollfd p{fd_, POLLIN, 0};
-    return ::poll(&p, 1, timeoutMs) > 0 && (p.revents & POLLIN);
+    return udp::waitReadable(fd_, timeoutMs);
 }
 
 std::size_t Listener::poll(std::size_t maxDatagrams) {

@@ -4,7 +4,6 @@
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
-#include <poll.h>
 #include <sys/socket.h>
 #include <time.h>
 #include <unistd.h>
@@ -94,8 +93,7 @@ NetFdmListener::~NetFdmListener() {
 }
 
 bool NetFdmListener::waitReadable(int timeoutMs) const {
-    pollfd p{fd_, POLLIN, 0};
-    return ::poll(&p, 1, timeoutMs) > 0 && (p.revents & POLLIN);
+    return udp::waitReadable(fd_, timeoutMs);
 }
 
 std::size_t NetFdmListener::poll(std::size_t maxPackets) {

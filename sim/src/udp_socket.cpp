@@ -3,6 +3,7 @@
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
+#include <poll.h>
 #include <sys/socket.h>
 #include <time.h>
 #include <unistd.h>
@@ -133,6 +134,11 @@ Received receiveOne(int fd, std::span<std::uint8_t> buffer, bool peek, std::uint
     if (msg.msg_namelen >= sizeof(sockaddr_in) && from.sin_family == AF_INET)
         out.sender = {ntohl(from.sin_addr.s_addr), ntohs(from.sin_port)};
     return out;
+}
+
+bool waitReadable(int fd, int timeoutMs) {
+    pollfd p{fd, POLLIN, 0};
+    return ::poll(&p, 1, timeoutMs) > 0 && (p.revents & POLLIN);
 }
 
 }  // namespace skylit::sim::udp

@@ -55,4 +55,7 @@ struct Received {
 };
 Received receiveOne(int fd, std::span<std::uint8_t> buffer, bool peek, std::uint32_t& kernelDropsSeen);
 
+// Blocks until a datagram is queued on fd or timeoutMs passes (0: just looks); true when one is.
+bool waitReadable(int fd, int timeoutMs);
+
 }  // namespace skylit::sim::udp

@@ -163,16 +163,32 @@ TEST(CigiListen, BadInputIsAnInputErrorAndExit2) {
     std::filesystem::remove_all(dir);
 }
 
-TEST(RunListenCigi, EntitiesDriveTheFirstObjectsAndEachFrameSendsStartOfFrame) {
-    const auto dir = tempDir("run");
+// A short embedded run of the default scene, 64x36, one thread, no frames written.
+app::RunOptions smallRun(const std::filesystem::path& dir, int frames) {
     app::RunOptions o;
     o.embedded = true;
     o.embeddedBaseDir = SKYLIT_SOURCE_DIR;
     o.overrides = {"output.width=64", "output.height=36"};
-    o.frames = 12;
+    o.frames = frames;
     o.every = 0;
     o.threads = 1;
     o.out = dir;
+    return o;
+}
+
+// Polls the first CIGI listener until it has received n datagrams, for at most 5 s; returns
+// how many it has.
+long receivedWithin5s(app::LiveInputs& live, long n) {
+    for (int i = 0; i < 500 && live.cigiListener(0).counters().received < n; ++i) {
+        live.cigiListener(0).poll();
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return live.cigiListener(0).counters().received;
+}
+
+TEST(RunListenCigi, EntitiesDriveTheFirstObjectsAndEachFrameSendsStartOfFrame) {
+    const auto dir = tempDir("run");
+    app::RunOptions o = smallRun(dir, 12);
     app::LiveInputs live({"cigi:udp:127.0.0.1:0"});
     live.attach(o);
     ASSERT_EQ(live.cigiSize(), 1U);
@@ -185,11 +201,7 @@ TEST(RunListenCigi, EntitiesDriveTheFirstObjectsAndEachFrameSendsStartOfFrame) {
         d.entity(0, a.latDeg, a.lonDeg, a.heightM, 0, 0, 57.3F);
         ASSERT_TRUE(host.send(d.data));
     }
-    for (int i = 0; i < 500 && live.cigiListener(0).counters().received < 5; ++i) {
-        live.cigiListener(0).poll();
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    ASSERT_EQ(live.cigiListener(0).counters().received, 5);
+    ASSERT_EQ(receivedWithin5s(live, 5), 5);
     std::this_thread::sleep_for(std::chrono::milliseconds(80));  // past the render delay
     double maxPosM = 0;
     long frames = 0;
@@ -225,14 +237,7 @@ TEST(RunListenCigi, EntitiesDriveTheFirstObjectsAndEachFrameSendsStartOfFrame) {
 // the body-frame offsets, looking along the entity's axes turned by the view's angles.
 TEST(RunListenCigi, TheHostsTimeOfDayVisibilityAndViewDriveTheSunHazeAndCamera) {
     const auto dir = tempDir("run_env");
-    app::RunOptions o;
-    o.embedded = true;
-    o.embeddedBaseDir = SKYLIT_SOURCE_DIR;
-    o.overrides = {"output.width=64", "output.height=36"};
-    o.frames = 6;
-    o.every = 0;
-    o.threads = 1;
-    o.out = dir;
+    app::RunOptions o = smallRun(dir, 6);
     app::LiveInputs live({"cigi:udp:127.0.0.1:0"});
     live.attach(o);
     const Geodetic a{46.9, 7.4, 1200.0};
@@ -246,11 +251,7 @@ TEST(RunListenCigi, TheHostsTimeOfDayVisibilityAndViewDriveTheSunHazeAndCamera) 
         d.viewControl(0, 0, 10.0F, 0.0F, -2.0F, 0.0F, 0.0F, 270.0F);  // 10 m ahead, 2 m up, looking north
         ASSERT_TRUE(host.send(d.data));
     }
-    for (int i = 0; i < 500 && live.cigiListener(0).counters().received < 3; ++i) {
-        live.cigiListener(0).poll();
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    ASSERT_EQ(live.cigiListener(0).counters().received, 3);
+    ASSERT_EQ(receivedWithin5s(live, 3), 3);
     std::this_thread::sleep_for(std::chrono::milliseconds(80));  // past the render delay
     const double kDeg = 3.14159265358979323846 / 180.0;
     const double lat = a.latDeg * kDeg, lon = a.lonDeg * kDeg;
