@@ -183,16 +183,18 @@ void LiveInputs::applyCigiEnvironment(Cigi& c, scene::World& world, std::int64_t
         int year = c.celestial->year, month = c.celestial->month, day = c.celestial->day;
         if (!c.celestial->dateValid)
             sim::civilFromDays(sim::daysFromCivil(1970, 1, 1) + nowNs / (86'400LL * 1'000'000'000LL), year, month, day);
-        // The sun's tables are validated for 1950..2100 (sim/time.h): a host's date outside
-        // them is refused and counted, and the sun stays where the frame's clock puts it.
-        if (year >= 1950 && year <= 2100) {
-            const sim::Instant at = sim::Instant::fromUtc(year, month, day, c.celestial->hour, c.celestial->minute, 0.0)
-                                        .plusNanoseconds(nowNs - c.celestialSinceNs);
-            world.setSunInstant(at);
-        } else {
+        // A date the calendar does not have (the codec checks day <= 31 only: June 31) or
+        // outside the sun's validated years 1950..2100 (sim/time.h) is refused and counted,
+        // and the sun goes back to where the frame's clock puts it: a host's bad packet must
+        // not end the run.
+        std::optional<sim::Instant> at;
+        try {
+            at = sim::Instant::fromUtc(year, month, day, c.celestial->hour, c.celestial->minute, 0.0)
+                     .plusNanoseconds(nowNs - c.celestialSinceNs);
+        } catch (const InputError&) {
             ++c.celestialRefused;
-            world.setSunInstant(std::nullopt);
         }
+        world.setSunInstant(at);
     }
     if (const auto& air = session.atmosphere()) {
         // CIGI's visibility is the meteorological range in metres; skylit's haze takes 100 m
@@ -285,6 +287,12 @@ std::vector<LiveInputReport> LiveInputs::report(const scene::World* world) const
                         (object < names.size() ? names[object] : "object " + std::to_string(object));
         }
         if (c.unmapped > 0) r.object += (r.object.empty() ? "" : "; ") + std::to_string(c.unmapped) + " unmapped draws";
+        if (c.cameraFrames > 0)
+            r.object += (r.object.empty() ? "" : "; ") + std::string("camera placed by View Control in ") +
+                        std::to_string(c.cameraFrames) + " frames";
+        if (c.celestialRefused > 0)
+            r.object += (r.object.empty() ? "" : "; ") + std::to_string(c.celestialRefused) +
+                        " frames with the host's date refused (not a calendar date in 1950..2100)";
         const auto& cc = l.session().counters();
         r.received = l.counters().received;
         r.accepted = l.session().stats().hostFrames;

@@ -284,4 +284,29 @@ TEST(RunListenCigi, TheHostsTimeOfDayVisibilityAndViewDriveTheSunHazeAndCamera) 
     std::filesystem::remove_all(dir);
 }
 
+// A date the calendar does not have (June 31) passes the codec's field check but not the
+// calendar: the run goes on with the frame clock's sun and counts the refusal.
+TEST(RunListenCigi, AHostsImpossibleDateIsRefusedAndCountedNotFatal) {
+    const auto dir = tempDir("run_bad_date");
+    app::RunOptions o = smallRun(dir, 4);
+    app::LiveInputs live({"cigi:udp:127.0.0.1:0"});
+    live.attach(o);
+    LoopbackHost host(live.cigiListener(0).port());
+    Bytes d;
+    d.igControl(1, 1667);
+    d.entity(0, 46.9, 7.4, 1200.0);
+    d.celestial(10, 30, 6312026);  // 2026-06-31
+    ASSERT_TRUE(host.send(d.data));
+    ASSERT_EQ(receivedWithin5s(live, 1), 1);
+    long frames = 0;
+    o.snapshotObserver = [&](const scene::Snapshot&) { ++frames; };
+    app::RunResult r;
+    ASSERT_NO_THROW(r = app::runScene(o));
+    EXPECT_EQ(frames, 4);
+    ASSERT_EQ(r.liveInputs.size(), 1U);
+    EXPECT_NE(r.liveInputs[0].object.find("frames with the host's date refused"), std::string::npos)
+        << r.liveInputs[0].object;
+    std::filesystem::remove_all(dir);
+}
+
 }  // namespace

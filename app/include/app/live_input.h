@@ -75,7 +75,7 @@ private:
         // from it with the wall clock until the host sends another.
         std::optional<sim::cigi::CelestialSphereControl> celestial;
         std::int64_t celestialSinceNs = 0;
-        long celestialRefused = 0;  // dates outside the sun's validated years
+        long celestialRefused = 0;  // frames whose host date was not a calendar date in 1950..2100
         long cameraFrames = 0;      // frames whose camera a View Control placed
     };
     // Applies one CIGI stream's time of day, visibility and view (of the poses just sampled).
