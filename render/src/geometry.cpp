@@ -364,7 +364,7 @@ void geometryBlock(const FrameConstants& fc, bool cullBackFaces, const std::vect
         const glm::vec3* positions = o.mesh->positions.data();
         const std::size_t nv = o.mesh->positions.size();
         const glm::mat4 clipFromObject = o.clipFromObject;
-        sc.begin(nv);
+        sc.begin(nv, objTris);
         // Faithful lighttex with one frame per object has a batch for its attributes.
         sc.deferAttributes = batch && o.shading.mode == ShadingMode::LightTex && !o.perVertexView &&
                              o.shading.attrCount > 0;

@@ -31,13 +31,24 @@ struct GeometryScratch {
     // The triangles of the current object that the batch cull kept, and their spans
     // (geometry_batch.h: cullRange).
     std::vector<std::uint32_t> keptTri, keptSpan;
-    // Starts an object of vertexCount vertices (grows the arrays, never shrinks them).
-    void begin(std::size_t vertexCount) {
+    // Starts an object of vertexCount vertices and triangleCount triangles (grows the
+    // arrays, never shrinks them). Everything is sized by the object's mesh here, not by
+    // the part of it a block holds: a worker's scratch then stops growing once it has met
+    // each mesh, whichever blocks the schedule hands it, so a steady scene allocates
+    // nothing per frame (tests/alloc) at any thread count.
+    void begin(std::size_t vertexCount, std::size_t triangleCount) {
         if (pv.size() < vertexCount) {
             pv.resize(vertexCount);
             transformedGen.resize(vertexCount, 0);
             slotGen.resize(vertexCount, 0);
             slot.resize(vertexCount, 0);
+            pendingVertex.reserve(vertexCount);
+            pendingSlot.reserve(vertexCount);
+        }
+        // binRange's batch writes up to 8 past its whole batches.
+        if (keptTri.size() < triangleCount + 8) {
+            keptTri.resize(triangleCount + 8);
+            keptSpan.resize(triangleCount + 8);
         }
         if (++gen == 0) {  // wrapped: stale stamps could match again
             std::fill(transformedGen.begin(), transformedGen.end(), 0u);

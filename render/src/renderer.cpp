@@ -142,13 +142,14 @@ void Renderer::reserve(const FrameDesc& frame, int width, int height, RenderTarg
     // Builds the bounding spheres of every object and the palettes of those in view, and
     // the light textures of every object in a light-texture mode, drawn or not.
     s.setup.run(frame, s.fc, s.options, s.bank, s.objects, s.chunks);
-    std::size_t most = 0;
+    std::size_t most = 0, mostTriangles = 0;
     for (const DrawItem& item : frame.items) {
         most = std::max(most, item.mesh->positions.size());
+        mostTriangles = std::max<std::size_t>(mostTriangles, item.mesh->triangleCount());
         if (item.mode == ShadingMode::LightTex || item.mode == ShadingMode::LightTexSplit)
             s.bank.get(item.material.shininess);
     }
-    for (WorkerScratch& sc : s.scratch) sc.geometry.begin(most);
+    for (WorkerScratch& sc : s.scratch) sc.geometry.begin(most, mostTriangles);
     s.stats = FrameStats{};
 }
 
