@@ -21,6 +21,7 @@ namespace skylit::app {
 namespace {
 
 constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
+constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
 
 volatile std::sig_atomic_t gInterrupted = 0;
 extern "C" void onInterrupt(int) {
@@ -233,10 +234,10 @@ void LiveInputs::applyCigiView(Cigi& c, scene::World& world, const std::vector<s
     // y up, z backward), in scene ENU.
     const glm::dmat3 enuFromEye = world.frame().enuFromEcef * glm::mat3_cast(ecefFromEye);
     cam.enuFromView = glm::dmat3(enuFromEye[1], -enuFromEye[2], -enuFromEye[0]);
-    cam.verticalFovRad = world.cameraConfig().verticalFovDeg * (3.14159265358979323846 / 180.0);
+    cam.verticalFovRad = world.cameraConfig().verticalFovDeg * kRadPerDeg;
     if (definition && definition->topEnabled && definition->bottomEnabled &&
         definition->topDeg - definition->bottomDeg > 1.0 && definition->topDeg - definition->bottomDeg < 179.0)
-        cam.verticalFovRad = (definition->topDeg - definition->bottomDeg) * (3.14159265358979323846 / 180.0);
+        cam.verticalFovRad = (definition->topDeg - definition->bottomDeg) * kRadPerDeg;
     if (definition && definition->nearEnabled && definition->nearM > 0.01f && definition->nearM < 1000.0f)
         cam.nearM = definition->nearM;
     world.setFixedCamera(cam);

@@ -7,6 +7,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "base/check.h"
 #include "geometry_batch.h"
 #include "render/projection.h"
 #include "render/shading.h"
@@ -176,10 +177,8 @@ void BlockBuilder::binRange(Block& block, std::uint32_t objectIndex, GeometryScr
     std::size_t done = 0;
     if (batch) {
         done = count & ~std::size_t{7};
-        if (sc.keptTri.size() < done + 8) {
-            sc.keptTri.resize(done + 8);
-            sc.keptSpan.resize(done + 8);
-        }
+        // GeometryScratch::begin sized the kept lists for the whole object (count is a part of it).
+        SKYLIT_CHECK_LE(done + 8, sc.keptTri.size());
         std::uint32_t backFacing = 0;
         const std::size_t kept = cullRange(sc.pv.data(), idx, done, cull, sc.keptTri.data(), sc.keptSpan.data(),
                                            backFacing);
