@@ -131,7 +131,7 @@ std::optional<std::uint32_t> LiveInputs::objectOfEntity(std::size_t cigiIndex, s
     const auto& m = cigi_.at(cigiIndex).objectOf;
     const auto it = m.find(entityId);
     if (it == m.end()) return std::nullopt;
-    return it->second;
+    return it->second.object;
 }
 
 void LiveInputs::apply(scene::World& world, std::int64_t nowNs) {
@@ -148,24 +148,82 @@ void LiveInputs::apply(scene::World& world, std::int64_t nowNs) {
         world.setPose(static_cast<std::uint32_t>(i), bodyPoseFromLivePose(world.frame(), *pose));
     }
     const auto objects = static_cast<std::uint32_t>(world.names().size());
+    if (!cigi_.empty() && freeCigiObjects_.capacity() < objects) {
+        freeCigiObjects_.reserve(objects);  // once: giving objects back never allocates
+        ruleKinds_.clear();
+        for (const scene::ModelRule& r : world.config().models.rules) ruleKinds_.push_back(r.kind);
+    }
     for (Cigi& c : cigi_) {
         c.listener->poll();
         c.listener->sendStartOfFrame(nowNs);  // one IG frame per rendered frame
         const std::vector<sim::cigi::EntityPose> poses = c.listener->session().sample(nowNs);
-        for (const sim::cigi::EntityPose& pose : poses) {
-            auto it = c.objectOf.find(pose.entityId);
-            if (it == c.objectOf.end()) {
-                if (nextCigiObject_ >= objects) {
-                    ++c.unmapped;
-                    continue;
-                }
-                it = c.objectOf.emplace(pose.entityId, nextCigiObject_++).first;
-            }
-            world.setPose(it->second, bodyPoseFromEntityPose(world.frame(), pose));
-        }
+        applyCigiEntities(c, world, poses, objects);
         applyCigiEnvironment(c, world, nowNs);
         applyCigiView(c, world, poses);
     }
+}
+
+std::optional<std::uint32_t> LiveInputs::takeCigiObject(std::uint32_t objects) {
+    if (!freeCigiObjects_.empty()) {
+        const std::uint32_t o = freeCigiObjects_.back();
+        freeCigiObjects_.pop_back();
+        return o;
+    }
+    if (nextCigiObject_ >= objects) return std::nullopt;
+    return nextCigiObject_++;
+}
+
+void LiveInputs::applyCigiEntities(Cigi& c, scene::World& world, const std::vector<sim::cigi::EntityPose>& poses,
+                                   std::uint32_t objects) {
+    const sim::cigi::Session& session = c.listener->session();
+    // Entities the session no longer has (Destroyed, a reset, a host restart) give their
+    // objects back, before any new entity of this frame takes one: a destroy and a create
+    // in one host frame reuse the object at once.
+    for (auto it = c.objectOf.begin(); it != c.objectOf.end();) {
+        if (session.hasEntity(it->first)) {
+            ++it;
+            continue;
+        }
+        const std::uint32_t o = it->second.object;
+        world.setHidden(o, true);
+        // Kept highest first, so that the back is the lowest (capacity reserved in apply).
+        freeCigiObjects_.insert(std::lower_bound(freeCigiObjects_.begin(), freeCigiObjects_.end(), o,
+                                                 [](std::uint32_t a, std::uint32_t b) { return a > b; }),
+                                o);
+        ++c.released;
+        it = c.objectOf.erase(it);
+    }
+    // The poses and the map are both in id order: one walk finds the entities drawn this
+    // frame and those kept but not drawn (Inactive, a broken attach chain), which are hidden.
+    auto m = c.objectOf.begin();
+    for (const sim::cigi::EntityPose& pose : poses) {
+        for (; m != c.objectOf.end() && m->first < pose.entityId; ++m) world.setHidden(m->second.object, true);
+        Drive* d = nullptr;
+        if (m != c.objectOf.end() && m->first == pose.entityId) {
+            d = &m->second;
+            ++m;
+        } else if (const auto o = takeCigiObject(objects)) {
+            d = &c.objectOf.emplace_hint(m, pose.entityId, Drive{*o})->second;  // m stays the next id's
+            c.waiting[pose.entityId] = false;
+        } else {
+            ++c.unmapped;
+            if (!c.waiting[pose.entityId]) {
+                c.waiting[pose.entityId] = true;
+                ++c.unmappedEntities;
+            }
+            continue;
+        }
+        if (!d->typed || d->type != pose.entityType) {
+            if (d->typed) ++c.typeChanges;
+            d->type = pose.entityType;
+            d->rule = world.cigiRuleOf(pose.entityType);
+            d->typed = true;
+            world.setModelRule(d->object, d->rule);
+        }
+        world.setHidden(d->object, false);
+        world.setPose(d->object, bodyPoseFromEntityPose(world.frame(), pose));
+    }
+    for (; m != c.objectOf.end(); ++m) world.setHidden(m->second.object, true);
 }
 
 void LiveInputs::applyCigiEnvironment(Cigi& c, scene::World& world, std::int64_t nowNs) {
@@ -282,12 +340,24 @@ std::vector<LiveInputReport> LiveInputs::report(const scene::World* world) const
         LiveInputReport r;
         r.spec = l.endpoint().spec;
         r.port = l.port();
-        for (const auto& [entity, object] : c.objectOf) {
+        for (const auto& [entity, d] : c.objectOf) {
             if (!r.object.empty()) r.object += ", ";
             r.object += "entity " + std::to_string(entity) + " -> " +
-                        (object < names.size() ? names[object] : "object " + std::to_string(object));
+                        (d.object < names.size() ? names[d.object] : "object " + std::to_string(d.object));
+            if (d.typed) {
+                r.object += " (type " + std::to_string(d.type) + ": " +
+                            (d.rule < ruleKinds_.size() ? ruleKinds_[d.rule] : std::string("its own model")) + ")";
+            }
         }
-        if (c.unmapped > 0) r.object += (r.object.empty() ? "" : "; ") + std::to_string(c.unmapped) + " unmapped draws";
+        if (c.unmapped > 0)
+            r.object += (r.object.empty() ? "" : "; ") + std::string("entities with no free object: ") +
+                        std::to_string(c.unmappedEntities) + " (" + std::to_string(c.unmapped) + " unmapped draws)";
+        if (c.released > 0)
+            r.object += (r.object.empty() ? "" : "; ") + std::string("objects given back by removed entities: ") +
+                        std::to_string(c.released);
+        if (c.typeChanges > 0)
+            r.object += (r.object.empty() ? "" : "; ") + std::string("entity type changes: ") +
+                        std::to_string(c.typeChanges);
         if (c.cameraFrames > 0)
             r.object += (r.object.empty() ? "" : "; ") + std::string("camera placed by View Control in ") +
                         std::to_string(c.cameraFrames) + " frames";

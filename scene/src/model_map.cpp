@@ -59,7 +59,15 @@ bool globMatches(std::string_view glob, std::string_view name) {
 }
 
 ModelRule rule(const char* type, const char* name, const char* model, double scale, const char* kind) {
-    return {type, name, model, scale, kind, "built-in", true};
+    ModelRule r;
+    r.type = type;
+    r.name = name;
+    r.model = model;
+    r.scale = scale;
+    r.kind = kind;
+    r.where = "built-in";
+    r.builtin = true;
+    return r;
 }
 
 }  // namespace
@@ -119,11 +127,23 @@ const ModelRule* chooseModelRule(const ModelsConfig& models, const sim::Trajecto
                                                                        : std::string_view(object.type);
     auto first = [&](const std::vector<ModelRule>& rules) -> const ModelRule* {
         for (const ModelRule& r : rules)
-            if (typeMatches(r.type, type) && nameMatches(r.name, object.name)) return &r;
+            if (!r.forCigi() && typeMatches(r.type, type) && nameMatches(r.name, object.name)) return &r;
         return nullptr;
     };
     if (const ModelRule* r = first(models.rules)) return r;
     return models.builtin ? first(builtinModelRules()) : nullptr;
+}
+
+bool cigiTypeMatches(const ModelRule& rule, std::uint16_t type) {
+    for (const CigiTypeRange& r : rule.cigiTypes)
+        if (type >= r.first && type <= r.last) return true;
+    return false;
+}
+
+std::optional<std::size_t> chooseCigiModelRule(const ModelsConfig& models, std::uint16_t type) {
+    for (std::size_t i = 0; i < models.rules.size(); ++i)
+        if (cigiTypeMatches(models.rules[i], type)) return i;
+    return std::nullopt;
 }
 
 std::optional<glm::vec3> acmiTint(std::string_view colour) {

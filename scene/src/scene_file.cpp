@@ -717,6 +717,82 @@ std::string readPattern(TableReader& r, std::string_view key, bool isType) {
     return v;
 }
 
+// A [[models.map]] rule's cigi_type: CIGI entity types (0 to 65535) as an integer, a
+// string of numbers and inclusive ranges separated by commas ("1001", "2000-2099",
+// "1001, 1003, 2000-2099"), or an array of integers and such strings. Empty: no cigi_type.
+std::vector<CigiTypeRange> readCigiTypes(TableReader& r) {
+    const toml::node* n = r.find("cigi_type");
+    if (!n) return {};
+    const std::string form =
+        "a CIGI entity type 0..65535, a string of types and ranges (\"2000-2099\", \"1001, 1003, 2000-2099\"), or an "
+        "array of them";
+    std::vector<CigiTypeRange> out;
+    const auto add = [&](const toml::node& at, std::int64_t first, std::int64_t last) {
+        if (first < 0 || first > 65535 || last < 0 || last > 65535)
+            r.fail(at, r.keyPath("cigi_type") + ": " + std::to_string(first < 0 || first > 65535 ? first : last) +
+                           " is out of range; expected entity types in [0, 65535]");
+        if (last < first)
+            r.fail(at, r.keyPath("cigi_type") + ": the range " + std::to_string(first) + "-" + std::to_string(last) +
+                           " runs backwards; expected FIRST-LAST with FIRST <= LAST");
+        if (out.size() >= limits::kMaxModelCigiTypeRanges)
+            r.fail(at, r.keyPath("cigi_type") + ": more than " + std::to_string(limits::kMaxModelCigiTypeRanges) +
+                           " types and ranges is over the " +
+                           limits::limitMessage("kMaxModelCigiTypeRanges", limits::kMaxModelCigiTypeRanges));
+        out.push_back({static_cast<std::uint16_t>(first), static_cast<std::uint16_t>(last)});
+    };
+    // One number of a string: decimal digits only (at most 6, so that the value is exact
+    // and the range check above speaks of the number written).
+    const auto number = [&](const toml::node& at, std::string_view text, std::string_view item) -> std::int64_t {
+        const bool digits = !text.empty() && text.size() <= 6 &&
+                            std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+        if (!digits) {
+            std::string shown;
+            for (const char c : item) shown += (static_cast<unsigned char>(c) >= 0x20 && c != 0x7f) ? c : '?';
+            r.fail(at, r.keyPath("cigi_type") + ": \"" + shown + "\" is not a type or a range; expected " + form);
+        }
+        return std::stoll(std::string(text));
+    };
+    const auto trim = [](std::string_view v) {
+        while (!v.empty() && (v.front() == ' ' || v.front() == '\t')) v.remove_prefix(1);
+        while (!v.empty() && (v.back() == ' ' || v.back() == '\t')) v.remove_suffix(1);
+        return v;
+    };
+    const auto item = [&](const toml::node& at) {
+        if (const auto* i = at.as_integer()) {
+            add(at, i->get(), i->get());
+            return;
+        }
+        const auto* str = at.as_string();
+        if (!str) r.wrongType(at, "cigi_type", form);
+        const std::string_view all = str->get();
+        if (all.size() > limits::kMaxModelPatternChars)
+            r.fail(at, r.keyPath("cigi_type") + ": " + std::to_string(all.size()) + " characters is over the " +
+                           limits::limitMessage("kMaxModelPatternChars", limits::kMaxModelPatternChars));
+        std::size_t start = 0;
+        while (true) {
+            const std::size_t end = all.find(',', start);
+            const std::string_view part = trim(
+                all.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start));
+            const std::size_t dash = part.find('-');
+            if (dash == std::string_view::npos) {
+                const std::int64_t v = number(at, part, part);
+                add(at, v, v);
+            } else {
+                add(at, number(at, trim(part.substr(0, dash)), part), number(at, trim(part.substr(dash + 1)), part));
+            }
+            if (end == std::string_view::npos) break;
+            start = end + 1;
+        }
+    };
+    if (const auto* arr = n->as_array()) {
+        if (arr->empty()) r.fail(*n, r.keyPath("cigi_type") + ": an empty array; expected " + form);
+        for (const toml::node& e : *arr) item(e);
+    } else {
+        item(*n);
+    }
+    return out;
+}
+
 // [models]: builtin, dir, tint and the [[models.map]] rules, each located for messages.
 void readModels(TableReader& r, const std::filesystem::path& baseDir, ModelsConfig& models) {
     models.builtin = r.boolean("builtin", models.builtin);
@@ -736,13 +812,20 @@ void readModels(TableReader& r, const std::filesystem::path& baseDir, ModelsConf
             ModelRule rule;
             rule.type = readPattern(e, "type", true);
             rule.name = readPattern(e, "name", false);
+            rule.cigiTypes = readCigiTypes(e);
             const bool draw = e.boolean("draw", true);
             const toml::node* mn = e.find("model");
             if (mn) rule.model = resolve(baseDir, e.stringOf(*mn, "model", "a mesh path (.obj, .off, .ply, .stl)"));
             rule.scale = e.number("scale", 1.0, openLo(0.0, 1e6));
             e.finish();  // a misspelt key is the likelier mistake than a missing one
-            if (!e.has("type") && !e.has("name"))
-                e.failHere("[" + e.path() + "] has neither 'type' nor 'name'; expected at least one of them");
+            if (!e.has("type") && !e.has("name") && !e.has("cigi_type"))
+                e.failHere("[" + e.path() +
+                           "] has neither 'type' nor 'name' (a recorded object's rule) nor 'cigi_type' (a CIGI "
+                           "entity type's); expected at least one of them");
+            if (e.has("cigi_type") && (e.has("type") || e.has("name")))
+                e.fail(*e.find("cigi_type"), e.keyPath("cigi_type") +
+                                                 ": expected no 'type' or 'name' with it: a rule is for recorded "
+                                                 "objects (type, name) or for CIGI entity types (cigi_type)");
             if (draw && !mn)
                 e.failHere("[" + e.path() +
                            "] has no key 'model'; expected model = \"path/to/mesh.obj\" (or draw = false)");

@@ -309,20 +309,22 @@ World::World(const SceneConfig& config)
     std::map<std::string, const TriangleMesh*> meshByPath;
     std::map<std::string, std::shared_ptr<sim::Trajectory>> recordings;
     std::vector<std::string> notDrawnNames;  // for the camera target's message
-    auto meshFor = [&](const ObjectConfig& o) {
-        const std::string key = o.model.string();
+    // `who` names the object or rule in the message of a file that does not load.
+    auto meshAt = [&](const std::filesystem::path& path, const std::string& who) {
+        const std::string key = path.string();
         auto it = meshByPath.find(key);
         if (it != meshByPath.end()) return it->second;
         TriangleMesh mesh;
         try {
-            mesh = loadMesh(o.model);
+            mesh = loadMesh(path);
         } catch (const InputError& e) {
-            throw InputError(config_.source, 0, 0, "object \"" + o.name + "\": model: " + e.what());
+            throw InputError(config_.source, 0, 0, who + ": model: " + e.what());
         }
         meshes_->meshes.push_back(std::make_unique<TriangleMesh>(std::move(mesh)));
         assignMeshId(*meshes_->meshes.back());
         return meshByPath[key] = meshes_->meshes.back().get();
     };
+    auto meshFor = [&](const ObjectConfig& o) { return meshAt(o.model, "object \"" + o.name + "\""); };
     auto add = [&](const std::string& name, const ObjectConfig& o, std::unique_ptr<Motion> motion) {
         ObjectState s;
         s.id = static_cast<std::uint32_t>(names_.size());
@@ -398,6 +400,14 @@ World::World(const SceneConfig& config)
             }
             add(o.count > 1 ? o.name + "#" + std::to_string(k) : o.name, o, std::move(motion));
         }
+    }
+
+    // The CIGI rules' models, loaded now so that a host's entity types switch meshes
+    // without reading a file in the frame loop.
+    ruleMeshes_.assign(config_.models.rules.size(), nullptr);
+    for (std::size_t i = 0; i < config_.models.rules.size(); ++i) {
+        const ModelRule& r = config_.models.rules[i];
+        if (r.forCigi() && r.drawn()) ruleMeshes_[i] = meshAt(r.model, "models.map rule at " + r.where);
     }
 
     // The camera target: a name, or name#k / name#id; a bare name of copies means copy 0;
@@ -495,6 +505,33 @@ void World::setPose(std::uint32_t id, const BodyPose& pose) {
     heldPoses_[id] = pose;
 }
 
+std::size_t World::cigiRuleOf(std::uint16_t entityType) const {
+    const std::optional<std::size_t> rule = chooseCigiModelRule(config_.models, entityType);
+    return rule ? *rule : kOwnModel;
+}
+
+const TriangleMesh* World::ruleMesh(std::size_t rule) const {
+    return rule < ruleMeshes_.size() ? ruleMeshes_[rule] : nullptr;
+}
+
+void World::setModelRule(std::uint32_t id, std::size_t rule) {
+    SKYLIT_CHECK(id < held_.size());
+    SKYLIT_CHECK(rule == kOwnModel || (rule < config_.models.rules.size() && config_.models.rules[rule].forCigi()));
+    // The own model is kept at the first switch (the one allocation), and put back from there.
+    const auto own = ownModels_.try_emplace(id, OwnModel{base_[id].mesh, base_[id].scale}).first;
+    std::uint8_t h = static_cast<std::uint8_t>(held_[id] & ~kHeldNoModel);
+    if (rule == kOwnModel) {
+        base_[id].mesh = own->second.mesh;
+        base_[id].scale = own->second.scale;
+    } else if (const TriangleMesh* mesh = ruleMeshes_[rule]) {
+        base_[id].mesh = mesh;
+        base_[id].scale = config_.models.rules[rule].scale;
+    } else {
+        h = static_cast<std::uint8_t>(h | kHeldNoModel);  // draw = false: the mesh stays, unused
+    }
+    held_[id] = h;
+}
+
 void World::setHidden(std::uint32_t id, bool hidden) {
     SKYLIT_CHECK(id < held_.size());
     held_[id] = static_cast<std::uint8_t>(hidden ? held_[id] | kHeldHidden : held_[id] & ~kHeldHidden);
@@ -553,7 +590,7 @@ ObjectState World::objectAt(std::size_t i, sim::Instant t, double sceneSeconds, 
     else o.visible = false;
     // Hiding stops the drawing, not the motion: a camera follows a hidden target (a
     // cockpit view with the own aircraft hidden).
-    if (drawn && (h & kHeldHidden)) o.visible = false;
+    if (drawn && (h & kHeldUndrawn)) o.visible = false;
     return o;
 }
 
@@ -616,7 +653,7 @@ Snapshot World::snapshot(sim::Instant t, const ParallelFor& parallel) {
 
     // A World may have no objects (a scene built in code through the library API adds its
     // own): then the camera stays on the origin.
-    if (cameraTarget_ < n && (held_[cameraTarget_] & kHeldHidden)) {
+    if (cameraTarget_ < n && (held_[cameraTarget_] & kHeldUndrawn)) {
         const ObjectState target = objectAt(cameraTarget_, t, s.sceneSeconds, false);
         s.camera = advanceCamera(s.sceneSeconds, &target);
     } else {

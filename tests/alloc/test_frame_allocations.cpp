@@ -3,6 +3,10 @@
 // rendering the same scene again makes no heap allocation, on the calling thread or on the
 // renderer's workers, in every shading mode, with one light or several.
 //
+// The same for switching a scene object's model by CIGI entity type
+// (scene::World::setModelRule): after an object's first switch, switching it again among
+// the rules' models, not drawn and its own model allocates nothing.
+//
 // The global operator new and delete of this executable are replaced by counting ones,
 // which is why it is a binary of its own (tests/CMakeLists.txt): the count is switched on
 // only around the frames under test, and counts every thread.
@@ -18,6 +22,8 @@
 
 #include "render/renderer.h"
 #include "scene/mesh.h"
+#include "scene/scene_file.h"
+#include "scene/world.h"
 
 namespace {
 
@@ -184,6 +190,38 @@ INSTANTIATE_TEST_SUITE_P(ModesLightsThreads, FrameAllocations,
                                            Case{ShadingMode::LightTex, 1, 2}, Case{ShadingMode::LightTex, 3, 2},
                                            Case{ShadingMode::LightTexSplit, 2, 2}),
                          caseName);
+
+TEST(ModelSwitchAllocations, SwitchingAnObjectsModelAgainAllocatesNothing) {
+    const std::string text = R"([origin]
+lat_deg = 47.0
+lon_deg = 8.0
+[[models.map]]
+cigi_type = 1001
+model = "models/fighter.obj"
+[[models.map]]
+cigi_type = "2000-2099"
+model = "models/ship.obj"
+scale = 2.0
+[[models.map]]
+cigi_type = 9000
+draw = false
+[[objects]]
+model = "models/airliner.obj"
+count = 8
+motion = { type = "static", lat_deg = 47.0, lon_deg = 8.0 }
+)";
+    skylit::scene::World w(skylit::scene::parseSceneText(text, "alloc.toml", SKYLIT_SOURCE_DIR));
+    const std::size_t rules[] = {w.cigiRuleOf(1001), w.cigiRuleOf(2050), w.cigiRuleOf(9000), w.cigiRuleOf(7)};
+    ASSERT_EQ(rules[3], skylit::scene::World::kOwnModel);
+    for (std::uint32_t id = 0; id < 8; ++id) w.setModelRule(id, rules[0]);  // the first switch keeps the own model
+    const Counted again = counting([&] {
+        for (int k = 0; k < 400; ++k) w.setModelRule(static_cast<std::uint32_t>(k % 8), rules[(k / 8) % 4]);
+    });
+    EXPECT_EQ(again.allocations, 0) << again.bytes << " bytes in 400 switches";
+    const skylit::scene::Snapshot s = w.snapshot(w.instantOfFrame(0));
+    EXPECT_EQ(s.objects[0].mesh, w.ruleMesh(rules[1]));  // the last round (k / 8 = 49) was the ship
+    EXPECT_DOUBLE_EQ(s.objects[0].scale, 2.0);
+}
 
 // The counter itself: a test that fails if the replacement were not in effect.
 TEST(FrameAllocationsCounter, CountsAnAllocationOnAnyThread) {

@@ -4,7 +4,9 @@
 // loader as one object per entity with the poses sent, `skylit trajectory info` on it, and
 // the command line's errors. Then `skylit run --listen cigi:` (LiveInputs): two parked
 // entities driving the scene's first two objects, a Start of Frame per rendered frame, and
-// the report in summary.json.
+// the report in summary.json; entity types picking the models through the scene's
+// cigi_type rules (a type change, Inactive hidden, a Destroyed entity's object reused),
+// and the shipped config/cigi-ig.toml drawing an entity by its type.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -22,6 +24,7 @@
 #include "base/error.h"
 #include "cigi_bytes.h"
 #include "net_fdm_test_util.h"
+#include "scene/mesh_io.h"
 #include "scene/world.h"
 #include "shell.h"
 #include "sim/cigi.h"
@@ -305,6 +308,170 @@ TEST(RunListenCigi, AHostsImpossibleDateIsRefusedAndCountedNotFatal) {
     EXPECT_EQ(frames, 4);
     ASSERT_EQ(r.liveInputs.size(), 1U);
     EXPECT_NE(r.liveInputs[0].object.find("frames with the host's date refused"), std::string::npos)
+        << r.liveInputs[0].object;
+    std::filesystem::remove_all(dir);
+}
+
+// Entity types drive the models (the scene's [[models.map]] cigi_type rules): two mapped
+// types and one unknown one (the object's own model), a type change mid-run, an Inactive
+// entity hidden, a Destroyed one's object given to the next new entity, and an entity past
+// the last object counted. LiveInputs::apply is called directly, at chosen instants.
+TEST(RunListenCigi, EntityTypesPickTheModelsAndARemovedEntitysObjectIsReused) {
+    const std::string root = SKYLIT_SOURCE_DIR;
+    const std::string text = R"([origin]
+lat_deg = 46.9
+lon_deg = 7.4
+[[models.map]]
+cigi_type = [1001, "1100-1199"]
+model = "models/fighter.obj"
+[[models.map]]
+cigi_type = "2000-2099"
+model = "models/ship.obj"
+scale = 2.0
+[[objects]]
+name = "slot"
+model = "models/airliner.obj"
+scale = 1.5
+count = 3
+offset_step_enu_m = [100.0, 0.0, 0.0]
+motion = { type = "static", lat_deg = 46.9, lon_deg = 7.4, height_m = 500.0 }
+)";
+    scene::World world(scene::parseSceneText(text, "cigi.toml", root));
+    const scene::TriangleMesh* airliner = world.snapshot(world.instantOfFrame(0)).objects[0].mesh;
+    const scene::TriangleMesh* fighter = world.ruleMesh(0);
+    const scene::TriangleMesh* ship = world.ruleMesh(1);
+    ASSERT_TRUE(airliner && fighter && ship);
+    ASSERT_NE(fighter, airliner);
+    ASSERT_NE(ship, airliner);
+
+    app::LiveInputs live({"cigi:udp:127.0.0.1:0"});
+    LoopbackHost host(live.cigiListener(0).port());
+    std::uint32_t frame = 0;
+    long sent = 0;
+    // One host frame; each entity is {id, type, state}.
+    struct E {
+        std::uint16_t id, type;
+        std::uint8_t state = 1;
+    };
+    const auto send = [&](std::initializer_list<E> entities) {
+        ++frame;
+        Bytes d;
+        d.igControl(frame, frame * 1667);
+        for (const E& e : entities) {
+            const std::size_t p = d.entity(e.id, 46.9 + e.id * 1e-3, 7.4, 800.0, 0, 0, 90.0F, e.state);
+            d.u16(p + 8, e.type);  // the entity type field
+        }
+        ASSERT_TRUE(host.send(d.data));
+        ++sent;
+    };
+    // Polls until the host's frames are in, waits past the render delay, applies, and
+    // returns the snapshot.
+    const auto step = [&] {
+        EXPECT_EQ(receivedWithin5s(live, sent), sent);
+        std::this_thread::sleep_for(std::chrono::milliseconds(80));
+        live.apply(world, sim::NetFdmListener::nowNs());
+        return world.snapshot(world.instantOfFrame(frame));
+    };
+
+    for (int k = 0; k < 3; ++k) send({{0, 1001}, {4, 2001}, {6, 777}});
+    scene::Snapshot s = step();
+    ASSERT_EQ(live.objectOfEntity(0, 0), std::optional<std::uint32_t>(0));
+    ASSERT_EQ(live.objectOfEntity(0, 4), std::optional<std::uint32_t>(1));
+    ASSERT_EQ(live.objectOfEntity(0, 6), std::optional<std::uint32_t>(2));
+    EXPECT_EQ(s.objects[0].mesh, fighter);
+    EXPECT_DOUBLE_EQ(s.objects[0].scale, 1.0);
+    EXPECT_EQ(s.objects[1].mesh, ship);
+    EXPECT_DOUBLE_EQ(s.objects[1].scale, 2.0);
+    EXPECT_EQ(s.objects[2].mesh, airliner) << "an unknown type keeps the object's own model";
+    EXPECT_DOUBLE_EQ(s.objects[2].scale, 1.5);
+    for (int i = 0; i < 3; ++i) EXPECT_TRUE(s.objects[static_cast<std::size_t>(i)].visible) << i;
+
+    // Entity 4's type changes to another fighter type: its object switches model.
+    for (int k = 0; k < 3; ++k) send({{0, 1001}, {4, 1150}, {6, 777}});
+    s = step();
+    EXPECT_EQ(s.objects[1].mesh, fighter);
+    EXPECT_DOUBLE_EQ(s.objects[1].scale, 1.0);
+    EXPECT_EQ(s.objects[2].mesh, airliner);
+
+    // Entity 6 is destroyed and entity 8 (a ship) created in the same host frame: 8 takes
+    // 6's object. Entity 0 goes Inactive: hidden, keeping its object. Entity 9 finds no
+    // free object.
+    send({{0, 1001, 0}, {4, 1150}, {6, 777, 2}, {8, 2001}, {9, 2001}});
+    for (int k = 0; k < 2; ++k) send({{4, 1150}, {8, 2001}, {9, 2001}});
+    s = step();
+    EXPECT_EQ(live.objectOfEntity(0, 6), std::nullopt);
+    EXPECT_EQ(live.objectOfEntity(0, 8), std::optional<std::uint32_t>(2));
+    EXPECT_EQ(live.objectOfEntity(0, 9), std::nullopt);
+    EXPECT_EQ(live.objectOfEntity(0, 0), std::optional<std::uint32_t>(0));
+    EXPECT_FALSE(s.objects[0].visible) << "an Inactive entity's object is not drawn";
+    EXPECT_TRUE(s.objects[1].visible);
+    EXPECT_TRUE(s.objects[2].visible);
+    EXPECT_EQ(s.objects[2].mesh, ship);
+    EXPECT_DOUBLE_EQ(s.objects[2].scale, 2.0);
+    EXPECT_NEAR(s.objects[2].pose.geodetic.latDeg, 46.9 + 8e-3, 1e-9) << "degrees: entity 8's pose";
+
+    // Entities 4 and 9 destroyed: 4's object stops being drawn. Entity 0 comes back
+    // Active with its fighter. Then a new entity 9 takes 4's object.
+    send({{0, 1001}, {4, 1150, 2}, {8, 2001}, {9, 2001, 2}});
+    s = step();
+    EXPECT_FALSE(s.objects[1].visible) << "a Destroyed entity's object is not drawn";
+    EXPECT_EQ(live.objectOfEntity(0, 4), std::nullopt);
+    for (int k = 0; k < 3; ++k) send({{0, 1001}, {8, 2001}, {9, 2001}});
+    s = step();
+    EXPECT_EQ(live.objectOfEntity(0, 9), std::optional<std::uint32_t>(1));
+    EXPECT_TRUE(s.objects[0].visible);
+    EXPECT_EQ(s.objects[0].mesh, fighter);
+    EXPECT_TRUE(s.objects[1].visible);
+    EXPECT_EQ(s.objects[1].mesh, ship);
+
+    const auto reports = live.report(&world);
+    ASSERT_EQ(reports.size(), 1U);
+    const std::string& r = reports[0].object;
+    EXPECT_NE(r.find("entity 0 -> slot#0 (type 1001: fighter)"), std::string::npos) << r;
+    EXPECT_NE(r.find("entity 8 -> slot#2 (type 2001: ship)"), std::string::npos) << r;
+    EXPECT_NE(r.find("entities with no free object: 1 ("), std::string::npos) << r;
+    EXPECT_NE(r.find("objects given back by removed entities: 2"), std::string::npos) << r;
+    EXPECT_NE(r.find("entity type changes: 1"), std::string::npos) << r;
+}
+
+// `skylit run config/cigi-ig.toml --listen cigi:` end to end: the shipped IG scene draws
+// the ownship (type 1300) as its helicopter and an unknown type as the slot's airliner, and
+// the report names the models.
+TEST(RunListenCigi, TheShippedIgSceneDrawsEachEntityByItsType) {
+    const auto dir = tempDir("run_types");
+    app::RunOptions o = smallRun(dir, 4);
+    o.embedded = false;
+    o.config = std::filesystem::path(SKYLIT_SOURCE_DIR) / "config/cigi-ig.toml";
+    app::LiveInputs live({"cigi:udp:127.0.0.1:0"});
+    live.attach(o);
+    LoopbackHost host(live.cigiListener(0).port());
+    for (std::uint32_t f = 1; f <= 3; ++f) {
+        Bytes d;
+        d.igControl(f, f * 1667);
+        d.u16(d.entity(0, 47.0, 8.0, 1200.0) + 8, 1300);
+        d.u16(d.entity(2, 47.01, 8.0, 1200.0) + 8, 777);
+        ASSERT_TRUE(host.send(d.data));
+    }
+    ASSERT_EQ(receivedWithin5s(live, 3), 3);
+    std::this_thread::sleep_for(std::chrono::milliseconds(80));  // past the render delay
+    const std::size_t helicopter =
+        scene::loadMesh(std::filesystem::path(SKYLIT_SOURCE_DIR) / "models/helicopter.obj").triangleCount();
+    const std::size_t airliner =
+        scene::loadMesh(std::filesystem::path(SKYLIT_SOURCE_DIR) / "models/airliner.obj").triangleCount();
+    ASSERT_NE(helicopter, airliner);
+    long frames = 0, right = 0;
+    o.snapshotObserver = [&](const scene::Snapshot& snap) {
+        ++frames;
+        if (snap.objects[0].mesh->triangleCount() == helicopter && snap.objects[1].mesh->triangleCount() == airliner)
+            ++right;
+    };
+    const app::RunResult r = app::runScene(o);
+    EXPECT_EQ(frames, 4);
+    EXPECT_EQ(right, 4);
+    ASSERT_EQ(r.liveInputs.size(), 1U);
+    EXPECT_NE(r.liveInputs[0].object.find("entity 0 -> slot#0 (type 1300: helicopter)"), std::string::npos)
+        << r.liveInputs[0].object;
+    EXPECT_NE(r.liveInputs[0].object.find("entity 2 -> slot#1 (type 777: its own model)"), std::string::npos)
         << r.liveInputs[0].object;
     std::filesystem::remove_all(dir);
 }

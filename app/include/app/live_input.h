@@ -8,9 +8,15 @@
 // the scene file's objects, World::names()); more specs than objects is an error at
 // start-up. A cigi:udp: spec (docs/cigi.md) drives many: its entities take the objects after
 // those of the native-fdm specs, in the order the entities first appear (a second cigi spec's
-// entities after the first's, from one shared pool); an entity past the last object is not
-// drawn (counted as unmapped in its report). Each frame also ends an IG frame: the cigi
-// listener sends its Start of Frame then. A live
+// entities after the first's, from one shared pool). An entity is drawn with the model its
+// entity type maps to (the scene's [[models.map]] cigi_type rules, World::setModelRule; a
+// type no rule holds keeps the object's own model), switched again when Entity Control
+// changes its type. An Inactive entity (or one whose attach chain is broken) hides its
+// object and keeps it; a Destroyed one (or one a reset or host restart removed) hides it and
+// gives it back to the pool, the lowest free object going to the next new entity. An entity
+// that finds no free object is not drawn and is counted (entities and draws) in its
+// report. Each frame also ends an IG frame: the cigi listener sends its Start of Frame then.
+// A live
 // object is drawn at the pose the stream gives at the frame's wall-clock time (minus the
 // render delay); before its first packet it keeps its scripted pose. The live pose is a
 // held pose of the World (World::setPose), so a camera that follows a live object follows
@@ -67,10 +73,22 @@ public:
     void attach(RunOptions& o);
 
 private:
+    // The object an entity drives, and the entity type whose model it was last given.
+    struct Drive {
+        std::uint32_t object = 0;
+        std::uint16_t type = 0;
+        std::size_t rule = 0;  // World::cigiRuleOf(type), valid when typed
+        bool typed = false;    // no model given yet (the entity was just mapped)
+    };
     struct Cigi {
         std::unique_ptr<sim::cigi::Listener> listener;
-        std::map<std::uint16_t, std::uint32_t> objectOf;  // entity id -> scene object
-        long unmapped = 0;                                // entity draws with no object left
+        std::map<std::uint16_t, Drive> objectOf;  // entity id -> scene object
+        long unmapped = 0;                        // entity draws with no object left
+        // Entities that found no free object, counted once per id (waiting: by id).
+        std::vector<bool> waiting = std::vector<bool>(65536, false);
+        long unmappedEntities = 0;
+        long released = 0;     // objects given back by entities that were removed
+        long typeChanges = 0;  // model switches after an entity's first (Entity Control changed its type)
         // The host's time of day as last changed, and the wall clock then: the sun runs on
         // from it with the wall clock until the host sends another.
         std::optional<sim::cigi::CelestialSphereControl> celestial;
@@ -78,13 +96,23 @@ private:
         long celestialRefused = 0;  // frames whose host date was not a calendar date in 1950..2100
         long cameraFrames = 0;      // frames whose camera a View Control placed
     };
+    // Gives each drawn entity its object (mapping new ones, giving back the objects of
+    // removed ones), its pose and the model of its type; hides the objects of entities
+    // kept but not drawn. No allocation in a frame that maps no new entity.
+    void applyCigiEntities(Cigi& c, scene::World& world, const std::vector<sim::cigi::EntityPose>& poses,
+                           std::uint32_t objects);
     // Applies one CIGI stream's time of day, visibility and view (of the poses just sampled).
     void applyCigiEnvironment(Cigi& c, scene::World& world, std::int64_t nowNs);
     void applyCigiView(Cigi& c, scene::World& world, const std::vector<sim::cigi::EntityPose>& poses);
     std::vector<std::unique_ptr<sim::NetFdmListener>> listeners_;
     std::vector<Cigi> cigi_;
-    std::uint32_t nextCigiObject_ = 0;  // the next object a new CIGI entity takes (after the native-fdm ones)
+    // Takes an object for a new entity: the lowest one given back, else the next never
+    // taken; nullopt when none is left.
+    std::optional<std::uint32_t> takeCigiObject(std::uint32_t objects);
+    std::uint32_t nextCigiObject_ = 0;            // the next object a new CIGI entity takes (after the native-fdm ones)
+    std::vector<std::uint32_t> freeCigiObjects_;  // given back by removed entities, highest first
     std::vector<std::string> objectNames_;
+    std::vector<std::string> ruleKinds_;  // per [[models.map]] rule: its kind, for the report
 };
 
 // The counters and added latency of each stream, one line each on stderr (`run`, `profile`

@@ -172,6 +172,24 @@ public:
     // (the next one after the scene file's objects and the earlier additions).
     std::uint32_t addObject(const std::string& name, TriangleMesh mesh, const Material& material, double scale);
 
+    // The model an object is drawn with, switched from outside: a CIGI entity's type
+    // (model_map.h's cigi_type rules). The meshes of the scene's drawn CIGI rules are
+    // loaded when the World is built (a frame never reads a file; objects and rules that
+    // name one file share its mesh), so a switch writes a mesh pointer and a scale: no
+    // allocation but on an object's first switch. cigiRuleOf(type) is the index in
+    // config().models.rules of the first CIGI rule holding the entity type, or kOwnModel
+    // for a type no rule holds. setModelRule(id, rule) draws object `id` with that rule's
+    // model and scale, not at all for a rule with draw = false (as if hidden: a camera on
+    // it still follows it), or with its own entry's model and scale again for kOwnModel.
+    // `rule` must be kOwnModel or a CIGI rule of this World, and `id` an object (checked:
+    // aborts otherwise, a caller's bug).
+    static constexpr std::size_t kOwnModel = static_cast<std::size_t>(-1);
+    std::size_t cigiRuleOf(std::uint16_t entityType) const;
+    void setModelRule(std::uint32_t id, std::size_t rule);
+    // The mesh loaded for rule `rule` of config().models.rules; nullptr for a rule that is
+    // not a drawn CIGI rule.
+    const TriangleMesh* ruleMesh(std::size_t rule) const;
+
     // The camera. setCameraConfig replaces the rig (the view's keys and mouse; the lag
     // starts afresh); setFixedCamera overrides the rig's pose with a pose given from
     // outside (the library's setCamera) until it is cleared with nullopt. The rig keeps
@@ -219,8 +237,15 @@ private:
     // apart, for the few objects that have one (a live stream, the library's setPose), so
     // that a scene of 10^5 scripted aircraft carries no pose record per object.
     enum : std::uint8_t {
-        kHeldPosed = 1,   // heldPoses_ has its pose, which replaces the motion
-        kHeldHidden = 2,  // not drawn
+        kHeldPosed = 1,    // heldPoses_ has its pose, which replaces the motion
+        kHeldHidden = 2,   // not drawn (setHidden)
+        kHeldNoModel = 4,  // not drawn: its model rule says so (setModelRule)
+        kHeldUndrawn = kHeldHidden | kHeldNoModel,
+    };
+    // An object's own mesh and scale, kept from its first setModelRule.
+    struct OwnModel {
+        const TriangleMesh* mesh = nullptr;
+        double scale = 1.0;
     };
     SceneConfig config_;
     SceneFrame frame_;
@@ -231,6 +256,8 @@ private:
     std::vector<ObjectState> base_;                          // mesh, material, scale per object
     std::vector<std::uint8_t> held_;                         // per object: kHeld* bits
     std::unordered_map<std::uint32_t, BodyPose> heldPoses_;  // by id, where kHeldPosed
+    std::unordered_map<std::uint32_t, OwnModel> ownModels_;  // by id, of objects setModelRule switched
+    std::vector<const TriangleMesh*> ruleMeshes_;            // per config_.models.rules: a drawn CIGI rule's mesh
     // The recorded objects per model kind, drawn and not drawn.
     std::map<std::string, std::size_t> drawnAs_, notDrawn_;
     std::uint32_t cameraTarget_ = kNoCameraTarget;

@@ -60,6 +60,9 @@ inline constexpr std::size_t kMaxObjectsPerGroup = 100'000;
 // bounds the matching work; a thousand rules covers every type a simulator names.
 inline constexpr std::size_t kMaxModelRules = 1'000;
 inline constexpr std::size_t kMaxModelPatternChars = 1'024;
+// Numbers and ranges in one rule's cigi_type: a rule names the entity types of one model,
+// and a CIGI entity's type is looked up across every rule's ranges when it changes.
+inline constexpr std::size_t kMaxModelCigiTypeRanges = 256;
 // Headless frame rate (output.frame_rate_hz). Below 1 Hz a run is no animation (a
 // time-lapse raises time.rate instead); above 1 kHz no display or video can show the
 // frames. A run must also end by kLastYear: frames / rate * time.rate is checked.
@@ -145,6 +148,7 @@ inline constexpr LimitEntry kAllLimits[] = {
     {"kMaxObjectsPerGroup", static_cast<double>(kMaxObjectsPerGroup)},
     {"kMaxModelRules", static_cast<double>(kMaxModelRules)},
     {"kMaxModelPatternChars", static_cast<double>(kMaxModelPatternChars)},
+    {"kMaxModelCigiTypeRanges", static_cast<double>(kMaxModelCigiTypeRanges)},
     {"kMinFrameRateHz", kMinFrameRateHz},
     {"kMaxFrameRateHz", kMaxFrameRateHz},
     {"kMinPlausibleHeightM", kMinPlausibleHeightM},
