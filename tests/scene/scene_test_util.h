@@ -32,4 +32,20 @@ inline InputError errorOf(const std::string& text, const std::vector<std::string
     return InputError("none");
 }
 
+// A scene text and a phrase its error must hold.
+struct ErrorCase {
+    std::string text, expect;
+};
+
+// Each text (kMinimal and entries after it) fails as scene.toml, on a line past kMinimal's
+// seven, with its phrase in the message.
+inline void expectErrorsAfterMinimal(const std::vector<ErrorCase>& cases) {
+    for (const ErrorCase& c : cases) {
+        const InputError e = errorOf(c.text);
+        EXPECT_EQ(e.file(), "scene.toml") << c.expect;
+        EXPECT_GT(e.line(), 7) << e.what();
+        EXPECT_NE(std::string(e.what()).find(c.expect), std::string::npos) << e.what();
+    }
+}
+
 }  // namespace skylit::scene::testing

@@ -187,10 +187,7 @@ motion = { type = "trajectory", file = "tests/data/trajectories/acmi/simple-acmi
 
 TEST(ModelMapErrors, BadEntriesNameFileAndLine) {
     auto withMap = [](const std::string& entry) { return kMinimal + "[[models.map]]\n" + entry; };
-    struct Case {
-        std::string text, expect;
-    };
-    const Case cases[] = {
+    skylit::scene::testing::expectErrorsAfterMinimal({
         {withMap("model = \"x.obj\"\n"), "neither 'type' nor 'name'"},
         {withMap("type = \"Air\"\n"), "has no key 'model'"},
         {withMap("type = \"Air\"\ndraw = false\nmodel = \"x.obj\"\n"), "expected no model with draw = false"},
@@ -202,13 +199,7 @@ TEST(ModelMapErrors, BadEntriesNameFileAndLine) {
         {withMap("type = 3\nmodel = \"x.obj\"\n"), "expected Tacview type tags"},
         {kMinimal + "[models]\nmap = 3\n", "expected an array of tables"},
         {kMinimal + "[models]\nbuiltin = \"yes\"\n", "expected true or false"},
-    };
-    for (const Case& c : cases) {
-        const InputError e = errorOf(c.text);
-        EXPECT_EQ(e.file(), "scene.toml") << c.expect;
-        EXPECT_GT(e.line(), 7) << e.what();  // the entry's lines follow kMinimal's seven
-        EXPECT_NE(std::string(e.what()).find(c.expect), std::string::npos) << e.what();
-    }
+    });
     std::string many = kMinimal;
     for (int i = 0; i < 1001; ++i) many += "[[models.map]]\ntype = \"Air\"\nmodel = \"x.obj\"\n";
     EXPECT_NE(std::string(errorOf(many).what()).find("kMaxModelRules"), std::string::npos);

@@ -173,11 +173,9 @@ TEST(ModelMapCigi, TheShippedIgSceneMapsItsHostsTypes) {
 
 TEST(ModelMapCigiErrors, BadCigiTypesNameFileAndLine) {
     auto withMap = [](const std::string& entry) { return kMinimal + "[[models.map]]\n" + entry; };
-    struct Case {
-        std::string text, expect;
-    };
-    const Case cases[] = {
-        {withMap("cigi_type = 70000\nmodel = \"x.obj\"\n"), "70000 is out of range; expected entity types in [0, 65535]"},
+    skylit::scene::testing::expectErrorsAfterMinimal({
+        {withMap("cigi_type = 70000\nmodel = \"x.obj\"\n"),
+         "70000 is out of range; expected entity types in [0, 65535]"},
         {withMap("cigi_type = -1\nmodel = \"x.obj\"\n"), "-1 is out of range"},
         {withMap("cigi_type = \"10-70000\"\nmodel = \"x.obj\"\n"), "70000 is out of range"},
         {withMap("cigi_type = \"20-10\"\nmodel = \"x.obj\"\n"), "the range 20-10 runs backwards"},
@@ -194,13 +192,7 @@ TEST(ModelMapCigiErrors, BadCigiTypesNameFileAndLine) {
         {withMap("cigi_type = 5\ndraw = false\nmodel = \"x.obj\"\n"), "expected no model with draw = false"},
         {withMap("cigi_types = 5\nmodel = \"x.obj\"\n"), "did you mean 'cigi_type'"},
         {withMap("model = \"x.obj\"\n"), "nor 'cigi_type'"},
-    };
-    for (const Case& c : cases) {
-        const InputError e = errorOf(c.text);
-        EXPECT_EQ(e.file(), "scene.toml") << c.expect;
-        EXPECT_GT(e.line(), 7) << e.what();  // the entry's lines follow kMinimal's seven
-        EXPECT_NE(std::string(e.what()).find(c.expect), std::string::npos) << e.what();
-    }
+    });
     std::string many = "[";
     for (int i = 0; i < 257; ++i) many += std::to_string(i) + ",";
     many.back() = ']';
