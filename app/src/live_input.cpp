@@ -119,6 +119,8 @@ LiveInputs::LiveInputs(const std::vector<std::string>& specs, sim::LivePoseOptio
             so.maxExtrapolationNs = options.maxExtrapolationNs;
             Cigi c;
             c.listener = std::make_unique<sim::cigi::Listener>(cep, so);
+            c.cameraView = cep.view;
+            c.sync = cep.sync;
             cigi_.push_back(std::move(c));
         } else {
             listeners_.push_back(std::make_unique<sim::NetFdmListener>(ep, options));
@@ -151,7 +153,14 @@ void LiveInputs::apply(scene::World& world, std::int64_t nowNs) {
     for (Cigi& c : cigi_) {
         c.listener->poll();
         c.listener->sendStartOfFrame(nowNs);  // one IG frame per rendered frame
-        const std::vector<sim::cigi::EntityPose> poses = c.listener->session().sample(nowNs);
+        // Synchronous: the newest host frame's own state (its knots, no render delay);
+        // else the instant the render delay behind the wall clock.
+        sim::cigi::Session& session = c.listener->session();
+        const std::int64_t sampleNs = c.sync ? session.newestFrameRenderNs().value_or(nowNs) : nowNs;
+        const std::vector<sim::cigi::EntityPose> poses = session.sample(sampleNs);
+        c.shownHostFrame = -1;
+        if (const auto shown = session.hostFrameShownAt(sampleNs)) c.shownHostFrame = *shown;
+        c.hostFramesAtLastDraw = session.stats().hostFrames;
         for (const sim::cigi::EntityPose& pose : poses) {
             auto it = c.objectOf.find(pose.entityId);
             if (it == c.objectOf.end()) {
@@ -204,42 +213,121 @@ void LiveInputs::applyCigiEnvironment(Cigi& c, scene::World& world, std::int64_t
     }
 }
 
-void LiveInputs::applyCigiView(Cigi& c, scene::World& world, const std::vector<sim::cigi::EntityPose>& poses) {
-    // The view the camera takes: the lowest view id that has a View Control (the host's
-    // first channel). Its eye is on its entity, offset in the entity's body frame (x
-    // forward, y right, z down), looking along the entity's axes turned by the view's yaw,
-    // pitch and roll. The scene's [[channels]] turn from there, as from any camera.
-    const sim::cigi::ViewControl* control = nullptr;
-    const sim::cigi::ViewDefinition* definition = nullptr;
-    for (const auto& [id, view] : c.listener->session().views()) {
-        if (view.control) {
-            control = &*view.control;
-            if (view.definition) definition = &*view.definition;
-            break;
-        }
-    }
-    if (!control) return;
-    const auto it = std::find_if(poses.begin(), poses.end(),
-                                 [&](const sim::cigi::EntityPose& p) { return p.entityId == control->entityId; });
-    if (it == poses.end()) return;  // the entity is not (yet, or no longer) shown: the camera stays
-    const glm::dvec3 offsetBody(control->xEnabled ? control->xM : 0.0f, control->yEnabled ? control->yM : 0.0f,
-                                control->zEnabled ? control->zM : 0.0f);
+namespace {
+
+// The eye of a View Control on its entity's pose: at the body-frame offsets (x forward, y
+// right, z down, metres), looking along the entity's axes turned by the view's yaw, pitch
+// and roll (degrees; each only when enabled). Double throughout; the camera's view axes
+// (x right, y up, z backward) in scene ENU.
+scene::CameraPose cameraOfView(const scene::World& world, const sim::cigi::ViewControl& control,
+                               const sim::cigi::EntityPose& entity) {
+    const glm::dvec3 offsetBody(control.xEnabled ? control.xM : 0.0f, control.yEnabled ? control.yM : 0.0f,
+                                control.zEnabled ? control.zM : 0.0f);
     const glm::dquat ecefFromEye =
-        it->ecefFromBody * sim::nedFromBodyQuat(sim::HeadingPitchRoll{control->yawEnabled ? control->yawDeg : 0.0,
-                                                                      control->pitchEnabled ? control->pitchDeg : 0.0,
-                                                                      control->rollEnabled ? control->rollDeg : 0.0});
+        entity.ecefFromBody * sim::nedFromBodyQuat(sim::HeadingPitchRoll{control.yawEnabled ? control.yawDeg : 0.0,
+                                                                         control.pitchEnabled ? control.pitchDeg : 0.0,
+                                                                         control.rollEnabled ? control.rollDeg : 0.0});
     scene::CameraPose cam;
-    cam.ecefM = it->ecefM + glm::mat3_cast(it->ecefFromBody) * offsetBody;
-    // The eye's body axes (x forward, y right, z down) as the camera's view axes (x right,
-    // y up, z backward), in scene ENU.
+    cam.ecefM = entity.ecefM + glm::mat3_cast(entity.ecefFromBody) * offsetBody;
     const glm::dmat3 enuFromEye = world.frame().enuFromEcef * glm::mat3_cast(ecefFromEye);
     cam.enuFromView = glm::dmat3(enuFromEye[1], -enuFromEye[2], -enuFromEye[0]);
     cam.verticalFovRad = world.cameraConfig().verticalFovDeg * kRadPerDeg;
+    return cam;
+}
+
+// A definition's near distance, when it gives a usable one (metres, 0.01..1000).
+std::optional<double> nearOf(const sim::cigi::ViewDefinition* d) {
+    if (d && d->nearEnabled && d->nearM > 0.01f && d->nearM < 1000.0f) return d->nearM;
+    return std::nullopt;
+}
+
+// A scene whose one channel is the default (no [[channels]] table, or one that says no
+// more than the default): its camera is the host's view, as before channels existed.
+bool defaultChannelOnly(const scene::SceneConfig& cfg) {
+    if (cfg.channels.size() != 1) return false;
+    const scene::ChannelConfig& c = cfg.channels[0];
+    return c.id == 0 && c.headingDeg == 0.0 && c.pitchDeg == 0.0 && c.rollDeg == 0.0 && !c.frustumGiven;
+}
+
+}  // namespace
+
+void LiveInputs::applyCigiView(Cigi& c, scene::World& world, const std::vector<sim::cigi::EntityPose>& poses) {
+    const auto entityPose = [&](std::uint16_t id) -> const sim::cigi::EntityPose* {
+        const auto it = std::find_if(poses.begin(), poses.end(),
+                                     [&](const sim::cigi::EntityPose& p) { return p.entityId == id; });
+        return it == poses.end() ? nullptr : &*it;
+    };
+    const auto& views = c.listener->session().views();
+    const bool single = defaultChannelOnly(world.config());
+    // The camera: the lowest view id with a View Control (the host's first channel), or
+    // the spec's view=N. It is the one camera of a scene without [[channels]], and what the
+    // scene's channels that no host view places turn from.
+    const sim::cigi::View* first = nullptr;
+    for (const auto& [id, view] : views) {
+        if (view.control && (!c.cameraView || id == *c.cameraView)) {
+            first = &view;
+            break;
+        }
+    }
+    // Every other view is a channel: a drawn channel of the same id takes its eye and
+    // frustum (scene::ChannelView); one with no such channel is counted.
+    std::vector<scene::ChannelView> placed;
+    bool unmatched = false;
+    for (const auto& [id, view] : views) {
+        if (single && &view == first) continue;  // the camera itself
+        const auto& channels = world.config().channels;
+        const bool drawn = !single && std::any_of(channels.begin(), channels.end(),
+                                                  [&](const scene::ChannelConfig& ch) { return ch.id == id; });
+        if (!drawn) {
+            if (view.control || view.definition) {
+                c.viewsWithoutChannel.insert(id);
+                unmatched = true;
+            }
+            continue;
+        }
+        scene::ChannelView cv;
+        cv.id = id;
+        const sim::cigi::ViewDefinition* d = view.definition ? &*view.definition : nullptr;
+        if (view.control) {
+            if (const sim::cigi::EntityPose* e = entityPose(view.control->entityId)) {
+                cv.camera = cameraOfView(world, *view.control, *e);
+                if (const auto n = nearOf(d)) cv.camera->nearM = *n;
+            }
+        }
+        // CIGI's FOV Left and Bottom are signed (negative to the left and down); skylit's
+        // half-angles are from the line of sight outward. All four, and a frustum render
+        // can draw (each within 89 degrees, each pair opening), or none.
+        if (d && d->leftEnabled && d->rightEnabled && d->topEnabled && d->bottomEnabled) {
+            const double l = -d->leftDeg, r = d->rightDeg, b = -d->bottomDeg, t = d->topDeg;
+            const auto inRange = [](double x) { return x > -89.0 && x < 89.0; };
+            if (inRange(l) && inRange(r) && inRange(b) && inRange(t) && l + r > 0.01 && b + t > 0.01) {
+                cv.frustumGiven = true;
+                cv.leftDeg = l;
+                cv.rightDeg = r;
+                cv.bottomDeg = b;
+                cv.topDeg = t;
+            } else {
+                ++c.frustaRefused;
+            }
+        }
+        if (cv.camera || cv.frustumGiven) placed.push_back(cv);
+    }
+    if (unmatched) ++c.viewFramesWithoutChannel;
+    if (!placed.empty()) ++c.channelFrames;
+    world.setChannelViews(std::move(placed));
+
+    if (!first) return;
+    const sim::cigi::ViewControl& control = *first->control;
+    const sim::cigi::EntityPose* e = entityPose(control.entityId);
+    if (!e) return;  // the entity is not (yet, or no longer) shown: the camera stays
+    scene::CameraPose cam = cameraOfView(world, control, *e);
+    // The one camera of a scene without channels is drawn symmetric: the definition's
+    // vertical field (top - bottom) and near distance.
+    const sim::cigi::ViewDefinition* definition = first->definition ? &*first->definition : nullptr;
     if (definition && definition->topEnabled && definition->bottomEnabled &&
         definition->topDeg - definition->bottomDeg > 1.0 && definition->topDeg - definition->bottomDeg < 179.0)
         cam.verticalFovRad = (definition->topDeg - definition->bottomDeg) * kRadPerDeg;
-    if (definition && definition->nearEnabled && definition->nearM > 0.01f && definition->nearM < 1000.0f)
-        cam.nearM = definition->nearM;
+    if (const auto n = nearOf(definition)) cam.nearM = *n;
     world.setFixedCamera(cam);
     ++c.cameraFrames;
 }
@@ -291,6 +379,24 @@ std::vector<LiveInputReport> LiveInputs::report(const scene::World* world) const
         if (c.cameraFrames > 0)
             r.object += (r.object.empty() ? "" : "; ") + std::string("camera placed by View Control in ") +
                         std::to_string(c.cameraFrames) + " frames";
+        const auto add = [&](const std::string& text) { r.object += (r.object.empty() ? "" : "; ") + text; };
+        if (c.channelFrames > 0)
+            add("channels placed by the host's views in " + std::to_string(c.channelFrames) + " frames");
+        if (!c.viewsWithoutChannel.empty()) {
+            std::string ids;
+            for (std::uint16_t v : c.viewsWithoutChannel) {
+                if (!ids.empty()) ids += ' ';
+                ids += std::to_string(v);
+            }
+            add("host views with no channel drawn here: " + ids + " (in " + std::to_string(c.viewFramesWithoutChannel) +
+                " frames)");
+        }
+        if (c.frustaRefused > 0)
+            add(std::to_string(c.frustaRefused) + " host frusta refused (half-angles not a drawable frustum)");
+        if (c.sync)
+            add("sync: host late " + std::to_string(c.hostLate) + " frames (no host frame in " +
+                std::to_string(kSyncWaitMs) + " ms), before the first host frame " +
+                std::to_string(c.framesBeforeHost));
         if (c.celestialRefused > 0)
             r.object += (r.object.empty() ? "" : "; ") + std::to_string(c.celestialRefused) +
                         " frames with the host's date refused (not a calendar date in 1950..2100)";
@@ -307,6 +413,29 @@ std::vector<LiveInputReport> LiveInputs::report(const scene::World* world) const
     return out;
 }
 
+void LiveInputs::waitForHostFrame() {
+    const auto it = std::find_if(cigi_.begin(), cigi_.end(), [](const Cigi& c) { return c.sync; });
+    if (it == cigi_.end()) return;
+    Cigi& c = *it;
+    const auto fresh = [&] { return c.listener->session().stats().hostFrames > c.hostFramesAtLastDraw; };
+    const std::int64_t deadlineNs = sim::cigi::Listener::nowNs() + kSyncWaitMs * 1'000'000LL;
+    c.listener->poll();
+    while (!fresh()) {
+        const std::int64_t leftNs = deadlineNs - sim::cigi::Listener::nowNs();
+        if (leftNs <= 0) {
+            if (c.listener->session().stats().hostFrames > 0) ++c.hostLate;
+            else ++c.framesBeforeHost;
+            return;
+        }
+        // Rounded up: a wait of 0 ms would spin for the last fraction of a millisecond.
+        if (c.listener->waitReadable(static_cast<int>((leftNs + 999'999) / 1'000'000))) c.listener->poll();
+    }
+}
+
+std::int64_t LiveInputs::hostFrameShown() const {
+    return cigi_.empty() ? -1 : cigi_.front().shownHostFrame;
+}
+
 std::function<void(scene::World&)> LiveInputs::poseSource() {
     return [this](scene::World& world) { apply(world, sim::NetFdmListener::nowNs()); };
 }
@@ -315,6 +444,15 @@ void LiveInputs::attach(RunOptions& o) {
     o.realtime = true;  // live poses are on the wall clock; so must the frames be
     o.poseSource = poseSource();
     o.finishHook = [this](RunResult& r) { r.liveInputs = report(nullptr); };
+    if (!cigi_.empty()) o.hostFrame = [this] { return hostFrameShown(); };
+    for (const Cigi& c : cigi_) {
+        if (c.cameraView && !o.viewChannel) o.viewChannel = *c.cameraView;
+        if (c.sync) {
+            // One frame per host frame: the host paces the run, not the wall clock.
+            o.realtime = false;
+            o.beforeFrame = [this] { waitForHostFrame(); };
+        }
+    }
 }
 
 ListenResult runListen(const ListenOptions& o) {

@@ -74,7 +74,7 @@ std::string csvHeader(const std::vector<int>& channelIds) {
     std::ostringstream o;
     o << "frame,sim_time_utc,sim_ms,scene_ms,governor_ms,render_objects_ms,render_geometry_ms,"
          "render_tiles_ms,render_total_ms,total_ms,triangles_in,triangles_binned,"
-         "pixels_shaded,objects_drawn,objects_culled,governor_predicted_ms";
+         "pixels_shaded,objects_drawn,objects_culled,governor_predicted_ms,host_frame,wall_unix_us";
     for (int t = 0; t < kGovernorTiers; ++t) o << ",tier" << t << "_objects";
     if (channelIds.size() > 1)
         for (int id : channelIds) o << ",ch" << id << "_render_ms";
@@ -86,12 +86,13 @@ std::string csvLine(const FrameRecord& x, std::size_t channelColumns) {
     std::ostringstream o;
     char buf[512];
     const auto& s = x.render;
-    std::snprintf(buf, sizeof buf, "%lld,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%llu,%llu,%llu,%llu,%llu,%.4f",
+    std::snprintf(buf, sizeof buf,
+                  "%lld,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%llu,%llu,%llu,%llu,%llu,%.4f,%lld,%lld",
                   static_cast<long long>(x.frame), x.simTimeIso.c_str(), x.simMs, x.sceneMs, x.governorMs, s.objectsMs,
                   s.geometryMs, s.tilesMs, s.totalMs, x.totalMs, static_cast<unsigned long long>(s.trianglesIn),
                   static_cast<unsigned long long>(s.trianglesBinned), static_cast<unsigned long long>(s.pixelsShaded),
                   static_cast<unsigned long long>(s.objectsDrawn), static_cast<unsigned long long>(s.objectsCulled),
-                  x.predictedMs);
+                  x.predictedMs, static_cast<long long>(x.hostFrame), static_cast<long long>(x.wallUnixUs));
     o << buf;
     for (int t = 0; t < kGovernorTiers; ++t) {
         o << ',' << (static_cast<std::size_t>(t) < x.objectsPerTier.size() ? x.objectsPerTier[std::size_t(t)] : 0u);

@@ -205,7 +205,14 @@ RunResult runScene(const RunOptions& o) {
                          std::to_string(limits::kLastYear) + "; expected fewer frames");
     // The channels to draw: every one of the scene's, or the one --channel names.
     const std::size_t channelsInScene = cfg.channels.size();
-    if (o.channel) pickChannel(cfg, *o.channel);
+    if (o.channel) {
+        pickChannel(cfg, *o.channel);
+    } else if (o.viewChannel) {
+        const scene::ChannelConfig& c0 = cfg.channels[0];
+        const bool defaultOnly = channelsInScene == 1 && c0.id == 0 && c0.headingDeg == 0.0 && c0.pitchDeg == 0.0 &&
+                                 c0.rollDeg == 0.0 && !c0.frustumGiven;
+        if (!defaultOnly) pickChannel(cfg, *o.viewChannel);
+    }
     if (cfg.channels.size() > 1 && o.governor)
         throw InputError("--governor with " + std::to_string(cfg.channels.size()) +
                          " channels: expected one (the governor plans one view; pick one with --channel)");
@@ -285,6 +292,8 @@ RunResult runScene(const RunOptions& o) {
         rq.height = cfg.output.height;
         rq.reference = psnrFrame ? &reference : nullptr;
         rq.channels = &cfg.channels;
+        if (o.beforeFrame) o.beforeFrame();
+        const auto wallUnix = std::chrono::system_clock::now();
         const embed::FrameOutcome& out = loop.frame(world, rq);
         const render::RenderTarget& target = loop.target();
 
@@ -292,6 +301,8 @@ RunResult runScene(const RunOptions& o) {
         rec.frame = f;
         rec.simTimeIso = tf.toIso8601Utc(3);
         rec.wallStartUs = out.wallStartUs;
+        rec.wallUnixUs = std::chrono::duration_cast<std::chrono::microseconds>(wallUnix.time_since_epoch()).count();
+        rec.hostFrame = o.hostFrame ? o.hostFrame() : -1;
         rec.simMs = out.poseMs + out.simMs;
         rec.sceneMs = out.sceneMs;
         rec.governorMs = out.governorMs;

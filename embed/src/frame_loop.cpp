@@ -2,7 +2,9 @@
 // stats. Each stage is timed on the steady clock around its own call.
 #include "embed/frame_loop.h"
 
+#include <algorithm>
 #include <string>
+#include <utility>
 
 #include "base/error.h"
 
@@ -78,10 +80,11 @@ const FrameOutcome& FrameLoop::frame(scene::World& world, const FrameRequest& rq
     };
     const scene::World::ParallelFor none;
     const scene::World::ParallelFor& perObject = options_.poseInParallel ? workers : none;
-    const scene::Snapshot snap = world.snapshot(rq.t, perObject);
+    scene::Snapshot snap = world.snapshot(rq.t, perObject);
     if (observer_) observer_(snap);
-    desc_ = render::frameFromSnapshot(snap, rq.shading, nullptr, perObject);
-    // Each channel's camera, from the one eye: the FrameDesc is shared but for it.
+    // Each channel's camera. A channel the snapshot places (scene::ChannelView, a CIGI
+    // host's view) takes its frustum and its own camera from there; the others turn from
+    // the snapshot's camera by their offsets.
     const bool channelled = rq.channels && !rq.channels->empty();
     const std::size_t nch = channelled ? rq.channels->size() : 1;
     if (nch > 1 && (rq.draw || governor_)) {
@@ -89,19 +92,61 @@ const FrameOutcome& FrameLoop::frame(scene::World& world, const FrameRequest& rq
                          ": expected one channel (pick one with --channel)");
     }
     cameras_.resize(nch);
+    eyes_.assign(nch, nullptr);
     widths_.assign(nch, rq.width);
     heights_.assign(nch, rq.height);
     std::vector<int>& widths = widths_;
     std::vector<int>& heights = heights_;
-    for (std::size_t k = 0; k < nch; ++k) {
-        if (!channelled) {
-            cameras_[k] = desc_.camera;
-            continue;
-        }
-        const scene::ChannelConfig& ch = (*rq.channels)[k];
-        cameras_[k] = render::channelCamera(snap.camera, ch);
+    for (std::size_t k = 0; channelled && k < nch; ++k) {
+        scene::ChannelConfig ch = (*rq.channels)[k];
         if (ch.width > 0) widths[k] = ch.width;
         if (ch.height > 0) heights[k] = ch.height;
+        const auto view = std::find_if(snap.channelViews.begin(), snap.channelViews.end(),
+                                       [&](const scene::ChannelView& v) { return v.id == ch.id; });
+        if (view == snap.channelViews.end()) {
+            cameras_[k] = render::channelCamera(snap.camera, ch);
+            continue;
+        }
+        if (view->frustumGiven) {
+            ch.frustumGiven = true;
+            ch.leftDeg = view->leftDeg;
+            ch.rightDeg = view->rightDeg;
+            ch.bottomDeg = view->bottomDeg;
+            ch.topDeg = view->topDeg;
+        }
+        if (!view->camera) {
+            cameras_[k] = render::channelCamera(snap.camera, ch);
+            continue;
+        }
+        // The view's camera is the channel's whole orientation: the entry's offsets are not
+        // added to it.
+        ch.headingDeg = ch.pitchDeg = ch.rollDeg = 0.0;
+        cameras_[k] = render::channelCamera(*view->camera, ch);
+        if (view->camera->ecefM != snap.camera.ecefM) eyes_[k] = &*view;
+    }
+    // The render frame has its origin at the eye: a channel with an eye of its own needs a
+    // conversion of its own (the FrameDesc's items are camera-relative). With one channel
+    // that is the frame's conversion; with several, each such channel gets one besides it.
+    const auto convertAt = [&](scene::ChannelView& v, render::FrameDesc& into) {
+        std::swap(snap.camera, *v.camera);
+        std::swap(snap.environment, v.environment);
+        into = render::frameFromSnapshot(snap, rq.shading, nullptr, perObject);
+        std::swap(snap.camera, *v.camera);
+        std::swap(snap.environment, v.environment);
+    };
+    if (nch == 1 && eyes_[0]) {
+        convertAt(*eyes_[0], desc_);
+        eyes_[0] = nullptr;
+    } else {
+        desc_ = render::frameFromSnapshot(snap, rq.shading, nullptr, perObject);
+    }
+    if (channelDescs_.size() < nch) channelDescs_.resize(nch);
+    for (std::size_t k = 0; k < nch; ++k) {
+        if (eyes_[k]) convertAt(*eyes_[k], channelDescs_[k]);
+    }
+    for (std::size_t k = 0; k < nch; ++k) {
+        if (!channelled) cameras_[k] = desc_.camera;
+        if (eyes_[k]) channelDescs_[k].camera = cameras_[k];
     }
     if (targets_.size() < nch) targets_.resize(nch);
     desc_.camera = cameras_[0];  // what the governor and the reference see
@@ -111,9 +156,10 @@ const FrameOutcome& FrameLoop::frame(scene::World& world, const FrameRequest& rq
         const auto tw = Clock::now();
         if (!rq.draw) {
             for (std::size_t k = 0; k < nch; ++k) {
-                desc_.camera = cameras_[k];
-                renderer_.reserve(desc_, widths[k], heights[k], targets_[k]);
-                renderer_.render(desc_, widths[k], heights[k], targets_[k], static_cast<int>(k));
+                render::FrameDesc& d = descOf(k);
+                d.camera = cameras_[k];
+                renderer_.reserve(d, widths[k], heights[k], targets_[k]);
+                renderer_.render(d, widths[k], heights[k], targets_[k], static_cast<int>(k));
             }
             desc_.camera = cameras_[0];
         }
@@ -150,8 +196,9 @@ const FrameOutcome& FrameLoop::frame(scene::World& world, const FrameRequest& rq
     } else {
         out.channels.resize(nch);
         for (std::size_t k = 0; k < nch; ++k) {
-            desc_.camera = cameras_[k];
-            out.channels[k] = renderer_.render(desc_, widths[k], heights[k], targets_[k], static_cast<int>(k));
+            render::FrameDesc& d = descOf(k);
+            d.camera = cameras_[k];
+            out.channels[k] = renderer_.render(d, widths[k], heights[k], targets_[k], static_cast<int>(k));
             addStats(out.render, out.channels[k]);
         }
         if (governor_) governor_->observe(out.render, beforeRenderMs);

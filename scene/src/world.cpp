@@ -524,6 +524,11 @@ void World::setFixedCamera(const std::optional<CameraPose>& pose) {
     fixedCamera_ = pose;
 }
 
+void World::setChannelViews(std::vector<ChannelView> views) {
+    std::sort(views.begin(), views.end(), [](const ChannelView& a, const ChannelView& b) { return a.id < b.id; });
+    channelViews_ = std::move(views);
+}
+
 CameraPose World::advanceCamera(double sceneSeconds, const ObjectState* target) {
     // While the target is hidden (a recorded gap) the camera stays on its last pose; before
     // it was ever seen, where it will first appear (a recording that starts after the
@@ -637,6 +642,12 @@ Snapshot World::snapshot(sim::Instant t, const ParallelFor& parallel) {
     s.ground = ground_;
     s.environment = environmentAt(config_, frame_, s.camera.ecefM, kGroundTexturePeriodM);
     if (visibilityM_) s.environment.visibilityM = *visibilityM_;
+    s.channelViews = channelViews_;
+    for (ChannelView& v : s.channelViews) {
+        if (!v.camera) continue;
+        v.environment = environmentAt(config_, frame_, v.camera->ecefM, kGroundTexturePeriodM);
+        if (visibilityM_) v.environment.visibilityM = *visibilityM_;
+    }
     return s;
 }
 

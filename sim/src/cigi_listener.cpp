@@ -9,6 +9,7 @@
 
 #include <unistd.h>
 #include <algorithm>
+#include <string>
 
 #include "base/error.h"
 #include "sim/input_limits.h"
@@ -20,9 +21,10 @@ namespace {
 
 constexpr std::string_view kSpecPrefix = "cigi:udp:";
 constexpr const char* kSpecForm =
-    "expected cigi:udp:[HOST:]PORT[,reply=ADDR:PORT][,from=ADDR[:PORT]] (HOST the IPv4 address to bind, "
-    "127.0.0.1 when absent; reply= where Start of Frame goes, the host's own address and port when absent; "
-    "from= the only host taken; PORT 0..65535)";
+    "expected cigi:udp:[HOST:]PORT[,reply=ADDR:PORT][,from=ADDR[:PORT]][,view=N][,sync] (HOST the IPv4 address "
+    "to bind, 127.0.0.1 when absent; reply= where Start of Frame goes, the host's own address and port when "
+    "absent; from= the only host taken; view= the host view drawn, 0..65535; sync: one frame per host frame; "
+    "PORT 0..65535)";
 constexpr std::size_t kMaxDatagramBytes = 65536;  // above UDP's 65 507-byte payload
 
 }  // namespace
@@ -35,7 +37,7 @@ Endpoint parseSpec(std::string_view spec) {
     ep.host = bindPart.host;
     ep.port = bindPart.port;
     for (const std::string_view option : bindPart.options) {
-        constexpr std::string_view kReply = "reply=", kFrom = "from=";
+        constexpr std::string_view kReply = "reply=", kFrom = "from=", kView = "view=";
         if (option.substr(0, kReply.size()) == kReply) {
             if (ep.reply) udp::badSpec(spec, "reply= is given twice", kSpecForm);
             ep.reply = udp::parseSender(spec, option.substr(kReply.size()), true, "reply=", "is no port to send to",
@@ -44,8 +46,21 @@ Endpoint parseSpec(std::string_view spec) {
             if (ep.from) udp::badSpec(spec, "from= is given twice", kSpecForm);
             ep.from = udp::parseSender(spec, option.substr(kFrom.size()), false,
                                        "from=", "is no sender's port (leave the port out for any)", kSpecForm);
+        } else if (option.substr(0, kView.size()) == kView) {
+            if (ep.view) udp::badSpec(spec, "view= is given twice", kSpecForm);
+            const std::string_view digits = option.substr(kView.size());
+            unsigned long id = 0;
+            const bool ok = !digits.empty() && digits.size() <= 5 &&
+                            digits.find_first_not_of("0123456789") == std::string_view::npos &&
+                            (id = std::stoul(std::string(digits))) <= 65535;
+            if (!ok) udp::badSpec(spec, "view=" + std::string(digits) + " is no view id", kSpecForm);
+            ep.view = static_cast<std::uint16_t>(id);
+        } else if (option == "sync") {
+            if (ep.sync) udp::badSpec(spec, "sync is given twice", kSpecForm);
+            ep.sync = true;
         } else {
-            udp::badSpec(spec, "unknown option '" + std::string(option) + "' (the options are reply= and from=)",
+            udp::badSpec(spec,
+                         "unknown option '" + std::string(option) + "' (the options are reply=, from=, view= and sync)",
                          kSpecForm);
         }
     }

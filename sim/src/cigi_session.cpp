@@ -82,6 +82,7 @@ void Session::restart() {
     celestial_.reset();
     atmosphere_.reset();
     offsets_.clear();
+    recentFrames_.clear();
     haveHostTime_ = false;
     ++stats_.restarts;
 }
@@ -93,6 +94,19 @@ std::int64_t Session::offsetNs() const {
 std::optional<std::int64_t> Session::receiveNsOfHostNs(std::int64_t hostNs) const {
     if (offsets_.empty()) return std::nullopt;
     return hostNs + offsetNs();
+}
+
+std::optional<std::int64_t> Session::newestFrameRenderNs() const {
+    if (offsets_.empty() || recentFrames_.empty()) return std::nullopt;
+    return recentFrames_.back().first + offsetNs() + options_.renderDelayNs;
+}
+
+std::optional<std::uint32_t> Session::hostFrameShownAt(std::int64_t renderNs) const {
+    if (offsets_.empty()) return std::nullopt;
+    const std::int64_t hostNs = renderNs - offsetNs() - options_.renderDelayNs;
+    for (auto it = recentFrames_.rbegin(); it != recentFrames_.rend(); ++it)
+        if (it->first <= hostNs) return it->second;
+    return std::nullopt;
 }
 
 void Session::apply(const Decoded& d, std::int64_t receiveNs) {
@@ -130,6 +144,8 @@ void Session::apply(const Decoded& d, std::int64_t receiveNs) {
     lastHostNs_ = hostNs;
     if (offsets_.size() >= kOffsetWindow) offsets_.pop_front();
     offsets_.push_back(receiveNs - hostNs);
+    if (recentFrames_.size() >= kOffsetWindow) recentFrames_.pop_front();
+    recentFrames_.emplace_back(hostNs, ig.hostFrame);
     lastIg_ = ig;
     ++stats_.hostFrames;
 

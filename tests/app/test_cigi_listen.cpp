@@ -4,7 +4,9 @@
 // loader as one object per entity with the poses sent, `skylit trajectory info` on it, and
 // the command line's errors. Then `skylit run --listen cigi:` (LiveInputs): two parked
 // entities driving the scene's first two objects, a Start of Frame per rendered frame, and
-// the report in summary.json.
+// the report in summary.json; the host's views as the scene's channels (each channel's eye
+// and frustum from the view of its id, a view with no channel counted); and the
+// synchronous mode's frame per host frame with frames.csv's host_frame.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -14,6 +16,7 @@
 #include <fstream>
 #include <future>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <thread>
 
 #include "app/live_input.h"
@@ -306,6 +309,112 @@ TEST(RunListenCigi, AHostsImpossibleDateIsRefusedAndCountedNotFatal) {
     ASSERT_EQ(r.liveInputs.size(), 1U);
     EXPECT_NE(r.liveInputs[0].object.find("frames with the host's date refused"), std::string::npos)
         << r.liveInputs[0].object;
+    std::filesystem::remove_all(dir);
+}
+
+// config/three-channel.toml (channels 1, 0 and 2) at 96x54 per channel, written to dir
+// with the models' paths made absolute.
+std::filesystem::path smallChannelScene(const std::filesystem::path& dir) {
+    std::ifstream in(std::filesystem::path(SKYLIT_SOURCE_DIR) / "config" / "three-channel.toml");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::string text = ss.str();
+    const auto replaceAll = [&](const std::string& from, const std::string& to) {
+        for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+            text.replace(at, from.size(), to);
+    };
+    replaceAll("\"../models/", "\"" + std::string(SKYLIT_SOURCE_DIR) + "/models/");
+    replaceAll("width = 1280", "width = 96");
+    replaceAll("height = 720", "height = 54");
+    const auto path = dir / "channels.toml";
+    std::ofstream(path) << text;
+    return path;
+}
+
+// Two host views on two entities, each with its own offsets, angles and off-axis frustum,
+// place the scene's channels of their ids: the snapshot's channel views have the eye at the
+// entity's body-frame offsets (within 1e-6 m), the line of sight the entity's axes turned by
+// the view's yaw and pitch (within 1e-9, unit vectors), and the half-angles sent (within
+// 1e-5 degrees: float32 on the wire). Channel 2, which no host view names, is not placed; the
+// host's view 5, which no channel has, is counted in the report.
+TEST(RunListenCigi, EachHostViewPlacesTheChannelOfItsIdWithItsEyeAndFrustum) {
+    const auto dir = tempDir("run_views");
+    app::RunOptions o = smallRun(dir, 5);
+    o.embedded = false;
+    o.config = smallChannelScene(dir);
+    o.overrides.clear();
+    app::LiveInputs live({"cigi:udp:127.0.0.1:0"});
+    live.attach(o);
+    const Geodetic a{46.9, 7.4, 1200.0}, b{46.91, 7.41, 1300.0};
+    LoopbackHost host(live.cigiListener(0).port());
+    for (std::uint32_t f = 1; f <= 3; ++f) {
+        Bytes d;
+        d.igControl(f, f * 1667);
+        d.entity(0, a.latDeg, a.lonDeg, a.heightM, 0, 0, 90.0F);      // heading east, level
+        d.entity(3, b.latDeg, b.lonDeg, b.heightM, 0, 0, 0.0F);       // heading north, level
+        d.viewControl(0, 0, 10.0F, 0.0F, -2.0F, 0.0F, 0.0F, 270.0F);  // 10 m ahead, 2 m up, looking north
+        d.viewDefinition(0, 0.7F, -25.0F, 25.0F, 12.0F, -17.33F);
+        d.viewControl(1, 3, 0.0F, 5.0F, 0.0F, 0.0F, 10.0F, 90.0F);  // 5 m right (east), looking east, 10 up
+        d.viewDefinition(1, 1.5F, -20.0F, 30.0F, 15.0F, -10.0F);
+        d.viewControl(5, 3, 0.0F, 0.0F, 0.0F);
+        ASSERT_TRUE(host.send(d.data));
+    }
+    ASSERT_EQ(receivedWithin5s(live, 3), 3);
+    std::this_thread::sleep_for(std::chrono::milliseconds(80));  // past the render delay
+    const double kDeg = 3.14159265358979323846 / 180.0;
+    struct Axes {
+        glm::dvec3 east, north, up;
+    };
+    const auto axesAt = [&](const Geodetic& g) {
+        const double lat = g.latDeg * kDeg, lon = g.lonDeg * kDeg;
+        return Axes{glm::dvec3(-std::sin(lon), std::cos(lon), 0.0),
+                    glm::dvec3(-std::sin(lat) * std::cos(lon), -std::sin(lat) * std::sin(lon), std::cos(lat)),
+                    glm::dvec3(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat))};
+    };
+    const Axes A = axesAt(a), B = axesAt(b);
+    struct Expected {
+        int id;
+        glm::dvec3 eye, forward, up;
+        double left, right, bottom, top, nearM;
+    };
+    const double p10 = 10.0 * kDeg;
+    const Expected want[] = {
+        {0, ecefFromGeodetic(a) + 10.0 * A.east + 2.0 * A.up, A.north, A.up, 25.0, 25.0, 17.33, 12.0, 0.7},
+        {1, ecefFromGeodetic(b) + 5.0 * B.east, std::cos(p10) * B.east + std::sin(p10) * B.up,
+         -std::sin(p10) * B.east + std::cos(p10) * B.up, 20.0, 30.0, 10.0, 15.0, 1.5},
+    };
+    double maxEyeM = 0, maxAxis = 0, maxDeg = 0, maxNearM = 0;
+    long frames = 0, placedBoth = 0;
+    o.snapshotObserver = [&](const scene::Snapshot& snap) {
+        ++frames;
+        if (snap.channelViews.size() != 2) return;
+        ++placedBoth;
+        for (std::size_t k = 0; k < 2; ++k) {
+            const scene::ChannelView& v = snap.channelViews[k];
+            const Expected& e = want[k];
+            EXPECT_EQ(v.id, e.id);
+            ASSERT_TRUE(v.camera && v.frustumGiven);
+            const glm::dmat3& ecefFromEnu = snap.frame.ecefFromEnu;
+            maxEyeM = std::max(maxEyeM, glm::length(v.camera->ecefM - e.eye));
+            maxAxis = std::max(maxAxis, glm::length(ecefFromEnu * -v.camera->enuFromView[2] - e.forward));
+            maxAxis = std::max(maxAxis, glm::length(ecefFromEnu * v.camera->enuFromView[1] - e.up));
+            for (const auto& [got, sent] : {std::pair{v.leftDeg, e.left}, std::pair{v.rightDeg, e.right},
+                                            std::pair{v.bottomDeg, e.bottom}, std::pair{v.topDeg, e.top}})
+                maxDeg = std::max(maxDeg, std::abs(got - sent));
+            maxNearM = std::max(maxNearM, std::abs(v.camera->nearM - e.nearM));
+        }
+    };
+    const app::RunResult r = app::runScene(o);
+    EXPECT_EQ(frames, 5);
+    EXPECT_EQ(placedBoth, 5);
+    EXPECT_LT(maxEyeM, 1e-6) << "metres";
+    EXPECT_LT(maxAxis, 1e-9);
+    EXPECT_LT(maxDeg, 1e-5) << "degrees";
+    EXPECT_LT(maxNearM, 1e-6) << "metres";
+    ASSERT_EQ(r.liveInputs.size(), 1U);
+    const std::string& report = r.liveInputs[0].object;
+    EXPECT_NE(report.find("channels placed by the host's views in 5 frames"), std::string::npos) << report;
+    EXPECT_NE(report.find("host views with no channel drawn here: 5 (in 5 frames)"), std::string::npos) << report;
     std::filesystem::remove_all(dir);
 }
 

@@ -119,6 +119,17 @@ public:
         return p;
     }
 
+    // View Definition (32 bytes): near and the four half-angles enabled (CIGI's signs: left
+    // and bottom negative for a view that opens on both sides), far not.
+    std::size_t viewDefinition(std::uint16_t viewId, float nearM, float left, float right, float top, float bottom) {
+        const std::size_t p = packet(21, 32);
+        u16(p + 2, viewId);
+        u8(p + 5, 0x3D);  // near 0, left 2, right 3, top 4, bottom 5
+        const float v[] = {nearM, 0.0F, left, right, top, bottom};
+        for (std::size_t i = 0; i < 6; ++i) f32(p + 8 + 4 * i, v[i]);
+        return p;
+    }
+
 private:
     void put(std::size_t off, std::uint64_t v, int width) {
         for (int i = 0; i < width; ++i) {

@@ -3,10 +3,13 @@
 // channel k, the image of a frame drawn with channel k alone (a fresh World and FrameLoop,
 // so nothing is carried over from the other channels), byte for byte and whatever the
 // thread count; a scene's default channel draws what a request without channels draws;
-// and several channels are refused with the governor.
+// a channel placed from outside (World::setChannelViews: its own eye, axes and frustum, as
+// a CIGI host's view) draws what a camera there with that frustum draws, beside channels
+// that are not placed; and several channels are refused with the governor.
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 #include <vector>
 
 #include "base/error.h"
@@ -31,10 +34,13 @@ scene::SceneConfig smallThreeChannels() {
 }
 
 // The frame `frame` of `cfg` drawn with `channels` on `threads` threads; every channel's colour.
+// `before` (may be empty) is given the World before the frame.
 std::vector<std::vector<std::uint32_t>> draw(const scene::SceneConfig& cfg,
                                              const std::vector<scene::ChannelConfig>* channels, int threads,
-                                             std::int64_t frame) {
+                                             std::int64_t frame,
+                                             const std::function<void(scene::World&)>& before = {}) {
     scene::World world(cfg);
+    if (before) before(world);
     embed::FrameLoop loop(embed::frameLoopOptions(threads, false, cfg.frameBudgetMs, 320, 180));
     embed::FrameRequest rq;
     rq.frame = frame;
@@ -74,6 +80,58 @@ TEST(Channels, DefaultChannelDrawsTheCamerasFrame) {
     const auto without = draw(cfg, nullptr, 2, 30);
     const auto with = draw(cfg, &cfg.channels, 2, 30);
     EXPECT_TRUE(without[0] == with[0]);
+}
+
+TEST(Channels, AChannelPlacedFromOutsideDrawsWhatACameraThereDraws) {
+    const scene::SceneConfig cfg = smallThreeChannels();
+    constexpr std::int64_t kFrame = 45;
+    // The eye of channel 1 (the left one): 40 m to the right of the scene's camera and 6 m
+    // up, turned 30 degrees right and 5 up, through an off-axis frustum of its own.
+    scene::CameraPose eye;
+    {
+        scene::World w(cfg);
+        eye = w.snapshot(w.instantOfFrame(kFrame)).camera;
+        eye.ecefM += w.frame().ecefFromEnu * (40.0 * eye.enuFromView[0] + 6.0 * eye.enuFromView[1]);
+        eye.enuFromView = eye.enuFromView * scene::viewFromChannel(30.0, 5.0, 0.0);
+        eye.nearM = 0.8;
+    }
+    scene::ChannelView view;
+    view.id = 1;
+    view.camera = eye;
+    view.frustumGiven = true;
+    view.leftDeg = 20.0;
+    view.rightDeg = 30.0;
+    view.bottomDeg = 10.0;
+    view.topDeg = 15.0;
+    scene::ChannelView elsewhere = view;  // a view no channel of the request has
+    elsewhere.id = 7;
+    const auto place = [&](scene::World& w) { w.setChannelViews({elsewhere, view}); };
+    const auto all = draw(cfg, &cfg.channels, 2, kFrame, place);
+    ASSERT_EQ(cfg.channels[0].id, 1);
+
+    // Channel 1 is the frame of a camera at the eye with the view's frustum: the entry's
+    // heading offset of -50 degrees is not added to the view's axes.
+    scene::ChannelConfig at = cfg.channels[0];
+    at.headingDeg = 0.0;
+    at.frustumGiven = true;
+    at.leftDeg = 20.0;
+    at.rightDeg = 30.0;
+    at.bottomDeg = 10.0;
+    at.topDeg = 15.0;
+    const std::vector<scene::ChannelConfig> one = {at};
+    const auto there = draw(cfg, &one, 1, kFrame, [&](scene::World& w) { w.setFixedCamera(eye); });
+    EXPECT_TRUE(all[0] == there[0]) << "the placed channel";
+    // The channels no view places are those of the scene's camera, as without views.
+    for (std::size_t k = 1; k < 3; ++k) {
+        const std::vector<scene::ChannelConfig> alone = {cfg.channels[k]};
+        EXPECT_TRUE(all[k] == draw(cfg, &alone, 1, kFrame)[0]) << "channel " << k;
+    }
+    // And the placed channel is not what the entry alone draws.
+    const std::vector<scene::ChannelConfig> entry = {cfg.channels[0]};
+    EXPECT_FALSE(all[0] == draw(cfg, &entry, 1, kFrame)[0]);
+    // One channel placed alone takes the same path as the frame's own conversion.
+    const std::vector<scene::ChannelConfig> first = {cfg.channels[0]};
+    EXPECT_TRUE(draw(cfg, &first, 2, kFrame, place)[0] == there[0]) << "one placed channel";
 }
 
 TEST(Channels, SeveralChannelsAreRefusedWithTheGovernor) {

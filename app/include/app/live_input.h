@@ -23,6 +23,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -63,8 +64,19 @@ public:
     // the LiveInputs must outlive it.
     std::function<void(scene::World&)> poseSource();
     // Hooks for RunOptions: apply at the wall clock as the pose source, and the report at
-    // the end.
+    // the end; with a synchronous cigi stream (`sync`) the wait before each frame in place
+    // of the wall-clock pacing; the host frame each frame shows; a spec's view=N.
     void attach(RunOptions& o);
+    // Synchronous mode (a cigi spec's `sync`): waits until the first synchronous stream has
+    // applied a host frame newer than the one the last frame showed, polling it, for at most
+    // kSyncWaitMs; then returns, counting a late host (after its first frame) or a frame
+    // before any host frame. Without a synchronous stream it returns at once.
+    void waitForHostFrame();
+    static constexpr int kSyncWaitMs = 100;
+    // The host frame number the last apply() showed, of the first cigi stream: in sync mode
+    // the newest frame applied, else the newest at or before the instant sampled (render
+    // time less the render delay); -1 before any, or without a cigi stream.
+    std::int64_t hostFrameShown() const;
 
 private:
     struct Cigi {
@@ -75,8 +87,22 @@ private:
         // from it with the wall clock until the host sends another.
         std::optional<sim::cigi::CelestialSphereControl> celestial;
         std::int64_t celestialSinceNs = 0;
-        long celestialRefused = 0;  // frames whose host date was not a calendar date in 1950..2100
-        long cameraFrames = 0;      // frames whose camera a View Control placed
+        long celestialRefused = 0;                // frames whose host date was not a calendar date in 1950..2100
+        long cameraFrames = 0;                    // frames whose camera a View Control placed
+        std::optional<std::uint16_t> cameraView;  // view=N: the view that places the camera
+        // Views as channels (docs/cigi.md): frames in which a host view placed a drawn
+        // channel; the ids of host views with no drawn channel, and the frames that had one;
+        // frames whose host frustum was refused (not a frustum skylit can draw).
+        long channelFrames = 0;
+        std::set<std::uint16_t> viewsWithoutChannel;
+        long viewFramesWithoutChannel = 0;
+        long frustaRefused = 0;
+        // Synchronous mode: the host frames applied when the last frame was drawn; frames
+        // drawn after a wait of kSyncWaitMs with no new host frame (late), or before any.
+        bool sync = false;
+        long hostFramesAtLastDraw = 0;
+        long hostLate = 0, framesBeforeHost = 0;
+        std::int64_t shownHostFrame = -1;
     };
     // Applies one CIGI stream's time of day, visibility and view (of the poses just sampled).
     void applyCigiEnvironment(Cigi& c, scene::World& world, std::int64_t nowNs);

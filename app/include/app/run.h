@@ -78,6 +78,17 @@ struct RunOptions {
     std::function<void(scene::World&)> poseSource;
     std::function<void(const scene::Snapshot&)> snapshotObserver;
     std::function<void(RunResult&)> finishHook;
+    // A synchronous IG (a cigi spec's `sync`, docs/cigi.md): beforeFrame is called before
+    // each drawn frame, outside its timing, to wait (bounded) for the host's next frame; the
+    // frames are then not paced to the wall clock (realtime is off). May be empty.
+    std::function<void()> beforeFrame;
+    // The host frame the frame just drawn shows (frames.csv's host_frame; -1: none). May
+    // be empty (every frame -1).
+    std::function<std::int64_t()> hostFrame;
+    // The host view a live input draws (a cigi spec's view=N): a scene with [[channels]]
+    // and no --channel then draws the channel of that id alone; a scene of the default
+    // channel only is unchanged (the live input makes view N its camera).
+    std::optional<int> viewChannel;
 };
 
 // Per frame, everything frames.csv holds.
@@ -92,6 +103,8 @@ struct FrameRecord {
     std::vector<double> channelRenderMs;
     std::vector<std::uint32_t> objectsPerTier;  // governor tiers (all at tier 0 when off)
     double wallStartUs = 0;                     // from the run's start, for the trace
+    std::int64_t hostFrame = -1;                // the live host frame it shows (RunOptions::hostFrame)
+    std::int64_t wallUnixUs = 0;                // its start on CLOCK_REALTIME, us since 1970 (to pair processes)
 };
 
 struct PsnrSample {

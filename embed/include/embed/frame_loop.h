@@ -79,7 +79,11 @@ struct FrameRequest {
     // snapshot and its conversion to float, the governor, the light textures; each
     // channel then costs a render (cull, setup, geometry, tiles, background). Null or
     // empty: the one view of the snapshot's camera at width x height, into target(), the
-    // same bits as one channel with no offset and no frustum. With `draw` (the GL backend)
+    // same bits as one channel with no offset and no frustum. A channel whose id one of
+    // the snapshot's channelViews has (World::setChannelViews) takes that view's frustum
+    // and camera in place of its entry's, read from the frame's snapshot; one with an eye
+    // other than the snapshot camera's gets its own conversion to float (its items are
+    // relative to its eye), so it costs that conversion too. With `draw` (the GL backend)
     // or the governor, at most one channel (InputError otherwise).
     const std::vector<scene::ChannelConfig>* channels = nullptr;
 };
@@ -138,7 +142,13 @@ private:
     std::vector<render::RenderTarget> targets_ = std::vector<render::RenderTarget>(1);  // per channel
     render::FrameDesc desc_;
     std::vector<render::Camera> cameras_;  // per channel, this frame's
-    std::vector<int> widths_, heights_;    // per channel, this frame's size (capacity kept)
+    // Per channel, this frame's: the snapshot's view of a channel with an eye of its own
+    // (null: it shares desc_; valid inside frame() only), and that channel's own
+    // conversion (channelDescs_[k]).
+    std::vector<scene::ChannelView*> eyes_;
+    std::vector<render::FrameDesc> channelDescs_;
+    render::FrameDesc& descOf(std::size_t k) { return eyes_[k] ? channelDescs_[k] : desc_; }
+    std::vector<int> widths_, heights_;  // per channel, this frame's size (capacity kept)
     FrameOutcome outcome_;
     std::function<void(scene::World&)> poseSource_;
     std::function<void(const scene::Snapshot&)> observer_;

@@ -79,6 +79,22 @@ struct EnvironmentState {
     double turbidity = 3.0;
 };
 
+// A display channel placed from outside for the frame (a CIGI host's View Control and View
+// Definition: docs/cigi.md), in place of what the scene's [[channels]] entry of the same id
+// says. `camera`: the channel's own eye, axes and near plane (replacing the frame's camera
+// turned by the entry's heading, pitch and roll offsets); none: the entry's offsets from the
+// frame's camera, as without a view. `frustumGiven`: the four half-angles (degrees, each
+// from the line of sight outward, as ChannelConfig's, in (-89, 89) with left + right > 0 and
+// bottom + top > 0) in place of the entry's frustum. `environment` is the snapshot's, filled
+// for the channel's own eye (the ground sphere and haze are worked out around an eye).
+struct ChannelView {
+    int id = 0;
+    std::optional<CameraPose> camera;
+    bool frustumGiven = false;
+    double leftDeg = 0.0, rightDeg = 0.0, bottomDeg = 0.0, topDeg = 0.0;
+    EnvironmentState environment;  // Snapshot only: around camera's eye, when it has one
+};
+
 struct Snapshot {
     sim::Instant t;
     double sceneSeconds = 0.0;  // simulated seconds since the scene's start
@@ -93,6 +109,8 @@ struct Snapshot {
     bool groundVisible = false;
     ObjectState ground;  // the tangent plane: its mesh is in ENU axes (x east, y north, z up)
     EnvironmentState environment;
+    // The channels placed from outside this frame (World::setChannelViews), by ascending id.
+    std::vector<ChannelView> channelViews;
 };
 
 // The ground texture's period in metres (render/environment.h holds the same figure; a
@@ -179,6 +197,11 @@ public:
     void setCameraConfig(const CameraConfig& camera);
     const CameraConfig& cameraConfig() const { return camera_.config(); }
     void setFixedCamera(const std::optional<CameraPose>& pose);
+    // Channels placed from outside (ChannelView), until replaced: every Snapshot from here on
+    // carries them, so a frame's channels and its objects come from one instant. Ids need
+    // not be the scene's; a view whose id no drawn channel has is carried and not drawn.
+    // An empty list: every channel as its [[channels]] entry says.
+    void setChannelViews(std::vector<ChannelView> views);
 
     // The environment given from outside (a CIGI host's Celestial Sphere and Atmosphere
     // Control), each in place of the scene's own until cleared with nullopt: the instant the
@@ -236,6 +259,7 @@ private:
     std::uint32_t cameraTarget_ = kNoCameraTarget;
     CameraRig camera_;
     std::optional<CameraPose> fixedCamera_;
+    std::vector<ChannelView> channelViews_;  // ascending id
     std::optional<sim::Instant> sunInstant_;
     std::optional<double> visibilityM_;
     std::optional<BodyPose> lastTargetPose_;

@@ -44,10 +44,16 @@ struct Endpoint {
     std::uint16_t port = 0;             // 0: the system picks one (tests)
     std::optional<NetFdmSender> reply;  // where Start of Frame goes (else the locked sender)
     std::optional<NetFdmSender> from;   // the only sender taken (port 0: any port of it)
+    // view=N: the host view this IG draws (app/live_input.h: the camera of a scene without
+    // [[channels]], the channel drawn of one with them).
+    std::optional<std::uint16_t> view;
+    // sync: one IG frame per host frame (app/live_input.h: the frame waits, bounded, for
+    // the next host frame and shows the newest one).
+    bool sync = false;
 };
 
-// "cigi:udp:[HOST:]PORT[,reply=ADDR:PORT][,from=ADDR[:PORT]]". Throws InputError naming the
-// spec and the expected form.
+// "cigi:udp:[HOST:]PORT[,reply=ADDR:PORT][,from=ADDR[:PORT]][,view=N][,sync]". Throws
+// InputError naming the spec and the expected form.
 Endpoint parseSpec(std::string_view spec);
 
 struct ListenerCounters {

@@ -43,6 +43,7 @@
 #include <map>
 #include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -131,6 +132,16 @@ public:
     const std::map<std::uint16_t, View>& views() const { return views_; }
     // The receive-clock instant of host time hostNs (nullopt before any frame).
     std::optional<std::int64_t> receiveNsOfHostNs(std::int64_t hostNs) const;
+    // The render instant (receive clock, ns) at which sample() shows the newest host frame's
+    // knots themselves: its host time, mapped by the current offset, plus the render delay
+    // (nullopt before any frame). A synchronous IG renders there (no interpolation between
+    // frames, no render delay added on top of the transport).
+    std::optional<std::int64_t> newestFrameRenderNs() const;
+    // The host frame number that sample(renderNs) shows: of the last kOffsetWindow frames
+    // applied, the newest whose host time is at or before the instant sampled (renderNs
+    // mapped to the host clock, less the render delay). Nullopt before any frame, or when
+    // the instant is before all of those kept.
+    std::optional<std::uint32_t> hostFrameShownAt(std::int64_t renderNs) const;
     // The pose rings' mode counts and latency, summed over entities (for reports).
     LivePoseStats poseStats() const;
     const SessionOptions& options() const { return options_; }
@@ -174,7 +185,9 @@ private:
     std::int64_t lastHostNs_ = 0;
     std::int64_t lastFrameNs_ = 0;
     std::deque<std::int64_t> offsets_;  // receive - host, last kOffsetWindow frames
-    LivePoseStats removedStats_;        // the counts of entities gone, kept for poseStats()
+    // (host time, host frame number) of the last kOffsetWindow frames applied, oldest first.
+    std::deque<std::pair<std::int64_t, std::uint32_t>> recentFrames_;
+    LivePoseStats removedStats_;  // the counts of entities gone, kept for poseStats()
 };
 
 }  // namespace skylit::sim::cigi
