@@ -131,9 +131,12 @@ if(TARGET skylit_cigi_ccl)
     target_include_directories(test_cigi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
     target_compile_definitions(test_cigi PRIVATE
       SKYLIT_BIN="$<TARGET_FILE:skylit>"
+      SKYLIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       SKYLIT_CCL_HOST="$<TARGET_FILE:skylit_ccl_host>")
     skylit_target_defaults(test_cigi)
+    # RUN_SERIAL: the host tests time frames on the wall clock (the synchronous IGs' frames
+    # against the host's sends), which other tests beside them on a 2-core machine would skew.
     gtest_discover_tests(test_cigi NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60
-      PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+      PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
   endif()
 endif()

@@ -136,6 +136,13 @@ std::unique_ptr<LiveInputs> attachLiveInputs(const Args& a, RunOptions& o) {
     if (a.listen.empty()) return nullptr;
     auto live = std::make_unique<LiveInputs>(a.listen);
     live->attach(o);
+    // The bound ports, for a host to be pointed at (a spec's port 0 lets the system pick).
+    for (std::size_t i = 0; i < live->size(); ++i)
+        std::cerr << "skylit: " << live->listener(i).endpoint().spec << ": listening on UDP port "
+                  << live->listener(i).port() << std::endl;
+    for (std::size_t i = 0; i < live->cigiSize(); ++i)
+        std::cerr << "skylit: " << live->cigiListener(i).endpoint().spec << ": listening on UDP port "
+                  << live->cigiListener(i).port() << std::endl;
     return live;
 }
 

@@ -23,6 +23,7 @@
 #include "app/run.h"
 #include "app/trajectory_csv.h"
 #include "base/error.h"
+#include "channel_scene.h"
 #include "cigi_bytes.h"
 #include "net_fdm_test_util.h"
 #include "scene/world.h"
@@ -312,25 +313,6 @@ TEST(RunListenCigi, AHostsImpossibleDateIsRefusedAndCountedNotFatal) {
     std::filesystem::remove_all(dir);
 }
 
-// config/three-channel.toml (channels 1, 0 and 2) at 96x54 per channel, written to dir
-// with the models' paths made absolute.
-std::filesystem::path smallChannelScene(const std::filesystem::path& dir) {
-    std::ifstream in(std::filesystem::path(SKYLIT_SOURCE_DIR) / "config" / "three-channel.toml");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    std::string text = ss.str();
-    const auto replaceAll = [&](const std::string& from, const std::string& to) {
-        for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
-            text.replace(at, from.size(), to);
-    };
-    replaceAll("\"../models/", "\"" + std::string(SKYLIT_SOURCE_DIR) + "/models/");
-    replaceAll("width = 1280", "width = 96");
-    replaceAll("height = 720", "height = 54");
-    const auto path = dir / "channels.toml";
-    std::ofstream(path) << text;
-    return path;
-}
-
 // Two host views on two entities, each with its own offsets, angles and off-axis frustum,
 // place the scene's channels of their ids: the snapshot's channel views have the eye at the
 // entity's body-frame offsets (within 1e-6 m), the line of sight the entity's axes turned by
@@ -341,7 +323,7 @@ TEST(RunListenCigi, EachHostViewPlacesTheChannelOfItsIdWithItsEyeAndFrustum) {
     const auto dir = tempDir("run_views");
     app::RunOptions o = smallRun(dir, 5);
     o.embedded = false;
-    o.config = smallChannelScene(dir);
+    o.config = skylit::testing::writeSmallChannelScene(dir);
     o.overrides.clear();
     app::LiveInputs live({"cigi:udp:127.0.0.1:0"});
     live.attach(o);

@@ -9,8 +9,12 @@
 // computed here with GeographicLib, independently of skylit's code: an attached entity's world
 // pose is its parent's pose carried through the body-frame offset.
 //
-// Usage: skylit_ccl_host --ig HOST:PORT [--frames N] [--rate HZ] [--loss F] [--reorder F]
-//          [--seed S] [--truth FILE] [--sof FILE] [--start-delay S]
+// Usage: skylit_ccl_host --ig HOST:PORT [--ig HOST:PORT ...] [--frames N] [--rate HZ] [--loss F]
+//          [--reorder F] [--seed S] [--truth FILE] [--sof FILE] [--sent FILE]
+// --sent writes each datagram's host frame and the wall clock (CLOCK_REALTIME, us since 1970)
+// when it went out, so that a test can tell how long after its host frame an IG drew.
+// With several --ig, every datagram goes to each IG in turn, the same bytes (a visual system
+// of one IG per channel fed by one host stream); Start of Frame from any of them is parsed.
 #include <CigiAtmosCtrl.h>
 #include <CigiBaseEventProcessor.h>
 #include <CigiCelestialCtrl.h>
@@ -52,8 +56,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 
 struct Options {
-    std::string igHost = "127.0.0.1";
-    int igPort = 0;
+    std::vector<std::pair<std::string, int>> igs;  // HOST, PORT of each --ig
     int frames = 300;
     double rateHz = 60.0;
     double loss = 0.0;
@@ -61,12 +64,14 @@ struct Options {
     unsigned seed = 1;
     std::string truthPath;
     std::string sofPath;
+    std::string sentPath;
 };
 
 [[noreturn]] void usage(const std::string& why) {
     std::cerr << "skylit_ccl_host: " << why
-              << "\nusage: skylit_ccl_host --ig HOST:PORT [--frames N] [--rate HZ] [--loss F] [--reorder F] "
-                 "[--seed S] [--truth FILE] [--sof FILE]\n";
+              << "\nusage: skylit_ccl_host --ig HOST:PORT [--ig HOST:PORT ...] [--frames N] [--rate HZ] [--loss F] "
+                 "[--reorder F] "
+                 "[--seed S] [--truth FILE] [--sof FILE] [--sent FILE]\n";
     std::exit(2);
 }
 
@@ -82,8 +87,9 @@ Options parse(int argc, char** argv) {
             const std::string v = value();
             const auto colon = v.rfind(':');
             if (colon == std::string::npos) usage("--ig wants HOST:PORT");
-            o.igHost = v.substr(0, colon);
-            o.igPort = std::atoi(v.c_str() + colon + 1);
+            const int port = std::atoi(v.c_str() + colon + 1);
+            if (port <= 0 || port > 65535) usage("--ig " + v + ": no port");
+            o.igs.emplace_back(v.substr(0, colon), port);
         } else if (a == "--frames") {
             o.frames = std::atoi(value().c_str());
         } else if (a == "--rate") {
@@ -98,11 +104,13 @@ Options parse(int argc, char** argv) {
             o.truthPath = value();
         } else if (a == "--sof") {
             o.sofPath = value();
+        } else if (a == "--sent") {
+            o.sentPath = value();
         } else {
             usage("unknown option " + a);
         }
     }
-    if (o.igPort <= 0 || o.igPort > 65535) usage("--ig HOST:PORT is required");
+    if (o.igs.empty()) usage("--ig HOST:PORT is required");
     if (o.frames <= 0 || !(o.rateHz > 0.0)) usage("--frames and --rate must be positive");
     return o;
 }
@@ -268,10 +276,14 @@ int main(int argc, char** argv) {
         return 1;
     }
     ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK);
-    sockaddr_in ig{};
-    ig.sin_family = AF_INET;
-    ig.sin_port = htons(static_cast<std::uint16_t>(opt.igPort));
-    if (::inet_pton(AF_INET, opt.igHost.c_str(), &ig.sin_addr) != 1) usage("--ig host must be an IPv4 address");
+    std::vector<sockaddr_in> igs;
+    for (const auto& [host, port] : opt.igs) {
+        sockaddr_in ig{};
+        ig.sin_family = AF_INET;
+        ig.sin_port = htons(static_cast<std::uint16_t>(port));
+        if (::inet_pton(AF_INET, host.c_str(), &ig.sin_addr) != 1) usage("--ig host must be an IPv4 address");
+        igs.push_back(ig);
+    }
 
     CigiHostSession session(1, 32768, 2, 32768);
     session.SetCigiVersion(3, 3);
@@ -303,8 +315,15 @@ int main(int argc, char** argv) {
             }
         }
     };
+    std::vector<std::pair<std::uint32_t, long long>> sentAt;  // host frame, wall us
     auto send = [&](const std::vector<std::uint8_t>& d) {
-        ::sendto(fd, d.data(), d.size(), 0, reinterpret_cast<sockaddr*>(&ig), sizeof ig);
+        // The host frame counter: IG Control's bytes 8..11, in this machine's byte order.
+        std::uint32_t frame = 0;
+        std::memcpy(&frame, d.data() + 8, sizeof frame);
+        sentAt.emplace_back(frame, std::chrono::duration_cast<std::chrono::microseconds>(
+                                       std::chrono::system_clock::now().time_since_epoch())
+                                       .count());
+        for (sockaddr_in& ig : igs) ::sendto(fd, d.data(), d.size(), 0, reinterpret_cast<sockaddr*>(&ig), sizeof ig);
         ++sent;
     };
 
@@ -477,6 +496,11 @@ int main(int argc, char** argv) {
         f << "ig_frame,last_host_frame,ig_status,ig_mode,database\n";
         for (const auto& r : sofs.rows)
             f << r.igFrame << ',' << r.lastHostFrame << ',' << r.status << ',' << r.mode << ',' << r.database << '\n';
+    }
+    if (!opt.sentPath.empty()) {
+        std::ofstream f(opt.sentPath);
+        f << "host_frame,wall_unix_us\n";
+        for (const auto& [frame, us] : sentAt) f << frame << ',' << us << '\n';
     }
     std::cout << "host: frames " << opt.frames << ", datagrams sent " << sent << ", lost " << lost << ", swapped "
               << swapped << "; replies received " << recvDatagrams << ", start of frame parsed " << sofs.parsed

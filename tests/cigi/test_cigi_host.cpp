@@ -3,11 +3,16 @@
 // loss and swapped datagrams, and the recording must match the host's truth (world poses
 // computed by GeographicLib in the host, attached entities included) within 1 mm and
 // 0.01 degrees at the host's frames; every Start of Frame datagram skylit sends back must
-// parse in the CCL.
+// parse in the CCL. Then a visual system of one IG per channel: two `skylit run --listen
+// cigi:...,sync --channel N` processes fed the same host stream must show the same host frame
+// at the same moment.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <GeographicLib/Geocentric.hpp>
 
+#include "channel_scene.h"
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -181,6 +186,113 @@ TEST(CigiHost, ListenRecordsWhatTheLibrarysHostSentWithin1mmAnd0p01Degree) {
     EXPECT_EQ(rowsPerEntity[0], rowsPerEntity[2]) << "the attached entity is recorded in every frame";
     EXPECT_GT(rowsPerEntity[3], 50) << "the entity created at frame 60 and removed at 150";
     EXPECT_LT(rowsPerEntity[3], 91);
+    std::filesystem::remove_all(dir);
+}
+
+// One frame of a process's frames.csv: its start on the wall clock (us since 1970) and the
+// host frame it shows.
+struct ShownFrame {
+    long long wallUs = 0;
+    long hostFrame = -1;
+};
+
+std::vector<ShownFrame> shownFrames(const std::filesystem::path& framesCsv) {
+    const Table t = readCsv(framesCsv);
+    const int wall = t.column("wall_unix_us"), host = t.column("host_frame");
+    std::vector<ShownFrame> out;
+    if (wall < 0 || host < 0) return out;
+    for (const auto& r : t.rows) out.push_back({std::stoll(r[wall]), std::stol(r[host])});
+    return out;
+}
+
+// Two IGs, one channel each (view ids 0 and 1 of the host's two views), on one host stream at
+// a steady 60 Hz, each in synchronous mode. Frames are paired by time: each frame of channel
+// 0 that shows a host frame is paired with the frame of channel 1 that started nearest to it,
+// when that is within half a host period (8.3 ms); a pair agrees when both show the same host
+// frame. That is what a viewer sees across two displays at one moment. (Pairing by host frame
+// number would agree whatever the IGs do, and pairing the k-th frames would go wrong for good
+// after one frame either process misses.) Two free-running IGs (sync off) agree only when no
+// host frame arrives between their two frame starts: about 1 - |phase| / period, so they
+// may agree by chance when they happen to start in phase. What free-running IGs never do is
+// what the synchronous mode is for: draw each host frame as soon as it arrives. So the age of
+// the host frame a frame shows (the frame's start less the host's send of that host frame,
+// both CLOCK_REALTIME on this machine) must have a median under half a host period and be
+// under one host period in 90 % of frames (a process the scheduler holds back draws late);
+// free-running, it is the render delay (50 ms) and more in every frame. Timing on a shared
+// machine: test_cigi's tests run alone (RUN_SERIAL), not beside other tests under ctest -j.
+TEST(CigiHost, TwoSynchronousIgsOneChannelEachShowTheSameHostFrame) {
+    const auto dir = std::filesystem::temp_directory_path() / ("skylit_cigi_sync_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    const auto scene = skylit::testing::writeSmallChannelScene(dir);
+    // 240 frames each: at 60 Hz 4 s of the host's 5 s (300 frames), after a start-up of a few
+    // frames of waiting (100 ms each) before the host's first frame.
+    std::FILE* ig[2];
+    std::string output[2], port[2];
+    for (int c = 0; c < 2; ++c) {
+        const std::string cmd = std::string(SKYLIT_BIN) + " run " + scene.string() +
+                                " --listen cigi:udp:127.0.0.1:0,sync --channel " + std::to_string(c) +
+                                " --frames 240 --every 0 --threads 1 --out " +
+                                (dir / ("ch" + std::to_string(c))).string() + " 2>&1";
+        ig[c] = popen(cmd.c_str(), "r");
+        ASSERT_TRUE(ig[c]);
+        port[c] = readUntil(ig[c], std::regex("listening on UDP port ([0-9]+)"), output[c]);
+        ASSERT_FALSE(port[c].empty()) << output[c];
+    }
+    const ChildRun host = runCommand(std::string(SKYLIT_CCL_HOST) + " --ig 127.0.0.1:" + port[0] + " --ig 127.0.0.1:" +
+                                     port[1] + " --frames 300 --rate 60 --sent " + (dir / "sent.csv").string());
+    const ChildRun run0 = finish(ig[0], output[0]), run1 = finish(ig[1], output[1]);
+    ASSERT_EQ(host.exitCode, 0) << host.output;
+    ASSERT_EQ(run0.exitCode, 0) << run0.output;
+    ASSERT_EQ(run1.exitCode, 0) << run1.output;
+    EXPECT_NE(host.output.find("parse failures 0"), std::string::npos) << host.output;
+    // Each process drew its own channel, placed by the host's view of its id.
+    EXPECT_NE(run0.output.find("channels placed by the host's views in"), std::string::npos) << run0.output;
+    EXPECT_NE(run1.output.find("host views with no channel drawn here: 0"), std::string::npos) << run1.output;
+
+    std::vector<ShownFrame> a = shownFrames(dir / "ch0" / "profile" / "frames.csv");
+    std::vector<ShownFrame> b = shownFrames(dir / "ch1" / "profile" / "frames.csv");
+    ASSERT_EQ(a.size(), 240u);
+    ASSERT_EQ(b.size(), 240u);
+    const auto showing = [](const ShownFrame& f) { return f.hostFrame < 0; };
+    a.erase(std::remove_if(a.begin(), a.end(), showing), a.end());
+    b.erase(std::remove_if(b.begin(), b.end(), showing), b.end());
+    constexpr long long kHalfPeriodUs = 8333;
+    long pairs = 0, same = 0;
+    std::size_t j = 0;
+    for (const ShownFrame& f : a) {
+        while (j + 1 < b.size() && std::llabs(b[j + 1].wallUs - f.wallUs) <= std::llabs(b[j].wallUs - f.wallUs)) ++j;
+        if (b.empty() || std::llabs(b[j].wallUs - f.wallUs) > kHalfPeriodUs) continue;
+        ++pairs;
+        if (b[j].hostFrame == f.hostFrame) ++same;
+    }
+    const double percent = pairs > 0 ? 100.0 * static_cast<double>(same) / static_cast<double>(pairs) : 0.0;
+    std::cout << "channels 0 and 1: " << a.size() << " and " << b.size() << " frames showing a host frame; " << pairs
+              << " paired within 8.3 ms, " << same << " showing the same host frame (" << percent << " %)\n";
+    // Most frames pair (a frame with no partner is one the other process drew late or not at
+    // all); of those that pair, the goal is 99 %.
+    EXPECT_GE(pairs, 180);
+    EXPECT_GE(percent, 99.0);
+
+    const Table sent = readCsv(dir / "sent.csv");
+    std::map<long, long long> sentUs;
+    for (const auto& r : sent.rows) sentUs[std::stol(r[0])] = std::stoll(r[1]);
+    for (const auto* frames : {&a, &b}) {
+        std::vector<long long> ages;
+        for (const ShownFrame& f : *frames) {
+            const auto it = sentUs.find(f.hostFrame);
+            ASSERT_NE(it, sentUs.end()) << "a host frame the host never sent: " << f.hostFrame;
+            ages.push_back(f.wallUs - it->second);
+        }
+        std::sort(ages.begin(), ages.end());
+        const auto fresh = std::count_if(ages.begin(), ages.end(), [](long long us) { return us < 2 * kHalfPeriodUs; });
+        const long long medianUs = ages[ages.size() / 2];
+        std::cout << "  host frame's age at the frame's start: median " << static_cast<double>(medianUs) * 1e-3
+                  << " ms, 99th percentile " << static_cast<double>(ages[ages.size() * 99 / 100]) * 1e-3
+                  << " ms, under 16.7 ms in " << fresh << " of " << ages.size() << " frames\n";
+        EXPECT_LT(medianUs, kHalfPeriodUs) << "us";
+        EXPECT_GE(static_cast<double>(fresh), 0.9 * static_cast<double>(ages.size()));
+    }
     std::filesystem::remove_all(dir);
 }
 
