@@ -16,6 +16,7 @@
 #include <fstream>
 #include <future>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -397,6 +398,77 @@ TEST(RunListenCigi, EachHostViewPlacesTheChannelOfItsIdWithItsEyeAndFrustum) {
     const std::string& report = r.liveInputs[0].object;
     EXPECT_NE(report.find("channels placed by the host's views in 5 frames"), std::string::npos) << report;
     EXPECT_NE(report.find("host views with no channel drawn here: 5 (in 5 frames)"), std::string::npos) << report;
+    std::filesystem::remove_all(dir);
+}
+
+// Synchronous mode (the spec's `sync`): each frame waits for a host frame newer than the last
+// one drawn and shows the newest host frame's own state: the ownship exactly where that frame
+// put it (within 1e-6 m: no interpolation, no render delay), and frames.csv's host_frame
+// rising frame by frame. Frames before the host's first frame and after it stops wait
+// 100 ms each and are counted (before the first, late).
+TEST(RunListenCigi, SyncDrawsOneFramePerHostFrameAtTheNewestHostFramesState) {
+    const auto dir = tempDir("run_sync");
+    app::RunOptions o = smallRun(dir, 16);
+    app::LiveInputs live({"cigi:udp:127.0.0.1:0,sync"});
+    live.attach(o);
+    EXPECT_FALSE(o.realtime) << "the host paces a synchronous run";
+    ASSERT_TRUE(o.beforeFrame && o.hostFrame);
+    constexpr std::uint32_t kHostFrames = 10;
+    std::atomic<bool> hostDone{false};
+    std::thread hostThread([&, port = live.cigiListener(0).port()] {
+        LoopbackHost host(port);
+        std::this_thread::sleep_for(std::chrono::milliseconds(250));  // the run waits first
+        for (std::uint32_t f = 1; f <= kHostFrames; ++f) {
+            Bytes d;
+            d.igControl(f, f * 1667);
+            const Geodetic g = ownshipAt(f);
+            d.entity(0, g.latDeg, g.lonDeg, g.heightM, 0, 0, 45.0F);
+            host.send(d.data);
+            std::this_thread::sleep_for(std::chrono::milliseconds(30));
+        }
+        hostDone = true;
+    });
+    double worstM = 0;
+    long shown = 0;
+    o.snapshotObserver = [&](const scene::Snapshot& snap) {
+        const std::int64_t h = live.hostFrameShown();
+        if (h < 1) return;
+        ++shown;
+        const Geodetic g = ownshipAt(static_cast<std::uint32_t>(h));
+        worstM = std::max(worstM, glm::length(snap.objects[0].pose.ecefM - ecefFromGeodetic(g)));
+    };
+    const app::RunResult r = app::runScene(o);
+    hostThread.join();
+    EXPECT_TRUE(hostDone);
+    EXPECT_LT(worstM, 1e-6) << "metres: the newest host frame's own pose";
+    ASSERT_EQ(r.records.size(), 16U);
+    std::vector<std::int64_t> hostFrames;
+    for (const auto& rec : r.records) hostFrames.push_back(rec.hostFrame);
+    // Before the host: -1. Then each frame a newer host frame, to the last one sent; then
+    // the last one again, late.
+    std::size_t k = 0;
+    while (k < hostFrames.size() && hostFrames[k] == -1) ++k;
+    EXPECT_GE(k, 1U) << "frames before the host's first";
+    ASSERT_LT(k, hostFrames.size());
+    std::size_t rising = 0;
+    for (std::size_t i = k + 1; i < hostFrames.size() && hostFrames[i] > hostFrames[i - 1]; ++i) ++rising;
+    EXPECT_GE(rising + 1, 5U) << "a new host frame in each frame while the host sends";
+    EXPECT_EQ(hostFrames.back(), kHostFrames);
+    EXPECT_EQ(shown, static_cast<long>(hostFrames.size() - k));
+    ASSERT_EQ(r.liveInputs.size(), 1U);
+    const std::string& report = r.liveInputs[0].object;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(report, m,
+                                  std::regex("sync: host late ([0-9]+) frames .* before the first host "
+                                             "frame ([0-9]+)")))
+        << report;
+    EXPECT_GE(std::stol(m[1].str()), 1) << report;  // after the host's last frame
+    EXPECT_EQ(static_cast<std::size_t>(std::stol(m[2].str())), k) << report;
+    // frames.csv has the column.
+    std::ifstream csv(dir / "profile" / "frames.csv");
+    std::string header;
+    std::getline(csv, header);
+    EXPECT_NE(header.find(",host_frame,wall_unix_us"), std::string::npos) << header;
     std::filesystem::remove_all(dir);
 }
 

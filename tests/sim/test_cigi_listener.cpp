@@ -33,11 +33,18 @@ TEST(CigiSpec, ParsesPortHostReplyAndFrom) {
     ASSERT_TRUE(b.reply && b.from);
     EXPECT_EQ(toString(*b.reply), "192.168.1.5:8005");
     EXPECT_EQ(toString(*b.from), "192.168.1.5:0");
+    EXPECT_FALSE(b.view);
+    EXPECT_FALSE(b.sync);
+    const Endpoint c = parseSpec("cigi:udp:8004,view=65535,sync");
+    EXPECT_EQ(c.view, std::optional<std::uint16_t>(65535));
+    EXPECT_TRUE(c.sync);
     for (const char* bad :
          {"cigi:tcp:8004", "cigi:udp:", "cigi:udp:70000", "native-fdm:udp:8004", "cigi:udp:8004,",
           "cigi:udp:8004,reply=10.0.0.1", "cigi:udp:8004,reply=10.0.0.1:0", "cigi:udp:8004,reply=host:8005",
           "cigi:udp:8004,from=10.0.0.1:0", "cigi:udp:8004,reply=10.0.0.1:1,reply=10.0.0.1:2",
-          "cigi:udp:8004,via=1.2.3.4", "cigi:udp:localhost:8004"}) {
+          "cigi:udp:8004,via=1.2.3.4", "cigi:udp:localhost:8004", "cigi:udp:8004,view=", "cigi:udp:8004,view=65536",
+          "cigi:udp:8004,view=-1", "cigi:udp:8004,view=1x", "cigi:udp:8004,view=1,view=2", "cigi:udp:8004,sync,sync",
+          "cigi:udp:8004,sync=1"}) {
         EXPECT_THROW(parseSpec(bad), InputError) << bad;
     }
     try {

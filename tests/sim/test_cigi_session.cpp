@@ -134,6 +134,36 @@ TEST(CigiSession, InterpolatesOnTheHostClockDespiteArrivalJitter) {
     EXPECT_LT(worstM, 1e-3) << "metres";  // jitter (up to 4 ms = 1 m at 250 m/s) does not enter
 }
 
+// The synchronous IG's instants: newestFrameRenderNs samples the newest host frame's knot
+// itself (exact: the pose sent, within 1e-6 m), and hostFrameShownAt names the host frame at
+// or before the instant sampled (render time less the render delay, on the host clock).
+TEST(CigiSession, TheNewestFramesRenderInstantAndTheHostFrameShown) {
+    Session s;
+    EXPECT_FALSE(s.newestFrameRenderNs());
+    EXPECT_FALSE(s.hostFrameShownAt(kBaseNs));
+    const std::int64_t latencyNs = 3 * kMs;
+    for (std::uint32_t f = 0; f < 10; ++f) {
+        const std::uint32_t ticks = f * kTicksPerFrame;
+        const Geodetic g = trackAt(static_cast<double>(ticks) * 1e-5);
+        s.ingest(frame(100 + f, ticks, [&](Bytes& b) { b.entity(1, g.latDeg, g.lonDeg, g.heightM); }),
+                 static_cast<std::int64_t>(ticks) * kTimestampTickNs + kBaseNs + latencyNs);
+    }
+    const std::int64_t newestHostNs = 9LL * kTicksPerFrame * kTimestampTickNs;
+    const auto at = s.newestFrameRenderNs();
+    ASSERT_TRUE(at);
+    EXPECT_EQ(*at, kBaseNs + latencyNs + newestHostNs + s.options().renderDelayNs);
+    EXPECT_EQ(s.hostFrameShownAt(*at), std::optional<std::uint32_t>(109));
+    const auto poses = s.sample(*at);
+    ASSERT_EQ(poses.size(), 1U);
+    EXPECT_LT(glm::length(poses[0].ecefM - ecefFromGeodetic(trackAt(9.0 * kTicksPerFrame * 1e-5))), 1e-6) << "metres";
+    // 1 ns before the newest knot's instant the frame before it is shown; so on down to the
+    // first frame, and before it none.
+    EXPECT_EQ(s.hostFrameShownAt(*at - 1), std::optional<std::uint32_t>(108));
+    const std::int64_t firstAt = kBaseNs + latencyNs + s.options().renderDelayNs;
+    EXPECT_EQ(s.hostFrameShownAt(firstAt), std::optional<std::uint32_t>(100));
+    EXPECT_FALSE(s.hostFrameShownAt(firstAt - 1));
+}
+
 TEST(CigiSession, FrameNumbersAtTheAssumedRateWhenNoTimestamp) {
     SessionOptions o;
     o.assumedHostRateHz = 50.0;
