@@ -241,14 +241,6 @@ std::optional<double> nearOf(const sim::cigi::ViewDefinition* d) {
     return std::nullopt;
 }
 
-// A scene whose one channel is the default (no [[channels]] table, or one that says no
-// more than the default): its camera is the host's view, as before channels existed.
-bool defaultChannelOnly(const scene::SceneConfig& cfg) {
-    if (cfg.channels.size() != 1) return false;
-    const scene::ChannelConfig& c = cfg.channels[0];
-    return c.id == 0 && c.headingDeg == 0.0 && c.pitchDeg == 0.0 && c.rollDeg == 0.0 && !c.frustumGiven;
-}
-
 }  // namespace
 
 void LiveInputs::applyCigiView(Cigi& c, scene::World& world, const std::vector<sim::cigi::EntityPose>& poses) {
@@ -258,7 +250,7 @@ void LiveInputs::applyCigiView(Cigi& c, scene::World& world, const std::vector<s
         return it == poses.end() ? nullptr : &*it;
     };
     const auto& views = c.listener->session().views();
-    const bool single = defaultChannelOnly(world.config());
+    const bool single = scene::defaultChannelOnly(world.config().channels);
     // The camera: the lowest view id with a View Control (the host's first channel), or
     // the spec's view=N. It is the one camera of a scene without [[channels]], and what the
     // scene's channels that no host view places turn from.

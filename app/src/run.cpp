@@ -207,11 +207,8 @@ RunResult runScene(const RunOptions& o) {
     const std::size_t channelsInScene = cfg.channels.size();
     if (o.channel) {
         pickChannel(cfg, *o.channel);
-    } else if (o.viewChannel) {
-        const scene::ChannelConfig& c0 = cfg.channels[0];
-        const bool defaultOnly = channelsInScene == 1 && c0.id == 0 && c0.headingDeg == 0.0 && c0.pitchDeg == 0.0 &&
-                                 c0.rollDeg == 0.0 && !c0.frustumGiven;
-        if (!defaultOnly) pickChannel(cfg, *o.viewChannel);
+    } else if (o.viewChannel && !scene::defaultChannelOnly(cfg.channels)) {
+        pickChannel(cfg, *o.viewChannel);
     }
     if (cfg.channels.size() > 1 && o.governor)
         throw InputError("--governor with " + std::to_string(cfg.channels.size()) +

@@ -14,7 +14,11 @@
 // object is drawn at the pose the stream gives at the frame's wall-clock time (minus the
 // render delay); before its first packet it keeps its scripted pose. The live pose is a
 // held pose of the World (World::setPose), so a camera that follows a live object follows
-// it on the fixed step, as it follows any other motion.
+// it on the fixed step, as it follows any other motion. A CIGI host's views are channels: each
+// places the drawn channel of its id (its eye and frustum, World::setChannelViews), the
+// lowest (or the spec's view=N) places the camera, and views with no drawn channel are
+// counted (docs/cigi.md, "Views are channels"). With the spec's `sync`, a run draws one frame
+// per host frame (waitForHostFrame) at the newest host frame's state.
 #pragma once
 
 #include <cstdint>

@@ -189,6 +189,13 @@ struct ChannelConfig {
 };
 // At most this many channels in a scene.
 inline constexpr int kMaxChannels = 16;
+// Whether `channels` is the one default channel (a file without [[channels]], or one whose
+// single entry says no more than the default: id 0, no offsets, no frustum; any size).
+inline bool defaultChannelOnly(const std::vector<ChannelConfig>& channels) {
+    if (channels.size() != 1) return false;
+    const ChannelConfig& c = channels[0];
+    return c.id == 0 && c.headingDeg == 0.0 && c.pitchDeg == 0.0 && c.rollDeg == 0.0 && !c.frustumGiven;
+}
 
 struct OutputConfig {
     int width = 1280;           // [1, kMaxOutputPx]
