@@ -70,9 +70,11 @@ CLI::Option* addSharedOptions(CLI::App* sub, Args& a, bool frames) {
     sub->add_option("--listen", a.listen,
                     "native-fdm:udp:[HOST:]PORT[,from=ADDR[:PORT]]: drive the scene's k-th object "
                     "from the k-th FlightGear native-FDM stream (repeatable; implies --realtime; "
-                    "docs/live-input.md); or cigi:udp:[HOST:]PORT[,reply=ADDR:PORT]: be a CIGI 3.3 "
-                    "image generator, its entities driving the next objects in the order they first "
-                    "appear, a Start of Frame sent each frame (docs/cigi.md)");
+                    "docs/live-input.md); or cigi:udp:[HOST:]PORT[,reply=ADDR:PORT][,view=N][,sync]: be "
+                    "a CIGI 3.3 image generator, its entities driving the next objects in the order they "
+                    "first appear, each host view placing the channel of its id, a Start of Frame sent "
+                    "each frame; view=N draws host view N, sync one frame per host frame (run only; "
+                    "docs/cigi.md)");
     return cfgOpt;
 }
 
