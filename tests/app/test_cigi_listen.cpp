@@ -6,7 +6,10 @@
 // entities driving the scene's first two objects, a Start of Frame per rendered frame, and
 // the report in summary.json; entity types picking the models through the scene's
 // cigi_type rules (a type change, Inactive hidden, a Destroyed entity's object reused),
-// and the shipped config/cigi-ig.toml drawing an entity by its type.
+// and the shipped config/cigi-ig.toml drawing an entity by its type; the host's views as
+// the scene's channels (each channel's eye and frustum from the view of its id, a view
+// with no channel counted); and the synchronous mode's frame per host frame with
+// frames.csv's host_frame.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -16,12 +19,15 @@
 #include <fstream>
 #include <future>
 #include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
 #include <thread>
 
 #include "app/live_input.h"
 #include "app/run.h"
 #include "app/trajectory_csv.h"
 #include "base/error.h"
+#include "channel_scene.h"
 #include "cigi_bytes.h"
 #include "net_fdm_test_util.h"
 #include "scene/mesh_io.h"
@@ -473,6 +479,164 @@ TEST(RunListenCigi, TheShippedIgSceneDrawsEachEntityByItsType) {
         << r.liveInputs[0].object;
     EXPECT_NE(r.liveInputs[0].object.find("entity 2 -> slot#1 (type 777: its own model)"), std::string::npos)
         << r.liveInputs[0].object;
+    std::filesystem::remove_all(dir);
+}
+
+// Two host views on two entities, each with its own offsets, angles and off-axis frustum,
+// place the scene's channels of their ids: the snapshot's channel views have the eye at the
+// entity's body-frame offsets (within 1e-6 m), the line of sight the entity's axes turned by
+// the view's yaw and pitch (within 1e-9, unit vectors), and the half-angles sent (within
+// 1e-5 degrees: float32 on the wire). Channel 2, which no host view names, is not placed; the
+// host's view 5, which no channel has, is counted in the report.
+TEST(RunListenCigi, EachHostViewPlacesTheChannelOfItsIdWithItsEyeAndFrustum) {
+    const auto dir = tempDir("run_views");
+    app::RunOptions o = smallRun(dir, 5);
+    o.embedded = false;
+    o.config = skylit::testing::writeSmallChannelScene(dir);
+    o.overrides.clear();
+    app::LiveInputs live({"cigi:udp:127.0.0.1:0"});
+    live.attach(o);
+    const Geodetic a{46.9, 7.4, 1200.0}, b{46.91, 7.41, 1300.0};
+    LoopbackHost host(live.cigiListener(0).port());
+    for (std::uint32_t f = 1; f <= 3; ++f) {
+        Bytes d;
+        d.igControl(f, f * 1667);
+        d.entity(0, a.latDeg, a.lonDeg, a.heightM, 0, 0, 90.0F);      // heading east, level
+        d.entity(3, b.latDeg, b.lonDeg, b.heightM, 0, 0, 0.0F);       // heading north, level
+        d.viewControl(0, 0, 10.0F, 0.0F, -2.0F, 0.0F, 0.0F, 270.0F);  // 10 m ahead, 2 m up, looking north
+        d.viewDefinition(0, 0.7F, -25.0F, 25.0F, 12.0F, -17.33F);
+        d.viewControl(1, 3, 0.0F, 5.0F, 0.0F, 0.0F, 10.0F, 90.0F);  // 5 m right (east), looking east, 10 up
+        d.viewDefinition(1, 1.5F, -20.0F, 30.0F, 15.0F, -10.0F);
+        d.viewControl(5, 3, 0.0F, 0.0F, 0.0F);
+        ASSERT_TRUE(host.send(d.data));
+    }
+    ASSERT_EQ(receivedWithin5s(live, 3), 3);
+    std::this_thread::sleep_for(std::chrono::milliseconds(80));  // past the render delay
+    const double kDeg = 3.14159265358979323846 / 180.0;
+    struct Axes {
+        glm::dvec3 east, north, up;
+    };
+    const auto axesAt = [&](const Geodetic& g) {
+        const double lat = g.latDeg * kDeg, lon = g.lonDeg * kDeg;
+        return Axes{glm::dvec3(-std::sin(lon), std::cos(lon), 0.0),
+                    glm::dvec3(-std::sin(lat) * std::cos(lon), -std::sin(lat) * std::sin(lon), std::cos(lat)),
+                    glm::dvec3(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat))};
+    };
+    const Axes A = axesAt(a), B = axesAt(b);
+    struct Expected {
+        int id;
+        glm::dvec3 eye, forward, up;
+        double left, right, bottom, top, nearM;
+    };
+    const double p10 = 10.0 * kDeg;
+    const Expected want[] = {
+        {0, ecefFromGeodetic(a) + 10.0 * A.east + 2.0 * A.up, A.north, A.up, 25.0, 25.0, 17.33, 12.0, 0.7},
+        {1, ecefFromGeodetic(b) + 5.0 * B.east, std::cos(p10) * B.east + std::sin(p10) * B.up,
+         -std::sin(p10) * B.east + std::cos(p10) * B.up, 20.0, 30.0, 10.0, 15.0, 1.5},
+    };
+    double maxEyeM = 0, maxAxis = 0, maxDeg = 0, maxNearM = 0;
+    long frames = 0, placedBoth = 0;
+    o.snapshotObserver = [&](const scene::Snapshot& snap) {
+        ++frames;
+        if (snap.channelViews.size() != 2) return;
+        ++placedBoth;
+        for (std::size_t k = 0; k < 2; ++k) {
+            const scene::ChannelView& v = snap.channelViews[k];
+            const Expected& e = want[k];
+            EXPECT_EQ(v.id, e.id);
+            ASSERT_TRUE(v.camera && v.frustumGiven);
+            const glm::dmat3& ecefFromEnu = snap.frame.ecefFromEnu;
+            maxEyeM = std::max(maxEyeM, glm::length(v.camera->ecefM - e.eye));
+            maxAxis = std::max(maxAxis, glm::length(ecefFromEnu * -v.camera->enuFromView[2] - e.forward));
+            maxAxis = std::max(maxAxis, glm::length(ecefFromEnu * v.camera->enuFromView[1] - e.up));
+            for (const auto& [got, sent] : {std::pair{v.leftDeg, e.left}, std::pair{v.rightDeg, e.right},
+                                            std::pair{v.bottomDeg, e.bottom}, std::pair{v.topDeg, e.top}})
+                maxDeg = std::max(maxDeg, std::abs(got - sent));
+            maxNearM = std::max(maxNearM, std::abs(v.camera->nearM - e.nearM));
+        }
+    };
+    const app::RunResult r = app::runScene(o);
+    EXPECT_EQ(frames, 5);
+    EXPECT_EQ(placedBoth, 5);
+    EXPECT_LT(maxEyeM, 1e-6) << "metres";
+    EXPECT_LT(maxAxis, 1e-9);
+    EXPECT_LT(maxDeg, 1e-5) << "degrees";
+    EXPECT_LT(maxNearM, 1e-6) << "metres";
+    ASSERT_EQ(r.liveInputs.size(), 1U);
+    const std::string& report = r.liveInputs[0].object;
+    EXPECT_NE(report.find("channels placed by the host's views in 5 frames"), std::string::npos) << report;
+    EXPECT_NE(report.find("host views with no channel drawn here: 5 (in 5 frames)"), std::string::npos) << report;
+    std::filesystem::remove_all(dir);
+}
+
+// Synchronous mode (the spec's `sync`): each frame waits for a host frame newer than the last
+// one drawn and shows the newest host frame's own state: the ownship exactly where that frame
+// put it (within 1e-6 m: no interpolation, no render delay), and frames.csv's host_frame
+// rising frame by frame. Frames before the host's first frame and after it stops wait
+// 100 ms each and are counted (before the first, late).
+TEST(RunListenCigi, SyncDrawsOneFramePerHostFrameAtTheNewestHostFramesState) {
+    const auto dir = tempDir("run_sync");
+    app::RunOptions o = smallRun(dir, 16);
+    app::LiveInputs live({"cigi:udp:127.0.0.1:0,sync"});
+    live.attach(o);
+    EXPECT_FALSE(o.realtime) << "the host paces a synchronous run";
+    ASSERT_TRUE(o.beforeFrame && o.hostFrame);
+    constexpr std::uint32_t kHostFrames = 10;
+    std::atomic<bool> hostDone{false};
+    std::thread hostThread([&, port = live.cigiListener(0).port()] {
+        LoopbackHost host(port);
+        std::this_thread::sleep_for(std::chrono::milliseconds(250));  // the run waits first
+        for (std::uint32_t f = 1; f <= kHostFrames; ++f) {
+            Bytes d;
+            d.igControl(f, f * 1667);
+            const Geodetic g = ownshipAt(f);
+            d.entity(0, g.latDeg, g.lonDeg, g.heightM, 0, 0, 45.0F);
+            host.send(d.data);
+            std::this_thread::sleep_for(std::chrono::milliseconds(30));
+        }
+        hostDone = true;
+    });
+    double worstM = 0;
+    long shown = 0;
+    o.snapshotObserver = [&](const scene::Snapshot& snap) {
+        const std::int64_t h = live.hostFrameShown();
+        if (h < 1) return;
+        ++shown;
+        const Geodetic g = ownshipAt(static_cast<std::uint32_t>(h));
+        worstM = std::max(worstM, glm::length(snap.objects[0].pose.ecefM - ecefFromGeodetic(g)));
+    };
+    const app::RunResult r = app::runScene(o);
+    hostThread.join();
+    EXPECT_TRUE(hostDone);
+    EXPECT_LT(worstM, 1e-6) << "metres: the newest host frame's own pose";
+    ASSERT_EQ(r.records.size(), 16U);
+    std::vector<std::int64_t> hostFrames;
+    for (const auto& rec : r.records) hostFrames.push_back(rec.hostFrame);
+    // Before the host: -1. Then each frame a newer host frame, to the last one sent; then
+    // the last one again, late.
+    std::size_t k = 0;
+    while (k < hostFrames.size() && hostFrames[k] == -1) ++k;
+    EXPECT_GE(k, 1U) << "frames before the host's first";
+    ASSERT_LT(k, hostFrames.size());
+    std::size_t rising = 0;
+    for (std::size_t i = k + 1; i < hostFrames.size() && hostFrames[i] > hostFrames[i - 1]; ++i) ++rising;
+    EXPECT_GE(rising + 1, 5U) << "a new host frame in each frame while the host sends";
+    EXPECT_EQ(hostFrames.back(), kHostFrames);
+    EXPECT_EQ(shown, static_cast<long>(hostFrames.size() - k));
+    ASSERT_EQ(r.liveInputs.size(), 1U);
+    const std::string& report = r.liveInputs[0].object;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(report, m,
+                                  std::regex("sync: host late ([0-9]+) frames .* before the first host "
+                                             "frame ([0-9]+)")))
+        << report;
+    EXPECT_GE(std::stol(m[1].str()), 1) << report;  // after the host's last frame
+    EXPECT_EQ(static_cast<std::size_t>(std::stol(m[2].str())), k) << report;
+    // frames.csv has the column.
+    std::ifstream csv(dir / "profile" / "frames.csv");
+    std::string header;
+    std::getline(csv, header);
+    EXPECT_NE(header.find(",host_frame,wall_unix_us"), std::string::npos) << header;
     std::filesystem::remove_all(dir);
 }
 
