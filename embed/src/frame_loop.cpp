@@ -2,6 +2,7 @@
 // stats. Each stage is timed on the steady clock around its own call.
 #include "embed/frame_loop.h"
 
+#include <algorithm>
 #include <string>
 
 #include "base/error.h"
@@ -78,11 +79,24 @@ const FrameOutcome& FrameLoop::frame(scene::World& world, const FrameRequest& rq
     };
     const scene::World::ParallelFor none;
     const scene::World::ParallelFor& perObject = options_.poseInParallel ? workers : none;
-    const scene::Snapshot snap = world.snapshot(rq.t, perObject);
-    if (observer_) observer_(snap);
-    desc_ = render::frameFromSnapshot(snap, rq.shading, nullptr, perObject);
     // Each channel's camera, from the one eye: the FrameDesc is shared but for it.
     const bool channelled = rq.channels && !rq.channels->empty();
+    // The view bound holds where every view drawn looks along the camera's axis through a
+    // symmetric frustum (the scene's default channel is one such): the widest of them.
+    scene::ViewBound view;
+    bool bounded = options_.cullBeforePosing && !rq.draw && !observer_ && rq.width > 0 && rq.height > 0;
+    view.aspect = bounded ? double(rq.width) / double(rq.height) : 1.0;
+    if (channelled && bounded) {
+        view.aspect = 0.0;
+        for (const scene::ChannelConfig& ch : *rq.channels) {
+            const int w = ch.width > 0 ? ch.width : rq.width, h = ch.height > 0 ? ch.height : rq.height;
+            bounded = bounded && !ch.frustumGiven && ch.headingDeg == 0.0 && ch.pitchDeg == 0.0 && ch.rollDeg == 0.0;
+            view.aspect = std::max(view.aspect, double(w) / double(h));
+        }
+    }
+    const scene::Snapshot snap = world.snapshot(rq.t, perObject, bounded ? &view : nullptr);
+    if (observer_) observer_(snap);
+    desc_ = render::frameFromSnapshot(snap, rq.shading, nullptr, perObject);
     const std::size_t nch = channelled ? rq.channels->size() : 1;
     if (nch > 1 && (rq.draw || governor_)) {
         throw InputError(std::to_string(nch) + " channels with " + (rq.draw ? "the GL backend" : "the governor") +

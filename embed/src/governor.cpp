@@ -133,14 +133,14 @@ void Governor::apply(render::FrameDesc& frame, std::int64_t frameIndex, double w
     }
 
     // 1. Serial: each item's chain (one lookup per run of items sharing a mesh) and the
-    //    state slots of its id, so that the pass below only reads shared structures.
+    //    state slot of its id, so that the pass below only reads shared structures and
+    //    writes its own items' slots.
     const std::size_t n = frame.items.size();
     Candidates& c = cands_;
     c.info.assign(n, nullptr);
     c.px.resize(n);
     c.estPixels.resize(n);
     c.lod.resize(n);
-    c.inView.resize(n);
     const scene::TriangleMesh* lastMesh = nullptr;
     const MeshInfo* lastInfo = nullptr;
     for (std::size_t i = 0; i < n; ++i) {
@@ -153,10 +153,28 @@ void Governor::apply(render::FrameDesc& frame, std::int64_t frameIndex, double w
         }
         c.info[i] = lastInfo;
         if (item.id >= objects_.size()) objects_.resize(std::size_t(item.id) + 1);
+        // The pass below writes each id's state from one thread: two items of one id would race.
+        ObjectState& st = objects_[item.id];
+        SKYLIT_CHECK(st.appliedAt != applies_);
+        st.appliedAt = applies_;
     }
 
-    // 2. Per object, on the workers: view test, size on screen, each tier's LOD. Every
-    //    object's result depends on its own item and state alone.
+    // 2. Per object, on the workers: view test, size on screen, each tier's LOD, and for
+    //    the objects out of view their mesh and mode. Every object's result depends on its
+    //    own item and state alone (a World's ids are distinct within a frame); the objects
+    //    in view are listed per chunk, so that their list in item order does not depend on
+    //    the thread count.
+    auto finish = [&](std::size_t i, ObjectState& st) {
+        const MeshInfo* info = c.info[i];
+        st.lod = c.lod[i][std::size_t(st.tier)];
+        render::DrawItem& item = frame.items[i];
+        item.mesh = &info->chain.levels[std::size_t(st.lod)].mesh;
+        item.mode = kTierModes[st.tier];
+    };
+    const int chunks = int((n + kChunk - 1) / kChunk);
+    c.inViewByChunk.resize(std::size_t(chunks));
+    for (auto& v : c.inViewByChunk) v.clear();
+    c.tiersByChunk.assign(std::size_t(chunks), {});
     auto pass = [&](int chunk) {
         const std::size_t begin = std::size_t(chunk) * kChunk, end = std::min(n, begin + kChunk);
         for (std::size_t b = begin; b < end; b += kCullBlock) {
@@ -184,7 +202,6 @@ void Governor::apply(render::FrameDesc& frame, std::int64_t frameIndex, double w
                 const std::size_t i = b + l;
                 const MeshInfo* info = c.info[i];
                 if (!info) continue;
-                c.inView[i] = in[l];
                 const double d = std::max(len[l] - r[l], nearM);
                 c.px[i] = r[l] / d * (0.5 * options_.viewportHeight) / tanHalfY;
                 c.estPixels[i] = std::min(kCoverage * std::numbers::pi * c.px[i] * c.px[i], viewportPx);
@@ -192,15 +209,23 @@ void Governor::apply(render::FrameDesc& frame, std::int64_t frameIndex, double w
                 const std::size_t levels = info->errors.size();
                 for (std::size_t k = 0; k < levels; ++k) shown[k] = info->errors[k] * heightPx / (2.0 * d * tanHalfLod);
                 const std::span<const double> shownPx(shown, levels);
-                const int current = objects_[frame.items[i].id].lod;
+                ObjectState& st = objects_[frame.items[i].id];
+                const int current = st.lod;
                 for (int t = 0; t < kGovernorTiers; ++t) {
                     c.lod[i][std::size_t(t)] = std::int8_t(
                         scene::selectLodFromShown(shownPx, current, kTierThresholdPx[t]));
                 }
+                if (in[l]) {
+                    c.inViewByChunk[std::size_t(chunk)].push_back(i);
+                } else {
+                    // Out of view its tier cannot change below (only objects in view are
+                    // degraded or restored), so its mesh and mode are final here (step 4).
+                    finish(i, st);
+                    ++c.tiersByChunk[std::size_t(chunk)][std::size_t(st.tier)];
+                }
             }
         }
     };
-    const int chunks = int((n + kChunk - 1) / kChunk);
     if (parallel && chunks > 1) parallel(chunks, pass);
     else
         for (int k = 0; k < chunks; ++k) pass(k);
@@ -214,12 +239,12 @@ void Governor::apply(render::FrameDesc& frame, std::int64_t frameIndex, double w
     double sumTri = 0, sumPix = 0;
     std::vector<std::size_t>& order = c.order;
     order.clear();
-    for (std::size_t i = 0; i < n; ++i) {
-        if (!c.info[i] || !c.inView[i]) continue;
+    for (const std::vector<std::size_t>& inView : c.inViewByChunk)
+        order.insert(order.end(), inView.begin(), inView.end());
+    for (std::size_t i : order) {
         const int tier = state(i).tier;
         sumTri += triangles(i, tier);
         sumPix += kTierPixelWeight[tier] * c.estPixels[i];
-        order.push_back(i);
     }
     auto predict = [&] { return otherMs_ + geometry_.predict(sumTri) + pixels_.predict(sumPix); };
     predictedMs_ = predict();
@@ -266,18 +291,15 @@ void Governor::apply(render::FrameDesc& frame, std::int64_t frameIndex, double w
         }
     }
 
-    // 4. Each object's mesh and mode from its tier, and the tier counts.
+    // 4. The mesh and mode of each object in view from its tier (those out of view have
+    //    theirs from step 2), and the tier counts.
     std::fill(perTier_.begin(), perTier_.end(), 0u);
-    for (std::size_t i = 0; i < n; ++i) {
-        const MeshInfo* info = c.info[i];
-        if (!info) continue;
+    for (const auto& counts : c.tiersByChunk)
+        for (std::size_t t = 0; t < counts.size(); ++t) perTier_[t] += counts[t];
+    for (std::size_t i : order) {
         ObjectState& st = state(i);
-        const int tier = st.tier;
-        st.lod = c.lod[i][std::size_t(tier)];
-        render::DrawItem& item = frame.items[i];
-        item.mesh = &info->chain.levels[std::size_t(st.lod)].mesh;
-        item.mode = kTierModes[tier];
-        ++perTier_[std::size_t(tier)];
+        finish(i, st);
+        ++perTier_[std::size_t(st.tier)];
     }
     lastTriangles_ = sumTri;
     lastPixels_ = sumPix;

@@ -38,6 +38,45 @@ BodyPose poseFromOwnNed(const SceneFrame& frame, const glm::dvec3& ecefM, const 
     p.enuFromBody = glm::normalize(glm::quat_cast(frame.enuFromEcef) * ecefFromBody);
     return p;
 }
+
+// The largest distance of a vertex from the mesh's origin, in mesh units (0 for none).
+double originRadius(const TriangleMesh& mesh) {
+    double r = 0.0;
+    for (const glm::vec3& p : mesh.positions) r = std::max(r, glm::length(glm::dvec3(p)));
+    return r;
+}
+
+// The frustum a ViewBound gives for one camera, in ECEF: whether a sphere lies wholly
+// outside one of its four side planes (through the eye, at the half angles atan(tanX)
+// and atan(tanY) from the axis) or behind its near plane, the test the renderer makes
+// with its own sphere. The radius is widened by 1e-4 of the distance to the eye for the
+// renderer's float view transform (relative error ~1e-7).
+class ViewFrustum {
+public:
+    ViewFrustum(const SceneFrame& frame, const CameraPose& camera, const ViewBound& view)
+        : eye_(camera.ecefM), nearM_(camera.nearM) {
+        const glm::dmat3 ecefFromView = glm::transpose(frame.enuFromEcef) * camera.enuFromView;
+        right_ = ecefFromView[0];
+        up_ = ecefFromView[1];
+        back_ = ecefFromView[2];
+        const double tanY = std::tan(0.5 * camera.verticalFovRad), tanX = view.aspect * tanY;
+        cy_ = 1.0 / std::sqrt(1.0 + tanY * tanY);
+        sy_ = tanY * cy_;
+        cx_ = 1.0 / std::sqrt(1.0 + tanX * tanX);
+        sx_ = tanX * cx_;
+    }
+    bool outside(const glm::dvec3& centreEcefM, double radiusM) const {
+        const glm::dvec3 v = centreEcefM - eye_;
+        const double x = glm::dot(v, right_), y = glm::dot(v, up_), z = glm::dot(v, back_);
+        const double r = radiusM + 1e-4 * glm::length(v);
+        return (-z + r < nearM_) || (y * cy_ + z * sy_ > r) || (-y * cy_ + z * sy_ > r) || (x * cx_ + z * sx_ > r) ||
+               (-x * cx_ + z * sx_ > r);
+    }
+
+private:
+    glm::dvec3 eye_, right_{1.0, 0.0, 0.0}, up_{0.0, 1.0, 0.0}, back_{0.0, 0.0, 1.0};
+    double nearM_, cy_ = 1.0, sy_ = 0.0, cx_ = 1.0, sx_ = 0.0;
+};
 }  // namespace
 
 EnvironmentState environmentAt(const SceneConfig& config, const SceneFrame& frame, const glm::dvec3& eyeEcefM,
@@ -111,6 +150,9 @@ struct World::Motion {
     // The first state the motion has (a recording's first sample), for a camera whose
     // target has not appeared yet; nullopt for motions defined at every instant.
     virtual std::optional<BodyPose> first() const { return std::nullopt; }
+    // A point within errorM of at()'s position, far cheaper to find; nullopt where the
+    // motion has none (World::positionBound).
+    virtual std::optional<World::PositionBound> bound(double /*sceneSeconds*/) const { return std::nullopt; }
 };
 
 namespace {
@@ -123,6 +165,7 @@ public:
         pose_ = poseFromOwnNed(frame, ecef, sim::geodeticFromEcef(ecef), m.attitude);
     }
     std::optional<BodyPose> at(sim::Instant, double) const override { return pose_; }
+    std::optional<World::PositionBound> bound(double) const override { return World::PositionBound{pose_.ecefM, 0.0}; }
 
 private:
     BodyPose pose_;
@@ -229,16 +272,10 @@ public:
 
     std::optional<BodyPose> at(sim::Instant, double sceneSeconds) const override {
         const World::ScriptedPath& path = *path_;
-        double s = std::fmod(startS_ + path.speedMps * sceneSeconds, path.length);
-        if (s < 0.0) s += path.length;
-        const PathPoint p = path.at(s);
-        // Lay the point out on the centre's tangent plane, then put it back at the path's
-        // altitude above the ellipsoid along its own normal: a plane 5 km out is 2 m high.
-        double heightM = path.altitudeM + offset_.z;
-        // A climbing leg passes its altitude at the centre (s = length / 2).
-        if (path.tanClimb != 0.0) heightM += (s - 0.5 * path.length) * path.tanClimb;
-        const glm::dvec3 onPlane = path.centreGround +
-                                   path.ecefFromCentreEnu * glm::dvec3(p.e + offset_.x, p.n + offset_.y, 0.0);
+        const Placed placed = place(sceneSeconds);
+        const PathPoint& p = placed.p;
+        const double heightM = placed.heightM;
+        const glm::dvec3& onPlane = placed.onPlane;
         sim::Geodetic g = sim::geodeticFromEcef(onPlane);
         g.heightM = heightM;
         glm::dmat3 ecefFromNed;
@@ -258,7 +295,50 @@ public:
         return pose;
     }
 
+    // The position at() finds is onPlane + n * (heightM - hp), where n is the ellipsoid's
+    // normal under onPlane and hp onPlane's height above it; this is onPlane + up * heightM
+    // with up the normal at the path's centre. Their distance is at most
+    // |n - up| |heightM| + |hp|. onPlane lies on the centre's tangent plane at distance d
+    // from the centre's ground point, so the normals differ by an angle of at most about
+    // d / M and hp is at most about d^2 / (2 M), M >= a (1 - e^2) = 6 335 439 m the
+    // ellipsoid's least radius of curvature; the bound takes M = 6.3e6 m, a factor of 1.5
+    // and 1 m over both for d up to 1000 km (beyond that, none is given).
+    // tests/scene/test_world.cpp checks it against at() over such paths.
+    std::optional<World::PositionBound> bound(double sceneSeconds) const override {
+        const World::ScriptedPath& path = *path_;
+        const Placed placed = place(sceneSeconds);
+        const double d = std::hypot(placed.p.e + offset_.x, placed.p.n + offset_.y);
+        if (!(d <= 1e6)) return std::nullopt;
+        constexpr double kLeastCurvatureRadiusM = 6.3e6;
+        const double errorM = 1.5 * (std::fabs(placed.heightM) * d / kLeastCurvatureRadiusM +
+                                     d * d / (2.0 * kLeastCurvatureRadiusM)) +
+                              1.0;
+        return World::PositionBound{placed.onPlane + path.ecefFromCentreEnu[2] * placed.heightM, errorM};
+    }
+
 private:
+    // Where on the path the copy is at sceneSeconds: the path point, the height above the
+    // ellipsoid, and the point laid out on the centre's tangent plane.
+    struct Placed {
+        PathPoint p;
+        double heightM;
+        glm::dvec3 onPlane;
+    };
+    Placed place(double sceneSeconds) const {
+        const World::ScriptedPath& path = *path_;
+        double s = std::fmod(startS_ + path.speedMps * sceneSeconds, path.length);
+        if (s < 0.0) s += path.length;
+        const PathPoint p = path.at(s);
+        // Lay the point out on the centre's tangent plane, then put it back at the path's
+        // altitude above the ellipsoid along its own normal: a plane 5 km out is 2 m high.
+        double heightM = path.altitudeM + offset_.z;
+        // A climbing leg passes its altitude at the centre (s = length / 2).
+        if (path.tanClimb != 0.0) heightM += (s - 0.5 * path.length) * path.tanClimb;
+        const glm::dvec3 onPlane = path.centreGround +
+                                   path.ecefFromCentreEnu * glm::dvec3(p.e + offset_.x, p.n + offset_.y, 0.0);
+        return {p, heightM, onPlane};
+    }
+
     const World::ScriptedPath* path_;  // owned by the World
     glm::dvec3 offset_;
     double startS_ = 0.0;
@@ -323,14 +403,18 @@ World::World(const SceneConfig& config)
         assignMeshId(*meshes_->meshes.back());
         return meshByPath[key] = meshes_->meshes.back().get();
     };
+    std::map<const TriangleMesh*, double> radiusByMesh;  // each mesh's radius about its origin, once
     auto add = [&](const std::string& name, const ObjectConfig& o, std::unique_ptr<Motion> motion) {
         ObjectState s;
         s.id = static_cast<std::uint32_t>(names_.size());
         s.mesh = meshFor(o);
         s.material = o.material;
         s.scale = o.scale;
+        auto r = radiusByMesh.find(s.mesh);
+        if (r == radiusByMesh.end()) r = radiusByMesh.emplace(s.mesh, originRadius(*s.mesh)).first;
         names_.push_back(name);
         base_.push_back(s);
+        cullRadiusM_.push_back(2.0 * r->second * std::fabs(o.scale));
         held_.push_back(0);
         motions_.push_back(std::move(motion));
     };
@@ -510,6 +594,7 @@ std::uint32_t World::addObject(const std::string& name, TriangleMesh mesh, const
     s.scale = scale;
     names_.push_back(name);
     base_.push_back(s);
+    cullRadiusM_.push_back(2.0 * originRadius(*s.mesh) * std::fabs(scale));
     held_.push_back(0);
     motions_.push_back(std::make_unique<HeldOnlyMotion>());
     if (ground_.mesh) ground_.id = static_cast<std::uint32_t>(names_.size());
@@ -591,38 +676,60 @@ void World::advanceTo(sim::Instant t) {
     stepCamera(t);
 }
 
-Snapshot World::snapshot(sim::Instant t, const ParallelFor& parallel) {
+std::optional<World::PositionBound> World::positionBound(std::uint32_t id, sim::Instant t) const {
+    SKYLIT_CHECK(id < base_.size());
+    if (held_[id] & kHeldPosed) return std::nullopt;
+    return motions_[id]->bound(t.secondsSince(config_.time.startUtc));
+}
+
+Snapshot World::snapshot(sim::Instant t, const ParallelFor& parallel, const ViewBound* view) {
     runStepsBefore(t);
     Snapshot s;
     s.t = t;
     s.sceneSeconds = t.secondsSince(config_.time.startUtc);
     s.frame = frame_;
     s.meshes = meshes_;
+    const std::size_t n = base_.size();
+
+    // The camera first, so that a ViewBound can be applied to the objects. The target's
+    // pose is a function of t alone (the posing loop below finds the same), and a hidden
+    // target is followed all the same. A World may have no objects (a scene built in code
+    // through the library API adds its own): then the camera stays on the origin.
+    if (cameraTarget_ < n) {
+        const ObjectState target = objectAt(cameraTarget_, t, s.sceneSeconds, false);
+        s.camera = advanceCamera(s.sceneSeconds, &target);
+    } else {
+        s.camera = advanceCamera(s.sceneSeconds, nullptr);
+    }
+    if (fixedCamera_) s.camera = *fixedCamera_;
+
+    std::optional<ViewFrustum> frustum;
+    if (view) frustum.emplace(frame_, s.camera, *view);
+    auto pose = [&](std::size_t i) {
+        if (frustum && i != cameraTarget_ && !(held_[i] & kHeldPosed)) {
+            const std::optional<PositionBound> b = motions_[i]->bound(s.sceneSeconds);
+            if (b && frustum->outside(b->ecefM, cullRadiusM_[i] + b->errorM)) {
+                ObjectState o = base_[i];
+                o.visible = false;
+                o.posed = false;
+                return o;
+            }
+        }
+        return objectAt(i, t, s.sceneSeconds);
+    };
     // Objects per chunk: a scripted pose costs about 0.5 us, so a chunk is tens of us,
     // well above the cost of handing it out.
     constexpr std::size_t kChunk = 64;
-    const std::size_t n = base_.size();
     if (parallel && n > kChunk) {
         s.objects.resize(n);
         parallel(static_cast<int>((n + kChunk - 1) / kChunk), [&](int c) {
             const std::size_t begin = static_cast<std::size_t>(c) * kChunk;
-            for (std::size_t i = begin; i < std::min(n, begin + kChunk); ++i)
-                s.objects[i] = objectAt(i, t, s.sceneSeconds);
+            for (std::size_t i = begin; i < std::min(n, begin + kChunk); ++i) s.objects[i] = pose(i);
         });
     } else {
         s.objects.reserve(n);
-        for (std::size_t i = 0; i < n; ++i) s.objects.push_back(objectAt(i, t, s.sceneSeconds));
+        for (std::size_t i = 0; i < n; ++i) s.objects.push_back(pose(i));
     }
-
-    // A World may have no objects (a scene built in code through the library API adds its
-    // own): then the camera stays on the origin.
-    if (cameraTarget_ < n && (held_[cameraTarget_] & kHeldHidden)) {
-        const ObjectState target = objectAt(cameraTarget_, t, s.sceneSeconds, false);
-        s.camera = advanceCamera(s.sceneSeconds, &target);
-    } else {
-        s.camera = advanceCamera(s.sceneSeconds, cameraTarget_ < n ? &s.objects[cameraTarget_] : nullptr);
-    }
-    if (fixedCamera_) s.camera = *fixedCamera_;
 
     s.sun = sun_.direction(config_.origin, sunInstant_ ? *sunInstant_ : t);
     const double elevation = s.sun.elevationDeg;

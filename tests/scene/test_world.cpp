@@ -1,7 +1,8 @@
 // World and Snapshot: meshes loaded once and shared, scripted paths flown at their
 // altitude, radius and speed with coordinated roll, attitudes in each object's own NED
 // frame (the 2.7 degree case at 300 km), trajectories matching the interpolator, the sky
-// and the sun by elevation, and located errors for what cannot be loaded.
+// and the sun by elevation, located errors for what cannot be loaded, and culling before
+// posing (a position bound that holds, unposed objects out of view, the rest bit for bit).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -534,3 +535,100 @@ TEST(Environment, UpHeightRadiusAndTextureOffsetAtTheEye) {
 }
 
 }  // namespace
+
+// --- Culling before posing (World::positionBound, ViewBound) ---
+
+// Scripted groups spread over up to 1000 km from their centres, at heights from -500 m to
+// 100 km, climbing and turning, so that the bound's error term meets its whole domain.
+SceneConfig boundScene() {
+    return sceneWith(R"(
+[[objects]]
+name = "far-line"
+model = "models/airliner.obj"
+count = 40
+offset_step_enu_m = [12000.0, -9000.0, 1000.0]
+phase_step_deg = 9.1
+motion = { type = "line", centre_lat_deg = 47.5, centre_lon_deg = 8.5, altitude_m = 5000.0, heading_deg = 63.0, length_m = 900000.0, speed_mps = 300.0, climb_deg = 0.5 }
+[[objects]]
+name = "circle"
+model = "models/airliner.obj"
+count = 40
+offset_step_enu_m = [-7000.0, 11000.0, 2500.0]
+motion = { type = "circle", centre_lat_deg = 46.0, centre_lon_deg = 7.0, altitude_m = -500.0, radius_m = 20000.0, speed_mps = 200.0, clockwise = true }
+[[objects]]
+name = "eight"
+model = "models/airliner.obj"
+count = 20
+offset_step_enu_m = [1500.0, 1500.0, 50.0]
+motion = { type = "figure-eight", centre_lat_deg = 47.0, centre_lon_deg = 8.0, altitude_m = 1000.0, radius_m = 4000.0, speed_mps = 90.0 }
+[[objects]]
+name = "parked"
+model = "models/airliner.obj"
+count = 10
+offset_step_enu_m = [300.0, 0.0, 0.0]
+motion = { type = "static", lat_deg = 47.01, lon_deg = 8.02 }
+)");
+}
+
+TEST(WorldViewBound, PositionBoundHoldsTheExactPositionWithinItsError) {
+    World w(boundScene());
+    std::size_t bounded = 0;
+    for (int frame : {0, 377, 5000, 123456}) {
+        const Instant t = w.instantOfFrame(frame);
+        const Snapshot s = w.snapshot(t);
+        for (const ObjectState& o : s.objects) {
+            const auto b = w.positionBound(o.id, t);
+            if (!b) continue;  // beyond 1000 km of the centre: none
+            ++bounded;
+            const double missM = glm::length(b->ecefM - o.pose.ecefM);
+            // The bound's own margin is a factor of 1.5 and 1 m: the true error stays within
+            // 1 / 1.2 of it, so a bound without that margin would fail here.
+            EXPECT_LE(missM, std::max(0.0, (b->errorM - 1.0) / 1.2) + 1e-6) << w.names()[o.id] << " frame " << frame;
+        }
+    }
+    EXPECT_GT(bounded, 400u);  // most copies of the 110 objects, at the four instants
+}
+
+double coneGapM(const CameraPose& camera, const SceneFrame& frame, const glm::dvec3& ecefM, double aspect) {
+    // The renderer's symmetric frustum: the sphere is outside when it is outside one of
+    // its four side planes or behind the near plane; the largest such excess, metres
+    // (negative: the point is inside by that much).
+    const glm::dvec3 v = glm::transpose(camera.enuFromView) * (frame.enuFromEcef * (ecefM - camera.ecefM));
+    const double ty = std::tan(0.5 * camera.verticalFovRad), tx = aspect * ty;
+    const double cy = 1.0 / std::sqrt(1.0 + ty * ty), sy = ty * cy, cx = 1.0 / std::sqrt(1.0 + tx * tx), sx = tx * cx;
+    return std::max(
+        {camera.nearM + v.z, v.y * cy + v.z * sy, -v.y * cy + v.z * sy, v.x * cx + v.z * sx, -v.x * cx + v.z * sx});
+}
+
+TEST(WorldViewBound, UnposedObjectsLieOutsideTheViewAndTheRestArePosedBitForBit) {
+    // The traffic scene at a tenth: most aircraft are out of the chase camera's view.
+    World full(loadSceneFile(kRoot / "config/traffic-100k.toml", {}, 0.1));
+    World bounded(loadSceneFile(kRoot / "config/traffic-100k.toml", {}, 0.1));
+    const double aspect = 1280.0 / 720.0;
+    ViewBound view;
+    view.aspect = aspect;
+    std::size_t unposed = 0, total = 0;
+    for (int frame : {0, 1, 2, 600}) {
+        const Instant t = full.instantOfFrame(frame);
+        const Snapshot a = full.snapshot(t);
+        const Snapshot b = bounded.snapshot(t, {}, &view);
+        expectSameCamera(a.camera, b.camera, "camera");
+        ASSERT_EQ(a.objects.size(), b.objects.size());
+        for (std::size_t i = 0; i < a.objects.size(); ++i) {
+            const ObjectState &x = a.objects[i], &y = b.objects[i];
+            ++total;
+            if (!y.posed) {
+                ++unposed;
+                EXPECT_FALSE(y.visible);
+                // Outside the frustum by more than the airliner's bounding diameter (its
+                // origin radius is about 33 m), so no sphere about it meets the view.
+                EXPECT_GT(coneGapM(a.camera, a.frame, x.pose.ecefM, aspect), 70.0) << i;
+                continue;
+            }
+            EXPECT_EQ(x.visible, y.visible) << i;
+            EXPECT_EQ(std::memcmp(&x.pose.ecefM, &y.pose.ecefM, sizeof x.pose.ecefM), 0) << i;
+            EXPECT_EQ(std::memcmp(&x.pose.enuFromBody, &y.pose.enuFromBody, sizeof x.pose.enuFromBody), 0) << i;
+        }
+    }
+    EXPECT_GT(unposed, total * 6 / 10);  // of use: most of the region is out of view (69 % here)
+}

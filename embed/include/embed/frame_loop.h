@@ -50,6 +50,10 @@ struct FrameLoopOptions {
     // Lend the renderer's workers to the per-object stages: World::snapshot's posing,
     // frameFromSnapshot and the governor's choice (each result is the same bit for bit).
     bool poseInParallel = true;
+    // Leave unposed the objects that certainly lie outside the one view drawn
+    // (scene::ViewBound): only for one view drawn by the CPU renderer and no snapshot
+    // observer (which may read every pose). The frames are the same bit for bit.
+    bool cullBeforePosing = true;
     // Called right after the warm-up, before the first frame is timed (run samples its
     // baseline memory and starts --realtime pacing there). May be empty.
     std::function<void()> afterWarmUp;

@@ -104,7 +104,8 @@ public:
     // (view test, size on screen, each tier's LOD) runs in fixed chunks on the workers;
     // the choice is the same bit for bit with or without it, at any thread count. The
     // objects' ids index the governor's state (a World's ids are 0..n-1), so its memory
-    // grows with the largest id seen.
+    // grows with the largest id seen; they must be distinct within a frame, as a World's
+    // are (checked: two items of one id abort, a caller's bug).
     using ParallelFor = std::function<void(int count, const std::function<void(int)>& fn)>;
     void apply(render::FrameDesc& frame, std::int64_t frameIndex, double wallUs, std::vector<GovernorEvent>& events,
                const ParallelFor& parallel = {});
@@ -118,7 +119,8 @@ public:
 
     void setBudgetMs(double budgetMs) { options_.budgetMs = budgetMs; }
     double predictedMs() const { return predictedMs_; }
-    // Objects in each tier in the last apply() (culled objects included, at their tier).
+    // Objects in each tier in the last apply() (the frame's items culled from view included,
+    // at their tier; objects the World left unposed, outside the view, are not items).
     const std::vector<std::uint32_t>& objectsPerTier() const { return perTier_; }
     static std::string tierName(int tier);
     static render::ShadingMode tierMode(int tier);
@@ -129,6 +131,7 @@ private:
         std::int8_t lod = 0;
         std::int8_t lastDir = 0;  // +1 degraded, -1 restored, 0 never changed
         std::int64_t changedAt = 0;
+        std::int64_t appliedAt = 0;  // applies_ of the last apply() whose frame held the id
     };
     struct MeshInfo {
         scene::LodChain chain;
@@ -141,8 +144,9 @@ private:
         std::vector<const MeshInfo*> info;  // null: the ground, or no mesh
         std::vector<double> px, estPixels;  // bounding radius on screen; estimated pixels
         std::vector<std::array<std::int8_t, kGovernorTiers>> lod;
-        std::vector<std::uint8_t> inView;
-        std::vector<std::size_t> order;  // the objects in view, by size on screen
+        std::vector<std::size_t> order;                                       // the objects in view, by size on screen
+        std::vector<std::vector<std::size_t>> inViewByChunk;                  // per chunk, in item order
+        std::vector<std::array<std::uint32_t, kGovernorTiers>> tiersByChunk;  // out of view, per tier
     };
     static std::unique_ptr<MeshInfo> buildMeshInfo(const scene::TriangleMesh& mesh);
     const MeshInfo& meshInfo(const scene::TriangleMesh* mesh);

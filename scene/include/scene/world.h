@@ -55,6 +55,20 @@ struct ObjectState {
     double scale = 1.0;  // model units to metres
     BodyPose pose;
     bool visible = true;  // false: a trajectory has no state at this instant (gap, before, after)
+    // false: left unposed (pose at its default, visible false) by a snapshot given a
+    // ViewBound, which showed that the object lies outside the camera's view.
+    bool posed = true;
+};
+
+// What a snapshot may leave unposed: the frame is drawn through a camera whose view is
+// the symmetric frustum of the snapshot's camera (its verticalFovRad and nearM) with
+// width / height `aspect`. Where an object's position bound (World::positionBound),
+// widened by twice its mesh's radius about the origin, lies wholly outside one of that
+// frustum's planes, no renderer's bounding sphere of the object (its centre within the
+// mesh's hull, so its radius at most twice that radius) can meet the view, so its pose is
+// not computed. The objects that are posed are posed exactly as without the bound.
+struct ViewBound {
+    double aspect = 1.0;  // width / height of the drawn frame, > 0
 };
 
 struct LightState {
@@ -154,7 +168,22 @@ public:
     // fixed, trajectories hidden outside their span), after the steps up to t. With
     // `parallel`, the objects are posed in chunks through it; the snapshot is the same bit
     // for bit (each object's pose depends on t alone, and the motions are read-only).
-    Snapshot snapshot(sim::Instant t, const ParallelFor& parallel = {});
+    //
+    // With `view`, an object that certainly lies outside the snapshot's camera view (see
+    // ViewBound) is left unposed: visible and posed false, its pose the default. The camera
+    // target and objects with a held pose are always posed. A caller that reads the poses
+    // of objects it does not draw passes no bound.
+    Snapshot snapshot(sim::Instant t, const ParallelFor& parallel = {}, const ViewBound* view = nullptr);
+
+    // A cheap bound of object `id`'s position at t, where its motion has one (scripted
+    // paths and static objects; not trajectories, held poses or paths laid out over more
+    // than 1000 km): a point (ECEF, m) within `errorM` metres of the position snapshot(t)
+    // gives it. Exposed for tests; snapshot uses it with a ViewBound.
+    struct PositionBound {
+        glm::dvec3 ecefM{0.0};
+        double errorM = 0.0;
+    };
+    std::optional<PositionBound> positionBound(std::uint32_t id, sim::Instant t) const;
 
     static constexpr double kMaxCatchUpVirtualS = 10.0;
 
@@ -226,10 +255,11 @@ private:
     SceneFrame frame_;
     std::shared_ptr<MeshLibrary> meshes_;
     std::vector<std::string> names_;
-    std::vector<std::unique_ptr<ScriptedPath>> paths_;       // per scripted group
-    std::vector<std::unique_ptr<Motion>> motions_;           // per object
-    std::vector<ObjectState> base_;                          // mesh, material, scale per object
-    std::vector<std::uint8_t> held_;                         // per object: kHeld* bits
+    std::vector<std::unique_ptr<ScriptedPath>> paths_;  // per scripted group
+    std::vector<std::unique_ptr<Motion>> motions_;      // per object
+    std::vector<ObjectState> base_;                     // mesh, material, scale per object
+    std::vector<double> cullRadiusM_;  // per object: twice its mesh's radius about the origin, times its scale
+    std::vector<std::uint8_t> held_;   // per object: kHeld* bits
     std::unordered_map<std::uint32_t, BodyPose> heldPoses_;  // by id, where kHeldPosed
     // The recorded objects per model kind, drawn and not drawn.
     std::map<std::string, std::size_t> drawnAs_, notDrawn_;
