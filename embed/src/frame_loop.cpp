@@ -94,7 +94,7 @@ const FrameOutcome& FrameLoop::frame(scene::World& world, const FrameRequest& rq
             view.aspect = std::max(view.aspect, double(w) / double(h));
         }
     }
-    const scene::Snapshot snap = world.snapshot(rq.t, perObject, bounded ? &view : nullptr);
+    scene::Snapshot snap = world.snapshot(rq.t, perObject, bounded ? &view : nullptr);
     if (observer_) observer_(snap);
     desc_ = render::frameFromSnapshot(snap, rq.shading, nullptr, perObject);
     const std::size_t nch = channelled ? rq.channels->size() : 1;
@@ -117,6 +117,7 @@ const FrameOutcome& FrameLoop::frame(scene::World& world, const FrameRequest& rq
         if (ch.width > 0) widths[k] = ch.width;
         if (ch.height > 0) heights[k] = ch.height;
     }
+    world.recycle(std::move(snap));  // its object list's memory serves the next frame
     if (targets_.size() < nch) targets_.resize(nch);
     desc_.camera = cameras_[0];  // what the governor and the reference see
     out.sceneMs = msSince(t2);

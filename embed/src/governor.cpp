@@ -108,6 +108,10 @@ constexpr std::size_t kCullBlock = 8;
 // LOD levels a chain may have for the governor's per-object arrays (LodOptions::levels
 // is 4 for the chains the governor builds).
 constexpr std::size_t kMaxLevels = 16;
+// The objects in view are sorted in this many parts on the workers (a power of two, for
+// the pairwise merges), where there are at least kParallelSortMin of them.
+constexpr std::size_t kSortParts = 8;
+constexpr std::size_t kParallelSortMin = 4096;
 }  // namespace
 
 void Governor::apply(render::FrameDesc& frame, std::int64_t frameIndex, double wallUs,
@@ -250,11 +254,37 @@ void Governor::apply(render::FrameDesc& frame, std::int64_t frameIndex, double w
     predictedMs_ = predict();
 
     // Far/small first when degrading, large first when restoring; ties by id so the order
-    // is a function of the frame alone.
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    // is a function of the frame alone. The ids are distinct, so the order is strict and
+    // total and there is one sorted sequence: the parts sorted on the workers and merged
+    // give it as one sort does.
+    const auto smaller = [&](std::size_t a, std::size_t b) {
         if (c.px[a] != c.px[b]) return c.px[a] < c.px[b];
         return frame.items[a].id < frame.items[b].id;
-    });
+    };
+    if (parallel && order.size() >= kParallelSortMin) {
+        std::size_t bound[kSortParts + 1];
+        for (std::size_t k = 0; k <= kSortParts; ++k) bound[k] = order.size() * k / kSortParts;
+        parallel(int(kSortParts), [&](int k) {
+            std::sort(order.begin() + std::ptrdiff_t(bound[k]), order.begin() + std::ptrdiff_t(bound[k + 1]), smaller);
+        });
+        // Runs of width parts merged pairwise from one buffer into the other.
+        std::vector<std::size_t>* from = &order;
+        std::vector<std::size_t>* to = &c.merged;
+        to->resize(order.size());
+        for (std::size_t width = 1; width < kSortParts; width *= 2) {
+            for (std::size_t k = 0; k < kSortParts; k += 2 * width) {
+                const std::size_t lo = bound[k], mid = bound[std::min(k + width, kSortParts)],
+                                  hi = bound[std::min(k + 2 * width, kSortParts)];
+                std::merge(from->begin() + std::ptrdiff_t(lo), from->begin() + std::ptrdiff_t(mid),
+                           from->begin() + std::ptrdiff_t(mid), from->begin() + std::ptrdiff_t(hi),
+                           to->begin() + std::ptrdiff_t(lo), smaller);
+            }
+            std::swap(from, to);
+        }
+        if (from != &order) order.swap(*from);
+    } else {
+        std::sort(order.begin(), order.end(), smaller);
+    }
     // A change against the object's last direction waits holdFrames: that is what stops a
     // tier from flickering where the prediction hovers at a threshold.
     auto allowed = [&](const ObjectState& st, int dir) {

@@ -307,7 +307,9 @@ public:
     std::optional<World::PositionBound> bound(double sceneSeconds) const override {
         const World::ScriptedPath& path = *path_;
         const Placed placed = place(sceneSeconds);
-        const double d = std::hypot(placed.p.e + offset_.x, placed.p.n + offset_.y);
+        // sqrt, not hypot (several times slower): a bound, and its margin covers the rounding.
+        const double de = placed.p.e + offset_.x, dn = placed.p.n + offset_.y;
+        const double d = std::sqrt(de * de + dn * dn);
         if (!(d <= 1e6)) return std::nullopt;
         constexpr double kLeastCurvatureRadiusM = 6.3e6;
         const double errorM = 1.5 * (std::fabs(placed.heightM) * d / kLeastCurvatureRadiusM +
@@ -721,6 +723,9 @@ Snapshot World::snapshot(sim::Instant t, const ParallelFor& parallel, const View
     // well above the cost of handing it out.
     constexpr std::size_t kChunk = 64;
     if (parallel && n > kChunk) {
+        // A recycled list of the same size is written over in place: no serial pass
+        // constructs 10^5 objects (and touches their fresh pages) before the parallel one.
+        s.objects = std::move(spare_);
         s.objects.resize(n);
         parallel(static_cast<int>((n + kChunk - 1) / kChunk), [&](int c) {
             const std::size_t begin = static_cast<std::size_t>(c) * kChunk;
@@ -745,6 +750,11 @@ Snapshot World::snapshot(sim::Instant t, const ParallelFor& parallel, const View
     s.environment = environmentAt(config_, frame_, s.camera.ecefM, kGroundTexturePeriodM);
     if (visibilityM_) s.environment.visibilityM = *visibilityM_;
     return s;
+}
+
+void World::recycle(Snapshot&& snapshot) {
+    // Its size is kept: the next snapshot of as many objects writes over every element.
+    spare_ = std::move(snapshot.objects);
 }
 
 void World::setVisibility(const std::optional<double>& visibilityM) {

@@ -48,8 +48,8 @@ TEST(FrameLoopCullBeforePosing, FramesAreTheSameByteForByte) {
 TEST(FrameLoopCullBeforePosing, FramesAreTheSameWithTheViewTurnedAcrossTheTraffic) {
     // An orbit camera looking sideways across the airways puts many aircraft at the sides
     // of the frame, where a bound too tight would drop those that only partly show.
-    const std::vector<std::string> side = {"camera.mode=orbit", "camera.orbit.azimuth_deg=80", "camera.orbit.elevation_deg=20",
-                                           "camera.orbit.distance_m=30000"};
+    const std::vector<std::string> side = {"camera.mode=orbit", "camera.orbit.azimuth_deg=80",
+                                           "camera.orbit.elevation_deg=20", "camera.orbit.distance_m=30000"};
     for (const std::int64_t frame : {0, 90}) {
         EXPECT_EQ(draw(true, 2, frame, 0.1, side), draw(false, 1, frame, 0.1, side)) << frame;
     }

@@ -166,13 +166,14 @@ TEST(Governor, AMeshWithoutAnIdIsTakenAfreshEachFrame) {
 }
 
 TEST(Governor, TheChoiceOnLentWorkersEqualsTheSerialOneBitForBit) {
-    // 3000 objects in a cone ahead and behind, near and far, over several frames with a
-    // budget that forces changes: the per-object pass on three threads in reverse order
-    // must give the same tiers, meshes, modes and decisions as the serial one.
+    // 12000 objects in a cone ahead and behind, near and far, over several frames with a
+    // budget that forces changes: the per-object pass (and, with over 4096 objects in view,
+    // the sort in parts) on three threads in reverse order must give the same tiers,
+    // meshes, modes and decisions as the serial one.
     scene::TriangleMesh mesh = bumpyMesh();
     scene::assignMeshId(mesh);
     render::FrameDesc base;
-    for (std::uint32_t id = 0; id < 3000; ++id) {
+    for (std::uint32_t id = 0; id < 12000; ++id) {
         render::DrawItem item;
         item.mesh = &mesh;
         const float a = 0.37f * float(id), d = 5.0f + 3.0f * float(id % 700);
@@ -208,7 +209,24 @@ TEST(Governor, TheChoiceOnLentWorkersEqualsTheSerialOneBitForBit) {
             EXPECT_GT(serial.objectsPerTier()[0], 0u);
         }
     }
-    EXPECT_LT(serial.objectsPerTier()[0], 3000u) << "the budget must have forced changes";
+    EXPECT_LT(serial.objectsPerTier()[0], 12000u) << "the budget must have forced changes";
+}
+
+TEST(GovernorDeathTest, TwoItemsOfOneIdAreACallersBug) {
+    // The per-object pass writes each id's state from one thread: a repeated id would race.
+    scene::TriangleMesh mesh = bumpyMesh();
+    scene::assignMeshId(mesh);
+    render::FrameDesc frame;
+    for (int k = 0; k < 2; ++k) {
+        render::DrawItem item;
+        item.mesh = &mesh;
+        item.renderFromObject[3] = glm::vec4(0.0f, 0.0f, -20.0f, 1.0f);
+        item.id = 7;
+        frame.items.push_back(item);
+    }
+    Governor g(options(2.0));
+    std::vector<GovernorEvent> events;
+    EXPECT_DEATH(g.apply(frame, 0, 0.0, events), "");
 }
 
 }  // namespace

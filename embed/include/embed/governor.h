@@ -145,6 +145,7 @@ private:
         std::vector<double> px, estPixels;  // bounding radius on screen; estimated pixels
         std::vector<std::array<std::int8_t, kGovernorTiers>> lod;
         std::vector<std::size_t> order;                                       // the objects in view, by size on screen
+        std::vector<std::size_t> merged;                                      // the sort's second buffer
         std::vector<std::vector<std::size_t>> inViewByChunk;                  // per chunk, in item order
         std::vector<std::array<std::uint32_t, kGovernorTiers>> tiersByChunk;  // out of view, per tier
     };

@@ -185,6 +185,11 @@ public:
     };
     std::optional<PositionBound> positionBound(std::uint32_t id, sim::Instant t) const;
 
+    // Hands back a snapshot the caller is done with, so that the next snapshot reuses its
+    // object list's memory (a frame loop of 10^5 objects then allocates no 14 MB per frame).
+    // Changes nothing a snapshot holds.
+    void recycle(Snapshot&& snapshot);
+
     static constexpr double kMaxCatchUpVirtualS = 10.0;
 
     // Poses given from outside (the library's setPose, a live stream) are a motion kind of
@@ -258,6 +263,7 @@ private:
     std::vector<std::unique_ptr<ScriptedPath>> paths_;  // per scripted group
     std::vector<std::unique_ptr<Motion>> motions_;      // per object
     std::vector<ObjectState> base_;                     // mesh, material, scale per object
+    std::vector<ObjectState> spare_;                    // a recycled snapshot's object list, written over by the next
     std::vector<double> cullRadiusM_;  // per object: twice its mesh's radius about the origin, times its scale
     std::vector<std::uint8_t> held_;   // per object: kHeld* bits
     std::unordered_map<std::uint32_t, BodyPose> heldPoses_;  // by id, where kHeldPosed
