@@ -297,6 +297,7 @@ RunResult runScene(const RunOptions& o) {
         rec.governorMs = out.governorMs;
         rec.predictedMs = out.predictedMs;
         rec.objectsPerTier = out.objectsPerTier;
+        rec.objectsUnposed = out.objectsUnposed;
         rec.render = out.render;
         rec.totalMs = out.totalMs;
         for (std::size_t k = 0; k < out.channels.size(); ++k) {

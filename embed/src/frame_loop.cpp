@@ -117,6 +117,7 @@ const FrameOutcome& FrameLoop::frame(scene::World& world, const FrameRequest& rq
         if (ch.width > 0) widths[k] = ch.width;
         if (ch.height > 0) heights[k] = ch.height;
     }
+    out.objectsUnposed = snap.objectsUnposed;
     world.recycle(std::move(snap));  // its object list's memory serves the next frame
     if (targets_.size() < nch) targets_.resize(nch);
     desc_.camera = cameras_[0];  // what the governor and the reference see

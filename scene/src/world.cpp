@@ -7,6 +7,7 @@
 #include "scene/world.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -727,13 +728,23 @@ Snapshot World::snapshot(sim::Instant t, const ParallelFor& parallel, const View
         // constructs 10^5 objects (and touches their fresh pages) before the parallel one.
         s.objects = std::move(spare_);
         s.objects.resize(n);
+        std::atomic<std::size_t> unposed{0};
         parallel(static_cast<int>((n + kChunk - 1) / kChunk), [&](int c) {
             const std::size_t begin = static_cast<std::size_t>(c) * kChunk;
-            for (std::size_t i = begin; i < std::min(n, begin + kChunk); ++i) s.objects[i] = pose(i);
+            std::size_t k = 0;
+            for (std::size_t i = begin; i < std::min(n, begin + kChunk); ++i) {
+                s.objects[i] = pose(i);
+                k += s.objects[i].posed ? 0 : 1;
+            }
+            unposed.fetch_add(k, std::memory_order_relaxed);
         });
+        s.objectsUnposed = unposed.load();
     } else {
         s.objects.reserve(n);
-        for (std::size_t i = 0; i < n; ++i) s.objects.push_back(pose(i));
+        for (std::size_t i = 0; i < n; ++i) {
+            s.objects.push_back(pose(i));
+            s.objectsUnposed += s.objects.back().posed ? 0 : 1;
+        }
     }
 
     s.sun = sun_.direction(config_.origin, sunInstant_ ? *sunInstant_ : t);

@@ -68,7 +68,7 @@ TEST(Run, TheDefaultScenesMedianFrameDrawsAtLeast25Aircraft) {
     ASSERT_EQ(r.records.size(), 2u);
     EXPECT_EQ(r.width, 1280);
     for (const auto& rec : r.records) {
-        const std::uint64_t all = rec.render.objectsDrawn + rec.render.objectsCulled;
+        const std::uint64_t all = rec.render.objectsDrawn + rec.render.objectsCulled + rec.objectsUnposed;
         EXPECT_GE(all, 101u) << "the scene must still hold 100 aircraft and the ground";
         // objects_drawn counts the ground too: it fills the lower half of every frame.
         EXPECT_GE(rec.render.objectsDrawn, 25u + 1u) << "frame " << rec.frame;
@@ -130,7 +130,7 @@ TEST(Run, TheGovernorRunsAndReportsItsErrorCost) {
     for (const auto& rec : r.records) {
         std::uint32_t n = 0;
         for (auto k : rec.objectsPerTier) n += k;
-        EXPECT_EQ(n, 111u) << "every object of the default scene has a tier";
+        EXPECT_EQ(n + rec.objectsUnposed, 111u) << "every object of the default scene has a tier or was left unposed";
     }
 }
 

@@ -614,6 +614,7 @@ TEST(WorldViewBound, UnposedObjectsLieOutsideTheViewAndTheRestArePosedBitForBit)
         const Snapshot b = bounded.snapshot(t, {}, &view);
         expectSameCamera(a.camera, b.camera, "camera");
         ASSERT_EQ(a.objects.size(), b.objects.size());
+        const std::size_t unposedBefore = unposed;
         for (std::size_t i = 0; i < a.objects.size(); ++i) {
             const ObjectState &x = a.objects[i], &y = b.objects[i];
             ++total;
@@ -629,6 +630,8 @@ TEST(WorldViewBound, UnposedObjectsLieOutsideTheViewAndTheRestArePosedBitForBit)
             EXPECT_EQ(std::memcmp(&x.pose.ecefM, &y.pose.ecefM, sizeof x.pose.ecefM), 0) << i;
             EXPECT_EQ(std::memcmp(&x.pose.enuFromBody, &y.pose.enuFromBody, sizeof x.pose.enuFromBody), 0) << i;
         }
+        EXPECT_EQ(b.objectsUnposed, unposed - unposedBefore);
+        EXPECT_EQ(a.objectsUnposed, 0u);
     }
     EXPECT_GT(unposed, total * 6 / 10);  // of use: most of the region is out of view (69 % here)
 }

@@ -91,6 +91,7 @@ struct FrameRecord {
     // Per drawn channel (RunResult::channelIds), its render's total ms; `render` is their sum.
     std::vector<double> channelRenderMs;
     std::vector<std::uint32_t> objectsPerTier;  // governor tiers (all at tier 0 when off)
+    std::uint64_t objectsUnposed = 0;           // left unposed, outside the view (embed::FrameOutcome)
     double wallStartUs = 0;                     // from the run's start, for the trace
 };
 

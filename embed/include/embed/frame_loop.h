@@ -100,7 +100,10 @@ struct FrameOutcome {
     double totalMs = 0;                         // pose + sim + scene + governor + render
     double predictedMs = 0;                     // the governor's prediction of totalMs (0 when off)
     std::vector<std::uint32_t> objectsPerTier;  // objects (not the ground) per tier; all at 0 when off
-    std::vector<GovernorEvent> decisions;       // this frame's, empty when off
+    // Objects the snapshot left unposed, certainly outside the view (cullBeforePosing): in
+    // neither the tiers nor the renderer's drawn and culled counts.
+    std::uint64_t objectsUnposed = 0;
+    std::vector<GovernorEvent> decisions;  // this frame's, empty when off
 };
 
 class FrameLoop {

@@ -99,6 +99,7 @@ struct Snapshot {
     SceneFrame frame;
     std::shared_ptr<const MeshLibrary> meshes;
     std::vector<ObjectState> objects;
+    std::size_t objectsUnposed = 0;  // of them, left unposed by a ViewBound
     CameraPose camera;
     sim::SunDirection sun;           // at the scene origin
     std::vector<LightState> lights;  // the sun first when it gives light, then the extra ones
