@@ -80,12 +80,28 @@ const FrameOutcome& FrameLoop::frame(scene::World& world, const FrameRequest& rq
     };
     const scene::World::ParallelFor none;
     const scene::World::ParallelFor& perObject = options_.poseInParallel ? workers : none;
-    scene::Snapshot snap = world.snapshot(rq.t, perObject);
+    const bool channelled = rq.channels && !rq.channels->empty();
+    // The view bound holds where every view drawn looks along the camera's axis through a
+    // symmetric frustum (the scene's default channel is one such): the widest of them.
+    scene::ViewBound view;
+    bool bounded = options_.cullBeforePosing && !rq.draw && !observer_ && rq.width > 0 && rq.height > 0;
+    view.aspect = bounded ? double(rq.width) / double(rq.height) : 1.0;
+    if (channelled && bounded) {
+        view.aspect = 0.0;
+        for (const scene::ChannelConfig& ch : *rq.channels) {
+            const int w = ch.width > 0 ? ch.width : rq.width, h = ch.height > 0 ? ch.height : rq.height;
+            bounded = bounded && !ch.frustumGiven && ch.headingDeg == 0.0 && ch.pitchDeg == 0.0 && ch.rollDeg == 0.0;
+            view.aspect = std::max(view.aspect, double(w) / double(h));
+        }
+    }
+    // A channel placed from outside (a CIGI host's view) may have an eye and a frustum of
+    // its own, which the bound does not hold.
+    bounded = bounded && !world.hasChannelViews();
+    scene::Snapshot snap = world.snapshot(rq.t, perObject, bounded ? &view : nullptr);
     if (observer_) observer_(snap);
     // Each channel's camera. A channel the snapshot places (scene::ChannelView, a CIGI
     // host's view) takes its frustum and its own camera from there; the others turn from
     // the snapshot's camera by their offsets.
-    const bool channelled = rq.channels && !rq.channels->empty();
     const std::size_t nch = channelled ? rq.channels->size() : 1;
     if (nch > 1 && (rq.draw || governor_)) {
         throw InputError(std::to_string(nch) + " channels with " + (rq.draw ? "the GL backend" : "the governor") +
@@ -101,28 +117,28 @@ const FrameOutcome& FrameLoop::frame(scene::World& world, const FrameRequest& rq
         scene::ChannelConfig ch = (*rq.channels)[k];
         if (ch.width > 0) widths[k] = ch.width;
         if (ch.height > 0) heights[k] = ch.height;
-        const auto view = std::find_if(snap.channelViews.begin(), snap.channelViews.end(),
+        const auto placed = std::find_if(snap.channelViews.begin(), snap.channelViews.end(),
                                        [&](const scene::ChannelView& v) { return v.id == ch.id; });
-        if (view == snap.channelViews.end()) {
+        if (placed == snap.channelViews.end()) {
             cameras_[k] = render::channelCamera(snap.camera, ch);
             continue;
         }
-        if (view->frustumGiven) {
+        if (placed->frustumGiven) {
             ch.frustumGiven = true;
-            ch.leftDeg = view->leftDeg;
-            ch.rightDeg = view->rightDeg;
-            ch.bottomDeg = view->bottomDeg;
-            ch.topDeg = view->topDeg;
+            ch.leftDeg = placed->leftDeg;
+            ch.rightDeg = placed->rightDeg;
+            ch.bottomDeg = placed->bottomDeg;
+            ch.topDeg = placed->topDeg;
         }
-        if (!view->camera) {
+        if (!placed->camera) {
             cameras_[k] = render::channelCamera(snap.camera, ch);
             continue;
         }
         // The view's camera is the channel's whole orientation: the entry's offsets are not
         // added to it.
         ch.headingDeg = ch.pitchDeg = ch.rollDeg = 0.0;
-        cameras_[k] = render::channelCamera(*view->camera, ch);
-        if (view->camera->ecefM != snap.camera.ecefM) eyes_[k] = &*view;
+        cameras_[k] = render::channelCamera(*placed->camera, ch);
+        if (placed->camera->ecefM != snap.camera.ecefM) eyes_[k] = &*placed;
     }
     // The render frame has its origin at the eye: a channel with an eye of its own needs a
     // conversion of its own (the FrameDesc's items are camera-relative). With one channel
@@ -148,6 +164,10 @@ const FrameOutcome& FrameLoop::frame(scene::World& world, const FrameRequest& rq
         if (!channelled) cameras_[k] = desc_.camera;
         if (eyes_[k]) channelDescs_[k].camera = cameras_[k];
     }
+    out.objectsUnposed = snap.objectsUnposed;
+    // Its object list's memory serves the next frame. From here eyes_ only says which
+    // channels have a FrameDesc of their own (descOf): the views it pointed to are gone.
+    world.recycle(std::move(snap));
     if (targets_.size() < nch) targets_.resize(nch);
     desc_.camera = cameras_[0];  // what the governor and the reference see
     out.sceneMs = msSince(t2);

@@ -50,6 +50,10 @@ struct FrameLoopOptions {
     // Lend the renderer's workers to the per-object stages: World::snapshot's posing,
     // frameFromSnapshot and the governor's choice (each result is the same bit for bit).
     bool poseInParallel = true;
+    // Leave unposed the objects that certainly lie outside the one view drawn
+    // (scene::ViewBound): only for one view drawn by the CPU renderer and no snapshot
+    // observer (which may read every pose). The frames are the same bit for bit.
+    bool cullBeforePosing = true;
     // Called right after the warm-up, before the first frame is timed (run samples its
     // baseline memory and starts --realtime pacing there). May be empty.
     std::function<void()> afterWarmUp;
@@ -100,7 +104,10 @@ struct FrameOutcome {
     double totalMs = 0;                         // pose + sim + scene + governor + render
     double predictedMs = 0;                     // the governor's prediction of totalMs (0 when off)
     std::vector<std::uint32_t> objectsPerTier;  // objects (not the ground) per tier; all at 0 when off
-    std::vector<GovernorEvent> decisions;       // this frame's, empty when off
+    // Objects the snapshot left unposed, certainly outside the view (cullBeforePosing): in
+    // neither the tiers nor the renderer's drawn and culled counts.
+    std::uint64_t objectsUnposed = 0;
+    std::vector<GovernorEvent> decisions;  // this frame's, empty when off
 };
 
 class FrameLoop {
