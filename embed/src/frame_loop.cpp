@@ -118,7 +118,7 @@ const FrameOutcome& FrameLoop::frame(scene::World& world, const FrameRequest& rq
         if (ch.width > 0) widths[k] = ch.width;
         if (ch.height > 0) heights[k] = ch.height;
         const auto placed = std::find_if(snap.channelViews.begin(), snap.channelViews.end(),
-                                       [&](const scene::ChannelView& v) { return v.id == ch.id; });
+                                         [&](const scene::ChannelView& v) { return v.id == ch.id; });
         if (placed == snap.channelViews.end()) {
             cameras_[k] = render::channelCamera(snap.camera, ch);
             continue;
