@@ -73,6 +73,7 @@ endif()
 add_executable(test_alloc ${CMAKE_CURRENT_SOURCE_DIR}/alloc/test_frame_allocations.cpp)
 target_link_libraries(test_alloc PRIVATE skylit::render skylit::scene GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_alloc PRIVATE SKYLIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(test_alloc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
 skylit_target_defaults(test_alloc)
 gtest_discover_tests(test_alloc NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")

@@ -162,7 +162,8 @@ void LiveInputs::apply(scene::World& world, std::int64_t nowNs) {
         // else the instant the render delay behind the wall clock.
         sim::cigi::Session& session = c.listener->session();
         const std::int64_t sampleNs = c.sync ? session.newestFrameRenderNs().value_or(nowNs) : nowNs;
-        const std::vector<sim::cigi::EntityPose> poses = session.sample(sampleNs);
+        session.sample(sampleNs, c.poses);
+        const std::vector<sim::cigi::EntityPose>& poses = c.poses;
         c.shownHostFrame = -1;
         if (const auto shown = session.hostFrameShownAt(sampleNs)) c.shownHostFrame = *shown;
         c.hostFramesAtLastDraw = session.stats().hostFrames;

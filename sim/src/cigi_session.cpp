@@ -194,10 +194,11 @@ void Session::apply(const Decoded& d, std::int64_t receiveNs) {
     if (!onHostFrame) return;
     const std::int64_t frameNs = std::max(hostNs + offsetNs(), lastFrameNs_ + 1);
     lastFrameNs_ = frameNs;
-    std::map<std::uint16_t, std::optional<EntityPose>> cache;
-    const auto top = [&](std::uint16_t id, Entity& e) -> std::optional<EntityPose> {
-        auto [it, fresh] = cache.try_emplace(id);
-        if (!fresh) return it->second;
+    const std::uint64_t pass = ++pass_;
+    const auto top = [&](std::uint16_t, Entity& e) -> std::optional<EntityPose> {
+        if (e.memoPass == pass) return e.memo;
+        e.memoPass = pass;
+        e.memo.reset();
         // The pose at this frame's host time: the knot itself when the entity was updated in
         // this frame, else the ring's extrapolated or held pose.
         const std::optional<LivePose> lp = e.poses.peek(hostNs + options_.renderDelayNs);
@@ -210,9 +211,9 @@ void Session::apply(const Decoded& d, std::int64_t receiveNs) {
             out.ecefVelocityMps = lp->ecefVelocityMps;
             out.ecefFromBody = lp->ecefFromBody;
             out.mode = lp->mode;
-            it->second = out;
+            e.memo = out;
         }
-        return it->second;
+        return e.memo;
     };
     std::vector<EntityPose> poses;
     for (auto& [id, e] : entities_) {
@@ -340,8 +341,8 @@ void Session::pushKnot(Entity& e, std::int64_t hostNs, std::int64_t receiveNs) {
     if (late) counters_.addDrop(Drop::Late);
 }
 
-std::optional<EntityPose> Session::resolve(
-    std::uint16_t id, const std::function<std::optional<EntityPose>(std::uint16_t, Entity&)>& top) {
+template <class Top>
+std::optional<EntityPose> Session::resolve(std::uint16_t id, Top& top) {
     // The chain from the entity up to its top-level ancestor.
     std::array<Entity*, limits::kMaxCigiAttachDepth + 1> chain{};
     int depth = 0;
@@ -385,15 +386,16 @@ std::optional<EntityPose> Session::resolve(
     return pose;
 }
 
-std::vector<EntityPose> Session::sample(std::int64_t renderNs) {
-    std::vector<EntityPose> out;
-    if (offsets_.empty()) return out;
+void Session::sample(std::int64_t renderNs, std::vector<EntityPose>& out) {
+    out.clear();
+    if (offsets_.empty()) return;
     const std::int64_t offset = offsetNs();
     const std::int64_t hostRenderNs = renderNs - offset;
-    std::map<std::uint16_t, std::optional<EntityPose>> cache;
-    const auto top = [&](std::uint16_t id, Entity& e) -> std::optional<EntityPose> {
-        auto [it, fresh] = cache.try_emplace(id);
-        if (!fresh) return it->second;
+    const std::uint64_t pass = ++pass_;
+    const auto top = [&](std::uint16_t, Entity& e) -> std::optional<EntityPose> {
+        if (e.memoPass == pass) return e.memo;
+        e.memoPass = pass;
+        e.memo.reset();
         const std::optional<LivePose> lp = e.poses.sample(hostRenderNs);
         if (!lp) return std::nullopt;
         EntityPose p;
@@ -423,7 +425,7 @@ std::vector<EntityPose> Session::sample(std::int64_t renderNs) {
             }
             p.nedFromBodyHpr = headingPitchRollFromEcefFromBody(p.position, p.ecefFromBody);
         }
-        it->second = p;
+        e.memo = p;
         return p;
     };
     for (auto& [id, e] : entities_) {
@@ -433,7 +435,6 @@ std::vector<EntityPose> Session::sample(std::int64_t renderNs) {
             out.push_back(*p);
         }
     }
-    return out;
 }
 
 LivePoseStats Session::poseStats() const {

@@ -5,7 +5,10 @@
 //
 // The same for switching a scene object's model by CIGI entity type
 // (scene::World::setModelRule): after an object's first switch, switching it again among
-// the rules' models, not drawn and its own model allocates nothing.
+// the rules' models, not drawn and its own model allocates nothing. And for the CIGI
+// session's per-frame sample (sim::cigi::Session::sample into a kept vector), which the
+// frame loop of `run --listen cigi:` calls every frame: entities with attached children,
+// sampled again and again between host frames, allocate nothing.
 //
 // The global operator new and delete of this executable are replaced by counting ones,
 // which is why it is a binary of its own (tests/CMakeLists.txt): the count is switched on
@@ -20,10 +23,12 @@
 #include <string>
 #include <vector>
 
+#include "cigi_bytes.h"
 #include "render/renderer.h"
 #include "scene/mesh.h"
 #include "scene/scene_file.h"
 #include "scene/world.h"
+#include "sim/cigi_session.h"
 
 namespace {
 
@@ -221,6 +226,27 @@ motion = { type = "static", lat_deg = 47.0, lon_deg = 8.0 }
     const skylit::scene::Snapshot s = w.snapshot(w.instantOfFrame(0));
     EXPECT_EQ(s.objects[0].mesh, w.ruleMesh(rules[1]));  // the last round (k / 8 = 49) was the ship
     EXPECT_DOUBLE_EQ(s.objects[0].scale, 2.0);
+}
+
+TEST(CigiSampleAllocations, SamplingTheSessionIntoAKeptVectorAllocatesNothing) {
+    using skylit::test::cigi::Bytes;
+    constexpr std::int64_t kMs = 1'000'000, kBaseNs = 1'700'000'000'000'000'000;
+    skylit::sim::cigi::Session session;
+    for (std::uint32_t f = 1; f <= 6; ++f) {
+        Bytes b;
+        b.igControl(f, f * 1667);
+        for (std::uint16_t id = 0; id < 40; ++id) b.entity(id, 47.0 + id * 1e-3 + f * 1e-5, 8.0, 1000.0);
+        for (std::uint16_t id = 40; id < 60; ++id) b.entity(id, 0, 5.0, 0, 0, 0, 0, 1, true, id - 40);  // attached
+        session.ingest(b.data, kBaseNs + f * 17 * kMs);
+    }
+    std::vector<skylit::sim::cigi::EntityPose> poses;
+    session.sample(kBaseNs + 100 * kMs, poses);  // sizes the vector
+    ASSERT_EQ(poses.size(), 60U);
+    const Counted again = counting([&] {
+        for (int k = 0; k < 200; ++k) session.sample(kBaseNs + (100 + k) * kMs, poses);
+    });
+    EXPECT_EQ(again.allocations, 0) << again.bytes << " bytes in 200 samples";
+    EXPECT_EQ(poses.size(), 60U);
 }
 
 // The counter itself: a test that fails if the replacement were not in effect.

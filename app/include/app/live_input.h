@@ -98,8 +98,9 @@ private:
     };
     struct Cigi {
         std::unique_ptr<sim::cigi::Listener> listener;
-        std::map<std::uint16_t, Drive> objectOf;  // entity id -> scene object
-        long unmapped = 0;                        // entity draws with no object left
+        std::map<std::uint16_t, Drive> objectOf;   // entity id -> scene object
+        long unmapped = 0;                         // entity draws with no object left
+        std::vector<sim::cigi::EntityPose> poses;  // this frame's, kept so that a frame allocates none
         // Entities that found no free object, counted once per id (waiting: by id).
         std::vector<bool> waiting = std::vector<bool>(65536, false);
         long unmappedEntities = 0;

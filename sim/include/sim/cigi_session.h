@@ -114,8 +114,15 @@ public:
     // Forgets everything (a new host took over); the next datagram is the first. Counted.
     void restart();
 
-    // Every drawn entity at renderNs (receive clock), sorted by id; counts the modes.
-    std::vector<EntityPose> sample(std::int64_t renderNs);
+    // Every drawn entity at renderNs (receive clock), sorted by id, into `out` (cleared
+    // first); counts the modes. Allocates nothing once `out` has held as many entities: the
+    // frame loop calls it every frame.
+    void sample(std::int64_t renderNs, std::vector<EntityPose>& out);
+    std::vector<EntityPose> sample(std::int64_t renderNs) {
+        std::vector<EntityPose> out;
+        sample(renderNs, out);
+        return out;
+    }
     // Called after each applied host frame with the frame and the drawn entities' poses at
     // it (the knots themselves; attached entities composed with their parent's knot),
     // stamped on the receive clock (rising). `skylit listen` records these.
@@ -152,6 +159,10 @@ private:
         bool visible = true;
         std::optional<RateControl> rate;  // body or world rates, when non-zero
         LivePoseBuffer poses;
+        // A top-level pose worked out in the pass numbered memoPass (Session::pass_), which
+        // its attached children reuse: a per-entity memo instead of a map built per pass.
+        std::uint64_t memoPass = 0;
+        std::optional<EntityPose> memo;
         explicit Entity(const LivePoseOptions& o) : poses(o) {}
     };
 
@@ -164,8 +175,9 @@ private:
     void pushKnot(Entity& e, std::int64_t hostNs, std::int64_t receiveNs);
     // The pose of entity `id`: a top-level entity's from `top`, an attached one's composed
     // from its parents'; nullopt when not drawable.
-    std::optional<EntityPose> resolve(std::uint16_t id,
-                                      const std::function<std::optional<EntityPose>(std::uint16_t, Entity&)>& top);
+    // `top(id, entity)` gives a top-level entity's pose (std::optional<EntityPose>).
+    template <class Top>
+    std::optional<EntityPose> resolve(std::uint16_t id, Top& top);
     std::int64_t offsetNs() const;
     LivePoseOptions poseOptions() const;
 
@@ -173,6 +185,7 @@ private:
     Counters counters_;
     SessionStats stats_;
     std::map<std::uint16_t, Entity> entities_;
+    std::uint64_t pass_ = 0;  // numbers the passes over entities_ (Entity::memoPass)
     std::map<std::uint16_t, View> views_;
     std::optional<IgControl> lastIg_;
     std::optional<CelestialSphereControl> celestial_;
