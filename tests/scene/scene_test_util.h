@@ -1,4 +1,5 @@
-// Shared by the scene-file tests: a minimal valid scene and the error a text gives.
+// Shared by the scene-file tests: a minimal valid scene, the error a text gives, and the
+// error that building a World of a parsed scene gives.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -8,6 +9,7 @@
 
 #include "base/error.h"
 #include "scene/scene_file.h"
+#include "scene/world.h"
 
 namespace skylit::scene::testing {
 
@@ -29,6 +31,18 @@ inline InputError errorOf(const std::string& text, const std::vector<std::string
         return e;
     }
     ADD_FAILURE() << "no error for:\n" << text.substr(0, 400);
+    return InputError("none");
+}
+
+// Builds a World of `c` and returns its error; fails the test if none is thrown (a model
+// file that cannot be read is found only then).
+inline InputError worldErrorOf(const SceneConfig& c) {
+    try {
+        World w(c);
+    } catch (const InputError& e) {
+        return e;
+    }
+    ADD_FAILURE() << "no error building the World";
     return InputError("none");
 }
 

@@ -24,6 +24,7 @@ using namespace skylit::scene;
 using skylit::InputError;
 using skylit::scene::testing::errorOf;
 using skylit::scene::testing::kMinimal;
+using skylit::scene::testing::worldErrorOf;
 
 const std::filesystem::path kRoot(SKYLIT_SOURCE_DIR);
 const std::filesystem::path kAcmi = kRoot / "tests/data/trajectories/acmi";
@@ -208,13 +209,9 @@ TEST(ModelMapErrors, BadEntriesNameFileAndLine) {
 TEST(ModelMapErrors, AMissingMappedModelNamesTheObject) {
     SceneConfig c = loadSceneFile(kRoot / "config/replay-acmi.toml");
     c.models.dir = "/nonexistent";
-    try {
-        World w(c);
-        ADD_FAILURE() << "no error";
-    } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("object \"acmi\""), std::string::npos) << e.what();
-        EXPECT_NE(std::string(e.what()).find("/nonexistent/"), std::string::npos) << e.what();
-    }
+    const std::string what = worldErrorOf(c).what();
+    EXPECT_NE(what.find("object \"acmi\""), std::string::npos) << what;
+    EXPECT_NE(what.find("/nonexistent/"), std::string::npos) << what;
 }
 
 TEST(ModelMapErrors, ACameraOnANavaidSaysItIsNotDrawn) {

@@ -24,6 +24,7 @@ using namespace skylit::scene;
 using skylit::InputError;
 using skylit::scene::testing::errorOf;
 using skylit::scene::testing::kMinimal;
+using skylit::scene::testing::worldErrorOf;
 
 const std::filesystem::path kRoot(SKYLIT_SOURCE_DIR);
 
@@ -142,13 +143,9 @@ TEST(ModelMapCigi, TheWorldSwitchesAnObjectsMeshAndScaleAndPutsItsOwnBack) {
 TEST(ModelMapCigi, AMissingRuleModelFailsWhenTheWorldIsBuiltNamingTheRule) {
     SceneConfig c = parseSceneText(kCigiScene, "cigi.toml", kRoot);
     c.models.rules[1].model = "/nonexistent/ship.obj";
-    try {
-        World w(c);
-        ADD_FAILURE() << "no error";
-    } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("models.map rule at cigi.toml:7"), std::string::npos) << e.what();
-        EXPECT_NE(std::string(e.what()).find("/nonexistent/ship.obj"), std::string::npos) << e.what();
-    }
+    const std::string what = worldErrorOf(c).what();
+    EXPECT_NE(what.find("models.map rule at cigi.toml:7"), std::string::npos) << what;
+    EXPECT_NE(what.find("/nonexistent/ship.obj"), std::string::npos) << what;
 }
 
 TEST(ModelMapCigi, TheShippedIgSceneMapsItsHostsTypes) {
