@@ -17,6 +17,9 @@ option(SKYLIT_WERROR "Treat warnings as errors (CI turns this on)" OFF)
 set(SKYLIT_SANITIZE "" CACHE STRING "Sanitizers: empty, address,undefined or thread")
 option(SKYLIT_BUILD_TESTS "Build the unit tests" ON)
 option(SKYLIT_BUILD_BENCH "Build the Google Benchmark kernels" ON)
+# The model generator (models/) is a maintainer's tool that no test runs (the tests read the
+# committed .obj files); the sanitizer passes turn it off to save its build.
+option(SKYLIT_BUILD_MODEL_GENERATOR "Build skylit_make_models, the generator of models/*.obj" ON)
 # The CIGI Class Library (third_party/, LGPL-2.1) is built only for the tests: they check
 # skylit's own CIGI codec against it and drive skylit from a host written with it.
 option(SKYLIT_BUILD_CCL "Build the vendored CIGI Class Library and the CIGI tests that need it" ON)
@@ -49,7 +52,9 @@ add_subdirectory(scene)
 add_subdirectory(render)
 add_subdirectory(embed)
 add_subdirectory(app)
-add_subdirectory(models)
+if(SKYLIT_BUILD_MODEL_GENERATOR)
+  add_subdirectory(models)
+endif()
 
 if(SKYLIT_BUILD_TESTS)
   enable_testing()

@@ -5,7 +5,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config git ccache
+  build-essential cmake ninja-build pkg-config git ccache
   clang clang-format clang-tidy libclang-rt-14-dev
   libglfw3-dev libglm-dev libopenmesh-dev libgeographiclib-dev
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -10,6 +10,9 @@
 # sanitizer pass; skylit's own CIGI codec is in both passes and in the fuzzers.
 # When ccache is installed (scripts/install-deps.sh installs it) the compiler goes through
 # it, keyed on paths relative to the repository, so a second clone rebuilds from the cache.
+# Both builds use Ninja where it is installed; the sanitizer build is -O1 -g1 and builds
+# only what its tests run. Why, and why that keeps every check: scripts/build-settings.sh
+# (CI's limit is 45 min on 2 cores with a cold cache).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$root"
@@ -30,21 +33,19 @@ run_ctest() {
   fi
 }
 
-launcher=()
-if command -v ccache >/dev/null; then
-  export CCACHE_BASEDIR="$root"
-  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-fi
+# shellcheck source=scripts/build-settings.sh
+. "$root/scripts/build-settings.sh"
 
 echo "== Release build and tests (build/)"
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSKYLIT_WERROR="$werror" "${launcher[@]}"
+cmake -S . -B build $(skylit_generator build) -DCMAKE_BUILD_TYPE=Release -DSKYLIT_WERROR="$werror" \
+  "${launcher[@]}"
 cmake --build build -j"$jobs"
 run_ctest build
 
 if [ "${SKYLIT_SKIP_ASAN:-0}" != "1" ]; then
   echo "== ASan+UBSan build and tests (build-asan/)"
-  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSKYLIT_WERROR="$werror" \
-    -DSKYLIT_SANITIZE=address,undefined -DSKYLIT_BUILD_BENCH=OFF -DSKYLIT_BUILD_CCL=OFF "${launcher[@]}"
+  cmake -S . -B build-asan $(skylit_generator build-asan) "${sanitizer_config[@]}" \
+    -DSKYLIT_WERROR="$werror" -DSKYLIT_SANITIZE=address,undefined "${launcher[@]}"
   cmake --build build-asan -j"$jobs"
   run_ctest build-asan env ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
