@@ -73,6 +73,12 @@ endif()
 add_executable(test_alloc ${CMAKE_CURRENT_SOURCE_DIR}/alloc/test_frame_allocations.cpp)
 target_link_libraries(test_alloc PRIVATE skylit::render skylit::scene GTest::gtest GTest::gtest_main)
 skylit_target_defaults(test_alloc)
+# Its operator new and delete replace the global ones with malloc and free, a matched pair
+# that GCC's -Wmismatched-new-delete cannot see through where it inlines the replacement
+# delete into a caller of new (the sanitizer builds' -O1 inlines differently from -O2).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(test_alloc PRIVATE -Wno-mismatched-new-delete)
+endif()
 gtest_discover_tests(test_alloc NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 
