@@ -75,6 +75,12 @@ target_link_libraries(test_alloc PRIVATE skylit::render skylit::scene GTest::gte
 target_compile_definitions(test_alloc PRIVATE SKYLIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(test_alloc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
 skylit_target_defaults(test_alloc)
+# Its operator new and delete replace the global ones with malloc and free, a matched pair
+# that GCC's -Wmismatched-new-delete cannot see through where it inlines the replacement
+# delete into a caller of new (the sanitizer builds' -O1 inlines differently from -O2).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(test_alloc PRIVATE -Wno-mismatched-new-delete)
+endif()
 gtest_discover_tests(test_alloc NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 
