@@ -15,6 +15,20 @@ namespace {
 
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
+// A pose ring's pose as an entity's, standing for `stateNs` (receive clock); the entity's
+// own fields (id, type, attachment) and the added latency are the caller's to fill.
+EntityPose entityPoseOf(const LivePose& lp, std::int64_t stateNs) {
+    EntityPose p;
+    p.stateNs = stateNs;
+    p.position = lp.position;
+    p.nedFromBodyHpr = lp.nedFromBodyHpr;
+    p.ecefM = lp.ecefM;
+    p.ecefVelocityMps = lp.ecefVelocityMps;
+    p.ecefFromBody = lp.ecefFromBody;
+    p.mode = lp.mode;
+    return p;
+}
+
 bool hasMotion(const RateControl& r) {
     return r.xRateMps != 0 || r.yRateMps != 0 || r.zRateMps != 0 || r.rollRateDegPerS != 0 || r.pitchRateDegPerS != 0 ||
            r.yawRateDegPerS != 0;
@@ -81,31 +95,33 @@ void Session::restart() {
     views_.clear();
     celestial_.reset();
     atmosphere_.reset();
-    offsets_.clear();
-    recentFrames_.clear();
+    recent_.clear();
     haveHostTime_ = false;
     ++stats_.restarts;
 }
 
 std::int64_t Session::offsetNs() const {
-    return offsets_.empty() ? 0 : *std::min_element(offsets_.begin(), offsets_.end());
+    if (recent_.empty()) return 0;
+    return std::min_element(recent_.begin(), recent_.end(),
+                            [](const RecentFrame& a, const RecentFrame& b) { return a.offsetNs < b.offsetNs; })
+        ->offsetNs;
 }
 
 std::optional<std::int64_t> Session::receiveNsOfHostNs(std::int64_t hostNs) const {
-    if (offsets_.empty()) return std::nullopt;
+    if (recent_.empty()) return std::nullopt;
     return hostNs + offsetNs();
 }
 
 std::optional<std::int64_t> Session::newestFrameRenderNs() const {
-    if (offsets_.empty() || recentFrames_.empty()) return std::nullopt;
-    return recentFrames_.back().first + offsetNs() + options_.renderDelayNs;
+    if (recent_.empty()) return std::nullopt;
+    return recent_.back().hostNs + offsetNs() + options_.renderDelayNs;
 }
 
 std::optional<std::uint32_t> Session::hostFrameShownAt(std::int64_t renderNs) const {
-    if (offsets_.empty()) return std::nullopt;
+    if (recent_.empty()) return std::nullopt;
     const std::int64_t hostNs = renderNs - offsetNs() - options_.renderDelayNs;
-    for (auto it = recentFrames_.rbegin(); it != recentFrames_.rend(); ++it)
-        if (it->first <= hostNs) return it->second;
+    for (auto it = recent_.rbegin(); it != recent_.rend(); ++it)
+        if (it->hostNs <= hostNs) return it->hostFrame;
     return std::nullopt;
 }
 
@@ -142,10 +158,8 @@ void Session::apply(const Decoded& d, std::int64_t receiveNs) {
     lastRaw_ = raw;
     hostUnits_ = units;
     lastHostNs_ = hostNs;
-    if (offsets_.size() >= kOffsetWindow) offsets_.pop_front();
-    offsets_.push_back(receiveNs - hostNs);
-    if (recentFrames_.size() >= kOffsetWindow) recentFrames_.pop_front();
-    recentFrames_.emplace_back(hostNs, ig.hostFrame);
+    if (recent_.size() >= kOffsetWindow) recent_.pop_front();
+    recent_.push_back({hostNs, receiveNs - hostNs, ig.hostFrame});
     lastIg_ = ig;
     ++stats_.hostFrames;
 
@@ -194,27 +208,14 @@ void Session::apply(const Decoded& d, std::int64_t receiveNs) {
     if (!onHostFrame) return;
     const std::int64_t frameNs = std::max(hostNs + offsetNs(), lastFrameNs_ + 1);
     lastFrameNs_ = frameNs;
-    const std::uint64_t pass = ++pass_;
-    const auto top = [&](std::uint16_t, Entity& e) -> std::optional<EntityPose> {
-        if (e.memoPass == pass) return e.memo;
-        e.memoPass = pass;
-        e.memo.reset();
-        // The pose at this frame's host time: the knot itself when the entity was updated in
-        // this frame, else the ring's extrapolated or held pose.
+    // The pose at this frame's host time: the knot itself when the entity was updated in
+    // this frame, else the ring's extrapolated or held pose.
+    const auto top = [&](Entity& e) -> std::optional<EntityPose> {
         const std::optional<LivePose> lp = e.poses.peek(hostNs + options_.renderDelayNs);
-        if (lp) {
-            EntityPose out;
-            out.stateNs = lp->stateNs + (frameNs - hostNs);
-            out.position = lp->position;
-            out.nedFromBodyHpr = lp->nedFromBodyHpr;
-            out.ecefM = lp->ecefM;
-            out.ecefVelocityMps = lp->ecefVelocityMps;
-            out.ecefFromBody = lp->ecefFromBody;
-            out.mode = lp->mode;
-            e.memo = out;
-        }
-        return e.memo;
+        if (!lp) return std::nullopt;
+        return entityPoseOf(*lp, lp->stateNs + (frameNs - hostNs));
     };
+    ++pass_;
     std::vector<EntityPose> poses;
     for (auto& [id, e] : entities_) {
         if (!e.visible) continue;
@@ -363,9 +364,14 @@ std::optional<EntityPose> Session::resolve(std::uint16_t id, Top& top) {
         ++depth;
         cur = it->second.control.parentId;
     }
-    const std::optional<EntityPose> root = top(cur, *chain[static_cast<std::size_t>(depth)]);
-    if (!root) return std::nullopt;
-    EntityPose pose = *root;
+    // A top-level entity's pose is worked out once per pass, however many children share it.
+    Entity& rootEntity = *chain[static_cast<std::size_t>(depth)];
+    if (rootEntity.memoPass != pass_) {
+        rootEntity.memoPass = pass_;
+        rootEntity.memo = top(rootEntity);
+    }
+    if (!rootEntity.memo) return std::nullopt;
+    EntityPose pose = *rootEntity.memo;
     for (int k = depth - 1; k >= 0; --k) {
         const EntityControl& c = chain[static_cast<std::size_t>(k)]->control;
         // Offsets in the parent's body frame (x forward, y right, z down); the attitude is
@@ -388,24 +394,13 @@ std::optional<EntityPose> Session::resolve(std::uint16_t id, Top& top) {
 
 void Session::sample(std::int64_t renderNs, std::vector<EntityPose>& out) {
     out.clear();
-    if (offsets_.empty()) return;
+    if (recent_.empty()) return;
     const std::int64_t offset = offsetNs();
     const std::int64_t hostRenderNs = renderNs - offset;
-    const std::uint64_t pass = ++pass_;
-    const auto top = [&](std::uint16_t, Entity& e) -> std::optional<EntityPose> {
-        if (e.memoPass == pass) return e.memo;
-        e.memoPass = pass;
-        e.memo.reset();
+    const auto top = [&](Entity& e) -> std::optional<EntityPose> {
         const std::optional<LivePose> lp = e.poses.sample(hostRenderNs);
         if (!lp) return std::nullopt;
-        EntityPose p;
-        p.stateNs = lp->stateNs + offset;
-        p.position = lp->position;
-        p.nedFromBodyHpr = lp->nedFromBodyHpr;
-        p.ecefM = lp->ecefM;
-        p.ecefVelocityMps = lp->ecefVelocityMps;
-        p.ecefFromBody = lp->ecefFromBody;
-        p.mode = lp->mode;
+        EntityPose p = entityPoseOf(*lp, lp->stateNs + offset);
         p.addedLatencyS = lp->addedLatencyS;
         const bool beyond = lp->mode == LivePoseMode::Extrapolated || lp->mode == LivePoseMode::Held;
         if (beyond && e.rate && !e.poses.packets().empty()) {
@@ -425,9 +420,9 @@ void Session::sample(std::int64_t renderNs, std::vector<EntityPose>& out) {
             }
             p.nedFromBodyHpr = headingPitchRollFromEcefFromBody(p.position, p.ecefFromBody);
         }
-        e.memo = p;
         return p;
     };
+    ++pass_;
     for (auto& [id, e] : entities_) {
         if (!e.visible) continue;
         if (auto p = resolve(id, top)) {

@@ -43,7 +43,6 @@
 #include <map>
 #include <optional>
 #include <span>
-#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -160,7 +159,7 @@ private:
         std::optional<RateControl> rate;  // body or world rates, when non-zero
         LivePoseBuffer poses;
         // A top-level pose worked out in the pass numbered memoPass (Session::pass_), which
-        // its attached children reuse: a per-entity memo instead of a map built per pass.
+        // its attached children reuse (resolve): a per-entity memo, not a map built per pass.
         std::uint64_t memoPass = 0;
         std::optional<EntityPose> memo;
         explicit Entity(const LivePoseOptions& o) : poses(o) {}
@@ -173,9 +172,9 @@ private:
     void applyViewDefinition(const ViewDefinition& v);
     View* viewFor(std::uint16_t id);  // found or made; nullptr (counted) when the table is full
     void pushKnot(Entity& e, std::int64_t hostNs, std::int64_t receiveNs);
-    // The pose of entity `id`: a top-level entity's from `top`, an attached one's composed
-    // from its parents'; nullopt when not drawable.
-    // `top(id, entity)` gives a top-level entity's pose (std::optional<EntityPose>).
+    // The pose of entity `id`: a top-level entity's from `top(entity)` (a
+    // std::optional<EntityPose>, called once per pass_ for each top-level entity), an
+    // attached one's composed from its parents'; nullopt when not drawable.
     template <class Top>
     std::optional<EntityPose> resolve(std::uint16_t id, Top& top);
     std::int64_t offsetNs() const;
@@ -197,9 +196,13 @@ private:
     std::int64_t hostUnits_ = 0;  // unwrapped raw value (10 us ticks or frames)
     std::int64_t lastHostNs_ = 0;
     std::int64_t lastFrameNs_ = 0;
-    std::deque<std::int64_t> offsets_;  // receive - host, last kOffsetWindow frames
-    // (host time, host frame number) of the last kOffsetWindow frames applied, oldest first.
-    std::deque<std::pair<std::int64_t, std::uint32_t>> recentFrames_;
+    // The last kOffsetWindow frames applied, oldest first: host time, receive - host (the
+    // offset is their least), host frame number.
+    struct RecentFrame {
+        std::int64_t hostNs = 0, offsetNs = 0;
+        std::uint32_t hostFrame = 0;
+    };
+    std::deque<RecentFrame> recent_;
     LivePoseStats removedStats_;  // the counts of entities gone, kept for poseStats()
 };
 
