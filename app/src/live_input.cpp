@@ -430,19 +430,14 @@ std::vector<LiveInputReport> LiveInputs::report(const scene::World* world) const
                             (d.rule < ruleKinds_.size() ? ruleKinds_[d.rule] : std::string("its own model")) + ")";
             }
         }
-        if (c.unmapped > 0)
-            r.object += (r.object.empty() ? "" : "; ") + std::string("entities with no free object: ") +
-                        std::to_string(c.unmappedEntities) + " (" + std::to_string(c.unmapped) + " unmapped draws)";
-        if (c.released > 0)
-            r.object += (r.object.empty() ? "" : "; ") + std::string("objects given back by removed entities: ") +
-                        std::to_string(c.released);
-        if (c.typeChanges > 0)
-            r.object += (r.object.empty() ? "" : "; ") + std::string("entity type changes: ") +
-                        std::to_string(c.typeChanges);
-        if (c.cameraFrames > 0)
-            r.object += (r.object.empty() ? "" : "; ") + std::string("camera placed by View Control in ") +
-                        std::to_string(c.cameraFrames) + " frames";
+        // The report's clauses after the entity list, "; " between them.
         const auto add = [&](const std::string& text) { r.object += (r.object.empty() ? "" : "; ") + text; };
+        if (c.unmapped > 0)
+            add("entities with no free object: " + std::to_string(c.unmappedEntities) + " (" +
+                std::to_string(c.unmapped) + " unmapped draws)");
+        if (c.released > 0) add("objects given back by removed entities: " + std::to_string(c.released));
+        if (c.typeChanges > 0) add("entity type changes: " + std::to_string(c.typeChanges));
+        if (c.cameraFrames > 0) add("camera placed by View Control in " + std::to_string(c.cameraFrames) + " frames");
         if (c.channelFrames > 0)
             add("channels placed by the host's views in " + std::to_string(c.channelFrames) + " frames");
         if (!c.viewsWithoutChannel.empty()) {
@@ -461,8 +456,8 @@ std::vector<LiveInputReport> LiveInputs::report(const scene::World* world) const
                 std::to_string(kSyncWaitMs) + " ms), before the first host frame " +
                 std::to_string(c.framesBeforeHost));
         if (c.celestialRefused > 0)
-            r.object += (r.object.empty() ? "" : "; ") + std::to_string(c.celestialRefused) +
-                        " frames with the host's date refused (not a calendar date in 1950..2100)";
+            add(std::to_string(c.celestialRefused) +
+                " frames with the host's date refused (not a calendar date in 1950..2100)");
         const auto& cc = l.session().counters();
         r.received = l.counters().received;
         r.accepted = l.session().stats().hostFrames;

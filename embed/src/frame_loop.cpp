@@ -90,7 +90,7 @@ const FrameOutcome& FrameLoop::frame(scene::World& world, const FrameRequest& rq
         view.aspect = 0.0;
         for (const scene::ChannelConfig& ch : *rq.channels) {
             const int w = ch.width > 0 ? ch.width : rq.width, h = ch.height > 0 ? ch.height : rq.height;
-            bounded = bounded && !ch.frustumGiven && ch.headingDeg == 0.0 && ch.pitchDeg == 0.0 && ch.rollDeg == 0.0;
+            bounded = bounded && scene::onCameraAxis(ch);
             view.aspect = std::max(view.aspect, double(w) / double(h));
         }
     }
@@ -158,11 +158,11 @@ const FrameOutcome& FrameLoop::frame(scene::World& world, const FrameRequest& rq
     }
     if (channelDescs_.size() < nch) channelDescs_.resize(nch);
     for (std::size_t k = 0; k < nch; ++k) {
-        if (eyes_[k]) convertAt(*eyes_[k], channelDescs_[k]);
-    }
-    for (std::size_t k = 0; k < nch; ++k) {
         if (!channelled) cameras_[k] = desc_.camera;
-        if (eyes_[k]) channelDescs_[k].camera = cameras_[k];
+        if (eyes_[k]) {
+            convertAt(*eyes_[k], channelDescs_[k]);
+            channelDescs_[k].camera = cameras_[k];
+        }
     }
     out.objectsUnposed = snap.objectsUnposed;
     // Its object list's memory serves the next frame. From here eyes_ only says which

@@ -47,6 +47,12 @@ double originRadius(const TriangleMesh& mesh) {
     return r;
 }
 
+// The margin a ViewBound widens an object's position bound by (metres): twice its mesh's
+// radius about the origin (`meshRadius`, mesh units: originRadius), times its scale.
+double cullRadiusM(double meshRadius, double scale) {
+    return 2.0 * meshRadius * std::fabs(scale);
+}
+
 // The frustum a ViewBound gives for one camera, in ECEF: whether a sphere lies wholly
 // outside one of its four side planes (through the eye, at the half angles atan(tanX)
 // and atan(tanY) from the axis) or behind its near plane, the test the renderer makes
@@ -419,7 +425,7 @@ World::World(const SceneConfig& config)
         if (r == radiusByMesh.end()) r = radiusByMesh.emplace(s.mesh, originRadius(*s.mesh)).first;
         names_.push_back(name);
         base_.push_back(s);
-        cullRadiusM_.push_back(2.0 * r->second * std::fabs(o.scale));
+        cullRadiusM_.push_back(cullRadiusM(r->second, o.scale));
         held_.push_back(0);
         motions_.push_back(std::move(motion));
     };
@@ -618,7 +624,7 @@ void World::setModelRule(std::uint32_t id, std::size_t rule) {
     }
     held_[id] = h;
     // The pre-cull's margin follows the mesh (a switch is rare: one pass over its vertices).
-    cullRadiusM_[id] = 2.0 * originRadius(*base_[id].mesh) * std::fabs(base_[id].scale);
+    cullRadiusM_[id] = cullRadiusM(originRadius(*base_[id].mesh), base_[id].scale);
 }
 
 void World::setHidden(std::uint32_t id, bool hidden) {
@@ -636,7 +642,7 @@ std::uint32_t World::addObject(const std::string& name, TriangleMesh mesh, const
     s.scale = scale;
     names_.push_back(name);
     base_.push_back(s);
-    cullRadiusM_.push_back(2.0 * originRadius(*s.mesh) * std::fabs(scale));
+    cullRadiusM_.push_back(cullRadiusM(originRadius(*s.mesh), scale));
     held_.push_back(0);
     motions_.push_back(std::make_unique<HeldOnlyMotion>());
     if (ground_.mesh) ground_.id = static_cast<std::uint32_t>(names_.size());
@@ -725,8 +731,12 @@ void World::advanceTo(sim::Instant t) {
 
 std::optional<World::PositionBound> World::positionBound(std::uint32_t id, sim::Instant t) const {
     SKYLIT_CHECK(id < base_.size());
-    if (held_[id] & kHeldPosed) return std::nullopt;
-    return motions_[id]->bound(t.secondsSince(config_.time.startUtc));
+    return boundAt(id, t.secondsSince(config_.time.startUtc));
+}
+
+std::optional<World::PositionBound> World::boundAt(std::size_t i, double sceneSeconds) const {
+    if (held_[i] & kHeldPosed) return std::nullopt;  // a held pose replaces the motion
+    return motions_[i]->bound(sceneSeconds);
 }
 
 Snapshot World::snapshot(sim::Instant t, const ParallelFor& parallel, const ViewBound* view) {
@@ -753,8 +763,8 @@ Snapshot World::snapshot(sim::Instant t, const ParallelFor& parallel, const View
     std::optional<ViewFrustum> frustum;
     if (view) frustum.emplace(frame_, s.camera, *view);
     auto pose = [&](std::size_t i) {
-        if (frustum && i != cameraTarget_ && !(held_[i] & kHeldPosed)) {
-            const std::optional<PositionBound> b = motions_[i]->bound(s.sceneSeconds);
+        if (frustum && i != cameraTarget_) {
+            const std::optional<PositionBound> b = boundAt(i, s.sceneSeconds);
             if (b && frustum->outside(b->ecefM, cullRadiusM_[i] + b->errorM)) {
                 ObjectState o = base_[i];
                 o.visible = false;
@@ -802,14 +812,16 @@ Snapshot World::snapshot(sim::Instant t, const ParallelFor& parallel, const View
     for (const LightConfig& l : config_.lights) s.lights.push_back({l.towardLightEnu, l.colour, l.intensity});
     s.groundVisible = config_.ground.enabled;
     s.ground = ground_;
-    s.environment = environmentAt(config_, frame_, s.camera.ecefM, kGroundTexturePeriodM);
-    if (visibilityM_) s.environment.visibilityM = *visibilityM_;
+    // The ground sphere and haze around an eye, with the host's visibility where one is set.
+    const auto environmentAround = [&](const glm::dvec3& eyeEcefM) {
+        EnvironmentState e = environmentAt(config_, frame_, eyeEcefM, kGroundTexturePeriodM);
+        if (visibilityM_) e.visibilityM = *visibilityM_;
+        return e;
+    };
+    s.environment = environmentAround(s.camera.ecefM);
     s.channelViews = channelViews_;
-    for (ChannelView& v : s.channelViews) {
-        if (!v.camera) continue;
-        v.environment = environmentAt(config_, frame_, v.camera->ecefM, kGroundTexturePeriodM);
-        if (visibilityM_) v.environment.visibilityM = *visibilityM_;
-    }
+    for (ChannelView& v : s.channelViews)
+        if (v.camera) v.environment = environmentAround(v.camera->ecefM);
     return s;
 }
 

@@ -189,12 +189,15 @@ struct ChannelConfig {
 };
 // At most this many channels in a scene.
 inline constexpr int kMaxChannels = 16;
+// Whether the channel looks along the camera's axis through the camera's own symmetric
+// frustum: no offsets, no frustum of its own (any id, any size).
+inline bool onCameraAxis(const ChannelConfig& c) {
+    return c.headingDeg == 0.0 && c.pitchDeg == 0.0 && c.rollDeg == 0.0 && !c.frustumGiven;
+}
 // Whether `channels` is the one default channel (a file without [[channels]], or one whose
-// single entry says no more than the default: id 0, no offsets, no frustum; any size).
+// single entry says no more than the default: id 0, on the camera's axis; any size).
 inline bool defaultChannelOnly(const std::vector<ChannelConfig>& channels) {
-    if (channels.size() != 1) return false;
-    const ChannelConfig& c = channels[0];
-    return c.id == 0 && c.headingDeg == 0.0 && c.pitchDeg == 0.0 && c.rollDeg == 0.0 && !c.frustumGiven;
+    return channels.size() == 1 && channels[0].id == 0 && onCameraAxis(channels[0]);
 }
 
 struct OutputConfig {

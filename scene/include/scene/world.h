@@ -336,6 +336,8 @@ private:
     std::optional<std::int64_t> lastStepAtOrBefore(sim::Instant t) const;  // none: steps not representable
     // Posed at t, or not visible (no state at t; with `drawn`, also hidden from outside).
     ObjectState objectAt(std::size_t i, sim::Instant t, double sceneSeconds, bool drawn = true) const;
+    // positionBound of object i at sceneSeconds (no bound for a held pose).
+    std::optional<PositionBound> boundAt(std::size_t i, double sceneSeconds) const;
     sim::SunTracker sun_;
     ObjectState ground_;
 };
